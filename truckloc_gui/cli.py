@@ -51,12 +51,22 @@ def _load_commands() -> list[ModuleType]:
     return modules
 
 
+def _version() -> str:
+    try:
+        from importlib.metadata import version
+
+        return version("truckloc")
+    except Exception:
+        return "unknown"
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Build the full parser; separated so tests and docs can inspect it."""
     parser = _Parser(
         prog="truckloc",
         description="Grain-truck compartment localization and sampling station.",
     )
+    parser.add_argument("--version", action="version", version=f"truckloc {_version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for module in _load_commands():
