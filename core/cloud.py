@@ -1,0 +1,578 @@
+"""Scans in and out: every supported file format becomes one ``Cloud`` of finite scanner-frame
+points, so the method never sees a NaN, and a scan saved here re-runs anywhere."""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from core.errors import ScanError
+
+# Field names as other tools write them -> the Cloud's names, and the Cloud's dtypes.
+FIELD_ALIASES: dict[str, str] = {
+    "intensity": "intensity",
+    "i": "intensity",
+    "reflectivity": "intensity",
+    "ring": "ring",
+    "laser_id": "ring",
+    "time": "time",
+    "t": "time",
+    "timestamp": "time",
+    "gps_time": "time",
+}
+FIELD_DTYPES: dict[str, np.dtype] = {
+    "intensity": np.dtype(np.float32),
+    "ring": np.dtype(np.uint16),
+    "time": np.dtype(np.float64),
+}
+METADATA_TAG = "# truckloc-metadata "
+
+
+@dataclass(frozen=True)
+class Cloud:
+    """One scan: (N, 3) float32 finite points in the scanner frame, with optional per-point fields."""
+
+    xyz: np.ndarray
+    fields: dict[str, np.ndarray] = field(default_factory=dict)
+    dropped_nonfinite: int = 0
+    source: str | None = None
+    metadata: dict[str, Any] = field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return int(self.xyz.shape[0])
+
+
+def make_cloud(
+    xyz: np.ndarray,
+    fields: dict[str, np.ndarray] | None = None,
+    *,
+    source: str | None = None,
+    metadata: dict[str, Any] | None = None,
+) -> Cloud:
+    """Build a Cloud from raw columns: cast to the pinned dtypes, drop and count non-finite points."""
+    xyz = np.asarray(xyz)
+    if xyz.ndim != 2 or xyz.shape[1] != 3:
+        raise ScanError(f"scan points must be an (N, 3) array, got shape {xyz.shape}")
+    if not np.issubdtype(xyz.dtype, np.number):
+        raise ScanError(f"scan coordinates must be numbers, got {xyz.dtype}")
+    n = xyz.shape[0]
+    if xyz.dtype == np.float32 and xyz.strides[1] == 4:
+        xyz32 = xyz  # a strided view into the file's records: no copy on the load path
+    else:
+        with np.errstate(over="ignore", invalid="ignore"):
+            xyz32 = np.ascontiguousarray(xyz, dtype=np.float32)
+    out_fields: dict[str, np.ndarray] = {}
+    for name, values in (fields or {}).items():
+        values = np.asarray(values)
+        if values.shape[:1] != (n,):
+            raise ScanError(f"field {name!r} has {values.shape[:1]} values for {n} points")
+        dtype = FIELD_DTYPES.get(name)
+        if dtype is not None:
+            with np.errstate(over="ignore", invalid="ignore"):
+                values = _cast_field(values, dtype)
+        out_fields[name] = values
+    dropped = 0
+    if not np.isfinite(xyz32).all():
+        finite = np.isfinite(xyz32).all(axis=1)
+        dropped = int(n - np.count_nonzero(finite))
+        xyz32 = xyz32[finite]
+        out_fields = {k: v[finite] for k, v in out_fields.items()}
+    return Cloud(
+        xyz=xyz32,
+        fields=out_fields,
+        dropped_nonfinite=dropped,
+        source=source,
+        metadata=dict(metadata or {}),
+    )
+
+
+def _cast_field(values: np.ndarray, dtype: np.dtype) -> np.ndarray:
+    if np.issubdtype(dtype, np.integer) and not np.issubdtype(values.dtype, np.integer):
+        info = np.iinfo(dtype)
+        values = np.nan_to_num(values.astype(np.float64), nan=0.0, posinf=info.max, neginf=0.0)
+        values = np.clip(values, info.min, info.max)
+    return values.astype(dtype, copy=False)
+
+
+def load_cloud(path: str | Path) -> Cloud:
+    """Read a scan file (PCD, PLY, LAS/LAZ, .npy, .npz) by its extension; raise ScanError if unusable."""
+    path = Path(path)
+    readers = {
+        ".pcd": _read_pcd,
+        ".ply": _read_ply,
+        ".las": _read_las,
+        ".laz": _read_las,
+        ".npy": _read_npy,
+        ".npz": _read_npz,
+    }
+    reader = readers.get(path.suffix.lower())
+    if reader is None:
+        raise ScanError(
+            f"{path}: unknown scan format {path.suffix!r} (use .pcd, .ply, .las, .laz, .npy or .npz)"
+        )
+    if not path.exists():
+        raise ScanError(f"{path}: scan file not found")
+    if path.is_dir():
+        raise ScanError(f"{path}: is a folder, not a scan file")
+    try:
+        cloud = reader(path)
+    except ScanError as err:
+        msg = str(err)
+        raise ScanError(msg if msg.startswith(str(path)) else f"{path}: {msg}") from err
+    except MemoryError:
+        raise
+    except OSError as err:
+        raise ScanError(f"{path}: cannot read scan file ({err.strerror or err})") from err
+    except Exception as err:  # a library's own error on a malformed file
+        raise ScanError(f"{path}: malformed scan file ({type(err).__name__}: {err})") from err
+    if len(cloud) == 0:
+        raise ScanError(f"{path}: scan holds no finite points")
+    return cloud
+
+
+def _split_columns(
+    names: list[str], columns: dict[str, np.ndarray], xyz: np.ndarray | None = None
+) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    lower = {n.lower(): n for n in names}
+    missing = [axis for axis in ("x", "y", "z") if axis not in lower]
+    if missing:
+        raise ScanError(f"scan has no {', '.join(missing)} field (fields: {' '.join(names)})")
+    if xyz is None:
+        xyz = np.empty((len(columns[lower["x"]]), 3), dtype=np.float32)
+        with np.errstate(over="ignore", invalid="ignore"):
+            for i, axis in enumerate("xyz"):
+                xyz[:, i] = columns[lower[axis]]
+    fields: dict[str, np.ndarray] = {}
+    for name in names:
+        key = name.lower()
+        if key in ("x", "y", "z"):
+            continue
+        target = FIELD_ALIASES.get(key, name)
+        if target not in fields:
+            fields[target] = columns[name]
+    return xyz, fields
+
+
+# ---------------------------------------------------------------- PCD
+
+_PCD_TYPES = {
+    ("F", 4): "f4",
+    ("F", 8): "f8",
+    ("U", 1): "u1",
+    ("U", 2): "u2",
+    ("U", 4): "u4",
+    ("U", 8): "u8",
+    ("I", 1): "i1",
+    ("I", 2): "i2",
+    ("I", 4): "i4",
+    ("I", 8): "i8",
+}
+
+
+@dataclass
+class _PcdHeader:
+    names: list[str]
+    dtype: np.dtype
+    points: int
+    data: str
+    data_offset: int
+    metadata: dict[str, Any]
+
+
+def _parse_pcd_header(raw: bytes) -> _PcdHeader:
+    entries: dict[str, list[str]] = {}
+    metadata: dict[str, Any] = {}
+    offset = 0
+    while True:
+        end = raw.find(b"\n", offset)
+        if end < 0:
+            raise ScanError("truncated PCD header (no DATA line)")
+        line = raw[offset:end].decode("ascii", errors="replace").strip()
+        offset = end + 1
+        if line.startswith(METADATA_TAG.strip()):
+            try:
+                meta = json.loads(line[len(METADATA_TAG.strip()) :])
+                if isinstance(meta, dict):
+                    metadata = meta
+            except ValueError:
+                pass
+            continue
+        if not line or line.startswith("#"):
+            continue
+        key, *values = line.split()
+        entries[key.upper()] = values
+        if key.upper() == "DATA":
+            break
+    for key in ("FIELDS", "SIZE", "TYPE", "DATA"):
+        if key not in entries:
+            raise ScanError(f"PCD header has no {key} line")
+    names = entries["FIELDS"]
+    sizes, types = entries["SIZE"], entries["TYPE"]
+    counts = entries.get("COUNT", ["1"] * len(names))
+    if not (len(names) == len(sizes) == len(types) == len(counts)) or not names:
+        raise ScanError("PCD header FIELDS, SIZE, TYPE and COUNT differ in length")
+    try:
+        sizes_i = [int(s) for s in sizes]
+        counts_i = [int(c) for c in counts]
+        width = int(entries.get("WIDTH", ["0"])[0])
+        height = int(entries.get("HEIGHT", ["1"])[0])
+        points = int(entries["POINTS"][0]) if "POINTS" in entries else width * height
+    except (ValueError, IndexError) as err:
+        raise ScanError(
+            "PCD header has a non-integer SIZE, COUNT, WIDTH, HEIGHT or POINTS"
+        ) from err
+    if points < 0 or any(c < 1 for c in counts_i):
+        raise ScanError("PCD header has a negative POINTS or a COUNT below 1")
+    formats = []
+    unique_names = []
+    for name, size, typ, count in zip(names, sizes_i, types, counts_i, strict=True):
+        code = _PCD_TYPES.get((typ.upper(), size))
+        if code is None:
+            raise ScanError(f"PCD field {name!r} has unsupported TYPE {typ} SIZE {size}")
+        if name in unique_names or name == "_":
+            name = f"_pad{len(unique_names)}"
+        unique_names.append(name)
+        formats.append(code if count == 1 else (code, (count,)))
+    dtype = np.dtype({"names": unique_names, "formats": formats})
+    return _PcdHeader(
+        names=unique_names,
+        dtype=dtype.newbyteorder("<"),
+        points=points,
+        data=entries["DATA"][0].lower() if entries["DATA"] else "",
+        data_offset=offset,
+        metadata=metadata,
+    )
+
+
+def _read_pcd(path: Path) -> Cloud:
+    with open(path, "rb") as fh:
+        head = fh.read(65536)
+        header = _parse_pcd_header(head)
+        if header.data == "binary":
+            fh.seek(header.data_offset)
+            data = np.fromfile(fh, dtype=header.dtype, count=header.points)
+            if data.shape[0] < header.points:
+                raise ScanError(
+                    f"truncated PCD: header says {header.points} points, file holds {data.shape[0]}"
+                )
+        elif header.data == "binary_compressed":
+            fh.seek(header.data_offset)
+            columns = _read_pcd_compressed(fh.read(), header)
+        elif header.data == "ascii":
+            fh.seek(header.data_offset)
+            data = _read_pcd_ascii(fh.read(), header)
+        else:
+            raise ScanError(f"PCD DATA {header.data!r} is not ascii, binary or binary_compressed")
+    if header.data != "binary_compressed":
+        columns = {n: data[n] for n in header.names if data.dtype[n].shape == ()}
+    names = [n for n in header.names if n in columns and not n.startswith("_pad")]
+    view = _xyz_view(data) if header.data != "binary_compressed" else None
+    xyz, fields = _split_columns(names, columns, view)
+    return make_cloud(xyz, fields, source=str(path), metadata=header.metadata)
+
+
+def _xyz_view(data: np.ndarray) -> np.ndarray | None:
+    """An (N, 3) float32 view of consecutive x, y, z fields, or None when they are not so laid out."""
+    fields = data.dtype.fields or {}
+    try:
+        offs = [fields[a][1] for a in ("x", "y", "z")]
+        types = [fields[a][0] for a in ("x", "y", "z")]
+    except KeyError:
+        return None
+    if any(t != np.dtype("<f4") for t in types) or offs != [offs[0], offs[0] + 4, offs[0] + 8]:
+        return None
+    return np.ndarray(
+        (data.shape[0], 3),
+        dtype=np.float32,
+        buffer=data,
+        offset=offs[0],
+        strides=(data.dtype.itemsize, 4),
+    )
+
+
+def _read_pcd_compressed(body: bytes, header: _PcdHeader) -> dict[str, np.ndarray]:
+    import lzf
+
+    if len(body) < 8:
+        raise ScanError("truncated PCD: binary_compressed data has no size words")
+    compressed, uncompressed = (int(v) for v in np.frombuffer(body[:8], dtype="<u4"))
+    expected = header.dtype.itemsize * header.points
+    if uncompressed != expected:
+        raise ScanError(
+            f"PCD binary_compressed size {uncompressed} does not match "
+            f"{header.points} points of {header.dtype.itemsize} bytes"
+        )
+    if len(body) < 8 + compressed:
+        raise ScanError("truncated PCD: compressed data is shorter than its size word says")
+    raw = lzf.decompress(body[8 : 8 + compressed], uncompressed) if expected else b""
+    if raw is None or len(raw) != expected:
+        raise ScanError("PCD binary_compressed data does not decompress to the stated size")
+    columns: dict[str, np.ndarray] = {}
+    pos = 0
+    for name in header.dtype.names or ():
+        sub = header.dtype[name]
+        if sub.shape == ():
+            columns[name] = np.frombuffer(raw, dtype=sub, count=header.points, offset=pos)
+        pos += sub.itemsize * header.points
+    return columns
+
+
+def _read_pcd_ascii(body: bytes, header: _PcdHeader) -> np.ndarray:
+    flat = [(n, header.dtype[n]) for n in header.dtype.names or ()]
+    ncols = sum(max(1, int(np.prod(dt.shape))) for _, dt in flat)
+    text = body.decode("ascii", errors="replace").split()
+    values = np.array(text[: ncols * header.points], dtype=np.float64) if text else np.empty(0)
+    if values.size < ncols * header.points:
+        raise ScanError(
+            f"truncated PCD: header says {header.points} points, file holds {values.size // ncols}"
+        )
+    table = values.reshape(header.points, ncols)
+    out = np.empty(header.points, dtype=header.dtype)
+    col = 0
+    for name, dt in flat:
+        width = max(1, int(np.prod(dt.shape)))
+        part = table[:, col : col + width]
+        with np.errstate(over="ignore", invalid="ignore"):
+            if np.issubdtype(dt.base, np.integer):
+                part = _cast_field(part, dt.base)
+            out[name] = part.reshape((header.points, *dt.shape)) if width > 1 else part[:, 0]
+        col += width
+    return out
+
+
+def save_pcd(path: str | Path, cloud: Cloud, *, encoding: str = "binary") -> None:
+    """Write a cloud as PCD (ascii, binary or binary_compressed) with its fields, atomically."""
+    if encoding not in ("ascii", "binary", "binary_compressed"):
+        raise ValueError(f"unknown PCD encoding {encoding!r}")
+    path = Path(path)
+    n = len(cloud)
+    names = ["x", "y", "z"]
+    arrays: list[np.ndarray] = [cloud.xyz[:, 0], cloud.xyz[:, 1], cloud.xyz[:, 2]]
+    for name, values in cloud.fields.items():
+        values = np.asarray(values)
+        if values.ndim != 1 or values.shape[0] != n or values.dtype.kind not in "fiu":
+            continue
+        names.append(name)
+        arrays.append(values)
+    dtype = np.dtype(
+        [(name, a.dtype.newbyteorder("<")) for name, a in zip(names, arrays, strict=True)]
+    )
+    record = np.empty(n, dtype=dtype)
+    for name, a in zip(names, arrays, strict=True):
+        record[name] = a
+    sizes = [str(dtype[name].itemsize) for name in names]
+    types = [{"f": "F", "i": "I", "u": "U"}[dtype[name].kind] for name in names]
+    lines = ["# .PCD v0.7 - Point Cloud Data file format (truckloc)"]
+    if cloud.metadata:
+        lines.append(METADATA_TAG + json.dumps(cloud.metadata, default=_json_default))
+    lines += [
+        "VERSION 0.7",
+        "FIELDS " + " ".join(names),
+        "SIZE " + " ".join(sizes),
+        "TYPE " + " ".join(types),
+        "COUNT " + " ".join("1" for _ in names),
+        f"WIDTH {n}",
+        "HEIGHT 1",
+        "VIEWPOINT 0 0 0 1 0 0 0",
+        f"POINTS {n}",
+        f"DATA {encoding}",
+    ]
+    header = ("\n".join(lines) + "\n").encode("ascii")
+
+    def write(fh: Any) -> None:
+        fh.write(header)
+        if encoding == "binary":
+            record.tofile(fh)
+        elif encoding == "binary_compressed":
+            import lzf
+
+            raw = b"".join(np.ascontiguousarray(record[name]).tobytes() for name in names)
+            packed = lzf.compress(raw) if raw else b""
+            if packed is None:  # incompressible: lzf needs a little room
+                packed = lzf.compress(raw, len(raw) + len(raw) // 16 + 64)
+            fh.write(np.array([len(packed), len(raw)], dtype="<u4").tobytes())
+            fh.write(packed)
+        else:
+            cols = [np.asarray(record[name]) for name in names]
+            fmts = ["%.9g" if c.dtype.kind == "f" else "%d" for c in cols]
+            if n:
+                table = np.empty((n, len(cols)), dtype=object)
+                for i, c in enumerate(cols):
+                    table[:, i] = c
+                np.savetxt(fh, table, fmt=fmts, delimiter=" ")
+
+    atomic_write(path, write)
+
+
+def _json_default(value: Any) -> Any:
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    return str(value)
+
+
+def atomic_write(path: Path, write: Any, *, mode: str = "wb") -> None:
+    """Write via a temp file in the same folder and os.replace, so readers never see half a file."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    try:
+        with os.fdopen(fd, mode) as fh:
+            write(fh)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+# ---------------------------------------------------------------- PLY
+
+_PLY_TYPES = {
+    "char": "i1",
+    "int8": "i1",
+    "uchar": "u1",
+    "uint8": "u1",
+    "short": "i2",
+    "int16": "i2",
+    "ushort": "u2",
+    "uint16": "u2",
+    "int": "i4",
+    "int32": "i4",
+    "uint": "u4",
+    "uint32": "u4",
+    "float": "f4",
+    "float32": "f4",
+    "double": "f8",
+    "float64": "f8",
+}
+
+
+def _read_ply(path: Path) -> Cloud:
+    with open(path, "rb") as fh:
+        raw_head = fh.read(65536)
+        end = raw_head.find(b"end_header")
+        if not raw_head.startswith(b"ply") or end < 0:
+            raise ScanError("not a PLY file (no 'ply' magic or no end_header)")
+        nl = raw_head.find(b"\n", end)
+        if nl < 0:
+            raise ScanError("truncated PLY header")
+        data_offset = nl + 1
+        lines = raw_head[:end].decode("ascii", errors="replace").splitlines()
+        fmt = None
+        elements: list[tuple[str, int, list[tuple[str, str]], bool]] = []
+        for line in lines[1:]:
+            parts = line.split()
+            if not parts or parts[0] in ("comment", "obj_info"):
+                continue
+            if parts[0] == "format" and len(parts) >= 2:
+                fmt = parts[1]
+            elif parts[0] == "element" and len(parts) == 3:
+                elements.append((parts[1], int(parts[2]), [], False))
+            elif parts[0] == "property" and elements:
+                name, count, props, has_list = elements[-1]
+                if len(parts) >= 2 and parts[1] == "list":
+                    elements[-1] = (name, count, props, True)
+                elif len(parts) == 3 and parts[1] in _PLY_TYPES:
+                    props.append((parts[2], _PLY_TYPES[parts[1]]))
+                else:
+                    raise ScanError(f"PLY property line not understood: {line.strip()!r}")
+        if fmt not in ("ascii", "binary_little_endian", "binary_big_endian"):
+            raise ScanError(f"PLY format {fmt!r} is not ascii or binary")
+        if not elements or elements[0][0] != "vertex":
+            raise ScanError("PLY file does not start with a vertex element")
+        _, count, props, has_list = elements[0]
+        if has_list or not props:
+            raise ScanError("PLY vertex element has list or no properties")
+        if count < 0:
+            raise ScanError("PLY vertex count is negative")
+        names = [p[0] for p in props]
+        if fmt == "ascii":
+            fh.seek(data_offset)
+            body = fh.read().decode("ascii", errors="replace").splitlines()
+            if len(body) < count:
+                raise ScanError(
+                    f"truncated PLY: header says {count} vertices, file holds {len(body)}"
+                )
+            table = (
+                np.array(" ".join(body[:count]).split(), dtype=np.float64) if count else np.empty(0)
+            )
+            if table.size != count * len(props):
+                raise ScanError("PLY vertex lines do not hold one value per property")
+            table = table.reshape(count, len(props))
+            columns = {n: table[:, i] for i, n in enumerate(names)}
+        else:
+            order = "<" if fmt == "binary_little_endian" else ">"
+            dtype = np.dtype([(n, order + t) for n, t in props])
+            fh.seek(data_offset)
+            data = np.fromfile(fh, dtype=dtype, count=count)
+            if data.shape[0] < count:
+                raise ScanError(
+                    f"truncated PLY: header says {count} vertices, file holds {len(data)}"
+                )
+            columns = {n: data[n] for n in names}
+    xyz, fields = _split_columns(names, columns)
+    return make_cloud(xyz, fields, source=str(path))
+
+
+# ---------------------------------------------------------------- LAS / LAZ, NumPy
+
+
+def _read_las(path: Path) -> Cloud:
+    import laspy
+
+    las = laspy.read(str(path))
+    xyz = np.column_stack([np.asarray(las.x), np.asarray(las.y), np.asarray(las.z)])
+    fields: dict[str, np.ndarray] = {}
+    dims = set(las.point_format.dimension_names)
+    if "intensity" in dims:
+        fields["intensity"] = np.asarray(las.intensity)
+    if "gps_time" in dims:
+        fields["time"] = np.asarray(las.gps_time)
+    return make_cloud(xyz, fields, source=str(path))
+
+
+def _columns_to_cloud(arr: np.ndarray, path: Path, extra: dict[str, np.ndarray]) -> Cloud:
+    if arr.dtype.names:
+        return make_cloud(
+            *_split_columns(list(arr.dtype.names), {n: arr[n] for n in arr.dtype.names}),
+            source=str(path),
+        )
+    if arr.ndim != 2 or arr.shape[1] < 3:
+        raise ScanError(f"array must be N x 3 or more columns, got shape {arr.shape}")
+    if not np.issubdtype(arr.dtype, np.number) or np.iscomplexobj(arr):
+        raise ScanError(f"array must hold real numbers, got {arr.dtype}")
+    fields: dict[str, np.ndarray] = {}
+    for col, name in zip(range(3, arr.shape[1]), ("intensity", "ring", "time"), strict=False):
+        fields[name] = arr[:, col]
+    for name, values in extra.items():
+        if values.ndim == 1 and values.shape[0] == arr.shape[0] and values.dtype.kind in "fiu":
+            fields[name] = values
+    return make_cloud(arr[:, :3], fields, source=str(path))
+
+
+def _read_npy(path: Path) -> Cloud:
+    arr = np.load(path, allow_pickle=False)
+    return _columns_to_cloud(arr, path, {})
+
+
+def _read_npz(path: Path) -> Cloud:
+    with np.load(path, allow_pickle=False) as npz:
+        key = next((k for k in ("xyz", "points") if k in npz.files), None)
+        if key is None:
+            raise ScanError(
+                f"npz has no array named 'xyz' or 'points' (has: {', '.join(npz.files)})"
+            )
+        arr = npz[key]
+        extra = {k: npz[k] for k in ("intensity", "ring", "time") if k in npz.files}
+    return _columns_to_cloud(arr, path, extra)

@@ -1,0 +1,463 @@
+"""The site file: a technician's calibration of one station (ground, parking rectangle, layout,
+sampling, arm, method settings), read strictly so a typo is named with its line, never ignored."""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from core.errors import SiteError
+
+SCHEMA_VERSION = 1
+_HEADER = re.compile(r"^\[\[?\s*([A-Za-z_\"'][^\]]*)\]\]?\s*(#.*)?$")
+
+
+@dataclass
+class GroundConfig:
+    """Ground patch picks (K, 3) scanner frame; normal/offset written by calibrate-ground."""
+
+    patch: np.ndarray
+    normal: np.ndarray | None = None
+    offset: float | None = None
+
+
+@dataclass
+class RoiConfig:
+    """The parking rectangle's four picked corners (4, 3) scanner frame."""
+
+    corners: np.ndarray
+    min_height: float = 0.3
+
+
+@dataclass
+class LayoutConfig:
+    """Which truck side faces the scanner, and whether the rear panel is near or far."""
+
+    side: str | None = None
+    rear: str | None = None
+
+
+@dataclass
+class SamplingConfig:
+    """How sampling points are placed inside the compartment outline."""
+
+    margin: float = 0.2
+    count: int = 5
+    pattern: str = "random"
+    seed: int | None = None
+
+
+@dataclass
+class ArmConfig:
+    """Rigid transform site frame -> arm frame, when the arm has been registered."""
+
+    transform: np.ndarray | None = None
+
+
+@dataclass
+class MethodConfig:
+    """Every parameter of the localization method, with defaults tuned on the simulated station."""
+
+    # reference lines and RANSAC (paper section 2.D)
+    line_band: float = 0.35  # d: half-width of the band around a reference line, m
+    ransac_iterations: int = 200
+    ransac_tolerance: float = 0.04  # inlier distance to a candidate line, m
+    ransac_sample: int = 12  # points drawn per RANSAC candidate
+    outer_face_quantile: float = 0.1  # shift the line to this quantile of outward residuals
+    # density walk (paper section 2.D)
+    cell: float = 0.3  # l, m
+    density_drop: float = 0.6  # relative density variation that ends the walk
+    lookahead: int = 3  # m: cells that must all show the drop
+    # past the paper: 3-D evidence
+    height_bin: float = 0.1  # m, bin of the height profile along a panel
+    height_step: float = 0.25  # m, change in panel top height that ends the compartment
+    panel_min_height: float = 0.8  # m, lowest plausible compartment panel top above ground
+    # refusal thresholds (ok = false beyond them)
+    max_line_rms: float = 0.05  # m
+    min_line_inliers: int = 200
+    min_inlier_fraction: float = 0.5
+    max_corner_angle_error: float = 4.0  # deg from a right angle between side and rear
+    min_length: float = 2.0  # m
+    max_length: float = 20.0  # m
+    min_width: float = 1.5  # m
+    max_width: float = 3.2  # m
+    max_clutter_fraction: float = 0.15  # points inside the outline above the panels / total
+    ground_band: float = (
+        0.1  # m: patch points farther than this from the picks' plane are not ground
+    )
+    ground_smoothing: float = 0.3  # m: Gaussian sigma of the ground patch smoothing
+
+
+@dataclass
+class Site:
+    """Everything truckloc knows about one station, as stored in the site TOML file."""
+
+    ground: GroundConfig
+    roi: RoiConfig
+    layout: LayoutConfig = field(default_factory=LayoutConfig)
+    sampling: SamplingConfig = field(default_factory=SamplingConfig)
+    arm: ArmConfig = field(default_factory=ArmConfig)
+    method: MethodConfig = field(default_factory=MethodConfig)
+    schema_version: int = SCHEMA_VERSION
+
+
+# ---------------------------------------------------------------- reading
+
+
+class _Reader:
+    """Validates one parsed TOML document and knows where each key sits in the text."""
+
+    def __init__(self, text: str, path: str) -> None:
+        self.lines = text.splitlines()
+        self.path = path
+
+    def line_of(self, table: str | None, key: str | None) -> int | None:
+        current: str | None = None
+        for number, raw in enumerate(self.lines, start=1):
+            line = raw.strip()
+            header = _HEADER.match(line)
+            if header:
+                current = header.group(1).strip().strip("\"'")
+                if (key is None and current == table) or (table is None and current == key):
+                    return number
+                continue
+            if key is not None and current == table:
+                name = line.split("=", 1)[0].strip().strip("\"'")
+                if "=" in line and name == key:
+                    return number
+        return None
+
+    def fail(self, table: str | None, key: str | None, message: str) -> SiteError:
+        where = f"{table}.{key}" if table and key else (key or f"[{table}]")
+        number = self.line_of(table, key)
+        at = f", line {number}" if number else ""
+        return SiteError(f"{self.path}{at}: {where}: {message}")
+
+
+def _plain(value: Any) -> Any:
+    """tomlkit items -> plain Python values."""
+    if hasattr(value, "unwrap"):
+        return value.unwrap()
+    return value
+
+
+def _number(r: _Reader, table: str, key: str, value: Any, *, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise r.fail(table, key, f"must be a number, got {type(value).__name__} {value!r}")
+    if not math.isfinite(float(value)):
+        raise r.fail(table, key, "must be a finite number")
+    if positive and value <= 0:
+        raise r.fail(table, key, f"must be greater than 0, got {value}")
+    return float(value)
+
+
+def _integer(r: _Reader, table: str, key: str, value: Any, *, minimum: int | None = None) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise r.fail(table, key, f"must be a whole number, got {type(value).__name__} {value!r}")
+    if minimum is not None and value < minimum:
+        raise r.fail(table, key, f"must be at least {minimum}, got {value}")
+    return int(value)
+
+
+def _points(
+    r: _Reader,
+    table: str,
+    key: str,
+    value: Any,
+    *,
+    dims: int,
+    rows: int | None = None,
+    min_rows: int = 1,
+) -> np.ndarray:
+    if not isinstance(value, list) or not all(isinstance(p, list) for p in value):
+        raise r.fail(table, key, f"must be a list of [{', '.join('xyz'[:dims])}] points")
+    for p in value:
+        if len(p) != dims or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in p):
+            raise r.fail(table, key, f"each point must be {dims} numbers, got {p!r}")
+    arr = np.array(value, dtype=np.float64).reshape(-1, dims)
+    if not np.isfinite(arr).all():
+        raise r.fail(table, key, "holds a non-finite number")
+    if rows is not None and arr.shape[0] != rows:
+        raise r.fail(table, key, f"must hold exactly {rows} points, got {arr.shape[0]}")
+    if arr.shape[0] < min_rows:
+        raise r.fail(table, key, f"must hold at least {min_rows} points, got {arr.shape[0]}")
+    return arr
+
+
+def _check_keys(r: _Reader, table: str | None, data: dict[str, Any], allowed: list[str]) -> None:
+    for key in data:
+        if key not in allowed:
+            close = difflib.get_close_matches(key, allowed, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(allowed)})"
+            raise r.fail(table, key, f"unknown key{hint}")
+
+
+def _table(r: _Reader, doc: dict[str, Any], name: str, *, required: bool) -> dict[str, Any]:
+    if name not in doc:
+        if required:
+            raise SiteError(f"{r.path}: missing table [{name}]")
+        return {}
+    value = doc[name]
+    if not isinstance(value, dict):
+        raise r.fail(None, name, "must be a table ([" + name + "])")
+    return value
+
+
+def _required(r: _Reader, table: str, data: dict[str, Any], key: str) -> Any:
+    if key not in data:
+        number = r.line_of(table, None)
+        at = f", line {number}" if number else ""
+        raise SiteError(f"{r.path}{at}: [{table}] is missing the required key {key!r}")
+    return data[key]
+
+
+def _parse_ground(r: _Reader, data: dict[str, Any]) -> GroundConfig:
+    _check_keys(r, "ground", data, ["patch", "normal", "offset"])
+    patch = _points(r, "ground", "patch", _required(r, "ground", data, "patch"), dims=3, min_rows=3)
+    normal = None
+    if "normal" in data:
+        value = data["normal"]
+        if not isinstance(value, list):
+            raise r.fail("ground", "normal", "must be [nx, ny, nz]")
+        normal = _points(r, "ground", "normal", [value], dims=3, rows=1)[0]
+        length = float(np.linalg.norm(normal))
+        if length < 1e-6:
+            raise r.fail("ground", "normal", "must not be zero")
+        normal = normal / length
+    offset = _number(r, "ground", "offset", data["offset"]) if "offset" in data else None
+    if (normal is None) != (offset is None):
+        raise r.fail(
+            "ground",
+            "normal" if normal is None else "offset",
+            "normal and offset must be given together",
+        )
+    return GroundConfig(patch=patch, normal=normal, offset=offset)
+
+
+def _parse_roi(r: _Reader, data: dict[str, Any]) -> RoiConfig:
+    _check_keys(r, "roi", data, ["corners", "min_height"])
+    corners = _points(r, "roi", "corners", _required(r, "roi", data, "corners"), dims=3, rows=4)
+    min_height = RoiConfig.__dataclass_fields__["min_height"].default
+    if "min_height" in data:
+        min_height = _number(r, "roi", "min_height", data["min_height"])
+        if min_height < 0:
+            raise r.fail("roi", "min_height", f"must not be negative, got {min_height}")
+    return RoiConfig(corners=corners, min_height=float(min_height))
+
+
+def _choice(r: _Reader, table: str, key: str, value: Any, choices: tuple[str, ...]) -> str:
+    if not isinstance(value, str) or value not in choices:
+        raise r.fail(
+            table, key, f"must be one of {', '.join(repr(c) for c in choices)}, got {value!r}"
+        )
+    return value
+
+
+def _parse_layout(r: _Reader, data: dict[str, Any]) -> LayoutConfig:
+    _check_keys(r, "layout", data, ["side", "rear"])
+    side = _choice(r, "layout", "side", data["side"], ("left", "right")) if "side" in data else None
+    rear = _choice(r, "layout", "rear", data["rear"], ("near", "far")) if "rear" in data else None
+    return LayoutConfig(side=side, rear=rear)
+
+
+def _parse_sampling(r: _Reader, data: dict[str, Any]) -> SamplingConfig:
+    _check_keys(r, "sampling", data, ["margin", "count", "pattern", "seed"])
+    out = SamplingConfig()
+    if "margin" in data:
+        out.margin = _number(r, "sampling", "margin", data["margin"])
+        if out.margin < 0:
+            raise r.fail("sampling", "margin", f"must not be negative, got {out.margin}")
+    if "count" in data:
+        out.count = _integer(r, "sampling", "count", data["count"], minimum=1)
+        if out.count > 32:
+            raise r.fail(
+                "sampling", "count", f"must be at most 32 (the arm's plan size), got {out.count}"
+            )
+    if "pattern" in data:
+        out.pattern = _choice(r, "sampling", "pattern", data["pattern"], ("random",))
+    if "seed" in data:
+        out.seed = _integer(r, "sampling", "seed", data["seed"], minimum=0)
+    return out
+
+
+def _parse_arm(r: _Reader, data: dict[str, Any]) -> ArmConfig:
+    _check_keys(r, "arm", data, ["transform"])
+    if "transform" not in data:
+        return ArmConfig()
+    m = _points(r, "arm", "transform", data["transform"], dims=4, rows=4)
+    rot = m[:3, :3]
+    if not np.allclose(m[3], [0, 0, 0, 1], atol=1e-9):
+        raise r.fail("arm", "transform", "last row must be [0, 0, 0, 1]")
+    if not np.allclose(rot @ rot.T, np.eye(3), atol=1e-4) or np.linalg.det(rot) < 0:
+        raise r.fail("arm", "transform", "the 3x3 part must be a rotation (a rigid transform)")
+    return ArmConfig(transform=m)
+
+
+def _parse_method(r: _Reader, data: dict[str, Any]) -> MethodConfig:
+    fields = {f.name: f for f in dataclasses.fields(MethodConfig)}
+    _check_keys(r, "method", data, list(fields))
+    out = MethodConfig()
+    for key, value in data.items():
+        default = fields[key].default
+        if isinstance(default, int) and not isinstance(default, bool):
+            setattr(out, key, _integer(r, "method", key, value, minimum=1))
+        else:
+            setattr(out, key, _number(r, "method", key, value, positive=True))
+    return out
+
+
+def parse_site(text: str, path: str = "<site>") -> Site:
+    """Parse site TOML text; raise SiteError naming the key and its line on any problem."""
+    import tomlkit
+    from tomlkit.exceptions import ParseError
+
+    try:
+        doc = tomlkit.parse(text)
+    except ParseError as err:
+        raise SiteError(f"{path}, line {err.line}: not valid TOML ({err})") from err
+    except Exception as err:  # tomlkit raises a few other types on odd input
+        raise SiteError(f"{path}: not valid TOML ({err})") from err
+    data = _plain(doc)
+    r = _Reader(text, path)
+    _check_keys(
+        r, None, data, ["schema_version", "ground", "roi", "layout", "sampling", "arm", "method"]
+    )
+    version = SCHEMA_VERSION
+    if "schema_version" in data:
+        version = _integer(r, None, "schema_version", data["schema_version"], minimum=1)
+        if version > SCHEMA_VERSION:
+            raise r.fail(
+                None,
+                "schema_version",
+                f"version {version} is newer than this truckloc ({SCHEMA_VERSION}); "
+                "update truckloc",
+            )
+    return Site(
+        ground=_parse_ground(r, _table(r, data, "ground", required=True)),
+        roi=_parse_roi(r, _table(r, data, "roi", required=True)),
+        layout=_parse_layout(r, _table(r, data, "layout", required=False)),
+        sampling=_parse_sampling(r, _table(r, data, "sampling", required=False)),
+        arm=_parse_arm(r, _table(r, data, "arm", required=False)),
+        method=_parse_method(r, _table(r, data, "method", required=False)),
+        schema_version=version,
+    )
+
+
+def load_site(path: str | Path) -> Site:
+    """Read and validate a site file; raise SiteError (exit 2) naming the key and the line."""
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except FileNotFoundError as err:
+        raise SiteError(f"{path}: site file not found") from err
+    except IsADirectoryError as err:
+        raise SiteError(f"{path}: is a folder, not a site file") from err
+    except OSError as err:
+        raise SiteError(f"{path}: cannot read site file ({err.strerror or err})") from err
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise SiteError(f"{path}: site file is not UTF-8 text") from err
+    return parse_site(text, str(path))
+
+
+# ---------------------------------------------------------------- writing
+
+
+def _floats(arr: np.ndarray) -> list[Any]:
+    return np.round(np.asarray(arr, dtype=np.float64), 9).tolist()
+
+
+def site_to_tables(site: Site) -> dict[str, dict[str, Any]]:
+    """Plain values per table; None means 'absent' (removed from an existing file)."""
+    defaults = MethodConfig()
+    method = {
+        f.name: getattr(site.method, f.name)
+        for f in dataclasses.fields(MethodConfig)
+        if getattr(site.method, f.name) != getattr(defaults, f.name)
+    }
+    return {
+        "ground": {
+            "patch": _floats(site.ground.patch),
+            "normal": None if site.ground.normal is None else _floats(site.ground.normal),
+            "offset": None if site.ground.offset is None else float(site.ground.offset),
+        },
+        "roi": {"corners": _floats(site.roi.corners), "min_height": float(site.roi.min_height)},
+        "layout": {"side": site.layout.side, "rear": site.layout.rear},
+        "sampling": {
+            "margin": float(site.sampling.margin),
+            "count": int(site.sampling.count),
+            "pattern": site.sampling.pattern,
+            "seed": None if site.sampling.seed is None else int(site.sampling.seed),
+        },
+        "arm": {"transform": None if site.arm.transform is None else _floats(site.arm.transform)},
+        "method": method,
+    }
+
+
+def _array(value: list[Any]) -> Any:
+    import tomlkit
+
+    if value and isinstance(value[0], list):
+        arr = tomlkit.array()
+        for row in value:
+            arr.append(row)
+        arr.multiline(len(value) > 1)
+        return arr
+    return value
+
+
+def render_site(site: Site, existing: str | None = None) -> str:
+    """The site as TOML text; when ``existing`` is given, update it in place keeping comments."""
+    import tomlkit
+
+    doc = tomlkit.parse(existing) if existing else tomlkit.document()
+    if not existing:
+        doc.add(tomlkit.comment("truckloc site file; see docs/method.md and contract.md"))
+    doc["schema_version"] = int(site.schema_version)
+    for name, values in site_to_tables(site).items():
+        if name not in doc or not isinstance(doc[name], dict):
+            if all(v is None for v in values.values()) and name not in ("ground", "roi"):
+                if name in doc:
+                    del doc[name]
+                continue
+            doc[name] = tomlkit.table()
+        table = doc[name]
+        for key, value in values.items():
+            if value is None:
+                if key in table:
+                    del table[key]
+            else:
+                table[key] = _array(value) if isinstance(value, list) else value
+        if name == "method":
+            for key in list(table):
+                if key not in values and key in MethodConfig.__dataclass_fields__:
+                    del table[key]
+        if name not in ("ground", "roi") and len(table) == 0:
+            del doc[name]
+    return tomlkit.dumps(doc)
+
+
+def save_site(site: Site, path: str | Path) -> None:
+    """Write the site atomically; an existing file keeps its comments and other keys."""
+    from core.cloud import atomic_write
+
+    path = Path(path)
+    existing = None
+    if path.exists():
+        try:
+            existing = path.read_text(encoding="utf-8")
+            import tomlkit
+
+            tomlkit.parse(existing)
+        except Exception:
+            existing = None  # unreadable old file: replaced whole rather than half-merged
+    text = render_site(site, existing)
+    atomic_write(path, lambda fh: fh.write(text.encode("utf-8")))
