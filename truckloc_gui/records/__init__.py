@@ -1,0 +1,70 @@
+"""Records: the run history, the six-monthly verification, the calibration audit trail and the
+per-run report. No Qt here except in ``records.widgets``."""
+
+from truckloc_gui.records.audit import (
+    AuditEntry,
+    SiteChange,
+    diff_sites,
+    list_audit,
+    record_site_changes,
+    save_site_audited,
+)
+from truckloc_gui.records.database import HistoryDatabase, RecordsSettings, resolve_url
+from truckloc_gui.records.history import (
+    count_runs,
+    export_csv,
+    get_run,
+    list_runs,
+    prune_scans,
+    record_run,
+    site_hash,
+)
+from truckloc_gui.records.pins import Actor, PermissionDeniedError, Role, hash_pin, verify_pin
+from truckloc_gui.records.runs import (
+    ArmPointReport,
+    RunFilter,
+    RunRecord,
+    RunSummary,
+    arm_points_from_plan,
+)
+from truckloc_gui.records.verification import (
+    Verification,
+    last_passing,
+    list_verifications,
+    needs_verification,
+    record_verification,
+)
+
+__all__ = [
+    "Actor",
+    "ArmPointReport",
+    "AuditEntry",
+    "HistoryDatabase",
+    "PermissionDeniedError",
+    "RecordsSettings",
+    "Role",
+    "RunFilter",
+    "RunRecord",
+    "RunSummary",
+    "SiteChange",
+    "Verification",
+    "arm_points_from_plan",
+    "count_runs",
+    "diff_sites",
+    "export_csv",
+    "get_run",
+    "hash_pin",
+    "last_passing",
+    "list_audit",
+    "list_runs",
+    "list_verifications",
+    "needs_verification",
+    "prune_scans",
+    "record_run",
+    "record_site_changes",
+    "record_verification",
+    "resolve_url",
+    "save_site_audited",
+    "site_hash",
+    "verify_pin",
+]

@@ -1,0 +1,435 @@
+"""Recording runs and reading them back: one transaction per run, so a crash loses at most the
+run in progress, and kept scan files pruned by the depot's retention setting."""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import operator
+import os
+import secrets
+import shutil
+from collections.abc import Iterable, Mapping, Sequence
+from datetime import UTC, datetime, timedelta
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import sqlalchemy as sa
+
+from core.errors import InputError
+from truckloc_gui.records import schema
+from truckloc_gui.records.database import HistoryDatabase
+from truckloc_gui.records.runs import (
+    ARM_STATUSES,
+    DECISIONS,
+    ArmPointReport,
+    RunFilter,
+    RunRecord,
+    RunSummary,
+    array_or_none,
+    to_json_text,
+)
+
+ORPHAN_GRACE = timedelta(hours=1)
+_OPS = {">=": operator.ge, "<": operator.lt, "<=": operator.le, "==": operator.eq}
+CSV_COLUMNS = (
+    "id",
+    "started_at",
+    "station",
+    "operator",
+    "decision",
+    "ok",
+    "error",
+    "length",
+    "width",
+    "seed",
+    "corners",
+    "sampling_points",
+    "sampling_points_arm",
+    "site_hash",
+    "scan_path",
+)
+
+
+def site_hash(text: str) -> str:
+    """The site file version: SHA-256 of its text."""
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def _result_parts(result: Any) -> tuple[dict[str, Any], Any, Any, Any]:
+    """The result JSON, overlay, levelling and seed of a LocateResult or of a result-JSON dict."""
+    if isinstance(result, Mapping):
+        data = {k: v for k, v in result.items() if k not in ("overlay", "levelling")}
+        return data, result.get("overlay"), result.get("levelling"), result.get("seed")
+    data = result.to_json_dict()
+    lev = getattr(result, "levelling", None)
+    levelling = None
+    if lev is not None:
+        # Sample the map itself so no rotation convention is assumed: p_site = R p + t.
+        eye = np.vstack([np.zeros(3), np.eye(3)])
+        image = np.asarray(lev.to_site(eye), dtype=float).reshape(4, 3)
+        levelling = {"rotation": (image[1:] - image[0]).T, "translation": image[0]}
+    return data, getattr(result, "overlay", None), levelling, getattr(result, "seed", None)
+
+
+def keep_scan_file(db: HistoryDatabase, scan_path: str | os.PathLike[str], when: datetime) -> Path:
+    """Place the scan in the history's scan folder (hard link, else copy), atomically."""
+    src = Path(scan_path)
+    if not src.is_file():
+        raise InputError(f"scan file to keep not found: {src}")
+    db.scan_dir.mkdir(parents=True, exist_ok=True)
+    name = f"{when.astimezone(UTC):%Y%m%dT%H%M%SZ}-{secrets.token_hex(4)}{''.join(src.suffixes)}"
+    dst = db.scan_dir / name
+    tmp = db.scan_dir / f".{name}.part"
+    try:
+        try:
+            os.link(src, tmp)
+        except OSError:
+            shutil.copy2(src, tmp)
+        os.replace(tmp, dst)
+    except OSError as err:
+        tmp.unlink(missing_ok=True)
+        raise InputError(f"cannot keep the scan file in {db.scan_dir}: {err.strerror}") from err
+    return dst
+
+
+def record_run(
+    db: HistoryDatabase,
+    result: Any,
+    *,
+    station: str,
+    site_text: str,
+    decision: str,
+    operator: str,
+    site_path: str | os.PathLike[str] | None = None,
+    scan_path: str | os.PathLike[str] | None = None,
+    keep_scan: bool = True,
+    started_at: datetime | None = None,
+    arm_points: Sequence[ArmPointReport] = (),
+    plan_id: int | None = None,
+    arm_state: int | None = None,
+) -> int:
+    """Record one run (a LocateResult or its JSON dict) and return its id; all or nothing.
+
+    ``decision`` is the operator's: sent, refused or aborted ("failed" when the truck could not
+    be localized). With ``keep_scan`` the scan file is kept in the history's scan folder and old
+    kept scans are pruned by the retention setting.
+    """
+    if decision not in DECISIONS:
+        raise InputError(f"decision must be one of {', '.join(DECISIONS)}, not {decision!r}")
+    if not operator.strip():
+        raise InputError("the operator's name is needed to record a run")
+    for p in arm_points:
+        if p.status not in ARM_STATUSES:
+            raise InputError(f"arm point status must be one of {', '.join(ARM_STATUSES)}")
+    data, overlay, levelling, seed = _result_parts(result)
+    now = datetime.now(UTC)
+    started = started_at or now
+    kept = keep_scan_file(db, scan_path, started) if scan_path and keep_scan else None
+    h = site_hash(site_text)
+    ok = bool(data.get("ok"))
+    row = {
+        "started_at": started,
+        "recorded_at": now,
+        "station": station,
+        "site_hash": h,
+        "site_path": os.fspath(site_path) if site_path else None,
+        "scan_path": os.fspath(kept or scan_path) if (kept or scan_path) else None,
+        "scan_pruned": False,
+        "ok": ok,
+        "error": data.get("error"),
+        "length": _float_or_none(data.get("length")),
+        "width": _float_or_none(data.get("width")),
+        "corners": to_json_text(data.get("corners")),
+        "corners_site": to_json_text(data.get("corners_site")),
+        "sampling_points": to_json_text(data.get("sampling_points")),
+        "sampling_points_arm": to_json_text(data.get("sampling_points_arm")),
+        "seed": None if seed is None else str(int(seed)),
+        "result_json": to_json_text(data),
+        "overlay_json": to_json_text(overlay),
+        "levelling_json": to_json_text(levelling),
+        "decision": decision,
+        "operator": operator.strip(),
+        "plan_id": plan_id,
+        "arm_state": arm_state,
+        "arm_points_expected": len(arm_points),
+    }
+    try:
+        with db.begin() as conn:
+            known = conn.execute(
+                sa.select(schema.site_versions.c.hash).where(schema.site_versions.c.hash == h)
+            ).first()
+            if known is None:
+                conn.execute(
+                    sa.insert(schema.site_versions).values(hash=h, text=site_text, first_seen=now)
+                )
+            run_id = int(conn.execute(sa.insert(schema.runs).values(**row)).inserted_primary_key[0])
+            if arm_points:
+                conn.execute(
+                    sa.insert(schema.arm_points),
+                    [
+                        {
+                            "run_id": run_id,
+                            "k": p.k,
+                            "x": float(p.xyz[0]),
+                            "y": float(p.xyz[1]),
+                            "z": float(p.xyz[2]),
+                            "status": p.status,
+                            "reported_at": p.reported_at,
+                            "fault": int(p.fault),
+                        }
+                        for p in arm_points
+                    ],
+                )
+    except BaseException:
+        if kept is not None:
+            kept.unlink(missing_ok=True)
+        raise
+    if kept is not None:
+        prune_scans(db, now=now)
+    return run_id
+
+
+def _float_or_none(v: Any) -> float | None:
+    return None if v is None else float(v)
+
+
+def _where(f: RunFilter | None) -> list[Any]:
+    c = schema.runs.c
+    if f is None:
+        return []
+    bounds = (
+        (f.since, c.started_at, ">="),
+        (f.until, c.started_at, "<"),
+        (f.min_length, c.length, ">="),
+        (f.max_length, c.length, "<="),
+        (f.min_width, c.width, ">="),
+        (f.max_width, c.width, "<="),
+        (f.ok, c.ok, "=="),
+        (f.station, c.station, "=="),
+    )
+    clauses: list[Any] = [
+        col.operate(_OPS[op], value) for value, col, op in bounds if value is not None
+    ]
+    if f.decisions is not None:
+        clauses.append(c.decision.in_(list(f.decisions)))
+    return clauses
+
+
+SUMMARY_COLUMNS = (
+    "id",
+    "started_at",
+    "station",
+    "operator",
+    "decision",
+    "ok",
+    "length",
+    "width",
+    "seed",
+    "scan_path",
+    "scan_pruned",
+)
+
+
+def count_runs(db: HistoryDatabase, flt: RunFilter | None = None) -> int:
+    q = sa.select(sa.func.count()).select_from(schema.runs).where(*_where(flt))
+    with db.connect() as conn:
+        return int(conn.execute(q).scalar_one())
+
+
+def list_runs(
+    db: HistoryDatabase, flt: RunFilter | None = None, *, offset: int = 0, limit: int | None = None
+) -> list[RunSummary]:
+    """Runs newest first, one page at a time when ``limit`` is given."""
+    c = schema.runs.c
+    q = (
+        sa.select(*(getattr(c, n) for n in SUMMARY_COLUMNS))
+        .where(*_where(flt))
+        .order_by(c.started_at.desc(), c.id.desc())
+        .offset(offset)
+    )
+    if limit is not None:
+        q = q.limit(limit)
+    with db.connect() as conn:
+        rows = conn.execute(q).all()
+    return [
+        RunSummary(
+            id=r.id,
+            started_at=r.started_at,
+            station=r.station,
+            operator=r.operator,
+            decision=r.decision,
+            ok=r.ok,
+            length=r.length,
+            width=r.width,
+            seed=None if r.seed is None else int(r.seed),
+            scan_kept=bool(r.scan_path) and not r.scan_pruned,
+        )
+        for r in rows
+    ]
+
+
+def get_run(db: HistoryDatabase, run_id: int) -> RunRecord:
+    """The whole record of one run; InputError when there is no such run."""
+    r_, sv, ap = schema.runs, schema.site_versions, schema.arm_points
+    with db.connect() as conn:
+        row = conn.execute(
+            sa.select(r_, sv.c.text.label("site_text"))
+            .join(sv, sv.c.hash == r_.c.site_hash)
+            .where(r_.c.id == int(run_id))
+        ).first()
+        if row is None:
+            raise InputError(f"no run {run_id} in the history at {db.display_url}")
+        points = conn.execute(sa.select(ap).where(ap.c.run_id == row.id).order_by(ap.c.k)).all()
+    overlay = {
+        k: np.asarray(v, dtype=float)
+        for k, v in json.loads(row.overlay_json or "{}").items()
+        if v is not None
+    }
+    lev = json.loads(row.levelling_json) if row.levelling_json else None
+    return RunRecord(
+        id=row.id,
+        started_at=row.started_at,
+        recorded_at=row.recorded_at,
+        station=row.station,
+        operator=row.operator,
+        decision=row.decision,
+        ok=row.ok,
+        error=row.error,
+        length=row.length,
+        width=row.width,
+        corners=array_or_none(row.corners),
+        corners_site=array_or_none(row.corners_site),
+        sampling_points=array_or_none(row.sampling_points),
+        sampling_points_arm=array_or_none(row.sampling_points_arm),
+        seed=None if row.seed is None else int(row.seed),
+        result=json.loads(row.result_json),
+        overlay=overlay,
+        levelling=None if lev is None else {k: np.asarray(v, dtype=float) for k, v in lev.items()},
+        site_hash=row.site_hash,
+        site_text=row.site_text,
+        site_path=row.site_path,
+        scan_path=None if row.scan_pruned else row.scan_path,
+        scan_pruned=row.scan_pruned,
+        plan_id=row.plan_id,
+        arm_state=row.arm_state,
+        arm_points=[
+            ArmPointReport(
+                k=p.k,
+                xyz=(p.x, p.y, p.z),
+                status=p.status,
+                reported_at=p.reported_at,
+                fault=p.fault,
+            )
+            for p in points
+        ],
+    )
+
+
+def prune_scans(db: HistoryDatabase, *, now: datetime | None = None) -> int:
+    """Delete kept scan files outside the retention setting (and stray ones); return the count.
+
+    Only files inside the history's own scan folder are ever deleted; the runs keep their
+    records, marked as having their scan pruned.
+    """
+    now = now or datetime.now(UTC)
+    s = db.settings()
+    c = schema.runs.c
+    live = sa.and_(c.scan_path.is_not(None), c.scan_pruned.is_(False))
+    conds = []
+    if s.retention_days is not None:
+        conds.append(c.started_at < now - timedelta(days=s.retention_days))
+    if s.retention_runs is not None:
+        newest = (
+            sa.select(c.id)
+            .where(live)
+            .order_by(c.started_at.desc(), c.id.desc())
+            .limit(s.retention_runs)
+        )
+        conds.append(c.id.not_in(newest.scalar_subquery()))
+    removed = 0
+    root = db.scan_dir.resolve()
+    with db.begin() as conn:
+        if conds:
+            rows = conn.execute(sa.select(c.id, c.scan_path).where(live, sa.or_(*conds))).all()
+            for r in rows:
+                path = Path(r.scan_path)
+                if path.resolve().parent == root:
+                    path.unlink(missing_ok=True)
+                    removed += 1
+            ids = [r.id for r in rows if Path(r.scan_path).resolve().parent == root]
+            for i in range(0, len(ids), 500):
+                conn.execute(
+                    sa.update(schema.runs)
+                    .where(c.id.in_(ids[i : i + 500]))
+                    .values(scan_pruned=True)
+                )
+        removed += _remove_orphans(conn, root, now)
+    return removed
+
+
+def _remove_orphans(conn: sa.Connection, root: Path, now: datetime) -> int:
+    """Scan files left by a run that crashed before its record was written."""
+    if not root.is_dir():
+        return 0
+    referenced = {
+        Path(p).name
+        for (p,) in conn.execute(
+            sa.select(schema.runs.c.scan_path).where(schema.runs.c.scan_path.is_not(None))
+        )
+    }
+    removed = 0
+    cutoff = (now - ORPHAN_GRACE).timestamp()
+    for entry in root.iterdir():
+        if entry.is_file() and entry.name not in referenced and entry.stat().st_mtime < cutoff:
+            entry.unlink(missing_ok=True)
+            removed += 1
+    return removed
+
+
+def export_csv(db: HistoryDatabase, run_ids: Iterable[int], path: str | os.PathLike[str]) -> int:
+    """Write the chosen runs to a CSV file (atomically) and return how many were written."""
+    records = [get_run(db, i) for i in run_ids]
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(CSV_COLUMNS)
+    for r in records:
+        w.writerow(
+            [
+                r.id,
+                r.started_at.isoformat(),
+                r.station,
+                r.operator,
+                r.decision,
+                int(r.ok),
+                r.error or "",
+                _num(r.length),
+                _num(r.width),
+                "" if r.seed is None else r.seed,
+                _arr(r.corners),
+                _arr(r.sampling_points),
+                _arr(r.sampling_points_arm),
+                r.site_hash,
+                r.scan_path or "",
+            ]
+        )
+    dst = Path(path)
+    tmp = dst.with_name(f".{dst.name}.part")
+    try:
+        tmp.write_text(buf.getvalue(), encoding="utf-8", newline="")
+        os.replace(tmp, dst)
+    except OSError as err:
+        tmp.unlink(missing_ok=True)
+        raise InputError(f"cannot write {dst}: {err.strerror}") from err
+    return len(records)
+
+
+def _num(v: float | None) -> str:
+    return "" if v is None else f"{v:.4f}"
+
+
+def _arr(a: np.ndarray | None) -> str:
+    return "" if a is None else json.dumps(np.round(a, 4).tolist())
