@@ -1,0 +1,110 @@
+"""``truckloc history`` and ``truckloc report`` as a user runs them."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from datetime import timedelta
+from pathlib import Path
+
+import pytest
+from conftest import T0, make_result
+from pypdf import PdfReader
+
+from truckloc_gui.cli import main
+from truckloc_gui.records import record_run
+from truckloc_gui.records.database import HistoryDatabase
+
+
+@pytest.fixture
+def filled(tmp_path: Path) -> str:
+    path = tmp_path / "h.sqlite3"
+    with HistoryDatabase(path, scan_dir=tmp_path / "scans") as db:
+        for i in range(6):
+            record_run(
+                db,
+                make_result(11.0 + i, 2.5, seed=i),
+                station="lane-1",
+                site_text="s",
+                decision=("sent", "refused")[i % 2],
+                operator=f"op{i}",
+                started_at=T0 + timedelta(days=i),
+            )
+    return str(path)
+
+
+def test_history_table_json_and_filters(
+    filled: str, capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    assert main(["history", "--db", filled]) == 0
+    out = capsys.readouterr()
+    assert "6 of 6 runs" in out.out and "op5" in out.out and "16.00" in out.out
+    assert "verification is due" in out.err
+    assert main(["history", "--db", filled, "--json", "--since", "2026-06-04"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert [r["operator"] for r in rows] == ["op5", "op4", "op3"]
+    assert rows[0]["length"] == 16.0 and rows[0]["seed"] == 5
+    csv_out = tmp_path / "sel.csv"
+    assert (
+        main(
+            [
+                "history",
+                "--db",
+                filled,
+                "--json",
+                "--outcome",
+                "refused",
+                "--min-length",
+                "13.5",
+                "--csv",
+                str(csv_out),
+            ]
+        )
+        == 0
+    )
+    rows = json.loads(capsys.readouterr().out)
+    assert [r["operator"] for r in rows] == ["op5", "op3"]
+    assert len(csv_out.read_text().splitlines()) == 3
+    assert main(["history", "--db", filled, "--limit", "2"]) == 0
+    assert "2 of 6 runs" in capsys.readouterr().out
+
+
+def test_report_command_writes_a_pdf(
+    filled: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "r.pdf"
+    assert main(["report", "3", "--out", str(out), "--db", filled]) == 0
+    assert "written" in capsys.readouterr().out
+    assert "Length 13.00 m" in PdfReader(out).pages[0].extract_text()
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["history", "--since", "last tuesday"], "not a date"),
+        (["report", "99", "--out", "x.pdf"], "no run 99"),
+        (["report", "1", "--out", "x.txt"], "must end in .pdf"),
+    ],
+)
+def test_bad_input_is_one_line_exit_2(
+    filled: str, tmp_path: Path, argv: list[str], message: str
+) -> None:
+    proc = subprocess.run(
+        [sys.executable, "-m", "truckloc_gui.cli", *argv, "--db", filled],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        cwd=tmp_path,
+    )
+    assert proc.returncode == 2
+    assert message in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    assert "Traceback" not in proc.stderr
+
+
+def test_unreachable_server_is_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    url = "postgresql://nobody@127.0.0.1:1/none?connect_timeout=2"
+    assert main(["history", "--db", url]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("truckloc: cannot open the history database postgresql+psycopg://")
+    assert len(err.splitlines()) == 1

@@ -1,0 +1,117 @@
+"""``truckloc history``: the recorded runs, newest first, as a table or JSON, filtered by date,
+dimensions and outcome, so a depot can answer "where was this truck sampled?" from a shell."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from datetime import UTC, datetime
+from pathlib import Path
+
+from core.errors import InputError
+from truckloc_gui.records import (
+    HistoryDatabase,
+    RunFilter,
+    count_runs,
+    export_csv,
+    list_runs,
+    needs_verification,
+)
+from truckloc_gui.records.runs import DECISIONS
+
+NAME = "history"
+HELP = "List the recorded runs (newest first), filtered by date, dimensions and outcome."
+
+
+def parse_date(text: str) -> datetime:
+    """A date or date-time (ISO 8601); without a zone it is local time."""
+    try:
+        value = datetime.fromisoformat(text.strip())
+    except ValueError as err:
+        raise InputError(f"not a date: {text!r} (use YYYY-MM-DD or YYYY-MM-DDTHH:MM)") from err
+    return (value if value.tzinfo else value.astimezone()).astimezone(UTC)
+
+
+def add_db_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--db",
+        metavar="URL",
+        help="history database: a file path or URL (postgresql://...); "
+        "default $TRUCKLOC_DB or the platform data directory",
+    )
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--since", metavar="DATE", help="runs from this date on (local time)")
+    parser.add_argument("--until", metavar="DATE", help="runs before this date (local time)")
+    parser.add_argument(
+        "--outcome", action="append", choices=DECISIONS, help="only these decisions (repeatable)"
+    )
+    for name in ("min-length", "max-length", "min-width", "max-width"):
+        parser.add_argument(f"--{name}", type=float, metavar="M", help=f"{name.replace('-', ' ')}")
+    parser.add_argument("--limit", type=int, default=50, help="at most this many runs (0: all)")
+    parser.add_argument("--json", action="store_true", help="print the runs as JSON")
+    parser.add_argument("--csv", type=Path, metavar="FILE", help="also export them to CSV")
+    add_db_argument(parser)
+
+
+def build_filter(args: argparse.Namespace) -> RunFilter:
+    return RunFilter(
+        since=parse_date(args.since) if args.since else None,
+        until=parse_date(args.until) if args.until else None,
+        min_length=args.min_length,
+        max_length=args.max_length,
+        min_width=args.min_width,
+        max_width=args.max_width,
+        decisions=tuple(args.outcome) if args.outcome else None,
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.limit < 0:
+        raise InputError("--limit must be 0 (all) or more")
+    flt = build_filter(args)
+    with HistoryDatabase(args.db) as db:
+        runs = list_runs(db, flt, limit=args.limit or None)
+        total = count_runs(db, flt)
+        if args.csv:
+            export_csv(db, [r.id for r in runs], args.csv)
+        due = needs_verification(db)
+    if args.json:
+        rows = [
+            {
+                "id": r.id,
+                "started_at": r.started_at.isoformat(),
+                "station": r.station,
+                "operator": r.operator,
+                "decision": r.decision,
+                "ok": r.ok,
+                "length": r.length,
+                "width": r.width,
+                "seed": r.seed,
+                "scan_kept": r.scan_kept,
+            }
+            for r in runs
+        ]
+        print(json.dumps(rows, indent=1))
+    else:
+        print(
+            f"{'id':>7}  {'time (UTC)':19}  {'station':12}  {'operator':12}  "
+            f"{'decision':8}  {'length':>7}  {'width':>6}"
+        )
+        for r in runs:
+            length = "-" if r.length is None else f"{r.length:.2f}"
+            width = "-" if r.width is None else f"{r.width:.2f}"
+            print(
+                f"{r.id:>7}  {r.started_at:%Y-%m-%d %H:%M:%S}  {r.station[:12]:12}  "
+                f"{r.operator[:12]:12}  {r.decision:8}  {length:>7}  {width:>6}"
+            )
+        print(f"{len(runs)} of {total} runs")
+    if due:
+        print(
+            "truckloc: warning: the station's verification is due (last passing check is "
+            "older than the interval, or none)",
+            file=sys.stderr,
+        )
+    return 0
