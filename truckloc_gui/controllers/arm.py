@@ -1,0 +1,135 @@
+"""The sampling arm: connect, send one approved plan in a worker and follow it point by point,
+abort at any time; a plan is sent only from a passed result (checked here, not just in the UI)."""
+
+from __future__ import annotations
+
+import threading
+from typing import Any
+
+import numpy as np
+from PySide6.QtCore import QObject, Signal, Slot
+
+from core.errors import DeviceDisconnected, DeviceError, InputError
+from hardware.protocols import Arm, DeviceState, PlanOutcome, PlanProgress
+from truckloc_gui.controllers.jobs import Job, JobOwner
+
+
+class RefusedPlanError(InputError):
+    """A refused (or missing) result can never be sent to the arm."""
+
+
+class ArmController(QObject):
+    state_changed = Signal(object)  # DeviceState
+    progress = Signal(object)  # PlanProgress
+    finished = Signal(object)  # PlanOutcome
+    failed = Signal(object)  # exception
+
+    def __init__(self, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self.arm: Arm | None = None
+        self._state = DeviceState.DISCONNECTED
+        self._jobs = JobOwner()
+        self._plan_job: Job | None = None
+        self._stop: threading.Event | None = None
+
+    @property
+    def state(self) -> DeviceState:
+        return self._state
+
+    @property
+    def sending(self) -> bool:
+        return self._plan_job is not None
+
+    def _set_state(self, state: DeviceState) -> None:
+        if state != self._state:
+            self._state = state
+            self.state_changed.emit(state)
+
+    def set_arm(self, arm: Arm | None) -> None:
+        self.arm = arm
+        self._set_state(DeviceState.DISCONNECTED)
+
+    def connect_device(self) -> None:
+        if self.arm is None:
+            return
+        arm = self.arm
+        job = Job("arm-connect", lambda report: arm.connect())
+        job.done.connect(self._on_connected)
+        job.error.connect(self._on_error)
+        self._jobs.start(job)
+
+    @Slot(object)
+    def _on_connected(self, _: object) -> None:
+        self._set_state(DeviceState.CONNECTED)
+
+    def send(self, result: Any) -> None:
+        """Send ``result``'s arm-frame sampling points; refuses anything but a passed result."""
+        if result is None or not getattr(result, "ok", False):
+            raise RefusedPlanError("a refused result cannot be sent to the arm")
+        points = getattr(result, "sampling_points_arm", None)
+        if points is None:
+            raise RefusedPlanError(
+                "the site has no arm transform; a technician must calibrate the arm first"
+            )
+        if self.arm is None:
+            raise DeviceDisconnected("no sampling arm is configured")
+        if self._plan_job is not None:
+            return
+        arm = self.arm
+        pts = np.array(points, dtype=np.float64)
+        stop = threading.Event()
+        self._stop = stop
+
+        def work(report: Any) -> PlanOutcome:
+            if arm.state != DeviceState.CONNECTED:
+                arm.connect()
+            return arm.send_plan(pts, report, stop)
+
+        job = Job("arm-plan", work, stop)
+        job.progress.connect(self._on_progress)
+        job.done.connect(self._on_done)
+        job.error.connect(self._on_error)
+        self._plan_job = job
+        self._set_state(DeviceState.BUSY)
+        self._jobs.start(job)
+
+    def abort(self) -> None:
+        """Stop the plan: the worker stops following and the controller is told to abort."""
+        if self._stop is not None:
+            self._stop.set()
+        if self.arm is not None and self._plan_job is not None:
+            arm = self.arm
+            self._jobs.start(Job("arm-abort", lambda report: arm.abort()))
+
+    @Slot(object)
+    def _on_progress(self, p: object) -> None:
+        if isinstance(p, PlanProgress):
+            self.progress.emit(p)
+
+    @Slot(object)
+    def _on_done(self, outcome: object) -> None:
+        self._plan_job = None
+        self._stop = None
+        if isinstance(outcome, PlanOutcome):
+            self._set_state(DeviceState.FAULT if outcome.state == 5 else DeviceState.CONNECTED)
+            self.finished.emit(outcome)
+
+    @Slot(object)
+    def _on_error(self, err: object) -> None:
+        self._plan_job = None
+        self._stop = None
+        if isinstance(err, DeviceDisconnected):
+            self._set_state(DeviceState.DISCONNECTED)
+        elif isinstance(err, DeviceError):
+            self._set_state(DeviceState.FAULT)
+        self.failed.emit(err)
+
+    def shutdown(self) -> None:
+        self.abort()
+        self._jobs.shutdown()
+        self._plan_job = None
+        if self.arm is not None:
+            try:
+                self.arm.disconnect()
+            except Exception:  # closing a dead link must not stop the window from closing
+                pass

@@ -1,0 +1,141 @@
+"""One place that turns every error (GUI thread, workers, other threads) into a message that
+says what happened and what to do next; the traceback goes to a log file, never to the user."""
+
+from __future__ import annotations
+
+import logging
+import sys
+import threading
+import traceback
+from pathlib import Path
+from types import TracebackType
+
+from PySide6.QtCore import QCoreApplication, QObject, Qt, Signal, Slot
+from PySide6.QtWidgets import QMessageBox, QWidget
+
+from core.errors import (
+    DeviceDisconnected,
+    DeviceError,
+    DeviceTimeout,
+    InputError,
+    ProtocolError,
+    TruckLocError,
+)
+
+log = logging.getLogger("truckloc_gui")
+
+
+def _tr(text: str) -> str:
+    return QCoreApplication.translate("Errors", text)
+
+
+def user_message(err: BaseException, device: str | None = None) -> tuple[str, str]:
+    """(title, message) for a person: what happened, then what to do next."""
+    what = str(err) or type(err).__name__
+    dev = device or _tr("The device")
+    if isinstance(err, DeviceDisconnected):
+        return _tr("Device disconnected"), _tr(
+            "%s: %s\n\nCheck its cable and power, then press Connect and try again."
+        ) % (dev, what)
+    if isinstance(err, DeviceTimeout):
+        return _tr("Device not answering"), _tr(
+            "%s: %s\n\nCheck that it is switched on and that the port settings in the station "
+            "file are right, then try again."
+        ) % (dev, what)
+    if isinstance(err, ProtocolError):
+        return _tr("Device answered wrongly"), _tr(
+            "%s: %s\n\nCheck the port, baud rate and unit id in the station file; if it "
+            "persists, call the maintenance technician."
+        ) % (dev, what)
+    if isinstance(err, DeviceError):
+        return _tr("Device fault"), _tr(
+            "%s: %s\n\nClear the fault on the device, then press Connect and try again."
+        ) % (dev, what)
+    if isinstance(err, InputError):
+        return _tr("Cannot use this input"), _tr(
+            "%s\n\nCorrect the file or value and try again."
+        ) % what
+    if isinstance(err, TruckLocError):
+        return _tr("Cannot continue"), what
+    if isinstance(err, MemoryError):
+        return _tr("Out of memory"), _tr("Not enough memory; open a scan with fewer points.")
+    if isinstance(err, OSError):
+        where = f" ({err.filename})" if getattr(err, "filename", None) else ""
+        return _tr("File or device error"), f"{err.strerror or err}{where}"
+    return _tr("Unexpected error"), _tr(
+        "Something went wrong inside truckloc (%s: %s). The details are in the log file %s. "
+        "Press Next truck to start over; if it happens again, call the maintenance technician."
+    ) % (type(err).__name__, what, log_path())
+
+
+def log_path() -> Path:
+    from platformdirs import user_log_dir
+
+    return Path(user_log_dir("truckloc", appauthor=False)) / "truckloc-gui.log"
+
+
+def setup_logging() -> None:
+    path = log_path()
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        handler: logging.Handler = logging.FileHandler(path, encoding="utf-8")
+    except OSError:
+        handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    if not log.handlers:
+        log.addHandler(handler)
+    log.setLevel(logging.INFO)
+
+
+class ErrorReporter(QObject):
+    """Lives on the GUI thread; ``report`` may be called from any thread."""
+
+    _post = Signal(object, object)  # exception, device name
+    shown = Signal(str, str)  # title, message (tests and the status bar listen)
+
+    def __init__(self, parent: QWidget | None = None, *, dialogs: bool = True) -> None:
+        super().__init__(parent)
+        self._parent = parent
+        self.dialogs = dialogs
+        self.history: list[tuple[str, str]] = []
+        self._post.connect(self._show)
+        self._old_hooks: tuple[object, object] | None = None
+
+    def report(self, err: BaseException, device: str | None = None) -> None:
+        if not isinstance(err, TruckLocError):
+            log.error("unexpected error\n%s", "".join(traceback.format_exception(err)).rstrip())
+        self._post.emit(err, device)
+
+    @Slot(object, object)
+    def _show(self, err: BaseException, device: object) -> None:
+        title, message = user_message(err, device if isinstance(device, str) else None)
+        self.history.append((title, message))
+        self.shown.emit(title, message)
+        if self.dialogs:
+            box = QMessageBox(QMessageBox.Icon.Warning, title, message, parent=self._parent)
+            box.setModal(False)
+            box.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+            box.show()
+
+    def install(self) -> None:
+        """Route uncaught exceptions of the GUI thread and of other threads here."""
+        self._old_hooks = (sys.excepthook, threading.excepthook)
+        sys.excepthook = self._excepthook
+        threading.excepthook = self._thread_hook
+
+    def uninstall(self) -> None:
+        if self._old_hooks is not None:
+            sys.excepthook, threading.excepthook = self._old_hooks  # type: ignore[assignment]
+            self._old_hooks = None
+
+    def _excepthook(
+        self, et: type[BaseException], ev: BaseException, tb: TracebackType | None
+    ) -> None:
+        if issubclass(et, KeyboardInterrupt):
+            QCoreApplication.quit()
+            return
+        self.report(ev.with_traceback(tb))
+
+    def _thread_hook(self, args: threading.ExceptHookArgs) -> None:
+        if args.exc_value is not None:
+            self.report(args.exc_value)

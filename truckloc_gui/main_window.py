@@ -1,0 +1,613 @@
+"""The station's main window: the 3-D view in the middle, the operator's panel on the right,
+technician mode behind a PIN, a status bar with each device's state."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from PySide6.QtCore import QSize, Qt, Slot
+from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence
+from PySide6.QtWidgets import (
+    QDockWidget,
+    QFileDialog,
+    QLabel,
+    QMainWindow,
+    QMessageBox,
+    QScrollArea,
+    QToolBar,
+    QWidget,
+)
+
+from core.errors import InputError
+from hardware.protocols import DeviceState
+from truckloc_gui import prefs
+from truckloc_gui.controllers.arm import ArmController
+from truckloc_gui.controllers.flow import OperatorFlow, Step
+from truckloc_gui.controllers.jobs import Job, JobOwner
+from truckloc_gui.controllers.locate import LocateController
+from truckloc_gui.controllers.scan import ScanController, SliceBatch
+from truckloc_gui.errors_ui import ErrorReporter
+from truckloc_gui.files import save_with_backup
+from truckloc_gui.overlays import draw_result, draw_sampling_progress, draw_site
+from truckloc_gui.view3d import CloudView
+from truckloc_gui.widgets.operator_panel import OperatorPanel
+from truckloc_gui.widgets.technician import TechnicianPanel, ask_pin
+
+SCAN_FILTER = "Point clouds (*.pcd *.ply *.las *.laz *.npy *.npz);;All files (*)"
+STATE_COLORS = {
+    DeviceState.DISCONNECTED: "#9e9e9e",
+    DeviceState.CONNECTED: "#66bb6a",
+    DeviceState.BUSY: "#42a5f5",
+    DeviceState.FAULT: "#ef5350",
+}
+
+
+class MainWindow(QMainWindow):
+    """One truck at a time. ``site`` and ``station`` are the loaded calibration files."""
+
+    def __init__(self, *, dialogs: bool = True) -> None:
+        super().__init__()
+        self.setWindowTitle(self.tr("truckloc — grain truck sampling station"))
+        self.resize(QSize(1440, 900))
+        self.site: Any = None
+        self.site_path: Path | None = None
+        self.station: Any = None
+        self.station_path: Path | None = None
+        self.sim_truth: Any = None
+        self._jobs = JobOwner()
+        self.reporter = ErrorReporter(self, dialogs=dialogs)
+
+        self.view = CloudView(self)
+        self.setCentralWidget(self.view)
+        self.flow = OperatorFlow(self)
+        self.scan_ctl = ScanController(self)
+        self.locate_ctl = LocateController(self)
+        self.arm_ctl = ArmController(self)
+
+        self.operator = OperatorPanel()
+        self._dock(
+            "operator", self.tr("Operator"), self.operator, Qt.DockWidgetArea.RightDockWidgetArea
+        )
+        self.technician = TechnicianPanel(self.view, self)
+        self.tech_dock = self._dock(
+            "technician",
+            self.tr("Technician"),
+            self.technician,
+            Qt.DockWidgetArea.LeftDockWidgetArea,
+        )
+        self.tech_dock.hide()
+        self._build_actions()
+        self._build_status_bar()
+        self._wire()
+        self._on_step(self.flow.step)
+
+    # ---- construction ----
+    def _dock(self, name: str, title: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
+        dock = QDockWidget(title, self)
+        dock.setObjectName(name)
+        scroll = QScrollArea()
+        scroll.setWidgetResizable(True)
+        scroll.setWidget(widget)
+        dock.setWidget(scroll)
+        dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetMovable)
+        dock.setMinimumWidth(420)
+        self.addDockWidget(area, dock)
+        return dock
+
+    def _action(self, text: str, slot: Any, shortcut: str | None = None) -> QAction:
+        a = QAction(text, self)
+        a.triggered.connect(slot)
+        if shortcut:
+            a.setShortcut(QKeySequence(shortcut))
+        return a
+
+    def _build_actions(self) -> None:
+        self.open_action = self._action(self.tr("Open scan..."), self.open_scan_dialog, "Ctrl+O")
+        self.save_action = self._action(self.tr("Save scan..."), self.save_scan_dialog, "Ctrl+S")
+        self.top_action = self._action(self.tr("Top view"), self.view.view_top, "T")
+        self.persp_action = self._action(self.tr("Perspective"), self.view.view_perspective, "P")
+        self.reset_action = self._action(self.tr("Fit view"), self.view.reset_camera, "F")
+        self.tech_action = self._action(self.tr("Technician mode"), self.toggle_technician)
+        self.tech_action.setCheckable(True)
+        color_group = QActionGroup(self)
+        self.height_action = self._action(
+            self.tr("Colour by height"), lambda: self.view.set_color_mode("height")
+        )
+        self.intensity_action = self._action(
+            self.tr("Colour by intensity"), lambda: self.view.set_color_mode("intensity")
+        )
+        for a in (self.height_action, self.intensity_action):
+            a.setCheckable(True)
+            color_group.addAction(a)
+        self.height_action.setChecked(True)
+
+        bar = QToolBar(self.tr("Main"))
+        bar.setObjectName("main_toolbar")
+        bar.setMovable(False)
+        bar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
+        for a in (self.open_action, self.save_action):
+            bar.addAction(a)
+        bar.addSeparator()
+        for a in (self.top_action, self.persp_action, self.reset_action):
+            bar.addAction(a)
+        bar.addSeparator()
+        bar.addAction(self.height_action)
+        bar.addAction(self.intensity_action)
+        bar.addSeparator()
+        bar.addAction(self.tech_action)
+        self.addToolBar(bar)
+
+        m = self.menuBar()
+        file_menu = m.addMenu(self.tr("&File"))
+        file_menu.addAction(self.open_action)
+        file_menu.addAction(self.save_action)
+        file_menu.addSeparator()
+        file_menu.addAction(self._action(self.tr("Quit"), self.close, "Ctrl+Q"))
+        view_menu = m.addMenu(self.tr("&View"))
+        for a in (
+            self.top_action,
+            self.persp_action,
+            self.reset_action,
+            self.height_action,
+            self.intensity_action,
+        ):
+            view_menu.addAction(a)
+        tech_menu = m.addMenu(self.tr("&Technician"))
+        tech_menu.addAction(self.tech_action)
+        lang_menu = m.addMenu(self.tr("&Language"))
+        lang_group = QActionGroup(self)
+        current = prefs.language() or "en"
+        for code, label in (("en", "English"), ("zh_CN", "简体中文")):
+            a = self._action(label, lambda checked=False, c=code: self.set_language(c))
+            a.setCheckable(True)
+            a.setChecked(current == code)
+            lang_group.addAction(a)
+            lang_menu.addAction(a)
+
+    def _build_status_bar(self) -> None:
+        sb = self.statusBar()
+        self.scanner_status = QLabel()
+        self.arm_status = QLabel()
+        self.site_status = QLabel()
+        for w in (self.scanner_status, self.arm_status, self.site_status):
+            w.setMargin(2)
+            sb.addPermanentWidget(w)
+        self._show_device(self.scanner_status, self.tr("Scanner"), DeviceState.DISCONNECTED)
+        self._show_device(self.arm_status, self.tr("Arm"), DeviceState.DISCONNECTED)
+        self.site_status.setText(self.tr("no site file"))
+
+    def _wire(self) -> None:
+        op = self.operator
+        op.scan_button.clicked.connect(self.start_scan)
+        op.locate_button.clicked.connect(self.start_locate)
+        op.send_button.clicked.connect(self.send_to_arm)
+        op.next_button.clicked.connect(self.next_truck)
+        op.abort_button.clicked.connect(self.abort)
+        op.connect_button.clicked.connect(self.connect_devices)
+        self.flow.changed.connect(self._on_step)
+        self.scan_ctl.state_changed.connect(self._on_scanner_state)
+        self.scan_ctl.batch.connect(self._on_batch)
+        self.scan_ctl.finished.connect(self._on_scan_finished)
+        self.scan_ctl.failed.connect(self._on_scan_failed)
+        self.scan_ctl.stopped.connect(self._on_scan_stopped)
+        self.locate_ctl.stage.connect(self._on_locate_stage)
+        self.locate_ctl.result.connect(self._on_located)
+        self.locate_ctl.failed.connect(self._on_locate_failed)
+        self.arm_ctl.state_changed.connect(self._on_arm_state)
+        self.arm_ctl.progress.connect(self._on_plan_progress)
+        self.arm_ctl.finished.connect(self._on_plan_finished)
+        self.arm_ctl.failed.connect(self._on_plan_failed)
+        self.technician.site_edited.connect(self.set_site)
+        f = self.technician.files
+        f.load_site_button.clicked.connect(self.load_site_dialog)
+        f.save_site_button.clicked.connect(lambda: self.save_site(self.site_path))
+        f.save_site_as_button.clicked.connect(self.save_site_as_dialog)
+        f.load_station_button.clicked.connect(self.load_station_dialog)
+        f.save_station_button.clicked.connect(lambda: self.save_station(self.station_path))
+
+    # ---- context the technician tabs use ----
+    @property
+    def cloud(self) -> Any:
+        return self.flow.cloud
+
+    def to_site(self, points: np.ndarray) -> np.ndarray:
+        """Scanner-frame points to the site frame, with the levelling of the last locate."""
+        result = self.flow.result
+        if result is None or getattr(result, "levelling", None) is None:
+            raise ValueError(
+                self.tr("Locate a truck first: the site frame comes from that levelling.")
+            )
+        return np.asarray(result.levelling.to_site(np.asarray(points, dtype=np.float64)))
+
+    # ---- devices, site, station ----
+    def set_devices(self, scanner: Any, arm: Any) -> None:
+        self.scan_ctl.set_scanner(scanner)
+        self.arm_ctl.set_arm(arm)
+
+    def set_site(self, site: Any, path: Path | None = None) -> None:
+        self.site = site
+        if path is not None:
+            self.site_path = Path(path)
+        self.site_status.setText(
+            self.tr("site: %s") % (self.site_path.name if self.site_path else self.tr("(unsaved)"))
+        )
+        self.technician.settings.load()
+        draw_site(self.view, site)
+
+    @Slot()
+    def connect_devices(self) -> None:
+        self.scan_ctl.connect_device()
+        self.arm_ctl.connect_device()
+
+    def _show_device(self, label: QLabel, name: str, state: DeviceState) -> None:
+        names = {
+            DeviceState.DISCONNECTED: self.tr("disconnected"),
+            DeviceState.CONNECTED: self.tr("connected"),
+            DeviceState.BUSY: self.tr("busy"),
+            DeviceState.FAULT: self.tr("fault"),
+        }
+        label.setText(f"  {name}: {names[state]}  ")
+        label.setStyleSheet(f"background:{STATE_COLORS[state]}; color:black; border-radius:3px;")
+
+    @Slot(object)
+    def _on_scanner_state(self, state: DeviceState) -> None:
+        self._show_device(self.scanner_status, self.tr("Scanner"), state)
+        self.operator.scanner_state.setText(self.scanner_status.text().split(":", 1)[1].strip())
+
+    @Slot(object)
+    def _on_arm_state(self, state: DeviceState) -> None:
+        self._show_device(self.arm_status, self.tr("Arm"), state)
+        self.operator.arm_state.setText(self.arm_status.text().strip())
+
+    # ---- the operator's flow ----
+    @Slot(object)
+    def _on_step(self, step: Step) -> None:
+        allowed = {a for a in ("scan", "locate", "send", "next", "abort") if self.flow.allowed(a)}
+        self.operator.show_step(step, allowed, self.flow.primary())
+        self.open_action.setEnabled(self.flow.allowed("open"))
+        self.save_action.setEnabled(self.flow.allowed("save"))
+        if self.flow.message:
+            self.operator.status_line.setText(self.flow.message)
+
+    @Slot()
+    def start_scan(self) -> None:
+        self.flow.require("scan")
+        if self.scan_ctl.scanner is None:
+            self.reporter.report(
+                InputError(self.tr("No scanner is configured; load a station file."))
+            )
+            return
+        self.operator.show_verdict(None)
+        self.operator.show_plan(None, 0)
+        self.flow.cloud = None
+        self.flow.result = None
+        self.view.clear_overlays()
+        self.view.begin_live()
+        draw_site(self.view, self.site)
+        self.scan_ctl.start()
+        self.flow.go(Step.SCANNING, self.tr("Scanning... keep the area clear."))
+
+    @Slot(object)
+    def _on_batch(self, b: SliceBatch) -> None:
+        self.view.append_live(b.xyz, b.intensity, b.progress)
+        self.operator.show_scan_progress(b.progress, b.motor_angle, b.points_total)
+
+    @Slot(object)
+    def _on_scan_finished(self, cloud: Any) -> None:
+        self.operator.show_scan_progress(1.0, self.scan_ctl_angle(), len(cloud))
+        self.show_cloud(cloud)
+        self.flow.set_cloud(cloud)
+        self.flow.go(
+            Step.SCANNED, self.tr("Scan complete: %s points. Press Locate.") % f"{len(cloud):,}"
+        )
+
+    def scan_ctl_angle(self) -> float:
+        return 2.0 * np.pi
+
+    @Slot(object)
+    def _on_scan_failed(self, err: BaseException) -> None:
+        self.flow.go(Step.STOPPED, self.tr("The scan did not complete."))
+        self.reporter.report(err, self.tr("Scanner"))
+
+    @Slot()
+    def _on_scan_stopped(self) -> None:
+        self.flow.go(Step.STOPPED, self.tr("Scan aborted."))
+
+    def show_cloud(self, cloud: Any) -> None:
+        self.view.set_cloud(cloud.xyz, cloud.fields)
+        draw_site(self.view, self.site)
+
+    @Slot()
+    def start_locate(self) -> None:
+        self.flow.require("locate")
+        if self.site is None:
+            self.reporter.report(
+                InputError(self.tr("No site file is loaded; a technician must load one."))
+            )
+            return
+        self.view.clear_overlays()
+        draw_site(self.view, self.site)
+        self.operator.show_verdict(None)
+        self.locate_ctl.run(self.flow.cloud, self.site)
+        self.flow.go(Step.LOCATING, self.tr("Locating the compartment..."))
+
+    @Slot(str)
+    def _on_locate_stage(self, stage: str) -> None:
+        self.operator.status_line.setText(self.tr("Locating: %s") % stage)
+
+    @Slot(object)
+    def _on_located(self, result: Any) -> None:
+        self.flow.set_result(result)
+        self.operator.show_verdict(result)
+        draw_result(self.view, result)
+        self.operator.show_plan(_plan_points(result), 0)
+        if result.ok:
+            self.flow.message = self.tr("Review the result, then press Send to arm.")
+        else:
+            self.flow.message = self.tr(
+                "Refused: %s Ask the driver to re-park, then scan again."
+            ) % (result.error or "")
+        self._on_step(self.flow.step)
+
+    @Slot(object)
+    def _on_locate_failed(self, err: BaseException) -> None:
+        self.flow.go(Step.STOPPED, self.tr("Locate failed."))
+        self.reporter.report(err)
+
+    @Slot()
+    def send_to_arm(self) -> None:
+        result = self.flow.check_sendable()
+        self.arm_ctl.send(result)
+        self.flow.go(Step.SENDING, self.tr("The arm is sampling. Keep clear of the arm."))
+
+    @Slot(object)
+    def _on_plan_progress(self, p: Any) -> None:
+        self.flow.done_count = p.done_count
+        self.operator.show_plan(_plan_points(self.flow.result), p.done_count, p.state)
+        draw_sampling_progress(self.view, self.flow.result, p.done_count, p.state)
+
+    @Slot(object)
+    def _on_plan_finished(self, outcome: Any) -> None:
+        self.flow.done_count = outcome.done_count
+        self.operator.show_plan(_plan_points(self.flow.result), outcome.done_count)
+        draw_sampling_progress(self.view, self.flow.result, outcome.done_count, outcome.state)
+        if outcome.done:
+            self.flow.go(
+                Step.DONE, self.tr("All %d points sampled. Press Next truck.") % outcome.count
+            )
+        elif outcome.state == 4:
+            self.flow.go(
+                Step.STOPPED,
+                self.tr("Sampling aborted after %d of %d points.")
+                % (outcome.done_count, outcome.count),
+            )
+        else:
+            self.flow.go(
+                Step.STOPPED,
+                self.tr(
+                    "The arm reported fault %d after %d of %d points; clear it on the arm's panel."
+                )
+                % (outcome.fault, outcome.done_count, outcome.count),
+            )
+
+    @Slot(object)
+    def _on_plan_failed(self, err: BaseException) -> None:
+        self.flow.go(Step.STOPPED, self.tr("Sampling stopped: the arm link failed."))
+        self.reporter.report(err, self.tr("Sampling arm"))
+
+    @Slot()
+    def abort(self) -> None:
+        step = self.flow.step
+        if step == Step.SCANNING:
+            self.scan_ctl.stop()
+            self.operator.status_line.setText(self.tr("Stopping the scan..."))
+        elif step == Step.LOCATING:
+            self.locate_ctl.cancel()
+            self.flow.go(Step.STOPPED, self.tr("Locate aborted."))
+        elif step == Step.SENDING:
+            self.arm_ctl.abort()
+            self.operator.status_line.setText(self.tr("Aborting the plan..."))
+
+    @Slot()
+    def next_truck(self) -> None:
+        self.flow.require("next")
+        self.view.clear_cloud()
+        self.view.clear_overlays()
+        draw_site(self.view, self.site)
+        self.operator.show_verdict(None)
+        self.operator.show_plan(None, 0)
+        self.operator.show_scan_progress(0.0, 0.0, 0)
+        self.flow.next_truck()
+        self.flow.go(Step.READY, self.tr("Waiting for a truck."))
+
+    # ---- files ----
+    @Slot()
+    def open_scan_dialog(self) -> None:
+        path, _ = QFileDialog.getOpenFileName(
+            self, self.tr("Open a recorded scan"), "", SCAN_FILTER
+        )
+        if path:
+            self.open_scan(Path(path))
+
+    def open_scan(self, path: Path) -> None:
+        """Load a recorded scan in a worker (a 12 M point file takes seconds)."""
+        from core.cloud import load_cloud
+
+        self.operator.status_line.setText(self.tr("Opening %s...") % path.name)
+        job = Job("open-scan", lambda report: load_cloud(path))
+        job.done.connect(self._on_scan_opened)
+        job.error.connect(self._on_file_error)
+        self._jobs.start(job)
+
+    @Slot(object)
+    def _on_scan_opened(self, cloud: Any) -> None:
+        self.view.clear_overlays()
+        self.show_cloud(cloud)
+        self.operator.show_verdict(None)
+        self.operator.show_plan(None, 0)
+        self.flow.set_cloud(cloud)
+        self.flow.go(
+            Step.SCANNED,
+            self.tr("Opened %s (%s points). Press Locate.")
+            % (Path(cloud.source or "").name, f"{len(cloud):,}"),
+        )
+
+    @Slot(object)
+    def _on_file_error(self, err: BaseException) -> None:
+        self.reporter.report(err)
+
+    @Slot()
+    def save_scan_dialog(self) -> None:
+        if self.flow.cloud is None:
+            return
+        path, _ = QFileDialog.getSaveFileName(
+            self, self.tr("Save the scan"), "scan.pcd", "PCD (*.pcd)"
+        )
+        if path:
+            self.save_scan(Path(path))
+
+    def save_scan(self, path: Path) -> Job:
+        from core.cloud import save_pcd
+
+        cloud = self.flow.cloud
+        job = Job("save-scan", lambda report: save_pcd(path, cloud))
+        job.done.connect(
+            lambda _: self.statusBar().showMessage(self.tr("Scan saved to %s") % path, 8000)
+        )
+        job.error.connect(self._on_file_error)
+        return self._jobs.start(job)
+
+    @Slot()
+    def load_site_dialog(self) -> None:
+        path, _ = QFileDialog.getOpenFileName(
+            self, self.tr("Load a site file"), "", "TOML (*.toml)"
+        )
+        if path:
+            self.load_site(Path(path))
+
+    def load_site(self, path: Path) -> None:
+        from core.site import load_site
+
+        try:
+            self.set_site(load_site(path), path)
+        except InputError as err:
+            self.reporter.report(err)
+
+    @Slot()
+    def save_site_as_dialog(self) -> None:
+        path, _ = QFileDialog.getSaveFileName(
+            self, self.tr("Save the site file"), "site.toml", "TOML (*.toml)"
+        )
+        if path:
+            self.save_site(Path(path))
+
+    def save_site(self, path: Path | None) -> None:
+        from core.site import save_site
+
+        if self.site is None:
+            return
+        if path is None:
+            self.save_site_as_dialog()
+            return
+        site = self.site
+        try:
+            save_with_backup(path, lambda p: save_site(site, p))
+        except (OSError, InputError) as err:
+            self.reporter.report(err)
+            return
+        self.site_path = Path(path)
+        self.set_site(site)
+        self.statusBar().showMessage(
+            self.tr("Site saved to %s (previous kept as .bak)") % path, 8000
+        )
+
+    @Slot()
+    def load_station_dialog(self) -> None:
+        path, _ = QFileDialog.getOpenFileName(
+            self, self.tr("Load a station file"), "", "TOML (*.toml)"
+        )
+        if path:
+            from truckloc_gui.session import open_station
+
+            try:
+                open_station(self, Path(path))
+            except InputError as err:
+                self.reporter.report(err)
+
+    def save_station(self, path: Path | None) -> None:
+        from hardware.station import save_station
+
+        if self.station is None or path is None:
+            return
+        station = self.station
+        try:
+            save_with_backup(path, lambda p: save_station(station, p))
+        except (OSError, InputError) as err:
+            self.reporter.report(err)
+            return
+        self.statusBar().showMessage(
+            self.tr("Station saved to %s (previous kept as .bak)") % path, 8000
+        )
+
+    # ---- technician mode, language ----
+    @Slot()
+    def toggle_technician(self) -> None:
+        if self.tech_dock.isVisible():
+            self.technician.cancel_picking()
+            self.tech_dock.hide()
+            self.tech_action.setChecked(False)
+            return
+        if self.unlock_technician():
+            self.tech_dock.show()
+            self.tech_action.setChecked(True)
+        else:
+            self.tech_action.setChecked(False)
+
+    def unlock_technician(self) -> bool:
+        ok = ask_pin(self)
+        if not ok:
+            self.statusBar().showMessage(self.tr("Wrong PIN."), 5000)
+        return ok
+
+    def set_language(self, code: str) -> None:
+        prefs.set_language(code)
+        QMessageBox.information(
+            self,
+            self.tr("Language"),
+            self.tr("The new language is used the next time truckloc starts."),
+        )
+
+    # ---- shutdown ----
+    def shutdown(self) -> None:
+        """Stop every worker, timer and VTK object this window owns."""
+        self.scan_ctl.shutdown()
+        self.locate_ctl.shutdown()
+        self.arm_ctl.shutdown()
+        self.technician.shutdown()
+        self._jobs.shutdown()
+        self.reporter.uninstall()
+        self.view.shutdown()
+
+    def closeEvent(self, event: QCloseEvent) -> None:
+        if self.flow.step == Step.SENDING:
+            answer = QMessageBox.question(
+                self, self.tr("Quit"), self.tr("The arm is sampling. Abort the plan and quit?")
+            )
+            if answer != QMessageBox.StandardButton.Yes:
+                event.ignore()
+                return
+        self.shutdown()
+        event.accept()
+
+
+def _plan_points(result: Any) -> np.ndarray | None:
+    if result is None or not result.ok:
+        return None
+    pts = (
+        result.sampling_points_arm
+        if result.sampling_points_arm is not None
+        else result.sampling_points
+    )
+    return None if pts is None else np.asarray(pts)

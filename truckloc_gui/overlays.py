@@ -1,0 +1,70 @@
+"""What is drawn over the cloud: the site's ROI and ground patch, and a result's lines, outline,
+safe zone, corners and sampling points (site-frame 2-D overlays lifted back to the scanner frame)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from truckloc_gui.view3d import CloudView
+
+CORNER_COLOR = "#ff3b30"
+POINT_COLORS = {"waiting": "#bdbdbd", "active": "#ffb300", "done": "#00e676"}
+RESULT_LAYERS = ("outline", "safe_zone", "side_line", "rear_line")
+
+
+def draw_site(view: CloudView, site: Any) -> None:
+    """The ROI and the ground patch the technician picked (scanner frame)."""
+    if site is None:
+        view.remove("roi")
+        view.remove("ground")
+        return
+    view.set_polyline("roi", np.asarray(site.roi.corners))
+    view.set_polyline("ground", np.asarray(site.ground.patch))
+
+
+def lift(result: Any, xy: np.ndarray) -> np.ndarray:
+    """Site-frame ground points (K, 2) -> scanner frame (K, 3)."""
+    xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+    pts = np.column_stack([xy, np.zeros(len(xy))])
+    return np.asarray(result.levelling.to_scanner(pts))
+
+
+def draw_result(view: CloudView, result: Any) -> None:
+    """Every drawing aid the result carries; a refused result shows what was found so far."""
+    overlay = getattr(result, "overlay", None) or {}
+    for name in RESULT_LAYERS:
+        if name in overlay and len(overlay[name]) >= 2:
+            view.set_polyline(name, lift(result, overlay[name]), closed=not name.endswith("_line"))
+        else:
+            view.remove(name)
+    if result.corners is not None:
+        view.set_markers(
+            "corners",
+            np.asarray(result.corners),
+            color=CORNER_COLOR,
+            labels=[f"c{i + 1}" for i in range(len(result.corners))],
+        )
+    else:
+        view.remove("corners")
+    draw_sampling_progress(view, result, 0, 0)
+
+
+def draw_sampling_progress(view: CloudView, result: Any, done: int, state: int) -> None:
+    """Sampling points numbered, green once sampled, amber while the arm is at one."""
+    if result is None or not result.ok or result.sampling_points is None:
+        view.remove("sampling")
+        return
+    pts = np.asarray(result.sampling_points)
+    colors = []
+    for i in range(len(pts)):
+        if i < done:
+            colors.append(POINT_COLORS["done"])
+        elif i == done and state in (1, 2):
+            colors.append(POINT_COLORS["active"])
+        else:
+            colors.append(POINT_COLORS["waiting"])
+    view.set_markers(
+        "sampling", pts, color=colors, labels=[str(i + 1) for i in range(len(pts))], size=12.0
+    )

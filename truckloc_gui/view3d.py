@@ -1,0 +1,448 @@
+"""The 3-D view: the cloud coloured by height or intensity, the overlays drawn over it, and
+picking by mouse, all on the GUI thread (VTK must never be touched from a worker)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+from pyvistaqt import QtInteractor
+from PySide6.QtCore import QEvent, QObject, QPointF, QTimer, Signal, Slot
+from PySide6.QtGui import QMouseEvent
+from PySide6.QtWidgets import QVBoxLayout, QWidget
+
+from truckloc_gui.display import LiveCloud, stride_decimate
+
+DISPLAY_BUDGET = 400_000  # points drawn for a finished scan (llvmpipe: ~0.2 s per million)
+LIVE_BUDGET = 120_000  # points drawn while a scan streams in, so a frame stays short
+PICK_RADIUS_PX = 10.0
+CLICK_SLOP_PX = 4.0
+RENDER_INTERVAL_MS = 100
+
+OVERLAY_STYLE: dict[str, tuple[str, float]] = {
+    "roi": ("#ffd23f", 2.0),
+    "ground": ("#3fa7ff", 2.0),
+    "outline": ("#00e5ff", 3.0),
+    "safe_zone": ("#42f56f", 2.0),
+    "side_line": ("#ff5ad1", 2.0),
+    "rear_line": ("#ff9f1c", 2.0),
+    "picks": ("#ffffff", 2.0),
+}
+
+
+class CloudView(QWidget):
+    """The cloud and its overlays. Emits ``picked`` for a click on a point in picking mode and
+    ``dragged`` while a pick handle is dragged (index into ``handles``)."""
+
+    picked = Signal(object)  # (3,) float64, scanner frame
+    dragged = Signal(int, object)  # handle index, (3,) new position
+    drag_finished = Signal(int)
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.plotter = QtInteractor(self, multi_samples=0, auto_update=False)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.plotter)
+        self.plotter.set_background("#1b1f24", top="#39424e")
+        self.plotter.add_axes(line_width=2, labels_off=False)
+        self.plotter.add_legend_scale(
+            top_axis_visibility=False,
+            left_axis_visibility=False,
+            right_axis_visibility=False,
+            legend_visibility=True,
+            color="#d0d0d0",
+            render=False,
+        )
+        self.color_mode = "height"
+        self._cloud_xyz: np.ndarray | None = None
+        self._cloud_fields: dict[str, np.ndarray] = {}
+        self._clim: tuple[float, float] | None = None
+        self._live: LiveCloud | None = None
+        self._live_actors: list[str] = []
+        self._overlays: set[str] = set()
+        self.pick_mode: str | None = None
+        self.handles = np.empty((0, 3))
+        self._press: QPointF | None = None
+        self._drag_index: int | None = None
+        self._dirty = False
+        self._render_timer = QTimer(self)
+        self._render_timer.setInterval(RENDER_INTERVAL_MS)
+        self._render_timer.timeout.connect(self._render_if_dirty)
+        self._render_timer.start()
+        self.plotter.installEventFilter(self)
+
+    # ---- cloud ----
+    def set_cloud(self, xyz: np.ndarray, fields: dict[str, np.ndarray] | None = None) -> int:
+        """Show a whole scan, stride-decimated to the display budget; returns points shown."""
+        self.clear_live()
+        idx = stride_decimate(len(xyz), DISPLAY_BUDGET)
+        self._cloud_xyz = np.ascontiguousarray(xyz[idx], dtype=np.float32)
+        self._cloud_fields = {
+            k: np.ascontiguousarray(v[idx], dtype=np.float32)
+            for k, v in (fields or {}).items()
+            if k == "intensity"
+        }
+        self._clim = None
+        self._draw_cloud()
+        self.reset_camera()
+        return len(self._cloud_xyz)
+
+    def clear_cloud(self) -> None:
+        self._cloud_xyz = None
+        self._cloud_fields = {}
+        self.plotter.remove_actor("cloud", render=False)
+        self.plotter.remove_scalar_bar() if self.plotter.scalar_bars else None
+        self.clear_live()
+        self.request_render()
+
+    def set_color_mode(self, mode: str) -> None:
+        """``"height"`` or ``"intensity"``."""
+        self.color_mode = mode
+        self._clim = None
+        if self._cloud_xyz is not None:
+            self._draw_cloud()
+
+    def _scalars(self, xyz: np.ndarray, fields: dict[str, np.ndarray]) -> np.ndarray:
+        if self.color_mode == "intensity" and "intensity" in fields:
+            return fields["intensity"]
+        return xyz[:, 2]
+
+    def _draw_cloud(self) -> None:
+        assert self._cloud_xyz is not None
+        mesh = pv.PolyData(self._cloud_xyz)
+        s = self._scalars(self._cloud_xyz, self._cloud_fields)
+        mesh["value"] = s
+        self._clim = self._clim or _robust_clim(s)
+        self.plotter.add_mesh(
+            mesh,
+            scalars="value",
+            cmap="turbo" if self.color_mode == "height" else "gray",
+            clim=self._clim,
+            point_size=2,
+            style="points",
+            name="cloud",
+            show_scalar_bar=True,
+            scalar_bar_args=_bar_args(self.color_mode),
+            reset_camera=False,
+            render=False,
+        )
+        self.request_render()
+
+    # ---- live cloud while scanning ----
+    def begin_live(self) -> None:
+        self.clear_cloud()
+        self._live = LiveCloud(LIVE_BUDGET)
+
+    def append_live(self, xyz: np.ndarray, intensity: np.ndarray, progress: float) -> None:
+        """Add a batch of streamed points (already in the scanner frame); drawn on the timer."""
+        if self._live is None:
+            self.begin_live()
+        assert self._live is not None
+        changed = self._live.append(xyz, intensity, progress)
+        for k in changed:
+            self._draw_live_chunk(k)
+
+    def _draw_live_chunk(self, k: int) -> None:
+        assert self._live is not None
+        xyz, inten = self._live.chunk(k)
+        if len(xyz) == 0:
+            return
+        s = self._scalars(xyz, {"intensity": inten})
+        if self._clim is None:
+            self._clim = _robust_clim(s)
+        mesh = pv.PolyData(xyz)
+        mesh["value"] = s
+        name = f"live{k}"
+        self.plotter.add_mesh(
+            mesh,
+            scalars="value",
+            cmap="turbo" if self.color_mode == "height" else "gray",
+            clim=self._clim,
+            point_size=2,
+            style="points",
+            name=name,
+            show_scalar_bar=False,
+            reset_camera=False,
+            render=False,
+        )
+        if name not in self._live_actors:
+            self._live_actors.append(name)
+            if k == 0:
+                self.reset_camera()
+        self.request_render()
+
+    def clear_live(self) -> None:
+        for name in self._live_actors:
+            self.plotter.remove_actor(name, render=False)
+        self._live_actors.clear()
+        self._live = None
+        self.request_render()
+
+    @property
+    def live_points(self) -> int:
+        return 0 if self._live is None else self._live.count
+
+    def displayed_points(self) -> np.ndarray:
+        """(N, 3) float32 of every point now drawn (what a click can pick)."""
+        if self._cloud_xyz is not None:
+            return self._cloud_xyz
+        if self._live is not None:
+            return self._live.all_points()
+        return np.empty((0, 3), np.float32)
+
+    # ---- overlays ----
+    def set_polyline(
+        self, name: str, points: np.ndarray, *, closed: bool = True, color: str | None = None
+    ) -> None:
+        """A named polyline (ROI, outline, fitted line...), replaced in place when redrawn."""
+        pts = np.asarray(points, dtype=np.float64)
+        if len(pts) < 2:
+            self.remove(name)
+            return
+        style_color, width = OVERLAY_STYLE.get(name, ("#ffffff", 2.0))
+        line = pv.lines_from_points(np.vstack([pts, pts[:1]]) if closed else pts)
+        self.plotter.add_mesh(
+            line,
+            color=color or style_color,
+            line_width=width,
+            name=name,
+            pickable=False,
+            reset_camera=False,
+            render=False,
+        )
+        self._overlays.add(name)
+        self.request_render()
+
+    def set_markers(
+        self,
+        name: str,
+        points: np.ndarray,
+        *,
+        color: str | list[str] = "#ff3b30",
+        labels: list[str] | None = None,
+        size: float = 14.0,
+    ) -> None:
+        """Named markers (corners, sampling points, picks), optionally labelled."""
+        pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        self.remove(name)
+        if len(pts) == 0:
+            return
+        mesh = pv.PolyData(pts)
+        colors = [color] * len(pts) if isinstance(color, str) else color
+        rgb = np.array([pv.Color(c).int_rgb for c in colors], dtype=np.uint8)
+        mesh["rgb"] = rgb
+        self.plotter.add_mesh(
+            mesh,
+            scalars="rgb",
+            rgb=True,
+            point_size=size,
+            render_points_as_spheres=True,
+            name=name,
+            pickable=False,
+            reset_camera=False,
+            render=False,
+        )
+        self._overlays.add(name)
+        if labels:
+            self.plotter.add_point_labels(
+                pts,
+                labels,
+                font_size=14,
+                text_color="white",
+                shape_color="#20262e",
+                shape_opacity=0.75,
+                show_points=False,
+                always_visible=True,
+                name=f"{name}_labels",
+                reset_camera=False,
+                render=False,
+            )
+            self._overlays.add(f"{name}_labels")
+        self.request_render()
+
+    def remove(self, name: str) -> None:
+        for n in (name, f"{name}_labels"):
+            if n in self._overlays:
+                self.plotter.remove_actor(n, render=False)
+                self._overlays.discard(n)
+        self.request_render()
+
+    def clear_overlays(self, keep: tuple[str, ...] = ()) -> None:
+        for name in list(self._overlays):
+            if name not in keep and name.removesuffix("_labels") not in keep:
+                self.plotter.remove_actor(name, render=False)
+                self._overlays.discard(name)
+        self.request_render()
+
+    @property
+    def overlay_names(self) -> set[str]:
+        return set(self._overlays)
+
+    # ---- camera ----
+    def view_top(self) -> None:
+        self.plotter.enable_parallel_projection()
+        self.plotter.view_xy(render=False)
+        self.plotter.reset_camera(render=False)
+        self.request_render()
+
+    def view_perspective(self) -> None:
+        self.plotter.disable_parallel_projection()
+        self.plotter.view_isometric(render=False)
+        self.plotter.reset_camera(render=False)
+        self.request_render()
+
+    def reset_camera(self) -> None:
+        self.plotter.reset_camera(render=False)
+        self.request_render()
+
+    # ---- rendering ----
+    def request_render(self) -> None:
+        self._dirty = True
+
+    @Slot()
+    def _render_if_dirty(self) -> None:
+        if self._dirty:
+            self.render_now()
+
+    def render_now(self) -> None:
+        self._dirty = False
+        self.plotter.render()
+
+    def screenshot(self, path: str) -> None:
+        self.render_now()
+        self.plotter.screenshot(path)
+
+    def shutdown(self) -> None:
+        """Stop the render timer and free every VTK object (no VTK object outlives the view)."""
+        self._render_timer.stop()
+        self.plotter.removeEventFilter(self)
+        self.plotter.close()
+
+    # ---- projection and picking ----
+    def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World points (N, 3) -> Qt widget coordinates (N, 2) in logical pixels, and depth (N,)
+        in normalised device units (smaller is nearer the camera)."""
+        ren = self.plotter.renderer
+        w, h = ren.GetSize()
+        cam = ren.GetActiveCamera()
+        m = cam.GetCompositeProjectionTransformMatrix(w / max(h, 1), -1, 1)
+        mat = np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)])
+        p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        ph = p @ mat[:3, :3].T + mat[:3, 3]
+        wh = p @ mat[3, :3] + mat[3, 3]
+        ndc = ph / wh[:, None]
+        dpr = self.plotter.devicePixelRatioF()
+        x0, y0 = ren.GetOrigin()
+        xd = (ndc[:, 0] + 1.0) * 0.5 * w + x0
+        yd = (ndc[:, 1] + 1.0) * 0.5 * h + y0
+        full_h = self.plotter.GetRenderWindow().GetSize()[1]
+        xy = np.column_stack([xd / dpr, (full_h - yd) / dpr])
+        depth = np.where(wh > 0, ndc[:, 2], np.inf)
+        return xy, depth
+
+    def point_at(self, x: float, y: float) -> np.ndarray | None:
+        """The drawn point nearest the camera within PICK_RADIUS_PX of widget position (x, y)."""
+        pts = self.displayed_points()
+        if len(pts) == 0:
+            return None
+        xy, depth = self.project(pts)
+        d2 = (xy[:, 0] - x) ** 2 + (xy[:, 1] - y) ** 2
+        near = np.flatnonzero((d2 <= PICK_RADIUS_PX**2) & (np.abs(depth) <= 1.0))
+        if len(near) == 0:
+            return None
+        surface = self._surface_point(x, y)
+        if surface is not None:
+            # the point the depth buffer shows at the cursor, not one hidden behind it
+            best = near[np.argmin(np.linalg.norm(pts[near] - surface, axis=1))]
+        else:
+            best = near[np.argmin(d2[near])]
+        return pts[best].astype(np.float64)
+
+    def _surface_point(self, x: float, y: float) -> np.ndarray | None:
+        """World point of the nearest drawn pixel around widget position (x, y), from the
+        depth buffer of the last frame; None when only background is there."""
+        from vtkmodules.vtkCommonCore import vtkFloatArray
+
+        rw = self.plotter.GetRenderWindow()
+        w, h = rw.GetSize()
+        dpr = self.plotter.devicePixelRatioF()
+        px, py = x * dpr, h - y * dpr
+        r = int(np.ceil(PICK_RADIUS_PX * dpr))
+        x0, x1 = max(0, int(px) - r), min(w - 1, int(px) + r)
+        y0, y1 = max(0, int(py) - r), min(h - 1, int(py) + r)
+        if x1 < x0 or y1 < y0:
+            return None
+        self.plotter.makeCurrent()
+        buf = vtkFloatArray()
+        rw.GetZbufferData(x0, y0, x1, y1, buf)
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+
+        z = vtk_to_numpy(buf).reshape(y1 - y0 + 1, x1 - x0 + 1)
+        ys, xs = np.nonzero(z < 1.0)
+        if len(xs) == 0:
+            return None
+        k = np.argmin((xs + x0 - px) ** 2 + (ys + y0 - py) ** 2)
+        ren = self.plotter.renderer
+        ren.SetDisplayPoint(float(xs[k] + x0), float(ys[k] + y0), float(z[ys[k], xs[k]]))
+        ren.DisplayToWorld()
+        wp = np.array(ren.GetWorldPoint(), dtype=np.float64)
+        return wp[:3] / wp[3] if wp[3] != 0 else None
+
+    def _handle_at(self, x: float, y: float) -> int | None:
+        if len(self.handles) == 0:
+            return None
+        xy, _ = self.project(self.handles)
+        d2 = (xy[:, 0] - x) ** 2 + (xy[:, 1] - y) ** 2
+        i = int(np.argmin(d2))
+        return i if d2[i] <= PICK_RADIUS_PX**2 else None
+
+    def eventFilter(self, obj: QObject, event: QEvent) -> bool:
+        """Clicks pick, a press on a handle drags it; everything else goes to the camera."""
+        if self.pick_mode is None or not isinstance(event, QMouseEvent):
+            return False
+        et = event.type()
+        pos = event.position()
+        if et == QEvent.Type.MouseButtonPress and event.button().name == "LeftButton":
+            self._press = QPointF(pos)
+            self._drag_index = self._handle_at(pos.x(), pos.y())
+            return self._drag_index is not None
+        if et == QEvent.Type.MouseMove and self._drag_index is not None:
+            p = self.point_at(pos.x(), pos.y())
+            if p is not None:
+                self.dragged.emit(self._drag_index, p)
+            return True
+        if et == QEvent.Type.MouseButtonRelease and event.button().name == "LeftButton":
+            press, self._press = self._press, None
+            if self._drag_index is not None:
+                i, self._drag_index = self._drag_index, None
+                p = self.point_at(pos.x(), pos.y())
+                if p is not None:
+                    self.dragged.emit(i, p)
+                self.drag_finished.emit(i)
+                return True
+            if press is not None and (pos - press).manhattanLength() <= CLICK_SLOP_PX:
+                p = self.point_at(pos.x(), pos.y())
+                if p is not None:
+                    self.picked.emit(p)
+        return False
+
+
+def _robust_clim(values: np.ndarray) -> tuple[float, float]:
+    if len(values) == 0:
+        return (0.0, 1.0)
+    sample = values[:: max(1, len(values) // 50_000)]
+    lo, hi = np.percentile(sample, [1.0, 99.0])
+    return (float(lo), float(hi if hi > lo else lo + 1.0))
+
+
+def _bar_args(mode: str) -> dict[str, object]:
+    return {
+        "title": "z (m)" if mode == "height" else "intensity",
+        "vertical": True,
+        "position_x": 0.9,
+        "position_y": 0.25,
+        "height": 0.5,
+        "width": 0.05,
+        "color": "#d0d0d0",
+        "fmt": "%.1f",
+    }

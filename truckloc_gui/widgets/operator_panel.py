@@ -1,0 +1,231 @@
+"""The operator's side panel: the step strip, the scanner, the one action to take next, the
+result to review (PASS or REFUSED with the reason) and the arm's progress point by point."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QFormLayout,
+    QGridLayout,
+    QGroupBox,
+    QHeaderView,
+    QLabel,
+    QProgressBar,
+    QPushButton,
+    QTableWidget,
+    QTableWidgetItem,
+    QVBoxLayout,
+    QWidget,
+)
+
+from truckloc_gui.controllers.flow import Step
+
+STEP_ORDER = (
+    (Step.READY, Step.SCANNING),
+    (Step.SCANNED, Step.LOCATING),
+    (Step.PASSED, Step.REFUSED),
+    (Step.SENDING,),
+    (Step.DONE,),
+)
+
+PRIMARY_STYLE = "QPushButton { background: #1f6feb; color: white; font-weight: bold; }"
+ABORT_STYLE = "QPushButton:enabled { background: #b3261e; color: white; font-weight: bold; }"
+
+
+class OperatorPanel(QWidget):
+    """Buttons are owned here; the main window connects them and calls ``show_step``."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        root = QVBoxLayout(self)
+        root.setContentsMargins(6, 6, 6, 6)
+
+        self.steps: list[QLabel] = []
+        strip = QGridLayout()
+        for i, name in enumerate(
+            (self.tr("1 Scan"), self.tr("2 Locate"), self.tr("3 Review"), self.tr("4 Sample"))
+            + (self.tr("5 Done"),)
+        ):
+            lab = QLabel(name)
+            lab.setAlignment(Qt.AlignmentFlag.AlignCenter)
+            lab.setObjectName("step")
+            strip.addWidget(lab, 0, i)
+            self.steps.append(lab)
+        root.addLayout(strip)
+
+        scan_box = QGroupBox(self.tr("Scanner"))
+        sf = QFormLayout(scan_box)
+        self.scanner_state = QLabel("-")
+        self.connect_button = QPushButton(self.tr("Connect"))
+        sf.addRow(self.tr("State:"), self.scanner_state)
+        sf.addRow(self.connect_button)
+        self.scan_progress = QProgressBar()
+        self.scan_progress.setRange(0, 1000)
+        self.scan_progress.setFormat("%p%")
+        sf.addRow(self.tr("Progress:"), self.scan_progress)
+        self.motor_angle = QLabel("-")
+        self.points_label = QLabel("-")
+        sf.addRow(self.tr("Motor angle:"), self.motor_angle)
+        sf.addRow(self.tr("Points:"), self.points_label)
+        root.addWidget(scan_box)
+
+        act = QGroupBox(self.tr("Next action"))
+        grid = QGridLayout(act)
+        self.scan_button = QPushButton(self.tr("Scan"))
+        self.locate_button = QPushButton(self.tr("Locate"))
+        self.send_button = QPushButton(self.tr("Send to arm"))
+        self.next_button = QPushButton(self.tr("Next truck"))
+        self.abort_button = QPushButton(self.tr("Abort"))
+        self.abort_button.setStyleSheet(ABORT_STYLE)
+        for i, b in enumerate((self.scan_button, self.locate_button, self.send_button)):
+            b.setMinimumHeight(40)
+            grid.addWidget(b, 0, i)
+        self.next_button.setMinimumHeight(40)
+        self.abort_button.setMinimumHeight(40)
+        grid.addWidget(self.next_button, 1, 0, 1, 2)
+        grid.addWidget(self.abort_button, 1, 2)
+        self.status_line = QLabel(self.tr("Waiting for a truck."))
+        self.status_line.setWordWrap(True)
+        grid.addWidget(self.status_line, 2, 0, 1, 3)
+        root.addWidget(act)
+
+        res = QGroupBox(self.tr("Result"))
+        rf = QVBoxLayout(res)
+        self.verdict = QLabel("")
+        self.verdict.setAlignment(Qt.AlignmentFlag.AlignCenter)
+        self.verdict.setWordWrap(True)
+        self.verdict.setMinimumHeight(48)
+        rf.addWidget(self.verdict)
+        form = QFormLayout()
+        self.length_label = QLabel("-")
+        self.width_label = QLabel("-")
+        self.quality_label = QLabel("-")
+        self.quality_label.setWordWrap(True)
+        form.addRow(self.tr("Length:"), self.length_label)
+        form.addRow(self.tr("Width:"), self.width_label)
+        form.addRow(self.tr("Quality:"), self.quality_label)
+        rf.addLayout(form)
+        self.corners_table = _table([self.tr("Corner"), "x (m)", "y (m)", "z (m)"], 4)
+        rf.addWidget(self.corners_table)
+        root.addWidget(res)
+
+        arm = QGroupBox(self.tr("Sampling"))
+        af = QVBoxLayout(arm)
+        self.arm_state = QLabel("-")
+        af.addWidget(self.arm_state)
+        self.arm_progress = QProgressBar()
+        self.arm_progress.setFormat(self.tr("%v of %m points"))
+        af.addWidget(self.arm_progress)
+        self.points_table = _table(["#", "x (m)", "y (m)", "z (m)", self.tr("Status")], 0)
+        af.addWidget(self.points_table)
+        root.addWidget(arm, 1)
+        self.show_verdict(None)
+
+    # ---- updates ----
+    def show_step(self, step: Step, allowed: set[str], primary: str | None) -> None:
+        buttons = {
+            "scan": self.scan_button,
+            "locate": self.locate_button,
+            "send": self.send_button,
+            "next": self.next_button,
+            "abort": self.abort_button,
+        }
+        for action, button in buttons.items():
+            button.setEnabled(action in allowed)
+            if action != "abort":
+                button.setStyleSheet(PRIMARY_STYLE if action == primary else "")
+        current = next(i for i, group in enumerate(STEP_ORDER) if step in group or i == 4)
+        if step == Step.STOPPED:
+            current = -1
+        for i, lab in enumerate(self.steps):
+            on = i == current
+            done = current > i or step == Step.DONE
+            lab.setStyleSheet(
+                "padding:4px; border-radius:3px;"
+                + (
+                    "background:#1f6feb; color:white; font-weight:bold;"
+                    if on
+                    else "background:#2e7d32; color:white;"
+                    if done
+                    else "background:#3a3f47; color:#b0b0b0;"
+                )
+            )
+
+    def show_scan_progress(self, progress: float, motor_angle: float, points: int) -> None:
+        self.scan_progress.setValue(int(round(1000 * min(max(progress, 0.0), 1.0))))
+        self.motor_angle.setText(f"{math.degrees(motor_angle) % 360.0:6.1f}°")
+        self.points_label.setText(f"{points:,}")
+
+    def show_verdict(self, result: Any) -> None:
+        """PASS in green, REFUSED in red with the reason, nothing before a locate."""
+        if result is None:
+            self.verdict.setText(self.tr("No result yet"))
+            self.verdict.setStyleSheet("background:#3a3f47; color:#d0d0d0; padding:6px;")
+            for lab in (self.length_label, self.width_label, self.quality_label):
+                lab.setText("-")
+            self.corners_table.clearContents()
+            return
+        if result.ok:
+            self.verdict.setText(self.tr("PASS — ready to sample"))
+            self.verdict.setStyleSheet(
+                "background:#2e7d32; color:white; font-size:16pt; font-weight:bold; padding:6px;"
+            )
+        else:
+            self.verdict.setText(self.tr("REFUSED: %s") % (result.error or ""))
+            self.verdict.setStyleSheet(
+                "background:#b3261e; color:white; font-size:12pt; font-weight:bold; padding:6px;"
+            )
+        self.length_label.setText("-" if result.length is None else f"{result.length:.2f} m")
+        self.width_label.setText("-" if result.width is None else f"{result.width:.2f} m")
+        self.quality_label.setText(_quality_text(result.quality))
+        self.corners_table.clearContents()
+        if result.corners is not None:
+            for i, c in enumerate(np.asarray(result.corners)):
+                _set_row(self.corners_table, i, [f"c{i + 1}", *(f"{v:.3f}" for v in c)])
+
+    def show_plan(self, points: np.ndarray | None, done: int, current_state: int = 0) -> None:
+        """Each sampling point with its status: done, being sampled, waiting."""
+        pts = np.empty((0, 3)) if points is None else np.asarray(points)
+        self.points_table.setRowCount(len(pts))
+        self.arm_progress.setRange(0, max(len(pts), 1))
+        self.arm_progress.setValue(min(done, len(pts)))
+        for i, p in enumerate(pts):
+            if i < done:
+                status = self.tr("sampled")
+            elif i == done and current_state in (1, 2):
+                status = self.tr("moving") if current_state == 1 else self.tr("sampling")
+            else:
+                status = self.tr("waiting")
+            _set_row(self.points_table, i, [str(i + 1), *(f"{v:.3f}" for v in p), status])
+
+
+def _table(headers: list[str], rows: int) -> QTableWidget:
+    t = QTableWidget(rows, len(headers))
+    t.setHorizontalHeaderLabels(headers)
+    t.verticalHeader().setVisible(False)
+    t.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
+    t.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
+    t.setMinimumHeight(24 * (rows + 1) + 6 if rows else 120)
+    return t
+
+
+def _set_row(table: QTableWidget, row: int, values: list[str]) -> None:
+    for col, v in enumerate(values):
+        item = QTableWidgetItem(v)
+        item.setTextAlignment(Qt.AlignmentFlag.AlignCenter)
+        table.setItem(row, col, item)
+
+
+def _quality_text(quality: dict[str, Any]) -> str:
+    parts = []
+    for key, value in list(quality.items())[:6]:
+        if isinstance(value, float):
+            parts.append(f"{key} {value:.3g}")
+        elif isinstance(value, (int, str, bool)):
+            parts.append(f"{key} {value}")
+    return ", ".join(parts) or "-"

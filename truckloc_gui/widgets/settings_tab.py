@@ -1,0 +1,157 @@
+"""Site settings a technician may change: layout, sampling margin and count, the ROI's minimum
+height and every method parameter (the form is built from core's MethodConfig dataclass)."""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+from typing import Any
+
+from PySide6.QtCore import Signal, Slot
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QDoubleSpinBox,
+    QFormLayout,
+    QGroupBox,
+    QLineEdit,
+    QPushButton,
+    QScrollArea,
+    QSpinBox,
+    QVBoxLayout,
+    QWidget,
+)
+
+
+class SettingsTab(QWidget):
+    """``applied`` carries a new Site (a copy of the context's, with the form's values)."""
+
+    applied = Signal(object)
+
+    def __init__(self, context: Any, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.context = context
+        outer = QVBoxLayout(self)
+        scroll = QScrollArea()
+        scroll.setWidgetResizable(True)
+        inner = QWidget()
+        lay = QVBoxLayout(inner)
+        scroll.setWidget(inner)
+        outer.addWidget(scroll)
+
+        layout_box = QGroupBox(self.tr("Layout"))
+        lf = QFormLayout(layout_box)
+        self.side = QComboBox()
+        self.side.addItem(self.tr("automatic"), None)
+        self.side.addItem(self.tr("left"), "left")
+        self.side.addItem(self.tr("right"), "right")
+        self.rear = QComboBox()
+        self.rear.addItem(self.tr("automatic"), None)
+        self.rear.addItem(self.tr("near"), "near")
+        self.rear.addItem(self.tr("far"), "far")
+        lf.addRow(self.tr("Side facing the scanner:"), self.side)
+        lf.addRow(self.tr("Rear panel:"), self.rear)
+        self.min_height = _dspin(0.0, 5.0, 0.05, 2)
+        lf.addRow(self.tr("ROI minimum height (m):"), self.min_height)
+        lay.addWidget(layout_box)
+
+        sampling_box = QGroupBox(self.tr("Sampling"))
+        sf = QFormLayout(sampling_box)
+        self.margin = _dspin(0.0, 2.0, 0.05, 2)
+        self.count = QSpinBox()
+        self.count.setRange(1, 32)
+        self.seed = QLineEdit()
+        self.seed.setPlaceholderText(self.tr("random each truck"))
+        sf.addRow(self.tr("Margin from the walls (m):"), self.margin)
+        sf.addRow(self.tr("Number of points:"), self.count)
+        sf.addRow(self.tr("Seed:"), self.seed)
+        lay.addWidget(sampling_box)
+
+        method_box = QGroupBox(self.tr("Method parameters"))
+        self.method_form = QFormLayout(method_box)
+        self.method_fields: dict[str, QWidget] = {}
+        lay.addWidget(method_box)
+        self.ports_box = QGroupBox(self.tr("Serial ports"))
+        self.ports_form = QFormLayout(self.ports_box)
+        lay.addWidget(self.ports_box)
+        lay.addStretch(1)
+
+        self.apply_button = QPushButton(self.tr("Apply settings"))
+        outer.addWidget(self.apply_button)
+        self.apply_button.clicked.connect(self.apply)
+        self._build_method_form()
+        self.load()
+
+    def _build_method_form(self) -> None:
+        from core.site import MethodConfig
+
+        defaults = MethodConfig()
+        for f in dataclasses.fields(MethodConfig):
+            value = getattr(defaults, f.name)
+            if isinstance(value, bool):
+                w: QWidget = QCheckBox()
+            elif isinstance(value, int):
+                w = QSpinBox()
+                w.setRange(0, 1_000_000)
+            elif isinstance(value, float):
+                w = _dspin(-1e6, 1e6, 0.01, 4)
+            else:
+                w = QLineEdit()
+            self.method_fields[f.name] = w
+            self.method_form.addRow(f.name.replace("_", " "), w)
+
+    def load(self) -> None:
+        """Show the context's site in the form."""
+        site = self.context.site
+        if site is None:
+            self.setEnabled(False)
+            return
+        self.setEnabled(True)
+        self.side.setCurrentIndex(max(0, self.side.findData(site.layout.side)))
+        self.rear.setCurrentIndex(max(0, self.rear.findData(site.layout.rear)))
+        self.min_height.setValue(site.roi.min_height)
+        self.margin.setValue(site.sampling.margin)
+        self.count.setValue(site.sampling.count)
+        self.seed.setText("" if site.sampling.seed is None else str(site.sampling.seed))
+        for name, w in self.method_fields.items():
+            value = getattr(site.method, name)
+            if isinstance(w, QCheckBox):
+                w.setChecked(bool(value))
+            elif isinstance(w, (QSpinBox, QDoubleSpinBox)):
+                w.setValue(value)
+            elif isinstance(w, QLineEdit):
+                w.setText(str(value))
+
+    def edited_site(self) -> Any:
+        """A copy of the site with the form's values; raises ValueError for a bad seed."""
+        site = copy.deepcopy(self.context.site)
+        site.layout.side = self.side.currentData()
+        site.layout.rear = self.rear.currentData()
+        site.roi.min_height = float(self.min_height.value())
+        site.sampling.margin = float(self.margin.value())
+        site.sampling.count = int(self.count.value())
+        text = self.seed.text().strip()
+        if text and not text.isdigit():
+            raise ValueError(self.tr("The seed must be a whole number or empty."))
+        site.sampling.seed = int(text) if text else None
+        for name, w in self.method_fields.items():
+            if isinstance(w, QCheckBox):
+                value: Any = w.isChecked()
+            elif isinstance(w, (QSpinBox, QDoubleSpinBox)):
+                value = w.value()
+            else:
+                value = w.text()  # type: ignore[attr-defined]
+            setattr(site.method, name, value)
+        return site
+
+    @Slot()
+    def apply(self) -> None:
+        self.applied.emit(self.edited_site())
+
+
+def _dspin(lo: float, hi: float, step: float, decimals: int) -> QDoubleSpinBox:
+    w = QDoubleSpinBox()
+    w.setRange(lo, hi)
+    w.setSingleStep(step)
+    w.setDecimals(decimals)
+    return w
