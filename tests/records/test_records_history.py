@@ -14,12 +14,16 @@ from conftest import T0, make_result
 from core.errors import InputError
 from hardware.protocols import PlanOutcome, PlanProgress
 from truckloc_gui.records import (
+    Actor,
     ArmPointReport,
+    PermissionDeniedError,
     RunFilter,
     arm_points_from_plan,
     count_runs,
+    delete_runs,
     export_csv,
     get_run,
+    list_audit,
     list_runs,
     prune_scans,
     record_run,
@@ -176,3 +180,17 @@ def test_retention_by_days_and_by_runs(db: HistoryDatabase, tmp_path: Path) -> N
     assert kept[0].scan_path is None and Path(kept[2].scan_path or "").is_file()
     assert len(list(db.scan_dir.iterdir())) == 2
     assert list_runs(db)[0].scan_kept and not list_runs(db)[-1].scan_kept
+
+
+def test_only_a_technician_removes_runs_and_it_is_audited(db: HistoryDatabase) -> None:
+    ids = [_record(db, i) for i in range(3)]
+    with pytest.raises(PermissionDeniedError):
+        delete_runs(db, Actor.operator("Olga"), [ids[0]], reason="mistake")
+    db.set_technician_pin("T", "1234")
+    tech = db.authenticate("T", "1234")
+    with pytest.raises(InputError, match="reason"):
+        delete_runs(db, tech, [ids[0]], reason=" ")
+    assert delete_runs(db, tech, [ids[0]], reason="test truck, not a delivery") == 1
+    assert count_runs(db) == 2
+    entry = next(e for e in list_audit(db) if e.action == "run-removed")
+    assert entry.target == str(ids[0]) and entry.who == "T" and entry.old["operator"] == "Ann"

@@ -12,6 +12,7 @@ from truckloc_gui.records.audit import (
 from truckloc_gui.records.database import HistoryDatabase, RecordsSettings, resolve_url
 from truckloc_gui.records.history import (
     count_runs,
+    delete_runs,
     export_csv,
     get_run,
     list_runs,
@@ -50,6 +51,7 @@ __all__ = [
     "Verification",
     "arm_points_from_plan",
     "count_runs",
+    "delete_runs",
     "diff_sites",
     "export_csv",
     "get_run",

@@ -433,3 +433,48 @@ def _num(v: float | None) -> str:
 
 def _arr(a: np.ndarray | None) -> str:
     return "" if a is None else json.dumps(np.round(a, 4).tolist())
+
+
+def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reason: str) -> int:
+    """Remove runs from the history (technician only, with a reason); each removal is audited."""
+    tech = db.require_technician(actor, "remove runs from the history")
+    if not reason.strip():
+        raise InputError("give a reason for removing runs from the history")
+    ids = sorted({int(i) for i in run_ids})
+    records = [get_run(db, i) for i in ids]
+    now = datetime.now(UTC)
+    with db.begin() as conn:
+        for r in records:
+            conn.execute(sa.delete(schema.arm_points).where(schema.arm_points.c.run_id == r.id))
+            conn.execute(
+                sa.update(schema.verifications)
+                .where(schema.verifications.c.run_id == r.id)
+                .values(run_id=None)
+            )
+            conn.execute(sa.delete(schema.runs).where(schema.runs.c.id == r.id))
+            conn.execute(
+                sa.insert(schema.audit).values(
+                    at=now,
+                    who=tech.name,
+                    role=tech.role.value,
+                    action="run-removed",
+                    target=str(r.id),
+                    key=reason.strip(),
+                    old_value=to_json_text(
+                        {
+                            "started_at": r.started_at.isoformat(),
+                            "station": r.station,
+                            "operator": r.operator,
+                            "decision": r.decision,
+                            "length": r.length,
+                            "width": r.width,
+                            "result": r.result,
+                        }
+                    ),
+                    new_value=None,
+                )
+            )
+    for r in records:
+        if r.scan_path and Path(r.scan_path).resolve().parent == db.scan_dir.resolve():
+            Path(r.scan_path).unlink(missing_ok=True)
+    return len(records)
