@@ -1,0 +1,1 @@
+"""The sampling arm's Modbus RTU link (contract register map)."""

@@ -1,0 +1,307 @@
+"""The arm link: sends a sampling plan to the controller exactly as the contract's sequence says
+(ready check, write, read back and compare, start once, acknowledge, follow), keeps the heartbeat
+going, and survives a bad line without ever starting a plan twice."""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from core.errors import DeviceDisconnected, DeviceError, DeviceTimeout, InputError, ProtocolError
+from hardware.arm import registers as R
+from hardware.arm.transport import LineSettings, ModbusLine
+from hardware.protocols import DeviceState, PlanOutcome, PlanProgress
+
+
+@dataclass
+class ArmSettings:
+    """The arm link's line and timing settings (station file table [arm])."""
+
+    line: LineSettings
+    heartbeat_s: float = 1.0  # HEARTBEAT write period
+    poll_s: float = 0.2  # status poll period while following a plan
+    ack_timeout: float = 5.0  # s for the controller to take a start command
+    plan_timeout: float = 900.0  # s for a whole plan
+    link_lost_timeout: float = 30.0  # s to wait for the line to come back mid-plan
+    verify_attempts: int = 3  # write + read-back rounds before a mismatch is reported
+    names: dict[str, str] = field(default_factory=dict)
+
+
+def status_names(regs: dict[str, int]) -> str:
+    """One line for a person: state name, fault, done count, plan ids."""
+    state = R.STATE_NAMES.get(regs["STATE"], f"unknown({regs['STATE']})")
+    return (
+        f"state {state}, fault {regs['FAULT']}, done {regs['DONE_COUNT']}, "
+        f"ack plan {regs['ACK_PLAN']}, plan {regs['PLAN_ID']} ({regs['COUNT']} points)"
+    )
+
+
+class ArmLink:
+    """The real Modbus RTU arm link (Arm protocol)."""
+
+    def __init__(self, settings: ArmSettings, name: str = "arm") -> None:
+        self.settings = settings
+        self.name = name
+        self.line = ModbusLine(settings.line, name="arm controller")
+        self._state = DeviceState.DISCONNECTED
+        self._hb_stop = threading.Event()
+        self._hb_thread: threading.Thread | None = None
+        self._hb_value = 0
+        self.heartbeat_errors = 0
+        self._abort_requested = threading.Event()
+
+    @property
+    def state(self) -> DeviceState:
+        return self._state
+
+    def connect(self) -> None:
+        """Open the line, check the controller speaks the contract, start the heartbeat."""
+        self.line.connect()
+        try:
+            regs = self.line.read(R.PROTOCOL, 1)
+        except DeviceError:
+            self.line.close()
+            raise
+        if regs[0] != R.PROTOCOL_VERSION:
+            self.line.close()
+            raise ProtocolError(
+                f"arm controller speaks protocol {regs[0]}, truckloc needs {R.PROTOCOL_VERSION}"
+            )
+        self._state = DeviceState.CONNECTED
+        self._start_heartbeat()
+
+    def disconnect(self) -> None:
+        self._hb_stop.set()
+        if self._hb_thread is not None:
+            self._hb_thread.join(timeout=2.0)
+        self._hb_thread = None
+        self.line.close()
+        self._state = DeviceState.DISCONNECTED
+
+    def __enter__(self) -> ArmLink:
+        self.connect()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.disconnect()
+
+    def _start_heartbeat(self) -> None:
+        if self._hb_thread is not None and self._hb_thread.is_alive():
+            return
+        self._hb_stop.clear()
+        self._hb_thread = threading.Thread(
+            target=self._heartbeat, daemon=True, name="arm-heartbeat"
+        )
+        self._hb_thread.start()
+
+    def _heartbeat(self) -> None:
+        while not self._hb_stop.is_set():
+            self._hb_value = (self._hb_value + 1) & 0xFFFF
+            try:
+                self.line.write(R.HEARTBEAT, [self._hb_value], retry=False)
+            except DeviceError:
+                self.heartbeat_errors += 1
+                if not self.line.connected:
+                    try:
+                        self.line.connect()
+                    except DeviceError:
+                        pass
+            self._hb_stop.wait(self.settings.heartbeat_s)
+
+    def read_status(self) -> dict[str, int]:
+        """Every controller and truckloc register of the map, by name."""
+        head = self.line.read(0, 5)
+        plan = self.line.read(R.PLAN_ID, 4)
+        return {
+            "PROTOCOL": head[R.PROTOCOL],
+            "STATE": head[R.STATE],
+            "FAULT": head[R.FAULT],
+            "DONE_COUNT": head[R.DONE_COUNT],
+            "ACK_PLAN": head[R.ACK_PLAN],
+            "PLAN_ID": plan[0],
+            "COUNT": plan[1],
+            "COMMAND": plan[2],
+            "HEARTBEAT": plan[3],
+        }
+
+    def read_points(self, count: int) -> np.ndarray:
+        """The plan's points as the controller holds them, (count, 3) int millimetres."""
+        return R.words_to_mm(self.line.read(R.POINTS, R.POINT_WORDS * count))
+
+    def abort(self) -> None:
+        """Ask the controller to stop the running plan (COMMAND = 2); safe to repeat."""
+        self._abort_requested.set()
+        self.line.write(R.COMMAND, [R.COMMAND_ABORT])
+
+    # ----- the plan sequence -----
+    def send_plan(
+        self,
+        points_arm: np.ndarray,
+        on_progress: Callable[[PlanProgress], None] | None = None,
+        stop: threading.Event | None = None,
+    ) -> PlanOutcome:
+        """Send one plan and follow it to done, aborted or fault (contract sequence)."""
+        mm = self._check_points(points_arm)
+        if not self.line.connected or self._state == DeviceState.DISCONNECTED:
+            self.connect()
+        self._abort_requested.clear()
+        status = self.read_status()
+        if status["STATE"] != R.STATE_READY:
+            raise DeviceError(
+                f"arm controller is not ready ({status_names(status)}); nothing was sent"
+            )
+        plan_id = R.next_plan_id(status["ACK_PLAN"])
+        self._state = DeviceState.BUSY
+        try:
+            self._write_verified(plan_id, mm)
+            self._start_once(plan_id, mm)
+            return self._follow(plan_id, mm, on_progress, stop)
+        finally:
+            self._state = DeviceState.CONNECTED if self.line.connected else DeviceState.DISCONNECTED
+
+    @staticmethod
+    def _check_points(points_arm: np.ndarray) -> np.ndarray:
+        p = np.asarray(points_arm, dtype=np.float64)
+        if p.ndim != 2 or p.shape[1] != 3 or not 1 <= p.shape[0] <= R.MAX_POINTS:
+            raise InputError(
+                f"a plan needs 1..{R.MAX_POINTS} points of x, y, z; got shape {p.shape}"
+            )
+        try:
+            return R.points_to_mm(p)
+        except ValueError as err:
+            raise InputError(str(err)) from err
+
+    def _write_verified(self, plan_id: int, mm: np.ndarray) -> None:
+        words = R.mm_to_words(mm)
+        count = mm.shape[0]
+        for _attempt in range(self.settings.verify_attempts):
+            self.line.write(R.POINTS, words)
+            self.line.write(R.PLAN_ID, [plan_id, count])
+            if self._matches(plan_id, mm):
+                return
+        raise ProtocolError(
+            f"arm controller does not hold the plan as written after "
+            f"{self.settings.verify_attempts} attempts; plan {plan_id} was not started"
+        )
+
+    def _matches(self, plan_id: int, mm: np.ndarray) -> bool:
+        back = self.line.read(R.PLAN_ID, 2)
+        held = self.read_points(mm.shape[0])
+        return back == [plan_id, mm.shape[0]] and np.array_equal(held, mm)
+
+    def _start_once(self, plan_id: int, mm: np.ndarray) -> None:
+        """Write COMMAND = 1 and wait for ACK_PLAN; re-issue only when the controller provably
+        has not taken it (COMMAND 0, ACK_PLAN different, ready, plan still held as written)."""
+        deadline = time.monotonic() + self.settings.ack_timeout
+        issued = 0
+        while True:
+            if issued < self.settings.verify_attempts:
+                issued += 1
+                try:
+                    self.line.write(R.COMMAND, [R.COMMAND_START], retry=False)
+                except (DeviceTimeout, DeviceDisconnected):
+                    pass  # it may or may not have arrived: the registers tell
+            while time.monotonic() < deadline:
+                try:
+                    head = self.line.read(0, 5)
+                    command = self.line.read(R.COMMAND, 1)[0]
+                except (DeviceTimeout, DeviceDisconnected):
+                    time.sleep(self.settings.poll_s)
+                    continue
+                if head[R.ACK_PLAN] == plan_id:
+                    if command == R.COMMAND_NONE:
+                        return
+                elif command == R.COMMAND_NONE:
+                    break  # not taken: decide below whether it is safe to ask again
+                time.sleep(min(self.settings.poll_s, 0.05))
+            else:
+                raise DeviceTimeout(
+                    f"arm controller did not take plan {plan_id} within "
+                    f"{self.settings.ack_timeout:g} s; it was not started"
+                )
+            if head[R.STATE] != R.STATE_READY:
+                raise DeviceError(
+                    f"arm controller refused plan {plan_id} "
+                    f"(state {R.STATE_NAMES.get(head[R.STATE], head[R.STATE])}, "
+                    f"fault {head[R.FAULT]}); it was not started"
+                )
+            if not self._matches(plan_id, mm):
+                raise ProtocolError(
+                    f"arm controller lost plan {plan_id} before starting it "
+                    "(restarted?); it was not started, send it again"
+                )
+            if issued >= self.settings.verify_attempts:
+                raise DeviceError(f"arm controller did not take plan {plan_id}; it was not started")
+
+    def _follow(
+        self,
+        plan_id: int,
+        mm: np.ndarray,
+        on_progress: Callable[[PlanProgress], None] | None,
+        stop: threading.Event | None,
+    ) -> PlanOutcome:
+        count = mm.shape[0]
+        deadline = time.monotonic() + self.settings.plan_timeout
+        last: tuple[int, int] | None = None
+        lost_since: float | None = None
+        link_errors = 0
+        abort_sent = False
+        done = 0
+        while True:
+            if stop is not None and stop.is_set() and not abort_sent:
+                try:
+                    self.abort()
+                    abort_sent = True
+                except DeviceError:
+                    pass
+            try:
+                head = self.line.read(0, 5)
+                lost_since = None
+            except (DeviceTimeout, DeviceDisconnected) as err:
+                link_errors += 1
+                lost_since = lost_since or time.monotonic()
+                if time.monotonic() - lost_since > self.settings.link_lost_timeout:
+                    raise DeviceDisconnected(
+                        f"lost the arm link during plan {plan_id} after {done} of {count} points "
+                        f"({err}); the machine may still be running it: check it before sending again"
+                    ) from err
+                time.sleep(self.settings.poll_s)
+                continue
+            state, fault, done_now, ack = head[1], head[2], head[3], head[4]
+            if ack != plan_id:
+                raise DeviceError(
+                    f"arm controller no longer holds plan {plan_id} (acknowledged {ack}, state "
+                    f"{R.STATE_NAMES.get(state, state)}) after {done} of {count} points: it "
+                    "restarted; the plan was not restarted"
+                )
+            if done_now < done or done_now > count:
+                raise ProtocolError(
+                    f"arm controller reports {done_now} points done after {done} of {count}"
+                )
+            done = done_now
+            if (state, done) != last:
+                last = (state, done)
+                if on_progress is not None:
+                    on_progress(PlanProgress(plan_id, state, done, count, fault))
+            info = {
+                "points_mm": mm.tolist(),
+                "link_errors": link_errors,
+                "reconnects": self.line.reconnects,
+                "heartbeat_errors": self.heartbeat_errors,
+            }
+            if state in R.FINAL_STATES:
+                return PlanOutcome(plan_id, state, done, count, fault, info)
+            if state == R.STATE_READY:
+                # done/aborted already settled back to ready between two polls
+                final = R.STATE_DONE if done == count else R.STATE_ABORTED
+                return PlanOutcome(plan_id, final, done, count, fault, info)
+            if time.monotonic() > deadline:
+                raise DeviceTimeout(
+                    f"plan {plan_id} did not finish within "
+                    f"{self.settings.plan_timeout:g} s ({done} of {count} points)"
+                )
+            time.sleep(self.settings.poll_s)

@@ -1,0 +1,186 @@
+"""One Modbus RTU client line with truckloc's own retries, backoff and reconnects, so every
+library failure becomes a DeviceError the user can read and the arm link stays in control of
+what is retried (a start command never is, blindly)."""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TypeVar
+
+import serial
+from pymodbus.client import ModbusSerialClient
+from pymodbus.exceptions import ConnectionException, ModbusException, ModbusIOException
+from pymodbus.framer import FramerType
+
+from core.errors import DeviceDisconnected, DeviceError, DeviceTimeout, ProtocolError
+
+T = TypeVar("T")
+MAX_READ = 120
+MAX_WRITE = 120
+
+
+@dataclass
+class LineSettings:
+    """Serial line and Modbus settings of one device."""
+
+    port: str
+    baudrate: int = 19200
+    parity: str = "E"
+    bytesize: int = 8
+    stopbits: int = 1
+    unit: int = 1
+    timeout: float = 0.5  # s to wait for each response
+    retries: int = 3  # extra attempts per transaction
+    backoff: float = 0.1  # s before the first retry, doubled each time
+
+
+class ModbusLine:
+    """A thread-safe Modbus RTU client that reconnects and retries on its own."""
+
+    def __init__(self, settings: LineSettings, name: str = "device") -> None:
+        self.settings = settings
+        self.name = name
+        self._lock = threading.RLock()
+        self._client: ModbusSerialClient | None = None
+        self.errors = 0
+        self.reconnects = 0
+        logging.getLogger("pymodbus").setLevel(logging.CRITICAL)
+
+    @property
+    def connected(self) -> bool:
+        return self._client is not None
+
+    def connect(self) -> None:
+        """Open the port; DeviceDisconnected when it cannot be opened."""
+        with self._lock:
+            if self._client is not None:
+                return
+            s = self.settings
+            try:
+                port = serial.serial_for_url(s.port, do_not_open=True)
+                port.close()
+            except (ValueError, serial.SerialException) as err:
+                raise DeviceDisconnected(f"{self.name}: bad port {s.port!r}: {err}") from err
+            client = ModbusSerialClient(
+                s.port,
+                framer=FramerType.RTU,
+                baudrate=s.baudrate,
+                parity=s.parity,
+                bytesize=s.bytesize,
+                stopbits=s.stopbits,
+                timeout=s.timeout,
+                retries=0,
+            )
+            try:
+                ok = client.connect()
+            except (serial.SerialException, OSError, ValueError) as err:
+                raise DeviceDisconnected(
+                    f"{self.name}: cannot open {s.port} ({err}); check the cable and the port "
+                    "name ('truckloc ports' lists them)"
+                ) from err
+            if not ok:
+                raise DeviceDisconnected(
+                    f"{self.name}: cannot open {s.port}; check the cable, the port name "
+                    "('truckloc ports' lists them) and that no other program holds it"
+                )
+            self._client = client
+
+    def close(self) -> None:
+        with self._lock:
+            if self._client is not None:
+                with contextlib.suppress(Exception):
+                    self._client.close()
+            self._client = None
+
+    def reconnect(self) -> None:
+        with self._lock:
+            self.close()
+            self.connect()
+            self.reconnects += 1
+
+    def read(self, address: int, count: int) -> list[int]:
+        """Read ``count`` holding registers from ``address`` (split in chunks), with retries."""
+        out: list[int] = []
+        for start in range(address, address + count, MAX_READ):
+            n = min(MAX_READ, address + count - start)
+            out += self._retry(lambda c, a=start, k=n: self._read_once(c, a, k))
+        return out
+
+    def write(self, address: int, values: list[int], *, retry: bool = True) -> None:
+        """Write holding registers (function 16, split in chunks); ``retry=False`` tries once."""
+        for start in range(0, len(values), MAX_WRITE):
+            chunk = [int(v) & 0xFFFF for v in values[start : start + MAX_WRITE]]
+
+            def op(c: ModbusSerialClient, a: int = address + start, v: list[int] = chunk) -> None:
+                self._write_once(c, a, v)
+
+            if retry:
+                self._retry(op)
+            else:
+                self._once(op)
+
+    def _read_once(self, client: ModbusSerialClient, address: int, count: int) -> list[int]:
+        rr = client.read_holding_registers(address, count=count, device_id=self.settings.unit)
+        if rr.isError():
+            raise ProtocolError(
+                f"{self.name}: refused to read registers {address}..{address + count - 1} ({rr})"
+            )
+        regs = list(rr.registers)
+        if len(regs) != count:
+            raise ProtocolError(f"{self.name}: answered {len(regs)} registers, asked for {count}")
+        return regs
+
+    def _write_once(self, client: ModbusSerialClient, address: int, values: list[int]) -> None:
+        rr = client.write_registers(address, values, device_id=self.settings.unit)
+        if rr.isError():
+            raise ProtocolError(f"{self.name}: refused to write registers from {address} ({rr})")
+
+    def _once(self, op: Callable[[ModbusSerialClient], T]) -> T:
+        with self._lock:
+            if self._client is None:
+                self.connect()
+            assert self._client is not None
+            try:
+                return op(self._client)
+            except ProtocolError:
+                raise
+            except ModbusIOException as err:
+                self.errors += 1
+                raise DeviceTimeout(
+                    f"{self.name}: no valid answer within {self.settings.timeout:g} s on "
+                    f"{self.settings.port}"
+                ) from err
+            except (ConnectionException, serial.SerialException, OSError) as err:
+                self.errors += 1
+                self.close()
+                raise DeviceDisconnected(
+                    f"{self.name}: link to {self.settings.port} lost ({err})"
+                ) from err
+            except ModbusException as err:
+                self.errors += 1
+                raise ProtocolError(f"{self.name}: {err}") from err
+
+    def _retry(self, op: Callable[[ModbusSerialClient], T]) -> T:
+        delay = self.settings.backoff
+        last: DeviceError | None = None
+        for attempt in range(self.settings.retries + 1):
+            if attempt:
+                time.sleep(delay)
+                delay *= 2
+            try:
+                if self._client is None:
+                    self.connect()
+                    if attempt:
+                        self.reconnects += 1
+                return self._once(op)
+            except (DeviceTimeout, DeviceDisconnected) as err:
+                last = err
+                if isinstance(err, DeviceTimeout) and attempt:
+                    self.close()  # a dead port (pty or USB adapter gone) only times out: reopen it
+        assert last is not None
+        raise last

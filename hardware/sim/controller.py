@@ -1,0 +1,273 @@
+"""A simulated sampling-arm controller: a pymodbus RTU server on a serial port that honours the
+contract's register map and behaves like a machine (time per point, faults, silence, restarts,
+a safe stop when the heartbeat stalls), so the real arm link can be tested and tried without one."""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from pymodbus.simulator import DataType, SimData, SimDevice
+
+from hardware.arm import registers as R
+from hardware.rtu_server import RtuServerThread
+
+FAULT_HEARTBEAT_LOST = 2
+FAULT_INJECTED = 7
+
+
+@dataclass
+class ControllerSettings:
+    """How the simulated machine behaves; defaults are a slow real arm, tests speed it up."""
+
+    seconds_per_point: float = 3.0  # travel + sampling per point
+    move_fraction: float = 0.6  # share of a point's time spent moving (STATE 1), rest sampling (2)
+    accept_delay: float = 0.05  # s before a COMMAND is taken
+    heartbeat_timeout: float = 5.0  # s of stalled HEARTBEAT before a safe stop
+    settle_seconds: float = 1.0  # s that done/aborted shows before STATE returns to ready
+    boot_seconds: float = 0.5  # s of silence after a restart
+    fault_hold_seconds: float | None = None  # a fault clears itself after this (None: stays)
+
+
+@dataclass
+class SampledPoint:
+    """One point the simulated arm sampled: what a test compares with what was sent."""
+
+    plan_id: int
+    index: int
+    mm: tuple[int, int, int]
+    at: float
+
+
+@dataclass
+class _Plan:
+    plan_id: int
+    mm: list[tuple[int, int, int]]
+    started: float
+    stopped: bool = False
+
+
+@dataclass
+class ControllerModel:
+    """The controller's state machine over its holding registers, advanced lazily on each access."""
+
+    settings: ControllerSettings = field(default_factory=ControllerSettings)
+    clock: Callable[[], float] = time.monotonic
+    regs: list[int] = field(default_factory=lambda: [0] * (R.REGISTER_SPAN + 1))
+    starts: list[int] = field(default_factory=list)  # plan ids started, in order
+    sampled: list[SampledPoint] = field(default_factory=list)
+    silent_until: float = 0.0
+    silent: bool = False
+
+    def __post_init__(self) -> None:
+        self.lock = threading.RLock()
+        self._plan: _Plan | None = None
+        self._command_at: float | None = None
+        self._last_heartbeat = self.clock()
+        self._final_at: float | None = None
+        self._fault_at: float | None = None
+        self.boot()
+
+    def boot(self) -> None:
+        """Power-on state: every register 0 but PROTOCOL; any plan in progress is lost."""
+        with self.lock:
+            self.regs[:] = [0] * len(self.regs)
+            self.regs[R.PROTOCOL] = R.PROTOCOL_VERSION
+            self._plan = None
+            self._command_at = None
+            self._final_at = None
+            self._fault_at = None
+            self._last_heartbeat = self.clock()
+
+    # ----- controls for tests and the technician's simulator -----
+    def restart(self) -> None:
+        """Power-cycle the controller: registers reset, plan lost, silent while it boots."""
+        with self.lock:
+            self.boot()
+            self.silent_until = self.clock() + self.settings.boot_seconds
+
+    def fault(self, code: int = FAULT_INJECTED) -> None:
+        with self.lock:
+            self.advance()
+            self._stop_plan()
+            self.regs[R.STATE] = R.STATE_FAULT
+            self.regs[R.FAULT] = code
+            self._fault_at = self.clock()
+
+    def clear_fault(self) -> None:
+        with self.lock:
+            if self.regs[R.STATE] == R.STATE_FAULT:
+                self.regs[R.STATE] = R.STATE_READY
+                self.regs[R.FAULT] = 0
+                self._fault_at = None
+
+    def answering(self) -> bool:
+        with self.lock:
+            return not self.silent and self.clock() >= self.silent_until
+
+    # ----- register access (called by the server) -----
+    def on_write(self, address: int, values: list[int]) -> None:
+        """Apply a client write (values already stored) and react to COMMAND / HEARTBEAT."""
+        with self.lock:
+            self.advance()
+            span = range(address, address + len(values))
+            if R.HEARTBEAT in span:
+                self._last_heartbeat = self.clock()
+            if R.COMMAND in span:
+                command = values[R.COMMAND - address]
+                if command == R.COMMAND_ABORT:
+                    self._abort()
+                elif command == R.COMMAND_START:
+                    self._command_at = self.clock()
+
+    def advance(self) -> None:
+        """Bring the registers up to the present: commands taken, points done, safe stops."""
+        with self.lock:
+            now = self.clock()
+            if (
+                self._command_at is not None
+                and now - self._command_at >= self.settings.accept_delay
+            ):
+                self._command_at = None
+                self._take_start(now)
+            plan = self._plan
+            if plan is not None and not plan.stopped:
+                stall_at = self._last_heartbeat + self.settings.heartbeat_timeout
+                self._run_plan(plan, min(now, stall_at))
+                if not plan.stopped and now >= stall_at:
+                    self._stop_plan()
+                    self.regs[R.STATE] = R.STATE_FAULT
+                    self.regs[R.FAULT] = FAULT_HEARTBEAT_LOST
+                    self._fault_at = now
+            state = self.regs[R.STATE]
+            if (
+                state in (R.STATE_DONE, R.STATE_ABORTED)
+                and self._final_at is not None
+                and now - self._final_at >= self.settings.settle_seconds
+            ):
+                self.regs[R.STATE] = R.STATE_READY
+                self._final_at = None
+            hold = self.settings.fault_hold_seconds
+            if state == R.STATE_FAULT and hold is not None and self._fault_at is not None:
+                if now - self._fault_at >= hold:
+                    self.clear_fault()
+
+    def _take_start(self, now: float) -> None:
+        regs = self.regs
+        regs[R.COMMAND] = R.COMMAND_NONE
+        plan_id, count = regs[R.PLAN_ID], regs[R.COUNT]
+        if regs[R.STATE] != R.STATE_READY or plan_id == 0 or plan_id == regs[R.ACK_PLAN]:
+            return  # not ready, or this plan was already taken: never start it twice
+        if not 1 <= count <= R.MAX_POINTS:
+            return
+        words = regs[R.POINTS : R.POINTS + R.POINT_WORDS * count]
+        mm = [tuple(int(v) for v in row) for row in R.words_to_mm(words)]
+        self._plan = _Plan(plan_id=plan_id, mm=mm, started=now)  # type: ignore[arg-type]
+        self.starts.append(plan_id)
+        regs[R.ACK_PLAN] = plan_id
+        regs[R.DONE_COUNT] = 0
+        regs[R.STATE] = R.STATE_MOVING
+
+    def _run_plan(self, plan: _Plan, now: float) -> None:
+        per = self.settings.seconds_per_point
+        elapsed = max(0.0, now - plan.started)
+        done = min(len(plan.mm), int(elapsed // per) if per > 0 else len(plan.mm))
+        for k in range(self.regs[R.DONE_COUNT], done):
+            self.sampled.append(
+                SampledPoint(plan.plan_id, k, plan.mm[k], plan.started + (k + 1) * per)
+            )
+        self.regs[R.DONE_COUNT] = done
+        if done >= len(plan.mm):
+            plan.stopped = True
+            self.regs[R.STATE] = R.STATE_DONE
+            self._final_at = now
+            return
+        into = elapsed - done * per
+        moving = into < per * self.settings.move_fraction
+        self.regs[R.STATE] = R.STATE_MOVING if moving else R.STATE_SAMPLING
+
+    def _stop_plan(self) -> None:
+        if self._plan is not None:
+            self._plan.stopped = True
+
+    def _abort(self) -> None:
+        self.regs[R.COMMAND] = R.COMMAND_NONE
+        self._command_at = None
+        if self._plan is not None and not self._plan.stopped:
+            self._stop_plan()
+            self.regs[R.STATE] = R.STATE_ABORTED
+            self._final_at = self.clock()
+
+
+class SimController:
+    """The simulated controller served over a real serial port (a pty end, or a device path)."""
+
+    def __init__(
+        self,
+        port: str,
+        *,
+        baudrate: int = 19200,
+        parity: str = "N",
+        bytesize: int = 8,
+        stopbits: int = 1,
+        unit: int = 1,
+        settings: ControllerSettings | None = None,
+    ) -> None:
+        self.port = port
+        self.unit = unit
+        self.model = ControllerModel(settings or ControllerSettings())
+        self._server = RtuServerThread(
+            self._device,
+            port,
+            baudrate=baudrate,
+            parity=parity,
+            bytesize=bytesize,
+            stopbits=stopbits,
+            trace_packet=self._trace,
+        )
+
+    def _device(self) -> SimDevice:
+        data = SimData(address=0, count=R.REGISTER_SPAN, values=0, datatype=DataType.REGISTERS)
+        return SimDevice(id=self.unit, simdata=[data], action=self._action)
+
+    async def _action(
+        self,
+        func_code: int,
+        start: int,
+        address: int,
+        count: int,
+        registers: list[int],
+        values: list[int] | list[bool] | None,
+    ) -> None:
+        model = self.model
+        with model.lock:
+            if model.regs is not registers:
+                registers[:] = model.regs[: len(registers)]
+                model.regs = registers
+            if values:
+                # Store first so the model sees the write, then keep the store as the model left it.
+                offset = address - start
+                registers[offset : offset + len(values)] = [int(v) for v in values]
+                model.on_write(address, [int(v) for v in values])
+                values[:] = registers[offset : offset + len(values)]  # type: ignore[index]
+            else:
+                model.advance()
+
+    def _trace(self, sending: bool, data: bytes) -> bytes:
+        return data if self.model.answering() else b""
+
+    def start(self) -> SimController:
+        """Serve in a background thread; returns once the port is open."""
+        self._server.start()
+        return self
+
+    def stop(self) -> None:
+        self._server.stop()
+
+    def __enter__(self) -> SimController:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop()

@@ -1,0 +1,61 @@
+"""Shared real peers for the hardware tests: pty cables and the simulated arm controller
+(fixtures are re-exported by conftest.py)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import pytest
+
+from hardware.arm.link import ArmLink, ArmSettings
+from hardware.arm.transport import LineSettings
+from hardware.ptycable import PtyCable
+from hardware.sim.controller import ControllerSettings, SimController
+
+FAST = ControllerSettings(
+    seconds_per_point=0.08,
+    move_fraction=0.5,
+    accept_delay=0.02,
+    heartbeat_timeout=1.5,
+    settle_seconds=0.3,
+    boot_seconds=0.2,
+)
+
+
+@dataclass
+class ArmRig:
+    cable: PtyCable
+    controller: SimController
+    link: ArmLink
+
+
+def make_link(path: str, **kw: float) -> ArmLink:
+    line = LineSettings(path, baudrate=115200, parity="N", timeout=0.15, retries=3, backoff=0.05)
+    opts = {
+        "heartbeat_s": 0.2,
+        "poll_s": 0.02,
+        "ack_timeout": 2.0,
+        "plan_timeout": 20.0,
+        "link_lost_timeout": 3.0,
+    }
+    opts.update(kw)
+    return ArmLink(ArmSettings(line, **opts))  # type: ignore[arg-type]
+
+
+@pytest.fixture
+def cable() -> Iterator[PtyCable]:
+    with PtyCable() as c:
+        yield c
+
+
+@pytest.fixture
+def arm_rig(cable: PtyCable) -> Iterator[ArmRig]:
+    ctl = SimController(cable.b_path, baudrate=115200, settings=ControllerSettings(**vars(FAST)))
+    ctl.start()
+    link = make_link(cable.a_path)
+    try:
+        yield ArmRig(cable, ctl, link)
+    finally:
+        link.disconnect()
+        ctl.stop()
