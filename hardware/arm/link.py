@@ -4,6 +4,7 @@ going, and survives a bad line without ever starting a plan twice."""
 
 from __future__ import annotations
 
+import contextlib
 import threading
 import time
 from collections.abc import Callable
@@ -12,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from core.errors import DeviceDisconnected, DeviceError, DeviceTimeout, InputError, ProtocolError
-from hardware.arm import registers as R
+from hardware.arm import registers as rm
 from hardware.arm.transport import LineSettings, ModbusLine
 from hardware.protocols import DeviceState, PlanOutcome, PlanProgress
 
@@ -33,7 +34,7 @@ class ArmSettings:
 
 def status_names(regs: dict[str, int]) -> str:
     """One line for a person: state name, fault, done count, plan ids."""
-    state = R.STATE_NAMES.get(regs["STATE"], f"unknown({regs['STATE']})")
+    state = rm.STATE_NAMES.get(regs["STATE"], f"unknown({regs['STATE']})")
     return (
         f"state {state}, fault {regs['FAULT']}, done {regs['DONE_COUNT']}, "
         f"ack plan {regs['ACK_PLAN']}, plan {regs['PLAN_ID']} ({regs['COUNT']} points)"
@@ -62,14 +63,14 @@ class ArmLink:
         """Open the line, check the controller speaks the contract, start the heartbeat."""
         self.line.connect()
         try:
-            regs = self.line.read(R.PROTOCOL, 1)
+            regs = self.line.read(rm.PROTOCOL, 1)
         except DeviceError:
             self.line.close()
             raise
-        if regs[0] != R.PROTOCOL_VERSION:
+        if regs[0] != rm.PROTOCOL_VERSION:
             self.line.close()
             raise ProtocolError(
-                f"arm controller speaks protocol {regs[0]}, truckloc needs {R.PROTOCOL_VERSION}"
+                f"arm controller speaks protocol {regs[0]}, truckloc needs {rm.PROTOCOL_VERSION}"
             )
         self._state = DeviceState.CONNECTED
         self._start_heartbeat()
@@ -102,26 +103,24 @@ class ArmLink:
         while not self._hb_stop.is_set():
             self._hb_value = (self._hb_value + 1) & 0xFFFF
             try:
-                self.line.write(R.HEARTBEAT, [self._hb_value], retry=False)
+                self.line.write(rm.HEARTBEAT, [self._hb_value], retry=False)
             except DeviceError:
                 self.heartbeat_errors += 1
                 if not self.line.connected:
-                    try:
+                    with contextlib.suppress(DeviceError):
                         self.line.connect()
-                    except DeviceError:
-                        pass
             self._hb_stop.wait(self.settings.heartbeat_s)
 
     def read_status(self) -> dict[str, int]:
         """Every controller and truckloc register of the map, by name."""
         head = self.line.read(0, 5)
-        plan = self.line.read(R.PLAN_ID, 4)
+        plan = self.line.read(rm.PLAN_ID, 4)
         return {
-            "PROTOCOL": head[R.PROTOCOL],
-            "STATE": head[R.STATE],
-            "FAULT": head[R.FAULT],
-            "DONE_COUNT": head[R.DONE_COUNT],
-            "ACK_PLAN": head[R.ACK_PLAN],
+            "PROTOCOL": head[rm.PROTOCOL],
+            "STATE": head[rm.STATE],
+            "FAULT": head[rm.FAULT],
+            "DONE_COUNT": head[rm.DONE_COUNT],
+            "ACK_PLAN": head[rm.ACK_PLAN],
             "PLAN_ID": plan[0],
             "COUNT": plan[1],
             "COMMAND": plan[2],
@@ -130,12 +129,12 @@ class ArmLink:
 
     def read_points(self, count: int) -> np.ndarray:
         """The plan's points as the controller holds them, (count, 3) int millimetres."""
-        return R.words_to_mm(self.line.read(R.POINTS, R.POINT_WORDS * count))
+        return rm.words_to_mm(self.line.read(rm.POINTS, rm.POINT_WORDS * count))
 
     def abort(self) -> None:
         """Ask the controller to stop the running plan (COMMAND = 2); safe to repeat."""
         self._abort_requested.set()
-        self.line.write(R.COMMAND, [R.COMMAND_ABORT])
+        self.line.write(rm.COMMAND, [rm.COMMAND_ABORT])
 
     # ----- the plan sequence -----
     def send_plan(
@@ -150,11 +149,11 @@ class ArmLink:
             self.connect()
         self._abort_requested.clear()
         status = self.read_status()
-        if status["STATE"] != R.STATE_READY:
+        if status["STATE"] != rm.STATE_READY:
             raise DeviceError(
                 f"arm controller is not ready ({status_names(status)}); nothing was sent"
             )
-        plan_id = R.next_plan_id(status["ACK_PLAN"])
+        plan_id = rm.next_plan_id(status["ACK_PLAN"])
         self._state = DeviceState.BUSY
         try:
             self._write_verified(plan_id, mm)
@@ -166,21 +165,21 @@ class ArmLink:
     @staticmethod
     def _check_points(points_arm: np.ndarray) -> np.ndarray:
         p = np.asarray(points_arm, dtype=np.float64)
-        if p.ndim != 2 or p.shape[1] != 3 or not 1 <= p.shape[0] <= R.MAX_POINTS:
+        if p.ndim != 2 or p.shape[1] != 3 or not 1 <= p.shape[0] <= rm.MAX_POINTS:
             raise InputError(
-                f"a plan needs 1..{R.MAX_POINTS} points of x, y, z; got shape {p.shape}"
+                f"a plan needs 1..{rm.MAX_POINTS} points of x, y, z; got shape {p.shape}"
             )
         try:
-            return R.points_to_mm(p)
+            return rm.points_to_mm(p)
         except ValueError as err:
             raise InputError(str(err)) from err
 
     def _write_verified(self, plan_id: int, mm: np.ndarray) -> None:
-        words = R.mm_to_words(mm)
+        words = rm.mm_to_words(mm)
         count = mm.shape[0]
         for _attempt in range(self.settings.verify_attempts):
-            self.line.write(R.POINTS, words)
-            self.line.write(R.PLAN_ID, [plan_id, count])
+            self.line.write(rm.POINTS, words)
+            self.line.write(rm.PLAN_ID, [plan_id, count])
             if self._matches(plan_id, mm):
                 return
         raise ProtocolError(
@@ -189,7 +188,7 @@ class ArmLink:
         )
 
     def _matches(self, plan_id: int, mm: np.ndarray) -> bool:
-        back = self.line.read(R.PLAN_ID, 2)
+        back = self.line.read(rm.PLAN_ID, 2)
         held = self.read_points(mm.shape[0])
         return back == [plan_id, mm.shape[0]] and np.array_equal(held, mm)
 
@@ -201,21 +200,20 @@ class ArmLink:
         while True:
             if issued < self.settings.verify_attempts:
                 issued += 1
-                try:
-                    self.line.write(R.COMMAND, [R.COMMAND_START], retry=False)
-                except (DeviceTimeout, DeviceDisconnected):
-                    pass  # it may or may not have arrived: the registers tell
+                # whether it arrived or not, the registers tell
+                with contextlib.suppress(DeviceTimeout, DeviceDisconnected):
+                    self.line.write(rm.COMMAND, [rm.COMMAND_START], retry=False)
             while time.monotonic() < deadline:
                 try:
                     head = self.line.read(0, 5)
-                    command = self.line.read(R.COMMAND, 1)[0]
+                    command = self.line.read(rm.COMMAND, 1)[0]
                 except (DeviceTimeout, DeviceDisconnected):
                     time.sleep(self.settings.poll_s)
                     continue
-                if head[R.ACK_PLAN] == plan_id:
-                    if command == R.COMMAND_NONE:
+                if head[rm.ACK_PLAN] == plan_id:
+                    if command == rm.COMMAND_NONE:
                         return
-                elif command == R.COMMAND_NONE:
+                elif command == rm.COMMAND_NONE:
                     break  # not taken: decide below whether it is safe to ask again
                 time.sleep(min(self.settings.poll_s, 0.05))
             else:
@@ -223,11 +221,11 @@ class ArmLink:
                     f"arm controller did not take plan {plan_id} within "
                     f"{self.settings.ack_timeout:g} s; it was not started"
                 )
-            if head[R.STATE] != R.STATE_READY:
+            if head[rm.STATE] != rm.STATE_READY:
                 raise DeviceError(
                     f"arm controller refused plan {plan_id} "
-                    f"(state {R.STATE_NAMES.get(head[R.STATE], head[R.STATE])}, "
-                    f"fault {head[R.FAULT]}); it was not started"
+                    f"(state {rm.STATE_NAMES.get(head[rm.STATE], head[rm.STATE])}, "
+                    f"fault {head[rm.FAULT]}); it was not started"
                 )
             if not self._matches(plan_id, mm):
                 raise ProtocolError(
@@ -267,7 +265,8 @@ class ArmLink:
                 if time.monotonic() - lost_since > self.settings.link_lost_timeout:
                     raise DeviceDisconnected(
                         f"lost the arm link during plan {plan_id} after {done} of {count} points "
-                        f"({err}); the machine may still be running it: check it before sending again"
+                        f"({err}); the machine may still be running it: check it before "
+                        "sending again"
                     ) from err
                 time.sleep(self.settings.poll_s)
                 continue
@@ -275,7 +274,7 @@ class ArmLink:
             if ack != plan_id:
                 raise DeviceError(
                     f"arm controller no longer holds plan {plan_id} (acknowledged {ack}, state "
-                    f"{R.STATE_NAMES.get(state, state)}) after {done} of {count} points: it "
+                    f"{rm.STATE_NAMES.get(state, state)}) after {done} of {count} points: it "
                     "restarted; the plan was not restarted"
                 )
             if done_now < done or done_now > count:
@@ -293,11 +292,11 @@ class ArmLink:
                 "reconnects": self.line.reconnects,
                 "heartbeat_errors": self.heartbeat_errors,
             }
-            if state in R.FINAL_STATES:
+            if state in rm.FINAL_STATES:
                 return PlanOutcome(plan_id, state, done, count, fault, info)
-            if state == R.STATE_READY:
+            if state == rm.STATE_READY:
                 # done/aborted already settled back to ready between two polls
-                final = R.STATE_DONE if done == count else R.STATE_ABORTED
+                final = rm.STATE_DONE if done == count else rm.STATE_ABORTED
                 return PlanOutcome(plan_id, final, done, count, fault, info)
             if time.monotonic() > deadline:
                 raise DeviceTimeout(

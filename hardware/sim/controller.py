@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 from pymodbus.simulator import DataType, SimData, SimDevice
 
-from hardware.arm import registers as R
+from hardware.arm import registers as rm
 from hardware.rtu_server import RtuServerThread
 
 FAULT_HEARTBEAT_LOST = 2
@@ -55,7 +55,7 @@ class ControllerModel:
 
     settings: ControllerSettings = field(default_factory=ControllerSettings)
     clock: Callable[[], float] = time.monotonic
-    regs: list[int] = field(default_factory=lambda: [0] * (R.REGISTER_SPAN + 1))
+    regs: list[int] = field(default_factory=lambda: [0] * (rm.REGISTER_SPAN + 1))
     starts: list[int] = field(default_factory=list)  # plan ids started, in order
     sampled: list[SampledPoint] = field(default_factory=list)
     silent_until: float = 0.0
@@ -74,7 +74,7 @@ class ControllerModel:
         """Power-on state: every register 0 but PROTOCOL; any plan in progress is lost."""
         with self.lock:
             self.regs[:] = [0] * len(self.regs)
-            self.regs[R.PROTOCOL] = R.PROTOCOL_VERSION
+            self.regs[rm.PROTOCOL] = rm.PROTOCOL_VERSION
             self._plan = None
             self._command_at = None
             self._final_at = None
@@ -92,15 +92,15 @@ class ControllerModel:
         with self.lock:
             self.advance()
             self._stop_plan()
-            self.regs[R.STATE] = R.STATE_FAULT
-            self.regs[R.FAULT] = code
+            self.regs[rm.STATE] = rm.STATE_FAULT
+            self.regs[rm.FAULT] = code
             self._fault_at = self.clock()
 
     def clear_fault(self) -> None:
         with self.lock:
-            if self.regs[R.STATE] == R.STATE_FAULT:
-                self.regs[R.STATE] = R.STATE_READY
-                self.regs[R.FAULT] = 0
+            if self.regs[rm.STATE] == rm.STATE_FAULT:
+                self.regs[rm.STATE] = rm.STATE_READY
+                self.regs[rm.FAULT] = 0
                 self._fault_at = None
 
     def answering(self) -> bool:
@@ -113,13 +113,13 @@ class ControllerModel:
         with self.lock:
             self.advance()
             span = range(address, address + len(values))
-            if R.HEARTBEAT in span:
+            if rm.HEARTBEAT in span:
                 self._last_heartbeat = self.clock()
-            if R.COMMAND in span:
-                command = values[R.COMMAND - address]
-                if command == R.COMMAND_ABORT:
+            if rm.COMMAND in span:
+                command = values[rm.COMMAND - address]
+                if command == rm.COMMAND_ABORT:
                     self._abort()
-                elif command == R.COMMAND_START:
+                elif command == rm.COMMAND_START:
                     self._command_at = self.clock()
 
     def advance(self) -> None:
@@ -138,66 +138,66 @@ class ControllerModel:
                 self._run_plan(plan, min(now, stall_at))
                 if not plan.stopped and now >= stall_at:
                     self._stop_plan()
-                    self.regs[R.STATE] = R.STATE_FAULT
-                    self.regs[R.FAULT] = FAULT_HEARTBEAT_LOST
+                    self.regs[rm.STATE] = rm.STATE_FAULT
+                    self.regs[rm.FAULT] = FAULT_HEARTBEAT_LOST
                     self._fault_at = now
-            state = self.regs[R.STATE]
+            state = self.regs[rm.STATE]
             if (
-                state in (R.STATE_DONE, R.STATE_ABORTED)
+                state in (rm.STATE_DONE, rm.STATE_ABORTED)
                 and self._final_at is not None
                 and now - self._final_at >= self.settings.settle_seconds
             ):
-                self.regs[R.STATE] = R.STATE_READY
+                self.regs[rm.STATE] = rm.STATE_READY
                 self._final_at = None
             hold = self.settings.fault_hold_seconds
-            if state == R.STATE_FAULT and hold is not None and self._fault_at is not None:
-                if now - self._fault_at >= hold:
-                    self.clear_fault()
+            faulted = state == rm.STATE_FAULT and self._fault_at is not None
+            if faulted and hold is not None and now - self._fault_at >= hold:  # type: ignore[operator]
+                self.clear_fault()
 
     def _take_start(self, now: float) -> None:
         regs = self.regs
-        regs[R.COMMAND] = R.COMMAND_NONE
-        plan_id, count = regs[R.PLAN_ID], regs[R.COUNT]
-        if regs[R.STATE] != R.STATE_READY or plan_id == 0 or plan_id == regs[R.ACK_PLAN]:
+        regs[rm.COMMAND] = rm.COMMAND_NONE
+        plan_id, count = regs[rm.PLAN_ID], regs[rm.COUNT]
+        if regs[rm.STATE] != rm.STATE_READY or plan_id == 0 or plan_id == regs[rm.ACK_PLAN]:
             return  # not ready, or this plan was already taken: never start it twice
-        if not 1 <= count <= R.MAX_POINTS:
+        if not 1 <= count <= rm.MAX_POINTS:
             return
-        words = regs[R.POINTS : R.POINTS + R.POINT_WORDS * count]
-        mm = [tuple(int(v) for v in row) for row in R.words_to_mm(words)]
+        words = regs[rm.POINTS : rm.POINTS + rm.POINT_WORDS * count]
+        mm = [tuple(int(v) for v in row) for row in rm.words_to_mm(words)]
         self._plan = _Plan(plan_id=plan_id, mm=mm, started=now)  # type: ignore[arg-type]
         self.starts.append(plan_id)
-        regs[R.ACK_PLAN] = plan_id
-        regs[R.DONE_COUNT] = 0
-        regs[R.STATE] = R.STATE_MOVING
+        regs[rm.ACK_PLAN] = plan_id
+        regs[rm.DONE_COUNT] = 0
+        regs[rm.STATE] = rm.STATE_MOVING
 
     def _run_plan(self, plan: _Plan, now: float) -> None:
         per = self.settings.seconds_per_point
         elapsed = max(0.0, now - plan.started)
         done = min(len(plan.mm), int(elapsed // per) if per > 0 else len(plan.mm))
-        for k in range(self.regs[R.DONE_COUNT], done):
+        for k in range(self.regs[rm.DONE_COUNT], done):
             self.sampled.append(
                 SampledPoint(plan.plan_id, k, plan.mm[k], plan.started + (k + 1) * per)
             )
-        self.regs[R.DONE_COUNT] = done
+        self.regs[rm.DONE_COUNT] = done
         if done >= len(plan.mm):
             plan.stopped = True
-            self.regs[R.STATE] = R.STATE_DONE
+            self.regs[rm.STATE] = rm.STATE_DONE
             self._final_at = now
             return
         into = elapsed - done * per
         moving = into < per * self.settings.move_fraction
-        self.regs[R.STATE] = R.STATE_MOVING if moving else R.STATE_SAMPLING
+        self.regs[rm.STATE] = rm.STATE_MOVING if moving else rm.STATE_SAMPLING
 
     def _stop_plan(self) -> None:
         if self._plan is not None:
             self._plan.stopped = True
 
     def _abort(self) -> None:
-        self.regs[R.COMMAND] = R.COMMAND_NONE
+        self.regs[rm.COMMAND] = rm.COMMAND_NONE
         self._command_at = None
         if self._plan is not None and not self._plan.stopped:
             self._stop_plan()
-            self.regs[R.STATE] = R.STATE_ABORTED
+            self.regs[rm.STATE] = rm.STATE_ABORTED
             self._final_at = self.clock()
 
 
@@ -229,7 +229,7 @@ class SimController:
         )
 
     def _device(self) -> SimDevice:
-        data = SimData(address=0, count=R.REGISTER_SPAN, values=0, datatype=DataType.REGISTERS)
+        data = SimData(address=0, count=rm.REGISTER_SPAN, values=0, datatype=DataType.REGISTERS)
         return SimDevice(id=self.unit, simdata=[data], action=self._action)
 
     async def _action(

@@ -12,7 +12,7 @@ import pytest
 from hwrig import ArmRig
 
 from core.errors import DeviceDisconnected, DeviceError, DeviceTimeout, InputError
-from hardware.arm import registers as R
+from hardware.arm import registers as rm
 from hardware.protocols import Arm, PlanProgress
 from hardware.sim.controller import FAULT_HEARTBEAT_LOST
 
@@ -36,7 +36,7 @@ def _wait_state(rig: ArmRig, state: int, timeout: float = 3.0) -> None:
     while time.monotonic() < end:
         with rig.controller.model.lock:
             rig.controller.model.advance()
-            if rig.controller.model.regs[R.STATE] == state:
+            if rig.controller.model.regs[rm.STATE] == state:
                 return
         time.sleep(0.02)
     raise AssertionError(f"controller never reached state {state}")
@@ -44,9 +44,9 @@ def _wait_state(rig: ArmRig, state: int, timeout: float = 3.0) -> None:
 
 def test_registers_roundtrip_negative_and_large() -> None:
     mm = np.array([[-1, 0, 1], [2**31 - 1, -(2**31) + 1, 123456789]])
-    assert np.array_equal(R.words_to_mm(R.mm_to_words(mm)), mm)
-    assert R.mm_to_words(np.array([[-1, 0, 65536]]))[:2] == [0xFFFF, 0xFFFF]
-    assert R.next_plan_id(65535) == 1 and R.next_plan_id(0) == 1 and R.next_plan_id(7) == 8
+    assert np.array_equal(rm.words_to_mm(rm.mm_to_words(mm)), mm)
+    assert rm.mm_to_words(np.array([[-1, 0, 65536]]))[:2] == [0xFFFF, 0xFFFF]
+    assert rm.next_plan_id(65535) == 1 and rm.next_plan_id(0) == 1 and rm.next_plan_id(7) == 8
 
 
 def test_plan_runs_to_done_with_every_point_as_sent(arm_rig: ArmRig) -> None:
@@ -59,16 +59,16 @@ def test_plan_runs_to_done_with_every_point_as_sent(arm_rig: ArmRig) -> None:
     assert np.array_equal(_sampled_mm(arm_rig, out.plan_id), np.rint(pts * 1000))
     dones = [p.done_count for p in progress]
     assert dones == sorted(dones) and dones[-1] == 32
-    assert {p.state for p in progress} >= {R.STATE_MOVING, R.STATE_DONE}
+    assert {p.state for p in progress} >= {rm.STATE_MOVING, rm.STATE_DONE}
 
 
 def test_plan_id_wraps_past_65535_to_1(arm_rig: ArmRig) -> None:
     model = arm_rig.controller.model
     with model.lock:
-        model.regs[R.ACK_PLAN] = 65535
+        model.regs[rm.ACK_PLAN] = 65535
     out = arm_rig.link.send_plan(_points(2))
     assert out.plan_id == 1 and out.done
-    _wait_state(arm_rig, R.STATE_READY)
+    _wait_state(arm_rig, rm.STATE_READY)
     out2 = arm_rig.link.send_plan(_points(1))
     assert out2.plan_id == 2 and model.starts == [1, 2]
 
@@ -150,8 +150,8 @@ def test_cable_pulled_for_good_is_reported_then_link_comes_back(arm_rig: ArmRig)
     time.sleep(1.2)  # the cable stays out longer than the controller's heartbeat timeout
     arm_rig.cable.plug()
     # the machine stopped safely when the heartbeat stalled; clear it as a technician would
-    _wait_state(arm_rig, R.STATE_FAULT)
-    assert arm_rig.controller.model.regs[R.FAULT] == FAULT_HEARTBEAT_LOST
+    _wait_state(arm_rig, rm.STATE_FAULT)
+    assert arm_rig.controller.model.regs[rm.FAULT] == FAULT_HEARTBEAT_LOST
     arm_rig.controller.model.clear_fault()
     out = link.send_plan(_points(2))
     assert out.done and arm_rig.controller.model.starts == [*starts, out.plan_id]
@@ -161,13 +161,13 @@ def test_heartbeat_stall_stops_the_machine_safely(arm_rig: ArmRig) -> None:
     link = arm_rig.link
     _later(0.2, lambda: link._hb_stop.set())
     out = link.send_plan(_points(32))
-    assert out.state == R.STATE_FAULT and out.fault == FAULT_HEARTBEAT_LOST
+    assert out.state == rm.STATE_FAULT and out.fault == FAULT_HEARTBEAT_LOST
     assert out.done_count < 32
 
 
 def test_controller_in_fault_refuses_and_nothing_is_written(arm_rig: ArmRig) -> None:
     arm_rig.controller.model.fault(9)
-    with pytest.raises(DeviceError, match="not ready.*fault 9"):
+    with pytest.raises(DeviceError, match=r"not ready.*fault 9"):
         arm_rig.link.send_plan(_points(3))
     assert arm_rig.link.read_status()["PLAN_ID"] == 0
     arm_rig.controller.model.clear_fault()
@@ -177,7 +177,7 @@ def test_controller_in_fault_refuses_and_nothing_is_written(arm_rig: ArmRig) -> 
 def test_fault_mid_plan_is_the_outcome(arm_rig: ArmRig) -> None:
     _later(0.3, lambda: arm_rig.controller.model.fault(11))
     out = arm_rig.link.send_plan(_points(20))
-    assert out.state == R.STATE_FAULT and out.fault == 11 and 0 < out.done_count < 20
+    assert out.state == rm.STATE_FAULT and out.fault == 11 and 0 < out.done_count < 20
     assert arm_rig.controller.model.starts == [out.plan_id]
 
 
@@ -197,4 +197,4 @@ def test_abort_stops_the_plan(arm_rig: ArmRig) -> None:
     stop = threading.Event()
     _later(0.3, stop.set)
     out = arm_rig.link.send_plan(_points(20), stop=stop)
-    assert out.state == R.STATE_ABORTED and out.done_count < 20
+    assert out.state == rm.STATE_ABORTED and out.done_count < 20
