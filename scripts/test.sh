@@ -9,10 +9,10 @@ export PATH="$(pwd)/.venv/bin:$PATH"
 .venv/bin/ruff format --check .
 .venv/bin/lint-imports
 
-if [ -z "${TRUCKLOC_TEST_PG_URL:-}" ] && [ -x scripts/start-postgres.sh ]; then
+if [ -z "${TRUCKLOC_TEST_PG_URL:-}" ] && [ -f scripts/start-postgres.sh ]; then
   # a throwaway PostgreSQL cluster for the history tests; stopped when this script exits
-  eval "$(scripts/start-postgres.sh)"
-  trap 'scripts/start-postgres.sh --stop >/dev/null 2>&1 || true' EXIT
+  eval "$(bash scripts/start-postgres.sh)"
+  trap 'bash scripts/start-postgres.sh stop >/dev/null 2>&1 || true' EXIT
 fi
 
 set +e
