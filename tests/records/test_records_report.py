@@ -12,7 +12,7 @@ from pypdf import PdfReader
 
 from core.cloud import make_cloud, save_pcd
 from core.errors import InputError
-from truckloc_gui.records import ArmPointReport, get_run, record_run
+from truckloc_gui.records import ArmPointReport, get_run, load_run_scan, record_run
 from truckloc_gui.records.database import HistoryDatabase
 from truckloc_gui.records.report import height_image, render_report
 
@@ -62,7 +62,10 @@ def test_report_has_picture_dimensions_and_quality(
         arm_points=arm,
         started_at=datetime.now(UTC),
     )
-    out = render_report(get_run(sqlite_db, run_id), tmp_path / "run.pdf")
+    record = get_run(sqlite_db, run_id)
+    cloud = load_run_scan(record)
+    assert cloud is not None and len(cloud) == 28000  # the past run's cloud can be shown again
+    out = render_report(record, tmp_path / "run.pdf")
     reader = PdfReader(out)
     assert len(reader.pages) == 1
     assert len(reader.pages[0].images) >= 1  # the top-down height picture
@@ -98,6 +101,7 @@ def test_report_without_scan_and_for_a_failed_run(
         decision="failed",
         operator="Bo",
     )
+    assert load_run_scan(get_run(sqlite_db, ok)) is None
     out = render_report(get_run(sqlite_db, ok), tmp_path / "a.pdf")
     assert "outline only" in _text(out) and len(PdfReader(out).pages[0].images) == 0
     out2 = render_report(get_run(sqlite_db, failed), tmp_path / "b.pdf")

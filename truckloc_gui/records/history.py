@@ -478,3 +478,12 @@ def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reas
         if r.scan_path and Path(r.scan_path).resolve().parent == db.scan_dir.resolve():
             Path(r.scan_path).unlink(missing_ok=True)
     return len(records)
+
+
+def load_run_scan(record: RunRecord) -> Any | None:
+    """The run's kept scan as a ``core.cloud.Cloud``, to show it again; None once pruned."""
+    if not record.scan_path or not Path(record.scan_path).is_file():
+        return None
+    from core.cloud import load_cloud
+
+    return load_cloud(record.scan_path)
