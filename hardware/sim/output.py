@@ -1,0 +1,83 @@
+"""A simulated scan on disk: the scan, the technician's site file and the truth, written so that
+`truckloc locate` can run on them and a benchmark can score the answer."""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from core.cloud import save_pcd
+from core.errors import InputError
+from core.site import save_site
+from hardware.sim.scan import SimScan
+
+SCAN_NAME, SITE_NAME, TRUTH_NAME = "scan.pcd", "site.toml", "truth.json"
+
+
+def truth_document(sim: SimScan) -> dict[str, Any]:
+    """truth.json: the truth in the scanner frame plus how the scene was made."""
+    scene, spec = sim.scene, sim.scene.spec
+    doc: dict[str, Any] = {"schema_version": 1, **sim.truth.to_json_dict()}
+    doc["panel_top_height"] = spec.panel_top
+    doc["scene"] = {
+        "truck": scene.truck_name,
+        "seed": scene.seed,
+        "hard": list(scene.hard),
+        "spec": {k: getattr(spec, k) for k in spec.__dataclass_fields__},
+        "mount": {
+            "offset": list(scene.mount.offset),
+            "roll": scene.mount.roll,
+            "pitch": scene.mount.pitch,
+            "yaw": scene.mount.yaw,
+        },
+        "scanner_rotation": scene.scanner_rotation.tolist(),
+        "scanner_origin": scene.scanner_origin.tolist(),
+        **scene.params,
+    }
+    doc["scan"] = dict(sim.cloud.metadata)
+    return doc
+
+
+def _prepare_dir(out_dir: Path) -> Path:
+    out_dir = Path(out_dir)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise InputError(f"{out_dir}: exists and is not a folder")
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise InputError(f"{out_dir}: cannot create the output folder ({err.strerror})") from err
+    if not os.access(out_dir, os.W_OK | os.X_OK):
+        raise InputError(f"{out_dir}: output folder is not writable")
+    return out_dir
+
+
+def _write_json(path: Path, doc: dict[str, Any]) -> None:
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            json.dump(doc, fh, indent=2)
+            fh.write("\n")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_outputs(sim: SimScan, out_dir: Path) -> dict[str, Path]:
+    """Write scan.pcd (binary, with intensity, ring, time), site.toml and truth.json."""
+    out_dir = _prepare_dir(Path(out_dir))
+    paths = {
+        "scan": out_dir / SCAN_NAME,
+        "site": out_dir / SITE_NAME,
+        "truth": out_dir / TRUTH_NAME,
+    }
+    try:
+        save_pcd(paths["scan"], sim.cloud, encoding="binary")
+        save_site(sim.site, paths["site"])
+        _write_json(paths["truth"], truth_document(sim))
+    except PermissionError as err:
+        raise InputError(f"{out_dir}: cannot write there ({err.strerror})") from err
+    return paths

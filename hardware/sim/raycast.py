@@ -1,0 +1,179 @@
+"""Vectorised ray casting against the ground plane and sets of boxes, nearest hit wins, so what a
+LiDAR beam returns is what it would see first on site (far faces hidden behind near ones).
+
+All geometry is in the ground frame: z along the ground normal, the ground at z = 0. An object's
+boxes are axis-aligned in the object's own frame, so a chunk of rays is turned into that frame
+once and tested against the object's bounds, then its groups' bounds, then only those boxes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+MISS = -1
+GROUND = 0  # surface id of the ground; box k of the scene is surface k + 1
+_TINY = 1e-30
+
+
+@dataclass(frozen=True, eq=False)
+class Box:
+    """One axis-aligned box in its object's frame: a panel, a wheel, the grain..."""
+
+    label: str
+    lo: tuple[float, float, float]
+    hi: tuple[float, float, float]
+    reflectivity: float
+    group: str
+
+
+@dataclass(frozen=True, eq=False)
+class SceneObject:
+    """A rigid set of boxes (a truck, a person) placed on the ground by a yaw and an origin."""
+
+    name: str
+    rotation: np.ndarray  # (3, 3) object frame -> ground frame
+    origin: np.ndarray  # (3,) object origin in the ground frame
+    boxes: tuple[Box, ...]
+    lo: np.ndarray = field(init=False, repr=False)  # (K, 3) box minima, object frame
+    hi: np.ndarray = field(init=False, repr=False)  # (K, 3) box maxima
+    reflectivity: np.ndarray = field(init=False, repr=False)  # (K,)
+    groups: tuple[tuple[int, ...], ...] = field(init=False, repr=False)  # box indices per group
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "lo", np.array([b.lo for b in self.boxes], dtype=np.float64))
+        object.__setattr__(self, "hi", np.array([b.hi for b in self.boxes], dtype=np.float64))
+        refl = np.array([b.reflectivity for b in self.boxes], dtype=np.float64)
+        object.__setattr__(self, "reflectivity", refl)
+        groups: dict[str, list[int]] = {}
+        for k, box in enumerate(self.boxes):
+            groups.setdefault(box.group, []).append(k)
+        object.__setattr__(self, "groups", tuple(tuple(g) for g in groups.values()))
+
+    def to_ground(self, points: np.ndarray) -> np.ndarray:
+        """Object-frame points (N, 3) into the ground frame."""
+        return np.asarray(points, dtype=np.float64) @ self.rotation.T + self.origin
+
+    def to_object(self, points: np.ndarray) -> np.ndarray:
+        """Ground-frame points (N, 3) into the object frame."""
+        return (np.asarray(points, dtype=np.float64) - self.origin) @ self.rotation
+
+
+@dataclass(frozen=True)
+class Hits:
+    """Per ray: distance along the unit direction (inf on a miss), surface id, unit normal facing
+    the ray (ground frame) and the surface's diffuse reflectivity."""
+
+    t: np.ndarray
+    surface: np.ndarray
+    normal: np.ndarray
+    reflectivity: np.ndarray
+
+
+def _slab(
+    o: tuple[np.ndarray, ...], inv: tuple[np.ndarray, ...], lo: np.ndarray, hi: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Entry distance, exit distance and entry axis of rays (components o, 1/d) on one box."""
+    near = []
+    far = None
+    for k in range(3):
+        a = (lo[k] - o[k]) * inv[k]
+        b = (hi[k] - o[k]) * inv[k]
+        near.append(np.minimum(a, b))
+        f = np.maximum(a, b)
+        far = f if far is None else np.minimum(far, f)
+    t_in = np.maximum(np.maximum(near[0], near[1]), near[2])
+    axis = np.where(near[0] >= near[1], 0, 1)
+    axis = np.where(np.maximum(near[0], near[1]) >= near[2], axis, 2)
+    return t_in, far, axis
+
+
+def _bounds_mask(
+    o: tuple[np.ndarray, ...], inv: tuple[np.ndarray, ...], lo: np.ndarray, hi: np.ndarray,
+    limit: np.ndarray,
+) -> np.ndarray:  # fmt: skip
+    t_in, t_out, _ = _slab(o, inv, lo, hi)
+    return (t_out >= t_in) & (t_out > 0.0) & (t_in < limit)
+
+
+def _cast_object(
+    obj: SceneObject,
+    first_surface: int,
+    origins: np.ndarray,
+    dirs: np.ndarray,
+    best_t: np.ndarray,
+    surface: np.ndarray,
+    normal_axis: np.ndarray,
+) -> None:
+    """Update best_t / surface / normal_axis (object-frame signed axis 1..3) in place."""
+    ol = (origins - obj.origin) @ obj.rotation
+    dl = dirs @ obj.rotation
+    o = (ol[:, 0], ol[:, 1], ol[:, 2])
+    inv = tuple(1.0 / np.where(dl[:, k] == 0.0, _TINY, dl[:, k]) for k in range(3))
+    lo_all, hi_all = obj.lo, obj.hi
+    cand = np.flatnonzero(_bounds_mask(o, inv, lo_all.min(axis=0), hi_all.max(axis=0), best_t))
+    if cand.size == 0:
+        return
+    o = tuple(a[cand] for a in o)
+    inv = tuple(a[cand] for a in inv)
+    for group in obj.groups:
+        members = list(group)
+        glo, ghi = lo_all[members].min(axis=0), hi_all[members].max(axis=0)
+        sub = np.flatnonzero(_bounds_mask(o, inv, glo, ghi, best_t[cand]))
+        if sub.size == 0:
+            continue
+        rays = cand[sub]
+        os_ = tuple(a[sub] for a in o)
+        invs = tuple(a[sub] for a in inv)
+        for k in members:
+            t_in, t_out, axis = _slab(os_, invs, lo_all[k], hi_all[k])
+            hit = (t_out >= t_in) & (t_in > 0.0) & (t_in < best_t[rays])
+            if not hit.any():
+                continue
+            r = rays[hit]
+            best_t[r] = t_in[hit]
+            surface[r] = first_surface + k
+            ax = axis[hit]
+            inv_ax = np.choose(ax, (invs[0][hit], invs[1][hit], invs[2][hit]))
+            normal_axis[r] = np.where(inv_ax > 0, -(ax + 1), ax + 1)  # normal faces the ray
+
+
+def cast_rays(
+    objects: tuple[SceneObject, ...],
+    origins: np.ndarray,
+    dirs: np.ndarray,
+    *,
+    reflectivity_ground: float = 0.2,
+    max_t: float = np.inf,
+) -> Hits:
+    """Nearest hit of each ray (origins, unit dirs: (N, 3) ground frame) on ground and boxes."""
+    n = origins.shape[0]
+    dz = dirs[:, 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t_ground = np.where(dz < 0.0, -origins[:, 2] / dz, np.inf)
+    best_t = np.where(t_ground <= max_t, t_ground, np.inf)
+    surface = np.where(np.isfinite(best_t), GROUND, MISS).astype(np.int32)
+    normal_axis = np.where(surface == GROUND, 3, 0).astype(np.int8)
+    first = 1
+    # which object a surface id belongs to, for the normals below
+    spans: list[tuple[int, SceneObject]] = []
+    for obj in objects:
+        _cast_object(obj, first, origins, dirs, best_t, surface, normal_axis)
+        spans.append((first, obj))
+        first += len(obj.boxes)
+    normal = np.zeros((n, 3), dtype=np.float64)
+    refl = np.zeros(n, dtype=np.float64)
+    ground = surface == GROUND
+    normal[ground, 2] = 1.0
+    refl[ground] = reflectivity_ground
+    for start, obj in spans:
+        on = (surface >= start) & (surface < start + len(obj.boxes))
+        if not on.any():
+            continue
+        ax = normal_axis[on].astype(np.int64)
+        local = np.zeros((ax.size, 3))
+        local[np.arange(ax.size), np.abs(ax) - 1] = np.sign(ax)
+        normal[on] = local @ obj.rotation.T
+        refl[on] = obj.reflectivity[surface[on] - start]
+    return Hits(t=best_t, surface=surface, normal=normal, reflectivity=refl)
