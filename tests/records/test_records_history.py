@@ -194,3 +194,4 @@ def test_only_a_technician_removes_runs_and_it_is_audited(db: HistoryDatabase) -
     assert count_runs(db) == 2
     entry = next(e for e in list_audit(db) if e.action == "run-removed")
     assert entry.target == str(ids[0]) and entry.who == "T" and entry.old["operator"] == "Ann"
+    assert entry.new["reason"] == "test truck, not a delivery"

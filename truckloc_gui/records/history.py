@@ -459,7 +459,7 @@ def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reas
                     role=tech.role.value,
                     action="run-removed",
                     target=str(r.id),
-                    key=reason.strip(),
+                    key="run",
                     old_value=to_json_text(
                         {
                             "started_at": r.started_at.isoformat(),
@@ -471,7 +471,7 @@ def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reas
                             "result": r.result,
                         }
                     ),
-                    new_value=None,
+                    new_value=to_json_text({"removed": True, "reason": reason.strip()}),
                 )
             )
     for r in records:
