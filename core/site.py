@@ -65,33 +65,40 @@ class ArmConfig:
 class MethodConfig:
     """Every parameter of the localization method, with defaults tuned on the simulated station."""
 
+    # clipping
+    max_height: float = 6.0  # m above ground: points higher are not the truck
+    grid_min_points: int = 2  # points a 5 cm cell needs to count for the reference lines
     # reference lines and RANSAC (paper section 2.D)
-    line_band: float = 0.35  # d: half-width of the band around a reference line, m
+    line_band: float = 0.25  # d: half-width of the band around a reference line, m
     ransac_iterations: int = 200
+    ransac_seed: int = 1
     ransac_tolerance: float = 0.04  # inlier distance to a candidate line, m
-    ransac_sample: int = 12  # points drawn per RANSAC candidate
-    outer_face_quantile: float = 0.1  # shift the line to this quantile of outward residuals
+    ransac_sample: int = 10  # points drawn per RANSAC candidate
+    end_stretch: float = 1.0  # m at each panel end used to refit the line (bulged panels)
     # density walk (paper section 2.D)
     cell: float = 0.3  # l, m
-    density_drop: float = 0.6  # relative density variation that ends the walk
-    lookahead: int = 3  # m: cells that must all show the drop
-    # past the paper: 3-D evidence
-    height_bin: float = 0.1  # m, bin of the height profile along a panel
-    height_step: float = 0.25  # m, change in panel top height that ends the compartment
-    panel_min_height: float = 0.8  # m, lowest plausible compartment panel top above ground
+    density_drop: float = 0.6  # relative density variation (delta rho) that ends the walk
+    lookahead: int = 3  # m: following cells that must all show the drop
+    # past the paper: 3-D and occlusion evidence
+    height_step: float = 0.25  # m: sustained change of the panel's top height ends it (a cab)
+    min_gap: float = 0.06  # m: shortest hole in a panel that ends it (a cab close behind)
+    gap_points: float = 15.0  # a hole must also be long enough to miss this many points
+    hole_fraction: float = 0.3  # a hole: fine density below this fraction of the panel's own
+    occluder_clearance: float = 0.2  # m in front of a panel where a shadow-caster is looked for
+    occluder_points: int = 5  # points that make a shadow-caster
     # refusal thresholds (ok = false beyond them)
     max_line_rms: float = 0.05  # m
-    min_line_inliers: int = 200
-    min_inlier_fraction: float = 0.5
-    max_corner_angle_error: float = 4.0  # deg from a right angle between side and rear
+    min_line_inliers: int = 100
+    min_inlier_fraction: float = 0.3
+    min_coverage: float = 0.5  # occupied fraction of a panel's length
+    max_corner_angle_error: float = 3.0  # deg from a right angle between side and rear
+    max_bulge: float = 0.3  # m
+    roi_tolerance: float = 0.3  # m a corner may lie outside the ROI
     min_length: float = 2.0  # m
     max_length: float = 20.0  # m
     min_width: float = 1.5  # m
     max_width: float = 3.2  # m
-    max_clutter_fraction: float = 0.15  # points inside the outline above the panels / total
-    ground_band: float = (
-        0.1  # m: patch points farther than this from the picks' plane are not ground
-    )
+    ground_band: float = 0.1  # m: patch points farther than this from the picks' plane are not ground
     ground_smoothing: float = 0.3  # m: Gaussian sigma of the ground patch smoothing
 
 

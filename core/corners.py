@@ -1,0 +1,300 @@
+"""Corner extraction (paper section 2.D and past it): reference lines by the nearest-point
+principle, RANSAC panel lines, c1 at their intersection, c2 and c3 by the density walk made
+robust with a fine gap test, an occluder test and the panel's height profile."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from core.lines import LineFit, LineModel, intersect, ransac_line
+from core.site import MethodConfig
+
+GRID = 0.05  # m, occupancy grid cell for the reference lines
+FINE = 0.02  # m, bin of the fine occupancy along a panel
+
+
+@dataclass
+class PanelFit:
+    """One panel's outer face line (direction from c1 toward its far end) and the walk's evidence."""
+
+    line: LineModel
+    fit: LineFit
+    n_band: int
+    end: float = 0.0  # m from c1 along line.direction
+    stop: str = ""
+    density_step: float = float("nan")
+    coverage: float = float("nan")
+    height: float = float("nan")
+    bulge: float = 0.0
+    bridged: int = 0
+    info: dict[str, Any] = field(default_factory=dict)
+
+    def quality(self) -> dict[str, Any]:
+        return {
+            "line_rms": round(self.fit.rms, 4),
+            "inliers": self.fit.n_inliers,
+            "inlier_fraction": round(self.fit.n_inliers / max(self.n_band, 1), 3),
+            "length": round(self.end, 3),
+            "stop": self.stop,
+            "density_step": _r(self.density_step),
+            "coverage": _r(self.coverage),
+            "top_height": _r(self.height),
+            "bulge": round(self.bulge, 3),
+            "shadows_bridged": self.bridged,
+        }
+
+
+def _r(v: float) -> float | None:
+    return None if not np.isfinite(v) else round(float(v), 3)
+
+
+def reference_line(
+    ab: np.ndarray,
+    rows_axis: np.ndarray,
+    outward: np.ndarray,
+    min_points: int,
+    rng: np.random.Generator,
+    row_range: tuple[float, float] | None = None,
+) -> LineModel | None:
+    """The nearest-point principle, per grid row: in GRID cells holding at least ``min_points``
+    points, each row's outermost cell along ``outward``; then a loose RANSAC line through those
+    edge points (so a truck parked askew still gets its own line).
+
+    ``rows_axis`` and ``outward`` are orthogonal unit vectors of the local frame; ``row_range``
+    limits the rows (coordinates along ``rows_axis``).
+    """
+    r = ab @ rows_axis
+    o = ab @ outward
+    if row_range is not None:
+        sel = (r >= row_range[0]) & (r <= row_range[1])
+        r, o = r[sel], o[sel]
+    if r.size < 3:
+        return None
+    r0, o0 = float(r.min()), float(o.min())
+    nr = int((r.max() - r0) / GRID) + 1
+    no = int((o.max() - o0) / GRID) + 1
+    if nr * no > 20_000_000:
+        return None
+    ir = ((r - r0) / GRID).astype(np.int64)
+    io = ((o - o0) / GRID).astype(np.int64)
+    counts = np.bincount(ir * no + io, minlength=nr * no).reshape(nr, no)
+    occupied = counts >= min_points
+    has = occupied.any(axis=1)
+    rows = np.nonzero(has)[0]
+    if rows.size < 3:
+        return None
+    last = no - 1 - np.argmax(occupied[rows, ::-1], axis=1)
+    edge = np.column_stack([r0 + (rows + 0.5) * GRID, o0 + (last + 0.5) * GRID])
+    fit = ransac_line(edge, iterations=150, tolerance=1.5 * GRID, sample=2, rng=rng)
+    if fit is None:
+        return None
+    basis = np.column_stack([rows_axis, outward])
+    return LineModel(point=basis @ fit.model.point, direction=basis @ fit.model.direction)
+
+
+def fit_panel(
+    ab: np.ndarray, reference: LineModel, outward: np.ndarray, m: MethodConfig,
+    rng: np.random.Generator,
+) -> tuple[PanelFit | None, np.ndarray]:
+    """RANSAC the panel's line on the points within ``line_band`` of its reference line.
+
+    Returns the fit (normal pointing ``outward``) and the band mask over ``ab``.
+    """
+    band = np.abs(reference.residuals(ab)) <= m.line_band
+    pts = ab[band]
+    fit = ransac_line(pts, iterations=m.ransac_iterations, tolerance=m.ransac_tolerance,
+                      sample=m.ransac_sample, rng=rng)
+    if fit is None or fit.n_inliers < 2:
+        return None, band
+    line = fit.model
+    if float(line.normal @ outward) < 0:
+        line = LineModel(line.point, -line.direction)
+    return PanelFit(line=line, fit=fit, n_band=int(pts.shape[0])), band
+
+
+def central_along(
+    line: LineModel, c1: np.ndarray, pts: np.ndarray, scanner: np.ndarray
+) -> np.ndarray:
+    """Where each point's ray from the scanner crosses the line, as distance from c1.
+
+    Range noise moves a point along its ray; this projection removes it from the along-panel
+    position (an orthogonal projection keeps it), so a panel's end and a narrow gap stay sharp.
+    """
+    n = line.normal
+    num = float((line.point - scanner) @ n)
+    den = (pts - scanner) @ n
+    ok = np.abs(den) > 1e-6
+    lam = np.divide(num, den, out=np.ones_like(den), where=ok)
+    lam = np.where(ok & (lam > 0) & (lam < 3), lam, 1.0)
+    cross = scanner + lam[:, None] * (pts - scanner)
+    return (cross - c1) @ line.direction
+
+
+def walk_panel(
+    panel: PanelFit, c1: np.ndarray, ab: np.ndarray, z: np.ndarray, scanner: np.ndarray,
+    limit: float, m: MethodConfig,
+) -> None:
+    """Walk from c1 along the panel line until the panel ends; sets end, stop and evidence.
+
+    The paper's test: cells of length l, density rho = N / l, the walk ends at the first cell
+    whose density is followed by ``lookahead`` cells all lower by more than ``density_drop``.
+    Past it: a hole in the fine occupancy that no occluder explains also ends the panel (a cab
+    close behind the compartment), and so does a sustained change of the panel's top height.
+    """
+    line = panel.line
+    res = line.residuals(ab)
+    on = np.abs(res) <= m.ransac_tolerance
+    t_all = central_along(line, c1, ab[on], scanner)
+    zz = z[on]
+    if t_all.size and float(np.median(t_all)) < 0:
+        line = LineModel(line.point, -line.direction)
+        panel.line = line
+        t_all = -t_all
+        res = -res
+    keep = (t_all >= 0) & (t_all <= limit)
+    t, zz = t_all[keep], zz[keep]
+    if t.size == 0:
+        panel.stop = "empty"
+        return
+    cell = m.cell
+    n_cells = max(1, int(np.ceil(limit / cell)))
+    k = np.minimum((t / cell).astype(np.int64), n_cells - 1)
+    counts = np.bincount(k, minlength=n_cells).astype(np.float64)
+    rho = counts / cell
+    top = np.full(n_cells, -np.inf)
+    np.maximum.at(top, k, zz)
+
+    # the paper's density walk
+    end_cell = n_cells - 1
+    stop = "roi"
+    drop = 1.0 - m.density_drop
+    look = max(1, m.lookahead)
+    for i in range(n_cells):
+        if rho[i] <= 0:
+            continue
+        nxt = rho[i + 1 : i + 1 + look]
+        if nxt.size == 0:
+            break
+        if np.all(nxt <= drop * rho[i]):
+            end_cell, stop = i, "density"
+            break
+    # past the paper: the panel's top height must stay the compartment's
+    first = np.nonzero(counts > 0)[0]
+    height = float(np.median(top[first[: max(3, look)]])) if first.size else float("nan")
+    for i in range(end_cell + 1):
+        run = top[i : i + look]
+        if run.size == look and np.all(np.abs(run - height) > m.height_step) and counts[i] > 0:
+            end_cell, stop = max(i - 1, 0), "height"
+            break
+    # past the paper: a fine density walk up to the end cell; the first stretch where the
+    # density falls below hole_fraction of the panel's own, longer than a gap and not a shadow
+    span = (end_cell + 1) * cell
+    nf = max(1, int(np.ceil(span / FINE)))
+    fine = np.bincount((t[t < span] / FINE).astype(np.int64), minlength=nf)[:nf].astype(float)
+    win = max(1, int(round(cell / FINE)))
+    csum = np.concatenate([[0.0], np.cumsum(fine)])
+    idx = np.arange(nf)
+    lo_i = np.maximum(idx - win, 0)
+    ref = (csum[idx] - csum[lo_i]) / np.maximum(idx - lo_i, 1)
+    ref[:win] = max(float(fine[:win].mean()), 1e-9)
+    low = fine < m.hole_fraction * ref
+    occ = ~low
+    dense = counts[: end_cell + 1] > 0
+    density = float(np.median(rho[: end_cell + 1][dense])) if dense.any() else 0.0
+    min_hole = max(m.min_gap, m.gap_points / max(density, 1e-6))
+    scanner_side = np.sign(float(line.residuals(scanner[None, :])[0])) or 1.0
+    end = None
+    bridged = 0
+    for h0, h1 in _holes(occ, FINE):
+        if h1 - h0 < min_hole and h1 < span - 1e-9:
+            continue
+        if h1 < span - 1e-9 and _occluded(line, c1, h0, h1, ab, res * scanner_side, scanner, m):
+            bridged += 1
+            continue
+        end, stop = h0, ("gap" if h1 < span - 1e-9 else stop)
+        break
+    if end is None:
+        end = span
+    within = t[t <= end + 1e-9]
+    if within.size:
+        end = float(within.max())
+    panel.end = end
+    panel.stop = stop
+    panel.bridged = bridged
+    panel.height = height
+    ec = min(int(end / cell), n_cells - 1)
+    before = rho[ec - 1] if ec > 0 else rho[ec]
+    after = rho[ec + 1 : ec + 1 + look]
+    panel.density_step = float(after.mean() / before) if after.size and before > 0 else 0.0
+    used = occ[: max(1, int(np.ceil(end / FINE)))]
+    panel.coverage = float(used.mean()) if used.size else 0.0
+    panel.info = {"rho": rho, "top": top, "min_hole": min_hole, "t": t}
+
+
+def _holes(occ: np.ndarray, step: float) -> list[tuple[float, float]]:
+    """Runs of empty bins between occupied ones, as (start, end) in metres."""
+    if occ.size == 0 or not occ.any():
+        return []
+    padded = np.concatenate([[1], occ.astype(np.int8), [1]])
+    diff = np.diff(padded)
+    starts = np.nonzero(diff == -1)[0]
+    ends = np.nonzero(diff == 1)[0]
+    first_occ = np.argmax(occ)
+    return [(s * step, e * step) for s, e in zip(starts, ends, strict=True) if s > first_occ]
+
+
+def _occluded(
+    line: LineModel, c1: np.ndarray, h0: float, h1: float, ab: np.ndarray, res: np.ndarray,
+    scanner: np.ndarray, m: MethodConfig,
+) -> bool:
+    """True when something stands between the scanner and the hole [h0, h1] on the panel line."""
+    p0, p1 = line.at(h0, origin=c1), line.at(h1, origin=c1)
+    d0, d1 = p0 - scanner, p1 - scanner
+    front = res > m.occluder_clearance  # on the scanner's side of the panel
+    if not np.any(front):
+        return False
+    q = ab[front] - scanner
+    cross01 = d0[0] * d1[1] - d0[1] * d1[0]
+    c0 = d0[0] * q[:, 1] - d0[1] * q[:, 0]
+    c1_ = q[:, 0] * d1[1] - q[:, 1] * d1[0]
+    wedge = (c0 * cross01 >= 0) & (c1_ * cross01 >= 0) & (q @ (d0 + d1) > 0)
+    return int(np.count_nonzero(wedge)) >= m.occluder_points
+
+
+def refit_on_ends(
+    panel: PanelFit, c1: np.ndarray, ab: np.ndarray, m: MethodConfig, rng: np.random.Generator
+) -> None:
+    """Refit the panel line on its two end stretches (the corner posts hold them straight), so a
+    bulged panel does not push the line; record the bulge the middle shows against it."""
+    line = panel.line
+    res = line.residuals(ab)
+    near = np.abs(res) <= m.line_band
+    t = line.along(ab, origin=c1)
+    e = min(m.end_stretch, panel.end / 3.0)
+    ends = near & (((t >= 0) & (t <= e)) | ((t >= panel.end - e) & (t <= panel.end)))
+    if np.count_nonzero(ends) < 20:
+        return
+    fit = ransac_line(ab[ends], iterations=m.ransac_iterations, tolerance=m.ransac_tolerance,
+                      sample=m.ransac_sample, rng=rng)
+    if fit is None or fit.n_inliers < 10:
+        return
+    new = fit.model
+    if float(new.direction @ line.direction) < 0:
+        new = LineModel(new.point, -new.direction)
+    mid = near & (t > e) & (t < panel.end - e) & (np.abs(new.residuals(ab)) <= m.line_band)
+    if np.count_nonzero(mid) > 20:
+        r = new.residuals(ab[mid])
+        panel.bulge = float(np.percentile(r, 90) if np.median(r) > 0 else -np.percentile(r, 10))
+    panel.line = new
+    panel.info["end_fit_rms"] = fit.rms
+
+
+def corner_from(line: LineModel, c1: np.ndarray, end: float) -> np.ndarray:
+    return line.at(end, origin=line.point + line.along(c1[None, :])[0] * line.direction)
+
+
+def cross_lines(side: PanelFit, rear: PanelFit) -> np.ndarray | None:
+    return intersect(side.line, rear.line)

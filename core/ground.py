@@ -1,0 +1,179 @@
+"""Ground calibration and levelling (paper section 2.C): fit the ground plane to the technician's
+patch, rotate its normal onto +Z with Rodrigues' formula and put the ground at z = 0, so the
+projection onto XOY is a true floor plan."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from core.cloud import Cloud
+from core.errors import InputError
+from core.site import Site
+
+
+@dataclass(frozen=True)
+class GroundFit:
+    """A fitted ground plane n . p + offset = 0 in the scanner frame, with its evidence."""
+
+    normal: np.ndarray
+    offset: float
+    tilt_deg: float
+    rms: float
+    n_points: int
+
+
+@dataclass(frozen=True)
+class Levelling:
+    """Rigid map scanner frame -> site frame: q = R p + t (ground at z = 0, +Z up)."""
+
+    rotation: np.ndarray
+    translation: np.ndarray
+
+    def to_site(self, p: np.ndarray) -> np.ndarray:
+        p = np.asarray(p, dtype=np.float64)
+        return p @ self.rotation.T + self.translation
+
+    def to_scanner(self, q: np.ndarray) -> np.ndarray:
+        q = np.asarray(q, dtype=np.float64)
+        return (q - self.translation) @ self.rotation
+
+
+def rotation_to_z(normal: np.ndarray) -> np.ndarray:
+    """Rodrigues' rotation taking the unit vector ``normal`` onto +Z (paper eq. 3)."""
+    n = np.asarray(normal, dtype=np.float64)
+    n = n / np.linalg.norm(n)
+    z = np.array([0.0, 0.0, 1.0])
+    v = np.cross(n, z)
+    s = float(np.linalg.norm(v))
+    c = float(n @ z)
+    if s < 1e-12:
+        return np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
+    vx = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+    return np.eye(3) + vx + vx @ vx * ((1.0 - c) / (s * s))
+
+
+def rotation_about_z(angle: float) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def fit_plane(points: np.ndarray) -> tuple[np.ndarray, float]:
+    """Plane through (N, 3) points by SVD of the centred covariance (paper eqs. 1-2); normal up."""
+    pts = np.asarray(points, dtype=np.float64)
+    centroid = pts.mean(axis=0)
+    cov = (pts - centroid).T @ (pts - centroid)
+    _, _, vt = np.linalg.svd(cov)
+    normal = vt[-1]
+    if normal[2] < 0:
+        normal = -normal
+    return normal, float(-normal @ centroid)
+
+
+def convex_polygon(points_xy: np.ndarray) -> np.ndarray:
+    """The convex hull of (K, 2) points, counter-clockwise; falls back to angle order when flat."""
+    pts = np.asarray(points_xy, dtype=np.float64)
+    try:
+        from scipy.spatial import ConvexHull
+
+        hull = ConvexHull(pts)
+        return pts[hull.vertices]
+    except Exception:  # collinear or too few picks
+        centre = pts.mean(axis=0)
+        order = np.argsort(np.arctan2(pts[:, 1] - centre[1], pts[:, 0] - centre[0]))
+        return pts[order]
+
+
+def inside_convex(xy: np.ndarray, polygon: np.ndarray) -> np.ndarray:
+    """Boolean mask of (N, 2) points inside a counter-clockwise convex polygon (M, 2)."""
+    x = xy[:, 0]
+    y = xy[:, 1]
+    mask = np.ones(xy.shape[0], dtype=bool)
+    for a, b in zip(polygon, np.roll(polygon, -1, axis=0), strict=True):
+        ex, ey = b[0] - a[0], b[1] - a[1]
+        mask &= ex * (y - a[1]) - ey * (x - a[0]) >= 0
+    return mask
+
+
+def patch_points(cloud: Cloud, site: Site) -> np.ndarray:
+    """Scan points inside the picks' XY polygon and within ground_band of the picks' plane."""
+    picks = np.asarray(site.ground.patch, dtype=np.float64)
+    if picks.shape[0] < 3:
+        raise InputError("the ground patch needs at least three picked points")
+    polygon = convex_polygon(picks[:, :2])
+    xyz = cloud.xyz
+    lo, hi = polygon.min(axis=0), polygon.max(axis=0)
+    box = (xyz[:, 0] >= lo[0]) & (xyz[:, 0] <= hi[0]) & (xyz[:, 1] >= lo[1]) & (xyz[:, 1] <= hi[1])
+    cand = xyz[box].astype(np.float64)
+    cand = cand[inside_convex(cand[:, :2], polygon)]
+    band = site.method.ground_band
+    if picks.shape[0] >= 3 and np.linalg.matrix_rank(picks[:3] - picks[0], tol=1e-6) >= 2:
+        normal, offset = fit_plane(picks)
+        cand = cand[np.abs(cand @ normal + offset) <= band]
+    else:
+        cand = cand[np.abs(cand[:, 2] - np.median(picks[:, 2])) <= band]
+    return cand
+
+
+def smooth_patch(points: np.ndarray, sigma: float) -> np.ndarray:
+    """Gaussian smoothing of the patch heights on a grid, as the paper filters the ground."""
+    from scipy.ndimage import gaussian_filter
+
+    if points.shape[0] < 10 or sigma <= 0:
+        return points
+    cell = sigma / 2.0
+    normal, offset = fit_plane(points)
+    height = points @ normal + offset
+    lo = points[:, :2].min(axis=0)
+    ij = np.floor((points[:, :2] - lo) / cell).astype(np.int64)
+    shape = ij.max(axis=0) + 1
+    if shape[0] * shape[1] > 4_000_000:
+        return points
+    flat = ij[:, 0] * shape[1] + ij[:, 1]
+    total = np.bincount(flat, weights=height, minlength=shape[0] * shape[1]).reshape(shape)
+    count = np.bincount(flat, minlength=shape[0] * shape[1]).reshape(shape).astype(np.float64)
+    sm_total = gaussian_filter(total, sigma=2.0, mode="constant")
+    sm_count = gaussian_filter(count, sigma=2.0, mode="constant")
+    smooth = np.divide(sm_total, sm_count, out=np.zeros_like(sm_total), where=sm_count > 1e-9)
+    return points - np.outer(height - smooth.reshape(-1)[flat], normal)
+
+
+def calibrate_ground(cloud: Cloud, site: Site) -> GroundFit:
+    """Fit the ground plane to the site's patch in this scan; InputError if < 3 ground points."""
+    pts = patch_points(cloud, site)
+    if pts.shape[0] < 3:
+        raise InputError(
+            f"only {pts.shape[0]} scan points lie on the ground patch (need at least 3): "
+            "re-pick [ground] patch on bare ground in this scan"
+        )
+    normal, offset = fit_plane(smooth_patch(pts, site.method.ground_smoothing))
+    dist = pts @ normal + offset
+    rms = float(np.sqrt(np.mean(dist**2)))
+    keep = np.abs(dist) <= max(3.0 * rms, 0.01)
+    if 3 <= np.count_nonzero(keep) < pts.shape[0]:
+        pts = pts[keep]
+        normal, offset = fit_plane(smooth_patch(pts, site.method.ground_smoothing))
+        dist = pts @ normal + offset
+        rms = float(np.sqrt(np.mean(dist**2)))
+    tilt = float(np.degrees(np.arccos(np.clip(normal[2], -1.0, 1.0))))
+    return GroundFit(normal=normal, offset=float(offset), tilt_deg=tilt, rms=rms,
+                     n_points=int(pts.shape[0]))
+
+
+def levelling_for(normal: np.ndarray, offset: float, roi_corners: np.ndarray) -> Levelling:
+    """Level the ground to z = 0, then yaw about the scanner so the ROI's long side runs along +Y."""
+    normal = np.asarray(normal, dtype=np.float64)
+    normal = normal / np.linalg.norm(normal)
+    if normal[2] < 0:
+        normal, offset = -normal, -offset
+    level = rotation_to_z(normal)
+    flat = np.asarray(roi_corners, dtype=np.float64) @ level.T
+    poly = convex_polygon(flat[:, :2])
+    edges = np.roll(poly, -1, axis=0) - poly
+    longest = edges[np.argmax(np.hypot(edges[:, 0], edges[:, 1]))]
+    angle = np.arctan2(longest[1], longest[0])
+    yaw = np.pi / 2 - angle
+    yaw = (yaw + np.pi / 2) % np.pi - np.pi / 2  # the smaller of the two turns: |yaw| <= 90 deg
+    rotation = rotation_about_z(yaw) @ level
+    return Levelling(rotation=rotation, translation=np.array([0.0, 0.0, float(offset)]))

@@ -1,0 +1,126 @@
+"""The 2-D line model and its RANSAC (paper section 2.D): direction from the covariance so a line
+along either axis never degenerates, most inliers wins, every draw from a seeded rng."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class LineModel:
+    """A line through ``point`` along unit ``direction``; ``normal`` is direction turned +90 deg."""
+
+    point: np.ndarray
+    direction: np.ndarray
+
+    @property
+    def normal(self) -> np.ndarray:
+        return np.array([-self.direction[1], self.direction[0]])
+
+    @classmethod
+    def from_estimate(cls, points: np.ndarray) -> LineModel:
+        """Total least squares through (N, 2) points: the paper's eqs. 4-5 via the 2x2 eigenvector.
+
+        The paper's closed form V = (Mxx - Myy - sqrt((Mxx - Myy)^2 + 4 Mxy^2), 2 Mxy) is the
+        normal for the smallest eigenvalue; it vanishes for a line along X, the eigen solver does not.
+        """
+        pts = np.asarray(points, dtype=np.float64)
+        if pts.ndim != 2 or pts.shape[1] != 2 or pts.shape[0] < 2:
+            raise ValueError("a line needs at least two (x, y) points")
+        centroid = pts.mean(axis=0)
+        d = pts - centroid
+        cov = d.T @ d
+        _, vecs = np.linalg.eigh(cov)
+        return cls(point=centroid, direction=vecs[:, 1] / np.linalg.norm(vecs[:, 1]))
+
+    def residuals(self, points: np.ndarray) -> np.ndarray:
+        """Signed distance of (N, 2) points from the line, positive on the ``normal`` side."""
+        return (np.asarray(points) - self.point) @ self.normal
+
+    def along(self, points: np.ndarray, origin: np.ndarray | None = None) -> np.ndarray:
+        """Coordinate of (N, 2) points along the direction, from ``origin`` (default ``point``)."""
+        o = self.point if origin is None else origin
+        return (np.asarray(points) - o) @ self.direction
+
+    def at(self, t: float | np.ndarray, origin: np.ndarray | None = None) -> np.ndarray:
+        o = self.point if origin is None else origin
+        return o + np.multiply.outer(t, self.direction)
+
+    def oriented(self, direction_hint: np.ndarray) -> LineModel:
+        """The same line with its direction flipped, if needed, to agree with ``direction_hint``."""
+        if float(self.direction @ direction_hint) < 0:
+            return LineModel(self.point, -self.direction)
+        return self
+
+    def shifted(self, offset: float) -> LineModel:
+        """The parallel line ``offset`` metres along ``normal``."""
+        return LineModel(self.point + offset * self.normal, self.direction)
+
+
+def intersect(a: LineModel, b: LineModel) -> np.ndarray | None:
+    """Intersection point of two lines, or None when they are (nearly) parallel."""
+    m = np.column_stack([a.direction, -b.direction])
+    if abs(np.linalg.det(m)) < 1e-9:
+        return None
+    t = np.linalg.solve(m, b.point - a.point)
+    return a.point + t[0] * a.direction
+
+
+@dataclass(frozen=True)
+class LineFit:
+    """RANSAC result: the refitted line, inlier mask over the input, and its RMS."""
+
+    model: LineModel
+    inliers: np.ndarray
+    n_inliers: int
+    rms: float
+
+
+def ransac_line(
+    points: np.ndarray,
+    *,
+    iterations: int,
+    tolerance: float,
+    sample: int,
+    rng: np.random.Generator,
+    max_score_points: int = 6000,
+) -> LineFit | None:
+    """Fit a line by RANSAC: candidates from random ``sample``-point subsets, most inliers wins.
+
+    Candidates are scored on at most ``max_score_points`` points (vectorised over all candidates),
+    the winner is refitted on all its inliers. None when there are fewer than two points.
+    """
+    pts = np.asarray(points, dtype=np.float64)
+    n = pts.shape[0]
+    if n < 2:
+        return None
+    k = int(min(max(2, sample), n))
+    score_pts = pts if n <= max_score_points else pts[rng.choice(n, max_score_points, replace=False)]
+    idx = rng.integers(0, n, size=(iterations, k))
+    groups = pts[idx]
+    centroids = groups.mean(axis=1)
+    d = groups - centroids[:, None, :]
+    cov = np.einsum("nki,nkj->nij", d, d)
+    _, vecs = np.linalg.eigh(cov)
+    normals = vecs[:, :, 0]  # smallest eigenvalue: the line's normal
+    dist = np.abs(
+        (score_pts[None, :, 0] - centroids[:, None, 0]) * normals[:, None, 0]
+        + (score_pts[None, :, 1] - centroids[:, None, 1]) * normals[:, None, 1]
+    )
+    within = dist <= tolerance
+    counts = within.sum(axis=1)
+    spread = np.where(within, dist, 0.0).sum(axis=1)
+    best = int(np.lexsort((spread, -counts))[0])
+    model = LineModel(point=centroids[best], direction=np.array([normals[best, 1],
+                                                                  -normals[best, 0]]))
+    inliers = np.abs(model.residuals(pts)) <= tolerance
+    for _ in range(2):
+        if np.count_nonzero(inliers) < 2:
+            break
+        model = LineModel.from_estimate(pts[inliers])
+        inliers = np.abs(model.residuals(pts)) <= tolerance
+    res = model.residuals(pts[inliers]) if np.any(inliers) else np.zeros(1)
+    return LineFit(model=model, inliers=inliers, n_inliers=int(np.count_nonzero(inliers)),
+                   rms=float(np.sqrt(np.mean(res**2))))

@@ -1,0 +1,299 @@
+"""The localization pipeline: a scan and a site in, the compartment's corners, dimensions and
+sampling points out, with the evidence for them, or a refusal that says why."""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from core.cloud import Cloud, atomic_write
+from core.corners import PanelFit, fit_panel, reference_line, refit_on_ends, walk_panel
+from core.errors import InputError
+from core.ground import Levelling, calibrate_ground, levelling_for
+from core.lines import LineModel, intersect
+from core.roi import RoiFrame, crop_roi, derive_layout, roi_frame
+from core.sampling import draw_sampling_points
+from core.site import Site
+
+RESULT_SCHEMA_VERSION = 1
+
+
+@dataclass(frozen=True)
+class LocateResult:
+    """What ``locate`` found; ``to_json_dict`` gives the contract's result JSON."""
+
+    ok: bool
+    error: str | None
+    corners: np.ndarray | None
+    corners_site: np.ndarray | None
+    length: float | None
+    width: float | None
+    sampling_points: np.ndarray | None
+    sampling_points_arm: np.ndarray | None
+    seed: int | None
+    quality: dict[str, Any]
+    timings: dict[str, float]
+    levelling: Levelling
+    overlay: dict[str, np.ndarray] = field(default_factory=dict)
+
+    def to_json_dict(self) -> dict[str, Any]:
+        def arr(a: np.ndarray | None) -> list[Any] | None:
+            return None if a is None else np.round(np.asarray(a, dtype=np.float64), 6).tolist()
+
+        out: dict[str, Any] = {
+            "schema_version": RESULT_SCHEMA_VERSION,
+            "ok": self.ok,
+            "error": self.error,
+            "corners": arr(self.corners),
+            "corners_site": arr(self.corners_site),
+            "length": None if self.length is None else round(self.length, 4),
+            "width": None if self.width is None else round(self.width, 4),
+            "sampling_points": arr(self.sampling_points),
+        }
+        if self.sampling_points_arm is not None:
+            out["sampling_points_arm"] = arr(self.sampling_points_arm)
+        out["seed"] = self.seed
+        out["quality"] = _jsonable(self.quality)
+        out["timings"] = {k: round(v, 4) for k, v in self.timings.items()}
+        return out
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _jsonable(value.tolist())
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, float) and not np.isfinite(value):
+        return None
+    return value
+
+
+def write_result_json(result: LocateResult, path: str | Path) -> None:
+    """Write the contract's result JSON atomically."""
+    text = json.dumps(result.to_json_dict(), indent=2)
+    atomic_write(Path(path), lambda fh: fh.write(text.encode("utf-8") + b"\n"))
+
+
+class _Clock:
+    def __init__(self, on_stage: Callable[[str], None] | None) -> None:
+        self.timings: dict[str, float] = {}
+        self.on_stage = on_stage
+
+    @contextmanager
+    def stage(self, name: str) -> Iterator[None]:
+        if self.on_stage is not None:
+            self.on_stage(name)
+        start = time.perf_counter()
+        try:
+            yield
+        finally:
+            self.timings[name] = self.timings.get(name, 0.0) + time.perf_counter() - start
+
+
+def level(cloud: Cloud, site: Site) -> tuple[Levelling, dict[str, Any]]:
+    """The scanner -> site map: from the site's calibrated plane, else fitted on this scan."""
+    if site.ground.normal is not None and site.ground.offset is not None:
+        normal, offset = np.asarray(site.ground.normal), float(site.ground.offset)
+        info: dict[str, Any] = {"source": "site"}
+    else:
+        fit = calibrate_ground(cloud, site)
+        normal, offset = fit.normal, fit.offset
+        info = {"source": "scan", "rms": round(fit.rms, 4), "points": fit.n_points}
+    info["tilt_deg"] = round(float(np.degrees(np.arccos(min(1.0, abs(normal[2]))))), 3)
+    return levelling_for(normal, offset, site.roi.corners), info
+
+
+def locate(
+    cloud: Cloud,
+    site: Site,
+    *,
+    rng: np.random.Generator | None = None,
+    on_stage: Callable[[str], None] | None = None,
+) -> LocateResult:
+    """Find the compartment in ``cloud``; InputError on bad input, ok=False when not confident."""
+    clock = _Clock(on_stage)
+    t0 = time.perf_counter()
+    m = site.method
+    quality: dict[str, Any] = {"points": len(cloud), "dropped_nonfinite": cloud.dropped_nonfinite}
+    with clock.stage("level"):
+        lev, ground_info = level(cloud, site)
+    quality["ground"] = ground_info
+    with clock.stage("roi"):
+        roi_site = lev.to_site(site.roi.corners)
+        frame = roi_frame(roi_site[:, :2])
+        pts = crop_roi(cloud, lev, frame, site.roi.min_height, m.max_height)
+        if pts.xyz.shape[0] == 0:
+            raise InputError(
+                f"the ROI holds no scan points higher than min_height = {site.roi.min_height} m "
+                "above the ground: check [roi] corners and [ground] against this scan"
+            )
+        scanner_xy = lev.to_site(np.zeros((1, 3)))[0, :2]
+        layout = derive_layout(frame, site.layout, scanner_xy)
+        ab = frame.to_local(pts.xyz[:, :2].astype(np.float64))
+        z = pts.xyz[:, 2]
+    quality["roi_points"] = int(pts.xyz.shape[0])
+    quality["layout"] = {"side": layout.side, "rear": layout.rear,
+                         "derived": layout.derived}
+    overlay: dict[str, np.ndarray] = {"roi": frame.polygon.copy()}
+
+    def refuse(reason: str) -> LocateResult:
+        clock.timings["total"] = time.perf_counter() - t0
+        quality["refused"] = reason
+        return LocateResult(ok=False, error=reason, corners=None, corners_site=None, length=None,
+                            width=None, sampling_points=None, sampling_points_arm=None, seed=None,
+                            quality=quality, timings=clock.timings, levelling=lev,
+                            overlay=overlay)
+
+    ransac_rng = np.random.default_rng(m.ransac_seed)
+    scanner = frame.to_local(scanner_xy[None, :])[0]
+    with clock.stage("lines"):
+        side = rear = None
+        side_ref = reference_line(ab, np.array([1.0, 0.0]), layout.side_out,
+                                  m.grid_min_points, ransac_rng)
+        if side_ref is not None:
+            side, _ = fit_panel(ab, side_ref, layout.side_out, m, ransac_rng)
+        if side is not None:
+            # the rear panel, in the frame of the side line: rows across the truck, outward to
+            # the rear, only as far in from the side as a compartment can be wide
+            u = side.line.direction * np.sign(float(side.line.direction @ layout.rear_out) or 1)
+            v = side.line.normal
+            v_side = float(side.line.point @ v)
+            rear_ref = reference_line(ab, v, u, m.grid_min_points, ransac_rng,
+                                      row_range=(v_side - m.max_width - 0.2, v_side + 0.2))
+            if rear_ref is not None:
+                rear, _ = fit_panel(ab, rear_ref, u, m, ransac_rng)
+    if side is None:
+        return refuse("No side panel was found in the parking rectangle.")
+    if rear is None:
+        return refuse("No rear panel was found in the parking rectangle.")
+    with clock.stage("corners"):
+        c1 = intersect(side.line, rear.line)
+        if c1 is None:
+            return refuse("The side and rear panel lines are parallel; the panels were not found.")
+        walk_panel(side, c1, ab, z, scanner, 2 * frame.half_length + 1.0, m)
+        walk_panel(rear, c1, ab, z, scanner, 2 * frame.half_width + 1.0, m)
+        c1, c2, c3 = _refine(side, rear, c1, ab, m, ransac_rng)
+    c4 = c2 + c3 - c1
+    local = np.array([c1, c2, c3, c4])
+    corners_site = frame.to_site(local)
+    overlay.update(
+        corners=corners_site,
+        outline=corners_site[[0, 1, 3, 2]],
+        side_line=corners_site[[0, 2]],
+        rear_line=corners_site[[0, 1]],
+    )
+    length = float(np.linalg.norm(c3 - c1))
+    width = float(np.linalg.norm(c2 - c1))
+    angle = float(np.degrees(np.arccos(np.clip(abs(side.line.direction @ rear.line.direction),
+                                               0, 1))))
+    quality.update(
+        side=side.quality(),
+        rear=rear.quality(),
+        corner_angle_deg=round(angle, 3),
+        thresholds={k: getattr(m, k) for k in _THRESHOLDS},
+    )
+    reason = _judge(side, rear, angle, length, width, local, frame, m)
+    if reason is not None:
+        return refuse(reason)
+    with clock.stage("sampling"):
+        plan = draw_sampling_points(
+            corners_site[0], corners_site[1], corners_site[2], margin=site.sampling.margin,
+            count=site.sampling.count, seed=site.sampling.seed, rng=rng,
+        )
+    if plan is None:
+        return refuse(
+            f"The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin "
+            f"of {site.sampling.margin} m."
+        )
+    overlay.update(safe_zone=plan.safe_zone, sampling=plan.points)
+    corners_scanner = lev.to_scanner(np.column_stack([corners_site, np.zeros(4)]))
+    ground_pts = np.column_stack([plan.points, np.zeros(len(plan.points))])
+    sampling = lev.to_scanner(ground_pts)
+    arm = None
+    if site.arm.transform is not None:
+        t = np.asarray(site.arm.transform, dtype=np.float64)
+        arm = ground_pts @ t[:3, :3].T + t[:3, 3]
+    clock.timings["total"] = time.perf_counter() - t0
+    return LocateResult(
+        ok=True, error=None, corners=corners_scanner, corners_site=corners_site, length=length,
+        width=width, sampling_points=sampling, sampling_points_arm=arm, seed=plan.seed,
+        quality=quality, timings=clock.timings, levelling=lev, overlay=overlay,
+    )
+
+
+_THRESHOLDS = ("max_line_rms", "min_line_inliers", "min_inlier_fraction", "min_coverage",
+               "max_corner_angle_error", "max_bulge", "roi_tolerance", "min_length", "max_length",
+               "min_width", "max_width")
+
+
+def _refine(
+    side: PanelFit, rear: PanelFit, c1: np.ndarray, ab: np.ndarray, m: Any,
+    rng: np.random.Generator,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Refit both lines on their end stretches, then re-derive c1 and the panels' far ends."""
+    far_side = side.line.at(side.end, origin=c1)
+    far_rear = rear.line.at(rear.end, origin=c1)
+    refit_on_ends(side, c1, ab, m, rng)
+    refit_on_ends(rear, c1, ab, m, rng)
+    new_c1 = intersect(side.line, rear.line)
+    if new_c1 is None:
+        new_c1 = c1
+    c3 = _foot(side.line, far_side)
+    c2 = _foot(rear.line, far_rear)
+    side.end = float(np.linalg.norm(c3 - new_c1))
+    rear.end = float(np.linalg.norm(c2 - new_c1))
+    return new_c1, c2, c3
+
+
+def _foot(line: LineModel, p: np.ndarray) -> np.ndarray:
+    return line.point + float((p - line.point) @ line.direction) * line.direction
+
+
+def _judge(
+    side: PanelFit, rear: PanelFit, angle: float, length: float, width: float,
+    local: np.ndarray, frame: RoiFrame, m: Any,
+) -> str | None:
+    """The first named threshold the result breaks, as one sentence, or None."""
+    for name, p in (("side", side), ("rear", rear)):
+        if p.fit.n_inliers < m.min_line_inliers:
+            return (f"Too few points on the {name} panel ({p.fit.n_inliers}, need "
+                    f"{m.min_line_inliers}) to trust its line.")
+        if p.fit.n_inliers < m.min_inlier_fraction * p.n_band:
+            return (f"The {name} panel is not one straight face: only "
+                    f"{100 * p.fit.n_inliers / max(p.n_band, 1):.0f}% of its points fit a line.")
+        if p.fit.rms > m.max_line_rms:
+            return (f"The {name} panel is not straight enough (line RMS {100 * p.fit.rms:.1f} cm, "
+                    f"limit {100 * m.max_line_rms:.1f} cm).")
+        if p.stop == "roi":
+            return (f"The {name} panel runs to the edge of the parking rectangle; its far end "
+                    "is not seen.")
+        if p.coverage < m.min_coverage:
+            return (f"Only {100 * p.coverage:.0f}% of the {name} panel is visible; something "
+                    "hides it.")
+        if abs(p.bulge) > m.max_bulge:
+            return f"The {name} panel bulges by {100 * p.bulge:.0f} cm; the truck is deformed."
+    if abs(90.0 - angle) > m.max_corner_angle_error:
+        return (f"The side and rear panels meet at {angle:.1f} deg, not at a right angle; the "
+                "panels were not found reliably.")
+    if not m.min_length <= length <= m.max_length:
+        return (f"The measured compartment length {length:.2f} m is outside "
+                f"{m.min_length}..{m.max_length} m.")
+    if not m.min_width <= width <= m.max_width:
+        return (f"The measured compartment width {width:.2f} m is outside "
+                f"{m.min_width}..{m.max_width} m.")
+    a_out = np.abs(local[:, 0]) - frame.half_length
+    b_out = np.abs(local[:, 1]) - frame.half_width
+    if max(a_out.max(), b_out.max()) > m.roi_tolerance:
+        return "The compartment reaches outside the parking rectangle; the truck is not parked in it."
+    return None
