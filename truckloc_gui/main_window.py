@@ -177,6 +177,8 @@ class MainWindow(QMainWindow):
         self._show_device(self.scanner_status, self.tr("Scanner"), DeviceState.DISCONNECTED)
         self._show_device(self.arm_status, self.tr("Arm"), DeviceState.DISCONNECTED)
         self.site_status.setText(self.tr("no site file"))
+        self._on_scanner_state(DeviceState.DISCONNECTED)
+        self._on_arm_state(DeviceState.DISCONNECTED)
 
     def _wire(self) -> None:
         op = self.operator
@@ -234,6 +236,8 @@ class MainWindow(QMainWindow):
             self.tr("site: %s") % (self.site_path.name if self.site_path else self.tr("(unsaved)"))
         )
         self.technician.settings.load()
+        if site is not None:
+            self.view.set_home(np.vstack([site.roi.corners, site.ground.patch]))
         draw_site(self.view, site)
 
     @Slot()

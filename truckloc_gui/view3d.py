@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 from pyvistaqt import QtInteractor
-from PySide6.QtCore import QEvent, QObject, QPointF, QTimer, Signal, Slot
+from PySide6.QtCore import QCoreApplication, QEvent, QObject, QPointF, QTimer, Signal, Slot
 from PySide6.QtGui import QMouseEvent
 from PySide6.QtWidgets import QVBoxLayout, QWidget
 
@@ -45,15 +45,8 @@ class CloudView(QWidget):
         layout.addWidget(self.plotter)
         self.plotter.set_background("#1b1f24", top="#39424e")
         self.plotter.add_axes(line_width=2, labels_off=False)
-        self.plotter.add_legend_scale(
-            top_axis_visibility=False,
-            left_axis_visibility=False,
-            right_axis_visibility=False,
-            legend_visibility=True,
-            color="#d0d0d0",
-            render=False,
-        )
         self.color_mode = "height"
+        self.home: np.ndarray | None = None
         self._cloud_xyz: np.ndarray | None = None
         self._cloud_fields: dict[str, np.ndarray] = {}
         self._clim: tuple[float, float] | None = None
@@ -112,7 +105,7 @@ class CloudView(QWidget):
         mesh = pv.PolyData(self._cloud_xyz)
         s = self._scalars(self._cloud_xyz, self._cloud_fields)
         mesh["value"] = s
-        self._clim = self._clim or _robust_clim(s)
+        self._clim = self._clim or _robust_clim(s[self._in_home(self._cloud_xyz)])
         self.plotter.add_mesh(
             mesh,
             scalars="value",
@@ -149,7 +142,7 @@ class CloudView(QWidget):
             return
         s = self._scalars(xyz, {"intensity": inten})
         if self._clim is None:
-            self._clim = _robust_clim(s)
+            self._clim = _robust_clim(s[self._in_home(xyz)])
         mesh = pv.PolyData(xyz)
         mesh["value"] = s
         name = f"live{k}"
@@ -282,17 +275,65 @@ class CloudView(QWidget):
     def view_top(self) -> None:
         self.plotter.enable_parallel_projection()
         self.plotter.view_xy(render=False)
-        self.plotter.reset_camera(render=False)
-        self.request_render()
+        self.reset_camera()
 
     def view_perspective(self) -> None:
         self.plotter.disable_parallel_projection()
         self.plotter.view_isometric(render=False)
-        self.plotter.reset_camera(render=False)
-        self.request_render()
+        self.reset_camera()
+
+    def set_home(self, points: np.ndarray | None) -> None:
+        """Frame these points (the ROI) when the view is reset, rather than the whole scan."""
+        self.home = None if points is None else np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        self._clim = None
+        self._draw_scale()
+        if self._cloud_xyz is not None:
+            self._draw_cloud()
+
+    def _draw_scale(self) -> None:
+        """A 5 m ruler on the ground beside the home region: a scale that holds in any view."""
+        self.plotter.remove_actor("scale", render=False)
+        b = self._home_bounds()
+        if b is None:
+            return
+        a = np.array([b[0], b[2], self.home[:, 2].min()])  # type: ignore[index]
+        ruler = self.plotter.add_ruler(
+            a,
+            a + np.array([5.0, 0.0, 0.0]),
+            title=QCoreApplication.translate("CloudView", "5 m"),
+            number_labels=6,
+            label_format="%.0f",
+            label_color="#e0e0e0",
+            tick_color="#e0e0e0",
+            font_size_factor=0.8,
+        )
+        ruler.GetProperty().SetColor(0.88, 0.88, 0.88)
+        for prop in (ruler.GetTitleTextProperty(), ruler.GetLabelTextProperty()):
+            prop.SetColor(0.88, 0.88, 0.88)
+            prop.ItalicOff()
+            prop.ShadowOff()
+        self.plotter.renderer.RemoveActor(ruler)
+        self.plotter.add_actor(ruler, name="scale", reset_camera=False, render=False)
+
+    def _home_bounds(self) -> tuple[float, ...] | None:
+        if self.home is None or len(self.home) == 0:
+            return None
+        lo, hi = self.home.min(axis=0), self.home.max(axis=0)
+        pad = 0.15 * (hi - lo) + 1.0
+        lo, hi = lo - pad, hi + pad
+        hi[2] = max(hi[2], lo[2] + 5.0)
+        return (lo[0], hi[0], lo[1], hi[1], lo[2], hi[2])
+
+    def _in_home(self, xyz: np.ndarray) -> np.ndarray:
+        """Mask of points over the home region (so colours span the truck, not the far field)."""
+        b = self._home_bounds()
+        if b is None:
+            return np.ones(len(xyz), bool)
+        m = (xyz[:, 0] >= b[0]) & (xyz[:, 0] <= b[1]) & (xyz[:, 1] >= b[2]) & (xyz[:, 1] <= b[3])
+        return m if np.count_nonzero(m) >= 100 else np.ones(len(xyz), bool)
 
     def reset_camera(self) -> None:
-        self.plotter.reset_camera(render=False)
+        self.plotter.reset_camera(render=False, bounds=self._home_bounds())
         self.request_render()
 
     # ---- rendering ----
