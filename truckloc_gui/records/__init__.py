@@ -10,14 +10,12 @@ from truckloc_gui.records.audit import (
     save_site_audited,
 )
 from truckloc_gui.records.database import HistoryDatabase, RecordsSettings, resolve_url
+from truckloc_gui.records.export import export_csv
 from truckloc_gui.records.history import (
     count_runs,
     delete_runs,
-    export_csv,
     get_run,
     list_runs,
-    load_run_scan,
-    prune_scans,
     record_run,
     site_hash,
 )
@@ -29,6 +27,7 @@ from truckloc_gui.records.runs import (
     RunSummary,
     arm_points_from_plan,
 )
+from truckloc_gui.records.scans import load_run_scan, prune_scans
 from truckloc_gui.records.verification import (
     Verification,
     last_passing,

@@ -3,16 +3,12 @@ run in progress, and kept scan files pruned by the depot's retention setting."""
 
 from __future__ import annotations
 
-import csv
 import hashlib
-import io
 import json
 import operator
 import os
-import secrets
-import shutil
 from collections.abc import Iterable, Mapping, Sequence
-from datetime import UTC, datetime, timedelta
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -32,26 +28,9 @@ from truckloc_gui.records.runs import (
     array_or_none,
     to_json_text,
 )
+from truckloc_gui.records.scans import keep_scan_file, prune_scans
 
-ORPHAN_GRACE = timedelta(hours=1)
 _OPS = {">=": operator.ge, "<": operator.lt, "<=": operator.le, "==": operator.eq}
-CSV_COLUMNS = (
-    "id",
-    "started_at",
-    "station",
-    "operator",
-    "decision",
-    "ok",
-    "error",
-    "length",
-    "width",
-    "seed",
-    "corners",
-    "sampling_points",
-    "sampling_points_arm",
-    "site_hash",
-    "scan_path",
-)
 
 
 def site_hash(text: str) -> str:
@@ -73,27 +52,6 @@ def _result_parts(result: Any) -> tuple[dict[str, Any], Any, Any, Any]:
         image = np.asarray(lev.to_site(eye), dtype=float).reshape(4, 3)
         levelling = {"rotation": (image[1:] - image[0]).T, "translation": image[0]}
     return data, getattr(result, "overlay", None), levelling, getattr(result, "seed", None)
-
-
-def keep_scan_file(db: HistoryDatabase, scan_path: str | os.PathLike[str], when: datetime) -> Path:
-    """Place the scan in the history's scan folder (hard link, else copy), atomically."""
-    src = Path(scan_path)
-    if not src.is_file():
-        raise InputError(f"scan file to keep not found: {src}")
-    db.scan_dir.mkdir(parents=True, exist_ok=True)
-    name = f"{when.astimezone(UTC):%Y%m%dT%H%M%SZ}-{secrets.token_hex(4)}{''.join(src.suffixes)}"
-    dst = db.scan_dir / name
-    tmp = db.scan_dir / f".{name}.part"
-    try:
-        try:
-            os.link(src, tmp)
-        except OSError:
-            shutil.copy2(src, tmp)
-        os.replace(tmp, dst)
-    except OSError as err:
-        tmp.unlink(missing_ok=True)
-        raise InputError(f"cannot keep the scan file in {db.scan_dir}: {err.strerror}") from err
-    return dst
 
 
 def record_run(
@@ -329,112 +287,6 @@ def get_run(db: HistoryDatabase, run_id: int) -> RunRecord:
     )
 
 
-def prune_scans(db: HistoryDatabase, *, now: datetime | None = None) -> int:
-    """Delete kept scan files outside the retention setting (and stray ones); return the count.
-
-    Only files inside the history's own scan folder are ever deleted; the runs keep their
-    records, marked as having their scan pruned.
-    """
-    now = now or datetime.now(UTC)
-    s = db.settings()
-    c = schema.runs.c
-    live = sa.and_(c.scan_path.is_not(None), c.scan_pruned.is_(False))
-    conds = []
-    if s.retention_days is not None:
-        conds.append(c.started_at < now - timedelta(days=s.retention_days))
-    if s.retention_runs is not None:
-        newest = (
-            sa.select(c.id)
-            .where(live)
-            .order_by(c.started_at.desc(), c.id.desc())
-            .limit(s.retention_runs)
-        )
-        conds.append(c.id.not_in(newest.scalar_subquery()))
-    removed = 0
-    root = db.scan_dir.resolve()
-    with db.begin() as conn:
-        if conds:
-            rows = conn.execute(sa.select(c.id, c.scan_path).where(live, sa.or_(*conds))).all()
-            for r in rows:
-                path = Path(r.scan_path)
-                if path.resolve().parent == root:
-                    path.unlink(missing_ok=True)
-                    removed += 1
-            ids = [r.id for r in rows if Path(r.scan_path).resolve().parent == root]
-            for i in range(0, len(ids), 500):
-                conn.execute(
-                    sa.update(schema.runs)
-                    .where(c.id.in_(ids[i : i + 500]))
-                    .values(scan_pruned=True)
-                )
-        removed += _remove_orphans(conn, root, now)
-    return removed
-
-
-def _remove_orphans(conn: sa.Connection, root: Path, now: datetime) -> int:
-    """Scan files left by a run that crashed before its record was written."""
-    if not root.is_dir():
-        return 0
-    referenced = {
-        Path(p).name
-        for (p,) in conn.execute(
-            sa.select(schema.runs.c.scan_path).where(schema.runs.c.scan_path.is_not(None))
-        )
-    }
-    removed = 0
-    cutoff = (now - ORPHAN_GRACE).timestamp()
-    for entry in root.iterdir():
-        if entry.is_file() and entry.name not in referenced and entry.stat().st_mtime < cutoff:
-            entry.unlink(missing_ok=True)
-            removed += 1
-    return removed
-
-
-def export_csv(db: HistoryDatabase, run_ids: Iterable[int], path: str | os.PathLike[str]) -> int:
-    """Write the chosen runs to a CSV file (atomically) and return how many were written."""
-    records = [get_run(db, i) for i in run_ids]
-    buf = io.StringIO()
-    w = csv.writer(buf)
-    w.writerow(CSV_COLUMNS)
-    for r in records:
-        w.writerow(
-            [
-                r.id,
-                r.started_at.isoformat(),
-                r.station,
-                r.operator,
-                r.decision,
-                int(r.ok),
-                r.error or "",
-                _num(r.length),
-                _num(r.width),
-                "" if r.seed is None else r.seed,
-                _arr(r.corners),
-                _arr(r.sampling_points),
-                _arr(r.sampling_points_arm),
-                r.site_hash,
-                r.scan_path or "",
-            ]
-        )
-    dst = Path(path)
-    tmp = dst.with_name(f".{dst.name}.part")
-    try:
-        tmp.write_text(buf.getvalue(), encoding="utf-8", newline="")
-        os.replace(tmp, dst)
-    except OSError as err:
-        tmp.unlink(missing_ok=True)
-        raise InputError(f"cannot write {dst}: {err.strerror}") from err
-    return len(records)
-
-
-def _num(v: float | None) -> str:
-    return "" if v is None else f"{v:.4f}"
-
-
-def _arr(a: np.ndarray | None) -> str:
-    return "" if a is None else json.dumps(np.round(a, 4).tolist())
-
-
 def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reason: str) -> int:
     """Remove runs from the history (technician only, with a reason); each removal is audited."""
     tech = db.require_technician(actor, "remove runs from the history")
@@ -478,12 +330,3 @@ def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reas
         if r.scan_path and Path(r.scan_path).resolve().parent == db.scan_dir.resolve():
             Path(r.scan_path).unlink(missing_ok=True)
     return len(records)
-
-
-def load_run_scan(record: RunRecord) -> Any | None:
-    """The run's kept scan as a ``core.cloud.Cloud``, to show it again; None once pruned."""
-    if not record.scan_path or not Path(record.scan_path).is_file():
-        return None
-    from core.cloud import load_cloud
-
-    return load_cloud(record.scan_path)

@@ -41,7 +41,8 @@ from PySide6.QtWidgets import (
 
 from core.errors import TruckLocError
 from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.history import count_runs, export_csv, get_run, list_runs
+from truckloc_gui.records.export import export_csv
+from truckloc_gui.records.history import count_runs, get_run, list_runs
 from truckloc_gui.records.pins import Actor
 from truckloc_gui.records.runs import DECISIONS, RunFilter, RunSummary
 from truckloc_gui.records.verification import (
