@@ -62,10 +62,28 @@ class ModbusLine:
                 return
             s = self.settings
             try:
-                port = serial.serial_for_url(s.port, do_not_open=True)
-                port.close()
-            except (ValueError, serial.SerialException) as err:
-                raise DeviceDisconnected(f"{self.name}: bad port {s.port!r}: {err}") from err
+                probe = serial.serial_for_url(
+                    s.port,
+                    baudrate=s.baudrate,
+                    parity=s.parity,
+                    bytesize=s.bytesize,
+                    stopbits=s.stopbits,
+                    timeout=s.timeout,
+                    write_timeout=s.timeout,
+                    exclusive=True,
+                )
+                try:
+                    probe.inter_byte_timeout = 0.002  # re-applies termios as pymodbus will
+                finally:
+                    probe.close()
+            except Exception as err:  # pyserial raises termios.error and others, undocumented
+                hint = ""
+                if s.parity != "N" and ("22" in str(err) or "Invalid argument" in str(err)):
+                    hint = " (a Linux pseudo-terminal refuses even/odd parity: use parity N)"
+                raise DeviceDisconnected(
+                    f"{self.name}: cannot open {s.port}: {err}{hint}; check the cable and the "
+                    "port name ('truckloc ports' lists them)"
+                ) from err
             client = ModbusSerialClient(
                 s.port,
                 framer=FramerType.RTU,

@@ -1,0 +1,251 @@
+"""``truckloc arm``: talk to the sampling arm's controller from the command line: show its
+registers, send a located result's plan and follow it, or run the simulated controller so the
+link can be tried without the machine."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from core.errors import DeviceError, InputError
+
+NAME = "arm"
+HELP = "Sampling arm link: status, send a result's plan, or run the simulated controller."
+
+
+def _line_options(p: argparse.ArgumentParser, port_required: bool) -> None:
+    p.add_argument(
+        "--port",
+        required=port_required,
+        default=None,
+        help="serial port: device path, COM name or pyserial URL (default: station file)",
+    )
+    p.add_argument("--baud", type=int, default=None, help="baud rate (station file: 19200)")
+    p.add_argument(
+        "--parity",
+        choices=("N", "E", "O"),
+        default=None,
+        help="parity (station file: E; a Linux pseudo-terminal needs N)",
+    )
+    p.add_argument("--unit", type=int, default=None, help="Modbus unit id (station file: 1)")
+    p.add_argument("--station", type=Path, default=None, help="station file (default: built-in)")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    sub = parser.add_subparsers(dest="arm_command", metavar="ACTION", parser_class=type(parser))
+    sub.required = True
+    p = sub.add_parser("status", help="show the controller's registers")
+    _line_options(p, port_required=False)
+    p = sub.add_parser("send", help="send a result's sampling points and follow the plan")
+    p.add_argument("result", type=Path, help="result JSON written by 'truckloc locate --json'")
+    _line_options(p, port_required=False)
+    p = sub.add_parser("simulate", help="run the simulated arm controller on a serial port")
+    _line_options(p, port_required=False)
+    p.add_argument(
+        "--seconds-per-point",
+        type=float,
+        default=3.0,
+        help="simulated time per sampling point (default 3)",
+    )
+    p.add_argument(
+        "--fault-hold",
+        type=float,
+        default=10.0,
+        help="seconds a fault lasts before the simulated controller clears it",
+    )
+
+
+def _arm_table(args: argparse.Namespace) -> Any:
+    from hardware.station import default_station_path, load_station
+
+    station = load_station(args.station or default_station_path())
+    arm = station.arm
+    changes = {
+        k: v
+        for k, v in (
+            ("port", args.port),
+            ("baud", args.baud),
+            ("parity", args.parity),
+            ("unit", args.unit),
+        )
+        if v is not None
+    }
+    if args.baud is not None and args.baud <= 0:
+        raise InputError(f"--baud must be positive, got {args.baud}")
+    if args.unit is not None and not 0 <= args.unit <= 247:
+        raise InputError(f"--unit must be 0..247, got {args.unit}")
+    return dataclasses.replace(arm, **changes), station
+
+
+def _open_link(args: argparse.Namespace) -> Any:
+    from hardware.arm.factory import arm_from_settings
+
+    arm, station = _arm_table(args)
+    link = arm_from_settings(arm, station.sim)
+    link.connect()
+    return link
+
+
+def run(args: argparse.Namespace) -> int:
+    return {"status": _status, "send": _send, "simulate": _simulate}[args.arm_command](args)
+
+
+def _status(args: argparse.Namespace) -> int:
+    from hardware.arm.link import status_names
+
+    link = _open_link(args)
+    try:
+        regs = link.read_status()
+    finally:
+        link.disconnect()
+    print(f"arm controller on {link.settings.line.port}: {status_names(regs)}")
+    for name, value in regs.items():
+        print(f"  {name:<11} {value}")
+    return 0
+
+
+def load_plan(path: Path) -> np.ndarray:
+    """The points to send from a result JSON: refused (InputError) unless ok with points."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError as err:
+        raise InputError(f"result file {path} does not exist") from err
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise InputError(f"result file {path} cannot be read as JSON: {err}") from err
+    if not isinstance(data, dict):
+        raise InputError(f"result file {path} is not a truckloc result")
+    if data.get("ok") is not True:
+        why = data.get("error") or "no reason given"
+        raise InputError(f"result {path} is not ok ({why}); nothing was sent to the arm")
+    points = data.get("sampling_points_arm") or data.get("sampling_points")
+    if not points:
+        raise InputError(f"result {path} holds no sampling points; nothing was sent to the arm")
+    try:
+        arr = np.asarray(points, dtype=np.float64)
+    except (TypeError, ValueError) as err:
+        raise InputError(f"result {path}: sampling points are not numbers") from err
+    if arr.ndim != 2 or arr.shape[1] != 3 or not np.all(np.isfinite(arr)):
+        raise InputError(f"result {path}: sampling points must be finite [x, y, z] triples")
+    if not data.get("sampling_points_arm"):
+        print(
+            "note: the result has no arm-frame points (no [arm] transform); "
+            "sending sampling_points as they are"
+        )
+    return arr
+
+
+def _send(args: argparse.Namespace) -> int:
+    from hardware.arm import registers as rm
+    from hardware.protocols import PlanOutcome, PlanProgress
+
+    points = load_plan(args.result)
+    link = _open_link(args)
+    stop = threading.Event()
+    result: dict[str, Any] = {}
+    printed = [0]
+
+    def progress(p: PlanProgress) -> None:
+        for k in range(printed[0], p.done_count):
+            x, y, z = points[k]
+            print(f"point {k + 1}/{p.count} sampled: x={x:.3f} y={y:.3f} z={z:.3f} m", flush=True)
+        printed[0] = max(printed[0], p.done_count)
+
+    def work() -> None:
+        try:
+            result["outcome"] = link.send_plan(points, on_progress=progress, stop=stop)
+        except BaseException as err:  # handed to the main thread
+            result["error"] = err
+
+    print(f"sending {len(points)} points to the arm on {link.settings.line.port}", flush=True)
+    worker = threading.Thread(target=work, daemon=True)
+    worker.start()
+    try:
+        while worker.is_alive():
+            worker.join(0.2)
+    except KeyboardInterrupt:
+        print("interrupted: aborting the plan", flush=True)
+        stop.set()
+        worker.join(30.0)
+    finally:
+        link.disconnect()
+    if "error" in result:
+        raise result["error"]
+    out: PlanOutcome = result["outcome"]
+    name = rm.STATE_NAMES.get(out.state, str(out.state))
+    if out.done:
+        print(f"plan {out.plan_id} done: {out.done_count} of {out.count} points sampled")
+        return 0
+    raise DeviceError(
+        f"plan {out.plan_id} {name} after {out.done_count} of {out.count} points"
+        + (f" (controller fault {out.fault})" if out.fault else "")
+    )
+
+
+def _simulate(args: argparse.Namespace) -> int:
+    from hardware.arm import registers as rm
+    from hardware.ptycable import PtyCable
+    from hardware.sim.controller import ControllerSettings, SimController
+
+    arm, _station = _arm_table(args)
+    if args.seconds_per_point <= 0:
+        raise InputError("--seconds-per-point must be positive")
+    cable = None
+    port = args.port
+    if port is None:
+        cable = PtyCable()
+        port = cable.b_path
+    parity = "N" if cable is not None else arm.parity
+    settings = ControllerSettings(
+        seconds_per_point=args.seconds_per_point, fault_hold_seconds=args.fault_hold
+    )
+    ctl = SimController(port, baudrate=arm.baud, parity=parity, unit=arm.unit, settings=settings)
+    try:
+        ctl.start()
+    except Exception as err:
+        if cable is not None:
+            cable.close()
+        hint = (
+            " (a Linux pseudo-terminal refuses even parity: use --parity N)"
+            if parity == "E"
+            else ""
+        )
+        raise DeviceError(f"cannot serve the simulated controller on {port}: {err}{hint}") from err
+    where = cable.a_path if cable is not None else f"the other end of {port}"
+    print(
+        f"simulated arm controller, unit {arm.unit}, {arm.baud} baud, parity {parity}, "
+        f"{args.seconds_per_point:g} s per point",
+        flush=True,
+    )
+    print(f"connect truckloc to: {where}", flush=True)
+    if cable is not None:
+        print(f"  e.g. truckloc arm send RESULT.json --port {cable.a_path} --parity N", flush=True)
+    print("Ctrl-C stops it", flush=True)
+    last: tuple[int, ...] = ()
+    try:
+        while True:
+            with ctl.model.lock:
+                ctl.model.advance()
+                r = ctl.model.regs
+                now = (r[rm.STATE], r[rm.DONE_COUNT], r[rm.ACK_PLAN], r[rm.FAULT])
+            if now != last:
+                print(
+                    f"state {rm.STATE_NAMES.get(now[0], now[0])}, done {now[1]}, "
+                    f"plan {now[2]}, fault {now[3]}",
+                    flush=True,
+                )
+                last = now
+            time.sleep(0.1)
+    except KeyboardInterrupt:
+        print("simulated controller stopped", flush=True)
+    finally:
+        ctl.stop()
+        if cable is not None:
+            cable.close()
+    return 0
