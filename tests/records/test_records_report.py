@@ -115,3 +115,16 @@ def test_height_image_keeps_the_highest_point_per_cell() -> None:
     img = height_image(pts, (0.0, 0.2, 0.0, 0.1), cell=0.1)
     assert img.shape == (1, 2)
     np.testing.assert_allclose(img, [[1.5, 0.2]])
+
+
+def test_long_quality_wraps_onto_a_second_page(sqlite_db: HistoryDatabase, tmp_path: Path) -> None:
+    result = make_result()
+    result["quality"] = {f"figure_{i:02d}": {"rms": 0.01 * i, "note": "x" * 150} for i in range(40)}
+    run_id = record_run(
+        sqlite_db, result, station="l", site_text="x", decision="sent", operator="Bo"
+    )
+    out = render_report(get_run(sqlite_db, run_id), tmp_path / "long.pdf")
+    reader = PdfReader(out)
+    assert len(reader.pages) == 2
+    text = _text(out)
+    assert "figure_00" in text and "figure_39" in text

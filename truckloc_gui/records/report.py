@@ -4,6 +4,7 @@ sampling points, and the figures a depot shows when a sampling is questioned."""
 from __future__ import annotations
 
 import os
+import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -18,6 +19,9 @@ from truckloc_gui.records.runs import RunRecord
 MAX_REPORT_POINTS = 400_000
 CELL = 0.05  # m, pixel of the top-down picture
 A4 = (8.27, 11.69)
+LINE_CHARS = 100
+FIRST_PAGE_LINES = 30
+MORE_PAGE_LINES = 78
 
 
 def cloud_site_xyz(record: RunRecord, xyz: np.ndarray | None = None) -> np.ndarray | None:
@@ -142,7 +146,7 @@ def _fmt(v: Any) -> str:
     if isinstance(v, list | tuple):
         return ", ".join(_fmt(x) for x in v[:6]) + (" ..." if len(v) > 6 else "")
     if isinstance(v, dict):
-        return "; ".join(f"{k}={_fmt(x)}" for k, x in list(v.items())[:6])
+        return "; ".join(f"{k}={_fmt(x)}" for k, x in v.items())
     return str(v)
 
 
@@ -179,7 +183,11 @@ def report_lines(record: RunRecord) -> list[str]:
     total = record.result.get("timings", {}).get("total")
     if total is not None:
         lines.append(f"Processing time {float(total):.2f} s")
-    return lines
+    return [
+        part
+        for line in lines
+        for part in textwrap.wrap(line, LINE_CHARS, subsequent_indent="      ") or [""]
+    ]
 
 
 def render_report(
@@ -204,15 +212,15 @@ def render_report(
             ax.set_title(f"Run {record.id}: top view", fontsize=11)
             _draw_plan(ax, record, site_xyz)
             y = 0.38
-            for line in lines[:30]:
+            for line in lines[:FIRST_PAGE_LINES]:
                 fig.text(0.08, y, line, fontsize=9, family="DejaVu Sans")
                 y -= 0.0118
             pdf.savefig(fig)
-            if len(lines) > 30:
+            for start in range(FIRST_PAGE_LINES, len(lines), MORE_PAGE_LINES):
                 fig2 = Figure(figsize=A4)
                 FigureCanvasPdf(fig2)
                 y = 0.95
-                for line in lines[30:110]:
+                for line in lines[start : start + MORE_PAGE_LINES]:
                     fig2.text(0.08, y, line, fontsize=9)
                     y -= 0.0118
                 pdf.savefig(fig2)
