@@ -10,6 +10,7 @@ import pytest
 import sqlalchemy as sa
 from conftest import make_result
 from PySide6.QtCore import QItemSelectionModel, Qt
+from PySide6.QtWidgets import QDialog, QDialogButtonBox
 
 from truckloc_gui.records import (
     Actor,
@@ -22,6 +23,7 @@ from truckloc_gui.records.database import HistoryDatabase
 from truckloc_gui.records.widgets import (
     PAGE_SIZE,
     HistoryWidget,
+    TechnicianSignInDialog,
     VerificationBanner,
     VerificationDialog,
 )
@@ -191,3 +193,29 @@ def test_verification_dialog_fail_and_errors(sqlite_db: HistoryDatabase, qtbot) 
     v = dlg.record()
     assert v is not None and not v.passed and v.deviation == pytest.approx(0.24)
     assert [x.passed for x in list_verifications(sqlite_db)] == [False]
+
+
+def test_sign_in_creates_the_first_technician_then_checks_pins(
+    sqlite_db: HistoryDatabase, qtbot
+) -> None:
+    first = TechnicianSignInDialog(sqlite_db)
+    qtbot.addWidget(first)
+    assert first.first
+    first.name.setText("Tech")
+    first.pin.setText("2468")
+    first.repeat.setText("2469")
+    assert first.sign_in() is None and "differ" in first.error_label.text()
+    first.repeat.setText("2468")
+    actor = first.sign_in()
+    assert actor is not None and sqlite_db.is_technician(actor)
+    again = TechnicianSignInDialog(sqlite_db)
+    qtbot.addWidget(again)
+    assert not again.first
+    again.name.setText("Tech")
+    again.pin.setText("1111")
+    again.buttons.button(QDialogButtonBox.StandardButton.Ok).click()
+    assert again.actor is None and "wrong technician name or PIN" in again.error_label.text()
+    assert again.pin.text() == ""
+    again.pin.setText("2468")
+    again.buttons.button(QDialogButtonBox.StandardButton.Ok).click()
+    assert sqlite_db.is_technician(again.actor) and again.result() == QDialog.DialogCode.Accepted
