@@ -25,46 +25,57 @@ from core.errors import (
 log = logging.getLogger("truckloc_gui")
 
 
-def _tr(text: str) -> str:
-    return QCoreApplication.translate("Errors", text)
-
-
 def user_message(err: BaseException, device: str | None = None) -> tuple[str, str]:
     """(title, message) for a person: what happened, then what to do next."""
     what = str(err) or type(err).__name__
-    dev = device or _tr("The device")
+    dev = device or QCoreApplication.translate("Errors", "The device")
     if isinstance(err, DeviceDisconnected):
-        return _tr("Device disconnected"), _tr(
-            "%s: %s\n\nCheck its cable and power, then press Connect and try again."
+        return QCoreApplication.translate(
+            "Errors", "Device disconnected"
+        ), QCoreApplication.translate(
+            "Errors", "%s: %s\n\nCheck its cable and power, then press Connect and try again."
         ) % (dev, what)
     if isinstance(err, DeviceTimeout):
-        return _tr("Device not answering"), _tr(
+        return QCoreApplication.translate(
+            "Errors", "Device not answering"
+        ), QCoreApplication.translate(
+            "Errors",
             "%s: %s\n\nCheck that it is switched on and that the port settings in the station "
-            "file are right, then try again."
+            "file are right, then try again.",
         ) % (dev, what)
     if isinstance(err, ProtocolError):
-        return _tr("Device answered wrongly"), _tr(
+        return QCoreApplication.translate(
+            "Errors", "Device answered wrongly"
+        ), QCoreApplication.translate(
+            "Errors",
             "%s: %s\n\nCheck the port, baud rate and unit id in the station file; if it "
-            "persists, call the maintenance technician."
+            "persists, call the maintenance technician.",
         ) % (dev, what)
     if isinstance(err, DeviceError):
-        return _tr("Device fault"), _tr(
-            "%s: %s\n\nClear the fault on the device, then press Connect and try again."
+        return QCoreApplication.translate("Errors", "Device fault"), QCoreApplication.translate(
+            "Errors", "%s: %s\n\nClear the fault on the device, then press Connect and try again."
         ) % (dev, what)
     if isinstance(err, InputError):
-        return _tr("Cannot use this input"), _tr(
-            "%s\n\nCorrect the file or value and try again."
+        return QCoreApplication.translate(
+            "Errors", "Cannot use this input"
+        ), QCoreApplication.translate(
+            "Errors", "%s\n\nCorrect the file or value and try again."
         ) % what
     if isinstance(err, TruckLocError):
-        return _tr("Cannot continue"), what
+        return QCoreApplication.translate("Errors", "Cannot continue"), what
     if isinstance(err, MemoryError):
-        return _tr("Out of memory"), _tr("Not enough memory; open a scan with fewer points.")
+        return QCoreApplication.translate("Errors", "Out of memory"), QCoreApplication.translate(
+            "Errors", "Not enough memory; open a scan with fewer points."
+        )
     if isinstance(err, OSError):
         where = f" ({err.filename})" if getattr(err, "filename", None) else ""
-        return _tr("File or device error"), f"{err.strerror or err}{where}"
-    return _tr("Unexpected error"), _tr(
+        return QCoreApplication.translate(
+            "Errors", "File or device error"
+        ), f"{err.strerror or err}{where}"
+    return QCoreApplication.translate("Errors", "Unexpected error"), QCoreApplication.translate(
+        "Errors",
         "Something went wrong inside truckloc (%s: %s). The details are in the log file %s. "
-        "Press Next truck to start over; if it happens again, call the maintenance technician."
+        "Press Next truck to start over; if it happens again, call the maintenance technician.",
     ) % (type(err).__name__, what, log_path())
 
 

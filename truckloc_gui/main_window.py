@@ -238,6 +238,7 @@ class MainWindow(QMainWindow):
         self.technician.settings.load()
         if site is not None:
             self.view.set_home(np.vstack([site.roi.corners, site.ground.patch]))
+            self.view.set_ground_plane(*_display_plane(site))
         draw_site(self.view, site)
 
     @Slot()
@@ -346,6 +347,7 @@ class MainWindow(QMainWindow):
         self.flow.set_result(result)
         self.operator.show_verdict(result)
         draw_result(self.view, result)
+        self.view.view_top()
         self.operator.show_plan(_plan_points(result), 0)
         if result.ok:
             self.flow.message = self.tr("Review the result, then press Send to arm.")
@@ -615,3 +617,16 @@ def _plan_points(result: Any) -> np.ndarray | None:
         else result.sampling_points
     )
     return None if pts is None else np.asarray(pts)
+
+
+def _display_plane(site: Any) -> tuple[np.ndarray | None, float]:
+    """The ground plane for colouring by height: the calibrated one, else a fit to the picks."""
+    g = site.ground
+    if g.normal is not None and g.offset is not None:
+        return np.asarray(g.normal, dtype=np.float64), float(g.offset)
+    patch = np.asarray(g.patch, dtype=np.float64)
+    if len(patch) < 3:
+        return None, 0.0
+    c = patch.mean(axis=0)
+    n = np.linalg.svd(patch - c)[2][-1]
+    return n, float(-n @ c)

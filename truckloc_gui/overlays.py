@@ -10,7 +10,7 @@ import numpy as np
 from truckloc_gui.view3d import CloudView
 
 CORNER_COLOR = "#ff3b30"
-POINT_COLORS = {"waiting": "#bdbdbd", "active": "#ffb300", "done": "#00e676"}
+POINT_COLORS = {"waiting": "#ffffff", "active": "#ffb300", "done": "#00e676"}
 RESULT_LAYERS = ("outline", "safe_zone", "side_line", "rear_line")
 
 
@@ -66,5 +66,5 @@ def draw_sampling_progress(view: CloudView, result: Any, done: int, state: int) 
         else:
             colors.append(POINT_COLORS["waiting"])
     view.set_markers(
-        "sampling", pts, color=colors, labels=[str(i + 1) for i in range(len(pts))], size=12.0
+        "sampling", pts, color=colors, labels=[str(i + 1) for i in range(len(pts))], size=16.0
     )

@@ -6,6 +6,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from PySide6.QtCore import QCoreApplication
+
 from core.errors import InputError
 
 
@@ -31,7 +33,7 @@ def open_station(window: Any, path: Path | None, *, site_path: Path | None = Non
     if site is not None:
         window.set_site(*site)
         window.technician.files.site_label.setText(
-            str(site[1] or window.tr("(from the simulator)"))
+            str(site[1] or QCoreApplication.translate("MainWindow", "(from the simulator)"))
         )
 
 

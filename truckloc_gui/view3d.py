@@ -47,6 +47,7 @@ class CloudView(QWidget):
         self.plotter.add_axes(line_width=2, labels_off=False)
         self.color_mode = "height"
         self.home: np.ndarray | None = None
+        self._plane: tuple[np.ndarray, np.float32] | None = None
         self._cloud_xyz: np.ndarray | None = None
         self._cloud_fields: dict[str, np.ndarray] = {}
         self._clim: tuple[float, float] | None = None
@@ -95,9 +96,24 @@ class CloudView(QWidget):
         if self._cloud_xyz is not None:
             self._draw_cloud()
 
+    def set_ground_plane(self, normal: np.ndarray | None, offset: float = 0.0) -> None:
+        """Colour by height above this plane (n . p + d, n up) instead of the scanner's z."""
+        if normal is None:
+            self._plane = None
+        else:
+            n = np.asarray(normal, dtype=np.float64)
+            norm = float(np.linalg.norm(n))
+            sign = 1.0 if n[2] >= 0 else -1.0
+            self._plane = ((sign * n / norm).astype(np.float32), np.float32(sign * offset / norm))
+        self._clim = None
+        if self._cloud_xyz is not None:
+            self._draw_cloud()
+
     def _scalars(self, xyz: np.ndarray, fields: dict[str, np.ndarray]) -> np.ndarray:
         if self.color_mode == "intensity" and "intensity" in fields:
             return fields["intensity"]
+        if self._plane is not None:
+            return xyz @ self._plane[0] + self._plane[1]
         return xyz[:, 2]
 
     def _draw_cloud(self) -> None:
@@ -105,7 +121,7 @@ class CloudView(QWidget):
         mesh = pv.PolyData(self._cloud_xyz)
         s = self._scalars(self._cloud_xyz, self._cloud_fields)
         mesh["value"] = s
-        self._clim = self._clim or _robust_clim(s[self._in_home(self._cloud_xyz)])
+        self._clim = self._clim or self._color_range(s, self._cloud_xyz)
         self.plotter.add_mesh(
             mesh,
             scalars="value",
@@ -115,10 +131,12 @@ class CloudView(QWidget):
             style="points",
             name="cloud",
             show_scalar_bar=True,
-            scalar_bar_args=_bar_args(self.color_mode),
+            scalar_bar_args=_bar_args(self.color_mode, self._plane is not None),
             reset_camera=False,
             render=False,
         )
+        bar = self.plotter.scalar_bars[_bar_args(self.color_mode, self._plane is not None)["title"]]
+        _use_cjk_font(bar.GetTitleTextProperty(), str(bar.GetTitle()))
         self.request_render()
 
     # ---- live cloud while scanning ----
@@ -142,7 +160,7 @@ class CloudView(QWidget):
             return
         s = self._scalars(xyz, {"intensity": inten})
         if self._clim is None:
-            self._clim = _robust_clim(s[self._in_home(xyz)])
+            self._clim = self._color_range(s, xyz)
         mesh = pv.PolyData(xyz)
         mesh["value"] = s
         name = f"live{k}"
@@ -230,6 +248,7 @@ class CloudView(QWidget):
             rgb=True,
             point_size=size,
             render_points_as_spheres=True,
+            lighting=False,
             name=name,
             pickable=False,
             reset_camera=False,
@@ -296,7 +315,8 @@ class CloudView(QWidget):
         b = self._home_bounds()
         if b is None:
             return
-        a = np.array([b[0], b[2], self.home[:, 2].min()])  # type: ignore[index]
+        lo = self.home.min(axis=0)  # type: ignore[union-attr]
+        a = np.array([lo[0], lo[1] - 1.5, lo[2]])
         ruler = self.plotter.add_ruler(
             a,
             a + np.array([5.0, 0.0, 0.0]),
@@ -312,6 +332,7 @@ class CloudView(QWidget):
             prop.SetColor(0.88, 0.88, 0.88)
             prop.ItalicOff()
             prop.ShadowOff()
+        _use_cjk_font(ruler.GetTitleTextProperty(), str(ruler.GetTitle()))
         self.plotter.renderer.RemoveActor(ruler)
         self.plotter.add_actor(ruler, name="scale", reset_camera=False, render=False)
 
@@ -323,6 +344,12 @@ class CloudView(QWidget):
         lo, hi = lo - pad, hi + pad
         hi[2] = max(hi[2], lo[2] + 5.0)
         return (lo[0], hi[0], lo[1], hi[1], lo[2], hi[2])
+
+    def _color_range(self, s: np.ndarray, xyz: np.ndarray) -> tuple[float, float]:
+        lo, hi = _robust_clim(s[self._in_home(xyz)])
+        if self.color_mode == "height" and self._plane is not None:
+            return (-0.2, max(hi, 1.0))
+        return (lo, hi)
 
     def _in_home(self, xyz: np.ndarray) -> np.ndarray:
         """Mask of points over the home region (so colours span the truck, not the far field)."""
@@ -476,9 +503,17 @@ def _robust_clim(values: np.ndarray) -> tuple[float, float]:
     return (float(lo), float(hi if hi > lo else lo + 1.0))
 
 
-def _bar_args(mode: str) -> dict[str, object]:
+def _bar_args(mode: str, levelled: bool) -> dict[str, object]:
+    if mode == "intensity":
+        title = QCoreApplication.translate("CloudView", "intensity")
+    else:
+        title = (
+            QCoreApplication.translate("CloudView", "height (m)")
+            if levelled
+            else QCoreApplication.translate("CloudView", "z (m)")
+        )
     return {
-        "title": "z (m)" if mode == "height" else "intensity",
+        "title": title,
         "vertical": True,
         "position_x": 0.9,
         "position_y": 0.25,
@@ -487,3 +522,24 @@ def _bar_args(mode: str) -> dict[str, object]:
         "color": "#d0d0d0",
         "fmt": "%.1f",
     }
+
+
+VTK_FONT_FILE = 4  # vtkTextProperty: take the glyphs from SetFontFile
+CJK_FONT_FILES = (
+    "/usr/share/fonts/truetype/wqy/wqy-microhei.ttc",
+    "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc",
+    "/usr/share/fonts/truetype/arphic/uming.ttc",
+)
+
+
+def _use_cjk_font(prop: object, text: str) -> None:
+    """VTK's built-in fonts have no Chinese glyphs: point a translated label at a CJK font file."""
+    if text.isascii():
+        return
+    import os
+
+    for path in CJK_FONT_FILES:
+        if os.path.exists(path):
+            prop.SetFontFamily(VTK_FONT_FILE)  # type: ignore[attr-defined]
+            prop.SetFontFile(path)  # type: ignore[attr-defined]
+            return

@@ -3,11 +3,12 @@ result to review (PASS or REFUSED with the reason) and the arm's progress point 
 
 from __future__ import annotations
 
+import json
 import math
 from typing import Any
 
 import numpy as np
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QFormLayout,
@@ -183,6 +184,7 @@ class OperatorPanel(QWidget):
         self.length_label.setText("-" if result.length is None else f"{result.length:.2f} m")
         self.width_label.setText("-" if result.width is None else f"{result.width:.2f} m")
         self.quality_label.setText(_quality_text(result.quality))
+        self.quality_label.setToolTip(quality_tooltip(result.quality))
         self.corners_table.clearContents()
         if result.corners is not None:
             for i, c in enumerate(np.asarray(result.corners)):
@@ -210,7 +212,11 @@ def _table(headers: list[str], rows: int) -> QTableWidget:
     t.verticalHeader().setVisible(False)
     t.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
     t.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
-    t.setMinimumHeight(24 * (rows + 1) + 6 if rows else 120)
+    if rows:
+        t.setFixedHeight(t.horizontalHeader().sizeHint().height() + 26 * rows + 4)
+        t.verticalHeader().setDefaultSectionSize(26)
+    else:
+        t.setMinimumHeight(150)
     return t
 
 
@@ -222,10 +228,37 @@ def _set_row(table: QTableWidget, row: int, values: list[str]) -> None:
 
 
 def _quality_text(quality: dict[str, Any]) -> str:
+    """The few figures an operator can judge, from the method's quality report."""
     parts = []
-    for key, value in list(quality.items())[:6]:
-        if isinstance(value, float):
-            parts.append(f"{key} {value:.3g}")
-        elif isinstance(value, (int, str, bool)):
-            parts.append(f"{key} {value}")
-    return ", ".join(parts) or "-"
+    if "roi_points" in quality:
+        parts.append(
+            QCoreApplication.translate("OperatorPanel", "ROI points %s")
+            % f"{quality['roi_points']:,}"
+        )
+    for key, name in (
+        ("side", QCoreApplication.translate("OperatorPanel", "side")),
+        ("rear", QCoreApplication.translate("OperatorPanel", "rear")),
+    ):
+        q = quality.get(key)
+        if isinstance(q, dict) and "line_rms" in q:
+            frac = q.get("inlier_fraction")
+            parts.append(
+                QCoreApplication.translate("OperatorPanel", "%s line RMS %.0f mm")
+                % (name, 1000.0 * q["line_rms"])
+                + ("" if frac is None else f" ({100.0 * frac:.0f} %)")
+            )
+    if "corner_angle_deg" in quality:
+        parts.append(
+            QCoreApplication.translate("OperatorPanel", "corner angle %.1f°")
+            % quality["corner_angle_deg"]
+        )
+    ground = quality.get("ground")
+    if isinstance(ground, dict) and "tilt_deg" in ground:
+        parts.append(
+            QCoreApplication.translate("OperatorPanel", "ground tilt %.2f°") % ground["tilt_deg"]
+        )
+    return " · ".join(parts) or "-"
+
+
+def quality_tooltip(quality: dict[str, Any]) -> str:
+    return json.dumps(quality, indent=1, default=str)[:4000]

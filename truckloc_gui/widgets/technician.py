@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from PySide6.QtCore import Signal, Slot
+from PySide6.QtCore import QCoreApplication, Signal, Slot
 from PySide6.QtWidgets import (
     QInputDialog,
     QLabel,
@@ -155,8 +155,8 @@ def ask_pin(parent: QWidget) -> bool:
     """Ask for the technician PIN; True when it matches the stored hash (or the default)."""
     pin, ok = QInputDialog.getText(
         parent,
-        parent.tr("Technician mode"),
-        parent.tr("Technician PIN:"),
+        QCoreApplication.translate("TechnicianPanel", "Technician mode"),
+        QCoreApplication.translate("TechnicianPanel", "Technician PIN:"),
         QLineEdit.EchoMode.Password,
     )
     return bool(ok) and prefs.verify_pin(pin)

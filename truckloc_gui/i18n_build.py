@@ -1,0 +1,67 @@
+"""Refresh the Simplified Chinese translation: lupdate the sources into the .ts file, fill in
+the texts from ``i18n_zh`` and compile the .qm with lrelease (run after changing UI strings)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from truckloc_gui.i18n import I18N_DIR
+from truckloc_gui.i18n_zh import ZH_CN
+
+PACKAGE = Path(__file__).resolve().parent
+SKIP = {"cli.py", "i18n_zh.py", "i18n_build.py"}
+
+
+def sources() -> list[Path]:
+    files = [
+        *PACKAGE.glob("*.py"),
+        *PACKAGE.glob("controllers/*.py"),
+        *PACKAGE.glob("widgets/*.py"),
+    ]
+    return sorted(p for p in files if p.name not in SKIP)
+
+
+def fill(ts: Path) -> list[str]:
+    """Write every known translation into ``ts``; returns the sources left untranslated."""
+    tree = ET.parse(ts)
+    missing = []
+    for message in tree.getroot().iter("message"):
+        source = message.findtext("source") or ""
+        tr = message.find("translation")
+        assert tr is not None
+        text = ZH_CN.get(source)
+        if text is None:
+            missing.append(source)
+            continue
+        tr.attrib.pop("type", None)
+        if message.get("numerus") == "yes":
+            for child in list(tr):
+                tr.remove(child)
+            ET.SubElement(tr, "numerusform").text = text
+            tr.text = None
+        else:
+            tr.text = text
+    tree.write(ts, encoding="utf-8", xml_declaration=True)
+    return missing
+
+
+def main() -> int:
+    bin_dir = Path(sys.executable).parent
+    ts = I18N_DIR / "truckloc_zh_CN.ts"
+    I18N_DIR.mkdir(parents=True, exist_ok=True)
+    subprocess.run(
+        [str(bin_dir / "pyside6-lupdate"), *map(str, sources()), "-no-obsolete", "-ts", str(ts)],
+        check=True,
+    )
+    missing = fill(ts)
+    subprocess.run([str(bin_dir / "pyside6-lrelease"), str(ts)], check=True)
+    for m in missing:
+        print(f"untranslated: {m!r}", file=sys.stderr)
+    return 1 if missing else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
