@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import csv
 import json
+import threading
 from datetime import UTC, datetime, timedelta
 from pathlib import Path
 
 import numpy as np
 import pytest
+import sqlalchemy as sa
 from conftest import T0, make_result
 
 from core.errors import InputError
@@ -27,6 +29,7 @@ from truckloc_gui.records import (
     list_runs,
     prune_scans,
     record_run,
+    schema,
     site_hash,
 )
 from truckloc_gui.records.database import HistoryDatabase
@@ -195,3 +198,33 @@ def test_only_a_technician_removes_runs_and_it_is_audited(db: HistoryDatabase) -
     entry = next(e for e in list_audit(db) if e.action == "run-removed")
     assert entry.target == str(ids[0]) and entry.who == "T" and entry.old["operator"] == "Ann"
     assert entry.new["reason"] == "test truck, not a delivery"
+
+
+def test_lanes_opening_one_history_at_once(db: HistoryDatabase, tmp_path: Path) -> None:
+    """Several lanes start together on one (fresh) database and all record into it."""
+    url = db.url
+    db.close()
+    if db.is_sqlite:
+        Path(sa.make_url(url).database or "").unlink()
+    else:
+        schema.metadata.drop_all(sa.create_engine(url))
+    errors: list[BaseException] = []
+    opened: list[HistoryDatabase] = []
+
+    def lane(i: int) -> None:
+        try:
+            h = HistoryDatabase(url, scan_dir=tmp_path / "scans")
+            opened.append(h)
+            _record(h, i, station=f"lane-{i}")
+        except BaseException as err:  # reported below
+            errors.append(err)
+
+    threads = [threading.Thread(target=lane, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(30)
+    assert errors == []
+    assert count_runs(opened[0]) == 4
+    for h in opened:
+        h.close()

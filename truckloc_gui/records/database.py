@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import time
 import weakref
 from dataclasses import asdict, dataclass, fields
 from datetime import UTC, datetime
@@ -14,7 +15,13 @@ from typing import Any
 import platformdirs
 import sqlalchemy as sa
 from sqlalchemy.engine import Connection, Engine
-from sqlalchemy.exc import ArgumentError, SQLAlchemyError
+from sqlalchemy.exc import (
+    ArgumentError,
+    IntegrityError,
+    OperationalError,
+    ProgrammingError,
+    SQLAlchemyError,
+)
 
 from core.errors import InputError
 from truckloc_gui.records import schema
@@ -98,12 +105,24 @@ class HistoryDatabase:
             self.engine: Engine = sa.create_engine(self.url, pool_pre_ping=not self.is_sqlite)
             if self.is_sqlite:
                 sa.event.listen(self.engine, "connect", _sqlite_pragmas)
-            schema.metadata.create_all(self.engine)
-            self._check_schema_version()
+            self._create_schema()
         except (SQLAlchemyError, ModuleNotFoundError) as err:
             raise InputError(
                 f"cannot open the history database {self.display_url}: {_first_line(err)}"
             ) from err
+
+    def _create_schema(self) -> None:
+        # Two lanes starting at once may race to create the tables: the loser retries once.
+        for attempt in (1, 2, 3):
+            try:
+                schema.metadata.create_all(self.engine)
+                self._check_schema_version()
+                return
+            except (IntegrityError, ProgrammingError, OperationalError) as err:
+                race = isinstance(err, IntegrityError) or "already exists" in str(err)
+                if attempt == 3 or not race:
+                    raise
+                time.sleep(0.1 * attempt)
 
     def _default_scan_dir(self, parsed: sa.URL) -> Path:
         if self.is_sqlite and parsed.database:
