@@ -78,44 +78,98 @@ class LidarModel:
 
 @dataclass(frozen=True)
 class Firings:
-    """What is known about a set of firings before they hit anything."""
+    """A run of firings before they hit anything: which laser, and the sines and cosines of the
+    head's azimuth and of the motor angle (all (N,))."""
 
-    index: np.ndarray  # (N,) int64 firing number in the scan
-    time: np.ndarray  # (N,) s since the scan started
-    laser: np.ndarray  # (N,) laser id 0..15 (firing order)
-    azimuth: np.ndarray  # (N,) rad, the LiDAR head's own rotation, 0..2pi
-    motor_angle: np.ndarray  # (N,) rad, 0..2pi
-    dir_lidar: np.ndarray  # (N, 3) unit beam direction, LiDAR frame
-    origin: np.ndarray  # (N, 3) beam origin, scanner frame
-    dir_scanner: np.ndarray  # (N, 3) unit beam direction, scanner frame
+    index: np.ndarray  # int64 firing number in the scan (sorted)
+    laser: np.ndarray  # laser id 0..15 (firing order)
+    sin_az: np.ndarray
+    cos_az: np.ndarray
+    sin_motor: np.ndarray
+    cos_motor: np.ndarray
+
+    def take(self, sel: np.ndarray) -> Firings:
+        return Firings(*(getattr(self, n)[sel] for n in self.__dataclass_fields__))
+
+    def time(self, lidar: LidarModel) -> np.ndarray:
+        """Seconds since the scan started."""
+        return (self.index // LASERS) * lidar.sequence_s + self.laser * lidar.firing_s
+
+    def azimuth(self, lidar: LidarModel) -> np.ndarray:
+        """The LiDAR head's own rotation, rad in [0, 2 pi)."""
+        return np.mod(lidar.azimuth0 + lidar.spin_rate * self.time(lidar), 2.0 * math.pi)
+
+    def motor_angle(self, lidar: LidarModel) -> np.ndarray:
+        """Motor angle, rad in [0, 2 pi)."""
+        return np.mod(lidar.motor0 + lidar.motor_rate * self.time(lidar), 2.0 * math.pi)
+
+    def dir_lidar(self) -> np.ndarray:
+        """(N, 3) unit beam directions in the LiDAR frame."""
+        ce = _COS_ELEV[self.laser]
+        return np.column_stack([ce * self.sin_az, ce * self.cos_az, _SIN_ELEV[self.laser]])
 
 
-def fire(lidar: LidarModel, mount: LidarMount, index: np.ndarray) -> Firings:
-    """Timing and geometry of the given firings (sorted firing numbers)."""
+def fire(lidar: LidarModel, index: np.ndarray) -> Firings:
+    """When and where the given firings (sorted firing numbers) point.
+
+    Trigonometry runs once per firing sequence; each laser's small lead in time is added with
+    the angle-sum formulas, so a scan costs little more than its multiplications.
+    """
     index = np.asarray(index, dtype=np.int64)
     seq, laser = np.divmod(index, LASERS)
-    time = seq * lidar.sequence_s + laser * lidar.firing_s
-    two_pi = 2.0 * math.pi
-    azimuth = np.mod(lidar.azimuth0 + lidar.spin_rate * time, two_pi)
-    motor = np.mod(lidar.motor0 + lidar.motor_rate * time, two_pi)
-    ce, se = _COS_ELEV[laser], _SIN_ELEV[laser]
-    d_l = np.empty((index.size, 3))
-    d_l[:, 0] = ce * np.sin(azimuth)
-    d_l[:, 1] = ce * np.cos(azimuth)
-    d_l[:, 2] = se
-    r = mount.rotation
-    v = d_l @ r.T
-    c, s = np.cos(motor), np.sin(motor)
-    d_s = np.empty_like(v)
-    d_s[:, 0] = c * v[:, 0] - s * v[:, 1]
-    d_s[:, 1] = s * v[:, 0] + c * v[:, 1]
-    d_s[:, 2] = v[:, 2]
+    s0 = int(seq[0]) if index.size else 0
+    n_seq = int(seq[-1]) - s0 + 1 if index.size else 0
+    t_seq = (s0 + np.arange(n_seq)) * lidar.sequence_s
+    lead = np.arange(LASERS) * lidar.firing_s
+    out = []
+    for start, rate in ((lidar.azimuth0, lidar.spin_rate), (lidar.motor0, lidar.motor_rate)):
+        a = start + rate * t_seq
+        sin_s, cos_s = np.sin(a), np.cos(a)
+        sin_l, cos_l = np.sin(rate * lead), np.cos(rate * lead)
+        k = seq - s0
+        out.append(sin_s[k] * cos_l[laser] + cos_s[k] * sin_l[laser])
+        out.append(cos_s[k] * cos_l[laser] - sin_s[k] * sin_l[laser])
+    return Firings(index, laser, *out)
+
+
+@dataclass(frozen=True)
+class Beams:
+    """Beams that point down (only those can hit the ground or a truck), ground frame."""
+
+    sel: np.ndarray  # (M,) positions in the Firings they came from
+    origin: np.ndarray  # (M, 3)
+    direction: np.ndarray  # (M, 3) unit
+
+
+def downward_beams(
+    f: Firings, mount: LidarMount, rotation: np.ndarray, origin: np.ndarray
+) -> Beams:
+    """Beam origins and directions in the ground frame (scanner -> ground: ``rotation``,
+    ``origin``), through the mount and the motor exactly as ``lidar_to_scanner`` does."""
+    m = mount.rotation
+    ce = _COS_ELEV[f.laser]
+    se = _SIN_ELEV[f.laser]
+    a, b = ce * f.sin_az, ce * f.cos_az
+    v0 = m[0, 0] * a + m[0, 1] * b + m[0, 2] * se
+    v1 = m[1, 0] * a + m[1, 1] * b + m[1, 2] * se
+    v2 = m[2, 0] * a + m[2, 1] * b + m[2, 2] * se
+    cm, sm = f.cos_motor, f.sin_motor
+    dx = cm * v0 - sm * v1
+    dy = sm * v0 + cm * v1
+    r = rotation
+    dz_g = r[2, 0] * dx + r[2, 1] * dy + r[2, 2] * v2
+    sel = np.flatnonzero(dz_g < 0.0)
+    dx, dy, dz, cm, sm = dx[sel], dy[sel], v2[sel], cm[sel], sm[sel]
+    direction = np.empty((sel.size, 3))
+    direction[:, 0] = r[0, 0] * dx + r[0, 1] * dy + r[0, 2] * dz
+    direction[:, 1] = r[1, 0] * dx + r[1, 1] * dy + r[1, 2] * dz
+    direction[:, 2] = dz_g[sel]
     t = mount.translation
-    origin = np.empty_like(v)
-    origin[:, 0] = c * t[0] - s * t[1]
-    origin[:, 1] = s * t[0] + c * t[1]
-    origin[:, 2] = t[2]
-    return Firings(index, time, laser, azimuth, motor, d_l, origin, d_s)
+    ox, oy = cm * t[0] - sm * t[1], sm * t[0] + cm * t[1]
+    beam_origin = np.empty_like(direction)
+    for i in range(3):
+        beam_origin[:, i] = origin[i] + r[i, 0] * ox + r[i, 1] * oy + r[i, 2] * t[2]
+    return Beams(sel, beam_origin, direction)
 
 
 def detection_probability(

@@ -63,17 +63,19 @@ class SceneObject:
 @dataclass(frozen=True)
 class Hits:
     """Per ray: distance along the unit direction (inf on a miss), surface id, unit normal facing
-    the ray (ground frame) and the surface's diffuse reflectivity."""
+    the ray (ground frame), |cos| of the incidence angle and the surface's diffuse reflectivity."""
 
     t: np.ndarray
     surface: np.ndarray
     normal: np.ndarray
+    cos_incidence: np.ndarray
     reflectivity: np.ndarray
 
 
-def _slab(
-    o: tuple[np.ndarray, ...], inv: tuple[np.ndarray, ...], lo: np.ndarray, hi: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+Vec = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
+def _slab(o: Vec, inv: Vec, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, ...]:
     """Entry distance, exit distance and entry axis of rays (components o, 1/d) on one box."""
     near = []
     far = None
@@ -83,40 +85,60 @@ def _slab(
         near.append(np.minimum(a, b))
         f = np.maximum(a, b)
         far = f if far is None else np.minimum(far, f)
-    t_in = np.maximum(np.maximum(near[0], near[1]), near[2])
+    t01 = np.maximum(near[0], near[1])
+    t_in = np.maximum(t01, near[2])
     axis = np.where(near[0] >= near[1], 0, 1)
-    axis = np.where(np.maximum(near[0], near[1]) >= near[2], axis, 2)
+    axis = np.where(t01 >= near[2], axis, 2)
     return t_in, far, axis
 
 
-def _bounds_mask(
-    o: tuple[np.ndarray, ...], inv: tuple[np.ndarray, ...], lo: np.ndarray, hi: np.ndarray,
-    limit: np.ndarray,
-) -> np.ndarray:  # fmt: skip
-    t_in, t_out, _ = _slab(o, inv, lo, hi)
-    return (t_out >= t_in) & (t_out > 0.0) & (t_in < limit)
+def _bounds_mask(o: Vec, inv: Vec, lo: np.ndarray, hi: np.ndarray, limit: np.ndarray) -> np.ndarray:
+    """Rays that enter the box (lo, hi) before ``limit``; the cheap test that prunes the rest."""
+    t_in = None
+    far = None
+    for k in range(3):
+        a = (lo[k] - o[k]) * inv[k]
+        b = (hi[k] - o[k]) * inv[k]
+        n, f = np.minimum(a, b), np.maximum(a, b)
+        t_in = n if t_in is None else np.maximum(t_in, n)
+        far = f if far is None else np.minimum(far, f)
+    return (far >= t_in) & (far > 0.0) & (t_in < limit)
+
+
+def _inverse(d: Vec) -> Vec:
+    return tuple(1.0 / np.where(c == 0.0, _TINY, c) for c in d)  # type: ignore[return-value]
+
+
+def _ground_bounds(obj: SceneObject) -> tuple[np.ndarray, np.ndarray]:
+    """Axis-aligned bounds of the object in the ground frame."""
+    lo, hi = obj.lo.min(axis=0), obj.hi.max(axis=0)
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])])  # fmt: skip
+    g = obj.to_ground(corners)
+    return g.min(axis=0), g.max(axis=0)
 
 
 def _cast_object(
     obj: SceneObject,
     first_surface: int,
-    origins: np.ndarray,
-    dirs: np.ndarray,
+    o_g: Vec,
+    inv_g: Vec,
+    d_all: np.ndarray,
+    o_all: np.ndarray,
     best_t: np.ndarray,
     surface: np.ndarray,
     normal_axis: np.ndarray,
 ) -> None:
     """Update best_t / surface / normal_axis (object-frame signed axis 1..3) in place."""
-    ol = (origins - obj.origin) @ obj.rotation
-    dl = dirs @ obj.rotation
-    o = (ol[:, 0], ol[:, 1], ol[:, 2])
-    inv = tuple(1.0 / np.where(dl[:, k] == 0.0, _TINY, dl[:, k]) for k in range(3))
-    lo_all, hi_all = obj.lo, obj.hi
-    cand = np.flatnonzero(_bounds_mask(o, inv, lo_all.min(axis=0), hi_all.max(axis=0), best_t))
+    glo, ghi = _ground_bounds(obj)
+    cand = np.flatnonzero(_bounds_mask(o_g, inv_g, glo, ghi, best_t))
     if cand.size == 0:
         return
-    o = tuple(a[cand] for a in o)
-    inv = tuple(a[cand] for a in inv)
+    ol = (o_all[cand] - obj.origin) @ obj.rotation
+    dl = d_all[cand] @ obj.rotation
+    o: Vec = (ol[:, 0].copy(), ol[:, 1].copy(), ol[:, 2].copy())
+    inv = _inverse((dl[:, 0], dl[:, 1], dl[:, 2]))
+    lo_all, hi_all = obj.lo, obj.hi
     for group in obj.groups:
         members = list(group)
         glo, ghi = lo_all[members].min(axis=0), hi_all[members].max(axis=0)
@@ -124,8 +146,8 @@ def _cast_object(
         if sub.size == 0:
             continue
         rays = cand[sub]
-        os_ = tuple(a[sub] for a in o)
-        invs = tuple(a[sub] for a in inv)
+        os_: Vec = (o[0][sub], o[1][sub], o[2][sub])
+        invs: Vec = (inv[0][sub], inv[1][sub], inv[2][sub])
         for k in members:
             t_in, t_out, axis = _slab(os_, invs, lo_all[k], hi_all[k])
             hit = (t_out >= t_in) & (t_in > 0.0) & (t_in < best_t[rays])
@@ -149,17 +171,17 @@ def cast_rays(
 ) -> Hits:
     """Nearest hit of each ray (origins, unit dirs: (N, 3) ground frame) on ground and boxes."""
     n = origins.shape[0]
-    dz = dirs[:, 2]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t_ground = np.where(dz < 0.0, -origins[:, 2] / dz, np.inf)
+    o_g: Vec = (origins[:, 0].copy(), origins[:, 1].copy(), origins[:, 2].copy())
+    d_g: Vec = (dirs[:, 0].copy(), dirs[:, 1].copy(), dirs[:, 2].copy())
+    inv_g = _inverse(d_g)
+    t_ground = np.where(d_g[2] < 0.0, -o_g[2] * inv_g[2], np.inf)
     best_t = np.where(t_ground <= max_t, t_ground, np.inf)
     surface = np.where(np.isfinite(best_t), GROUND, MISS).astype(np.int32)
     normal_axis = np.where(surface == GROUND, 3, 0).astype(np.int8)
     first = 1
-    # which object a surface id belongs to, for the normals below
     spans: list[tuple[int, SceneObject]] = []
     for obj in objects:
-        _cast_object(obj, first, origins, dirs, best_t, surface, normal_axis)
+        _cast_object(obj, first, o_g, inv_g, dirs, origins, best_t, surface, normal_axis)
         spans.append((first, obj))
         first += len(obj.boxes)
     normal = np.zeros((n, 3), dtype=np.float64)
@@ -168,12 +190,13 @@ def cast_rays(
     normal[ground, 2] = 1.0
     refl[ground] = reflectivity_ground
     for start, obj in spans:
-        on = (surface >= start) & (surface < start + len(obj.boxes))
-        if not on.any():
+        on = np.flatnonzero((surface >= start) & (surface < start + len(obj.boxes)))
+        if on.size == 0:
             continue
         ax = normal_axis[on].astype(np.int64)
         local = np.zeros((ax.size, 3))
         local[np.arange(ax.size), np.abs(ax) - 1] = np.sign(ax)
         normal[on] = local @ obj.rotation.T
         refl[on] = obj.reflectivity[surface[on] - start]
-    return Hits(t=best_t, surface=surface, normal=normal, reflectivity=refl)
+    cos_inc = np.abs(d_g[0] * normal[:, 0] + d_g[1] * normal[:, 1] + d_g[2] * normal[:, 2])
+    return Hits(t=best_t, surface=surface, normal=normal, cos_incidence=cos_inc, reflectivity=refl)

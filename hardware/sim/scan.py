@@ -15,7 +15,13 @@ from core.site import Site
 from hardware.mount import lidar_to_scanner
 from hardware.scanslice import ScanSlice
 from hardware.sim import counter_rng as crng
-from hardware.sim.lidar import LASER_RING, detection_probability, fire, intensity_of
+from hardware.sim.lidar import (
+    LASER_RING,
+    detection_probability,
+    downward_beams,
+    fire,
+    intensity_of,
+)
 from hardware.sim.raycast import MISS, cast_rays
 from hardware.sim.scene import Scene
 from hardware.sim.truth import Truth, site_of, truth_of
@@ -91,12 +97,9 @@ def _dust_hits(scene: Scene, origins: np.ndarray, dirs: np.ndarray, t: np.ndarra
 def simulate_firings(scene: Scene, index: np.ndarray, seed: int) -> Returns:
     """Cast the given firings into the scene and keep the returns (vectorised over firings)."""
     lidar = scene.lidar
-    f = fire(lidar, scene.mount, index)
-    rot, org = scene.scanner_rotation, scene.scanner_origin
-    dirs_all = f.dir_scanner @ rot.T
-    down = np.flatnonzero(dirs_all[:, 2] < 0.0)  # the scanner stands above everything it can hit
-    dirs = dirs_all[down]
-    origins = f.origin[down] @ rot.T + org
+    f = fire(lidar, index)
+    beams = downward_beams(f, scene.mount, scene.scanner_rotation, scene.scanner_origin)
+    origins, dirs = beams.origin, beams.direction
     hits = cast_rays(
         scene.objects,
         origins,
@@ -104,9 +107,8 @@ def simulate_firings(scene: Scene, index: np.ndarray, seed: int) -> Returns:
         reflectivity_ground=scene.ground_reflectivity,
         max_t=lidar.max_range + 1.0,
     )
-    t, surface, refl = hits.t, hits.surface, hits.reflectivity
-    cos_inc = np.abs(np.einsum("ij,ij->i", dirs, hits.normal))
-    idx = index[down]
+    t, surface, refl, cos_inc = hits.t, hits.surface, hits.reflectivity, hits.cos_incidence
+    idx = f.index[beams.sel]
     if scene.dust is not None:
         t_dust = _dust_hits(scene, origins, dirs, t, idx, seed)
         dusty = t_dust < t
@@ -116,7 +118,6 @@ def simulate_firings(scene: Scene, index: np.ndarray, seed: int) -> Returns:
         cos_inc = np.where(dusty, 1.0, cos_inc)
     hit = np.flatnonzero(surface != MISS)
     t, surface, refl, cos_inc, idx = t[hit], surface[hit], refl[hit], cos_inc[hit], idx[hit]
-    sel = down[hit]
 
     measured = t + lidar.range_noise * crng.normal(seed, crng.NOISE, idx)
     measured = np.round(measured / lidar.range_resolution) * lidar.range_resolution
@@ -127,21 +128,21 @@ def simulate_firings(scene: Scene, index: np.ndarray, seed: int) -> Returns:
         & (u_det < detection_probability(lidar, refl, cos_inc, t))
     )
     keep = np.flatnonzero(keep)
-    sel, rng_m = sel[keep], measured[keep]
+    back = f.take(beams.sel[hit[keep]])
+    rng_m = measured[keep]
     inten = intensity_of(refl[keep], cos_inc[keep]) + 4.0 * (u_int[keep] - 0.5)
     inten = np.clip(np.round(inten), 0.0, 255.0).astype(np.float32)
-    laser = f.laser[sel]
-    motor = f.motor_angle[sel]
-    xyz = lidar_to_scanner(f.dir_lidar[sel] * rng_m[:, None], motor, scene.mount)
+    motor = back.motor_angle(lidar)
+    xyz = lidar_to_scanner(back.dir_lidar() * rng_m[:, None], motor, scene.mount)
     return Returns(
         xyz=xyz.astype(np.float32),
         intensity=inten,
-        ring=LASER_RING[laser],
-        time=f.time[sel],
-        azimuth=f.azimuth[sel],
+        ring=LASER_RING[back.laser],
+        time=back.time(lidar),
+        azimuth=back.azimuth(lidar),
         range=rng_m,
         motor_angle=motor,
-        laser=laser.astype(np.uint8),
+        laser=back.laser.astype(np.uint8),
         surface=surface[keep].astype(np.int32),
         firings=int(index.size),
     )
@@ -149,24 +150,6 @@ def simulate_firings(scene: Scene, index: np.ndarray, seed: int) -> Returns:
 
 def _returns_between(scene: Scene, seq0: int, seq1: int, density: float, seed: int) -> Returns:
     return simulate_firings(scene, _kept_firings(seq0, seq1, density, seed), seed)
-
-
-def _concat(parts: list[Returns]) -> Returns:
-    names = [n for n in Returns.__dataclass_fields__ if n != "firings"]
-    if not parts:
-        return no_returns()
-    merged = {n: np.concatenate([getattr(p, n) for p in parts]) for n in names}
-    return Returns(**merged, firings=sum(p.firings for p in parts))
-
-
-def no_returns() -> Returns:
-    """No returns (a scan cut to nothing)."""
-    z = np.zeros(0)
-    return Returns(
-        xyz=np.zeros((0, 3), np.float32), intensity=z.astype(np.float32),
-        ring=z.astype(np.uint16), time=z, azimuth=z, range=z, motor_angle=z,
-        laser=z.astype(np.uint8), surface=z.astype(np.int32), firings=0,
-    )  # fmt: skip
 
 
 def scan_metadata(scene: Scene, density: float, seed: int, firings: int, returns: int) -> dict:
@@ -191,16 +174,18 @@ def simulate_scan(scene: Scene, *, density: float = 1.0, seed: int | None = None
     density = _check_density(density)
     seed = scene.seed if seed is None else int(seed)
     n_seq = scene.lidar.n_sequences
-    parts = [
-        _returns_between(scene, s, min(s + BLOCK_SEQUENCES, n_seq), density, seed)
-        for s in range(0, n_seq, BLOCK_SEQUENCES)
-    ]
-    r = _concat(parts)
-    cloud = make_cloud(
-        r.xyz,
-        {"intensity": r.intensity, "ring": r.ring, "time": r.time},
-        metadata=scan_metadata(scene, density, seed, r.firings, len(r.time)),
-    )
+    cols: dict[str, list[np.ndarray]] = {"xyz": [], "intensity": [], "ring": [], "time": []}
+    firings = 0
+    for s in range(0, n_seq, BLOCK_SEQUENCES):
+        r = _returns_between(scene, s, min(s + BLOCK_SEQUENCES, n_seq), density, seed)
+        firings += r.firings
+        for name, parts in cols.items():
+            parts.append(getattr(r, name))
+        del r  # keep only the cloud's columns of each block
+    merged = {name: np.concatenate(parts) for name, parts in cols.items()}
+    cols.clear()
+    xyz = merged.pop("xyz")
+    cloud = make_cloud(xyz, merged, metadata=scan_metadata(scene, density, seed, firings, len(xyz)))
     return SimScan(cloud=cloud, truth=truth_of(scene), site=site_of(scene, seed), scene=scene)
 
 
