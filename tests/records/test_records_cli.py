@@ -13,7 +13,7 @@ from conftest import T0, make_result
 from pypdf import PdfReader
 
 from truckloc_gui.cli import main
-from truckloc_gui.records import record_run
+from truckloc_gui.records import record_run, record_verification
 from truckloc_gui.records.database import HistoryDatabase
 
 
@@ -108,3 +108,32 @@ def test_unreachable_server_is_one_line(capsys: pytest.CaptureFixture[str]) -> N
     err = capsys.readouterr().err.strip()
     assert err.startswith("truckloc: cannot open the history database postgresql+psycopg://")
     assert len(err.splitlines()) == 1
+
+
+def test_history_lists_verifications_and_audit(
+    filled: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    with HistoryDatabase(filled) as db:
+        db.set_technician_pin("Tech", "2468")
+        tech = db.authenticate("Tech", "2468")
+        record_verification(
+            db,
+            tech,
+            reference="TR-1",
+            tape_length=12.0,
+            tape_width=2.5,
+            measured_length=12.03,
+            measured_width=2.52,
+        )
+        db.update_settings(tech, retention_days=30)
+    assert main(["history", "--db", filled, "--verifications"]) == 0
+    out = capsys.readouterr()
+    assert "TR-1" in out.out and "3.0 cm / 9.8 cm  PASS" in out.out
+    assert main(["history", "--db", filled, "--audit", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert {(r["action"], r["key"]) for r in rows} == {
+        ("pin", "pin"),
+        ("setting", "retention_days"),
+    }
+    setting = next(r for r in rows if r["action"] == "setting")
+    assert (setting["old"], setting["new"], setting["who"]) == (90, 30, "Tech")

@@ -15,7 +15,9 @@ from truckloc_gui.records import (
     RunFilter,
     count_runs,
     export_csv,
+    list_audit,
     list_runs,
+    list_verifications,
     needs_verification,
 )
 from truckloc_gui.records.runs import DECISIONS
@@ -53,6 +55,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--limit", type=int, default=50, help="at most this many runs (0: all)")
     parser.add_argument("--json", action="store_true", help="print the runs as JSON")
     parser.add_argument("--csv", type=Path, metavar="FILE", help="also export them to CSV")
+    show = parser.add_mutually_exclusive_group()
+    show.add_argument(
+        "--verifications", action="store_true", help="list the verifications instead of runs"
+    )
+    show.add_argument(
+        "--audit", action="store_true", help="list the calibration audit trail instead of runs"
+    )
     add_db_argument(parser)
 
 
@@ -71,6 +80,8 @@ def build_filter(args: argparse.Namespace) -> RunFilter:
 def run(args: argparse.Namespace) -> int:
     if args.limit < 0:
         raise InputError("--limit must be 0 (all) or more")
+    if args.verifications or args.audit:
+        return _run_other(args)
     flt = build_filter(args)
     with HistoryDatabase(args.db) as db:
         runs = list_runs(db, flt, limit=args.limit or None)
@@ -114,4 +125,62 @@ def run(args: argparse.Namespace) -> int:
             "older than the interval, or none)",
             file=sys.stderr,
         )
+    return 0
+
+
+def _run_other(args: argparse.Namespace) -> int:
+    """``--verifications`` / ``--audit``: the station's checks and calibration changes."""
+    since = parse_date(args.since) if args.since else None
+    limit = args.limit or None
+    with HistoryDatabase(args.db) as db:
+        if args.verifications:
+            items = [v for v in list_verifications(db) if since is None or v.at >= since][:limit]
+            rows = [
+                {
+                    "id": v.id,
+                    "at": v.at.isoformat(),
+                    "technician": v.technician,
+                    "reference": v.reference,
+                    "tape_length": v.tape_length,
+                    "tape_width": v.tape_width,
+                    "measured_length": v.measured_length,
+                    "measured_width": v.measured_width,
+                    "deviation": v.deviation,
+                    "limit": v.limit,
+                    "passed": v.passed,
+                    "run_id": v.run_id,
+                }
+                for v in items
+            ]
+            lines = [
+                f"{v.at:%Y-%m-%d %H:%M}  {v.technician[:14]:14}  {v.reference[:12]:12}  "
+                f"{v.deviation * 100:5.1f} cm / {v.limit * 100:.1f} cm  "
+                f"{'PASS' if v.passed else 'FAIL'}"
+                for v in items
+            ]
+        else:
+            entries = list_audit(db, since=since, limit=limit)
+            rows = [
+                {
+                    "id": e.id,
+                    "at": e.at.isoformat(),
+                    "who": e.who,
+                    "role": e.role,
+                    "action": e.action,
+                    "target": e.target,
+                    "key": e.key,
+                    "old": e.old,
+                    "new": e.new,
+                }
+                for e in entries
+            ]
+            lines = [
+                f"{e.at:%Y-%m-%d %H:%M}  {e.who[:14]:14}  {e.action:12}  {e.key}: "
+                f"{json.dumps(e.old)[:40]} -> {json.dumps(e.new)[:40]}"
+                for e in entries
+            ]
+    if args.json:
+        print(json.dumps(rows, indent=1))
+    else:
+        print("\n".join(lines) if lines else "(none)")
     return 0
