@@ -41,16 +41,20 @@ def truth_document(sim: SimScan) -> dict[str, Any]:
     return doc
 
 
-def _prepare_dir(out_dir: Path) -> Path:
+def prepare_out_dir(out_dir: Path) -> Path:
+    """Create the output folder and prove it takes files, before any time is spent simulating."""
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise InputError(f"{out_dir}: exists and is not a folder")
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(prefix=".truckloc-probe-", dir=out_dir)
+        os.close(fd)
+        os.unlink(probe)
     except OSError as err:
-        raise InputError(f"{out_dir}: cannot create the output folder ({err.strerror})") from err
-    if not os.access(out_dir, os.W_OK | os.X_OK):
-        raise InputError(f"{out_dir}: output folder is not writable")
+        raise InputError(
+            f"{out_dir}: cannot write the output folder ({err.strerror or err})"
+        ) from err
     return out_dir
 
 
@@ -68,7 +72,7 @@ def _write_json(path: Path, doc: dict[str, Any]) -> None:
 
 def write_outputs(sim: SimScan, out_dir: Path) -> dict[str, Path]:
     """Write scan.pcd (binary, with intensity, ring, time), site.toml and truth.json."""
-    out_dir = _prepare_dir(Path(out_dir))
+    out_dir = prepare_out_dir(Path(out_dir))
     paths = {
         "scan": out_dir / SCAN_NAME,
         "site": out_dir / SITE_NAME,
@@ -78,6 +82,6 @@ def write_outputs(sim: SimScan, out_dir: Path) -> dict[str, Path]:
         save_pcd(paths["scan"], sim.cloud, encoding="binary")
         save_site(sim.site, paths["site"])
         _write_json(paths["truth"], truth_document(sim))
-    except PermissionError as err:
-        raise InputError(f"{out_dir}: cannot write there ({err.strerror})") from err
+    except OSError as err:
+        raise InputError(f"{out_dir}: cannot write the outputs ({err.strerror or err})") from err
     return paths
