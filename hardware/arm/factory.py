@@ -7,7 +7,7 @@ import dataclasses
 from typing import TYPE_CHECKING
 
 from hardware.arm.link import ArmLink, ArmSettings
-from hardware.arm.transport import LineSettings
+from hardware.modbus_line import LineSettings
 
 if TYPE_CHECKING:
     from hardware.sim.controller import SimController

@@ -14,7 +14,7 @@ import numpy as np
 
 from core.errors import DeviceDisconnected, DeviceError, DeviceTimeout, InputError, ProtocolError
 from hardware.arm import registers as rm
-from hardware.arm.transport import LineSettings, ModbusLine
+from hardware.modbus_line import LineSettings, ModbusLine
 from hardware.protocols import DeviceState, PlanOutcome, PlanProgress
 
 

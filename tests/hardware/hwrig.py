@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import pytest
 
 from hardware.arm.link import ArmLink, ArmSettings
-from hardware.arm.transport import LineSettings
+from hardware.modbus_line import LineSettings
 from hardware.ptycable import PtyCable
 from hardware.sim.controller import ControllerSettings, SimController
 

@@ -1,0 +1,1 @@
+"""The rotation drive of the scanner: a servo/stepper drive on Modbus RTU."""

@@ -1,0 +1,76 @@
+"""The simulated scanner through the Scanner protocol: the simulator's slices (hardware.sim
+stream_slices) delivered at real time or faster, so the GUI and the CLI cannot tell it from the
+real rotating scanner."""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Iterator
+
+from hardware.protocols import DeviceState
+from hardware.scanslice import ScanSlice
+from hardware.station import Station
+
+
+class SimScanner:
+    """A simulated truck under the simulated rotating VLP-16 ([sim] table of the station)."""
+
+    def __init__(self, station: Station) -> None:
+        self.station = station
+        sim = station.sim
+        self.name = f"simulated VLP-16 ({sim.truck}, seed {sim.seed})"
+        self._state = DeviceState.DISCONNECTED
+        self._scene = None
+
+    @property
+    def state(self) -> DeviceState:
+        return self._state
+
+    def connect(self) -> None:
+        from hardware.sim import make_scene
+        from hardware.station import MountSettings
+
+        sim = self.station.sim
+        # the station's mount calibration, unless left at its default (the simulator's own then)
+        mount = None if self.station.mount == MountSettings() else self.station.mount.to_mount()
+        self._scene = make_scene(
+            sim.truck,
+            seed=sim.seed,
+            side=sim.side or None,
+            rear=sim.rear or None,
+            hard=tuple(sim.hard),
+            mount=mount,
+        )
+        self._state = DeviceState.CONNECTED
+
+    def disconnect(self) -> None:
+        self._state = DeviceState.DISCONNECTED
+
+    @property
+    def scene(self):  # type: ignore[no-untyped-def]
+        """The simulated scene (for its truth); None before connect."""
+        return self._scene
+
+    def scan_slices(self, stop: threading.Event) -> Iterator[ScanSlice]:
+        from hardware.sim import stream_slices
+
+        if self._scene is None:
+            self.connect()
+        sim = self.station.sim
+        factor = sim.realtime
+        self._state = DeviceState.BUSY
+        start = time.monotonic()
+        try:
+            for s in stream_slices(self._scene, density=sim.density, seed=sim.seed):
+                if stop.is_set():
+                    return
+                if factor > 0:
+                    # a slice is delivered once its last return has been "measured"
+                    due = start + (s.t + (s.time.max() - s.t if len(s) else 0.0)) / factor
+                    wait = due - time.monotonic()
+                    if wait > 0 and stop.wait(wait):
+                        return
+                yield s
+        finally:
+            self._state = DeviceState.CONNECTED
