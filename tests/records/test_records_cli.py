@@ -85,13 +85,15 @@ def test_report_command_writes_a_pdf(
         (["history", "--since", "last tuesday"], "not a date"),
         (["report", "99", "--out", "x.pdf"], "no run 99"),
         (["report", "1", "--out", "x.txt"], "must end in .pdf"),
+        (["history", "--db", "typo.sqlite3"], "no history database at"),
     ],
 )
 def test_bad_input_is_one_line_exit_2(
     filled: str, tmp_path: Path, argv: list[str], message: str
 ) -> None:
+    db_args = [] if "--db" in argv else ["--db", filled]
     proc = subprocess.run(
-        [sys.executable, "-m", "truckloc_gui.cli", *argv, "--db", filled],
+        [sys.executable, "-m", "truckloc_gui.cli", *argv, *db_args],
         capture_output=True,
         text=True,
         timeout=60,
@@ -100,6 +102,7 @@ def test_bad_input_is_one_line_exit_2(
     assert proc.returncode == 2
     assert message in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
     assert "Traceback" not in proc.stderr
+    assert not (tmp_path / "typo.sqlite3").exists()
 
 
 def test_unreachable_server_is_one_line(capsys: pytest.CaptureFixture[str]) -> None:

@@ -83,7 +83,7 @@ def run(args: argparse.Namespace) -> int:
     if args.verifications or args.audit:
         return _run_other(args)
     flt = build_filter(args)
-    with HistoryDatabase(args.db) as db:
+    with HistoryDatabase(args.db, must_exist=True) as db:
         runs = list_runs(db, flt, limit=args.limit or None)
         total = count_runs(db, flt)
         if args.csv:
@@ -132,7 +132,7 @@ def _run_other(args: argparse.Namespace) -> int:
     """``--verifications`` / ``--audit``: the station's checks and calibration changes."""
     since = parse_date(args.since) if args.since else None
     limit = args.limit or None
-    with HistoryDatabase(args.db) as db:
+    with HistoryDatabase(args.db, must_exist=True) as db:
         if args.verifications:
             items = [v for v in list_verifications(db) if since is None or v.at >= since][:limit]
             rows = [

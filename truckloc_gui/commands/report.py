@@ -20,7 +20,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    with HistoryDatabase(args.db) as db:
+    with HistoryDatabase(args.db, must_exist=True) as db:
         record = get_run(db, args.run_id)
     out = render_report(record, args.out)
     print(f"report of run {record.id} written to {out}")

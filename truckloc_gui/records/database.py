@@ -89,7 +89,9 @@ class HistoryDatabase:
         url_or_path: str | os.PathLike[str] | None = None,
         *,
         scan_dir: str | os.PathLike[str] | None = None,
+        must_exist: bool = False,
     ) -> None:
+        """Open (creating unless ``must_exist``) the history at a URL, a path or the default."""
         self.url = resolve_url(url_or_path)
         self.display_url = _display(self.url)
         try:
@@ -98,6 +100,8 @@ class HistoryDatabase:
             raise InputError(f"not a database URL or path: {url_or_path}") from err
         self.is_sqlite = parsed.get_backend_name() == "sqlite"
         if self.is_sqlite and parsed.database:
+            if must_exist and not Path(parsed.database).is_file():
+                raise InputError(f"no history database at {parsed.database}")
             Path(parsed.database).parent.mkdir(parents=True, exist_ok=True)
         self.scan_dir = Path(scan_dir) if scan_dir else self._default_scan_dir(parsed)
         self._issued: weakref.WeakSet[Actor] = weakref.WeakSet()
