@@ -215,13 +215,13 @@ class MainWindow(QMainWindow):
         return self.flow.cloud
 
     def to_site(self, points: np.ndarray) -> np.ndarray:
-        """Scanner-frame points to the site frame, with the levelling of the last locate."""
-        result = self.flow.result
-        if result is None or getattr(result, "levelling", None) is None:
-            raise ValueError(
-                self.tr("Locate a truck first: the site frame comes from that levelling.")
-            )
-        return np.asarray(result.levelling.to_site(np.asarray(points, dtype=np.float64)))
+        """Scanner-frame points to the site frame, levelled exactly as ``locate`` levels."""
+        from core.locate import level
+
+        if self.site is None or self.flow.cloud is None:
+            raise ValueError(self.tr("Open or scan a cloud and load a site first."))
+        levelling, _ = level(self.flow.cloud, self.site)
+        return np.asarray(levelling.to_site(np.asarray(points, dtype=np.float64)))
 
     # ---- devices, site, station ----
     def set_devices(self, scanner: Any, arm: Any) -> None:
@@ -594,6 +594,7 @@ class MainWindow(QMainWindow):
         self.technician.shutdown()
         self._jobs.shutdown()
         self.reporter.uninstall()
+        self.statusBar().clearMessage()
         self.view.shutdown()
 
     def closeEvent(self, event: QCloseEvent) -> None:

@@ -16,6 +16,7 @@ DISPLAY_BUDGET = 400_000  # points drawn for a finished scan (llvmpipe: ~0.2 s p
 LIVE_BUDGET = 120_000  # points drawn while a scan streams in, so a frame stays short
 PICK_RADIUS_PX = 10.0
 CLICK_SLOP_PX = 4.0
+DEPTH_TOLERANCE = 2e-3  # window depth units: a point behind the drawn surface is hidden
 RENDER_INTERVAL_MS = 100
 
 OVERLAY_STYLE: dict[str, tuple[str, float]] = {
@@ -48,6 +49,8 @@ class CloudView(QWidget):
         self.color_mode = "height"
         self.home: np.ndarray | None = None
         self._plane: tuple[np.ndarray, np.float32] | None = None
+        self._scene_version = 0
+        self._depth_cache: tuple[tuple[int, ...], np.ndarray] | None = None
         self._cloud_xyz: np.ndarray | None = None
         self._cloud_fields: dict[str, np.ndarray] = {}
         self._clim: tuple[float, float] | None = None
@@ -82,6 +85,7 @@ class CloudView(QWidget):
         return len(self._cloud_xyz)
 
     def clear_cloud(self) -> None:
+        self._scene_version += 1
         self._cloud_xyz = None
         self._cloud_fields = {}
         self.plotter.remove_actor("cloud", render=False)
@@ -118,6 +122,7 @@ class CloudView(QWidget):
 
     def _draw_cloud(self) -> None:
         assert self._cloud_xyz is not None
+        self._scene_version += 1
         mesh = pv.PolyData(self._cloud_xyz)
         s = self._scalars(self._cloud_xyz, self._cloud_fields)
         mesh["value"] = s
@@ -155,6 +160,7 @@ class CloudView(QWidget):
 
     def _draw_live_chunk(self, k: int) -> None:
         assert self._live is not None
+        self._scene_version += 1
         xyz, inten = self._live.chunk(k)
         if len(xyz) == 0:
             return
@@ -418,43 +424,54 @@ class CloudView(QWidget):
         near = np.flatnonzero((d2 <= PICK_RADIUS_PX**2) & (np.abs(depth) <= 1.0))
         if len(near) == 0:
             return None
-        surface = self._surface_point(x, y)
-        if surface is not None:
-            # the point the depth buffer shows at the cursor, not one hidden behind it
-            best = near[np.argmin(np.linalg.norm(pts[near] - surface, axis=1))]
-        else:
-            best = near[np.argmin(d2[near])]
+        visible = self._visible(xy[near], depth[near])
+        pool = near[visible] if np.any(visible) else near
+        best = pool[np.argmin(d2[pool])]
         return pts[best].astype(np.float64)
 
-    def _surface_point(self, x: float, y: float) -> np.ndarray | None:
-        """World point of the nearest drawn pixel around widget position (x, y), from the
-        depth buffer of the last frame; None when only background is there."""
+    def _visible(self, xy: np.ndarray, depth: np.ndarray) -> np.ndarray:
+        """Which of these projected points the depth buffer shows (not hidden behind a nearer
+        surface), so a click picks what the user sees."""
+        z = self._depth_image()
+        h, w = z.shape
+        dpr = self.plotter.devicePixelRatioF()
+        px = np.clip((xy[:, 0] * dpr).astype(int), 1, w - 2)
+        py = np.clip((h - xy[:, 1] * dpr).astype(int), 1, h - 2)
+        # a point's own pixel may hold a neighbour drawn nearer: take the farthest of its 3x3
+        zb = np.max([z[py + dy, px + dx] for dy in (-1, 0, 1) for dx in (-1, 0, 1)], axis=0)
+        return (depth + 1.0) * 0.5 <= zb + DEPTH_TOLERANCE
+
+    def _depth_image(self) -> np.ndarray:
+        """The depth buffer of the 3-D scene alone (labels, ruler and colour bar hidden, since
+        2-D overlays write depth 0), cached while the camera and the cloud stay the same."""
+        from vtkmodules.util.numpy_support import vtk_to_numpy
         from vtkmodules.vtkCommonCore import vtkFloatArray
 
         rw = self.plotter.GetRenderWindow()
+        ren = self.plotter.renderer
         w, h = rw.GetSize()
-        dpr = self.plotter.devicePixelRatioF()
-        px, py = x * dpr, h - y * dpr
-        r = int(np.ceil(PICK_RADIUS_PX * dpr))
-        x0, x1 = max(0, int(px) - r), min(w - 1, int(px) + r)
-        y0, y1 = max(0, int(py) - r), min(h - 1, int(py) + r)
-        if x1 < x0 or y1 < y0:
-            return None
+        key = (ren.GetActiveCamera().GetMTime(), self._scene_version, w, h)
+        if self._depth_cache is not None and self._depth_cache[0] == key:
+            return self._depth_cache[1]
+        from vtkmodules.vtkRenderingCore import vtkActor2D
+
+        props = ren.GetViewProps()
+        shown = []
+        for i in range(props.GetNumberOfItems()):
+            a = props.GetItemAsObject(i)
+            if isinstance(a, vtkActor2D) and a.GetVisibility():
+                a.VisibilityOff()
+                shown.append(a)
+        self.plotter.render()
         self.plotter.makeCurrent()
         buf = vtkFloatArray()
-        rw.GetZbufferData(x0, y0, x1, y1, buf)
-        from vtkmodules.util.numpy_support import vtk_to_numpy
-
-        z = vtk_to_numpy(buf).reshape(y1 - y0 + 1, x1 - x0 + 1)
-        ys, xs = np.nonzero(z < 1.0)
-        if len(xs) == 0:
-            return None
-        k = np.argmin((xs + x0 - px) ** 2 + (ys + y0 - py) ** 2)
-        ren = self.plotter.renderer
-        ren.SetDisplayPoint(float(xs[k] + x0), float(ys[k] + y0), float(z[ys[k], xs[k]]))
-        ren.DisplayToWorld()
-        wp = np.array(ren.GetWorldPoint(), dtype=np.float64)
-        return wp[:3] / wp[3] if wp[3] != 0 else None
+        rw.GetZbufferData(0, 0, w - 1, h - 1, buf)
+        z = vtk_to_numpy(buf).reshape(h, w).copy()
+        for a in shown:
+            a.VisibilityOn()
+        self.request_render()
+        self._depth_cache = (key, z)
+        return z
 
     def _handle_at(self, x: float, y: float) -> int | None:
         if len(self.handles) == 0:

@@ -91,3 +91,23 @@ def test_ground_patch_clicks_in_perspective(window, qtbot):  # type: ignore[no-u
     picks = picker.session.picks
     assert len(picks) == 4
     assert np.max(np.linalg.norm(picks - targets, axis=1)) < 0.15
+
+
+def test_click_picks_the_visible_surface_not_a_point_behind_it(window, qtbot):  # type: ignore[no-untyped-def]
+    w = _window_with_cloud(window)
+    w.view.view_perspective()
+    w.view.render_now()
+    picker = w.technician.roi_picker
+    picker.start_button.click()
+    cam = np.array(w.view.plotter.renderer.GetActiveCamera().GetPosition())
+    front = np.array([3.0, -2.0, -1.5])  # on the box's face
+    ray = front - cam
+    hidden = cam + ray * ((-3.0 - cam[2]) / ray[2])  # where the same ray meets the ground
+    hidden = np.round(hidden / 0.1) * 0.1
+    hidden[2] = -3.0
+    assert hidden[1] < -2.0  # behind the face, as seen from the camera
+    xy, _ = w.view.project(np.vstack([front, hidden]))
+    assert np.linalg.norm(xy[0] - xy[1]) < 5.0  # both under the cursor
+    click_world(qtbot, w.view, hidden)
+    assert len(picker.session) == 1
+    assert abs(picker.session.picks[0, 1] - (-2.0)) < 1e-5  # the box face, not the ground

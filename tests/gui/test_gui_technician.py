@@ -1,0 +1,152 @@
+"""Technician mode: PIN, ground fit by clicks (accept), arm transform from clicked marks with
+per-mark residuals, site save with a backup, settings, opening a recorded scan."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from guihelpers import click_world, ground_and_box
+
+from core.cloud import Cloud, save_pcd
+from core.site import GroundConfig, RoiConfig, Site, load_site
+from truckloc_gui import prefs
+from truckloc_gui.controllers.flow import Step
+from truckloc_gui.widgets.arm_transform import kabsch_fit
+
+PATCH = np.array([[-3.0, -5.0, -3.0], [-3.0, 8.0, -3.0], [-1.0, 8.0, -3.0]])
+ROI = np.array([[0.0, -4.0, -3.0], [10.0, -4.0, -3.0], [10.0, 4.0, -3.0], [0.0, 4.0, -3.0]])
+
+
+def _prepare(window):  # type: ignore[no-untyped-def]
+    xyz, _ = ground_and_box()
+    cloud = Cloud(xyz=xyz)
+    window.set_site(
+        Site(ground=GroundConfig(patch=PATCH.copy()), roi=RoiConfig(corners=ROI.copy()))
+    )
+    window.show_cloud(cloud)
+    window.flow.set_cloud(cloud)
+    window.unlock_technician = lambda: True
+    window.toggle_technician()
+    window.view.view_top()
+    return window
+
+
+def test_pin_is_salted_scrypt_and_default_works() -> None:
+    assert prefs.verify_pin(prefs.DEFAULT_PIN)
+    prefs.set_pin("4711")
+    stored = str(prefs.settings().value("technician/pin_hash"))
+    assert "4711" not in stored and "$" in stored
+    assert prefs.verify_pin("4711") and not prefs.verify_pin(prefs.DEFAULT_PIN)
+    assert prefs.hash_pin("4711") != prefs.hash_pin("4711")  # salted
+
+
+def test_wrong_pin_keeps_technician_mode_locked(window, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setattr("truckloc_gui.main_window.ask_pin", lambda parent: prefs.verify_pin("0000"))
+    window.toggle_technician()
+    assert not window.tech_dock.isVisible() and not window.tech_action.isChecked()
+    monkeypatch.setattr("truckloc_gui.main_window.ask_pin", lambda parent: prefs.verify_pin("1234"))
+    window.toggle_technician()
+    assert window.tech_dock.isVisible()
+
+
+def test_ground_fit_by_clicks_accept(window, qtbot):  # type: ignore[no-untyped-def]
+    w = _prepare(window)
+    tab = w.technician.ground
+    tab.picker.start_button.click()
+    targets = np.array(
+        [[-3.5, -5.5, -3.0], [-3.5, 9.0, -3.0], [11.0, 9.0, -3.0], [11.0, -5.5, -3.0]]
+    )
+    for t in targets:
+        click_world(qtbot, w.view, t)
+    np.testing.assert_allclose(tab.picker.session.picks, targets, atol=1e-5)
+    tab.picker.apply_button.click()
+    qtbot.waitUntil(lambda: tab.accept_button.isEnabled(), timeout=10_000)
+    assert "Tilt 0.00°" in tab.fit_label.text()
+    tab.accept_button.click()
+    np.testing.assert_allclose(w.site.ground.patch, targets, atol=1e-5)
+    assert w.site.ground.normal is not None
+    assert abs(abs(w.site.ground.normal[2]) - 1.0) < 1e-6
+    assert abs(abs(w.site.ground.offset) - 3.0) < 1e-4
+
+
+def test_arm_transform_from_clicked_marks(window, qtbot):  # type: ignore[no-untyped-def]
+    w = _prepare(window)
+    tab = w.technician.arm
+    marks = np.array([[-3.0, -5.0, -3.0], [11.0, -5.0, -3.0], [11.0, 8.0, -3.0], [3.0, -2.0, -1.5]])
+    tab.picker.start_button.click()
+    w.view.view_perspective()
+    for m in marks:
+        click_world(qtbot, w.view, m)
+    np.testing.assert_allclose(tab.picker.session.picks, marks, atol=1e-5)
+    tab.picker.apply_button.click()
+    a = np.radians(30.0)
+    rot = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1.0]])
+    truth = np.eye(4)
+    truth[:3, :3] = rot
+    truth[:3, 3] = [1.0, 2.0, 0.5]
+    site_marks = w.to_site(marks)
+    arm = site_marks @ rot.T + truth[:3, 3]
+    tab.set_arm_coordinates(arm)
+    tab.fit_button.click()
+    assert tab.fit is not None and tab.fit.rms < 1e-4  # the table holds 0.1 mm
+    np.testing.assert_allclose(tab.fit.transform, truth, atol=1e-4)
+    # one mistyped mark stands out with the largest residual
+    bad = arm.copy()
+    bad[2, 0] += 0.25
+    tab.set_arm_coordinates(bad)
+    tab.fit_button.click()
+    assert int(np.argmax(tab.fit.residuals)) == 2
+    assert "mark 3" in tab.fit_label.text()
+    tab.set_arm_coordinates(arm)
+    tab.fit_button.click()
+    tab.apply_button.click()
+    np.testing.assert_allclose(w.site.arm.transform, truth, atol=1e-4)
+
+
+def test_kabsch_refuses_collinear_marks() -> None:
+    p = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0.0]])
+    with pytest.raises(ValueError, match="line"):
+        kabsch_fit(p, p)
+    with pytest.raises(ValueError, match="at least 3"):
+        kabsch_fit(p[:2], p[:2])
+
+
+def test_site_save_keeps_a_backup(window, tmp_path):  # type: ignore[no-untyped-def]
+    w = _prepare(window)
+    path = tmp_path / "site.toml"
+    w.save_site(path)
+    first = path.read_text()
+    w.technician.settings.count.setValue(9)
+    w.technician.settings.apply_button.click()
+    assert w.site.sampling.count == 9
+    w.save_site(path)
+    assert load_site(path).sampling.count == 9
+    assert (tmp_path / "site.toml.bak").read_text() == first
+    assert load_site(tmp_path / "site.toml.bak").sampling.count == 5
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+
+
+def test_open_and_save_recorded_scan(window, qtbot, tmp_path):  # type: ignore[no-untyped-def]
+    xyz, _ = ground_and_box()
+    src = tmp_path / "scan.pcd"
+    save_pcd(src, Cloud(xyz=xyz, fields={"intensity": np.ones(len(xyz), np.float32)}))
+    window.open_scan(src)
+    qtbot.waitUntil(lambda: window.flow.step == Step.SCANNED, timeout=10_000)
+    assert len(window.flow.cloud) == len(xyz)
+    assert window.operator.locate_button.isEnabled()
+    out = tmp_path / "copy.pcd"
+    job = window.save_scan(out)
+    qtbot.waitUntil(job.isFinished, timeout=10_000)
+    from core.cloud import load_cloud
+
+    assert len(load_cloud(out)) == len(xyz)
+
+
+def test_bad_scan_file_is_a_message_not_a_traceback(window, qtbot, tmp_path):  # type: ignore[no-untyped-def]
+    bad = tmp_path / "broken.pcd"
+    bad.write_text("this is not a point cloud\n")
+    window.open_scan(bad)
+    qtbot.waitUntil(lambda: bool(window.reporter.history), timeout=10_000)
+    title, message = window.reporter.history[-1]
+    assert "Traceback" not in message and "broken.pcd" in message
+    assert window.flow.step == Step.READY
