@@ -135,6 +135,8 @@ def test_filters_and_paging(db: HistoryDatabase) -> None:
 def test_bad_records_are_refused_and_leave_nothing(db: HistoryDatabase, tmp_path: Path) -> None:
     with pytest.raises(InputError, match="decision must be one of"):
         _record(db, decision="maybe")
+    with pytest.raises(InputError, match="not localized cannot have been sent"):
+        _record(db, result=make_result(ok=False), decision="sent")
     with pytest.raises(InputError, match="operator"):
         _record(db, operator="  ")
     with pytest.raises(InputError, match="not found"):

@@ -84,6 +84,8 @@ def record_run(
         if p.status not in ARM_STATUSES:
             raise InputError(f"arm point status must be one of {', '.join(ARM_STATUSES)}")
     data, overlay, levelling, seed = _result_parts(result)
+    if not data.get("ok") and decision == "sent":
+        raise InputError("a run whose truck was not localized cannot have been sent to the arm")
     now = datetime.now(UTC)
     started = started_at or now
     kept = keep_scan_file(db, scan_path, started) if scan_path and keep_scan else None
