@@ -70,7 +70,7 @@ def run_case(case: Case, density: float) -> dict:
     result = locate(sim.cloud, sim.site)
     elapsed = time.perf_counter() - t0
     row = {"case": case, "ok": result.ok, "error": result.error, "time": elapsed,
-           "length": scene.spec.length}
+           "length": scene.spec.length, "layout": f"{scene.side}/{scene.rear}"}
     if result.ok:
         truth_site = result.levelling.to_site(sim.truth.corners)[:, :2]
         err = np.linalg.norm(result.corners_site - truth_site, axis=1)
@@ -117,12 +117,12 @@ def main(argv: list[str] | None = None) -> int:
         rows.setdefault(case.group, []).append(row)
         if args.verbose:
             c = case
-            what = (f"{c.group:10s} {c.truck:9s} seed {c.seed} {c.side or '-':5s} "
-                    f"{c.rear or '-':4s}")
+            what = f"{c.group:10s} {c.truck:9s} seed {c.seed} {row['layout']:10s}"
             if row["ok"]:
                 e = np.round(100 * row["corner_err"], 1)
                 flag = "" if row["corner_err"].max() <= TOLERANCE else "  <-- WRONG"
-                print(f"{what} ok  corners cm {e} ({row['time']:.2f} s){flag}", flush=True)
+                print(f"{what} ok  corners cm {e} dL {100 * row['length_err']:.1f} "
+                      f"dW {100 * row['width_err']:.1f} ({row['time']:.2f} s){flag}", flush=True)
             else:
                 print(f"{what} REFUSED {row['error']}", flush=True)
     print(f"density {args.density}, {sum(len(v) for v in rows.values())} scenes, "

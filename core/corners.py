@@ -123,6 +123,7 @@ def central_along(
     Range noise moves a point along its ray; this projection removes it from the along-panel
     position (an orthogonal projection keeps it), so a panel's end and a narrow gap stay sharp.
     """
+    scanner = scanner[:2]
     n = line.normal
     num = float((line.point - scanner) @ n)
     den = (pts - scanner) @ n
@@ -156,6 +157,7 @@ def walk_panel(
         res = -res
     keep = (t_all >= 0) & (t_all <= limit)
     t, zz = t_all[keep], zz[keep]
+    tight = (np.abs(res[on]) <= m.end_tolerance)[keep]
     if t.size == 0:
         panel.stop = "empty"
         return
@@ -191,9 +193,10 @@ def walk_panel(
             break
     # past the paper: a fine density walk up to the end cell; the first stretch where the
     # density falls below hole_fraction of the panel's own, longer than a gap and not a shadow
-    span = (end_cell + 1) * cell
+    span = (min(end_cell + 2, n_cells)) * cell
     nf = max(1, int(np.ceil(span / FINE)))
     fine = np.bincount((t[t < span] / FINE).astype(np.int64), minlength=nf)[:nf].astype(float)
+    fine = np.convolve(fine, np.ones(3) / 3.0, mode="same")
     win = max(1, int(round(cell / FINE)))
     csum = np.concatenate([[0.0], np.cumsum(fine)])
     idx = np.arange(nf)
@@ -205,20 +208,29 @@ def walk_panel(
     dense = counts[: end_cell + 1] > 0
     density = float(np.median(rho[: end_cell + 1][dense])) if dense.any() else 0.0
     min_hole = max(m.min_gap, m.gap_points / max(density, 1e-6))
-    scanner_side = np.sign(float(line.residuals(scanner[None, :])[0])) or 1.0
+    through = _through_rays(line, c1, ab, z, res, zz, scanner, span, nf, m)
     end = None
     bridged = 0
     for h0, h1 in _holes(occ, FINE):
-        if h1 - h0 < min_hole and h1 < span - 1e-9:
+        i0, i1 = int(round(h0 / FINE)), int(round(h1 / FINE))
+        local = ref[min(i0, nf - 1)] / FINE  # points per metre before it
+        trailing = h1 >= span - 1e-9
+        if h1 - h0 < max(min_hole, m.gap_points / max(local, 1e-6)) and not trailing:
             continue
-        if h1 < span - 1e-9 and _occluded(line, c1, h0, h1, ab, res * scanner_side, scanner, m):
-            bridged += 1
+        expected = ref[min(i0, nf - 1)] * (i1 - i0)
+        if not trailing and through[i0:i1].sum() < m.gap_through * expected:
+            bridged += 1  # no rays crossed the panel there: a shadow or a scan-line stripe
             continue
-        end, stop = h0, ("gap" if h1 < span - 1e-9 else stop)
+        end, stop = h0, ("gap" if not trailing else stop)
         break
     if end is None:
         end = span
-    within = t[t <= end + 1e-9]
+    # the end itself from points right on the face: a visible end face (the panel's
+    # thickness) would otherwise smear it toward the scanner
+    facing = float((scanner[:2] - c1) @ line.direction) > end  # the end face is in view
+    within = t[tight & (t <= end + FINE)] if facing else t[:0]
+    if within.size == 0:
+        within = t[t <= end + 1e-9]
     if within.size:
         end = float(within.max())
     panel.end = end
@@ -234,6 +246,34 @@ def walk_panel(
     panel.info = {"rho": rho, "top": top, "min_hole": min_hole, "t": t}
 
 
+def rear_extent(
+    side: PanelFit, c1: np.ndarray, ab: np.ndarray, scanner: np.ndarray, m: MethodConfig,
+    reach: float = 0.15,
+) -> float:
+    """How far the side panel's outer face runs on behind c1 (toward the rear), in metres.
+
+    With the rear panel seen from inside (rear far), c1 from the rear line sits on the panel's
+    inner face; the side panel's outer face runs on to the rear's outer face: this is that step.
+    """
+    line = side.line
+    on = np.abs(line.residuals(ab)) <= m.ransac_tolerance
+    t = central_along(line, c1, ab[on], scanner)
+    t = t[(t > -reach - 0.1) & (t < m.cell)]
+    if t.size < 20:
+        return 0.0
+    edges = np.arange(-reach - 0.1, m.cell + FINE / 2, FINE)
+    hist = np.convolve(np.histogram(t, bins=edges)[0].astype(float), np.ones(3) / 3.0, "same")
+    zero = int(np.searchsorted(edges, 0.0))
+    ref = float(hist[zero:].mean()) if hist[zero:].size else 0.0
+    if ref <= 0:
+        return 0.0
+    i = zero
+    while i > 0 and hist[i - 1] >= m.hole_fraction * ref:
+        i -= 1
+    back = t[(t >= edges[i]) & (t < 0)]
+    return float(min(reach, -back.min())) if back.size else 0.0
+
+
 def _holes(occ: np.ndarray, step: float) -> list[tuple[float, float]]:
     """Runs of empty bins between occupied ones, as (start, end) in metres."""
     if occ.size == 0 or not occ.any():
@@ -246,22 +286,29 @@ def _holes(occ: np.ndarray, step: float) -> list[tuple[float, float]]:
     return [(s * step, e * step) for s, e in zip(starts, ends, strict=True) if s > first_occ]
 
 
-def _occluded(
-    line: LineModel, c1: np.ndarray, h0: float, h1: float, ab: np.ndarray, res: np.ndarray,
-    scanner: np.ndarray, m: MethodConfig,
-) -> bool:
-    """True when something stands between the scanner and the hole [h0, h1] on the panel line."""
-    p0, p1 = line.at(h0, origin=c1), line.at(h1, origin=c1)
-    d0, d1 = p0 - scanner, p1 - scanner
-    front = res > m.occluder_clearance  # on the scanner's side of the panel
-    if not np.any(front):
-        return False
-    q = ab[front] - scanner
-    cross01 = d0[0] * d1[1] - d0[1] * d1[0]
-    c0 = d0[0] * q[:, 1] - d0[1] * q[:, 0]
-    c1_ = q[:, 0] * d1[1] - q[:, 1] * d1[0]
-    wedge = (c0 * cross01 >= 0) & (c1_ * cross01 >= 0) & (q @ (d0 + d1) > 0)
-    return int(np.count_nonzero(wedge)) >= m.occluder_points
+def _through_rays(
+    line: LineModel, c1: np.ndarray, ab: np.ndarray, z: np.ndarray, res: np.ndarray,
+    z_on: np.ndarray, scanner: np.ndarray, span: float, nf: int, m: MethodConfig,
+) -> np.ndarray:
+    """Per fine bin along the panel, how many rays crossed the panel's plane there, within the
+    panel's height, and hit something behind it: a real gap lets rays through, a shadow or a
+    scan-line stripe does not."""
+    side = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
+    behind = (res * side < -2 * m.ransac_tolerance) & (res * side > -4.0)
+    if not np.any(behind) or z_on.size < 10:
+        return np.zeros(nf)
+    pts = ab[behind]
+    n = line.normal
+    num = float((line.point - scanner[:2]) @ n)
+    den = (pts - scanner[:2]) @ n
+    ok = np.abs(den) > 1e-6
+    lam = np.divide(num, den, out=np.zeros_like(den), where=ok)
+    cross = scanner[:2] + lam[:, None] * (pts - scanner[:2])
+    t = (cross - c1) @ line.direction
+    zc = scanner[2] + lam * (z[behind] - scanner[2])
+    zlo, zhi = np.percentile(z_on, [10, 90])
+    keep = ok & (lam > 0) & (lam < 1) & (zc >= zlo) & (zc <= zhi) & (t >= 0) & (t < span)
+    return np.bincount((t[keep] / FINE).astype(np.int64), minlength=nf)[:nf].astype(float)
 
 
 def refit_on_ends(

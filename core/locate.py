@@ -14,7 +14,14 @@ from typing import Any
 import numpy as np
 
 from core.cloud import Cloud, atomic_write
-from core.corners import PanelFit, fit_panel, reference_line, refit_on_ends, walk_panel
+from core.corners import (
+    PanelFit,
+    fit_panel,
+    rear_extent,
+    reference_line,
+    refit_on_ends,
+    walk_panel,
+)
 from core.errors import InputError
 from core.ground import Levelling, calibrate_ground, levelling_for
 from core.lines import LineModel, intersect
@@ -156,7 +163,7 @@ def locate(
                             overlay=overlay)
 
     ransac_rng = np.random.default_rng(m.ransac_seed)
-    scanner = frame.to_local(scanner_xy[None, :])[0]
+    scanner = np.append(frame.to_local(scanner_xy[None, :])[0], lev.translation[2])
     with clock.stage("lines"):
         side = rear = None
         side_ref = reference_line(ab, np.array([1.0, 0.0]), layout.side_out,
@@ -181,9 +188,11 @@ def locate(
         c1 = intersect(side.line, rear.line)
         if c1 is None:
             return refuse("The side and rear panel lines are parallel; the panels were not found.")
-        walk_panel(side, c1, ab, z, scanner, 2 * frame.half_length + 1.0, m)
-        walk_panel(rear, c1, ab, z, scanner, 2 * frame.half_width + 1.0, m)
-        c1, c2, c3 = _refine(side, rear, c1, ab, m, ransac_rng)
+        limits = (2 * frame.half_length + 1.0, 2 * frame.half_width + 1.0)
+        walk_panel(side, c1, ab, z, scanner, limits[0], m)
+        walk_panel(rear, c1, ab, z, scanner, limits[1], m)
+        c1, c2, c3 = _refine(side, rear, c1, ab, z, scanner, limits, m, ransac_rng,
+                             rear_inside=layout.rear == "far")
     c4 = c2 + c3 - c1
     local = np.array([c1, c2, c3, c4])
     corners_site = frame.to_site(local)
@@ -238,21 +247,34 @@ _THRESHOLDS = ("max_line_rms", "min_line_inliers", "min_inlier_fraction", "min_c
 
 
 def _refine(
-    side: PanelFit, rear: PanelFit, c1: np.ndarray, ab: np.ndarray, m: Any,
-    rng: np.random.Generator,
+    side: PanelFit, rear: PanelFit, c1: np.ndarray, ab: np.ndarray, z: np.ndarray,
+    scanner: np.ndarray, limits: tuple[float, float], m: Any, rng: np.random.Generator,
+    rear_inside: bool,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Refit both lines on their end stretches, then re-derive c1 and the panels' far ends."""
-    far_side = side.line.at(side.end, origin=c1)
-    far_rear = rear.line.at(rear.end, origin=c1)
+    """Refit both lines on their end stretches (bulged panels), re-derive c1, walk again along
+    the refined lines (a small angle error moves a far panel end a lot) and give c1, c2, c3."""
     refit_on_ends(side, c1, ab, m, rng)
     refit_on_ends(rear, c1, ab, m, rng)
     new_c1 = intersect(side.line, rear.line)
     if new_c1 is None:
         new_c1 = c1
-    c3 = _foot(side.line, far_side)
-    c2 = _foot(rear.line, far_rear)
-    side.end = float(np.linalg.norm(c3 - new_c1))
-    rear.end = float(np.linalg.norm(c2 - new_c1))
+    thickness = 0.0
+    if rear_inside:
+        # rear panel seen from inside: move its line out to the outer face, where the side
+        # panel's outer face ends, and take the far side as that much thicker too
+        thickness = rear_extent(side, new_c1, ab, scanner, m)
+        toward_rear = -side.line.direction  # the walk turned it from c1 to the front
+        outward = rear.line.normal * np.sign(float(rear.line.normal @ toward_rear) or 1.0)
+        rear.line = LineModel(rear.line.point + thickness * outward, rear.line.direction)
+        new_c1 = intersect(side.line, rear.line)
+        if new_c1 is None:
+            new_c1 = c1
+    walk_panel(side, new_c1, ab, z, scanner, limits[0], m)
+    walk_panel(rear, new_c1, ab, z, scanner, limits[1], m)
+    rear.end += thickness
+    rear.info["thickness"] = thickness
+    c3 = side.line.at(side.end, origin=new_c1)
+    c2 = rear.line.at(rear.end, origin=new_c1)
     return new_c1, c2, c3
 
 

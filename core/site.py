@@ -74,6 +74,7 @@ class MethodConfig:
     ransac_seed: int = 1
     ransac_tolerance: float = 0.04  # inlier distance to a candidate line, m
     ransac_sample: int = 10  # points drawn per RANSAC candidate
+    end_tolerance: float = 0.012  # m: points this close to the face fix a panel's end
     end_stretch: float = 1.0  # m at each panel end used to refit the line (bulged panels)
     # density walk (paper section 2.D)
     cell: float = 0.3  # l, m
@@ -84,8 +85,8 @@ class MethodConfig:
     min_gap: float = 0.06  # m: shortest hole in a panel that ends it (a cab close behind)
     gap_points: float = 15.0  # a hole must also be long enough to miss this many points
     hole_fraction: float = 0.3  # a hole: fine density below this fraction of the panel's own
-    occluder_clearance: float = 0.2  # m in front of a panel where a shadow-caster is looked for
-    occluder_points: int = 5  # points that make a shadow-caster
+    gap_through: float = 0.3  # a gap lets through at least this fraction of the rays the panel
+    # would have caught there (a shadow or a scan-line stripe lets none through)
     # refusal thresholds (ok = false beyond them)
     max_line_rms: float = 0.05  # m
     min_line_inliers: int = 100
