@@ -9,7 +9,7 @@ _MASK = (1 << 64) - 1
 _GOLDEN = 0x9E3779B97F4A7C15
 
 # One stream per kind of draw.
-KEEP, DETECT, NOISE, DUST, INTENSITY = 1, 2, 3, 4, 5
+KEEP, DETECT, NOISE, DUST, SPREAD = 1, 2, 3, 4, 5
 
 
 def _mix_int(x: int) -> int:
@@ -56,3 +56,11 @@ def normal(seed: int, stream: int, index: np.ndarray) -> np.ndarray:
     """One standard normal per firing (Box-Muller on a uniform pair)."""
     u1, u2 = uniform_pair(seed, stream, index)
     return np.sqrt(-2.0 * np.log(u1)) * np.cos(2.0 * np.pi * u2)
+
+
+def normal_pair(seed: int, stream: int, index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two independent standard normals per firing (both halves of Box-Muller)."""
+    u1, u2 = uniform_pair(seed, stream, index)
+    rad = np.sqrt(-2.0 * np.log(u1))
+    phase = 2.0 * np.pi * u2
+    return rad * np.cos(phase), rad * np.sin(phase)

@@ -10,6 +10,7 @@ r, azimuth a and elevation w is, in the LiDAR frame, ``r * (cos w sin a, cos w c
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,6 +43,8 @@ class LidarModel:
     max_range: float = 100.0
     dropout: float = 0.01  # returns lost at random, whatever the target
     range_resolution: float = 0.002  # the VLP-16 reports range in 2 mm steps
+    divergence_h: float = 3.0e-3  # full beam divergence, rad (VLP-16 datasheet)
+    divergence_v: float = 1.5e-3
     azimuth0: float = 0.0  # LiDAR azimuth at t = 0, rad
     motor0: float = 0.0  # motor angle at t = 0, rad
 
@@ -141,29 +144,55 @@ class Beams:
     direction: np.ndarray  # (M, 3) unit
 
 
+def _lidar_to_ground(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, cm: np.ndarray, sm: np.ndarray,
+    m: np.ndarray, r: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
+    """LiDAR-frame vectors (a, b, c) through the mount (m), the motor (cm, sm) and the scanner's
+    pose (r) into the ground frame: the rotation part of ``lidar_to_scanner``, then ``r``."""
+    v0 = m[0, 0] * a + m[0, 1] * b + m[0, 2] * c
+    v1 = m[1, 0] * a + m[1, 1] * b + m[1, 2] * c
+    v2 = m[2, 0] * a + m[2, 1] * b + m[2, 2] * c
+    x = cm * v0 - sm * v1
+    y = sm * v0 + cm * v1
+    return (
+        r[0, 0] * x + r[0, 1] * y + r[0, 2] * v2,
+        r[1, 0] * x + r[1, 1] * y + r[1, 2] * v2,
+        r[2, 0] * x + r[2, 1] * y + r[2, 2] * v2,
+    )
+
+
 def downward_beams(
-    f: Firings, mount: LidarMount, rotation: np.ndarray, origin: np.ndarray
+    f: Firings,
+    mount: LidarMount,
+    rotation: np.ndarray,
+    origin: np.ndarray,
+    spread: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]] | None = None,
 ) -> Beams:
     """Beam origins and directions in the ground frame (scanner -> ground: ``rotation``,
-    ``origin``), through the mount and the motor exactly as ``lidar_to_scanner`` does."""
-    m = mount.rotation
+    ``origin``), through the mount and the motor as ``lidar_to_scanner`` does.
+
+    ``spread(sel)`` gives, for the downward firings ``sel``, the angles (rad, horizontal and
+    vertical) by which the ray leaves the beam's axis: a beam is a cone of a few mrad, and the
+    return may come from anywhere in its footprint (so edges bloom and grazing surfaces blur).
+    """
+    m, r = mount.rotation, rotation
     ce = _COS_ELEV[f.laser]
     se = _SIN_ELEV[f.laser]
     a, b = ce * f.sin_az, ce * f.cos_az
-    v0 = m[0, 0] * a + m[0, 1] * b + m[0, 2] * se
-    v1 = m[1, 0] * a + m[1, 1] * b + m[1, 2] * se
-    v2 = m[2, 0] * a + m[2, 1] * b + m[2, 2] * se
-    cm, sm = f.cos_motor, f.sin_motor
-    dx = cm * v0 - sm * v1
-    dy = sm * v0 + cm * v1
-    r = rotation
-    dz_g = r[2, 0] * dx + r[2, 1] * dy + r[2, 2] * v2
+    dz_g = _lidar_to_ground(a, b, se, f.cos_motor, f.sin_motor, m, r)[2]
     sel = np.flatnonzero(dz_g < 0.0)
-    dx, dy, dz, cm, sm = dx[sel], dy[sel], v2[sel], cm[sel], sm[sel]
-    direction = np.empty((sel.size, 3))
-    direction[:, 0] = r[0, 0] * dx + r[0, 1] * dy + r[0, 2] * dz
-    direction[:, 1] = r[1, 0] * dx + r[1, 1] * dy + r[1, 2] * dz
-    direction[:, 2] = dz_g[sel]
+    cm, sm = f.cos_motor[sel], f.sin_motor[sel]
+    a, b, c = a[sel], b[sel], se[sel]
+    if spread is not None:
+        dh, dv = spread(sel)
+        sa, ca, ce_s = f.sin_az[sel], f.cos_az[sel], ce[sel]
+        a = a + dh * ca - dv * c * sa
+        b = b - dh * sa - dv * c * ca
+        c = c + dv * ce_s
+        norm = np.sqrt(a * a + b * b + c * c)
+        a, b, c = a / norm, b / norm, c / norm
+    direction = np.column_stack(_lidar_to_ground(a, b, c, cm, sm, m, r))
     t = mount.translation
     ox, oy = cm * t[0] - sm * t[1], sm * t[0] + cm * t[1]
     beam_origin = np.empty_like(direction)

@@ -98,7 +98,15 @@ def simulate_firings(scene: Scene, index: np.ndarray, seed: int) -> Returns:
     """Cast the given firings into the scene and keep the returns (vectorised over firings)."""
     lidar = scene.lidar
     f = fire(lidar, index)
-    beams = downward_beams(f, scene.mount, scene.scanner_rotation, scene.scanner_origin)
+
+    def spread(sel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        # Gaussian footprint: the full divergence spans about four sigma
+        gh, gv = crng.normal_pair(seed, crng.SPREAD, f.index[sel])
+        return gh * (lidar.divergence_h / 4.0), gv * (lidar.divergence_v / 4.0)
+
+    beams = downward_beams(
+        f, scene.mount, scene.scanner_rotation, scene.scanner_origin, spread=spread
+    )
     origins, dirs = beams.origin, beams.direction
     hits = cast_rays(
         scene.objects,

@@ -24,6 +24,8 @@ def sim(scene: Scene) -> SimScan:
 
 @pytest.fixture(scope="session")
 def quiet_sim(scene: Scene) -> SimScan:
-    """The scene scanned by a noise-free LiDAR: surfaces are exact, so faces can be told apart."""
-    quiet = dataclasses.replace(scene, lidar=dataclasses.replace(scene.lidar, range_noise=0.0))
+    """The scene scanned by a noise-free, pencil-beam LiDAR: surfaces are exact, so faces can be
+    told apart."""
+    lidar = dataclasses.replace(scene.lidar, range_noise=0.0, divergence_h=0.0, divergence_v=0.0)
+    quiet = dataclasses.replace(scene, lidar=lidar)
     return simulate_scan(quiet, density=0.1, seed=11)

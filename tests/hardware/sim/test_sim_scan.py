@@ -229,3 +229,19 @@ def test_bad_density_is_an_input_error(scene: Scene, density: float) -> None:
         simulate_scan(scene, density=density)
     with pytest.raises(InputError, match="density"):
         stream_slices(scene, density=density)
+
+
+def test_beam_footprint_blooms_the_panel_top_edge(scene: Scene, quiet_sim: SimScan) -> None:
+    """A 3 x 1.5 mrad beam returns from anywhere in its footprint: points float just above the
+    near panel's top edge, which a pencil beam never gives."""
+    lidar = dataclasses.replace(scene.lidar, range_noise=0.0)
+    wide = simulate_scan(dataclasses.replace(scene, lidar=lidar), density=0.1, seed=11)
+    spec = scene.spec
+    counts = []
+    for sim in (quiet_sim, wide):
+        p = _truck_frame(sim)
+        band = (np.abs(p[:, 0] + spec.width / 2) < 0.06) & (p[:, 1] > 0.5)
+        band &= p[:, 1] < spec.length - 0.5
+        counts.append(int((band & (p[:, 2] > spec.panel_top + 0.004)
+                           & (p[:, 2] < spec.panel_top + 0.1)).sum()))  # fmt: skip
+    assert counts[0] == 0 and counts[1] > 5
