@@ -232,6 +232,7 @@ class MainWindow(QMainWindow):
         self.site = site
         if path is not None:
             self.site_path = Path(path)
+            prefs.set_last_site(self.site_path)
         self.site_status.setText(
             self.tr("site: %s") % (self.site_path.name if self.site_path else self.tr("(unsaved)"))
         )

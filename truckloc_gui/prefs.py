@@ -6,6 +6,7 @@ from __future__ import annotations
 import hashlib
 import hmac
 import os
+from pathlib import Path
 
 from PySide6.QtCore import QSettings
 
@@ -56,4 +57,15 @@ def language() -> str:
 def set_language(code: str) -> None:
     s = settings()
     s.setValue("ui/language", code)
+    s.sync()
+
+
+def last_site() -> Path | None:
+    value = str(settings().value("files/site", "") or "")
+    return Path(value) if value else None
+
+
+def set_last_site(path: Path) -> None:
+    s = settings()
+    s.setValue("files/site", str(Path(path).resolve()))
     s.sync()

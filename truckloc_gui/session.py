@@ -6,52 +6,62 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 from PySide6.QtCore import QCoreApplication
 
-from core.errors import InputError
+from truckloc_gui import prefs
 
 
-def open_station(window: Any, path: Path | None, *, site_path: Path | None = None) -> None:
-    """Load the station file (default: the simulated station), open its devices in the window
-    and load its site (``site_path`` overrides the station's own)."""
+def open_station(
+    window: Any,
+    path: Path | None = None,
+    *,
+    station: Any = None,
+    site_path: Path | None = None,
+) -> None:
+    """Load the station file (default: the simulated station), or take ``station`` as given,
+    open its devices in the window and load its site (``site_path`` overrides)."""
     from hardware.station import default_station_path, load_station, open_arm, open_scanner
 
-    path = Path(path) if path is not None else default_station_path()
-    station = load_station(path)
-    old_scanner, old_arm = window.scan_ctl.scanner, window.arm_ctl.arm
+    if station is None:
+        path = Path(path) if path is not None else default_station_path()
+        station = load_station(path)
     scanner = open_scanner(station)
     arm = open_arm(station)
-    for dev in (old_scanner, old_arm):
-        close = getattr(dev, "close", None) or getattr(dev, "disconnect", None)
-        if dev is not None and close is not None:
-            close()
+    for dev in (window.scan_ctl.scanner, window.arm_ctl.arm):
+        if dev is not None:
+            dev.disconnect()
     window.station = station
     window.station_path = path
     window.set_devices(scanner, arm)
-    window.technician.files.station_label.setText(str(path))
-    site = _station_site(station, scanner, path, site_path)
+    window.technician.files.station_label.setText(
+        str(path) if path else QCoreApplication.translate("MainWindow", "(unsaved)")
+    )
+    site, site_file = _station_site(station, scanner, site_path)
     if site is not None:
-        window.set_site(*site)
+        window.set_site(site, site_file)
         window.technician.files.site_label.setText(
-            str(site[1] or QCoreApplication.translate("MainWindow", "(from the simulator)"))
+            str(site_file)
+            if site_file
+            else QCoreApplication.translate("MainWindow", "(from the simulator)")
         )
 
 
-def _station_site(
-    station: Any, scanner: Any, station_path: Path, site_path: Path | None
-) -> tuple[Any, Path | None] | None:
+def _station_site(station: Any, scanner: Any, site_path: Path | None) -> tuple[Any, Path | None]:
+    """The site to use: the one asked for, the simulated scene's own, or the last one used."""
     from core.site import load_site
 
     if site_path is not None:
         return load_site(site_path), Path(site_path)
-    named = getattr(station, "site", None)
-    if isinstance(named, (str, Path)) and str(named):
-        p = Path(named)
-        p = p if p.is_absolute() else station_path.parent / p
-        if not p.exists():
-            raise InputError(f"the station's site file {p} does not exist")
-        return load_site(p), p
-    sim_site = getattr(scanner, "site", None)
-    if sim_site is not None:
-        return sim_site, None
-    return None
+    if station.lidar.source == "sim":
+        from hardware.sim.truth import site_of
+
+        scanner.connect()  # builds the simulated scene (cheap); the scan connects again anyway
+        site = site_of(scanner.scene, station.sim.seed)
+        if site.arm.transform is None:
+            site.arm.transform = np.eye(4)  # the simulated arm works in the site frame
+        return site, None
+    last = prefs.last_site()
+    if last is not None and last.exists():
+        return load_site(last), last
+    return None, None

@@ -29,99 +29,36 @@ def click_world(qtbot, view, point: np.ndarray) -> QPoint:  # type: ignore[no-un
     return pos
 
 
-class PacedSimScanner:
-    """The simulator's slices at ``speed`` times real time, through the Scanner protocol;
-    ``fail_at`` makes the link drop after that many slices (a pulled LiDAR cable)."""
+def fast_station(seed: int = 2, density: float = 0.05):  # type: ignore[no-untyped-def]
+    """The default simulated station, sped up for tests: 40x real time, low density, a fast arm."""
+    from hardware.station import default_station_path, load_station
 
-    name = "simulated scanner"
+    st = load_station(default_station_path())
+    st.sim.realtime = 40.0
+    st.sim.density = density
+    st.sim.seed = seed
+    st.sim.seconds_per_point = 0.1
+    st.arm.poll_s = 0.02
+    st.arm.heartbeat_s = 0.2
+    st.arm.timeout = 0.15
+    st.arm.backoff = 0.05
+    st.arm.link_lost_timeout = 1.0
+    return st
 
-    def __init__(self, scene, *, density: float, speed: float = 40.0, fail_at: int | None = None):  # type: ignore[no-untyped-def]
-        from hardware.protocols import DeviceState
 
-        self.scene = scene
-        self.density = density
-        self.speed = speed
-        self.fail_at = fail_at
-        self._state = DeviceState.DISCONNECTED
+def dropping_scanner(station, after: int):  # type: ignore[no-untyped-def]
+    """The simulated scanner whose link drops after ``after`` slices (a pulled LiDAR cable):
+    the simulator has no such switch, so this subclass adds one."""
+    from core.errors import DeviceDisconnected
+    from hardware.protocols import DeviceState
+    from hardware.sim.sim_scanner import SimScanner
 
-    @property
-    def state(self):  # type: ignore[no-untyped-def]
-        return self._state
-
-    def connect(self) -> None:
-        from hardware.protocols import DeviceState
-
-        self._state = DeviceState.CONNECTED
-
-    def disconnect(self) -> None:
-        from hardware.protocols import DeviceState
-
-        self._state = DeviceState.DISCONNECTED
-
-    def scan_slices(self, stop):  # type: ignore[no-untyped-def]
-        import time
-
-        from core.errors import DeviceDisconnected
-        from hardware.protocols import DeviceState
-        from hardware.sim import stream_slices
-
-        t0 = time.monotonic()
-        self._state = DeviceState.BUSY
-        try:
-            for s in stream_slices(self.scene, density=self.density, seed=1):
-                if stop.is_set():
-                    return
-                if self.fail_at is not None and s.index >= self.fail_at:
+    class DroppingScanner(SimScanner):
+        def scan_slices(self, stop):  # type: ignore[no-untyped-def]
+            for s in super().scan_slices(stop):
+                if s.index >= after:
                     self._state = DeviceState.DISCONNECTED
                     raise DeviceDisconnected("the LiDAR stopped sending data (cable unplugged?)")
-                wait = t0 + s.t / self.speed - time.monotonic()
-                if wait > 0:
-                    time.sleep(wait)
                 yield s
-        finally:
-            if self._state == DeviceState.BUSY:
-                self._state = DeviceState.CONNECTED
 
-
-FAST_ARM = {
-    "seconds_per_point": 0.08,
-    "move_fraction": 0.5,
-    "accept_delay": 0.02,
-    "heartbeat_timeout": 1.5,
-    "settle_seconds": 0.3,
-    "boot_seconds": 0.2,
-}
-
-
-class ArmRig:
-    """The real arm link talking Modbus RTU to the simulated controller over a real pty pair."""
-
-    def __init__(self, **link_opts: float) -> None:
-        from hardware.arm.link import ArmLink, ArmSettings
-        from hardware.arm.transport import LineSettings
-        from hardware.ptycable import PtyCable
-        from hardware.sim.controller import ControllerSettings, SimController
-
-        self.cable = PtyCable()
-        self.cable.__enter__()
-        self.controller = SimController(
-            self.cable.b_path, baudrate=115200, settings=ControllerSettings(**FAST_ARM)
-        )
-        self.controller.start()
-        line = LineSettings(
-            self.cable.a_path, baudrate=115200, parity="N", timeout=0.15, retries=3, backoff=0.05
-        )
-        opts = {
-            "heartbeat_s": 0.2,
-            "poll_s": 0.02,
-            "ack_timeout": 2.0,
-            "plan_timeout": 20.0,
-            "link_lost_timeout": 1.0,
-        }
-        opts.update(link_opts)
-        self.link = ArmLink(ArmSettings(line, **opts))  # type: ignore[arg-type]
-
-    def close(self) -> None:
-        self.link.disconnect()
-        self.controller.stop()
-        self.cable.close()
+    return DroppingScanner(station)

@@ -1,53 +1,35 @@
-"""The operator's whole flow through the window's buttons: simulated scanner, the real arm link
-to the simulated controller over a pty pair; the refuse path; devices that drop mid-step."""
+"""The operator's whole flow through the window's buttons on the simulated station (its
+scanner, and the real arm link to the simulated controller over a pty pair): to the last
+sampled point; the refuse path; devices that drop mid-scan and mid-plan."""
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 import pytest
-from guihelpers import ArmRig, PacedSimScanner
+from guihelpers import dropping_scanner, fast_station
 
-from core.cloud import Cloud
 from hardware.protocols import DeviceState
 from truckloc_gui.controllers.arm import RefusedPlanError
 from truckloc_gui.controllers.flow import Step
-
-DENSITY = 0.05
+from truckloc_gui.session import open_station
 
 
 @pytest.fixture(scope="module")
 def sim():  # type: ignore[no-untyped-def]
     from hardware.sim import make_scene, simulate_scan
 
-    scene = make_scene("table1-1", seed=2)
-    return simulate_scan(scene, density=DENSITY, seed=1)
-
-
-@pytest.fixture
-def rig():  # type: ignore[no-untyped-def]
-    r = ArmRig()
-    yield r
-    r.close()
-
-
-def _assemble(slices, meta):  # type: ignore[no-untyped-def]
-    return Cloud(
-        xyz=np.concatenate([s.xyz for s in slices]),
-        fields={"intensity": np.concatenate([s.intensity for s in slices])},
-        metadata=meta,
+    st = fast_station()
+    return simulate_scan(
+        make_scene(st.sim.truck, seed=st.sim.seed), density=st.sim.density, seed=st.sim.seed
     )
 
 
-def _setup(window, sim, rig, *, fail_at=None, site=None):  # type: ignore[no-untyped-def]
-    import copy
-
-    site = copy.deepcopy(site or sim.site)
-    site.arm.transform = np.eye(4)
-    scanner = PacedSimScanner(sim.scene, density=DENSITY, fail_at=fail_at)
-    window.set_devices(scanner, rig.link)
-    window.scan_ctl.assemble = _assemble
-    window.set_site(site)
-    return scanner
+@pytest.fixture
+def station_window(window):  # type: ignore[no-untyped-def]
+    open_station(window, station=fast_station())
+    return window
 
 
 def _scan(window, qtbot) -> None:  # type: ignore[no-untyped-def]
@@ -59,92 +41,101 @@ def _scan(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     qtbot.waitUntil(lambda: window.flow.step != Step.SCANNING, timeout=30_000)
 
 
-def test_scan_locate_send_to_last_point(window, qtbot, sim, rig):  # type: ignore[no-untyped-def]
-    _setup(window, sim, rig)
-    _scan(window, qtbot)
-    assert window.flow.step == Step.SCANNED
-    assert len(window.flow.cloud) == len(sim.cloud)
-    assert window.operator.scan_progress.value() == 1000
+def _locate(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     window.operator.locate_button.click()
-    qtbot.waitUntil(lambda: window.flow.step not in (Step.LOCATING,), timeout=60_000)
-    result = window.flow.result
-    assert window.flow.step == Step.PASSED, result.error
-    assert "PASS" in window.operator.verdict.text()
-    assert {"outline", "corners", "sampling"} <= window.view.overlay_names
-    assert window.operator.send_button.isEnabled()
-    window.operator.send_button.click()
-    assert window.flow.step == Step.SENDING
-    qtbot.waitUntil(lambda: window.flow.step != Step.SENDING, timeout=30_000)
-    assert window.flow.step == Step.DONE
+    assert window.flow.step == Step.LOCATING
+    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
+
+
+def test_scan_locate_send_to_last_point(station_window, qtbot, sim):  # type: ignore[no-untyped-def]
+    w = station_window
+    _scan(w, qtbot)
+    assert w.flow.step == Step.SCANNED, w.reporter.history
+    assert len(w.flow.cloud) == len(sim.cloud)
+    assert w.flow.cloud.metadata["coverage"]
+    assert w.operator.scan_progress.value() == 1000
+    _locate(w, qtbot)
+    result = w.flow.result
+    assert w.flow.step == Step.PASSED, result.error
+    assert "PASS" in w.operator.verdict.text()
+    assert {"outline", "safe_zone", "corners", "sampling"} <= w.view.overlay_names
+    # the very same pipeline as the command line: the same cloud and site give the same result
+    from core.locate import locate
+
+    again = locate(w.flow.cloud, w.site)
+    np.testing.assert_allclose(again.corners, result.corners)
+    assert w.operator.send_button.isEnabled()
+    w.operator.send_button.click()
+    assert w.flow.step == Step.SENDING
+    qtbot.waitUntil(lambda: w.flow.step != Step.SENDING, timeout=30_000)
+    assert w.flow.step == Step.DONE, w.reporter.history
     n = len(result.sampling_points_arm)
-    assert window.flow.done_count == n
-    sampled = [p for p in rig.controller.model.sampled]
-    assert len(sampled) == n
+    assert w.flow.done_count == n
+    sampled = w.arm_ctl.arm.controller.model.sampled
     sent_mm = np.round(np.asarray(result.sampling_points_arm) * 1000.0).astype(int)
     assert [tuple(p.mm) for p in sampled] == [tuple(r) for r in sent_mm]
-    table = window.operator.points_table
+    table = w.operator.points_table
     assert [table.item(i, 4).text() for i in range(n)] == ["sampled"] * n
-    window.operator.next_button.click()
-    assert window.flow.step == Step.READY and window.flow.cloud is None
+    w.operator.next_button.click()
+    assert w.flow.step == Step.READY and w.flow.cloud is None
+    assert w.operator.scan_button.isEnabled()
 
 
-def test_refused_result_cannot_be_sent(window, qtbot, sim, rig):  # type: ignore[no-untyped-def]
-    import copy
-
-    site = copy.deepcopy(sim.site)
+def test_refused_result_cannot_be_sent(station_window, qtbot, sim):  # type: ignore[no-untyped-def]
+    w = station_window
+    site = copy.deepcopy(w.site)
     site.method.max_length = 5.0  # the 13 m truck is now out of range: refused
-    _setup(window, sim, rig, site=site)
-    window.show_cloud(sim.cloud)
-    window.flow.set_cloud(sim.cloud)
-    window.operator.locate_button.click()
-    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
-    assert window.flow.step == Step.REFUSED
-    result = window.flow.result
+    w.set_site(site)
+    w.show_cloud(sim.cloud)
+    w.flow.set_cloud(sim.cloud)
+    _locate(w, qtbot)
+    assert w.flow.step == Step.REFUSED
+    result = w.flow.result
     assert not result.ok and result.error
-    assert "REFUSED" in window.operator.verdict.text()
-    assert result.error in window.operator.verdict.text()
-    assert not window.operator.send_button.isEnabled()
+    assert "REFUSED" in w.operator.verdict.text() and result.error in w.operator.verdict.text()
+    assert not w.operator.send_button.isEnabled()
     with pytest.raises(RefusedPlanError):
-        window.send_to_arm()
+        w.send_to_arm()
     with pytest.raises(RefusedPlanError):
-        window.arm_ctl.send(result)
-    assert rig.controller.model.starts == []
+        w.arm_ctl.send(result)
+    assert w.arm_ctl.arm.controller is None or w.arm_ctl.arm.controller.model.starts == []
 
 
-def test_scanner_disconnects_mid_scan(window, qtbot, sim, rig):  # type: ignore[no-untyped-def]
-    _setup(window, sim, rig, fail_at=60)
-    _scan(window, qtbot)
-    assert window.flow.step == Step.STOPPED
-    assert window.scan_ctl.state == DeviceState.DISCONNECTED
-    title, message = window.reporter.history[-1]
+def test_scanner_disconnects_mid_scan(station_window, qtbot):  # type: ignore[no-untyped-def]
+    w = station_window
+    w.set_devices(dropping_scanner(w.station, after=60), w.arm_ctl.arm)
+    _scan(w, qtbot)
+    assert w.flow.step == Step.STOPPED
+    assert w.scan_ctl.state == DeviceState.DISCONNECTED
+    assert "Scanner: disconnected" in w.scanner_status.text()
+    title, message = w.reporter.history[-1]
     assert title == "Device disconnected" and "cable" in message.lower()
     assert "Traceback" not in message
-    assert window.operator.next_button.isEnabled() and window.operator.scan_button.isEnabled()
-    assert not window.operator.send_button.isEnabled()
+    assert w.operator.next_button.isEnabled() and w.operator.scan_button.isEnabled()
+    assert not w.operator.send_button.isEnabled()
 
 
-def test_scan_abort(window, qtbot, sim, rig):  # type: ignore[no-untyped-def]
-    _setup(window, sim, rig)
-    window.operator.scan_button.click()
-    qtbot.waitUntil(lambda: window.view.live_points > 0, timeout=10_000)
-    window.operator.abort_button.click()
-    qtbot.waitUntil(lambda: window.flow.step != Step.SCANNING, timeout=10_000)
-    assert window.flow.step == Step.STOPPED and window.flow.cloud is None
+def test_scan_abort(station_window, qtbot):  # type: ignore[no-untyped-def]
+    w = station_window
+    w.operator.scan_button.click()
+    qtbot.waitUntil(lambda: w.view.live_points > 0, timeout=10_000)
+    w.operator.abort_button.click()
+    qtbot.waitUntil(lambda: w.flow.step != Step.SCANNING, timeout=10_000)
+    assert w.flow.step == Step.STOPPED and w.flow.cloud is None
 
 
-def test_arm_disconnects_mid_plan(window, qtbot, sim, rig):  # type: ignore[no-untyped-def]
-    _setup(window, sim, rig)
-    window.show_cloud(sim.cloud)
-    window.flow.set_cloud(sim.cloud)
-    window.operator.locate_button.click()
-    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
-    assert window.flow.step == Step.PASSED, window.flow.result.error
-    window.operator.send_button.click()
-    qtbot.waitUntil(lambda: window.flow.done_count >= 1, timeout=10_000)
-    rig.cable.pull()
-    qtbot.waitUntil(lambda: window.flow.step != Step.SENDING, timeout=20_000)
-    assert window.flow.step == Step.STOPPED
-    title, message = window.reporter.history[-1]
+def test_arm_disconnects_mid_plan(station_window, qtbot, sim):  # type: ignore[no-untyped-def]
+    w = station_window
+    w.show_cloud(sim.cloud)
+    w.flow.set_cloud(sim.cloud)
+    _locate(w, qtbot)
+    assert w.flow.step == Step.PASSED, w.flow.result.error
+    w.operator.send_button.click()
+    qtbot.waitUntil(lambda: w.flow.done_count >= 1, timeout=10_000)
+    w.arm_ctl.arm.cable.pull()
+    qtbot.waitUntil(lambda: w.flow.step != Step.SENDING, timeout=20_000)
+    assert w.flow.step == Step.STOPPED
+    title, message = w.reporter.history[-1]
     assert "Traceback" not in message
-    assert window.arm_ctl.state in (DeviceState.DISCONNECTED, DeviceState.FAULT)
-    assert window.operator.next_button.isEnabled() and not window.operator.send_button.isEnabled()
+    assert w.arm_ctl.state in (DeviceState.DISCONNECTED, DeviceState.FAULT)
+    assert w.operator.next_button.isEnabled() and not w.operator.send_button.isEnabled()

@@ -184,6 +184,11 @@ class ScanController(QObject):
         self._jobs.shutdown()
         self._drain_timer.stop()
         self._scan_job = None
+        if self.scanner is not None:
+            try:
+                self.scanner.disconnect()
+            except Exception:  # closing a dead link must not stop the window from closing
+                pass
 
 
 @dataclass(frozen=True)
