@@ -104,7 +104,8 @@ class Coverage:
     lost_packets: int = 0
     lost_fraction: float = 0.0
     turn_deg: float = 0.0  # how much of the motor revolution the slices cover
-    max_gap_deg: float = 0.0  # largest motor-angle gap between consecutive slices
+    max_gap_deg: float = 0.0  # largest motor-angle step between consecutive slices
+    slice_step_deg: float = 0.0  # the usual step (median)
     problems: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
@@ -122,8 +123,10 @@ def measure_coverage(slices: list[ScanSlice]) -> Coverage:
     if slices:
         cov.turn_deg = float(slices[-1].progress) * 360.0
         angles = np.unwrap(np.array([s.motor_angle for s in slices], dtype=np.float64))
-        if angles.size > 1:
-            cov.max_gap_deg = float(np.degrees(np.max(np.abs(np.diff(angles)))))
+        if angles.size > 2:
+            steps = np.abs(np.diff(angles))
+            cov.max_gap_deg = float(np.degrees(steps.max()))
+            cov.slice_step_deg = float(np.degrees(np.median(steps)))
     return cov
 
 
@@ -148,7 +151,7 @@ def assemble_scan(
         )
     if cov.turn_deg < min_turn_deg:
         fatal.append(f"the scan covers {cov.turn_deg:.1f} of 360 degrees")
-    if cov.max_gap_deg > max_gap_deg:
+    if cov.max_gap_deg > max(max_gap_deg, 1.6 * cov.slice_step_deg):
         fatal.append(f"a {cov.max_gap_deg:.1f} degree gap in the motor angle between slices")
     cov.problems = fatal
     if strict and fatal:

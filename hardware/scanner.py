@@ -38,6 +38,7 @@ class RotatingScanner:
         self._sim_parts: list[object] = []  # pty cable and simulated drive when motor port "sim"
         self.counter = PacketCounter()
         self.track: EncoderTrack | None = None
+        self.scan_start: float | None = None  # host time of the scan's first point
 
     @property
     def state(self) -> DeviceState:
@@ -155,7 +156,7 @@ class RotatingScanner:
         mount = self.station.mount.to_mount()
         drive = self.drive
         track = EncoderTrack(
-            m.counts_per_rev, m.speed_rpm, m.speed_tolerance, stall_seconds=max(0.5, 6 * m.poll_s)
+            m.counts_per_rev, m.speed_rpm, m.speed_tolerance, stall_seconds=max(0.2, 4 * m.poll_s)
         )
         self.track = track
         lock = threading.Lock()
@@ -173,7 +174,8 @@ class RotatingScanner:
                     name="encoder-poll",
                 )
                 poller.start()
-            yield from self._revolutions(stop, track, lock, errors, mount, drive is not None)
+            ready = time.time()  # returns measured while the motor was ramping are not used
+            yield from self._revolutions(stop, track, lock, errors, mount, drive is not None, ready)
         finally:
             halt.set()
             if poller is not None:
@@ -212,12 +214,14 @@ class RotatingScanner:
         errors: list[BaseException],
         mount: object,
         has_motor: bool,
+        ready: float,
     ) -> Iterator[ScanSlice]:
         lidar = self.station.lidar
         decoder = PacketDecoder(lidar.model)
         start_t: float | None = None
         a0 = 0.0
         index = 0
+        slow = 0
         seen = lost = 0
         packets = self._packets(stop)
         finished = False
@@ -230,6 +234,8 @@ class RotatingScanner:
             else:
                 rev = decoder.finish()
                 finished = True
+            if rev is not None and has_motor and rev.time.min() < ready:
+                rev = _select(rev, rev.time >= ready)
             if rev is None or len(rev.time) == 0:
                 if finished:
                     return
@@ -240,6 +246,7 @@ class RotatingScanner:
                 angles = np.zeros(len(rev.time))
             if start_t is None:
                 start_t, a0 = float(rev.time.min()), float(angles[np.argmin(rev.time)])
+                self.scan_start = start_t
             turned = angles - a0
             keep = turned < TWO_PI if has_motor else np.ones(len(turned), dtype=bool)
             xyz = lidar_to_scanner(rev.xyz[keep], angles[keep], mount)  # type: ignore[arg-type]
@@ -248,8 +255,12 @@ class RotatingScanner:
             if has_motor:
                 with lock:
                     problems = track.problems()
-                    speed = track.speed_problem(float(rev.time.min()), float(rev.time.max()))
-                if speed and index > 0:
+                    t_end = float(rev.time.max())
+                    speed = track.speed_problem(
+                        t_end - max(1.0, 20 * self.station.motor.poll_s), t_end
+                    )
+                slow = slow + 1 if speed and index > 0 else 0
+                if speed and slow >= 3:  # a wrong speed that lasts, not a stall seen early
                     problems.append(speed)
                 progress = float(min(1.0, turned.max() / TWO_PI))
             else:
@@ -276,3 +287,7 @@ class RotatingScanner:
             index += 1
             if (has_motor and progress >= 1.0) or (not has_motor and index >= lidar.revolutions):
                 return
+
+
+def _select(rev: Revolution, keep: np.ndarray) -> Revolution:
+    return Revolution(rev.xyz[keep], rev.intensity[keep], rev.ring[keep], rev.time[keep], rev.stamp)

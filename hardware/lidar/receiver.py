@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import contextlib
 import socket
+import struct
+import sys
 import threading
 import time
 from collections.abc import Iterator
@@ -14,6 +16,10 @@ from core.errors import DeviceDisconnected, DeviceTimeout
 from hardware.lidar.packets import PACKET_SIZE, packet_stamp_us
 
 HOUR_US = 3_600_000_000
+# Linux's SO_TIMESTAMPNS (not exported by Python's socket module): the kernel stamps each
+# datagram on arrival, so a consumer that falls behind still gets true arrival times.
+SO_TIMESTAMPNS = 35 if sys.platform.startswith("linux") else None
+_TIMESPEC = struct.Struct("@qq")
 
 
 @dataclass
@@ -79,6 +85,13 @@ class UdpReceiver:
                 f"cannot listen for LiDAR packets on {self.host}:{self.port}: {err.strerror}; "
                 "is another program (or truckloc) already receiving there?"
             ) from err
+        self._kernel_stamps = False
+        if SO_TIMESTAMPNS is not None:
+            try:
+                sock.setsockopt(socket.SOL_SOCKET, SO_TIMESTAMPNS, 1)
+                self._kernel_stamps = True
+            except OSError:
+                pass
         sock.settimeout(min(self.timeout, 0.2))
         self._sock = sock
         self.port = sock.getsockname()[1]
@@ -95,6 +108,17 @@ class UdpReceiver:
     def __exit__(self, *exc: object) -> None:
         self.close()
 
+    def _stamp(self, ancillary: list[tuple[int, int, bytes]]) -> float:
+        for level, kind, payload in ancillary:
+            if (
+                level == socket.SOL_SOCKET
+                and kind == SO_TIMESTAMPNS
+                and len(payload) >= _TIMESPEC.size
+            ):
+                sec, nsec = _TIMESPEC.unpack_from(payload)
+                return sec + nsec * 1e-9
+        return time.time()
+
     def packets(self, stop: threading.Event | None = None) -> Iterator[tuple[float, bytes]]:
         """(host stamp, packet) as they arrive, until ``stop``; DeviceTimeout after ``timeout``
         seconds without a data packet."""
@@ -105,7 +129,7 @@ class UdpReceiver:
         last = time.monotonic()
         while stop is None or not stop.is_set():
             try:
-                data, addr = sock.recvfrom(2048)
+                data, anc, _flags, addr = sock.recvmsg(2048, 64)
             except TimeoutError:
                 if time.monotonic() - last > self.timeout:
                     raise DeviceTimeout(
@@ -115,7 +139,7 @@ class UdpReceiver:
                 continue
             except OSError as err:
                 raise DeviceDisconnected(f"LiDAR socket failed: {err.strerror}") from err
-            stamp = time.time()
+            stamp = self._stamp(anc)
             if len(data) != PACKET_SIZE or (self.sensor_address and addr[0] != self.sensor_address):
                 self.foreign += 1
                 continue

@@ -100,7 +100,7 @@ def test_simulated_returns_survive_udp_and_the_decoder() -> None:
 
 
 def test_lost_packets_are_counted_from_sensor_stamps() -> None:
-    r, lidar = _sim_returns(2)
+    r, _lidar = _sim_returns(2)
     packets, packet_t = returns_to_packets(r["time"], r["laser"], r["range"], r["intensity"])
     drop = {10, 11, 12, 50}
     with UdpReceiver("127.0.0.1", 0, timeout=0.5) as rx:
