@@ -88,7 +88,7 @@ def test_encoder_track_interpolates_and_finds_jumps_and_stalls() -> None:
 def _sim_packets(seconds: float) -> tuple[list[bytes], np.ndarray, np.ndarray]:
     """Simulated VLP-16 packets for ``seconds``, and the returns' ideal LiDAR-frame points."""
     scene = make_scene("table1-1", seed=2)
-    n = int(round(seconds / 0.1))
+    n = round(seconds / 0.1)
     slices = list(itertools.islice(stream_slices(scene, seed=2, density=0.5), n))
     cat = {k: np.concatenate([s.info[k] for s in slices]) for k in ("laser", "range", "azimuth")}
     packets, packet_t = returns_to_packets(

@@ -1,0 +1,159 @@
+"""The technician's commands as a new user runs them: `truckloc arm simulate` on one end of a
+socat pty pair, `truckloc arm send` / `status` on the other; bad results refused before anything
+is written; device failures are one line and exit 4."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from truckloc_gui.cli import main
+
+CLI = [sys.executable, "-m", "truckloc_gui.cli"]
+needs_socat = pytest.mark.skipif(shutil.which("socat") is None, reason="socat not installed")
+
+
+@pytest.fixture
+def socat_pair(tmp_path: Path) -> Iterator[tuple[str, str]]:
+    a, b = str(tmp_path / "ttyA"), str(tmp_path / "ttyB")
+    proc = subprocess.Popen(
+        ["socat", f"pty,raw,echo=0,link={a}", f"pty,raw,echo=0,link={b}"], stderr=subprocess.DEVNULL
+    )
+    deadline = time.monotonic() + 5
+    while not (os.path.exists(a) and os.path.exists(b)) and time.monotonic() < deadline:
+        time.sleep(0.02)
+    try:
+        yield a, b
+    finally:
+        proc.terminate()
+        proc.wait(5)
+
+
+@pytest.fixture
+def simulator(socat_pair: tuple[str, str]) -> Iterator[tuple[str, subprocess.Popen[str]]]:
+    a, b = socat_pair
+    proc = subprocess.Popen(
+        [*CLI, "arm", "simulate", "--port", b, "--parity", "N", "--baud", "115200",
+         "--seconds-per-point", "0.15"],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+    )  # fmt: skip
+    assert proc.stdout is not None
+    line = proc.stdout.readline()
+    assert "simulated arm controller" in line, line
+    try:
+        yield a, proc
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(10)
+
+
+def _result(tmp_path: Path, **kw: object) -> Path:
+    data = {
+        "schema_version": 1,
+        "ok": True,
+        "error": None,
+        "sampling_points": [[1.0, 2.0, 0.0], [3.25, -1.5, 0.01], [0.0, 0.5, 0.0]],
+    }
+    data.update(kw)
+    path = tmp_path / "result.json"
+    path.write_text(json.dumps(data))
+    return path
+
+
+@needs_socat
+def test_send_against_simulate_prints_each_point(simulator, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    port, _sim = simulator
+    res = _result(tmp_path, sampling_points_arm=[[10.0, 20.0, -1.0], [11.5, 21.25, -1.0]])
+    run = subprocess.run(
+        [*CLI, "arm", "send", str(res), "--port", port, "--parity", "N", "--baud", "115200"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert run.returncode == 0, run.stderr
+    lines = run.stdout.splitlines()
+    assert "point 1/2 sampled: x=10.000 y=20.000 z=-1.000 m" in lines
+    assert "point 2/2 sampled: x=11.500 y=21.250 z=-1.000 m" in lines
+    assert lines[-1] == "plan 1 done: 2 of 2 points sampled"
+    status = subprocess.run(
+        [*CLI, "arm", "status", "--port", port, "--parity", "N", "--baud", "115200"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert status.returncode == 0 and "ACK_PLAN    1" in status.stdout
+    assert "COUNT       2" in status.stdout
+
+
+@needs_socat
+def test_bad_results_are_refused_before_anything_is_written(
+    simulator, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    port, _sim = simulator
+    line = ["--port", port, "--parity", "N", "--baud", "115200"]
+    bad = _result(tmp_path, ok=False, error="no truck in the parking area")
+    assert main(["arm", "send", str(bad), *line]) == 2
+    assert "not ok (no truck in the parking area); nothing was sent" in capsys.readouterr().err
+    empty = _result(tmp_path, sampling_points=[])
+    assert main(["arm", "send", str(empty), *line]) == 2
+    assert "holds no sampling points" in capsys.readouterr().err
+    assert main(["arm", "send", str(tmp_path / "missing.json"), *line]) == 2
+    assert main(["arm", "status", *line]) == 0
+    out = capsys.readouterr().out
+    assert "PLAN_ID     0" in out and "COUNT       0" in out
+
+
+@needs_socat
+def test_device_errors_are_one_line_exit_4(
+    socat_pair: tuple[str, str], tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    a, _b = socat_pair
+    # nobody answers on the other end
+    assert main(["arm", "status", "--port", a, "--parity", "N", "--baud", "115200"]) == 4
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("truckloc: arm controller: no valid answer") and "\n" not in err
+    # a pty refuses even parity: the message says what to do
+    assert main(["arm", "status", "--port", a]) == 4
+    assert "use parity N" in capsys.readouterr().err
+    assert main(["arm", "status", "--port", str(tmp_path / "ttyNONE"), "--parity", "N"]) == 4
+    assert "cannot open" in capsys.readouterr().err
+
+
+def test_simulate_without_port_makes_its_own_pty(tmp_path: Path) -> None:
+    proc = subprocess.Popen(
+        [*CLI, "arm", "simulate", "--seconds-per-point", "0.1", "--baud", "115200"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    assert proc.stdout is not None
+    try:
+        port = ""
+        for _ in range(6):
+            line = proc.stdout.readline()
+            if line.startswith("connect truckloc to: "):
+                port = line.split(": ", 1)[1].strip()
+                break
+        assert port
+        res = _result(tmp_path)
+        assert (
+            main(["arm", "send", str(res), "--port", port, "--parity", "N", "--baud", "115200"])
+            == 0
+        )
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(10)
+
+
+def test_ports_lists_or_says_none(capsys) -> None:  # type: ignore[no-untyped-def]
+    assert main(["ports"]) == 0
+    assert capsys.readouterr().out.strip()

@@ -1,0 +1,92 @@
+"""The station file: defaults load, every typo is named with its key and line (exit 2), saving
+is atomic and keeps a technician's comments, and open_arm/open_scanner honour the file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from core.errors import SiteError
+from hardware.protocols import Arm, Scanner
+from hardware.station import (
+    Station,
+    default_station_path,
+    load_station,
+    open_arm,
+    open_scanner,
+    save_station,
+)
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_shipped_station_files_load() -> None:
+    sim = load_station(default_station_path())
+    assert sim.lidar.source == "sim" and sim.arm.port == "sim" and sim.motor.speed_rpm == 1.5
+    real = load_station(ROOT / "resources" / "station_example.toml")
+    assert real.lidar.source == "udp" and real.lidar.port == 2368
+    assert (real.arm.baud, real.arm.parity, real.arm.unit) == (19200, "E", 1)
+    assert real.motor.registers.encoder == 3 and real.mount.offset == [0.0, 0.0, 0.08]
+
+
+@pytest.mark.parametrize(
+    ("text", "match"),
+    [
+        ("[arm]\nbaud = 19200\nbuad = 9600\n", r"line 3: \[arm\] buad: unknown key"),
+        ("[arm]\n\nparity = 'X'\n", r"line 3: \[arm\] parity: must be one of 'N', 'E', 'O'"),
+        ("[motor]\nspeed_rpm = 'fast'\n", r"line 2: \[motor\] speed_rpm: must be a number"),
+        ("[motor]\nspeed_rpm = 0\n", r"\[motor\] speed_rpm: must be positive"),
+        ("[motor.registers]\nencoder = -1\n", r"line 2: \[motor.registers\] encoder"),
+        ("[mount]\noffset = [0, 1]\n", r"line 2: \[mount\] offset: must be three numbers"),
+        ("[lidar]\nport = 2368.5\n", r"\[lidar\] port: must be a whole number"),
+        ("[lidar]\nsource = 'usb'\n", r"\[lidar\] source: must be one of"),
+        ("[lidra]\nport = 1\n", r"line 1: unknown table or key 'lidra'"),
+        ("schema_version = 7\n", r"schema_version 7 is not supported"),
+        ("[arm\nport = 1\n", r"is not valid TOML"),
+    ],
+)
+def test_typos_are_named_with_key_and_line(tmp_path: Path, text: str, match: str) -> None:
+    path = tmp_path / "station.toml"
+    path.write_text(text)
+    with pytest.raises(SiteError, match=match) as err:
+        load_station(path)
+    assert err.value.exit_code == 2
+    assert "\n" not in str(err.value)
+
+
+def test_missing_file_is_a_site_error(tmp_path: Path) -> None:
+    with pytest.raises(SiteError, match="does not exist"):
+        load_station(tmp_path / "nope.toml")
+
+
+def test_save_roundtrip_keeps_comments(tmp_path: Path) -> None:
+    path = tmp_path / "station.toml"
+    path.write_text("# my station\n[arm]\nport = '/dev/ttyUSB1'  # the PLC\n")
+    st = load_station(path)
+    st.arm.baud = 115200
+    st.mount.roll_deg = -0.25
+    save_station(st, path)
+    text = path.read_text()
+    assert "# my station" in text and "# the PLC" in text
+    back = load_station(path)
+    assert back.arm.port == "/dev/ttyUSB1" and back.arm.baud == 115200
+    assert back.mount.roll_deg == -0.25 and back.motor == Station().motor
+    assert [p.name for p in tmp_path.iterdir()] == ["station.toml"]  # no temp file left
+
+
+def test_open_devices_follow_the_file() -> None:
+    st = load_station(default_station_path())
+    st.sim.seconds_per_point = 0.05
+    scanner = open_scanner(st)
+    assert isinstance(scanner, Scanner)
+    arm = open_arm(st)
+    assert isinstance(arm, Arm)
+    arm.connect()
+    try:
+        import numpy as np
+
+        out = arm.send_plan(np.array([[1.0, 2.0, 0.0], [0.5, -1.0, 0.0]]))
+        assert out.done and out.done_count == 2
+    finally:
+        arm.disconnect()
