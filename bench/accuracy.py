@@ -69,8 +69,14 @@ def run_case(case: Case, density: float) -> dict:
     t0 = time.perf_counter()
     result = locate(sim.cloud, sim.site)
     elapsed = time.perf_counter() - t0
-    row = {"case": case, "ok": result.ok, "error": result.error, "time": elapsed,
-           "length": scene.spec.length, "layout": f"{scene.side}/{scene.rear}"}
+    row = {
+        "case": case,
+        "ok": result.ok,
+        "error": result.error,
+        "time": elapsed,
+        "length": scene.spec.length,
+        "layout": f"{scene.side}/{scene.rear}",
+    }
     if result.ok:
         truth_site = result.levelling.to_site(sim.truth.corners)[:, :2]
         err = np.linalg.norm(result.corners_site - truth_site, axis=1)
@@ -78,8 +84,9 @@ def run_case(case: Case, density: float) -> dict:
             corner_err=err,
             length_err=abs(result.length - sim.truth.length),
             width_err=abs(result.width - sim.truth.width),
-            outside=outside_safe_zone(result.overlay["sampling"], truth_site,
-                                      sim.site.sampling.margin),
+            outside=outside_safe_zone(
+                result.overlay["sampling"], truth_site, sim.site.sampling.margin
+            ),
         )
     return row
 
@@ -90,15 +97,19 @@ def summarise(group: str, rows: list[dict]) -> str:
     wrong = len(ok) - len(good)
     if ok:
         errs = np.concatenate([r["corner_err"] for r in ok])
-        text = (f"max corner {100 * errs.max():5.1f} cm  mean {100 * errs.mean():4.1f} cm  "
-                f"max dL {100 * max(r['length_err'] for r in ok):5.1f} cm  "
-                f"max dW {100 * max(r['width_err'] for r in ok):4.1f} cm  "
-                f"outside safe zone {sum(r['outside'] for r in ok)}")
+        text = (
+            f"max corner {100 * errs.max():5.1f} cm  mean {100 * errs.mean():4.1f} cm  "
+            f"max dL {100 * max(r['length_err'] for r in ok):5.1f} cm  "
+            f"max dW {100 * max(r['width_err'] for r in ok):4.1f} cm  "
+            f"outside safe zone {sum(r['outside'] for r in ok)}"
+        )
     else:
         text = "no result"
-    return (f"{group:12s} n={len(rows):3d} ok {len(ok):3d} ({100 * len(ok) / len(rows):3.0f}%) "
-            f"within 5 cm {len(good):3d} wrong-but-ok {wrong:2d} refused {len(rows) - len(ok):2d}"
-            f" | {text}")
+    return (
+        f"{group:12s} n={len(rows):3d} ok {len(ok):3d} ({100 * len(ok) / len(rows):3.0f}%) "
+        f"within 5 cm {len(good):3d} wrong-but-ok {wrong:2d} refused {len(rows) - len(ok):2d}"
+        f" | {text}"
+    )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -121,12 +132,17 @@ def main(argv: list[str] | None = None) -> int:
             if row["ok"]:
                 e = np.round(100 * row["corner_err"], 1)
                 flag = "" if row["corner_err"].max() <= TOLERANCE else "  <-- WRONG"
-                print(f"{what} ok  corners cm {e} dL {100 * row['length_err']:.1f} "
-                      f"dW {100 * row['width_err']:.1f} ({row['time']:.2f} s){flag}", flush=True)
+                print(
+                    f"{what} ok  corners cm {e} dL {100 * row['length_err']:.1f} "
+                    f"dW {100 * row['width_err']:.1f} ({row['time']:.2f} s){flag}",
+                    flush=True,
+                )
             else:
                 print(f"{what} REFUSED {row['error']}", flush=True)
-    print(f"density {args.density}, {sum(len(v) for v in rows.values())} scenes, "
-          f"{time.perf_counter() - start:.0f} s")
+    print(
+        f"density {args.density}, {sum(len(v) for v in rows.values())} scenes, "
+        f"{time.perf_counter() - start:.0f} s"
+    )
     for group, group_rows in rows.items():
         print(summarise(group, group_rows))
     return 0

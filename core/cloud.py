@@ -3,6 +3,7 @@ points, so the method never sees a NaN, and a scan saved here re-runs anywhere."
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import tempfile
@@ -36,7 +37,7 @@ METADATA_TAG = "# truckloc-metadata "
 
 @dataclass(frozen=True)
 class Cloud:
-    """One scan: (N, 3) float32 finite points in the scanner frame, with optional per-point fields."""
+    """One scan: (N, 3) float32 finite scanner-frame points, with optional per-point fields."""
 
     xyz: np.ndarray
     fields: dict[str, np.ndarray] = field(default_factory=dict)
@@ -55,7 +56,7 @@ def make_cloud(
     source: str | None = None,
     metadata: dict[str, Any] | None = None,
 ) -> Cloud:
-    """Build a Cloud from raw columns: cast to the pinned dtypes, drop and count non-finite points."""
+    """Build a Cloud from raw columns: cast to the pinned dtypes, drop and count non-finite."""
     xyz = np.asarray(xyz)
     if xyz.ndim != 2 or xyz.shape[1] != 3:
         raise ScanError(f"scan points must be an (N, 3) array, got shape {xyz.shape}")
@@ -101,7 +102,7 @@ def _cast_field(values: np.ndarray, dtype: np.dtype) -> np.ndarray:
 
 
 def load_cloud(path: str | Path) -> Cloud:
-    """Read a scan file (PCD, PLY, LAS/LAZ, .npy, .npz) by its extension; raise ScanError if unusable."""
+    """Read a scan file (PCD, PLY, LAS/LAZ, .npy, .npz) by extension; ScanError if unusable."""
     path = Path(path)
     readers = {
         ".pcd": _read_pcd,
@@ -114,7 +115,7 @@ def load_cloud(path: str | Path) -> Cloud:
     reader = readers.get(path.suffix.lower())
     if reader is None:
         raise ScanError(
-            f"{path}: unknown scan format {path.suffix!r} (use .pcd, .ply, .las, .laz, .npy or .npz)"
+            f"{path}: unknown scan format {path.suffix!r} (use .pcd .ply .las .laz .npy or .npz)"
         )
     if not path.exists():
         raise ScanError(f"{path}: scan file not found")
@@ -278,7 +279,7 @@ def _read_pcd(path: Path) -> Cloud:
 
 
 def _xyz_view(data: np.ndarray) -> np.ndarray | None:
-    """An (N, 3) float32 view of consecutive x, y, z fields, or None when they are not so laid out."""
+    """An (N, 3) float32 view of consecutive x, y, z fields, or None if not so laid out."""
     fields = data.dtype.fields or {}
     try:
         offs = [fields[a][1] for a in ("x", "y", "z")]
@@ -429,10 +430,8 @@ def atomic_write(path: Path, write: Any, *, mode: str = "wb") -> None:
             os.fsync(fh.fileno())
         os.replace(tmp, path)
     except BaseException:
-        try:
+        with contextlib.suppress(OSError):
             os.unlink(tmp)
-        except OSError:
-            pass
         raise
 
 

@@ -18,11 +18,13 @@ FINE = 0.02  # m, bin of the fine occupancy along a panel
 
 @dataclass
 class PanelFit:
-    """One panel's outer face line (direction from c1 toward its far end) and the walk's evidence."""
+    """One panel's outer face line (direction from c1 to its far end) and the walk's evidence."""
 
     line: LineModel
     fit: LineFit
     n_band: int
+    band_ab: np.ndarray  # (B, 2) local points within line_band of the reference line
+    band_z: np.ndarray  # (B,) their heights
     end: float = 0.0  # m from c1 along line.direction
     stop: str = ""
     density_step: float = float("nan")
@@ -96,23 +98,30 @@ def reference_line(
 
 
 def fit_panel(
-    ab: np.ndarray, reference: LineModel, outward: np.ndarray, m: MethodConfig,
+    ab: np.ndarray,
+    z: np.ndarray,
+    reference: LineModel,
+    outward: np.ndarray,
+    m: MethodConfig,
     rng: np.random.Generator,
-) -> tuple[PanelFit | None, np.ndarray]:
-    """RANSAC the panel's line on the points within ``line_band`` of its reference line.
-
-    Returns the fit (normal pointing ``outward``) and the band mask over ``ab``.
-    """
+) -> PanelFit | None:
+    """RANSAC the panel's line on the points within ``line_band`` of its reference line; the
+    line's normal points ``outward``. None when no line is found."""
     band = np.abs(reference.residuals(ab)) <= m.line_band
     pts = ab[band]
-    fit = ransac_line(pts, iterations=m.ransac_iterations, tolerance=m.ransac_tolerance,
-                      sample=m.ransac_sample, rng=rng)
+    fit = ransac_line(
+        pts,
+        iterations=m.ransac_iterations,
+        tolerance=m.ransac_tolerance,
+        sample=m.ransac_sample,
+        rng=rng,
+    )
     if fit is None or fit.n_inliers < 2:
-        return None, band
+        return None
     line = fit.model
     if float(line.normal @ outward) < 0:
         line = LineModel(line.point, -line.direction)
-    return PanelFit(line=line, fit=fit, n_band=int(pts.shape[0])), band
+    return PanelFit(line=line, fit=fit, n_band=int(pts.shape[0]), band_ab=pts, band_z=z[band])
 
 
 def central_along(
@@ -135,8 +144,13 @@ def central_along(
 
 
 def walk_panel(
-    panel: PanelFit, c1: np.ndarray, ab: np.ndarray, z: np.ndarray, scanner: np.ndarray,
-    limit: float, m: MethodConfig,
+    panel: PanelFit,
+    c1: np.ndarray,
+    ab: np.ndarray,
+    z: np.ndarray,
+    scanner: np.ndarray,
+    limit: float,
+    m: MethodConfig,
 ) -> None:
     """Walk from c1 along the panel line until the panel ends; sets end, stop and evidence.
 
@@ -146,10 +160,10 @@ def walk_panel(
     close behind the compartment), and so does a sustained change of the panel's top height.
     """
     line = panel.line
-    res = line.residuals(ab)
+    res = line.residuals(panel.band_ab)
     on = np.abs(res) <= m.ransac_tolerance
-    t_all = central_along(line, c1, ab[on], scanner)
-    zz = z[on]
+    t_all = central_along(line, c1, panel.band_ab[on], scanner)
+    zz = panel.band_z[on]
     if t_all.size and float(np.median(t_all)) < 0:
         line = LineModel(line.point, -line.direction)
         panel.line = line
@@ -195,9 +209,12 @@ def walk_panel(
     # density falls below hole_fraction of the panel's own, longer than a gap and not a shadow
     span = (min(end_cell + 2, n_cells)) * cell
     nf = max(1, int(np.ceil(span / FINE)))
-    fine = np.bincount((t[t < span] / FINE).astype(np.int64), minlength=nf)[:nf].astype(float)
+    # only points right on the face: an inset surface behind a gap (a cab's back wall) would
+    # otherwise be carried into the gap by the projection along its rays
+    tf = t[tight & (t < span)]
+    fine = np.bincount((tf / FINE).astype(np.int64), minlength=nf)[:nf].astype(float)
     fine = np.convolve(fine, np.ones(3) / 3.0, mode="same")
-    win = max(1, int(round(cell / FINE)))
+    win = max(1, round(cell / FINE))
     csum = np.concatenate([[0.0], np.cumsum(fine)])
     idx = np.arange(nf)
     lo_i = np.maximum(idx - win, 0)
@@ -208,17 +225,22 @@ def walk_panel(
     dense = counts[: end_cell + 1] > 0
     density = float(np.median(rho[: end_cell + 1][dense])) if dense.any() else 0.0
     min_hole = max(m.min_gap, m.gap_points / max(density, 1e-6))
-    through = _through_rays(line, c1, ab, z, res, zz, scanner, span, nf, m)
+    through: np.ndarray | None = None
     end = None
     bridged = 0
+    seen: list[tuple[float, float, float, float]] = []
     for h0, h1 in _holes(occ, FINE):
-        i0, i1 = int(round(h0 / FINE)), int(round(h1 / FINE))
+        i0, i1 = round(h0 / FINE), round(h1 / FINE)
         local = ref[min(i0, nf - 1)] / FINE  # points per metre before it
         trailing = h1 >= span - 1e-9
         if h1 - h0 < max(min_hole, m.gap_points / max(local, 1e-6)) and not trailing:
             continue
         expected = ref[min(i0, nf - 1)] * (i1 - i0)
-        if not trailing and through[i0:i1].sum() < m.gap_through * expected:
+        if not trailing and through is None:
+            through = _through_rays(line, c1, ab, z, zz, scanner, span, nf, m)
+        passed = float(through[i0:i1].sum()) if through is not None else 0.0
+        seen.append((round(h0, 2), round(h1, 2), passed, round(float(expected), 1)))
+        if not trailing and passed < m.gap_through * expected:
             bridged += 1  # no rays crossed the panel there: a shadow or a scan-line stripe
             continue
         end, stop = h0, ("gap" if not trailing else stop)
@@ -227,10 +249,7 @@ def walk_panel(
         end = span
     # the end itself from points right on the face: a visible end face (the panel's
     # thickness) would otherwise smear it toward the scanner
-    facing = float((scanner[:2] - c1) @ line.direction) > end  # the end face is in view
-    within = t[tight & (t <= end + FINE)] if facing else t[:0]
-    if within.size == 0:
-        within = t[t <= end + 1e-9]
+    within = t[tight & (t <= end + 1e-9)]
     if within.size:
         end = float(within.max())
     panel.end = end
@@ -241,13 +260,17 @@ def walk_panel(
     before = rho[ec - 1] if ec > 0 else rho[ec]
     after = rho[ec + 1 : ec + 1 + look]
     panel.density_step = float(after.mean() / before) if after.size and before > 0 else 0.0
-    used = occ[: max(1, int(np.ceil(end / FINE)))]
+    wide = np.bincount((t[t < end] / FINE).astype(np.int64), minlength=nf)[:nf]
+    used = wide[: max(1, int(np.ceil(end / FINE)))] > 0
     panel.coverage = float(used.mean()) if used.size else 0.0
-    panel.info = {"rho": rho, "top": top, "min_hole": min_hole, "t": t}
+    panel.info = {"rho": rho, "top": top, "min_hole": min_hole, "holes": seen}
 
 
 def rear_extent(
-    side: PanelFit, c1: np.ndarray, ab: np.ndarray, scanner: np.ndarray, m: MethodConfig,
+    side: PanelFit,
+    c1: np.ndarray,
+    scanner: np.ndarray,
+    m: MethodConfig,
     reach: float = 0.15,
 ) -> float:
     """How far the side panel's outer face runs on behind c1 (toward the rear), in metres.
@@ -256,8 +279,8 @@ def rear_extent(
     inner face; the side panel's outer face runs on to the rear's outer face: this is that step.
     """
     line = side.line
-    on = np.abs(line.residuals(ab)) <= m.ransac_tolerance
-    t = central_along(line, c1, ab[on], scanner)
+    on = np.abs(line.residuals(side.band_ab)) <= m.ransac_tolerance
+    t = central_along(line, c1, side.band_ab[on], scanner)
     t = t[(t > -reach - 0.1) & (t < m.cell)]
     if t.size < 20:
         return 0.0
@@ -287,14 +310,25 @@ def _holes(occ: np.ndarray, step: float) -> list[tuple[float, float]]:
 
 
 def _through_rays(
-    line: LineModel, c1: np.ndarray, ab: np.ndarray, z: np.ndarray, res: np.ndarray,
-    z_on: np.ndarray, scanner: np.ndarray, span: float, nf: int, m: MethodConfig,
+    line: LineModel,
+    c1: np.ndarray,
+    ab: np.ndarray,
+    z: np.ndarray,
+    z_on: np.ndarray,
+    scanner: np.ndarray,
+    span: float,
+    nf: int,
+    m: MethodConfig,
+    max_points: int = 400_000,
 ) -> np.ndarray:
     """Per fine bin along the panel, how many rays crossed the panel's plane there, within the
     panel's height, and hit something behind it: a real gap lets rays through, a shadow or a
     scan-line stripe does not."""
+    step = max(1, ab.shape[0] // max_points)  # a regular subsample, counts scaled back
+    ab, z = ab[::step], z[::step]
+    res = line.residuals(ab)
     side = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
-    behind = (res * side < -2 * m.ransac_tolerance) & (res * side > -4.0)
+    behind = (res * side < -m.ransac_tolerance) & (res * side > -4.0)
     if not np.any(behind) or z_on.size < 10:
         return np.zeros(nf)
     pts = ab[behind]
@@ -308,15 +342,17 @@ def _through_rays(
     zc = scanner[2] + lam * (z[behind] - scanner[2])
     zlo, zhi = np.percentile(z_on, [10, 90])
     keep = ok & (lam > 0) & (lam < 1) & (zc >= zlo) & (zc <= zhi) & (t >= 0) & (t < span)
-    return np.bincount((t[keep] / FINE).astype(np.int64), minlength=nf)[:nf].astype(float)
+    hist = np.bincount((t[keep] / FINE).astype(np.int64), minlength=nf)[:nf]
+    return hist.astype(float) * step
 
 
 def refit_on_ends(
-    panel: PanelFit, c1: np.ndarray, ab: np.ndarray, m: MethodConfig, rng: np.random.Generator
+    panel: PanelFit, c1: np.ndarray, m: MethodConfig, rng: np.random.Generator
 ) -> None:
     """Refit the panel line on its two end stretches (the corner posts hold them straight), so a
     bulged panel does not push the line; record the bulge the middle shows against it."""
     line = panel.line
+    ab = panel.band_ab
     res = line.residuals(ab)
     near = np.abs(res) <= m.line_band
     t = line.along(ab, origin=c1)
@@ -324,8 +360,13 @@ def refit_on_ends(
     ends = near & (((t >= 0) & (t <= e)) | ((t >= panel.end - e) & (t <= panel.end)))
     if np.count_nonzero(ends) < 20:
         return
-    fit = ransac_line(ab[ends], iterations=m.ransac_iterations, tolerance=m.ransac_tolerance,
-                      sample=m.ransac_sample, rng=rng)
+    fit = ransac_line(
+        ab[ends],
+        iterations=m.ransac_iterations,
+        tolerance=m.ransac_tolerance,
+        sample=m.ransac_sample,
+        rng=rng,
+    )
     if fit is None or fit.n_inliers < 10:
         return
     new = fit.model
@@ -345,3 +386,53 @@ def corner_from(line: LineModel, c1: np.ndarray, end: float) -> np.ndarray:
 
 def cross_lines(side: PanelFit, rear: PanelFit) -> np.ndarray | None:
     return intersect(side.line, rear.line)
+
+
+def interior_end(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    width: float,
+    limit: float,
+    m: MethodConfig,
+    max_points: int = 300_000,
+) -> tuple[float | None, float]:
+    """Past the paper: where the compartment's inside ends, from the 3-D cloud.
+
+    Along the side line, the median height of what lies inside the truck (the grain or the
+    floor, seen from above) stays level over the compartment and changes where a cab or other
+    body begins. Returns (distance from c1 of the first sustained change or None, level).
+    """
+    step = max(1, ab.shape[0] // max_points)
+    pts, zz = ab[::step], z[::step]
+    rel = pts - c1
+    t = rel @ side.line.direction
+    d = rel @ inward
+    lo, hi = m.interior_margin, max(m.interior_margin + 0.2, width - m.interior_margin)
+    sel = (d >= lo) & (d <= hi) & (t >= 0) & (t < limit)
+    t, zz = t[sel], zz[sel]
+    if t.size < 50:
+        return None, float("nan")
+    cell = m.cell
+    n = int(np.ceil(limit / cell))
+    k = np.minimum((t / cell).astype(np.int64), n - 1)
+    order = np.lexsort((zz, k))
+    ks, zs = k[order], zz[order]
+    counts = np.bincount(ks, minlength=n)
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    med = np.full(n, np.nan)
+    filled = counts >= m.interior_min_points
+    med[filled] = zs[starts[filled] + counts[filled] // 2]
+    look = max(1, m.lookahead)
+    first = np.nonzero(filled)[0]
+    if first.size < look + 1:
+        return None, float("nan")
+    level = float(np.nanmedian(med[first[: max(look, first.size // 4)]]))
+    off = ~filled | (np.abs(med - level) > m.interior_step)
+    for i in first:
+        run = off[i : i + look]
+        if run.size == look and run.all():
+            return float(i * cell), level
+    return None, level

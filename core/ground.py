@@ -72,17 +72,25 @@ def fit_plane(points: np.ndarray) -> tuple[np.ndarray, float]:
 
 
 def convex_polygon(points_xy: np.ndarray) -> np.ndarray:
-    """The convex hull of (K, 2) points, counter-clockwise; falls back to angle order when flat."""
+    """The convex hull of a few (K, 2) picks, counter-clockwise (Andrew's monotone chain)."""
     pts = np.asarray(points_xy, dtype=np.float64)
-    try:
-        from scipy.spatial import ConvexHull
+    order = np.lexsort((pts[:, 1], pts[:, 0]))
+    pts = pts[order]
 
-        hull = ConvexHull(pts)
-        return pts[hull.vertices]
-    except Exception:  # collinear or too few picks
-        centre = pts.mean(axis=0)
-        order = np.argsort(np.arctan2(pts[:, 1] - centre[1], pts[:, 0] - centre[0]))
-        return pts[order]
+    def half(seq: np.ndarray) -> list[np.ndarray]:
+        out: list[np.ndarray] = []
+        for p in seq:  # loops over the technician's picks, never over scan points
+            while len(out) >= 2:
+                a, b = out[-2], out[-1]
+                if (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]) > 1e-12:
+                    break
+                out.pop()
+            out.append(p)
+        return out
+
+    lower, upper = half(pts), half(pts[::-1])
+    hull = np.array(lower[:-1] + upper[:-1])
+    return hull if hull.shape[0] >= 3 else pts
 
 
 def inside_convex(xy: np.ndarray, polygon: np.ndarray) -> np.ndarray:
@@ -116,10 +124,25 @@ def patch_points(cloud: Cloud, site: Site) -> np.ndarray:
     return cand
 
 
+def _gaussian_grid(grid: np.ndarray, sigma_cells: float) -> np.ndarray:
+    """Separable Gaussian blur of a small 2-D grid (zero outside), numpy only."""
+    r = max(1, int(np.ceil(3 * sigma_cells)))
+    x = np.arange(-r, r + 1)
+    k = np.exp(-0.5 * (x / sigma_cells) ** 2)
+    k /= k.sum()
+    out = grid
+    for axis in (0, 1):
+        padded = np.pad(out, [(r, r) if a == axis else (0, 0) for a in (0, 1)])
+        n = out.shape[axis]
+        acc = np.zeros_like(out)
+        for j, w in enumerate(k):  # loops over kernel taps
+            acc += w * np.take(padded, np.arange(j, j + n), axis=axis)
+        out = acc
+    return out
+
+
 def smooth_patch(points: np.ndarray, sigma: float) -> np.ndarray:
     """Gaussian smoothing of the patch heights on a grid, as the paper filters the ground."""
-    from scipy.ndimage import gaussian_filter
-
     if points.shape[0] < 10 or sigma <= 0:
         return points
     cell = sigma / 2.0
@@ -128,13 +151,13 @@ def smooth_patch(points: np.ndarray, sigma: float) -> np.ndarray:
     lo = points[:, :2].min(axis=0)
     ij = np.floor((points[:, :2] - lo) / cell).astype(np.int64)
     shape = ij.max(axis=0) + 1
-    if shape[0] * shape[1] > 4_000_000:
+    if shape[0] * shape[1] > 1_000_000:
         return points
     flat = ij[:, 0] * shape[1] + ij[:, 1]
     total = np.bincount(flat, weights=height, minlength=shape[0] * shape[1]).reshape(shape)
     count = np.bincount(flat, minlength=shape[0] * shape[1]).reshape(shape).astype(np.float64)
-    sm_total = gaussian_filter(total, sigma=2.0, mode="constant")
-    sm_count = gaussian_filter(count, sigma=2.0, mode="constant")
+    sm_total = _gaussian_grid(total, 2.0)
+    sm_count = _gaussian_grid(count, 2.0)
     smooth = np.divide(sm_total, sm_count, out=np.zeros_like(sm_total), where=sm_count > 1e-9)
     return points - np.outer(height - smooth.reshape(-1)[flat], normal)
 
@@ -157,12 +180,13 @@ def calibrate_ground(cloud: Cloud, site: Site) -> GroundFit:
         dist = pts @ normal + offset
         rms = float(np.sqrt(np.mean(dist**2)))
     tilt = float(np.degrees(np.arccos(np.clip(normal[2], -1.0, 1.0))))
-    return GroundFit(normal=normal, offset=float(offset), tilt_deg=tilt, rms=rms,
-                     n_points=int(pts.shape[0]))
+    return GroundFit(
+        normal=normal, offset=float(offset), tilt_deg=tilt, rms=rms, n_points=int(pts.shape[0])
+    )
 
 
 def levelling_for(normal: np.ndarray, offset: float, roi_corners: np.ndarray) -> Levelling:
-    """Level the ground to z = 0, then yaw about the scanner so the ROI's long side runs along +Y."""
+    """Level the ground to z = 0, then yaw about the scanner so the ROI's long side is +Y."""
     normal = np.asarray(normal, dtype=np.float64)
     normal = normal / np.linalg.norm(normal)
     if normal[2] < 0:

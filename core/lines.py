@@ -24,7 +24,7 @@ class LineModel:
         """Total least squares through (N, 2) points: the paper's eqs. 4-5 via the 2x2 eigenvector.
 
         The paper's closed form V = (Mxx - Myy - sqrt((Mxx - Myy)^2 + 4 Mxy^2), 2 Mxy) is the
-        normal for the smallest eigenvalue; it vanishes for a line along X, the eigen solver does not.
+        normal for the smallest eigenvalue; it vanishes for a line along X, eigh does not.
         """
         pts = np.asarray(points, dtype=np.float64)
         if pts.ndim != 2 or pts.shape[1] != 2 or pts.shape[0] < 2:
@@ -85,7 +85,7 @@ def ransac_line(
     tolerance: float,
     sample: int,
     rng: np.random.Generator,
-    max_score_points: int = 6000,
+    max_score_points: int = 3000,
 ) -> LineFit | None:
     """Fit a line by RANSAC: candidates from random ``sample``-point subsets, most inliers wins.
 
@@ -97,7 +97,9 @@ def ransac_line(
     if n < 2:
         return None
     k = int(min(max(2, sample), n))
-    score_pts = pts if n <= max_score_points else pts[rng.choice(n, max_score_points, replace=False)]
+    score_pts = (
+        pts if n <= max_score_points else pts[rng.choice(n, max_score_points, replace=False)]
+    )
     idx = rng.integers(0, n, size=(iterations, k))
     groups = pts[idx]
     centroids = groups.mean(axis=1)
@@ -113,8 +115,9 @@ def ransac_line(
     counts = within.sum(axis=1)
     spread = np.where(within, dist, 0.0).sum(axis=1)
     best = int(np.lexsort((spread, -counts))[0])
-    model = LineModel(point=centroids[best], direction=np.array([normals[best, 1],
-                                                                  -normals[best, 0]]))
+    model = LineModel(
+        point=centroids[best], direction=np.array([normals[best, 1], -normals[best, 0]])
+    )
     inliers = np.abs(model.residuals(pts)) <= tolerance
     for _ in range(2):
         if np.count_nonzero(inliers) < 2:
@@ -122,5 +125,9 @@ def ransac_line(
         model = LineModel.from_estimate(pts[inliers])
         inliers = np.abs(model.residuals(pts)) <= tolerance
     res = model.residuals(pts[inliers]) if np.any(inliers) else np.zeros(1)
-    return LineFit(model=model, inliers=inliers, n_inliers=int(np.count_nonzero(inliers)),
-                   rms=float(np.sqrt(np.mean(res**2))))
+    return LineFit(
+        model=model,
+        inliers=inliers,
+        n_inliers=int(np.count_nonzero(inliers)),
+        rms=float(np.sqrt(np.mean(res**2))),
+    )

@@ -17,6 +17,7 @@ from core.cloud import Cloud, atomic_write
 from core.corners import (
     PanelFit,
     fit_panel,
+    interior_end,
     rear_extent,
     reference_line,
     refit_on_ends,
@@ -150,36 +151,53 @@ def locate(
         ab = frame.to_local(pts.xyz[:, :2].astype(np.float64))
         z = pts.xyz[:, 2]
     quality["roi_points"] = int(pts.xyz.shape[0])
-    quality["layout"] = {"side": layout.side, "rear": layout.rear,
-                         "derived": layout.derived}
+    quality["layout"] = {"side": layout.side, "rear": layout.rear, "derived": layout.derived}
     overlay: dict[str, np.ndarray] = {"roi": frame.polygon.copy()}
 
     def refuse(reason: str) -> LocateResult:
         clock.timings["total"] = time.perf_counter() - t0
         quality["refused"] = reason
-        return LocateResult(ok=False, error=reason, corners=None, corners_site=None, length=None,
-                            width=None, sampling_points=None, sampling_points_arm=None, seed=None,
-                            quality=quality, timings=clock.timings, levelling=lev,
-                            overlay=overlay)
+        return LocateResult(
+            ok=False,
+            error=reason,
+            corners=None,
+            corners_site=None,
+            length=None,
+            width=None,
+            sampling_points=None,
+            sampling_points_arm=None,
+            seed=None,
+            quality=quality,
+            timings=clock.timings,
+            levelling=lev,
+            overlay=overlay,
+        )
 
     ransac_rng = np.random.default_rng(m.ransac_seed)
     scanner = np.append(frame.to_local(scanner_xy[None, :])[0], lev.translation[2])
     with clock.stage("lines"):
         side = rear = None
-        side_ref = reference_line(ab, np.array([1.0, 0.0]), layout.side_out,
-                                  m.grid_min_points, ransac_rng)
+        side_ref = reference_line(
+            ab, np.array([1.0, 0.0]), layout.side_out, m.grid_min_points, ransac_rng
+        )
         if side_ref is not None:
-            side, _ = fit_panel(ab, side_ref, layout.side_out, m, ransac_rng)
+            side = fit_panel(ab, z, side_ref, layout.side_out, m, ransac_rng)
         if side is not None:
             # the rear panel, in the frame of the side line: rows across the truck, outward to
             # the rear, only as far in from the side as a compartment can be wide
             u = side.line.direction * np.sign(float(side.line.direction @ layout.rear_out) or 1)
             v = side.line.normal
             v_side = float(side.line.point @ v)
-            rear_ref = reference_line(ab, v, u, m.grid_min_points, ransac_rng,
-                                      row_range=(v_side - m.max_width - 0.2, v_side + 0.2))
+            rear_ref = reference_line(
+                ab,
+                v,
+                u,
+                m.grid_min_points,
+                ransac_rng,
+                row_range=(v_side - m.max_width - 0.2, v_side + 0.2),
+            )
             if rear_ref is not None:
-                rear, _ = fit_panel(ab, rear_ref, u, m, ransac_rng)
+                rear = fit_panel(ab, z, rear_ref, u, m, ransac_rng)
     if side is None:
         return refuse("No side panel was found in the parking rectangle.")
     if rear is None:
@@ -191,8 +209,17 @@ def locate(
         limits = (2 * frame.half_length + 1.0, 2 * frame.half_width + 1.0)
         walk_panel(side, c1, ab, z, scanner, limits[0], m)
         walk_panel(rear, c1, ab, z, scanner, limits[1], m)
-        c1, c2, c3 = _refine(side, rear, c1, ab, z, scanner, limits, m, ransac_rng,
-                             rear_inside=layout.rear == "far")
+        c1, c2, c3 = _refine(
+            side, rear, c1, ab, z, scanner, limits, m, ransac_rng, rear_inside=layout.rear == "far"
+        )
+        inward = (c2 - c1) / max(float(np.linalg.norm(c2 - c1)), 1e-9)
+        inside_end, inside_level = interior_end(
+            ab, z, side, c1, inward, float(np.linalg.norm(c2 - c1)), limits[0], m
+        )
+    quality["interior"] = {
+        "end": None if inside_end is None else round(inside_end, 3),
+        "level": None if not np.isfinite(inside_level) else round(inside_level, 3),
+    }
     c4 = c2 + c3 - c1
     local = np.array([c1, c2, c3, c4])
     corners_site = frame.to_site(local)
@@ -204,8 +231,9 @@ def locate(
     )
     length = float(np.linalg.norm(c3 - c1))
     width = float(np.linalg.norm(c2 - c1))
-    angle = float(np.degrees(np.arccos(np.clip(abs(side.line.direction @ rear.line.direction),
-                                               0, 1))))
+    angle = float(
+        np.degrees(np.arccos(np.clip(abs(side.line.direction @ rear.line.direction), 0, 1)))
+    )
     quality.update(
         side=side.quality(),
         rear=rear.quality(),
@@ -213,12 +241,27 @@ def locate(
         thresholds={k: getattr(m, k) for k in _THRESHOLDS},
     )
     reason = _judge(side, rear, angle, length, width, local, frame, m)
+    if (
+        reason is None
+        and inside_end is not None
+        and abs(inside_end - side.end) > m.interior_agreement
+    ):
+        reason = (
+            f"The side panel ends {side.end:.2f} m from the rear, but the inside of the "
+            f"compartment changes height at {inside_end:.2f} m (a cab or load close to it?);"
+            " the compartment's end is not certain."
+        )
     if reason is not None:
         return refuse(reason)
     with clock.stage("sampling"):
         plan = draw_sampling_points(
-            corners_site[0], corners_site[1], corners_site[2], margin=site.sampling.margin,
-            count=site.sampling.count, seed=site.sampling.seed, rng=rng,
+            corners_site[0],
+            corners_site[1],
+            corners_site[2],
+            margin=site.sampling.margin,
+            count=site.sampling.count,
+            seed=site.sampling.seed,
+            rng=rng,
         )
     if plan is None:
         return refuse(
@@ -235,26 +278,53 @@ def locate(
         arm = ground_pts @ t[:3, :3].T + t[:3, 3]
     clock.timings["total"] = time.perf_counter() - t0
     return LocateResult(
-        ok=True, error=None, corners=corners_scanner, corners_site=corners_site, length=length,
-        width=width, sampling_points=sampling, sampling_points_arm=arm, seed=plan.seed,
-        quality=quality, timings=clock.timings, levelling=lev, overlay=overlay,
+        ok=True,
+        error=None,
+        corners=corners_scanner,
+        corners_site=corners_site,
+        length=length,
+        width=width,
+        sampling_points=sampling,
+        sampling_points_arm=arm,
+        seed=plan.seed,
+        quality=quality,
+        timings=clock.timings,
+        levelling=lev,
+        overlay=overlay,
     )
 
 
-_THRESHOLDS = ("max_line_rms", "min_line_inliers", "min_inlier_fraction", "min_coverage",
-               "max_corner_angle_error", "max_bulge", "roi_tolerance", "min_length", "max_length",
-               "min_width", "max_width")
+_THRESHOLDS = (
+    "max_line_rms",
+    "min_line_inliers",
+    "min_inlier_fraction",
+    "min_coverage",
+    "max_corner_angle_error",
+    "max_bulge",
+    "roi_tolerance",
+    "min_length",
+    "max_length",
+    "min_width",
+    "max_width",
+)
 
 
 def _refine(
-    side: PanelFit, rear: PanelFit, c1: np.ndarray, ab: np.ndarray, z: np.ndarray,
-    scanner: np.ndarray, limits: tuple[float, float], m: Any, rng: np.random.Generator,
+    side: PanelFit,
+    rear: PanelFit,
+    c1: np.ndarray,
+    ab: np.ndarray,
+    z: np.ndarray,
+    scanner: np.ndarray,
+    limits: tuple[float, float],
+    m: Any,
+    rng: np.random.Generator,
     rear_inside: bool,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Refit both lines on their end stretches (bulged panels), re-derive c1, walk again along
     the refined lines (a small angle error moves a far panel end a lot) and give c1, c2, c3."""
-    refit_on_ends(side, c1, ab, m, rng)
-    refit_on_ends(rear, c1, ab, m, rng)
+    refit_on_ends(side, c1, m, rng)
+    refit_on_ends(rear, c1, m, rng)
     new_c1 = intersect(side.line, rear.line)
     if new_c1 is None:
         new_c1 = c1
@@ -262,7 +332,7 @@ def _refine(
     if rear_inside:
         # rear panel seen from inside: move its line out to the outer face, where the side
         # panel's outer face ends, and take the far side as that much thicker too
-        thickness = rear_extent(side, new_c1, ab, scanner, m)
+        thickness = rear_extent(side, new_c1, scanner, m)
         toward_rear = -side.line.direction  # the walk turned it from c1 to the front
         outward = rear.line.normal * np.sign(float(rear.line.normal @ toward_rear) or 1.0)
         rear.line = LineModel(rear.line.point + thickness * outward, rear.line.direction)
@@ -283,39 +353,62 @@ def _foot(line: LineModel, p: np.ndarray) -> np.ndarray:
 
 
 def _judge(
-    side: PanelFit, rear: PanelFit, angle: float, length: float, width: float,
-    local: np.ndarray, frame: RoiFrame, m: Any,
+    side: PanelFit,
+    rear: PanelFit,
+    angle: float,
+    length: float,
+    width: float,
+    local: np.ndarray,
+    frame: RoiFrame,
+    m: Any,
 ) -> str | None:
     """The first named threshold the result breaks, as one sentence, or None."""
     for name, p in (("side", side), ("rear", rear)):
         if p.fit.n_inliers < m.min_line_inliers:
-            return (f"Too few points on the {name} panel ({p.fit.n_inliers}, need "
-                    f"{m.min_line_inliers}) to trust its line.")
+            return (
+                f"Too few points on the {name} panel ({p.fit.n_inliers}, need "
+                f"{m.min_line_inliers}) to trust its line."
+            )
         if p.fit.n_inliers < m.min_inlier_fraction * p.n_band:
-            return (f"The {name} panel is not one straight face: only "
-                    f"{100 * p.fit.n_inliers / max(p.n_band, 1):.0f}% of its points fit a line.")
+            return (
+                f"The {name} panel is not one straight face: only "
+                f"{100 * p.fit.n_inliers / max(p.n_band, 1):.0f}% of its points fit a line."
+            )
         if p.fit.rms > m.max_line_rms:
-            return (f"The {name} panel is not straight enough (line RMS {100 * p.fit.rms:.1f} cm, "
-                    f"limit {100 * m.max_line_rms:.1f} cm).")
+            return (
+                f"The {name} panel is not straight enough (line RMS {100 * p.fit.rms:.1f} cm, "
+                f"limit {100 * m.max_line_rms:.1f} cm)."
+            )
         if p.stop == "roi":
-            return (f"The {name} panel runs to the edge of the parking rectangle; its far end "
-                    "is not seen.")
+            return (
+                f"The {name} panel runs to the edge of the parking rectangle; its far end "
+                "is not seen."
+            )
         if p.coverage < m.min_coverage:
-            return (f"Only {100 * p.coverage:.0f}% of the {name} panel is visible; something "
-                    "hides it.")
+            return (
+                f"Only {100 * p.coverage:.0f}% of the {name} panel is visible; something hides it."
+            )
         if abs(p.bulge) > m.max_bulge:
             return f"The {name} panel bulges by {100 * p.bulge:.0f} cm; the truck is deformed."
     if abs(90.0 - angle) > m.max_corner_angle_error:
-        return (f"The side and rear panels meet at {angle:.1f} deg, not at a right angle; the "
-                "panels were not found reliably.")
+        return (
+            f"The side and rear panels meet at {angle:.1f} deg, not at a right angle; the "
+            "panels were not found reliably."
+        )
     if not m.min_length <= length <= m.max_length:
-        return (f"The measured compartment length {length:.2f} m is outside "
-                f"{m.min_length}..{m.max_length} m.")
+        return (
+            f"The measured compartment length {length:.2f} m is outside "
+            f"{m.min_length}..{m.max_length} m."
+        )
     if not m.min_width <= width <= m.max_width:
-        return (f"The measured compartment width {width:.2f} m is outside "
-                f"{m.min_width}..{m.max_width} m.")
+        return (
+            f"The measured compartment width {width:.2f} m is outside "
+            f"{m.min_width}..{m.max_width} m."
+        )
     a_out = np.abs(local[:, 0]) - frame.half_length
     b_out = np.abs(local[:, 1]) - frame.half_width
     if max(a_out.max(), b_out.max()) > m.roi_tolerance:
-        return "The compartment reaches outside the parking rectangle; the truck is not parked in it."
+        return (
+            "The compartment reaches outside the parking rectangle; the truck is not parked in it."
+        )
     return None

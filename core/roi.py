@@ -90,8 +90,9 @@ def derive_layout(frame: RoiFrame, config: LayoutConfig, scanner_xy: np.ndarray)
         return Layout(implied, rear, side_out, rear_out, derived=False)
     if side is not None:
         rear_out = near_out if side_name(near_out) == side else -near_out
-        return Layout(side, "near" if rear_out @ near_out > 0 else "far", side_out, rear_out,
-                      derived=False)
+        return Layout(
+            side, "near" if rear_out @ near_out > 0 else "far", side_out, rear_out, derived=False
+        )
     return Layout(side_name(near_out), "near", side_out, near_out, derived=True)
 
 

@@ -38,8 +38,14 @@ def shrink_parallelogram(c1: np.ndarray, c2: np.ndarray, c3: np.ndarray, margin:
 
 
 def draw_sampling_points(
-    c1: np.ndarray, c2: np.ndarray, c3: np.ndarray, *, margin: float, count: int,
-    seed: int | None, rng: np.random.Generator | None = None,
+    c1: np.ndarray,
+    c2: np.ndarray,
+    c3: np.ndarray,
+    *,
+    margin: float,
+    count: int,
+    seed: int | None,
+    rng: np.random.Generator | None = None,
 ) -> SamplingPlan | None:
     """``count`` uniform random points inside the shrunk outline; None if the margin eats it."""
     inner = shrink_parallelogram(c1, c2, c3, margin)

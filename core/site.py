@@ -85,8 +85,12 @@ class MethodConfig:
     min_gap: float = 0.06  # m: shortest hole in a panel that ends it (a cab close behind)
     gap_points: float = 15.0  # a hole must also be long enough to miss this many points
     hole_fraction: float = 0.3  # a hole: fine density below this fraction of the panel's own
-    gap_through: float = 0.3  # a gap lets through at least this fraction of the rays the panel
+    gap_through: float = 0.2  # a gap lets through at least this fraction of the rays the panel
     # would have caught there (a shadow or a scan-line stripe lets none through)
+    interior_margin: float = 0.3  # m inside the panels where the compartment's inside is read
+    interior_step: float = 0.15  # m: sustained change of the inside's height ends the compartment
+    interior_min_points: int = 10  # points a cell of the inside needs
+    interior_agreement: float = 0.6  # m the panel walk and the inside may disagree on the end
     # refusal thresholds (ok = false beyond them)
     max_line_rms: float = 0.05  # m
     min_line_inliers: int = 100
@@ -99,7 +103,9 @@ class MethodConfig:
     max_length: float = 20.0  # m
     min_width: float = 1.5  # m
     max_width: float = 3.2  # m
-    ground_band: float = 0.1  # m: patch points farther than this from the picks' plane are not ground
+    ground_band: float = (
+        0.1  # m: patch points farther than this from the picks' plane are not ground
+    )
     ground_smoothing: float = 0.3  # m: Gaussian sigma of the ground patch smoothing
 
 

@@ -1,0 +1,78 @@
+"""``truckloc locate SCAN --site SITE``: run the localization method on a recorded scan and say
+what it found, so a scan from any station can be re-run and checked from a shell."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+NAME = "locate"
+HELP = "Find the compartment's corners and sampling points in a scan file (exit 3 if refused)."
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("scan", type=Path, help="scan file: .pcd, .ply, .las, .laz, .npy or .npz")
+    parser.add_argument("--site", type=Path, required=True, help="site file (TOML)")
+    parser.add_argument(
+        "--json", type=Path, default=None, metavar="OUT", help="write the result JSON here"
+    )
+    parser.add_argument("--quiet", action="store_true", help="print nothing but errors")
+
+
+def _fmt_point(p: Any) -> str:
+    return "(" + ", ".join(f"{v:8.3f}" for v in p) + ")"
+
+
+def summary(result: Any) -> str:
+    """A few lines for a person: dimensions, corners, quality, time per stage."""
+    q = result.quality
+    lines = []
+    if result.ok:
+        lines.append(
+            f"compartment {result.length:.3f} m x {result.width:.3f} m "
+            f"(layout: {q['layout']['side']} side, rear {q['layout']['rear']})"
+        )
+        for i, (p, s) in enumerate(zip(result.corners, result.corners_site, strict=True), 1):
+            lines.append(f"  c{i} scanner {_fmt_point(p)}   site {_fmt_point(s)}")
+        lines.append(f"sampling points: {len(result.sampling_points)} (seed {result.seed})")
+    else:
+        lines.append(f"NOT LOCALIZED: {result.error}")
+    for name in ("side", "rear"):
+        if name in q:
+            p = q[name]
+            lines.append(
+                f"  {name:4s} panel: line RMS {100 * p['line_rms']:.1f} cm, {p['inliers']} inliers"
+                f" ({100 * p['inlier_fraction']:.0f}%), end by {p['stop']}, density step "
+                f"{p['density_step']}, coverage {p['coverage']}"
+            )
+    lines.append("time: " + ", ".join(f"{k} {1000 * v:.0f} ms" for k, v in result.timings.items()))
+    return "\n".join(lines)
+
+
+def run(args: argparse.Namespace) -> int:
+    from core.cloud import load_cloud
+    from core.locate import locate, write_result_json
+    from core.site import load_site
+
+    site = load_site(args.site)
+    t0 = time.perf_counter()
+    cloud = load_cloud(args.scan)
+    load_time = time.perf_counter() - t0
+    result = locate(cloud, site)
+    result.timings["load"] = load_time  # the file read is a stage of this command too
+    if args.json is not None:
+        try:
+            write_result_json(result, args.json)
+        except OSError as err:
+            from core.errors import InputError
+
+            raise InputError(f"cannot write {args.json}: {err.strerror or err}") from err
+    if not args.quiet:
+        print(summary(result))
+    if not result.ok:
+        print(f"truckloc: not localized: {result.error}", file=sys.stderr)
+        return 3
+    return 0
