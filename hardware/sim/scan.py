@@ -27,7 +27,7 @@ from hardware.sim.scene import Scene
 from hardware.sim.truth import Truth, site_of, truth_of
 
 DUST_SURFACE = -2
-BLOCK_SEQUENCES = 16384  # firing sequences cast together by simulate_scan (about 0.9 s)
+BLOCK_SEQUENCES = 2048  # sequences cast together by simulate_scan (0.11 s; arrays stay in cache)
 
 
 @dataclass(frozen=True)
@@ -182,10 +182,11 @@ def simulate_scan(scene: Scene, *, density: float = 1.0, seed: int | None = None
     density = _check_density(density)
     seed = scene.seed if seed is None else int(seed)
     n_seq = scene.lidar.n_sequences
+    block = max(BLOCK_SEQUENCES, int(BLOCK_SEQUENCES / density))  # about as many kept firings
     cols: dict[str, list[np.ndarray]] = {"xyz": [], "intensity": [], "ring": [], "time": []}
     firings = 0
-    for s in range(0, n_seq, BLOCK_SEQUENCES):
-        r = _returns_between(scene, s, min(s + BLOCK_SEQUENCES, n_seq), density, seed)
+    for s in range(0, n_seq, block):
+        r = _returns_between(scene, s, min(s + block, n_seq), density, seed)
         firings += r.firings
         for name, parts in cols.items():
             parts.append(getattr(r, name))
