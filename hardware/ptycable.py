@@ -14,6 +14,7 @@ import select
 import shutil
 import tempfile
 import threading
+import time
 import tty
 from pathlib import Path
 
@@ -38,7 +39,9 @@ class PtyCable:
     ``a`` is meant for the client (truckloc's driver), ``b`` for the device (a simulator).
     """
 
-    def __init__(self, folder: str | Path | None = None) -> None:
+    def __init__(
+        self, folder: str | Path | None = None, *, baud: int | None = None, bits_per_char: int = 11
+    ) -> None:
         self._own_folder = folder is None
         self.folder = Path(tempfile.mkdtemp(prefix="truckloc-pty-") if folder is None else folder)
         self.folder.mkdir(parents=True, exist_ok=True)
@@ -51,6 +54,8 @@ class PtyCable:
         self._thread: threading.Thread | None = None
         self._wake_r, self._wake_w = os.pipe()
         self.bytes_moved = 0
+        # a pty moves bytes instantly; with ``baud`` set the cable takes a real line's time
+        self.char_seconds = bits_per_char / baud if baud else 0.0
         self.plug()
 
     @property
@@ -145,6 +150,8 @@ class PtyCable:
                     continue
                 target, direction = route[fd]
                 data = self._filter(data, direction)
+                if data and self.char_seconds:
+                    time.sleep(len(data) * self.char_seconds)
                 if data:
                     with contextlib.suppress(OSError):
                         os.write(target, data)
