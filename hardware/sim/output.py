@@ -70,18 +70,33 @@ def _write_json(path: Path, doc: dict[str, Any]) -> None:
         raise
 
 
-def write_outputs(sim: SimScan, out_dir: Path) -> dict[str, Path]:
-    """Write scan.pcd (binary, with intensity, ring, time), site.toml and truth.json."""
-    out_dir = prepare_out_dir(Path(out_dir))
-    paths = {
-        "scan": out_dir / SCAN_NAME,
-        "site": out_dir / SITE_NAME,
-        "truth": out_dir / TRUTH_NAME,
-    }
+def _umask() -> int:
+    """The process umask, read without setting it (os.umask would race other threads)."""
     try:
-        save_pcd(paths["scan"], sim.cloud, encoding="binary")
-        save_site(sim.site, paths["site"])
-        _write_json(paths["truth"], truth_document(sim))
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    return 0o022
+
+
+def write_outputs(sim: SimScan, out_dir: Path) -> dict[str, Path]:
+    """Write scan.pcd (binary, with intensity, ring, time), site.toml and truth.json: all three
+    are written aside first and moved in together, so a failure leaves no mixed set."""
+    out_dir = prepare_out_dir(Path(out_dir))
+    names = {"scan": SCAN_NAME, "site": SITE_NAME, "truth": TRUTH_NAME}
+    paths = {key: out_dir / name for key, name in names.items()}
+    try:
+        with tempfile.TemporaryDirectory(prefix=".truckloc-sim-", dir=out_dir) as tmp:
+            staged = {key: Path(tmp) / name for key, name in names.items()}
+            save_pcd(staged["scan"], sim.cloud, encoding="binary")
+            save_site(sim.site, staged["site"])
+            _write_json(staged["truth"], truth_document(sim))
+            mode = 0o666 & ~_umask()  # temp files are private; outputs are ordinary files
+            for key in names:
+                os.chmod(staged[key], mode)
+                os.replace(staged[key], paths[key])
     except OSError as err:
         raise InputError(f"{out_dir}: cannot write the outputs ({err.strerror or err})") from err
     return paths

@@ -130,3 +130,24 @@ def test_unwritable_output_folder_exits_2_in_a_subprocess(tmp_path: Path) -> Non
     assert proc.returncode == 2
     assert len(proc.stderr.strip().splitlines()) == 1 and "Traceback" not in proc.stderr
     assert "cannot write the output folder" in proc.stderr
+
+
+def test_a_failed_write_leaves_the_previous_set_untouched(
+    sim: SimScan, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import errno
+
+    import hardware.sim.output as output
+    from core.errors import InputError
+
+    first = write_outputs(sim, tmp_path)
+    before = {k: p.read_bytes() for k, p in first.items()}
+
+    def disk_full(*args: object, **kwargs: object) -> None:  # a full disk cannot be made here
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(output, "save_site", disk_full)
+    with pytest.raises(InputError, match="No space left"):
+        write_outputs(sim, tmp_path)
+    assert {k: p.read_bytes() for k, p in first.items()} == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scan.pcd", "site.toml", "truth.json"]
