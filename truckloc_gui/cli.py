@@ -1,8 +1,8 @@
 """The ``truckloc`` command line: one entry point, sub-commands in ``truckloc_gui.commands``.
 
 Every sub-command module exposes ``NAME``, ``HELP``, ``add_arguments(parser)`` and
-``run(args) -> int``. Errors from the lower layers become one line on stderr and an exit code:
-2 bad input, 3 localization failed, 4 device failure; no traceback reaches the user.
+``run(args) -> int``, and is named in ``COMMANDS``. Errors from the lower layers become one line
+on stderr and an exit code: 2 bad input, 3 localization failed, 4 device failure; no traceback reaches the user.
 """
 
 from __future__ import annotations
@@ -15,16 +15,18 @@ from types import ModuleType
 
 from core.errors import TruckLocError
 
-COMMAND_MODULES: tuple[str, ...] = (
-    "demo",
-    "simulate",
-    "locate",
-    "calibrate_ground",
-    "ports",
-    "arm",
-    "history",
-    "report",
-)
+# command name -> (module in truckloc_gui.commands, one-line help). Only the module of the command
+# being run is imported, so `truckloc locate` does not pay for the GUI, the arm or the PDF report.
+COMMANDS: dict[str, tuple[str, str]] = {
+    "demo": ("demo", "the simulated station end to end (window, or headless without a display)"),
+    "simulate": ("simulate", "simulate a scan of a truck; write scan, site and truth files"),
+    "locate": ("locate", "localize the compartment in a scan file and write the result JSON"),
+    "calibrate-ground": ("calibrate_ground", "fit the ground plane and write it into the site"),
+    "ports": ("ports", "list the serial ports of this computer"),
+    "arm": ("arm", "sampling arm link: status, send a plan, simulated controller"),
+    "history": ("history", "list recorded runs, verifications and calibration changes"),
+    "report": ("report", "write the PDF report of one recorded run"),
+}
 
 EXIT_OK = 0
 EXIT_BAD_INPUT = 2
@@ -40,15 +42,18 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_BAD_INPUT, f"truckloc: error: {message}\n")
 
 
-def _load_commands() -> list[ModuleType]:
-    modules = []
-    for name in COMMAND_MODULES:
-        try:
-            modules.append(importlib.import_module(f"truckloc_gui.commands.{name}"))
-        except ModuleNotFoundError as err:
-            if err.name != f"truckloc_gui.commands.{name}":
-                raise
-    return modules
+def _load_command(name: str) -> ModuleType | None:
+    module_name = f"truckloc_gui.commands.{COMMANDS[name][0]}"
+    try:
+        return importlib.import_module(module_name)
+    except ModuleNotFoundError as err:
+        if err.name != module_name:
+            raise
+        return None
+
+
+def _chosen_command(argv: Sequence[str]) -> str | None:
+    return next((a for a in argv if not a.startswith("-")), None)
 
 
 def _version() -> str:
@@ -60,25 +65,41 @@ def _version() -> str:
         return "unknown"
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """Build the full parser; separated so tests and docs can inspect it."""
+class _VersionAction(argparse.Action):
+    """Look the version up only when asked: importlib.metadata costs 40 ms of every start."""
+
+    def __init__(self, option_strings: Sequence[str], dest: str, **kwargs: object) -> None:
+        super().__init__(option_strings, dest, nargs=0, help=str(kwargs.get("help", "")))
+
+    def __call__(self, parser: argparse.ArgumentParser, *_: object) -> None:
+        parser.exit(0, f"truckloc {_version()}\n")
+
+
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """Build the parser; with ``only`` set, import just that command's module (fast start)."""
     parser = _Parser(
         prog="truckloc",
         description="Grain-truck compartment localization and sampling station.",
     )
-    parser.add_argument("--version", action="version", version=f"truckloc {_version()}")
+    parser.add_argument("--version", action=_VersionAction, help="print the version and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
-    for module in _load_commands():
-        p = sub.add_parser(module.NAME, help=module.HELP, description=module.HELP)
-        module.add_arguments(p)
-        p.set_defaults(_run=module.run)
+    for name, (_, short_help) in COMMANDS.items():
+        module = _load_command(name) if only in (None, name) else None
+        if only in (None, name) and module is None:
+            continue
+        p = sub.add_parser(name, help=short_help, description=getattr(module, "HELP", short_help))
+        if module is not None:
+            module.add_arguments(p)
+            p.set_defaults(_run=module.run)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run one sub-command and return its exit code; never lets a traceback reach the user."""
-    parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    chosen = _chosen_command(argv)
+    parser = build_parser(chosen if chosen in COMMANDS else None)
     args = parser.parse_args(argv)
     try:
         return int(args._run(args))
