@@ -244,7 +244,7 @@ def locate(
     if (
         reason is None
         and inside_end is not None
-        and abs(inside_end - side.end) > m.interior_agreement
+        and not inside_end - m.interior_before <= side.end <= inside_end + m.interior_after
     ):
         reason = (
             f"The side panel ends {side.end:.2f} m from the rear, but the inside of the "
@@ -328,23 +328,21 @@ def _refine(
     new_c1 = intersect(side.line, rear.line)
     if new_c1 is None:
         new_c1 = c1
-    thickness = 0.0
-    if rear_inside:
-        # rear panel seen from inside: move its line out to the outer face, where the side
-        # panel's outer face ends, and take the far side as that much thicker too
-        thickness = rear_extent(side, new_c1, scanner, m)
-        toward_rear = -side.line.direction  # the walk turned it from c1 to the front
-        outward = rear.line.normal * np.sign(float(rear.line.normal @ toward_rear) or 1.0)
-        rear.line = LineModel(rear.line.point + thickness * outward, rear.line.direction)
-        new_c1 = intersect(side.line, rear.line)
-        if new_c1 is None:
-            new_c1 = c1
     walk_panel(side, new_c1, ab, z, scanner, limits[0], m)
     walk_panel(rear, new_c1, ab, z, scanner, limits[1], m)
-    rear.end += thickness
-    rear.info["thickness"] = thickness
     c3 = side.line.at(side.end, origin=new_c1)
     c2 = rear.line.at(rear.end, origin=new_c1)
+    if rear_inside:
+        # the rear panel was seen from inside: c1 and c2 sit on its inner face and on the far
+        # side's inner face. The side panel's outer face runs on to the rear's outer face; that
+        # step is the panel thickness, taken for the far side as well.
+        thickness = rear_extent(side, new_c1, scanner, m)
+        toward_rear = -side.line.direction  # the walk turned it from c1 to the front
+        new_c1 = new_c1 + thickness * toward_rear
+        c2 = c2 + thickness * toward_rear + thickness * rear.line.direction
+        rear.end = float(np.linalg.norm(c2 - new_c1))
+        side.end = float(np.linalg.norm(c3 - new_c1))
+        rear.info["thickness"] = round(thickness, 4)
     return new_c1, c2, c3
 
 

@@ -29,8 +29,8 @@ def shrink_parallelogram(c1: np.ndarray, c2: np.ndarray, c3: np.ndarray, margin:
     if area < 1e-9:
         return None
     # distance between the two edges parallel to u is area / |u|; moving both by margin along v
-    du = margin * lv / area  # fraction of v to step in from each u-edge
-    dv = margin * lu / area  # fraction of u to step in from each v-edge
+    du = margin * lu / area  # fraction of v to step in from each u-edge (they are area/|u| apart)
+    dv = margin * lv / area  # fraction of u to step in from each v-edge
     if 2 * du >= 1 or 2 * dv >= 1:
         return None
     origin = c1 + dv * u + du * v

@@ -82,7 +82,7 @@ class MethodConfig:
     lookahead: int = 3  # m: following cells that must all show the drop
     # past the paper: 3-D and occlusion evidence
     height_step: float = 0.25  # m: sustained change of the panel's top height ends it (a cab)
-    min_gap: float = 0.06  # m: shortest hole in a panel that ends it (a cab close behind)
+    min_gap: float = 0.04  # m: shortest hole in a panel that ends it (a cab close behind)
     gap_points: float = 15.0  # a hole must also be long enough to miss this many points
     hole_fraction: float = 0.3  # a hole: fine density below this fraction of the panel's own
     gap_through: float = 0.2  # a gap lets through at least this fraction of the rays the panel
@@ -90,7 +90,8 @@ class MethodConfig:
     interior_margin: float = 0.3  # m inside the panels where the compartment's inside is read
     interior_step: float = 0.15  # m: sustained change of the inside's height ends the compartment
     interior_min_points: int = 10  # points a cell of the inside needs
-    interior_agreement: float = 0.6  # m the panel walk and the inside may disagree on the end
+    interior_after: float = 0.3  # m the panel may run on past where the inside changes
+    interior_before: float = 1.2  # m the panel may end before it (the gap to a cab)
     # refusal thresholds (ok = false beyond them)
     max_line_rms: float = 0.05  # m
     min_line_inliers: int = 100
