@@ -2,7 +2,8 @@
 
 Every sub-command module exposes ``NAME``, ``HELP``, ``add_arguments(parser)`` and
 ``run(args) -> int``, and is named in ``COMMANDS``. Errors from the lower layers become one line
-on stderr and an exit code: 2 bad input, 3 localization failed, 4 device failure; no traceback reaches the user.
+on stderr and an exit code: 2 bad input, 3 localization failed, 4 device failure; no traceback
+reaches the user.
 """
 
 from __future__ import annotations
@@ -72,7 +73,8 @@ class _VersionAction(argparse.Action):
         super().__init__(option_strings, dest, nargs=0, help=str(kwargs.get("help", "")))
 
     def __call__(self, parser: argparse.ArgumentParser, *_: object) -> None:
-        parser.exit(0, f"truckloc {_version()}\n")
+        print(f"truckloc {_version()}")
+        parser.exit(0)
 
 
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
