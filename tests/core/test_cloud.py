@@ -150,7 +150,9 @@ def _pcd_bytes() -> bytes:
     return _PCD
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
 @given(
     cut=st.integers(0, 2000),
     pos=st.integers(0, 2000),
@@ -160,9 +162,15 @@ def _pcd_bytes() -> bytes:
 def test_fuzzed_scan_files_raise_only_scan_error(
     tmp_path: Path, cut: int, pos: int, junk: bytes, ext: str
 ) -> None:
-    base = _pcd_bytes() if ext == ".pcd" else (b"ply\nformat ascii 1.0\nelement vertex 3\n"
-                                                b"property float x\nproperty float y\n"
-                                                b"property float z\nend_header\n1 2 3\n4 5 6\n")
+    base = (
+        _pcd_bytes()
+        if ext == ".pcd"
+        else (
+            b"ply\nformat ascii 1.0\nelement vertex 3\n"
+            b"property float x\nproperty float y\n"
+            b"property float z\nend_header\n1 2 3\n4 5 6\n"
+        )
+    )
     data = base[: min(cut, len(base))] if cut < len(base) else base
     pos = min(pos, len(data))
     data = data[:pos] + junk + data[pos + len(junk) :]
@@ -176,12 +184,38 @@ def test_fuzzed_scan_files_raise_only_scan_error(
 
 
 @settings(max_examples=60, deadline=None)
-@given(header=st.lists(st.sampled_from([
-    "VERSION 0.7", "FIELDS x y z", "FIELDS x y", "SIZE 4 4 4", "SIZE 4 4", "TYPE F F F",
-    "TYPE F U F", "TYPE X F F", "COUNT 1 1 1", "COUNT 0 1 1", "WIDTH 3", "WIDTH -1", "HEIGHT 1",
-    "POINTS 3", "POINTS 99999999999", "POINTS x", "DATA ascii", "DATA binary",
-    "DATA binary_compressed", "DATA weird", "# comment", "SIZE 3 3 3",
-]), max_size=10), body=st.binary(max_size=64))
+@given(
+    header=st.lists(
+        st.sampled_from(
+            [
+                "VERSION 0.7",
+                "FIELDS x y z",
+                "FIELDS x y",
+                "SIZE 4 4 4",
+                "SIZE 4 4",
+                "TYPE F F F",
+                "TYPE F U F",
+                "TYPE X F F",
+                "COUNT 1 1 1",
+                "COUNT 0 1 1",
+                "WIDTH 3",
+                "WIDTH -1",
+                "HEIGHT 1",
+                "POINTS 3",
+                "POINTS 99999999999",
+                "POINTS x",
+                "DATA ascii",
+                "DATA binary",
+                "DATA binary_compressed",
+                "DATA weird",
+                "# comment",
+                "SIZE 3 3 3",
+            ]
+        ),
+        max_size=10,
+    ),
+    body=st.binary(max_size=64),
+)
 def test_fuzzed_pcd_headers_raise_only_scan_error(header: list[str], body: bytes) -> None:
     import tempfile
 

@@ -71,8 +71,13 @@ def test_ransac_line_of_known_angle_with_outliers(angle_deg: float) -> None:
     s = rng.uniform(-5, 5, 800)
     pts = np.array([1.0, -2.0]) + np.outer(s, d) + np.outer(rng.normal(0, 0.01, 800), n)
     outliers = rng.uniform(-6, 6, (300, 2))
-    fit = ransac_line(np.vstack([pts, outliers]), iterations=200, tolerance=0.04, sample=8,
-                      rng=np.random.default_rng(0))
+    fit = ransac_line(
+        np.vstack([pts, outliers]),
+        iterations=200,
+        tolerance=0.04,
+        sample=8,
+        rng=np.random.default_rng(0),
+    )
     assert isinstance(fit, LineFit)
     assert abs(abs(fit.model.direction @ d) - 1) < 1e-4
     assert abs(fit.model.residuals(np.array([[1.0, -2.0]]))[0]) < 0.005

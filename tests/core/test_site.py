@@ -51,15 +51,25 @@ def test_good_file_loads_with_defaults() -> None:
 @pytest.mark.parametrize(
     ("old", "new", "expect"),
     [
-        ("min_height = 0.3", "min_hieght = 0.3", r"line 9: roi.min_hieght: unknown key; did you mean 'min_height'"),
+        (
+            "min_height = 0.3",
+            "min_hieght = 0.3",
+            r"line 9: roi.min_hieght: unknown key; did you mean 'min_height'",
+        ),
         ("count = 5", 'count = "5"', r"line 17: sampling.count: must be a whole number"),
         ('side = "left"', 'side = "west"', r"line 12: layout.side: must be one of"),
         ("[roi]", "[rio]", r"line 7: rio: unknown key; did you mean 'roi'"),
         ("cell = 0.25", "cell = -1", r"line 21: method.cell: must be greater than 0"),
-        ("corners = [[3, 1, -5], [8, 1, -5], [8, 18, -5], [3, 18, -5]]", "corner = 1",
-         r"line 8: roi.corner: unknown key"),
-        ("patch = [[0, 0, -5], [2, 0, -5], [2, 3, -5.1]]", "patch = [[0, 0, -5], [2, 0, -5]]",
-         r"line 5: ground.patch: must hold at least 3 points"),
+        (
+            "corners = [[3, 1, -5], [8, 1, -5], [8, 18, -5], [3, 18, -5]]",
+            "corner = 1",
+            r"line 8: roi.corner: unknown key",
+        ),
+        (
+            "patch = [[0, 0, -5], [2, 0, -5], [2, 3, -5.1]]",
+            "patch = [[0, 0, -5], [2, 0, -5]]",
+            r"line 5: ground.patch: must hold at least 3 points",
+        ),
         ("schema_version = 1", "schema_version = 9", r"line 1: schema_version: version 9 is newer"),
         ("seed = 4", "seed = 4\nseed = 5", r"line \d+: not valid TOML .*seed"),
     ],
@@ -96,7 +106,9 @@ def test_save_keeps_comments_and_round_trips(tmp_path: Path) -> None:
     text = path.read_text()
     assert "# picked on the apron" in text
     back = load_site(path)
-    np.testing.assert_allclose(back.ground.normal, site.ground.normal / np.linalg.norm(site.ground.normal))
+    np.testing.assert_allclose(
+        back.ground.normal, site.ground.normal / np.linalg.norm(site.ground.normal)
+    )
     assert back.ground.offset == 5.0 and back.method.lookahead == 4 and back.method.cell == 0.25
     assert [p.name for p in tmp_path.iterdir()] == ["site.toml"]
 
@@ -129,8 +141,26 @@ def test_fuzzed_text_raises_only_site_error(text: str) -> None:
 @settings(max_examples=200, deadline=None)
 @given(
     line=st.integers(0, GOOD.count("\n")),
-    junk=st.sampled_from(["= 1", "[x]", '"', "[[", "nan", "inf", "true", "[]", "{}", "-", "1e999",
-                          "a.b = 2", "count = 99", "margin = -1", "seed = -3", "min_height = []"]),
+    junk=st.sampled_from(
+        [
+            "= 1",
+            "[x]",
+            '"',
+            "[[",
+            "nan",
+            "inf",
+            "true",
+            "[]",
+            "{}",
+            "-",
+            "1e999",
+            "a.b = 2",
+            "count = 99",
+            "margin = -1",
+            "seed = -3",
+            "min_height = []",
+        ]
+    ),
 )
 def test_fuzzed_edits_of_a_good_file_raise_only_site_error(line: int, junk: str) -> None:
     lines = GOOD.splitlines()

@@ -1,0 +1,182 @@
+"""End to end on the simulated station: scans in, corners within 5 cm or a refusal with a
+reason, sampling points inside the safe zone, the contract JSON and the CLI's exit codes."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from core.locate import locate, write_result_json
+from core.sampling import shrink_parallelogram
+from core.site import load_site, save_site
+
+sim = pytest.importorskip("hardware.sim")
+
+DENSITY = 0.3
+
+
+def _scan(truck: str, seed: int, **kw):
+    return sim.simulate_scan(sim.make_scene(truck, seed, **kw), density=DENSITY, seed=seed)
+
+
+def _check(result, scan) -> None:
+    assert result.ok, result.error
+    err = np.linalg.norm(result.corners - scan.truth.corners, axis=1)
+    assert err.max() < 0.05, err
+    assert abs(result.length - scan.truth.length) < 0.05
+    assert abs(result.width - scan.truth.width) < 0.05
+    truth_site = result.levelling.to_site(scan.truth.corners)[:, :2]
+    origin, eu, ev = shrink_parallelogram(truth_site[0], truth_site[1], truth_site[2], 0.15)
+    st = np.linalg.solve(np.column_stack([eu, ev]), (result.overlay["sampling"] - origin).T).T
+    assert (st >= 0).all() and (st <= 1).all()
+    # sampling points lie on the ground plane, scanner frame
+    n, d = scan.truth.ground_normal, scan.truth.ground_offset
+    assert np.abs(result.sampling_points @ n + d).max() < 0.03
+
+
+@pytest.mark.parametrize(
+    ("truck", "seed", "kw"),
+    [
+        ("table1-9", 11, {"side": "left", "rear": "near"}),
+        ("table1-8", 12, {"side": "right", "rear": "far"}),
+        ("table1-10", 14, {"side": "left", "rear": "near", "hard": ("person",)}),
+        ("table1-8", 16, {"side": "right", "rear": "far", "hard": ("rotated-roi",)}),
+    ],
+)
+def test_simulated_trucks_are_found_within_5_cm(truck: str, seed: int, kw: dict) -> None:
+    scan = _scan(truck, seed, **kw)
+    _check(locate(scan.cloud, scan.site), scan)
+
+
+def test_layout_derived_when_the_site_omits_it() -> None:
+    scan = _scan("table1-9", 21, side="right", rear="near")
+    scan.site.layout.side = None
+    scan.site.layout.rear = None
+    result = locate(scan.cloud, scan.site)
+    assert result.quality["layout"] == {"side": "right", "rear": "near", "derived": True}
+    _check(result, scan)
+
+
+def test_hard_cases_are_right_or_refused() -> None:
+    for case, seed in (("cab-gap", 31), ("tarp-bows", 32), ("dust", 33)):
+        scan = _scan("table1-9", seed, side="left", rear="near", hard=(case,))
+        result = locate(scan.cloud, scan.site)
+        if result.ok:
+            err = np.linalg.norm(result.corners - scan.truth.corners, axis=1)
+            assert err.max() < 0.05, (case, err)
+        else:
+            assert result.error and result.sampling_points is None
+
+
+def test_refusal_is_a_value_with_a_reason() -> None:
+    scan = _scan("table1-9", 41, side="left", rear="near")
+    scan.site.method.max_line_rms = 0.0001
+    result = locate(scan.cloud, scan.site)
+    assert not result.ok and "straight" in result.error
+    d = result.to_json_dict()
+    assert d["ok"] is False and d["sampling_points"] is None and d["corners"] is None
+
+
+def _truckloc(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "truckloc_gui.cli", *args],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+
+
+@pytest.fixture(scope="module")
+def station(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    out = tmp_path_factory.mktemp("station")
+    return sim.write_outputs(_scan("table1-9", 51, side="left", rear="near"), out)
+
+
+def test_cli_locate_writes_the_contract_json(station: dict[str, Path], tmp_path: Path) -> None:
+    out = tmp_path / "r.json"
+    proc = _truckloc(
+        "locate", str(station["scan"]), "--site", str(station["site"]), "--json", str(out)
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "compartment" in proc.stdout and "time:" in proc.stdout
+    data = json.loads(out.read_text())
+    assert set(data) >= {
+        "schema_version",
+        "ok",
+        "error",
+        "corners",
+        "corners_site",
+        "length",
+        "width",
+        "sampling_points",
+        "quality",
+        "timings",
+    }
+    assert data["ok"] is True and len(data["corners"]) == 4 and len(data["corners_site"][0]) == 2
+    truth = json.loads(station["truth"].read_text())
+    err = np.linalg.norm(np.array(data["corners"]) - np.array(truth["corners"]), axis=1)
+    assert err.max() < 0.05
+    assert "sampling_points_arm" not in data
+
+
+def test_cli_calibrate_ground_then_locate(station: dict[str, Path], tmp_path: Path) -> None:
+    site = tmp_path / "site.toml"
+    site.write_text("# technician's note\n" + station["site"].read_text())
+    proc = _truckloc("calibrate-ground", str(station["scan"]), "--site", str(site))
+    assert proc.returncode == 0, proc.stderr
+    assert "tilt" in proc.stdout and "RMS" in proc.stdout and "points used" in proc.stdout
+    text = site.read_text()
+    assert "# technician's note" in text and "normal" in text
+    loaded = load_site(site)
+    truth = json.loads(station["truth"].read_text())
+    assert np.degrees(np.arccos(loaded.ground.normal @ truth["ground_normal"])) < 0.1
+    assert abs(loaded.ground.offset - truth["ground_offset"]) < 0.02
+    out = tmp_path / "r.json"
+    proc = _truckloc("locate", str(station["scan"]), "--site", str(site), "--json", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(out.read_text())["quality"]["ground"]["source"] == "site"
+
+
+def test_cli_exit_codes_for_bad_input_and_refusal(station: dict[str, Path], tmp_path: Path) -> None:
+    scan, site = str(station["scan"]), str(station["site"])
+    cut = tmp_path / "cut.pcd"
+    cut.write_bytes(station["scan"].read_bytes()[:5000])
+    typo = tmp_path / "typo.toml"
+    typo.write_text(station["site"].read_text().replace("min_height", "min_hieght"))
+    cases = [
+        (["locate", str(tmp_path / "none.pcd"), "--site", site], "not found"),
+        (["locate", str(cut), "--site", site], "truncated"),
+        (["locate", scan, "--site", str(typo)], "min_hieght"),
+        (["locate", scan, "--site", str(tmp_path / "none.toml")], "not found"),
+    ]
+    for argv, words in cases:
+        proc = _truckloc(*argv)
+        assert proc.returncode == 2, (argv, proc.stderr)
+        assert words in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+        assert "Traceback" not in proc.stderr
+    # an ROI somewhere without points is bad input
+    empty = load_site(site)
+    empty.roi.corners = empty.roi.corners + np.array([200.0, 0.0, 0.0])
+    save_site(empty, tmp_path / "empty.toml")
+    proc = _truckloc("locate", scan, "--site", str(tmp_path / "empty.toml"))
+    assert proc.returncode == 2 and "ROI holds no scan points" in proc.stderr
+    # a refusal: exit 3, JSON still written with ok false
+    strict = load_site(site)
+    strict.method.max_line_rms = 0.0001
+    save_site(strict, tmp_path / "strict.toml")
+    out = tmp_path / "r.json"
+    proc = _truckloc("locate", scan, "--site", str(tmp_path / "strict.toml"), "--json", str(out))
+    assert proc.returncode == 3
+    assert json.loads(out.read_text())["ok"] is False
+
+
+def test_result_json_is_written_atomically(tmp_path: Path) -> None:
+    scan = _scan("table1-9", 61, side="left", rear="near")
+    result = locate(scan.cloud, scan.site)
+    write_result_json(result, tmp_path / "r.json")
+    assert [p.name for p in tmp_path.iterdir()] == ["r.json"]
