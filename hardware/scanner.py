@@ -99,12 +99,13 @@ class RotatingScanner:
         drive.set_speed(m.speed_rpm)
         drive.start()
         deadline = time.monotonic() + m.spinup_timeout
+        window = max(0.3, 6 * m.poll_s)  # speed measured over the last readings
         while time.monotonic() < deadline:
             status = drive.read_status()
             track.add(status.stamp, status.counts)
             if status.fault:
                 raise DeviceError("motor drive reports a fault; check the drive and its display")
-            measured = track.rpm_between(status.stamp - 1.0, status.stamp)
+            measured = track.rpm_between(status.stamp - window, status.stamp)
             if (
                 status.at_speed
                 and math.isfinite(measured)
@@ -112,7 +113,7 @@ class RotatingScanner:
             ):
                 return
             time.sleep(m.poll_s)
-        rpm = track.rpm_between(track.last_time - 1.0, track.last_time)
+        rpm = track.rpm_between(track.last_time - window, track.last_time)
         raise DeviceError(
             f"motor did not reach {m.speed_rpm:g} rpm within {m.spinup_timeout:g} s "
             f"(measured {rpm:.3f} rpm)"
@@ -256,9 +257,8 @@ class RotatingScanner:
                 with lock:
                     problems = track.problems()
                     t_end = float(rev.time.max())
-                    speed = track.speed_problem(
-                        t_end - max(1.0, 20 * self.station.motor.poll_s), t_end
-                    )
+                    t_from = max(ready, t_end - max(1.0, 20 * self.station.motor.poll_s))
+                    speed = track.speed_problem(t_from, t_end) if t_end - t_from >= 0.5 else None
                 slow = slow + 1 if speed and index > 0 else 0
                 if speed and slow >= 3:  # a wrong speed that lasts, not a stall seen early
                     problems.append(speed)

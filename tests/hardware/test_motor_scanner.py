@@ -132,7 +132,7 @@ class _Rig:
         self.station = _station(cable, port, **motor)
         self.sim = SimDrive(cable.b_path, self.station.motor, accel_rpm_s=400.0).start()
         self.scanner = RotatingScanner(self.station)
-        self.packets, self.packet_t, self.ideal = _sim_packets(2.6)
+        self.packets, self.packet_t, self.ideal = _sim_packets(3.5)
         self.stop = threading.Event()
         self.port, self.drop = port, drop
 
