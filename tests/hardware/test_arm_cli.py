@@ -157,3 +157,24 @@ def test_simulate_without_port_makes_its_own_pty(tmp_path: Path) -> None:
 def test_ports_lists_or_says_none(capsys) -> None:  # type: ignore[no-untyped-def]
     assert main(["ports"]) == 0
     assert capsys.readouterr().out.strip()
+
+
+def test_plan_points_choose_the_arm_frame_and_refuse_bad_results() -> None:
+    from core.errors import InputError
+    from hardware.arm.plan import plan_points
+
+    scanner = [[1.0, 2.0, 0.0]]
+    pts, arm = plan_points(
+        {"ok": True, "sampling_points": scanner, "sampling_points_arm": [[5.0, 6.0, 7.0]]}
+    )
+    assert arm and pts.tolist() == [[5.0, 6.0, 7.0]]
+    pts, arm = plan_points({"ok": True, "sampling_points": scanner, "sampling_points_arm": None})
+    assert not arm and pts.tolist() == scanner
+    for bad in (
+        {"ok": False, "error": "x", "sampling_points": scanner},
+        {"ok": True},
+        {"ok": True, "sampling_points": [[1.0, "a", 0.0]]},
+        {"ok": True, "sampling_points": [[1.0, float("nan"), 0.0]]},
+    ):
+        with pytest.raises(InputError, match="nothing was sent|not numbers|finite"):
+            plan_points(bad)

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from core.errors import DeviceError, InputError
+from hardware.arm.plan import plan_points
 
 NAME = "arm"
 HELP = "Sampling arm link: status, send a result's plan, or run the simulated controller."
@@ -121,19 +122,8 @@ def load_plan(path: Path) -> np.ndarray:
         raise InputError(f"result file {path} cannot be read as JSON: {err}") from err
     if not isinstance(data, dict):
         raise InputError(f"result file {path} is not a truckloc result")
-    if data.get("ok") is not True:
-        why = data.get("error") or "no reason given"
-        raise InputError(f"result {path} is not ok ({why}); nothing was sent to the arm")
-    points = data.get("sampling_points_arm") or data.get("sampling_points")
-    if not points:
-        raise InputError(f"result {path} holds no sampling points; nothing was sent to the arm")
-    try:
-        arr = np.asarray(points, dtype=np.float64)
-    except (TypeError, ValueError) as err:
-        raise InputError(f"result {path}: sampling points are not numbers") from err
-    if arr.ndim != 2 or arr.shape[1] != 3 or not np.all(np.isfinite(arr)):
-        raise InputError(f"result {path}: sampling points must be finite [x, y, z] triples")
-    if not data.get("sampling_points_arm"):
+    arr, arm_frame = plan_points(data, f"result {path}")
+    if not arm_frame:
         print(
             "note: the result has no arm-frame points (no [arm] transform); "
             "sending sampling_points as they are"
