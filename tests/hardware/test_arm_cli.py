@@ -176,5 +176,5 @@ def test_plan_points_choose_the_arm_frame_and_refuse_bad_results() -> None:
         {"ok": True, "sampling_points": [[1.0, "a", 0.0]]},
         {"ok": True, "sampling_points": [[1.0, float("nan"), 0.0]]},
     ):
-        with pytest.raises(InputError, match="nothing was sent|not numbers|finite"):
+        with pytest.raises(InputError, match=r"nothing was sent|not numbers|finite"):
             plan_points(bad)
