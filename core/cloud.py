@@ -575,3 +575,21 @@ def _read_npz(path: Path) -> Cloud:
         arr = npz[key]
         extra = {k: npz[k] for k in ("intensity", "ring", "time") if k in npz.files}
     return _columns_to_cloud(arr, path, extra)
+
+
+def box_indices(
+    xyz: np.ndarray, lo: np.ndarray, hi: np.ndarray, chunk: int = 262_144
+) -> np.ndarray:
+    """Indices of the (N, 3) points inside the axis-aligned box [lo, hi], in cache-sized chunks
+    (a full-scan boolean per comparison costs more than the comparisons)."""
+    centre = ((np.asarray(lo) + np.asarray(hi)) / 2).astype(np.float32)
+    half = ((np.asarray(hi) - np.asarray(lo)) / 2).astype(np.float32)
+    parts = []
+    for start in range(0, xyz.shape[0], chunk):
+        block = xyz[start : start + chunk]
+        sel = np.flatnonzero(np.abs(block[:, 0] - centre[0]) <= half[0])
+        rest = block[sel]
+        m = np.abs(rest[:, 1] - centre[1]) <= half[1]
+        m &= np.abs(rest[:, 2] - centre[2]) <= half[2]
+        parts.append(sel[m] + start)
+    return np.concatenate(parts) if parts else np.empty(0, dtype=np.int64)

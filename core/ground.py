@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.cloud import Cloud
+from core.cloud import Cloud, box_indices
 from core.errors import InputError
 from core.site import Site
 
@@ -110,10 +110,10 @@ def patch_points(cloud: Cloud, site: Site) -> np.ndarray:
     if picks.shape[0] < 3:
         raise InputError("the ground patch needs at least three picked points")
     polygon = convex_polygon(picks[:, :2])
-    xyz = cloud.xyz
     lo, hi = polygon.min(axis=0), polygon.max(axis=0)
-    box = (xyz[:, 0] >= lo[0]) & (xyz[:, 0] <= hi[0]) & (xyz[:, 1] >= lo[1]) & (xyz[:, 1] <= hi[1])
-    cand = xyz[box].astype(np.float64)
+    zlo, zhi = picks[:, 2].min() - 1.0, picks[:, 2].max() + 1.0
+    idx = box_indices(cloud.xyz, np.array([lo[0], lo[1], zlo]), np.array([hi[0], hi[1], zhi]))
+    cand = cloud.xyz[idx].astype(np.float64)
     cand = cand[inside_convex(cand[:, :2], polygon)]
     band = site.method.ground_band
     if picks.shape[0] >= 3 and np.linalg.matrix_rank(picks[:3] - picks[0], tol=1e-6) >= 2:

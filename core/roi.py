@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.cloud import Cloud
+from core.cloud import Cloud, box_indices
 from core.errors import InputError
 from core.ground import Levelling, convex_polygon, inside_convex
 from core.site import LayoutConfig
@@ -108,16 +108,10 @@ def crop_roi(
     cloud: Cloud, levelling: Levelling, frame: RoiFrame, min_height: float, max_height: float
 ) -> RoiPoints:
     """Points inside the ROI polygon with min_height <= z <= max_height (site frame)."""
-    prism = np.array(
-        [[x, y, z] for x, y in frame.polygon for z in (min_height - 0.5, max_height + 0.5)]
-    )
+    prism = np.array([[x, y, z] for x, y in frame.polygon for z in (min_height, max_height)])
     box = levelling.to_scanner(prism)
     lo, hi = box.min(axis=0), box.max(axis=0)
-    xyz = cloud.xyz
-    mask = (xyz[:, 0] >= lo[0]) & (xyz[:, 0] <= hi[0])
-    mask &= (xyz[:, 1] >= lo[1]) & (xyz[:, 1] <= hi[1])
-    mask &= (xyz[:, 2] >= lo[2]) & (xyz[:, 2] <= hi[2])
-    sub = xyz[mask]
+    sub = cloud.xyz[box_indices(cloud.xyz, lo, hi)]
     rot = levelling.rotation.astype(np.float32)
     site = sub @ rot.T + levelling.translation.astype(np.float32)
     inside = inside_convex(site[:, :2], frame.polygon)

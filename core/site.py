@@ -90,7 +90,7 @@ class MethodConfig:
     interior_margin: float = 0.3  # m inside the panels where the compartment's inside is read
     interior_step: float = 0.15  # m: sustained change of the inside's height ends the compartment
     interior_min_points: int = 10  # points a cell of the inside needs
-    interior_after: float = 0.3  # m the panel may run on past where the inside changes
+    interior_after: float = 0.7  # m the panel may run on past where the inside changes
     interior_before: float = 1.2  # m the panel may end before it (the gap to a cab)
     # refusal thresholds (ok = false beyond them)
     max_line_rms: float = 0.05  # m
