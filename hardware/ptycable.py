@@ -16,6 +16,7 @@ import tempfile
 import threading
 import time
 import tty
+import weakref
 from pathlib import Path
 
 
@@ -45,6 +46,8 @@ class PtyCable:
         self._own_folder = folder is None
         self.folder = Path(tempfile.mkdtemp(prefix="truckloc-pty-") if folder is None else folder)
         self.folder.mkdir(parents=True, exist_ok=True)
+        if self._own_folder:
+            weakref.finalize(self, shutil.rmtree, str(self.folder), True)
         self.a_path = str(self.folder / "a")
         self.b_path = str(self.folder / "b")
         self._lock = threading.Lock()

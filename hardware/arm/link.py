@@ -148,7 +148,7 @@ class ArmLink:
         if not self.line.connected or self._state == DeviceState.DISCONNECTED:
             self.connect()
         self._abort_requested.clear()
-        status = self.read_status()
+        status = self._wait_ready()
         if status["STATE"] != rm.STATE_READY:
             raise DeviceError(
                 f"arm controller is not ready ({status_names(status)}); nothing was sent"
@@ -158,9 +158,24 @@ class ArmLink:
         try:
             self._write_verified(plan_id, mm)
             self._start_once(plan_id, mm)
-            return self._follow(plan_id, mm, on_progress, stop)
+            outcome = self._follow(plan_id, mm, on_progress, stop)
         finally:
             self._state = DeviceState.CONNECTED if self.line.connected else DeviceState.DISCONNECTED
+        if outcome.state == rm.STATE_FAULT:
+            self._state = DeviceState.FAULT
+        return outcome
+
+    def _wait_ready(self) -> dict[str, int]:
+        """The controller's registers once it is ready; a plan just done or aborted shows that
+        state for a moment before ready, so it is waited for (up to ack_timeout)."""
+        deadline = time.monotonic() + self.settings.ack_timeout
+        status = self.read_status()
+        while status["STATE"] in (rm.STATE_DONE, rm.STATE_ABORTED) and time.monotonic() < deadline:
+            time.sleep(self.settings.poll_s)
+            status = self.read_status()
+        if status["STATE"] == rm.STATE_FAULT:
+            self._state = DeviceState.FAULT
+        return status
 
     @staticmethod
     def _check_points(points_arm: np.ndarray) -> np.ndarray:

@@ -68,7 +68,6 @@ def test_plan_id_wraps_past_65535_to_1(arm_rig: ArmRig) -> None:
         model.regs[rm.ACK_PLAN] = 65535
     out = arm_rig.link.send_plan(_points(2))
     assert out.plan_id == 1 and out.done
-    _wait_state(arm_rig, rm.STATE_READY)
     out2 = arm_rig.link.send_plan(_points(1))
     assert out2.plan_id == 2 and model.starts == [1, 2]
 

@@ -90,3 +90,22 @@ def test_open_devices_follow_the_file() -> None:
         assert out.done and out.done_count == 2
     finally:
         arm.disconnect()
+
+
+def test_connect_all_reports_every_device(tmp_path: Path) -> None:
+    from hardware.protocols import DeviceState
+    from hardware.status import connect_all, summary
+
+    st = load_station(default_station_path())
+    good = open_arm(st)
+    st.arm.port = str(tmp_path / "no-such-port")
+    bad = open_arm(st)
+    reports = connect_all({"scanner": open_scanner(st), "arm": good, "spare arm": bad})
+    try:
+        assert [r.ok for r in reports] == [True, True, False]
+        assert reports[2].state == DeviceState.DISCONNECTED and "cannot open" in reports[2].message
+        text = summary(reports)
+        assert text.splitlines()[1].startswith("arm: simulated arm connected")
+        assert "spare arm: arm disconnected: " in text
+    finally:
+        good.disconnect()
