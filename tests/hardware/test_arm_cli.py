@@ -178,3 +178,24 @@ def test_plan_points_choose_the_arm_frame_and_refuse_bad_results() -> None:
     ):
         with pytest.raises(InputError, match=r"nothing was sent|not numbers|finite"):
             plan_points(bad)
+
+
+@needs_socat
+def test_ctrl_c_aborts_the_plan(simulator, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    port, _sim = simulator
+    res = _result(tmp_path, sampling_points=[[float(k), 0.0, 0.0] for k in range(20)])
+    proc = subprocess.Popen(
+        [*CLI, "arm", "send", str(res), "--port", port, "--parity", "N", "--baud", "115200"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    assert proc.stdout is not None
+    for line in proc.stdout:
+        if line.startswith("point 1/20 sampled"):
+            proc.send_signal(signal.SIGINT)
+            break
+    out, err = proc.communicate(timeout=30)
+    assert proc.returncode == 4, err
+    assert "interrupted: aborting the plan" in out
+    assert "aborted after" in err and "of 20 points" in err

@@ -147,22 +147,26 @@ def _send(args: argparse.Namespace) -> int:
             print(f"point {k + 1}/{p.count} sampled: x={x:.3f} y={y:.3f} z={z:.3f} m", flush=True)
         printed[0] = max(printed[0], p.done_count)
 
+    finished = threading.Event()
+
     def work() -> None:
         try:
             result["outcome"] = link.send_plan(points, on_progress=progress, stop=stop)
         except BaseException as err:  # handed to the main thread
             result["error"] = err
+        finally:
+            finished.set()
 
     print(f"sending {len(points)} points to the arm on {link.settings.line.port}", flush=True)
     worker = threading.Thread(target=work, daemon=True)
     worker.start()
     try:
-        while worker.is_alive():
-            worker.join(0.2)
+        while not finished.wait(0.2):
+            pass
     except KeyboardInterrupt:
         print("interrupted: aborting the plan", flush=True)
         stop.set()
-        worker.join(30.0)
+        finished.wait(link.settings.plan_timeout)
     finally:
         link.disconnect()
     if "error" in result:
