@@ -209,38 +209,35 @@ class ArmLink:
 
     def _start_once(self, plan_id: int, mm: np.ndarray) -> None:
         """Write COMMAND = 1 and wait for ACK_PLAN; re-issue only when the controller provably
-        has not taken it (COMMAND 0, ACK_PLAN different, ready, plan still held as written)."""
+        has not taken it (COMMAND 0, ACK_PLAN different, ready, plan still held as written).
+        Registers 0..12 are read in one transaction so the decision sees one instant."""
         deadline = time.monotonic() + self.settings.ack_timeout
         issued = 0
         while True:
-            if issued < self.settings.verify_attempts:
-                issued += 1
+            issued += 1
+            with contextlib.suppress(DeviceTimeout, DeviceDisconnected):
                 # whether it arrived or not, the registers tell
-                with contextlib.suppress(DeviceTimeout, DeviceDisconnected):
-                    self.line.write(rm.COMMAND, [rm.COMMAND_START], retry=False)
+                self.line.write(rm.COMMAND, [rm.COMMAND_START], retry=False)
+            regs: list[int] | None = None
             while time.monotonic() < deadline:
                 try:
-                    head = self.line.read(0, 5)
-                    command = self.line.read(rm.COMMAND, 1)[0]
+                    regs = self.line.read(0, rm.COMMAND + 1)
                 except (DeviceTimeout, DeviceDisconnected):
                     time.sleep(self.settings.poll_s)
                     continue
-                if head[rm.ACK_PLAN] == plan_id:
-                    if command == rm.COMMAND_NONE:
-                        return
-                elif command == rm.COMMAND_NONE:
+                if regs[rm.ACK_PLAN] == plan_id and regs[rm.COMMAND] == rm.COMMAND_NONE:
+                    return
+                if regs[rm.ACK_PLAN] != plan_id and regs[rm.COMMAND] == rm.COMMAND_NONE:
                     break  # not taken: decide below whether it is safe to ask again
                 time.sleep(min(self.settings.poll_s, 0.05))
             else:
-                raise DeviceTimeout(
-                    f"arm controller did not take plan {plan_id} within "
-                    f"{self.settings.ack_timeout:g} s; it was not started"
-                )
-            if head[rm.STATE] != rm.STATE_READY:
+                self._give_up_start(plan_id, regs)
+            assert regs is not None
+            if regs[rm.STATE] != rm.STATE_READY:
                 raise DeviceError(
                     f"arm controller refused plan {plan_id} "
-                    f"(state {rm.STATE_NAMES.get(head[rm.STATE], head[rm.STATE])}, "
-                    f"fault {head[rm.FAULT]}); it was not started"
+                    f"(state {rm.STATE_NAMES.get(regs[rm.STATE], regs[rm.STATE])}, "
+                    f"fault {regs[rm.FAULT]}); it was not started"
                 )
             if not self._matches(plan_id, mm):
                 raise ProtocolError(
@@ -249,6 +246,28 @@ class ArmLink:
                 )
             if issued >= self.settings.verify_attempts:
                 raise DeviceError(f"arm controller did not take plan {plan_id}; it was not started")
+
+    def _give_up_start(self, plan_id: int, regs: list[int] | None) -> None:
+        """No acknowledgement in time: say what is known, and withdraw a start still pending."""
+        wait = f"{self.settings.ack_timeout:g} s"
+        if regs is None:
+            raise DeviceTimeout(
+                f"no answer from the arm controller after the start of plan {plan_id} for "
+                f"{wait}: it may have started; check the machine before sending again"
+            )
+        if regs[rm.ACK_PLAN] == plan_id:
+            raise DeviceTimeout(
+                f"arm controller took plan {plan_id} but did not clear COMMAND within {wait}; "
+                "check the machine"
+            )
+        try:
+            self.line.write(rm.COMMAND, [rm.COMMAND_ABORT])
+            withdrawn = "the start request was withdrawn (abort sent)"
+        except DeviceError:
+            withdrawn = "the start request could not be withdrawn: check the machine"
+        raise DeviceTimeout(
+            f"arm controller did not take plan {plan_id} within {wait}; {withdrawn}"
+        )
 
     def _follow(
         self,

@@ -197,3 +197,38 @@ def test_abort_stops_the_plan(arm_rig: ArmRig) -> None:
     _later(0.3, stop.set)
     out = arm_rig.link.send_plan(_points(20), stop=stop)
     assert out.state == rm.STATE_ABORTED and out.done_count < 20
+
+
+def test_controller_silent_right_after_the_start_is_never_restarted(arm_rig: ArmRig) -> None:
+    model = arm_rig.controller.model
+    original = model.on_write
+
+    def on_write(address: int, values: list[int]) -> None:
+        original(address, values)
+        if address == rm.COMMAND and values[0] == rm.COMMAND_START:
+            model.silent = True  # took the start, then no answer ever again
+
+    model.on_write = on_write  # type: ignore[method-assign]
+    arm_rig.link.settings.ack_timeout = 0.8
+    with pytest.raises(DeviceTimeout, match="it may have started; check the machine"):
+        arm_rig.link.send_plan(_points(4))
+    with model.lock:
+        model.advance()  # the machine took the start on its own clock
+    assert len(model.starts) == 1
+    model.silent = False
+    model.on_write = original  # type: ignore[method-assign]
+    time.sleep(0.6)  # the 4 points finish
+    out = arm_rig.link.send_plan(_points(2))
+    assert out.done and len(model.starts) == 2 and out.plan_id == model.starts[0] + 1
+
+
+def test_start_that_is_never_taken_is_withdrawn(arm_rig: ArmRig) -> None:
+    model = arm_rig.controller.model
+    model.settings.accept_delay = 60.0  # the controller never gets round to the command
+    arm_rig.link.settings.ack_timeout = 0.5
+    with pytest.raises(DeviceTimeout, match="withdrawn"):
+        arm_rig.link.send_plan(_points(3))
+    model.settings.accept_delay = 0.0
+    with model.lock:
+        model.advance()
+    assert model.starts == [] and model.regs[rm.COMMAND] == rm.COMMAND_NONE
