@@ -169,8 +169,10 @@ def walk_panel(
         panel.line = line
         t_all = -t_all
         res = -res
+    t_orth_all = line.along(panel.band_ab[on], origin=c1)
     keep = (t_all >= 0) & (t_all <= limit)
     t, zz = t_all[keep], zz[keep]
+    t_orth = t_orth_all[(t_orth_all >= 0) & (t_orth_all <= limit)]
     tight = (np.abs(res[on]) <= m.end_tolerance)[keep]
     if t.size == 0:
         panel.stop = "empty"
@@ -179,7 +181,13 @@ def walk_panel(
     n_cells = max(1, int(np.ceil(limit / cell)))
     k = np.minimum((t / cell).astype(np.int64), n_cells - 1)
     counts = np.bincount(k, minlength=n_cells).astype(np.float64)
-    rho = counts / cell
+    # the density of the walk counts a wider band, so a bulged panel does not end it early
+    wide_t = line.along(panel.band_ab[np.abs(res) <= m.walk_band], origin=c1)
+    wide_t = wide_t[(wide_t >= 0) & (wide_t <= limit)]
+    walk_counts = np.bincount(
+        np.minimum((wide_t / cell).astype(np.int64), n_cells - 1), minlength=n_cells
+    ).astype(np.float64)
+    rho = walk_counts / cell
     top = np.full(n_cells, -np.inf)
     np.maximum.at(top, k, zz)
 
@@ -209,9 +217,9 @@ def walk_panel(
     # density falls below hole_fraction of the panel's own, longer than a gap and not a shadow
     span = (min(end_cell + 2, n_cells)) * cell
     nf = max(1, int(np.ceil(span / FINE)))
-    # only points right on the face: an inset surface behind a gap (a cab's back wall) would
-    # otherwise be carried into the gap by the projection along its rays
-    tf = t[tight & (t < span)]
+    # the orthogonal foot of each point: an inset surface behind a gap (a cab's back wall)
+    # stays where it is, where the projection along the rays would carry it into the gap
+    tf = t_orth[t_orth < span]
     fine = np.bincount((tf / FINE).astype(np.int64), minlength=nf)[:nf].astype(float)
     fine = np.convolve(fine, np.ones(3) / 3.0, mode="same")
     win = max(1, round(cell / FINE))
@@ -328,7 +336,7 @@ def _through_rays(
     ab, z = ab[::step], z[::step]
     res = line.residuals(ab)
     side = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
-    behind = (res * side < -m.ransac_tolerance) & (res * side > -4.0)
+    behind = (res * side < -2 * m.end_tolerance) & (res * side > -4.0)
     if not np.any(behind) or z_on.size < 10:
         return np.zeros(nf)
     pts = ab[behind]

@@ -244,7 +244,10 @@ def locate(
     if (
         reason is None
         and inside_end is not None
-        and not inside_end - m.interior_before <= side.end <= inside_end + m.interior_after
+        and (
+            side.end > inside_end + m.interior_after
+            or (side.end < inside_end - m.interior_before and side.stop not in ("gap", "density"))
+        )
     ):
         reason = (
             f"The side panel ends {side.end:.2f} m from the rear, but the inside of the "

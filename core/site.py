@@ -80,6 +80,7 @@ class MethodConfig:
     cell: float = 0.3  # l, m
     density_drop: float = 0.6  # relative density variation (delta rho) that ends the walk
     lookahead: int = 3  # m: following cells that must all show the drop
+    walk_band: float = 0.1  # m each side of the panel line counted by the density walk
     # past the paper: 3-D and occlusion evidence
     height_step: float = 0.25  # m: sustained change of the panel's top height ends it (a cab)
     min_gap: float = 0.04  # m: shortest hole in a panel that ends it (a cab close behind)
