@@ -64,16 +64,23 @@ def run(seconds: float, station: Path | None) -> int:
     frames: list[float] = []
     render = w.view.render_now
 
+    frame_ends: list[float] = []
+
     def timed_render() -> None:
         t = time.perf_counter()
         render()
         frames.append(time.perf_counter() - t)
+        frame_ends.append(time.perf_counter())
 
     w.view.render_now = timed_render  # type: ignore[method-assign]
+
+    late_at: list[float] = []
 
     def probe() -> None:
         now = clock.nsecsElapsed() / 1e6
         lateness.append(max(0.0, now - last[0] - PROBE_MS))
+        if lateness[-1] > 40.0:
+            late_at.append(time.perf_counter())
         last[0] = now
 
     timer = QTimer()
@@ -83,8 +90,10 @@ def run(seconds: float, station: Path | None) -> int:
     w.start_scan()
     clock.start()
     timer.start()
+    drawn = 0
     while w.flow.step == Step.SCANNING and time.perf_counter() - t0 < seconds:
         app.processEvents()
+        drawn = max(drawn, w.view.live_points)
         time.sleep(0.0005)
     elapsed = time.perf_counter() - t0
     timer.stop()
@@ -98,7 +107,7 @@ def run(seconds: float, station: Path | None) -> int:
     fr = np.array(frames) * 1000.0
     print(
         f"ui_latency: {elapsed:.1f} s of streaming, {received:,} points received "
-        f"({received / max(elapsed, 1e-9):,.0f} points/s), {w.view.live_points:,} drawn"
+        f"({received / max(elapsed, 1e-9):,.0f} points/s), {drawn:,} drawn live"
     )
     print(
         f"  event-loop latency  p50 {np.percentile(lat, 50):6.1f} ms   p95 "
@@ -110,6 +119,9 @@ def run(seconds: float, station: Path | None) -> int:
             f"  3-D frames          {len(fr)} drawn, median {np.median(fr):.1f} ms, "
             f"p99 {np.percentile(fr, 99):.1f} ms"
         )
+    ends = np.array(frame_ends)
+    after_frame = sum(1 for t in late_at if len(ends) and np.min(np.abs(ends - t)) < 0.02)
+    print(f"  probes late > 40 ms: {len(late_at)}, of them {after_frame} right after a 3-D frame")
     w.close()
     app.processEvents()
     return 0

@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-CHUNK_POINTS = 40_000  # one actor per chunk: old chunks are never re-uploaded
+CHUNK_POINTS = 20_000  # one actor per chunk: old chunks are never re-uploaded
 
 
 def stride_decimate(n: int, budget: int) -> slice:
@@ -39,8 +39,8 @@ class LiveCloud:
         return sum(self._fill)
 
     def _new_chunk(self) -> None:
-        self._xyz.append(np.empty((self.chunk_points, 3), np.float32))
-        self._inten.append(np.empty(self.chunk_points, np.float32))
+        self._xyz.append(np.zeros((self.chunk_points, 3), np.float32))
+        self._inten.append(np.zeros(self.chunk_points, np.float32))
         self._fill.append(0)
 
     def append(self, xyz: np.ndarray, intensity: np.ndarray, progress: float) -> list[int]:
@@ -70,6 +70,14 @@ class LiveCloud:
             start += n
             changed.append(k)
         return changed
+
+    @property
+    def chunks(self) -> int:
+        return len(self._fill)
+
+    def buffers(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """The whole preallocated buffers of chunk ``k`` (for VTK to share, no copy)."""
+        return self._xyz[k], self._inten[k]
 
     def chunk(self, k: int) -> tuple[np.ndarray, np.ndarray]:
         """Views (no copy) of chunk ``k``'s filled part."""

@@ -55,7 +55,8 @@ class MainWindow(QMainWindow):
         self.site_path: Path | None = None
         self.station: Any = None
         self.station_path: Path | None = None
-        self.sim_truth: Any = None
+        self._site_label = ""
+        self._last_batch: SliceBatch | None = None
         self._jobs = JobOwner()
         self.reporter = ErrorReporter(self, dialogs=dialogs)
 
@@ -78,6 +79,7 @@ class MainWindow(QMainWindow):
             Qt.DockWidgetArea.LeftDockWidgetArea,
         )
         self.tech_dock.hide()
+        self.view.before_frame.append(self._show_live_progress)
         self._build_actions()
         self._build_status_bar()
         self._wire()
@@ -201,7 +203,7 @@ class MainWindow(QMainWindow):
         self.arm_ctl.progress.connect(self._on_plan_progress)
         self.arm_ctl.finished.connect(self._on_plan_finished)
         self.arm_ctl.failed.connect(self._on_plan_failed)
-        self.technician.site_edited.connect(self.set_site)
+        self.technician.site_edited.connect(self._on_site_edited)
         f = self.technician.files
         f.load_site_button.clicked.connect(self.load_site_dialog)
         f.save_site_button.clicked.connect(lambda: self.save_site(self.site_path))
@@ -228,19 +230,30 @@ class MainWindow(QMainWindow):
         self.scan_ctl.set_scanner(scanner)
         self.arm_ctl.set_arm(arm)
 
-    def set_site(self, site: Any, path: Path | None = None) -> None:
+    def set_site(self, site: Any, path: Path | None = None, *, simulated: bool = False) -> None:
         self.site = site
         if path is not None:
             self.site_path = Path(path)
             prefs.set_last_site(self.site_path)
-        self.site_status.setText(
-            self.tr("site: %s") % (self.site_path.name if self.site_path else self.tr("(unsaved)"))
-        )
+        if simulated:
+            self.site_path = None
+            self._site_label = self.tr("simulated")
+        elif self.site_path is not None:
+            self._site_label = self.site_path.name
+        elif not self._site_label:
+            self._site_label = self.tr("(unsaved)")
+        self.site_status.setText(self.tr("site: %s") % self._site_label)
         self.technician.settings.load()
         if site is not None:
             self.view.set_home(np.vstack([site.roi.corners, site.ground.patch]))
             self.view.set_ground_plane(*_display_plane(site))
         draw_site(self.view, site)
+
+    @Slot(object)
+    def _on_site_edited(self, site: Any) -> None:
+        """A technician's change: in use at once, saved only when they save the site."""
+        self.set_site(site)
+        self.site_status.setText(self.tr("site: %s (changed, not saved)") % self._site_label)
 
     @Slot()
     def connect_devices(self) -> None:
@@ -298,7 +311,14 @@ class MainWindow(QMainWindow):
     @Slot(object)
     def _on_batch(self, b: SliceBatch) -> None:
         self.view.append_live(b.xyz, b.intensity, b.progress)
-        self.operator.show_scan_progress(b.progress, b.motor_angle, b.points_total)
+        self._last_batch = b
+
+    def _show_live_progress(self) -> None:
+        """Called just before a 3-D frame: every repaint composes the whole GL window, so the
+        panel's labels are updated with the frame (a few times a second), not per batch."""
+        b, self._last_batch = self._last_batch, None
+        if b is not None:
+            self.operator.show_scan_progress(b.progress, b.motor_angle, b.points_total)
 
     @Slot(object)
     def _on_scan_finished(self, cloud: Any) -> None:
@@ -314,11 +334,13 @@ class MainWindow(QMainWindow):
 
     @Slot(object)
     def _on_scan_failed(self, err: BaseException) -> None:
+        self.view.end_live()
         self.flow.go(Step.STOPPED, self.tr("The scan did not complete."))
         self.reporter.report(err, self.tr("Scanner"))
 
     @Slot()
     def _on_scan_stopped(self) -> None:
+        self.view.end_live()
         self.flow.go(Step.STOPPED, self.tr("Scan aborted."))
 
     def show_cloud(self, cloud: Any) -> None:
@@ -524,8 +546,7 @@ class MainWindow(QMainWindow):
         except (OSError, InputError) as err:
             self.reporter.report(err)
             return
-        self.site_path = Path(path)
-        self.set_site(site)
+        self.set_site(site, Path(path))
         self.statusBar().showMessage(
             self.tr("Site saved to %s (previous kept as .bak)") % path, 8000
         )

@@ -39,7 +39,7 @@ def open_station(
     )
     site, site_file = _station_site(station, scanner, site_path)
     if site is not None:
-        window.set_site(site, site_file)
+        window.set_site(site, site_file, simulated=site_file is None)
         window.technician.files.site_label.setText(
             str(site_file)
             if site_file

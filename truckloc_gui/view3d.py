@@ -3,6 +3,8 @@ picking by mouse, all on the GUI thread (VTK must never be touched from a worker
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import pyvista as pv
 from pyvistaqt import QtInteractor
@@ -11,9 +13,11 @@ from PySide6.QtGui import QMouseEvent
 from PySide6.QtWidgets import QVBoxLayout, QWidget
 
 from truckloc_gui.display import LiveCloud, stride_decimate
+from truckloc_gui.live_actor import LiveChunkActor
 
 DISPLAY_BUDGET = 400_000  # points drawn for a finished scan (llvmpipe: ~0.2 s per million)
-LIVE_BUDGET = 120_000  # points drawn while a scan streams in, so a frame stays short
+LIVE_BUDGET = 30_000  # points drawn while a scan streams in, so a frame stays short
+LIVE_RENDER_INTERVAL_MS = 500
 PICK_RADIUS_PX = 10.0
 CLICK_SLOP_PX = 4.0
 DEPTH_TOLERANCE = 2e-3  # window depth units: a point behind the drawn surface is hidden
@@ -50,12 +54,13 @@ class CloudView(QWidget):
         self.home: np.ndarray | None = None
         self._plane: tuple[np.ndarray, np.float32] | None = None
         self._scene_version = 0
+        self.before_frame: list[Callable[[], None]] = []  # panel updates ride on the same repaint
         self._depth_cache: tuple[tuple[int, ...], np.ndarray] | None = None
         self._cloud_xyz: np.ndarray | None = None
         self._cloud_fields: dict[str, np.ndarray] = {}
         self._clim: tuple[float, float] | None = None
         self._live: LiveCloud | None = None
-        self._live_actors: list[str] = []
+        self._live_actors: list[LiveChunkActor] = []
         self._overlays: set[str] = set()
         self.pick_mode: str | None = None
         self.handles = np.empty((0, 3))
@@ -148,51 +153,53 @@ class CloudView(QWidget):
     def begin_live(self) -> None:
         self.clear_cloud()
         self._live = LiveCloud(LIVE_BUDGET)
+        self._render_timer.setInterval(LIVE_RENDER_INTERVAL_MS)
+
+    def end_live(self) -> None:
+        self._render_timer.setInterval(RENDER_INTERVAL_MS)
 
     def append_live(self, xyz: np.ndarray, intensity: np.ndarray, progress: float) -> None:
-        """Add a batch of streamed points (already in the scanner frame); drawn on the timer."""
+        """Add a batch of streamed points (scanner frame): buffered now, drawn on the next frame."""
         if self._live is None:
             self.begin_live()
         assert self._live is not None
-        changed = self._live.append(xyz, intensity, progress)
-        for k in changed:
-            self._draw_live_chunk(k)
+        if self._live.append(xyz, intensity, progress):
+            self._dirty = True
 
-    def _draw_live_chunk(self, k: int) -> None:
-        assert self._live is not None
-        self._scene_version += 1
-        xyz, inten = self._live.chunk(k)
-        if len(xyz) == 0:
+    def _sync_live(self) -> None:
+        """Bring the live chunk actors up to the buffers (just before a frame)."""
+        live = self._live
+        if live is None:
             return
-        s = self._scalars(xyz, {"intensity": inten})
-        if self._clim is None:
-            self._clim = self._color_range(s, xyz)
-        mesh = pv.PolyData(xyz)
-        mesh["value"] = s
-        name = f"live{k}"
-        self.plotter.add_mesh(
-            mesh,
-            scalars="value",
-            cmap="turbo" if self.color_mode == "height" else "gray",
-            clim=self._clim,
-            point_size=2,
-            style="points",
-            name=name,
-            show_scalar_bar=False,
-            reset_camera=False,
-            render=False,
-        )
-        if name not in self._live_actors:
-            self._live_actors.append(name)
-            if k == 0:
-                self.reset_camera()
-        self.request_render()
+        first = not self._live_actors
+        for k in range(len(self._live_actors), live.chunks):
+            xyz_buf, inten_buf = live.buffers(k)
+            if self._clim is None:
+                xyz, inten = live.chunk(k)
+                self._clim = self._color_range(self._scalars(xyz, {"intensity": inten}), xyz)
+            values = np.zeros(len(xyz_buf), np.float32)
+            actor = LiveChunkActor(
+                xyz_buf, values, "turbo" if self.color_mode == "height" else "gray", self._clim
+            )
+            self.plotter.renderer.AddActor(actor.actor)
+            self._live_actors.append(actor)
+        for k, actor in enumerate(self._live_actors):
+            xyz, inten = live.chunk(k)
+            n = len(xyz)
+            if n > actor.n:
+                sl = slice(actor.n, n)
+                actor._values[sl] = self._scalars(xyz[sl], {"intensity": inten[sl]})
+                actor.show(n)
+                self._scene_version += 1
+        if first and self._live_actors:
+            self.reset_camera()
 
     def clear_live(self) -> None:
-        for name in self._live_actors:
-            self.plotter.remove_actor(name, render=False)
+        for actor in self._live_actors:
+            self.plotter.renderer.RemoveActor(actor.actor)
         self._live_actors.clear()
         self._live = None
+        self.end_live()
         self.request_render()
 
     @property
@@ -376,10 +383,13 @@ class CloudView(QWidget):
     @Slot()
     def _render_if_dirty(self) -> None:
         if self._dirty:
+            for callback in self.before_frame:
+                callback()
             self.render_now()
 
     def render_now(self) -> None:
         self._dirty = False
+        self._sync_live()
         self.plotter.render()
 
     def screenshot(self, path: str) -> None:

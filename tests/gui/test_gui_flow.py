@@ -8,7 +8,7 @@ import copy
 
 import numpy as np
 import pytest
-from guihelpers import dropping_scanner, fast_station
+from guihelpers import dropping_scanner, fast_station, passing_sim
 
 from hardware.protocols import DeviceState
 from truckloc_gui.controllers.arm import RefusedPlanError
@@ -17,18 +17,18 @@ from truckloc_gui.session import open_station
 
 
 @pytest.fixture(scope="module")
-def sim():  # type: ignore[no-untyped-def]
-    from hardware.sim import make_scene, simulate_scan
-
-    st = fast_station()
-    return simulate_scan(
-        make_scene(st.sim.truck, seed=st.sim.seed), density=st.sim.density, seed=st.sim.seed
-    )
+def seeded():  # type: ignore[no-untyped-def]
+    return passing_sim()
 
 
 @pytest.fixture
-def station_window(window):  # type: ignore[no-untyped-def]
-    open_station(window, station=fast_station())
+def sim(seeded):  # type: ignore[no-untyped-def]
+    return seeded[1]
+
+
+@pytest.fixture
+def station_window(window, seeded):  # type: ignore[no-untyped-def]
+    open_station(window, station=fast_station(seed=seeded[0]))
     return window
 
 

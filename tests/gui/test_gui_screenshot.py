@@ -7,15 +7,14 @@ import copy
 
 import numpy as np
 from conftest import ARTIFACTS
+from guihelpers import passing_sim
 from PySide6.QtGui import QImage
 
 from truckloc_gui.controllers.flow import Step
 
 
 def test_screenshot_after_located_truck(window, qtbot):  # type: ignore[no-untyped-def]
-    from hardware.sim import make_scene, simulate_scan
-
-    sim = simulate_scan(make_scene("table1-1", seed=2), density=0.1, seed=1)
+    _, sim = passing_sim(density=0.1)
     site = copy.deepcopy(sim.site)
     site.arm.transform = np.eye(4)
     window.set_site(site)

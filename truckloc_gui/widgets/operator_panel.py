@@ -158,8 +158,13 @@ class OperatorPanel(QWidget):
             )
 
     def show_scan_progress(self, progress: float, motor_angle: float, points: int) -> None:
-        self.scan_progress.setValue(int(round(1000 * min(max(progress, 0.0), 1.0))))
-        self.motor_angle.setText(f"{math.degrees(motor_angle) % 360.0:6.1f}°")
+        # setValue repaints at once (a full window composition with the GL view): defer it
+        self.scan_progress.setUpdatesEnabled(False)
+        self.scan_progress.setValue(round(1000 * min(max(progress, 0.0), 1.0)))
+        self.scan_progress.setUpdatesEnabled(True)
+        self.scan_progress.update()
+        deg = math.degrees(motor_angle)
+        self.motor_angle.setText(f"{deg if 0.0 <= deg <= 360.0 else deg % 360.0:6.1f}°")
         self.points_label.setText(f"{points:,}")
 
     def show_verdict(self, result: Any) -> None:
