@@ -97,7 +97,7 @@ def run(seconds: float, station: Path | None) -> int:
         time.sleep(0.0005)
     elapsed = time.perf_counter() - t0
     timer.stop()
-    received = w.view._live.received if w.view._live is not None else 0  # noqa: SLF001
+    received = w.view._live.received if w.view._live is not None else 0
     if w.flow.step == Step.SCANNING:
         w.abort()
         while w.flow.step == Step.SCANNING:

@@ -1,6 +1,8 @@
 """Simplified Chinese texts for the UI, kept as data so ``python -m truckloc_gui.i18n_build``
 can refresh the .ts file after lupdate and compile the .qm shipped in resources/i18n."""
 
+# ruff: noqa: E501  (keys are the exact source strings; splitting them would hide them)
+
 ZH_CN: dict[str, str] = {
     "Click three or more reference marks the arm's probe was jogged to, Apply, then type the arm's coordinates of each mark (metres).": "在点云中点击三个或更多标定标记（机械臂探头点动到过的位置），点“应用”，再输入每个标记的机械臂坐标（米）。",
     "residual (mm)": "残差 (mm)",
@@ -179,4 +181,13 @@ ZH_CN: dict[str, str] = {
     "Settings": "设置",
     "Files": "文件",
     "Technician PIN:": "技术员密码：",
+    "simulated": "模拟",
+    "site: %s (changed, not saved)": "场地：%s（已修改，未保存）",
+    "Finish or abort the current step first.": "请先完成或中止当前步骤。",
+    "Ports applied; save the station file to keep them.": "端口已应用；保存站点文件以保留设置。",
+    "Serial ports (station file)": "串口（站点文件）",
+    "Refresh the list of ports": "刷新端口列表",
+    "Sampling arm:": "扦样机械臂：",
+    "Scanner motor:": "扫描仪电机：",
+    "Apply ports and reconnect": "应用端口并重新连接",
 }

@@ -204,6 +204,7 @@ class MainWindow(QMainWindow):
         self.arm_ctl.finished.connect(self._on_plan_finished)
         self.arm_ctl.failed.connect(self._on_plan_failed)
         self.technician.site_edited.connect(self._on_site_edited)
+        self.technician.settings.station_applied.connect(self._on_station_edited)
         f = self.technician.files
         f.load_site_button.clicked.connect(self.load_site_dialog)
         f.save_site_button.clicked.connect(lambda: self.save_site(self.site_path))
@@ -254,6 +255,25 @@ class MainWindow(QMainWindow):
         """A technician's change: in use at once, saved only when they save the site."""
         self.set_site(site)
         self.site_status.setText(self.tr("site: %s (changed, not saved)") % self._site_label)
+
+    @Slot(object)
+    def _on_station_edited(self, station: Any) -> None:
+        """New serial ports: reopen the devices on them (the site stays as it is)."""
+        from truckloc_gui.session import open_station
+
+        if self.flow.step in (Step.SCANNING, Step.SENDING):
+            self.reporter.report(InputError(self.tr("Finish or abort the current step first.")))
+            return
+        site, path, label = self.site, self.site_path, self._site_label
+        try:
+            open_station(self, self.station_path, station=station, keep_site=True)
+        except InputError as err:
+            self.reporter.report(err)
+            return
+        self.site, self.site_path, self._site_label = site, path, label
+        self.statusBar().showMessage(
+            self.tr("Ports applied; save the station file to keep them."), 8000
+        )
 
     @Slot()
     def connect_devices(self) -> None:

@@ -1,5 +1,6 @@
-"""What is drawn over the cloud: the site's ROI and ground patch, and a result's lines, outline,
-safe zone, corners and sampling points (site-frame 2-D overlays lifted back to the scanner frame)."""
+"""What is drawn over the cloud: the site's ROI and ground patch, and a result's lines,
+outline, safe zone, corners and sampling points (site-frame 2-D overlays lifted back to the
+scanner frame)."""
 
 from __future__ import annotations
 

@@ -18,6 +18,7 @@ def open_station(
     *,
     station: Any = None,
     site_path: Path | None = None,
+    keep_site: bool = False,
 ) -> None:
     """Load the station file (default: the simulated station), or take ``station`` as given,
     open its devices in the window and load its site (``site_path`` overrides)."""
@@ -26,17 +27,19 @@ def open_station(
     if station is None:
         path = Path(path) if path is not None else default_station_path()
         station = load_station(path)
+    window.scan_ctl.shutdown()
+    window.arm_ctl.shutdown()
     scanner = open_scanner(station)
     arm = open_arm(station)
-    for dev in (window.scan_ctl.scanner, window.arm_ctl.arm):
-        if dev is not None:
-            dev.disconnect()
     window.station = station
     window.station_path = path
     window.set_devices(scanner, arm)
     window.technician.files.station_label.setText(
         str(path) if path else QCoreApplication.translate("MainWindow", "(unsaved)")
     )
+    window.technician.settings.load_ports()
+    if keep_site:
+        return
     site, site_file = _station_site(station, scanner, site_path)
     if site is not None:
         window.set_site(site, site_file, simulated=site_file is None)

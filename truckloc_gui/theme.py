@@ -8,7 +8,8 @@ from PySide6.QtWidgets import QApplication
 STYLE_SHEET = """
 QGroupBox { font-weight: bold; border: 1px solid #4a5260; border-radius: 4px; margin-top: 10px; }
 QGroupBox::title { subcontrol-origin: margin; left: 8px; padding: 0 4px; color: #9ecbff; }
-QPushButton { padding: 6px 10px; border: 1px solid #5a6270; border-radius: 3px; background: #3a414c; }
+QPushButton { padding: 6px 10px; border: 1px solid #5a6270; border-radius: 3px;
+              background: #3a414c; }
 QPushButton:hover:enabled { background: #465060; }
 QPushButton:disabled { color: #6f7682; background: #2c3139; border-color: #3a414c; }
 QProgressBar { border: 1px solid #4a5260; border-radius: 3px; text-align: center; height: 18px; }

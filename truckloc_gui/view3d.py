@@ -7,10 +7,10 @@ from collections.abc import Callable
 
 import numpy as np
 import pyvista as pv
-from pyvistaqt import QtInteractor
 from PySide6.QtCore import QCoreApplication, QEvent, QObject, QPointF, QTimer, Signal, Slot
 from PySide6.QtGui import QMouseEvent
 from PySide6.QtWidgets import QVBoxLayout, QWidget
+from pyvistaqt import QtInteractor
 
 from truckloc_gui.display import LiveCloud, stride_decimate
 from truckloc_gui.live_actor import LiveChunkActor
@@ -173,7 +173,7 @@ class CloudView(QWidget):
             return
         first = not self._live_actors
         for k in range(len(self._live_actors), live.chunks):
-            xyz_buf, inten_buf = live.buffers(k)
+            xyz_buf, _ = live.buffers(k)
             if self._clim is None:
                 xyz, inten = live.chunk(k)
                 self._clim = self._color_range(self._scalars(xyz, {"intensity": inten}), xyz)

@@ -41,22 +41,22 @@
 <context>
     <name>CloudView</name>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="320" />
+        <location filename="../../truckloc_gui/view3d.py" line="336" />
         <source>5 m</source>
         <translation>5 米</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="504" />
+        <location filename="../../truckloc_gui/view3d.py" line="535" />
         <source>intensity</source>
         <translation>反射强度</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="507" />
+        <location filename="../../truckloc_gui/view3d.py" line="538" />
         <source>height (m)</source>
         <translation>高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="509" />
+        <location filename="../../truckloc_gui/view3d.py" line="540" />
         <source>z (m)</source>
         <translation>z (m)</translation>
     </message>
@@ -290,316 +290,337 @@ Correct the file or value and try again.</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="71" />
+        <location filename="../../truckloc_gui/main_window.py" line="72" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="76" />
+        <location filename="../../truckloc_gui/main_window.py" line="77" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="107" />
+        <location filename="../../truckloc_gui/main_window.py" line="109" />
         <source>Open scan...</source>
         <translation>打开扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="108" />
+        <location filename="../../truckloc_gui/main_window.py" line="110" />
         <source>Save scan...</source>
         <translation>保存扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="109" />
+        <location filename="../../truckloc_gui/main_window.py" line="111" />
         <source>Top view</source>
         <translation>俯视图</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="110" />
+        <location filename="../../truckloc_gui/main_window.py" line="112" />
         <source>Perspective</source>
         <translation>透视图</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="111" />
+        <location filename="../../truckloc_gui/main_window.py" line="113" />
         <source>Fit view</source>
         <translation>适应视图</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="112" />
+        <location filename="../../truckloc_gui/main_window.py" line="114" />
         <source>Technician mode</source>
         <translation>技术员模式</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="116" />
+        <location filename="../../truckloc_gui/main_window.py" line="118" />
         <source>Colour by height</source>
         <translation>按高度着色</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="119" />
+        <location filename="../../truckloc_gui/main_window.py" line="121" />
         <source>Colour by intensity</source>
         <translation>按强度着色</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="126" />
+        <location filename="../../truckloc_gui/main_window.py" line="128" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="143" />
+        <location filename="../../truckloc_gui/main_window.py" line="145" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="147" />
-        <location filename="../../truckloc_gui/main_window.py" line="602" />
+        <location filename="../../truckloc_gui/main_window.py" line="149" />
+        <location filename="../../truckloc_gui/main_window.py" line="643" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="148" />
+        <location filename="../../truckloc_gui/main_window.py" line="150" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="157" />
+        <location filename="../../truckloc_gui/main_window.py" line="159" />
         <source>&amp;Technician</source>
         <translation>技术员(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="159" />
+        <location filename="../../truckloc_gui/main_window.py" line="161" />
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="177" />
-        <location filename="../../truckloc_gui/main_window.py" line="261" />
-        <location filename="../../truckloc_gui/main_window.py" line="317" />
+        <location filename="../../truckloc_gui/main_window.py" line="179" />
+        <location filename="../../truckloc_gui/main_window.py" line="293" />
+        <location filename="../../truckloc_gui/main_window.py" line="357" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="178" />
-        <location filename="../../truckloc_gui/main_window.py" line="266" />
+        <location filename="../../truckloc_gui/main_window.py" line="180" />
+        <location filename="../../truckloc_gui/main_window.py" line="298" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="179" />
+        <location filename="../../truckloc_gui/main_window.py" line="181" />
         <source>no site file</source>
         <translation>无场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="222" />
-        <source>Locate a truck first: the site frame comes from that levelling.</source>
-        <translation>请先定位一辆车：场地坐标系来自其调平结果。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="236" />
+        <location filename="../../truckloc_gui/main_window.py" line="246" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="236" />
+        <location filename="../../truckloc_gui/main_window.py" line="245" />
+        <location filename="../../truckloc_gui/session.py" line="38" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="251" />
+        <location filename="../../truckloc_gui/main_window.py" line="225" />
+        <source>Open or scan a cloud and load a site first.</source>
+        <translation>请先打开或扫描点云，并加载场地文件。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="241" />
+        <source>simulated</source>
+        <translation>模拟</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="257" />
+        <source>site: %s (changed, not saved)</source>
+        <translation>场地：%s（已修改，未保存）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="265" />
+        <source>Finish or abort the current step first.</source>
+        <translation>请先完成或中止当前步骤。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="274" />
+        <source>Ports applied; save the station file to keep them.</source>
+        <translation>端口已应用；保存站点文件以保留设置。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="283" />
         <source>disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="252" />
+        <location filename="../../truckloc_gui/main_window.py" line="284" />
         <source>connected</source>
         <translation>已连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="253" />
+        <location filename="../../truckloc_gui/main_window.py" line="285" />
         <source>busy</source>
         <translation>工作中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="254" />
+        <location filename="../../truckloc_gui/main_window.py" line="286" />
         <source>fault</source>
         <translation>故障</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="284" />
+        <location filename="../../truckloc_gui/main_window.py" line="316" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="295" />
+        <location filename="../../truckloc_gui/main_window.py" line="327" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="308" />
+        <location filename="../../truckloc_gui/main_window.py" line="347" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="316" />
+        <location filename="../../truckloc_gui/main_window.py" line="356" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="321" />
+        <location filename="../../truckloc_gui/main_window.py" line="362" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="332" />
+        <location filename="../../truckloc_gui/main_window.py" line="373" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="339" />
+        <location filename="../../truckloc_gui/main_window.py" line="380" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="343" />
+        <location filename="../../truckloc_gui/main_window.py" line="384" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="353" />
+        <location filename="../../truckloc_gui/main_window.py" line="394" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="356" />
+        <location filename="../../truckloc_gui/main_window.py" line="397" />
         <source>Refused: %s Ask the driver to re-park, then scan again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="362" />
+        <location filename="../../truckloc_gui/main_window.py" line="403" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="369" />
+        <location filename="../../truckloc_gui/main_window.py" line="410" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="384" />
+        <location filename="../../truckloc_gui/main_window.py" line="425" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="389" />
+        <location filename="../../truckloc_gui/main_window.py" line="430" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="396" />
+        <location filename="../../truckloc_gui/main_window.py" line="437" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="403" />
+        <location filename="../../truckloc_gui/main_window.py" line="444" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="404" />
+        <location filename="../../truckloc_gui/main_window.py" line="445" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="411" />
+        <location filename="../../truckloc_gui/main_window.py" line="452" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="414" />
+        <location filename="../../truckloc_gui/main_window.py" line="455" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="417" />
+        <location filename="../../truckloc_gui/main_window.py" line="458" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="429" />
+        <location filename="../../truckloc_gui/main_window.py" line="470" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="435" />
+        <location filename="../../truckloc_gui/main_window.py" line="476" />
         <source>Open a recorded scan</source>
         <translation>打开已记录的扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="444" />
+        <location filename="../../truckloc_gui/main_window.py" line="485" />
         <source>Opening %s...</source>
         <translation>正在打开 %s…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="459" />
+        <location filename="../../truckloc_gui/main_window.py" line="500" />
         <source>Opened %s (%s points). Press Locate.</source>
         <translation>已打开 %s（%s 个点）。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="472" />
+        <location filename="../../truckloc_gui/main_window.py" line="513" />
         <source>Save the scan</source>
         <translation>保存扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="483" />
+        <location filename="../../truckloc_gui/main_window.py" line="524" />
         <source>Scan saved to %s</source>
         <translation>扫描已保存到 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="491" />
+        <location filename="../../truckloc_gui/main_window.py" line="532" />
         <source>Load a site file</source>
         <translation>加载场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="507" />
+        <location filename="../../truckloc_gui/main_window.py" line="548" />
         <source>Save the site file</source>
         <translation>保存场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="529" />
+        <location filename="../../truckloc_gui/main_window.py" line="569" />
         <source>Site saved to %s (previous kept as .bak)</source>
         <translation>场地文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="535" />
+        <location filename="../../truckloc_gui/main_window.py" line="575" />
         <source>Load a station file</source>
         <translation>加载站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="557" />
+        <location filename="../../truckloc_gui/main_window.py" line="597" />
         <source>Station saved to %s (previous kept as .bak)</source>
         <translation>站点文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="577" />
+        <location filename="../../truckloc_gui/main_window.py" line="617" />
         <source>Wrong PIN.</source>
         <translation>密码错误。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="584" />
+        <location filename="../../truckloc_gui/main_window.py" line="624" />
         <source>Language</source>
         <translation>语言</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="585" />
+        <location filename="../../truckloc_gui/main_window.py" line="625" />
         <source>The new language is used the next time truckloc starts.</source>
         <translation>新语言将在下次启动 truckloc 时生效。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="602" />
+        <location filename="../../truckloc_gui/main_window.py" line="643" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/session.py" line="36" />
+        <location filename="../../truckloc_gui/session.py" line="49" />
         <source>(from the simulator)</source>
         <translation>（来自模拟器）</translation>
     </message>
@@ -737,67 +758,67 @@ Correct the file or value and try again.</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="168" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="173" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="175" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="180" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="180" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="185" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="201" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="206" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="203" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="208" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="203" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="208" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="205" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="210" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="235" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="240" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="239" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="244" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="240" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="245" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="246" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="251" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="252" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="257" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="258" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="263" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
     </message>
@@ -833,93 +854,113 @@ Correct the file or value and try again.</source>
 <context>
     <name>SettingsTab</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="42" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="43" />
         <source>Layout</source>
         <translation>布局</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="45" />
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="49" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="46" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="50" />
         <source>automatic</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="46" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="47" />
         <source>left</source>
         <translation>左侧</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="47" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="48" />
         <source>right</source>
         <translation>右侧</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="50" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="51" />
         <source>near</source>
         <translation>近端</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="51" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="52" />
         <source>far</source>
         <translation>远端</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="52" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="53" />
         <source>Side facing the scanner:</source>
         <translation>朝向扫描仪的一侧：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="53" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="54" />
         <source>Rear panel:</source>
         <translation>后板位置：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="55" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="56" />
         <source>ROI minimum height (m):</source>
         <translation>ROI 最低高度 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="58" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="59" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="64" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="65" />
         <source>random each truck</source>
         <translation>每辆车随机</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="65" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="66" />
         <source>Margin from the walls (m):</source>
         <translation>距厢壁边距 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="66" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="67" />
         <source>Number of points:</source>
         <translation>扦样点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="67" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="68" />
         <source>Seed:</source>
         <translation>随机种子：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="70" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="71" />
         <source>Method parameters</source>
         <translation>算法参数</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="74" />
-        <source>Serial ports</source>
-        <translation>串口</translation>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="75" />
+        <source>Serial ports (station file)</source>
+        <translation>串口（站点文件）</translation>
     </message>
     <message>
         <location filename="../../truckloc_gui/widgets/settings_tab.py" line="79" />
+        <source>Refresh the list of ports</source>
+        <translation>刷新端口列表</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="80" />
+        <source>Sampling arm:</source>
+        <translation>扦样机械臂：</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="81" />
+        <source>Scanner motor:</source>
+        <translation>扫描仪电机：</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="83" />
+        <source>Apply ports and reconnect</source>
+        <translation>应用端口并重新连接</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="88" />
         <source>Apply settings</source>
         <translation>应用设置</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="135" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="175" />
         <source>The seed must be a whole number or empty.</source>
         <translation>随机种子必须是整数或留空。</translation>
     </message>

@@ -135,7 +135,7 @@ def test_arm_disconnects_mid_plan(station_window, qtbot, sim):  # type: ignore[n
     w.arm_ctl.arm.cable.pull()
     qtbot.waitUntil(lambda: w.flow.step != Step.SENDING, timeout=20_000)
     assert w.flow.step == Step.STOPPED
-    title, message = w.reporter.history[-1]
+    _, message = w.reporter.history[-1]
     assert "Traceback" not in message
     assert w.arm_ctl.state in (DeviceState.DISCONNECTED, DeviceState.FAULT)
     assert w.operator.next_button.isEnabled() and not w.operator.send_button.isEnabled()

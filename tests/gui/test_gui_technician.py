@@ -147,6 +147,6 @@ def test_bad_scan_file_is_a_message_not_a_traceback(window, qtbot, tmp_path):  #
     bad.write_text("this is not a point cloud\n")
     window.open_scan(bad)
     qtbot.waitUntil(lambda: bool(window.reporter.history), timeout=10_000)
-    title, message = window.reporter.history[-1]
+    _, message = window.reporter.history[-1]
     assert "Traceback" not in message and "broken.pcd" in message
     assert window.flow.step == Step.READY

@@ -3,6 +3,7 @@ abort at any time; a plan is sent only from a passed result (checked here, not j
 
 from __future__ import annotations
 
+import contextlib
 import threading
 from typing import Any
 
@@ -129,7 +130,5 @@ class ArmController(QObject):
         self._jobs.shutdown()
         self._plan_job = None
         if self.arm is not None:
-            try:
+            with contextlib.suppress(Exception):  # a dead link must not stop closing
                 self.arm.disconnect()
-            except Exception:  # closing a dead link must not stop the window from closing
-                pass

@@ -6,7 +6,7 @@ from __future__ import annotations
 import threading
 import weakref
 from collections.abc import Callable
-from typing import Any
+from typing import Any, ClassVar
 
 from PySide6.QtCore import QThread, Signal
 
@@ -20,7 +20,7 @@ class Job(QThread):
     progress = Signal(object)
     done = Signal(object)
     error = Signal(object)
-    _all: weakref.WeakSet[Job] = weakref.WeakSet()
+    _all: ClassVar[weakref.WeakSet[Job]] = weakref.WeakSet()
 
     def __init__(
         self,

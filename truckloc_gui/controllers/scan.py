@@ -3,6 +3,7 @@ a GUI timer drains it at 15 Hz, so the event loop's load stays bounded however f
 
 from __future__ import annotations
 
+import contextlib
 import queue
 import threading
 import time
@@ -185,10 +186,8 @@ class ScanController(QObject):
         self._drain_timer.stop()
         self._scan_job = None
         if self.scanner is not None:
-            try:
+            with contextlib.suppress(Exception):  # a dead link must not stop closing
                 self.scanner.disconnect()
-            except Exception:  # closing a dead link must not stop the window from closing
-                pass
 
 
 @dataclass(frozen=True)

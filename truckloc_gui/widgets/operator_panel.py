@@ -48,10 +48,14 @@ class OperatorPanel(QWidget):
 
         self.steps: list[QLabel] = []
         strip = QGridLayout()
-        for i, name in enumerate(
-            (self.tr("1 Scan"), self.tr("2 Locate"), self.tr("3 Review"), self.tr("4 Sample"))
-            + (self.tr("5 Done"),)
-        ):
+        names = (
+            self.tr("1 Scan"),
+            self.tr("2 Locate"),
+            self.tr("3 Review"),
+            self.tr("4 Sample"),
+            self.tr("5 Done"),
+        )
+        for i, name in enumerate(names):
             lab = QLabel(name)
             lab.setAlignment(Qt.AlignmentFlag.AlignCenter)
             lab.setObjectName("step")

@@ -27,6 +27,7 @@ class SettingsTab(QWidget):
     """``applied`` carries a new Site (a copy of the context's, with the form's values)."""
 
     applied = Signal(object)
+    station_applied = Signal(object)  # a Station with new ports
 
     def __init__(self, context: Any, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -71,14 +72,24 @@ class SettingsTab(QWidget):
         self.method_form = QFormLayout(method_box)
         self.method_fields: dict[str, QWidget] = {}
         lay.addWidget(method_box)
-        self.ports_box = QGroupBox(self.tr("Serial ports"))
+        self.ports_box = QGroupBox(self.tr("Serial ports (station file)"))
         self.ports_form = QFormLayout(self.ports_box)
+        self.arm_port = _port_combo()
+        self.motor_port = _port_combo()
+        self.refresh_ports_button = QPushButton(self.tr("Refresh the list of ports"))
+        self.ports_form.addRow(self.tr("Sampling arm:"), self.arm_port)
+        self.ports_form.addRow(self.tr("Scanner motor:"), self.motor_port)
+        self.ports_form.addRow(self.refresh_ports_button)
+        self.apply_ports_button = QPushButton(self.tr("Apply ports and reconnect"))
+        self.ports_form.addRow(self.apply_ports_button)
         lay.addWidget(self.ports_box)
         lay.addStretch(1)
 
         self.apply_button = QPushButton(self.tr("Apply settings"))
         outer.addWidget(self.apply_button)
         self.apply_button.clicked.connect(self.apply)
+        self.refresh_ports_button.clicked.connect(self.load_ports)
+        self.apply_ports_button.clicked.connect(self.apply_ports)
         self._build_method_form()
         self.load()
 
@@ -100,13 +111,42 @@ class SettingsTab(QWidget):
             self.method_fields[f.name] = w
             self.method_form.addRow(f.name.replace("_", " "), w)
 
-    def load(self) -> None:
-        """Show the context's site in the form."""
-        site = self.context.site
-        if site is None:
-            self.setEnabled(False)
+    @Slot()
+    def load_ports(self) -> None:
+        """The machine's serial ports, plus the simulator, with the station's current choice."""
+        station = getattr(self.context, "station", None)
+        self.ports_box.setEnabled(station is not None)
+        if station is None:
             return
-        self.setEnabled(True)
+        ports = machine_ports()
+        for combo, current, extra in (
+            (self.arm_port, station.arm.port, ("sim",)),
+            (self.motor_port, station.motor.port, ("sim", "none")),
+        ):
+            combo.clear()
+            for name in (*extra, *ports):
+                combo.addItem(name)
+            if combo.findText(current) < 0:
+                combo.addItem(current)
+            combo.setCurrentText(current)
+
+    @Slot()
+    def apply_ports(self) -> None:
+        station = getattr(self.context, "station", None)
+        if station is None:
+            return
+        edited = copy.deepcopy(station)
+        edited.arm.port = self.arm_port.currentText().strip()
+        edited.motor.port = self.motor_port.currentText().strip()
+        self.station_applied.emit(edited)
+
+    def load(self) -> None:
+        """Show the context's site (and station ports) in the form."""
+        self.load_ports()
+        site = self.context.site
+        self.apply_button.setEnabled(site is not None)
+        if site is None:
+            return
         self.side.setCurrentIndex(max(0, self.side.findData(site.layout.side)))
         self.rear.setCurrentIndex(max(0, self.rear.findData(site.layout.rear)))
         self.min_height.setValue(site.roi.min_height)
@@ -155,3 +195,16 @@ def _dspin(lo: float, hi: float, step: float, decimals: int) -> QDoubleSpinBox:
     w.setSingleStep(step)
     w.setDecimals(decimals)
     return w
+
+
+def machine_ports() -> list[str]:
+    """Serial ports this machine has (pyserial's list), by device name."""
+    from serial.tools import list_ports
+
+    return sorted(p.device for p in list_ports.comports())
+
+
+def _port_combo() -> QComboBox:
+    c = QComboBox()
+    c.setEditable(True)  # a pyserial URL (socket://, rfc2217://) can be typed too
+    return c
