@@ -172,7 +172,9 @@ def walk_panel(
     t_orth_all = line.along(panel.band_ab[on], origin=c1)
     keep = (t_all >= 0) & (t_all <= limit)
     t, zz = t_all[keep], zz[keep]
-    t_orth = t_orth_all[(t_orth_all >= 0) & (t_orth_all <= limit)]
+    in_range = (t_orth_all >= 0) & (t_orth_all <= limit)
+    t_orth = t_orth_all[in_range]
+    t_orth_tight = t_orth_all[in_range & (np.abs(res[on]) <= m.end_tolerance)]
     tight = (np.abs(res[on]) <= m.end_tolerance)[keep]
     if t.size == 0:
         panel.stop = "empty"
@@ -228,8 +230,7 @@ def walk_panel(
     lo_i = np.maximum(idx - win, 0)
     ref = (csum[idx] - csum[lo_i]) / np.maximum(idx - lo_i, 1)
     ref[:win] = max(float(fine[:win].mean()), 1e-9)
-    low = fine < m.hole_fraction * ref
-    occ = ~low
+    occ = (fine >= m.hole_fraction * ref) & (fine > 0)
     dense = counts[: end_cell + 1] > 0
     density = float(np.median(rho[: end_cell + 1][dense])) if dense.any() else 0.0
     min_hole = max(m.min_gap, m.gap_points / max(density, 1e-6))
@@ -252,14 +253,22 @@ def walk_panel(
             bridged += 1  # no rays crossed the panel there: a shadow or a scan-line stripe
             continue
         end, stop = h0, ("gap" if not trailing else stop)
+        gap_end = h1 if not trailing else h0 + 0.3
         break
     if end is None:
-        end = span
-    # the end itself from points right on the face: a visible end face (the panel's
-    # thickness) would otherwise smear it toward the scanner
-    within = t[tight & (t <= end + 1e-9)]
-    if within.size:
-        end = float(within.max())
+        last = np.flatnonzero(occ)
+        end = (last[-1] + 1) * FINE if last.size else span
+        gap_end = end + 0.3
+    # a panel end that faces the scanner shows its end face (the panel's thickness): only
+    # points right on the face count there
+    facing = float((scanner[:2] - c1) @ line.direction) > end
+    if facing:
+        # and only those on the scanner's side of the face: the end face lies behind it
+        toward = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
+        front = (res[on] * toward >= 0)[keep]
+        end = edge_position(t[tight & front], end, gap_end)
+    else:
+        end = edge_position(t_orth, end, gap_end)
     panel.end = end
     panel.stop = stop
     panel.bridged = bridged
@@ -272,6 +281,26 @@ def walk_panel(
     used = wide[: max(1, int(np.ceil(end / FINE)))] > 0
     panel.coverage = float(used.mean()) if used.size else 0.0
     panel.info = {"rho": rho, "top": top, "min_hole": min_hole, "holes": seen}
+
+
+def edge_position(
+    t: np.ndarray, h0: float, h1: float, reach: float = 0.15, ref_len: float = 0.3
+) -> float:
+    """Where a panel ends, from the count of its points past a point well inside it.
+
+    Noise blurs the end symmetrically but keeps the count: with density rho just before, the
+    points found from ``h0 - reach`` up to the middle of the hole [h0, h1] put the end at
+    a + N / rho. Unbiased whatever the noise, unlike the farthest point.
+    """
+    a = h0 - reach
+    b = max(h0 + FINE, (h0 + h1) / 2.0)
+    n_ref = np.count_nonzero((t >= a - ref_len) & (t < a))
+    if n_ref < 10 or a - ref_len < 0:
+        inside = t[t <= h0 + 1e-9]
+        return float(inside.max()) if inside.size else h0
+    rho = n_ref / ref_len
+    n_edge = np.count_nonzero((t >= a) & (t < b))
+    return float(np.clip(a + n_edge / rho, a, b))
 
 
 def rear_extent(
