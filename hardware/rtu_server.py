@@ -11,10 +11,51 @@ import os
 import threading
 import time
 from collections.abc import Callable
+from typing import Protocol
 
 from pymodbus.server import ModbusSerialServer
 from pymodbus.server.requesthandler import ServerRequestHandler
-from pymodbus.simulator import SimDevice
+from pymodbus.simulator import DataType, SimData, SimDevice
+
+
+class RegisterModel(Protocol):
+    """A simulated device's behaviour behind its holding registers."""
+
+    lock: threading.RLock
+    regs: list[int]
+
+    def on_write(self, address: int, values: list[int]) -> None: ...
+
+    def advance(self) -> None: ...
+
+
+def model_device(model: RegisterModel, unit: int, count: int) -> SimDevice:
+    """A pymodbus SimDevice whose holding registers are ``model.regs``: reads advance the model's
+    clock first, writes go through ``model.on_write``, and the model has the last word on what the
+    registers hold afterwards (a controller resets COMMAND once it takes it)."""
+
+    async def action(
+        func_code: int,
+        start: int,
+        address: int,
+        count: int,
+        registers: list[int],
+        values: list[int] | list[bool] | None,
+    ) -> None:
+        with model.lock:
+            if model.regs is not registers:
+                registers[:] = model.regs[: len(registers)]
+                model.regs = registers
+            if values:
+                offset = address - start
+                registers[offset : offset + len(values)] = [int(v) for v in values]
+                model.on_write(address, [int(v) for v in values])
+                values[:] = registers[offset : offset + len(values)]  # type: ignore[index]
+            else:
+                model.advance()
+
+    data = SimData(address=0, count=count, values=0, datatype=DataType.REGISTERS)
+    return SimDevice(id=unit, simdata=[data], action=action)
 
 
 class _RtuHandler(ServerRequestHandler):

@@ -9,10 +9,10 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from pymodbus.simulator import DataType, SimData, SimDevice
+from pymodbus.simulator import SimDevice
 
 from hardware.arm import registers as rm
-from hardware.rtu_server import RtuServerThread
+from hardware.rtu_server import RtuServerThread, model_device
 
 FAULT_HEARTBEAT_LOST = 2
 FAULT_INJECTED = 7
@@ -229,31 +229,7 @@ class SimController:
         )
 
     def _device(self) -> SimDevice:
-        data = SimData(address=0, count=rm.REGISTER_SPAN, values=0, datatype=DataType.REGISTERS)
-        return SimDevice(id=self.unit, simdata=[data], action=self._action)
-
-    async def _action(
-        self,
-        func_code: int,
-        start: int,
-        address: int,
-        count: int,
-        registers: list[int],
-        values: list[int] | list[bool] | None,
-    ) -> None:
-        model = self.model
-        with model.lock:
-            if model.regs is not registers:
-                registers[:] = model.regs[: len(registers)]
-                model.regs = registers
-            if values:
-                # Store first so the model sees the write, then keep the store as the model left it.
-                offset = address - start
-                registers[offset : offset + len(values)] = [int(v) for v in values]
-                model.on_write(address, [int(v) for v in values])
-                values[:] = registers[offset : offset + len(values)]  # type: ignore[index]
-            else:
-                model.advance()
+        return model_device(self.model, self.unit, rm.REGISTER_SPAN)
 
     def _trace(self, sending: bool, data: bytes) -> bytes:
         return data if self.model.answering() else b""

@@ -10,9 +10,9 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from pymodbus.simulator import DataType, SimData, SimDevice
+from pymodbus.simulator import SimDevice
 
-from hardware.rtu_server import RtuServerThread
+from hardware.rtu_server import RtuServerThread, model_device
 from hardware.station import MotorSettings
 
 
@@ -117,31 +117,7 @@ class SimDrive:
         )
 
     def _device(self) -> SimDevice:
-        data = SimData(
-            address=0, count=len(self.model.regs) - 1, values=0, datatype=DataType.REGISTERS
-        )
-        return SimDevice(id=self.settings.unit, simdata=[data], action=self._action)
-
-    async def _action(
-        self,
-        func_code: int,
-        start: int,
-        address: int,
-        count: int,
-        registers: list[int],
-        values: list[int] | list[bool] | None,
-    ) -> None:
-        m = self.model
-        with m.lock:
-            if m.regs is not registers:
-                registers[:] = m.regs[: len(registers)]
-                m.regs = registers
-            if values:
-                offset = address - start
-                registers[offset : offset + len(values)] = [int(v) for v in values]
-                m.on_write(address, [int(v) for v in values])
-            else:
-                m.advance()
+        return model_device(self.model, self.settings.unit, len(self.model.regs) - 1)
 
     def start(self) -> SimDrive:
         self._server.start()
