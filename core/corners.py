@@ -46,6 +46,7 @@ class PanelFit:
             "top_height": _r(self.height),
             "bulge": round(self.bulge, 3),
             "shadows_bridged": self.bridged,
+            "thickness": self.info.get("thickness"),
         }
 
 
@@ -174,7 +175,6 @@ def walk_panel(
     t, zz = t_all[keep], zz[keep]
     in_range = (t_orth_all >= 0) & (t_orth_all <= limit)
     t_orth = t_orth_all[in_range]
-    t_orth_tight = t_orth_all[in_range & (np.abs(res[on]) <= m.end_tolerance)]
     tight = (np.abs(res[on]) <= m.end_tolerance)[keep]
     if t.size == 0:
         panel.stop = "empty"
@@ -473,3 +473,36 @@ def interior_end(
         if run.size == look and run.all():
             return float(i * cell), level
     return None, level
+
+
+def far_side_offset(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    length: float,
+    m: MethodConfig,
+) -> float | None:
+    """Distance from the near side's outer face to the far side panel's inner face.
+
+    Seen over the near panel, the far panel's inner face above the grain is a long, dense line
+    parallel to the side line; it measures the width far better than the far end of a rear
+    panel seen edge-on from inside.
+    """
+    rel = ab - c1
+    t = rel @ side.line.direction
+    d = rel @ inward
+    top = side.height
+    if not np.isfinite(top):
+        return None
+    sel = (t > 0.1 * length) & (t < 0.9 * length) & (d > m.min_width - 0.3) & (d < m.max_width)
+    sel &= (z > top - m.far_face_depth) & (z < top - 0.03)
+    d = d[sel]
+    if d.size < 50:
+        return None
+    bins = np.arange(m.min_width - 0.3, m.max_width + 0.01, 0.01)
+    hist = np.convolve(np.histogram(d, bins=bins)[0].astype(float), np.ones(3) / 3, "same")
+    peak = bins[int(np.argmax(hist))] + 0.005
+    near = d[np.abs(d - peak) <= 0.03]
+    return float(np.median(near)) if near.size >= 20 else None

@@ -16,6 +16,7 @@ import numpy as np
 from core.cloud import Cloud, atomic_write
 from core.corners import (
     PanelFit,
+    far_side_offset,
     fit_panel,
     interior_end,
     rear_extent,
@@ -342,7 +343,12 @@ def _refine(
         thickness = rear_extent(side, new_c1, scanner, m)
         toward_rear = -side.line.direction  # the walk turned it from c1 to the front
         new_c1 = new_c1 + thickness * toward_rear
-        c2 = c2 + thickness * toward_rear + thickness * rear.line.direction
+        c2 = c2 + thickness * toward_rear
+        inward = rear.line.direction
+        offset = far_side_offset(ab, z, side, new_c1, inward, float(np.linalg.norm(c3 - new_c1)), m)
+        if offset is not None:
+            c2 = new_c1 + (offset + thickness) * inward
+            rear.info["far_side_offset"] = round(offset, 4)
         rear.end = float(np.linalg.norm(c2 - new_c1))
         side.end = float(np.linalg.norm(c3 - new_c1))
         rear.info["thickness"] = round(thickness, 4)
