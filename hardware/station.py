@@ -140,6 +140,16 @@ class SimSettings:
 
 
 @dataclass
+class RecordsStationSettings:
+    """[records]: where this station keeps its run history (shared by lanes via a URL)."""
+
+    url: str = ""  # "" the platform data dir's SQLite file; a file path; or postgresql://...
+    scan_dir: str = ""  # folder for kept scans; "" beside the SQLite file (or the data dir)
+    keep_scans: bool = True  # keep each run's scan file (pruned by the history's retention)
+    station: str = ""  # name recorded with each run; "" the station file's name
+
+
+@dataclass
 class Station:
     """Everything at one station; each table of the file is one attribute."""
 
@@ -148,6 +158,7 @@ class Station:
     mount: MountSettings = field(default_factory=MountSettings)
     arm: ArmStationSettings = field(default_factory=ArmStationSettings)
     sim: SimSettings = field(default_factory=SimSettings)
+    records: RecordsStationSettings = field(default_factory=RecordsStationSettings)
     schema_version: int = SCHEMA_VERSION
     path: Path | None = None
 
