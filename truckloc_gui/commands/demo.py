@@ -15,8 +15,10 @@ from core.errors import InputError
 
 NAME = "demo"
 HELP = (
-    "Run the station on the built-in simulator: open the window when a display is available, "
-    "otherwise scan, locate and check a simulated truck headless and write the files."
+    "Run the station on the built-in simulator: open the window when a display is available; "
+    "otherwise simulate, locate and check a truck against its ground truth, then run the "
+    "window's operator flow (scan, locate, send to the simulated arm) headless and save a "
+    "screenshot."
 )
 
 
@@ -29,6 +31,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--headless", action="store_true", help="never open a window, even with a display"
+    )
+    parser.add_argument(
+        "--no-station",
+        action="store_true",
+        help="headless: skip the window's operator flow (no screenshot), files only",
     )
 
 
@@ -43,7 +50,13 @@ def run(args: argparse.Namespace) -> int:
         from truckloc_gui.app import main as gui_main
 
         return gui_main([])
-    return run_headless_pipeline(args.out, truck=args.truck, seed=args.seed, density=args.density)
+    code = run_headless_pipeline(args.out, truck=args.truck, seed=args.seed, density=args.density)
+    if code != 0 or args.no_station:
+        return code
+    from truckloc_gui.app import run_demo
+
+    print("running the station's operator flow headless (scan, locate, send to the arm) ...")
+    return run_demo(args.out / "station", headless=True)
 
 
 def run_headless_pipeline(out: Path, *, truck: str, seed: int, density: float) -> int:
