@@ -190,8 +190,7 @@ def walk_panel(
         np.minimum((wide_t / cell).astype(np.int64), n_cells - 1), minlength=n_cells
     ).astype(np.float64)
     rho = walk_counts / cell
-    top = np.full(n_cells, -np.inf)
-    np.maximum.at(top, k, zz)
+    top = cell_quantile(k, zz, n_cells, 0.9)  # a high quantile: dust and bows are sparse
 
     # the paper's density walk
     end_cell = n_cells - 1
@@ -281,6 +280,20 @@ def walk_panel(
     used = wide[: max(1, int(np.ceil(end / FINE)))] > 0
     panel.coverage = float(used.mean()) if used.size else 0.0
     panel.info = {"rho": rho, "top": top, "min_hole": min_hole, "holes": seen}
+
+
+def cell_quantile(k: np.ndarray, values: np.ndarray, n: int, q: float) -> np.ndarray:
+    """Per cell index 0..n-1 the q-quantile of ``values`` (-inf for an empty cell)."""
+    order = np.lexsort((values, k))
+    ks, vs = k[order], values[order]
+    counts = np.bincount(ks, minlength=n)[:n]
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    out = np.full(n, -np.inf)
+    filled = counts > 0
+    out[filled] = vs[
+        starts[filled] + np.minimum((q * counts[filled]).astype(np.int64), counts[filled] - 1)
+    ]
+    return out
 
 
 def edge_position(
@@ -468,7 +481,11 @@ def interior_end(
         return None, float("nan")
     level = float(np.nanmedian(med[first[: max(look, first.size // 4)]]))
     off = ~filled | (np.abs(med - level) > m.interior_step)
-    for i in first:
+    settled = False  # the inside must first be seen level for a few cells
+    for i in range(int(first[0]), n):
+        if not settled:
+            settled = i + look <= n and not off[i : i + look].any()
+            continue
         run = off[i : i + look]
         if run.size == look and run.all():
             return float(i * cell), level
