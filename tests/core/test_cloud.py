@@ -3,6 +3,7 @@ counted, and any malformed file is a ScanError (never another exception)."""
 
 from __future__ import annotations
 
+import contextlib
 from pathlib import Path
 
 import numpy as np
@@ -222,7 +223,5 @@ def test_fuzzed_pcd_headers_raise_only_scan_error(header: list[str], body: bytes
     with tempfile.TemporaryDirectory() as d:
         path = Path(d) / "h.pcd"
         path.write_bytes(("\n".join(header) + "\n").encode() + body)
-        try:
+        with contextlib.suppress(ScanError):
             load_cloud(path)
-        except ScanError:
-            pass

@@ -180,3 +180,17 @@ def test_result_json_is_written_atomically(tmp_path: Path) -> None:
     result = locate(scan.cloud, scan.site)
     write_result_json(result, tmp_path / "r.json")
     assert [p.name for p in tmp_path.iterdir()] == ["r.json"]
+
+
+def test_arm_transform_maps_the_sampling_points() -> None:
+    scan = _scan("table1-9", 71, side="left", rear="near")
+    t = np.eye(4)
+    t[:3, :3] = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+    t[:3, 3] = [1.0, 2.0, -0.5]
+    scan.site.arm.transform = t
+    result = locate(scan.cloud, scan.site)
+    assert result.ok, result.error
+    site_pts = np.column_stack([result.overlay["sampling"], np.zeros(len(result.sampling_points))])
+    np.testing.assert_allclose(result.sampling_points_arm, site_pts @ t[:3, :3].T + t[:3, 3])
+    assert "sampling_points_arm" in result.to_json_dict()
+    assert result.seed == scan.site.sampling.seed

@@ -3,6 +3,7 @@ technician's comments, and no traceback whatever the text."""
 
 from __future__ import annotations
 
+import contextlib
 from pathlib import Path
 
 import numpy as np
@@ -89,7 +90,7 @@ def test_missing_required_key_and_table() -> None:
 
 
 def test_arm_transform_must_be_rigid() -> None:
-    with pytest.raises(SiteError, match="arm.transform: the 3x3 part must be a rotation"):
+    with pytest.raises(SiteError, match=r"arm\.transform: the 3x3 part must be a rotation"):
         parse_site(GOOD + "[arm]\ntransform = [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n")
     site = parse_site(GOOD + "[arm]\ntransform = [[1,0,0,1],[0,1,0,2],[0,0,1,0],[0,0,0,1]]\n")
     assert site.arm.transform[1, 3] == 2
@@ -132,10 +133,8 @@ def test_unreadable_files() -> None:
 @settings(max_examples=200, deadline=None)
 @given(st.text(max_size=300))
 def test_fuzzed_text_raises_only_site_error(text: str) -> None:
-    try:
+    with contextlib.suppress(SiteError):
         parse_site(text)
-    except SiteError:
-        pass
 
 
 @settings(max_examples=200, deadline=None)
