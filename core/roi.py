@@ -36,8 +36,13 @@ class RoiFrame:
 def roi_frame(corners_site: np.ndarray) -> RoiFrame:
     """Local axes of the picked parking rectangle (corners (4, 2) or (4, 3), site frame)."""
     poly = convex_polygon(np.asarray(corners_site, dtype=np.float64)[:, :2])
-    if poly.shape[0] < 3:
-        raise InputError("the ROI corners do not span an area")
+    area = 0.5 * abs(
+        float(np.sum(poly[:, 0] * np.roll(poly[:, 1], -1) - np.roll(poly[:, 0], -1) * poly[:, 1]))
+    )
+    if poly.shape[0] < 3 or area < 1.0:
+        raise InputError(
+            f"the [roi] corners span {area:.2f} square metres: pick the parking rectangle's corners"
+        )
     edges = np.roll(poly, -1, axis=0) - poly
     lengths = np.hypot(edges[:, 0], edges[:, 1])
     along = edges[np.argmax(lengths)] / lengths.max()
