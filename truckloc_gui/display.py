@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 CHUNK_POINTS = 20_000  # one actor per chunk: old chunks are never re-uploaded
+FOCUS_SHARE = 0.8  # of the live budget, for points over the parking area
 
 
 def stride_decimate(n: int, budget: int) -> slice:
@@ -24,11 +25,19 @@ class LiveCloud:
     ``progress`` (fraction of the scan it completes), so the whole scan fits the budget.
     """
 
-    def __init__(self, budget: int, chunk_points: int = CHUNK_POINTS) -> None:
+    def __init__(
+        self,
+        budget: int,
+        chunk_points: int = CHUNK_POINTS,
+        focus: tuple[float, float, float, float] | None = None,
+    ) -> None:
         self.budget = budget
         self.chunk_points = chunk_points
+        self.focus = focus  # (xmin, xmax, ymin, ymax): the parking area gets most of the budget
         self.stride: int | None = None
+        self.stride_far: int | None = None
         self._phase = 0
+        self._phase_far = 0
         self._xyz: list[np.ndarray] = []
         self._inten: list[np.ndarray] = []
         self._fill: list[int] = []
@@ -47,13 +56,25 @@ class LiveCloud:
         m = len(xyz)
         if m == 0:
             return []
+        xyz = np.asarray(xyz, np.float32)
+        near = self._in_focus(xyz)
+        near_idx = np.flatnonzero(near)
+        far_idx = np.flatnonzero(~near)
         if self.stride is None:
-            expected = m / max(progress, 1e-3)
-            self.stride = max(1, math.ceil(expected / self.budget))
-        take = np.arange((-self._phase) % self.stride, m, self.stride)
-        self._phase = (self._phase + m) % self.stride
+            scale = 1.0 / max(progress, 1e-3)
+            share = FOCUS_SHARE if self.focus is not None else 1.0
+            self.stride = max(1, math.ceil(len(near_idx) * scale / (share * self.budget)))
+            self.stride_far = max(
+                1, math.ceil(len(far_idx) * scale / ((1.01 - share) * self.budget))
+            )
+        assert self.stride_far is not None
+        take_near = near_idx[(-self._phase) % self.stride :: self.stride]
+        take_far = far_idx[(-self._phase_far) % self.stride_far :: self.stride_far]
+        self._phase = (self._phase + len(near_idx)) % self.stride
+        self._phase_far = (self._phase_far + len(far_idx)) % self.stride_far
+        take = np.sort(np.concatenate([take_near, take_far]))
         self.received += m
-        sel_xyz = np.asarray(xyz, np.float32)[take]
+        sel_xyz = xyz[take]
         sel_int = np.asarray(intensity, np.float32)[take]
         changed: list[int] = []
         start = 0
@@ -70,6 +91,12 @@ class LiveCloud:
             start += n
             changed.append(k)
         return changed
+
+    def _in_focus(self, xyz: np.ndarray) -> np.ndarray:
+        if self.focus is None:
+            return np.ones(len(xyz), bool)
+        x0, x1, y0, y1 = self.focus
+        return (xyz[:, 0] >= x0) & (xyz[:, 0] <= x1) & (xyz[:, 1] >= y0) & (xyz[:, 1] <= y1)
 
     @property
     def chunks(self) -> int:

@@ -203,6 +203,12 @@ class MainWindow(QMainWindow):
         self.arm_ctl.progress.connect(self._on_plan_progress)
         self.arm_ctl.finished.connect(self._on_plan_finished)
         self.arm_ctl.failed.connect(self._on_plan_failed)
+        self.scan_ctl.connect_failed.connect(
+            lambda err: self.reporter.report(err, self.tr("Scanner"))
+        )
+        self.arm_ctl.connect_failed.connect(
+            lambda err: self.reporter.report(err, self.tr("Sampling arm"))
+        )
         self.technician.site_edited.connect(self._on_site_edited)
         self.technician.settings.station_applied.connect(self._on_station_edited)
         f = self.technician.files
@@ -230,6 +236,8 @@ class MainWindow(QMainWindow):
     def set_devices(self, scanner: Any, arm: Any) -> None:
         self.scan_ctl.set_scanner(scanner)
         self.arm_ctl.set_arm(arm)
+        self.scan_ctl.sync_state()
+        self.arm_ctl.sync_state()
 
     def set_site(self, site: Any, path: Path | None = None, *, simulated: bool = False) -> None:
         self.site = site
@@ -249,6 +257,8 @@ class MainWindow(QMainWindow):
             self.view.set_home(np.vstack([site.roi.corners, site.ground.patch]))
             self.view.set_ground_plane(*_display_plane(site))
         draw_site(self.view, site)
+        if self.flow.cloud is None and self.view.live_points == 0:
+            self.view.reset_camera()  # show the parking area even before the first scan
 
     @Slot(object)
     def _on_site_edited(self, site: Any) -> None:

@@ -41,6 +41,7 @@ def open_station(
     if keep_site:
         return
     site, site_file = _station_site(station, scanner, site_path)
+    window.scan_ctl.sync_state()
     if site is not None:
         window.set_site(site, site_file, simulated=site_file is None)
         window.technician.files.site_label.setText(

@@ -16,7 +16,7 @@ from truckloc_gui.display import LiveCloud, stride_decimate
 from truckloc_gui.live_actor import LiveChunkActor
 
 DISPLAY_BUDGET = 400_000  # points drawn for a finished scan (llvmpipe: ~0.2 s per million)
-LIVE_BUDGET = 30_000  # points drawn while a scan streams in, so a frame stays short
+LIVE_BUDGET = 40_000  # points drawn while a scan streams in, so a frame stays short
 LIVE_RENDER_INTERVAL_MS = 500
 PICK_RADIUS_PX = 10.0
 CLICK_SLOP_PX = 4.0
@@ -152,7 +152,8 @@ class CloudView(QWidget):
     # ---- live cloud while scanning ----
     def begin_live(self) -> None:
         self.clear_cloud()
-        self._live = LiveCloud(LIVE_BUDGET)
+        b = self._home_bounds()
+        self._live = LiveCloud(LIVE_BUDGET, focus=None if b is None else (b[0], b[1], b[2], b[3]))
         self._render_timer.setInterval(LIVE_RENDER_INTERVAL_MS)
 
     def end_live(self) -> None:

@@ -41,22 +41,22 @@
 <context>
     <name>CloudView</name>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="336" />
+        <location filename="../../truckloc_gui/view3d.py" line="337" />
         <source>5 m</source>
         <translation>5 米</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="535" />
+        <location filename="../../truckloc_gui/view3d.py" line="536" />
         <source>intensity</source>
         <translation>反射强度</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="538" />
+        <location filename="../../truckloc_gui/view3d.py" line="539" />
         <source>height (m)</source>
         <translation>高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="540" />
+        <location filename="../../truckloc_gui/view3d.py" line="541" />
         <source>z (m)</source>
         <translation>z (m)</translation>
     </message>
@@ -351,7 +351,7 @@ Correct the file or value and try again.</source>
     </message>
     <message>
         <location filename="../../truckloc_gui/main_window.py" line="149" />
-        <location filename="../../truckloc_gui/main_window.py" line="643" />
+        <location filename="../../truckloc_gui/main_window.py" line="655" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
@@ -372,14 +372,15 @@ Correct the file or value and try again.</source>
     </message>
     <message>
         <location filename="../../truckloc_gui/main_window.py" line="179" />
-        <location filename="../../truckloc_gui/main_window.py" line="293" />
-        <location filename="../../truckloc_gui/main_window.py" line="357" />
+        <location filename="../../truckloc_gui/main_window.py" line="207" />
+        <location filename="../../truckloc_gui/main_window.py" line="305" />
+        <location filename="../../truckloc_gui/main_window.py" line="369" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
         <location filename="../../truckloc_gui/main_window.py" line="180" />
-        <location filename="../../truckloc_gui/main_window.py" line="298" />
+        <location filename="../../truckloc_gui/main_window.py" line="310" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
@@ -389,238 +390,239 @@ Correct the file or value and try again.</source>
         <translation>无场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="246" />
+        <location filename="../../truckloc_gui/main_window.py" line="254" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="245" />
+        <location filename="../../truckloc_gui/main_window.py" line="253" />
         <location filename="../../truckloc_gui/session.py" line="38" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="225" />
+        <location filename="../../truckloc_gui/main_window.py" line="231" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="241" />
+        <location filename="../../truckloc_gui/main_window.py" line="249" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="257" />
+        <location filename="../../truckloc_gui/main_window.py" line="267" />
         <source>site: %s (changed, not saved)</source>
         <translation>场地：%s（已修改，未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="265" />
+        <location filename="../../truckloc_gui/main_window.py" line="275" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="274" />
+        <location filename="../../truckloc_gui/main_window.py" line="285" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="283" />
+        <location filename="../../truckloc_gui/main_window.py" line="295" />
         <source>disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="284" />
+        <location filename="../../truckloc_gui/main_window.py" line="296" />
         <source>connected</source>
         <translation>已连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="285" />
+        <location filename="../../truckloc_gui/main_window.py" line="297" />
         <source>busy</source>
         <translation>工作中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="286" />
+        <location filename="../../truckloc_gui/main_window.py" line="298" />
         <source>fault</source>
         <translation>故障</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="316" />
+        <location filename="../../truckloc_gui/main_window.py" line="328" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="327" />
+        <location filename="../../truckloc_gui/main_window.py" line="339" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="347" />
+        <location filename="../../truckloc_gui/main_window.py" line="359" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="356" />
+        <location filename="../../truckloc_gui/main_window.py" line="368" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="362" />
+        <location filename="../../truckloc_gui/main_window.py" line="374" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="373" />
+        <location filename="../../truckloc_gui/main_window.py" line="385" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="380" />
+        <location filename="../../truckloc_gui/main_window.py" line="392" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="384" />
+        <location filename="../../truckloc_gui/main_window.py" line="396" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="394" />
+        <location filename="../../truckloc_gui/main_window.py" line="406" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="397" />
+        <location filename="../../truckloc_gui/main_window.py" line="409" />
         <source>Refused: %s Ask the driver to re-park, then scan again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="403" />
+        <location filename="../../truckloc_gui/main_window.py" line="415" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="410" />
+        <location filename="../../truckloc_gui/main_window.py" line="422" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="425" />
+        <location filename="../../truckloc_gui/main_window.py" line="437" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="430" />
+        <location filename="../../truckloc_gui/main_window.py" line="442" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="437" />
+        <location filename="../../truckloc_gui/main_window.py" line="449" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="444" />
+        <location filename="../../truckloc_gui/main_window.py" line="456" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="445" />
+        <location filename="../../truckloc_gui/main_window.py" line="210" />
+        <location filename="../../truckloc_gui/main_window.py" line="457" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="452" />
+        <location filename="../../truckloc_gui/main_window.py" line="464" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="455" />
+        <location filename="../../truckloc_gui/main_window.py" line="467" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="458" />
+        <location filename="../../truckloc_gui/main_window.py" line="470" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="470" />
+        <location filename="../../truckloc_gui/main_window.py" line="482" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="476" />
+        <location filename="../../truckloc_gui/main_window.py" line="488" />
         <source>Open a recorded scan</source>
         <translation>打开已记录的扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="485" />
+        <location filename="../../truckloc_gui/main_window.py" line="497" />
         <source>Opening %s...</source>
         <translation>正在打开 %s…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="500" />
+        <location filename="../../truckloc_gui/main_window.py" line="512" />
         <source>Opened %s (%s points). Press Locate.</source>
         <translation>已打开 %s（%s 个点）。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="513" />
+        <location filename="../../truckloc_gui/main_window.py" line="525" />
         <source>Save the scan</source>
         <translation>保存扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="524" />
+        <location filename="../../truckloc_gui/main_window.py" line="536" />
         <source>Scan saved to %s</source>
         <translation>扫描已保存到 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="532" />
+        <location filename="../../truckloc_gui/main_window.py" line="544" />
         <source>Load a site file</source>
         <translation>加载场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="548" />
+        <location filename="../../truckloc_gui/main_window.py" line="560" />
         <source>Save the site file</source>
         <translation>保存场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="569" />
+        <location filename="../../truckloc_gui/main_window.py" line="581" />
         <source>Site saved to %s (previous kept as .bak)</source>
         <translation>场地文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="575" />
+        <location filename="../../truckloc_gui/main_window.py" line="587" />
         <source>Load a station file</source>
         <translation>加载站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="597" />
+        <location filename="../../truckloc_gui/main_window.py" line="609" />
         <source>Station saved to %s (previous kept as .bak)</source>
         <translation>站点文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="617" />
+        <location filename="../../truckloc_gui/main_window.py" line="629" />
         <source>Wrong PIN.</source>
         <translation>密码错误。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="624" />
+        <location filename="../../truckloc_gui/main_window.py" line="636" />
         <source>Language</source>
         <translation>语言</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="625" />
+        <location filename="../../truckloc_gui/main_window.py" line="637" />
         <source>The new language is used the next time truckloc starts.</source>
         <translation>新语言将在下次启动 truckloc 时生效。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="643" />
+        <location filename="../../truckloc_gui/main_window.py" line="655" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/session.py" line="49" />
+        <location filename="../../truckloc_gui/session.py" line="50" />
         <source>(from the simulator)</source>
         <translation>（来自模拟器）</translation>
     </message>
@@ -633,192 +635,193 @@ Correct the file or value and try again.</source>
         <translation>1 扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="52" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="53" />
         <source>2 Locate</source>
         <translation>2 定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="52" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="54" />
         <source>3 Review</source>
         <translation>3 核对</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="52" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="55" />
         <source>4 Sample</source>
         <translation>4 扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="53" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="56" />
         <source>5 Done</source>
         <translation>5 完成</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="62" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="66" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="65" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="69" />
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="66" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="70" />
         <source>State:</source>
         <translation>状态：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="71" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="75" />
         <source>Progress:</source>
         <translation>进度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="74" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="78" />
         <source>Motor angle:</source>
         <translation>电机角度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="75" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="79" />
         <source>Points:</source>
         <translation>点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="78" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="82" />
         <source>Next action</source>
         <translation>下一步操作</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="80" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="84" />
         <source>Scan</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="81" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
         <source>Locate</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="82" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="86" />
         <source>Send to arm</source>
         <translation>发送到机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="83" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="87" />
         <source>Next truck</source>
         <translation>下一辆车</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="84" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="88" />
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="93" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="97" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="98" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="102" />
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="110" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="114" />
         <source>Length:</source>
         <translation>长度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="111" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="115" />
         <source>Width:</source>
         <translation>宽度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="112" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="116" />
         <source>Quality:</source>
         <translation>质量：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="114" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="118" />
         <source>Corner</source>
         <translation>角点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="118" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="122" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="123" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="127" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="207" />
         <source>%v of %m points</source>
         <translation>%v / %m 个点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="125" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="129" />
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="173" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="177" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="180" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="184" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="185" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="189" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="206" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="211" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="208" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="213" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="208" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="213" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="210" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="215" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="240" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="245" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="244" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="249" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="245" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="250" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="251" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="256" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="257" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="262" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="263" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="268" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
     </message>

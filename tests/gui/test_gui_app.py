@@ -82,3 +82,19 @@ def test_abort_mid_plan(window, qtbot):  # type: ignore[no-untyped-def]
     n = len(window.flow.result.sampling_points_arm)
     assert len(window.arm_ctl.arm.controller.model.sampled) < n
     assert window.operator.next_button.isEnabled() and not window.operator.send_button.isEnabled()
+
+
+def test_connect_failure_is_a_message_and_leaves_the_flow(window, qtbot, tmp_path):  # type: ignore[no-untyped-def]
+    from hardware.protocols import DeviceState
+
+    station = fast_station()
+    station.arm.port = str(tmp_path / "no-such-port")
+    station.arm.retries = 0
+    open_station(window, station=station)
+    window.operator.connect_button.click()
+    qtbot.waitUntil(lambda: bool(window.reporter.history), timeout=10_000)
+    _, message = window.reporter.history[-1]
+    assert "Sampling arm" in message and "Traceback" not in message
+    assert window.flow.step == Step.READY and window.operator.scan_button.isEnabled()
+    qtbot.waitUntil(lambda: window.scan_ctl.state == DeviceState.CONNECTED, timeout=10_000)
+    assert "Scanner: connected" in window.scanner_status.text()

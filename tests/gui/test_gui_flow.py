@@ -124,8 +124,11 @@ def test_scan_abort(station_window, qtbot):  # type: ignore[no-untyped-def]
     assert w.flow.step == Step.STOPPED and w.flow.cloud is None
 
 
-def test_arm_disconnects_mid_plan(station_window, qtbot, sim):  # type: ignore[no-untyped-def]
-    w = station_window
+def test_arm_disconnects_mid_plan(window, qtbot, seeded, sim):  # type: ignore[no-untyped-def]
+    w = window
+    station = fast_station(seed=seeded[0])
+    station.sim.seconds_per_point = 0.5  # slow enough to pull the cable between two points
+    open_station(w, station=station)
     w.show_cloud(sim.cloud)
     w.flow.set_cloud(sim.cloud)
     _locate(w, qtbot)

@@ -23,7 +23,8 @@ class ArmController(QObject):
     state_changed = Signal(object)  # DeviceState
     progress = Signal(object)  # PlanProgress
     finished = Signal(object)  # PlanOutcome
-    failed = Signal(object)  # exception
+    failed = Signal(object)  # exception while a plan was being sent or followed
+    connect_failed = Signal(object)  # exception from Connect (no plan was running)
 
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
@@ -41,6 +42,11 @@ class ArmController(QObject):
     def sending(self) -> bool:
         return self._plan_job is not None
 
+    def sync_state(self) -> None:
+        """Show the device's own state (it may have been connected before it was handed over)."""
+        if self.arm is not None:
+            self._set_state(self.arm.state)
+
     def _set_state(self, state: DeviceState) -> None:
         if state != self._state:
             self._state = state
@@ -56,7 +62,7 @@ class ArmController(QObject):
         arm = self.arm
         job = Job("arm-connect", lambda report: arm.connect())
         job.done.connect(self._on_connected)
-        job.error.connect(self._on_error)
+        job.error.connect(self._on_connect_error)
         self._jobs.start(job)
 
     @Slot(object)
@@ -101,6 +107,13 @@ class ArmController(QObject):
         if self.arm is not None and self._plan_job is not None:
             arm = self.arm
             self._jobs.start(Job("arm-abort", lambda report: arm.abort()))
+
+    @Slot(object)
+    def _on_connect_error(self, err: object) -> None:
+        self._set_state(
+            DeviceState.DISCONNECTED if isinstance(err, DeviceDisconnected) else DeviceState.FAULT
+        )
+        self.connect_failed.emit(err)
 
     @Slot(object)
     def _on_progress(self, p: object) -> None:

@@ -44,6 +44,7 @@ class ScanController(QObject):
     batch = Signal(object)  # SliceBatch, on the GUI thread
     finished = Signal(object)  # core.cloud.Cloud
     failed = Signal(object)  # exception: the scan did not complete
+    connect_failed = Signal(object)  # exception from Connect (no scan was running)
     stopped = Signal()  # stopped by the user
 
     def __init__(self, parent: QObject | None = None) -> None:
@@ -66,6 +67,11 @@ class ScanController(QObject):
     @property
     def scanning(self) -> bool:
         return self._scan_job is not None
+
+    def sync_state(self) -> None:
+        """Show the device's own state (it may have been connected before it was handed over)."""
+        if self.scanner is not None:
+            self._set_state(self.scanner.state)
 
     def _set_state(self, state: DeviceState) -> None:
         if state != self._state:
@@ -93,8 +99,10 @@ class ScanController(QObject):
 
     @Slot(object)
     def _on_connect_error(self, err: object) -> None:
-        self._set_state(DeviceState.FAULT)
-        self.failed.emit(err)
+        self._set_state(
+            DeviceState.DISCONNECTED if isinstance(err, DeviceDisconnected) else DeviceState.FAULT
+        )
+        self.connect_failed.emit(err)
 
     def disconnect_device(self) -> None:
         self.abort()

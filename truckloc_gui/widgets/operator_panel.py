@@ -204,6 +204,7 @@ class OperatorPanel(QWidget):
         pts = np.empty((0, 3)) if points is None else np.asarray(points)
         self.points_table.setRowCount(len(pts))
         self.arm_progress.setRange(0, max(len(pts), 1))
+        self.arm_progress.setFormat(self.tr("%v of %m points") if len(pts) else "")
         self.arm_progress.setValue(min(done, len(pts)))
         for i, p in enumerate(pts):
             if i < done:
