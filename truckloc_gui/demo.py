@@ -50,7 +50,15 @@ def run_flow(out_dir: Path, *, headless: bool, make_app: Callable[[], Any]) -> i
     setup_logging()
     window = MainWindow(dialogs=not headless)
     window.reporter.install()
-    open_station(window, None)
+    from hardware.station import default_station_path, load_station
+
+    path = default_station_path()
+    station = load_station(path)
+    if headless:
+        # nobody is watching: scan as fast as the simulator goes, and a brisk simulated arm
+        station.sim.realtime = 0.0
+        station.sim.seconds_per_point = min(station.sim.seconds_per_point, 0.5)
+    open_station(window, path, station=station)
     window.resize(1600, 960)
     window.show()
     loop = QEventLoop()
