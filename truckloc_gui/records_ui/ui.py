@@ -1,0 +1,500 @@
+"""What the records add to the main window: a History dock, a Records menu, the verification
+banner, a Records tab in technician mode, and site saves that go through the audit trail."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from PySide6.QtCore import QEvent, QObject, Qt, Slot
+from PySide6.QtGui import QAction
+from PySide6.QtWidgets import (
+    QDockWidget,
+    QFileDialog,
+    QHBoxLayout,
+    QInputDialog,
+    QLabel,
+    QPushButton,
+    QToolBar,
+    QVBoxLayout,
+    QWidget,
+)
+
+from core.errors import InputError, TruckLocError
+from truckloc_gui.controllers.flow import Step
+from truckloc_gui.controllers.jobs import Job, JobOwner
+from truckloc_gui.files import save_with_backup
+from truckloc_gui.overlays import draw_result, draw_site
+from truckloc_gui.records import (
+    Actor,
+    HistoryDatabase,
+    RunRecord,
+    get_run,
+    load_run_scan,
+    save_site_audited,
+)
+from truckloc_gui.records.report import render_report
+from truckloc_gui.records.widgets import HistoryWidget, TechnicianSignInDialog, VerificationBanner
+from truckloc_gui.records_ui.location import (
+    HistoryLocation,
+    history_location,
+    operator_name,
+    set_operator_name,
+)
+from truckloc_gui.records_ui.recorded import recorded_result, sampled_count
+from truckloc_gui.records_ui.recorder import RunRecorder
+from truckloc_gui.records_ui.verify import WindowVerificationDialog
+
+# While a truck is being scanned, located, reviewed or sampled, a past run cannot replace it.
+BUSY_STEPS = (Step.SCANNING, Step.LOCATING, Step.PASSED, Step.SENDING)
+
+
+class RecordsUi(QObject):
+    """The records side of one MainWindow; ``db`` follows the station file's [records] table."""
+
+    def __init__(self, window: Any) -> None:
+        super().__init__(window)
+        self.window = window
+        self.db: HistoryDatabase | None = None
+        self.location: HistoryLocation | None = None
+        self.technician: Actor | None = None
+        self.shown_run: RunRecord | None = None
+        self.verification_dialog: WindowVerificationDialog | None = None
+        self.history: HistoryWidget | None = None
+        self.banner: VerificationBanner | None = None
+        self._failed_location: HistoryLocation | None = None
+        self._result_runs: dict[int, int] = {}  # id(result) -> run id
+        self._jobs = JobOwner()
+        self._build_dock()
+        self._build_banner()
+        self._build_actions()
+        self._build_technician_tab()
+        self.recorder = RunRecorder(window, self.database, operator_name)
+        self.recorder.recorded.connect(self._on_recorded)
+        self.recorder.failed.connect(self._on_record_failed)
+        window.flow.changed.connect(self._on_step)
+        window.tech_action.toggled.connect(self._on_technician_mode)
+        window.installEventFilter(self)
+        self._hook_window()
+        self.sync_database()
+
+    # ---- construction ----
+    def _build_dock(self) -> None:
+        w = self.window
+        self.dock = QDockWidget(self.tr("History"), w)
+        self.dock.setObjectName("history")
+        body = QWidget()
+        self._history_box = QVBoxLayout(body)
+        self._history_box.setContentsMargins(4, 4, 4, 4)
+        self.unavailable = QLabel()
+        self.unavailable.setWordWrap(True)
+        self._history_box.addWidget(self.unavailable)
+        row = QHBoxLayout()
+        self.report_button = QPushButton(self.tr("Report (PDF)..."))
+        self.verify_button = QPushButton(self.tr("Verify with this run..."))
+        row.addStretch(1)
+        row.addWidget(self.verify_button)
+        row.addWidget(self.report_button)
+        self._history_box.addLayout(row)
+        self.dock.setWidget(body)
+        self.dock.setFeatures(
+            QDockWidget.DockWidgetFeature.DockWidgetMovable
+            | QDockWidget.DockWidgetFeature.DockWidgetClosable
+        )
+        w.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.dock)
+        self.dock.hide()
+        self.report_button.clicked.connect(self.save_report_dialog)
+        self.verify_button.clicked.connect(self.open_verification)
+
+    def _build_banner(self) -> None:
+        w = self.window
+        self.banner_bar = QToolBar(self.tr("Verification"), w)
+        self.banner_bar.setObjectName("verification_banner")
+        self.banner_bar.setMovable(False)
+        self.banner_bar.setFloatable(False)
+        self._banner_box = QWidget()
+        lay = QHBoxLayout(self._banner_box)
+        lay.setContentsMargins(0, 0, 0, 0)
+        self.banner_bar.addWidget(self._banner_box)
+        w.addToolBarBreak(Qt.ToolBarArea.TopToolBarArea)
+        w.addToolBar(Qt.ToolBarArea.TopToolBarArea, self.banner_bar)
+        self.banner_bar.hide()
+
+    def _build_actions(self) -> None:
+        w = self.window
+        self.history_action = self.dock.toggleViewAction()
+        self.history_action.setText(self.tr("History"))
+        self.history_action.setShortcut("H")
+        self.report_action = QAction(self.tr("Report of the selected run (PDF)..."), w)
+        self.report_action.triggered.connect(self.save_report_dialog)
+        self.verify_action = QAction(self.tr("Verify against a reference truck..."), w)
+        self.verify_action.triggered.connect(self.open_verification)
+        self.verify_action.setEnabled(False)
+        self.operator_action = QAction(self.tr("Operator name..."), w)
+        self.operator_action.triggered.connect(self.ask_operator_name)
+        menu = w.menuBar().addMenu(self.tr("&Records"))
+        for a in (self.history_action, self.report_action):
+            menu.addAction(a)
+        menu.addSeparator()
+        menu.addAction(self.verify_action)
+        menu.addAction(self.operator_action)
+        bar = w.findChild(QToolBar, "main_toolbar")
+        if bar is not None:
+            bar.addSeparator()
+            bar.addAction(self.history_action)
+
+    def _build_technician_tab(self) -> None:
+        tab = QWidget()
+        lay = QVBoxLayout(tab)
+        self.signed_in_label = QLabel()
+        self.signed_in_label.setWordWrap(True)
+        self.sign_in_button = QPushButton(self.tr("Sign in for the audit trail..."))
+        self.tab_verify_button = QPushButton(self.tr("Verify against a reference truck..."))
+        note = QLabel(
+            self.tr(
+                "Site saves and verifications are recorded with the signed-in technician's "
+                "name. Leaving technician mode signs out."
+            )
+        )
+        note.setWordWrap(True)
+        for x in (self.signed_in_label, self.sign_in_button, self.tab_verify_button, note):
+            lay.addWidget(x)
+        lay.addStretch(1)
+        self.window.technician.addTab(tab, self.tr("Records"))
+        self.sign_in_button.clicked.connect(self.sign_in)
+        self.tab_verify_button.clicked.connect(self.open_verification)
+        self._show_technician()
+
+    def _hook_window(self) -> None:
+        """The window calls ``self.save_site`` and ``self.shutdown`` by attribute, so these
+        instance attributes route its site saves through the audit trail and its shutdown
+        through the recorder."""
+        w = self.window
+        original_shutdown = w.shutdown
+
+        def shutdown() -> None:
+            original_shutdown()
+            self.shutdown()
+
+        w.save_site = self.save_site
+        w.shutdown = shutdown
+
+    # ---- the history database ----
+    def database(self) -> tuple[HistoryDatabase | None, HistoryLocation | None]:
+        self.sync_database()
+        return self.db, self.location
+
+    def sync_database(self) -> None:
+        """Open the history the station file names, when it is not the one open already."""
+        w = self.window
+        loc = history_location(w.station, w.station_path)
+        same = self.location is not None and (loc.url, loc.scan_dir) == (
+            self.location.url,
+            self.location.scan_dir,
+        )
+        if self.db is not None and same:
+            self.location = loc
+            return
+        if self.db is None and loc == self._failed_location:
+            return
+        if self.db is not None:
+            self.db.close()
+        self.db, self.location, self.technician = None, None, None
+        try:
+            self.db = HistoryDatabase(loc.url, scan_dir=loc.scan_dir)
+        except TruckLocError as err:
+            self._failed_location = loc
+            self._set_widgets(None)
+            self.unavailable.setText(self.tr("History unavailable: %s") % err)
+            w.reporter.report(err)
+            return
+        self.location = loc
+        self._failed_location = None
+        self._set_widgets(self.db)
+
+    def _set_widgets(self, db: HistoryDatabase | None) -> None:
+        if self.history is not None:
+            self.history.setParent(None)
+            self.history.deleteLater()
+            self.history = None
+        if self.banner is not None:
+            self.banner.setParent(None)
+            self.banner.deleteLater()
+            self.banner = None
+        self.unavailable.setVisible(db is None)
+        for b in (self.report_button, self.verify_button, self.report_action):
+            b.setEnabled(db is not None)
+        if db is None:
+            self.banner_bar.hide()
+            self._show_technician()
+            return
+        self.history = HistoryWidget(db)
+        self.history.run_opened.connect(self.open_run)
+        self.history.status.connect(lambda text: self.window.statusBar().showMessage(text, 8000))
+        self._history_box.insertWidget(1, self.history, 1)
+        self.banner = VerificationBanner(db)
+        self._banner_box.layout().addWidget(self.banner)
+        self.update_banner()
+        self._show_technician()
+
+    def update_banner(self) -> bool:
+        """Show the warning strip while a verification is due; returns whether it shows."""
+        due = self.banner is not None and self.banner.update_state()
+        self.banner_bar.setVisible(due)
+        return due
+
+    # ---- following the window ----
+    def eventFilter(self, obj: QObject, event: QEvent) -> bool:
+        if obj is self.window and event.type() == QEvent.Type.Show:
+            self.sync_database()
+        return False
+
+    @Slot(object)
+    def _on_step(self, _step: Step) -> None:
+        self.sync_database()
+
+    @Slot(int)
+    def _on_recorded(self, run_id: int) -> None:
+        result = self.recorder.last_result
+        if result is not None:
+            self._result_runs = {id(result): run_id}
+        if self.history is not None:
+            self.history.refresh()
+        self.update_banner()
+        self.window.statusBar().showMessage(
+            self.tr("Run %d recorded in the history.") % run_id, 8000
+        )
+
+    @Slot(object)
+    def _on_record_failed(self, err: BaseException) -> None:
+        self.window.reporter.report(err)
+
+    @Slot(bool)
+    def _on_technician_mode(self, on: bool) -> None:
+        if not on:
+            self.technician = None
+        self._show_technician()
+
+    def _show_technician(self) -> None:
+        t = self.technician
+        self.signed_in_label.setText(
+            self.tr("Signed in: %s") % t.name
+            if t is not None
+            else self.tr("Not signed in: saving the site asks for your name and PIN.")
+        )
+        on = self.window.tech_action.isChecked() and self.db is not None
+        self.verify_action.setEnabled(on)
+        self.tab_verify_button.setEnabled(self.db is not None)
+        self.sign_in_button.setEnabled(self.db is not None)
+
+    # ---- technician ----
+    def sign_in(self) -> Actor | None:
+        """The signed-in technician, asking for a name and PIN when there is none."""
+        db, _ = self.database()
+        if db is None:
+            return None
+        if self.technician is not None and db.is_technician(self.technician):
+            return self.technician
+        dialog = TechnicianSignInDialog(db, self.window)
+        self.sign_in_dialog = dialog
+        if dialog.exec() and dialog.actor is not None:
+            self.technician = dialog.actor
+        self.sign_in_dialog = None
+        self._show_technician()
+        return self.technician
+
+    def save_site(self, path: Path | None) -> None:
+        """The window's site save, with the changes audited under the technician's name."""
+        w = self.window
+        if w.site is None:
+            return
+        if path is None:
+            w.save_site_as_dialog()
+            return
+        db, _ = self.database()
+        if db is None:
+            w.reporter.report(
+                InputError(self.tr("The site was not saved: no history to audit it."))
+            )
+            return
+        tech = self.sign_in()
+        if tech is None:
+            w.statusBar().showMessage(
+                self.tr("Site not saved: a technician must sign in with a name and PIN."), 8000
+            )
+            return
+        site = w.site
+        try:
+            changes: list[Any] = []
+            save_with_backup(path, lambda p: changes.extend(save_site_audited(db, tech, site, p)))
+        except (OSError, TruckLocError) as err:
+            w.reporter.report(err)
+            return
+        w.set_site(site, Path(path))
+        w.statusBar().showMessage(
+            self.tr("Site saved to %s by %s; %d change(s) audited (previous kept as .bak)")
+            % (path, tech.name, len(changes)),
+            8000,
+        )
+
+    def open_verification(self) -> WindowVerificationDialog | None:
+        """The verification dialog, filled from the located truck or the selected run."""
+        tech = self.sign_in()
+        db = self.db
+        if tech is None or db is None:
+            return None
+        w = self.window
+        dialog = WindowVerificationDialog(db, tech, parent=w)
+        result = w.flow.result
+        selected = self.selected_run_id()
+        if result is not None and getattr(result, "ok", False):
+            source = getattr(w.flow.cloud, "source", None)
+            dialog.use_current(
+                result.length,
+                result.width,
+                run_id=self._result_runs.get(id(result)),
+                scan_path=source,
+                site_path=str(w.site_path) if w.site_path else None,
+            )
+        elif selected is not None:
+            dialog.run_id.setValue(selected)
+        dialog.verified.connect(self._on_verified)
+        self.verification_dialog = dialog
+        dialog.open()
+        return dialog
+
+    @Slot(object)
+    def _on_verified(self, v: Any) -> None:
+        self.update_banner()
+        verdict = self.tr("PASS") if v.passed else self.tr("FAIL")
+        self.window.statusBar().showMessage(
+            self.tr("Verification recorded: %s, deviation %.1f cm.") % (verdict, v.deviation * 100),
+            10000,
+        )
+
+    # ---- past runs ----
+    def selected_run_id(self) -> int | None:
+        if self.history is None:
+            return None
+        ids = self.history.selected_run_ids()
+        if ids:
+            return ids[0]
+        index = self.history.view.currentIndex()
+        return self.history.model.run_id(index.row()) if index.isValid() else None
+
+    @Slot(int)
+    def open_run(self, run_id: int) -> Job | None:
+        """Show a past run's scan and result in the view (the scan is read in a worker)."""
+        w = self.window
+        if w.flow.step in BUSY_STEPS or self.db is None:
+            w.statusBar().showMessage(
+                self.tr("Finish the current truck first (send it, or press Next truck)."), 8000
+            )
+            return None
+        try:
+            record = get_run(self.db, run_id)
+        except TruckLocError as err:
+            w.reporter.report(err)
+            return None
+        job = Job("open-run", lambda report: (record, load_run_scan(record)))
+        job.done.connect(self._on_run_loaded)
+        job.error.connect(self._on_job_error)
+        return self._jobs.start(job)
+
+    @Slot(object)
+    def _on_run_loaded(self, payload: object) -> None:
+        record, cloud = payload  # type: ignore[misc]
+        w = self.window
+        if w.flow.step in BUSY_STEPS:
+            return
+        shown = recorded_result(record)
+        w.view.clear_overlays()
+        if cloud is not None:
+            w.show_cloud(cloud)
+            w.flow.set_cloud(cloud)
+        else:
+            w.view.clear_cloud()
+            draw_site(w.view, w.site)
+            w.flow.next_truck()
+        draw_result(w.view, shown)
+        w.view.view_top()
+        w.operator.show_verdict(shown)
+        points = shown.sampling_points_arm if shown.sampling_points_arm is not None else None
+        w.operator.show_plan(points, sampled_count(record))
+        self.shown_run = record
+        when = f"{record.started_at:%Y-%m-%d %H:%M}"
+        if cloud is not None:
+            message = self.tr("Run %d of %s (%s) shown; Locate runs it again.") % (
+                record.id,
+                when,
+                self.tr(record.decision),
+            )
+        else:
+            message = self.tr("Run %d of %s (%s) shown without its scan (pruned).") % (
+                record.id,
+                when,
+                self.tr(record.decision),
+            )
+        w.flow.go(w.flow.step, message)
+
+    @Slot(object)
+    def _on_job_error(self, err: BaseException) -> None:
+        self.window.reporter.report(err)
+
+    @Slot()
+    def save_report_dialog(self) -> None:
+        run_id = self.selected_run_id()
+        if run_id is None and self.shown_run is not None:
+            run_id = self.shown_run.id
+        if run_id is None:
+            run_id = self.recorder.last_run_id
+        if run_id is None:
+            self.window.statusBar().showMessage(self.tr("Select a run in the history first."), 8000)
+            return
+        path, _ = QFileDialog.getSaveFileName(
+            self.window, self.tr("Save the run's report"), f"run-{run_id}.pdf", "PDF (*.pdf)"
+        )
+        if path:
+            self.save_report(run_id, Path(path))
+
+    def save_report(self, run_id: int, path: Path) -> Job | None:
+        """Render the run's PDF report in a worker (it reads and draws the kept scan)."""
+        db = self.db
+        if db is None:
+            return None
+        job = Job("run-report", lambda report: render_report(get_run(db, run_id), path))
+        job.done.connect(self._on_report_saved)
+        job.error.connect(self._on_job_error)
+        return self._jobs.start(job)
+
+    @Slot(object)
+    def _on_report_saved(self, path: object) -> None:
+        self.window.statusBar().showMessage(self.tr("Report saved to %s") % path, 8000)
+
+    @Slot()
+    def ask_operator_name(self) -> None:
+        name, ok = QInputDialog.getText(
+            self.window,
+            self.tr("Operator"),
+            self.tr("Name recorded with each run:"),
+            text=operator_name(),
+        )
+        if ok and name.strip():
+            set_operator_name(name)
+
+    # ---- shutdown ----
+    def shutdown(self) -> None:
+        """Record the truck at hand, wait for every write and report, close the history."""
+        self.recorder.shutdown()
+        self._jobs.shutdown(120_000)
+        if self.verification_dialog is not None:
+            self.verification_dialog.close()
+        if self.db is not None:
+            self.db.close()
+
+
+def attach_records(window: Any) -> RecordsUi:
+    """Give ``window`` (a MainWindow) its history, reports, verification and audited saves."""
+    ui = RecordsUi(window)
+    window.records = ui
+    return ui
