@@ -7,6 +7,7 @@ from collections.abc import Callable
 
 import numpy as np
 from PySide6.QtCore import Signal, Slot
+from PySide6.QtGui import QFontDatabase
 from PySide6.QtWidgets import (
     QHBoxLayout,
     QLabel,
@@ -58,6 +59,7 @@ class PickPanel(QWidget):
         lay.addWidget(self.start_button)
         self.list = QListWidget()
         self.list.setMaximumHeight(110)
+        self.list.setFont(QFontDatabase.systemFont(QFontDatabase.SystemFont.FixedFont))
         lay.addWidget(self.list)
         row = QHBoxLayout()
         self.undo_button = QPushButton(self.tr("Undo last"))
