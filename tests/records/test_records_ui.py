@@ -16,7 +16,6 @@ from typing import Any
 import numpy as np
 import pytest
 from PySide6.QtCore import QSettings, Qt, QTimer
-from PySide6.QtWidgets import QApplication
 
 from core.errors import SiteError
 from hardware.station import load_station
@@ -36,7 +35,7 @@ from truckloc_gui.records_ui.location import history_location
 from truckloc_gui.session import open_station
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "gui"))
-from guihelpers import fast_station, passing_sim  # noqa: E402
+from guihelpers import fast_station, passing_sim
 
 ARTIFACTS = Path(__file__).resolve().parents[2] / "artifacts"
 
