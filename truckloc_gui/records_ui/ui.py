@@ -15,6 +15,7 @@ from PySide6.QtWidgets import (
     QInputDialog,
     QLabel,
     QPushButton,
+    QSizePolicy,
     QToolBar,
     QVBoxLayout,
     QWidget,
@@ -89,22 +90,36 @@ class RecordsUi(QObject):
         self.unavailable = QLabel()
         self.unavailable.setWordWrap(True)
         self._history_box.addWidget(self.unavailable)
-        row = QHBoxLayout()
-        self.report_button = QPushButton(self.tr("Report (PDF)..."))
-        self.verify_button = QPushButton(self.tr("Verify with this run..."))
-        row.addStretch(1)
-        row.addWidget(self.verify_button)
-        row.addWidget(self.report_button)
-        self._history_box.addLayout(row)
         self.dock.setWidget(body)
         self.dock.setFeatures(
             QDockWidget.DockWidgetFeature.DockWidgetMovable
             | QDockWidget.DockWidgetFeature.DockWidgetClosable
         )
+        # The side panels keep their full height; the history sits under the 3-D view.
+        w.setCorner(Qt.Corner.BottomRightCorner, Qt.DockWidgetArea.RightDockWidgetArea)
+        w.setCorner(Qt.Corner.BottomLeftCorner, Qt.DockWidgetArea.LeftDockWidgetArea)
         w.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.dock)
         self.dock.hide()
+        self.report_button: QPushButton | None = None
+        self.verify_button: QPushButton | None = None
+
+    def _history_buttons(self, history: HistoryWidget) -> None:
+        """Report and Verify beside the table's own Open and Export buttons."""
+        self.report_button = QPushButton(self.tr("Report (PDF)..."))
+        self.verify_button = QPushButton(self.tr("Verify with this run..."))
         self.report_button.clicked.connect(self.save_report_dialog)
-        self.verify_button.clicked.connect(self.open_verification)
+        self.verify_button.clicked.connect(lambda: self.open_verification(from_history=True))
+        lay = history.layout()
+        item = lay.itemAt(lay.count() - 1) if lay is not None else None
+        row = item.layout() if item is not None else None
+        if not isinstance(row, QHBoxLayout):
+            row = QHBoxLayout()
+            self._history_box.addLayout(row)
+        row.addWidget(self.verify_button)
+        row.addWidget(self.report_button)
+        header = history.view.horizontalHeader()
+        for col, width in ((0, 60), (1, 150), (2, 110), (3, 110), (4, 90)):
+            header.resizeSection(col, width)
 
     def _build_banner(self) -> None:
         w = self.window
@@ -113,6 +128,7 @@ class RecordsUi(QObject):
         self.banner_bar.setMovable(False)
         self.banner_bar.setFloatable(False)
         self._banner_box = QWidget()
+        self._banner_box.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Preferred)
         lay = QHBoxLayout(self._banner_box)
         lay.setContentsMargins(0, 0, 0, 0)
         self.banner_bar.addWidget(self._banner_box)
@@ -128,7 +144,7 @@ class RecordsUi(QObject):
         self.report_action = QAction(self.tr("Report of the selected run (PDF)..."), w)
         self.report_action.triggered.connect(self.save_report_dialog)
         self.verify_action = QAction(self.tr("Verify against a reference truck..."), w)
-        self.verify_action.triggered.connect(self.open_verification)
+        self.verify_action.triggered.connect(lambda: self.open_verification())
         self.verify_action.setEnabled(False)
         self.operator_action = QAction(self.tr("Operator name..."), w)
         self.operator_action.triggered.connect(self.ask_operator_name)
@@ -162,7 +178,7 @@ class RecordsUi(QObject):
         lay.addStretch(1)
         self.window.technician.addTab(tab, self.tr("Records"))
         self.sign_in_button.clicked.connect(self.sign_in)
-        self.tab_verify_button.clicked.connect(self.open_verification)
+        self.tab_verify_button.clicked.connect(lambda: self.open_verification())
         self._show_technician()
 
     def _hook_window(self) -> None:
@@ -222,8 +238,7 @@ class RecordsUi(QObject):
             self.banner.deleteLater()
             self.banner = None
         self.unavailable.setVisible(db is None)
-        for b in (self.report_button, self.verify_button, self.report_action):
-            b.setEnabled(db is not None)
+        self.report_action.setEnabled(db is not None)
         if db is None:
             self.banner_bar.hide()
             self._show_technician()
@@ -232,6 +247,7 @@ class RecordsUi(QObject):
         self.history.run_opened.connect(self.open_run)
         self.history.status.connect(lambda text: self.window.statusBar().showMessage(text, 8000))
         self._history_box.insertWidget(1, self.history, 1)
+        self._history_buttons(self.history)
         self.banner = VerificationBanner(db)
         self._banner_box.layout().addWidget(self.banner)
         self.update_banner()
@@ -337,8 +353,9 @@ class RecordsUi(QObject):
             8000,
         )
 
-    def open_verification(self) -> WindowVerificationDialog | None:
-        """The verification dialog, filled from the located truck or the selected run."""
+    def open_verification(self, *, from_history: bool = False) -> WindowVerificationDialog | None:
+        """The verification dialog, filled from the located truck (unless ``from_history``) or
+        the run selected in the history."""
         tech = self.sign_in()
         db = self.db
         if tech is None or db is None:
@@ -347,7 +364,7 @@ class RecordsUi(QObject):
         dialog = WindowVerificationDialog(db, tech, parent=w)
         result = w.flow.result
         selected = self.selected_run_id()
-        if result is not None and getattr(result, "ok", False):
+        if (selected is None or not from_history) and result is not None and result.ok:
             source = getattr(w.flow.cloud, "source", None)
             dialog.use_current(
                 result.length,
