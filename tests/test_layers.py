@@ -1,4 +1,4 @@
-"""The floors stand alone: core and hardware import without Qt or VTK, and the layer contracts hold."""
+"""The floors stand alone: core and hardware import without Qt or VTK; the layer contracts hold."""
 
 from __future__ import annotations
 
@@ -12,7 +12,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 BLOCKER = r"""
 import importlib.abc, sys
-BLOCKED = ("PySide6", "shiboken6", "pyvista", "pyvistaqt", "vtk", "vtkmodules", "superqt", "truckloc_gui")
+BLOCKED = ("PySide6", "shiboken6", "pyvista", "pyvistaqt", "vtk", "vtkmodules", "superqt",
+           "truckloc_gui")
 class Block(importlib.abc.MetaPathFinder):
     def find_spec(self, name, path=None, target=None):
         if name.split(".")[0] in BLOCKED:
