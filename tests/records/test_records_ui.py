@@ -86,6 +86,7 @@ def _station(tmp_path: Path, seed: int, **sim: Any) -> Any:
     st = fast_station(seed=seed)
     st.records.url = str(tmp_path / "lane" / "history.sqlite3")
     st.records.station = "lane-7"
+    st.arm.timeout, st.arm.link_lost_timeout = 0.5, 5.0  # margin on a busy machine
     for k, v in sim.items():
         setattr(st.sim, k, v)
     return st
@@ -239,17 +240,20 @@ def test_refused_by_operator_and_verification_pass_fail_banner(window, qtbot, se
 
 def test_banner_when_stale_and_screenshot(qtbot, qapp, tmp_path, seeded, monkeypatch):  # type: ignore[no-untyped-def]
     from core.locate import locate
+    from hardware.sim import write_outputs
     from truckloc_gui.app import make_app
     from truckloc_gui.main_window import MainWindow
 
     sim = seeded[1]
+    files = write_outputs(sim, tmp_path / "sim")
     result = locate(sim.cloud, sim.site)
     db_path = tmp_path / "stale" / "history.sqlite3"
     monkeypatch.setenv("TRUCKLOC_DB", str(db_path))
     db = HistoryDatabase(db_path)
     db.set_technician_pin("Tess", "2468")
     tech = db.authenticate("Tess", "2468")
-    t0 = datetime.now(UTC) - timedelta(days=200)
+    now = datetime.now(UTC)
+    t0 = now - timedelta(days=200)  # older than the six-month interval
     record_verification(
         db, tech, reference="R1", tape_length=result.length, tape_width=result.width,
         measured_length=result.length, measured_width=result.width, at=t0,
@@ -257,7 +261,8 @@ def test_banner_when_stale_and_screenshot(qtbot, qapp, tmp_path, seeded, monkeyp
     for i, decision in enumerate(("sent", "refused", "sent", "aborted")):
         record_run(
             db, result, station="lane-1", site_text="x", decision=decision,
-            operator=("Ann", "Bo")[i % 2], started_at=t0 + timedelta(days=30 * i),
+            operator=("Ann", "Bo")[i % 2], started_at=now - timedelta(days=20 * (3 - i)),
+            scan_path=files["scan"] if i == 3 else None,
         )  # fmt: skip
     db.close()
 
@@ -273,7 +278,11 @@ def test_banner_when_stale_and_screenshot(qtbot, qapp, tmp_path, seeded, monkeyp
         ui.dock.show()
         assert ui.history.model.rowCount() == 4
         w.set_site(copy.deepcopy(sim.site))
-        w.show_cloud(sim.cloud)
+        ui.history.view.selectRow(0)
+        ui.history.open_button.click()
+        qtbot.waitUntil(lambda: w.flow.step == Step.SCANNED, timeout=30_000)
+        assert len(w.flow.cloud) == len(sim.cloud) and "outline" in w.view.overlay_names
+        assert "aborted" in w.operator.status_line.text()
         qtbot.wait(300)
         w.view.render_now()
         ARTIFACTS.mkdir(exist_ok=True)
@@ -283,6 +292,34 @@ def test_banner_when_stale_and_screenshot(qtbot, qapp, tmp_path, seeded, monkeyp
         qapp.processEvents()
         w.deleteLater()
         qapp.processEvents()
+    assert Job.running() == []
+
+
+def test_truck_the_method_refuses_is_recorded_as_failed(window, qtbot, seeded, tmp_path):  # type: ignore[no-untyped-def]
+    from core.cloud import Cloud
+    from core.locate import level
+
+    w, ui = window, window.records
+    sim = seeded[1]
+    levelling, _ = level(sim.cloud, sim.site)
+    keep = levelling.to_site(sim.cloud.xyz.astype(np.float64))[:, 2] < 0.5  # panels cut off
+    cloud = Cloud(xyz=sim.cloud.xyz[keep], fields={k: v[keep] for k, v in sim.cloud.fields.items()})
+    w.set_site(copy.deepcopy(sim.site))
+    w.show_cloud(cloud)
+    w.flow.set_cloud(cloud)
+    w.operator.locate_button.click()
+    qtbot.waitUntil(lambda: w.flow.step != Step.LOCATING, timeout=60_000)
+    assert w.flow.step == Step.REFUSED
+    _wait_recorded(ui, qtbot, 1)
+    run = get_run(ui.db, ui.recorder.last_run_id)
+    assert (run.decision, run.ok, run.error) == ("failed", False, w.flow.result.error)
+    assert run.scan_path and Path(run.scan_path).parent == tmp_path / "default" / "scans"
+    from core.cloud import load_cloud
+
+    assert len(load_cloud(run.scan_path)) == len(cloud)  # the cloud in memory, saved as PCD
+    w.operator.next_button.click()
+    qtbot.wait(200)
+    assert count_runs(ui.db) == 1
 
 
 def test_site_save_goes_through_the_audit_trail(window, qtbot, seeded, tmp_path):  # type: ignore[no-untyped-def]
