@@ -595,16 +595,26 @@ class MainWindow(QMainWindow):
                 self.reporter.report(err)
 
     def save_station(self, path: Path | None) -> None:
-        from hardware.station import save_station
+        """Save the station file; the shipped simulated station is never overwritten."""
+        from hardware.station import default_station_path, save_station
 
-        if self.station is None or path is None:
+        if self.station is None:
             return
+        if path is None or Path(path).resolve() == default_station_path().resolve():
+            chosen, _ = QFileDialog.getSaveFileName(
+                self, self.tr("Save the station file"), "station.toml", "TOML (*.toml)"
+            )
+            if not chosen:
+                return
+            path = Path(chosen)
         station = self.station
         try:
             save_with_backup(path, lambda p: save_station(station, p))
         except (OSError, InputError) as err:
             self.reporter.report(err)
             return
+        self.station_path = Path(path)
+        self.technician.files.station_label.setText(str(path))
         self.statusBar().showMessage(
             self.tr("Station saved to %s (previous kept as .bak)") % path, 8000
         )

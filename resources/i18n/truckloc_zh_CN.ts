@@ -351,7 +351,7 @@ Correct the file or value and try again.</source>
     </message>
     <message>
         <location filename="../../truckloc_gui/main_window.py" line="149" />
-        <location filename="../../truckloc_gui/main_window.py" line="655" />
+        <location filename="../../truckloc_gui/main_window.py" line="665" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
@@ -597,27 +597,32 @@ Correct the file or value and try again.</source>
         <translation>加载站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="609" />
+        <location filename="../../truckloc_gui/main_window.py" line="605" />
+        <source>Save the station file</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="619" />
         <source>Station saved to %s (previous kept as .bak)</source>
         <translation>站点文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="629" />
+        <location filename="../../truckloc_gui/main_window.py" line="639" />
         <source>Wrong PIN.</source>
         <translation>密码错误。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="636" />
+        <location filename="../../truckloc_gui/main_window.py" line="646" />
         <source>Language</source>
         <translation>语言</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="637" />
+        <location filename="../../truckloc_gui/main_window.py" line="647" />
         <source>The new language is used the next time truckloc starts.</source>
         <translation>新语言将在下次启动 truckloc 时生效。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="655" />
+        <location filename="../../truckloc_gui/main_window.py" line="665" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -829,27 +834,27 @@ Correct the file or value and try again.</source>
 <context>
     <name>PickPanel</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/pick_panel.py" line="57" />
+        <location filename="../../truckloc_gui/widgets/pick_panel.py" line="58" />
         <source>Start picking</source>
         <translation>开始选点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/pick_panel.py" line="63" />
+        <location filename="../../truckloc_gui/widgets/pick_panel.py" line="65" />
         <source>Undo last</source>
         <translation>撤销上一点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/pick_panel.py" line="64" />
+        <location filename="../../truckloc_gui/widgets/pick_panel.py" line="66" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/pick_panel.py" line="65" />
+        <location filename="../../truckloc_gui/widgets/pick_panel.py" line="67" />
         <source>Apply</source>
         <translation>应用</translation>
     </message>
     <message numerus="yes">
-        <location filename="../../truckloc_gui/widgets/pick_panel.py" line="148" />
+        <location filename="../../truckloc_gui/widgets/pick_panel.py" line="150" />
         <source>click %n more point(s) in the view</source>
         <translation><numerusform>请在视图中再点击 %n 个点</numerusform></translation>
     </message>

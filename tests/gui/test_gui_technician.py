@@ -150,3 +150,20 @@ def test_bad_scan_file_is_a_message_not_a_traceback(window, qtbot, tmp_path):  #
     _, message = window.reporter.history[-1]
     assert "Traceback" not in message and "broken.pcd" in message
     assert window.flow.step == Step.READY
+
+
+def test_station_save_keeps_a_backup(window, tmp_path):  # type: ignore[no-untyped-def]
+    from guihelpers import fast_station
+
+    from hardware.station import load_station
+    from truckloc_gui.session import open_station
+
+    open_station(window, station=fast_station())
+    path = tmp_path / "station.toml"
+    window.save_station(path)
+    first = path.read_text()
+    window.station.arm.baud = 9600
+    window.save_station(path)
+    assert load_station(path).arm.baud == 9600
+    assert (tmp_path / "station.toml.bak").read_text() == first
+    assert window.station_path == path
