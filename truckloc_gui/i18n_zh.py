@@ -190,4 +190,5 @@ ZH_CN: dict[str, str] = {
     "Sampling arm:": "扦样机械臂：",
     "Scanner motor:": "扫描仪电机：",
     "Apply ports and reconnect": "应用端口并重新连接",
+    "Save the station file": "保存站点文件",
 }

@@ -599,7 +599,7 @@ Correct the file or value and try again.</source>
     <message>
         <location filename="../../truckloc_gui/main_window.py" line="605" />
         <source>Save the station file</source>
-        <translation type="unfinished" />
+        <translation>保存站点文件</translation>
     </message>
     <message>
         <location filename="../../truckloc_gui/main_window.py" line="619" />
