@@ -154,7 +154,7 @@ def test_sent_truck_is_recorded_opened_again_and_reported(window, qtbot, seeded,
     assert w.reporter.history == []
     assert len(w.flow.cloud) == n_points
     assert {"outline", "safe_zone", "corners", "sampling"} <= w.view.overlay_names
-    assert "PASS" in w.operator.verdict.text()
+    assert w.operator.verdict.text() == f"Run {run.id}: PASS, sent"
     assert [w.operator.points_table.item(i, 4).text() for i in range(n)] == ["sampled"] * n
     assert str(run.id) in w.operator.status_line.text()
 
@@ -379,3 +379,21 @@ def test_station_records_table(tmp_path: Path) -> None:
     path.write_text("[records]\n")
     loc = history_location(load_station(path), path)
     assert loc.station == "station" and loc.url.endswith("default/history.sqlite3")
+
+
+def test_records_translation_ships(qapp) -> None:  # type: ignore[no-untyped-def]
+    from PySide6.QtCore import QTranslator
+
+    from truckloc_gui.i18n import I18N_DIR
+    from truckloc_gui.records_ui.i18n_zh import ZH_CN
+
+    t = QTranslator()
+    assert t.load(str(I18N_DIR / "records_zh_CN.qm"))
+    assert t.translate("RecordsUi", "History") == ZH_CN["History"]
+    assert t.translate("RecordsUi", "sent") == ZH_CN["sent"]
+    assert (
+        t.translate("VerificationBanner", "Verification due since ")
+        == ZH_CN["Verification due since "]
+    )
+    # the window's dialog subclass finds its base class's texts
+    assert t.translate("WindowVerificationDialog", "Measure") == ZH_CN["Measure"]

@@ -6,7 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import QEvent, QObject, Qt, Slot
+from PySide6.QtCore import QCoreApplication, QEvent, QObject, Qt, QTranslator, Slot
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
     QDockWidget,
@@ -55,6 +55,7 @@ class RecordsUi(QObject):
 
     def __init__(self, window: Any) -> None:
         super().__init__(window)
+        install_translator()
         self.window = window
         self.db: HistoryDatabase | None = None
         self.location: HistoryLocation | None = None
@@ -436,6 +437,11 @@ class RecordsUi(QObject):
         draw_result(w.view, shown)
         w.view.view_top()
         w.operator.show_verdict(shown)
+        # a past run is a record, not a truck ready to sample: say so on the verdict
+        w.operator.verdict.setText(
+            (self.tr("Run %d: PASS, %s") if shown.ok else self.tr("Run %d: REFUSED, %s"))
+            % (record.id, self.decision_text(record.decision))
+        )
         points = shown.sampling_points_arm if shown.sampling_points_arm is not None else None
         w.operator.show_plan(points, sampled_count(record))
         self.shown_run = record
@@ -444,15 +450,24 @@ class RecordsUi(QObject):
             message = self.tr("Run %d of %s (%s) shown; Locate runs it again.") % (
                 record.id,
                 when,
-                self.tr(record.decision),
+                self.decision_text(record.decision),
             )
         else:
             message = self.tr("Run %d of %s (%s) shown without its scan (pruned).") % (
                 record.id,
                 when,
-                self.tr(record.decision),
+                self.decision_text(record.decision),
             )
         w.flow.go(w.flow.step, message)
+
+    def decision_text(self, decision: str) -> str:
+        names = {
+            "sent": self.tr("sent"),
+            "refused": self.tr("refused"),
+            "aborted": self.tr("aborted"),
+            "failed": self.tr("failed"),
+        }
+        return names.get(decision, decision)
 
     @Slot(object)
     def _on_job_error(self, err: BaseException) -> None:
@@ -508,6 +523,26 @@ class RecordsUi(QObject):
             self.verification_dialog.close()
         if self.db is not None:
             self.db.close()
+
+
+def install_translator(code: str | None = None) -> QTranslator | None:
+    """The records' own translation beside the window's (chosen by the same preference)."""
+    from truckloc_gui import prefs
+    from truckloc_gui.i18n import I18N_DIR, resolve_language
+
+    app = QCoreApplication.instance()
+    if app is None:
+        return None
+    code = code or resolve_language(prefs.language())
+    current = getattr(app, "_truckloc_records_translator", None)
+    if current is not None or code == "en":
+        return current
+    translator = QTranslator(app)
+    if not translator.load(str(I18N_DIR / f"records_{code}.qm")):
+        return None
+    app.installTranslator(translator)
+    app._truckloc_records_translator = translator  # type: ignore[attr-defined]
+    return translator
 
 
 def attach_records(window: Any) -> RecordsUi:

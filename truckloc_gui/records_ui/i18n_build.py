@@ -1,0 +1,104 @@
+"""Refresh the records' Simplified Chinese translation (this package and records.widgets):
+lupdate into resources/i18n/records_zh_CN.ts, fill from ``i18n_zh``, lrelease the .qm.
+A separate file from the window's own translation, installed beside it by ``attach_records``."""
+
+from __future__ import annotations
+
+import copy
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from truckloc_gui.i18n import I18N_DIR
+from truckloc_gui.records_ui.i18n_zh import ZH_CN
+
+PACKAGE = Path(__file__).resolve().parent.parent
+TS = I18N_DIR / "records_zh_CN.ts"
+# Qt looks strings up under the object's own class: a subclass needs its base's texts too.
+SUBCLASSES = {"VerificationDialog": ("WindowVerificationDialog",)}
+
+
+def computed_texts() -> dict[str, tuple[str, ...]]:
+    """Texts the widgets pass to tr() from variables, which lupdate cannot see."""
+    from truckloc_gui.records.runs import DECISIONS
+    from truckloc_gui.records.widgets.history_table import HistoryModel
+
+    return {"HistoryModel": tuple(HistoryModel.COLUMNS), "HistoryWidget": DECISIONS}
+
+
+def sources() -> list[Path]:
+    files = [*PACKAGE.glob("records_ui/*.py"), *PACKAGE.glob("records/widgets/*.py")]
+    return sorted(p for p in files if not p.name.startswith("i18n"))
+
+
+def fill(ts: Path) -> list[str]:
+    """Write the translations into ``ts`` (and copy base contexts); returns the missing ones."""
+    tree = ET.parse(ts)
+    root = tree.getroot()
+    add_messages(root, computed_texts())
+    missing = []
+    for message in root.iter("message"):
+        source = message.findtext("source") or ""
+        tr = message.find("translation")
+        assert tr is not None
+        text = ZH_CN.get(source)
+        if text is None:
+            missing.append(source)
+            continue
+        tr.attrib.pop("type", None)
+        if message.get("numerus") == "yes":
+            for child in list(tr):
+                tr.remove(child)
+            ET.SubElement(tr, "numerusform").text = text
+            tr.text = None
+        else:
+            tr.text = text
+    contexts = {c.findtext("name"): c for c in root.iter("context")}
+    for base, subs in SUBCLASSES.items():
+        if base not in contexts:
+            continue
+        for sub in subs:
+            target = contexts.get(sub)
+            if target is None:
+                target = ET.SubElement(root, "context")
+                ET.SubElement(target, "name").text = sub
+            known = {m.findtext("source") for m in target.iter("message")}
+            for m in contexts[base].iter("message"):
+                if m.findtext("source") not in known:
+                    target.append(copy.deepcopy(m))
+    tree.write(ts, encoding="utf-8", xml_declaration=True)
+    return missing
+
+
+def add_messages(root: ET.Element, texts: dict[str, tuple[str, ...]]) -> None:
+    contexts = {c.findtext("name"): c for c in root.iter("context")}
+    for name, sources in texts.items():
+        ctx = contexts.get(name)
+        if ctx is None:
+            ctx = ET.SubElement(root, "context")
+            ET.SubElement(ctx, "name").text = name
+        known = {m.findtext("source") for m in ctx.iter("message")}
+        for source in sources:
+            if source not in known:
+                m = ET.SubElement(ctx, "message")
+                ET.SubElement(m, "source").text = source
+                ET.SubElement(m, "translation", type="unfinished")
+
+
+def main() -> int:
+    bin_dir = Path(sys.executable).parent
+    I18N_DIR.mkdir(parents=True, exist_ok=True)
+    subprocess.run(
+        [str(bin_dir / "pyside6-lupdate"), *map(str, sources()), "-no-obsolete", "-ts", str(TS)],
+        check=True,
+    )
+    missing = fill(TS)
+    subprocess.run([str(bin_dir / "pyside6-lrelease"), str(TS)], check=True)
+    for m in missing:
+        print(f"untranslated: {m!r}", file=sys.stderr)
+    return 1 if missing else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
