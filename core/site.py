@@ -91,13 +91,13 @@ class MethodConfig:
     interior_margin: float = 0.3  # m inside the panels where the compartment's inside is read
     interior_step: float = 0.15  # m: sustained change of the inside's height ends the compartment
     interior_min_points: int = 10  # points a cell of the inside needs
-    interior_after: float = 0.7  # m the panel may run on past where the inside changes
+    interior_after: float = 0.9  # m the panel may run on past where the inside changes
     interior_before: float = 1.2  # m the panel may end before it (the gap to a cab)
     far_face_depth: float = 0.4  # m below the panel top where the far side's inner face is read
     # refusal thresholds (ok = false beyond them)
     max_line_rms: float = 0.05  # m
-    min_line_inliers: int = 100
-    min_inlier_fraction: float = 0.3
+    min_line_inliers: int = 50
+    min_inlier_fraction: float = 0.15
     min_coverage: float = 0.5  # occupied fraction of a panel's length
     max_corner_angle_error: float = 3.0  # deg from a right angle between side and rear
     max_bulge: float = 0.3  # m
