@@ -18,7 +18,7 @@ import pytest
 from PySide6.QtCore import QSettings, Qt, QTimer
 
 from core.errors import SiteError
-from hardware.station import load_station
+from hardware.station import default_station_path, load_station
 from truckloc_gui.controllers.flow import Step
 from truckloc_gui.controllers.jobs import Job
 from truckloc_gui.records import (
@@ -376,9 +376,18 @@ def test_station_records_table(tmp_path: Path) -> None:
     path.write_text("[records]\nurl = ''\n\nkeep_scans = 'no'\n")
     with pytest.raises(SiteError, match=r"line 4: \[records\] keep_scans: must be true or false"):
         load_station(path)
-    path.write_text("[records]\n")
+    path.write_text("[lidar]\nsource = 'udp'\n[records]\n")
     loc = history_location(load_station(path), path)
     assert loc.station == "station" and loc.url.endswith("default/history.sqlite3")
+
+
+def test_simulated_station_keeps_its_own_history(monkeypatch: pytest.MonkeyPatch) -> None:
+    from truckloc_gui.records.database import default_data_dir
+
+    monkeypatch.delenv("TRUCKLOC_DB")
+    sim = history_location(load_station(default_station_path()), default_station_path())
+    assert sim.url == f"sqlite:///{(default_data_dir() / 'history-sim.sqlite3').resolve()}"
+    assert sim.station == "station_sim" and sim.keep_scans
 
 
 def test_records_translation_ships(qapp) -> None:  # type: ignore[no-untyped-def]

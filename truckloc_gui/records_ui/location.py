@@ -1,16 +1,19 @@
 """Which history a window writes to: the station file's [records] table, else the default
-SQLite file in the platform data directory (``$TRUCKLOC_DB`` overrides the default)."""
+SQLite file in the platform data directory (``$TRUCKLOC_DB`` overrides the default); a
+simulated station's default is a file of its own."""
 
 from __future__ import annotations
 
 import getpass
+import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from truckloc_gui.records.database import resolve_url
+from truckloc_gui.records.database import DB_ENV, default_data_dir, resolve_url
 
 OPERATOR_KEY = "records/operator"
+SIM_HISTORY = "history-sim.sqlite3"
 
 
 @dataclass(frozen=True)
@@ -32,6 +35,9 @@ def history_location(station: Any, station_path: Path | None) -> HistoryLocation
     if not name:
         path = station_path or getattr(station, "path", None)
         name = Path(path).stem if path else "station"
+    if not url and getattr(getattr(station, "lidar", None), "source", "") == "sim":
+        # simulated trucks never mix with a real station's history
+        url = os.environ.get(DB_ENV) or str(default_data_dir() / SIM_HISTORY)
     return HistoryLocation(
         url=resolve_url(url or None),
         scan_dir=str(Path(scan_dir).expanduser()) if scan_dir else None,
