@@ -1,5 +1,6 @@
 """Which points of a located result go to the arm, refused before anything is written when the
-result is not ok or holds none (the GUI and `truckloc arm send` share this rule)."""
+result is not ok, holds none, or does not hold together (a hand-edited or corrupted file must
+never steer the probe into a panel or outside the truck)."""
 
 from __future__ import annotations
 
@@ -9,23 +10,108 @@ from typing import Any
 import numpy as np
 
 from core.errors import InputError
+from hardware.arm import registers as rm
+
+RESULT_SCHEMA_VERSION = 1
+INSIDE_TOLERANCE = 0.001  # m a sampling point may sit past the compartment outline (rounding)
+PLANE_TOLERANCE = 0.10  # m a sampling point may sit off the corners' ground plane
+PARALLELOGRAM_TOLERANCE = 0.01  # m between c4 and c2 + c3 - c1
+RIGID_TOLERANCE = 0.005  # m between a distance in the scanner frame and the same in the arm frame
+
+
+def _triples(value: Any, name: str, what: str) -> np.ndarray:
+    """A list of finite [x, y, z] numbers as an (K, 3) array; InputError otherwise."""
+    if not isinstance(value, list) or not all(isinstance(p, list) for p in value):
+        raise InputError(f"{name}: {what} must be a list of [x, y, z] points")
+    for p in value:
+        if len(p) != 3 or any(isinstance(c, bool) or not isinstance(c, int | float) for c in p):
+            raise InputError(f"{name}: {what} must be finite [x, y, z] triples of numbers")
+    arr = np.array(value, dtype=np.float64).reshape(-1, 3)
+    if not np.all(np.isfinite(arr)):
+        raise InputError(f"{name}: {what} must be finite [x, y, z] triples of numbers")
+    return arr
+
+
+def _check_inside(points: np.ndarray, corners: np.ndarray, name: str) -> None:
+    """Every point inside the parallelogram c1, c2, c3, c4 (c4 = c2 + c3 - c1), near its plane."""
+    c1, c2, c3, c4 = corners
+    if np.linalg.norm(c4 - (c2 + c3 - c1)) > PARALLELOGRAM_TOLERANCE:
+        raise InputError(f"{name}: corners are not the contract's c1..c4 (c4 != c2 + c3 - c1)")
+    e1, e2 = c2 - c1, c3 - c1
+    lengths = np.array([np.linalg.norm(e1), np.linalg.norm(e2)])
+    normal = np.cross(e1, e2)
+    if lengths.min() < 0.1 or np.linalg.norm(normal) < 1e-3 * lengths.prod():
+        raise InputError(f"{name}: corners do not span a compartment")
+    basis = np.column_stack([e1, e2])
+    st, *_ = np.linalg.lstsq(basis, (points - c1).T, rcond=None)
+    off_plane = np.linalg.norm(points - c1 - (basis @ st).T, axis=1)
+    along = st.T * lengths  # metres from c1 along c1->c2 and c1->c3
+    outside = (along < -INSIDE_TOLERANCE) | (along > lengths + INSIDE_TOLERANCE)
+    bad = np.flatnonzero(outside.any(axis=1) | (off_plane > PLANE_TOLERANCE))
+    if bad.size:
+        k = int(bad[0])
+        raise InputError(
+            f"{name}: sampling point {k + 1} lies outside the compartment's corners; "
+            "nothing was sent to the arm"
+        )
+
+
+def _check_rigid(scanner: np.ndarray, arm: np.ndarray, name: str) -> None:
+    """The arm points must be the scanner points moved rigidly (same distances between them)."""
+    d_scanner = np.linalg.norm(scanner[:, None, :] - scanner[None, :, :], axis=2)
+    d_arm = np.linalg.norm(arm[:, None, :] - arm[None, :, :], axis=2)
+    if np.abs(d_scanner - d_arm).max(initial=0.0) > RIGID_TOLERANCE:
+        raise InputError(
+            f"{name}: sampling_points_arm are not sampling_points moved rigidly into the arm "
+            "frame (edited by hand?); nothing was sent to the arm"
+        )
 
 
 def plan_points(result: Mapping[str, Any], name: str = "the result") -> tuple[np.ndarray, bool]:
     """(K, 3) points to send and whether they are in the arm frame: ``sampling_points_arm`` when
-    the site has an arm transform, else ``sampling_points``. InputError unless ``ok`` is true and
-    there are finite points."""
+    the site has an arm transform, else ``sampling_points``. InputError unless ``ok`` is true,
+    the result is of this schema, holds 1..32 finite points inside its four corners, and its arm
+    points (when given) are its scanner points moved rigidly."""
     if result.get("ok") is not True:
         why = result.get("error") or "no reason given"
         raise InputError(f"{name} is not ok ({why}); nothing was sent to the arm")
-    arm = result.get("sampling_points_arm")
-    points = arm if arm is not None and len(arm) else result.get("sampling_points")
-    if points is None or not len(points):
+    version = result.get("schema_version", RESULT_SCHEMA_VERSION)
+    if isinstance(version, bool) or version != RESULT_SCHEMA_VERSION:
+        raise InputError(
+            f"{name} has schema_version {version!r}; this truckloc reads "
+            f"{RESULT_SCHEMA_VERSION}. Nothing was sent to the arm"
+        )
+    if result.get("error") not in (None, ""):
+        raise InputError(
+            f"{name} says ok but also gives an error ({result.get('error')}); "
+            "nothing was sent to the arm"
+        )
+    raw = result.get("sampling_points")
+    if raw is None or (isinstance(raw, list) and not raw):
         raise InputError(f"{name} holds no sampling points; nothing was sent to the arm")
-    try:
-        arr = np.asarray(points, dtype=np.float64)
-    except (TypeError, ValueError) as err:
-        raise InputError(f"{name}: sampling points are not numbers") from err
-    if arr.ndim != 2 or arr.shape[1] != 3 or not np.all(np.isfinite(arr)):
-        raise InputError(f"{name}: sampling points must be finite [x, y, z] triples")
-    return arr, arm is not None and len(arm) > 0
+    scanner = _triples(raw, name, "sampling_points")
+    if not 1 <= len(scanner) <= rm.MAX_POINTS:
+        raise InputError(
+            f"{name} holds {len(scanner)} sampling points; a plan takes 1..{rm.MAX_POINTS}. "
+            "Nothing was sent to the arm"
+        )
+    if result.get("corners") is None:
+        raise InputError(
+            f"{name} has no corners, so its sampling points cannot be checked; "
+            "nothing was sent to the arm"
+        )
+    corners = _triples(result.get("corners"), name, "corners")
+    if len(corners) != 4:
+        raise InputError(f"{name}: corners must be 4 points, got {len(corners)}")
+    _check_inside(scanner, corners, name)
+    raw_arm = result.get("sampling_points_arm")
+    if raw_arm is None:
+        return scanner, False
+    arm = _triples(raw_arm, name, "sampling_points_arm")
+    if len(arm) != len(scanner):
+        raise InputError(
+            f"{name} has {len(arm)} arm-frame points for {len(scanner)} sampling points; "
+            "nothing was sent to the arm"
+        )
+    _check_rigid(scanner, arm, name)
+    return arm, True

@@ -56,14 +56,24 @@ def simulator(socat_pair: tuple[str, str]) -> Iterator[tuple[str, subprocess.Pop
         proc.wait(10)
 
 
+def _corners_around(points: list[list[float]]) -> list[list[float]]:
+    """The contract's c1..c4 of a ground rectangle 1 m around the points."""
+    xs, ys = [p[0] for p in points], [p[1] for p in points]
+    x0, x1, y0, y1 = min(xs) - 1, max(xs) + 1, min(ys) - 1, max(ys) + 1
+    return [[x0, y0, 0.0], [x1, y0, 0.0], [x0, y1, 0.0], [x1, y1, 0.0]]
+
+
 def _result(tmp_path: Path, **kw: object) -> Path:
-    data = {
+    data: dict[str, object] = {
         "schema_version": 1,
         "ok": True,
         "error": None,
         "sampling_points": [[1.0, 2.0, 0.0], [3.25, -1.5, 0.01], [0.0, 0.5, 0.0]],
     }
     data.update(kw)
+    points = data["sampling_points"]
+    if "corners" not in kw and isinstance(points, list) and points:
+        data["corners"] = _corners_around(points)  # type: ignore[arg-type]
     path = tmp_path / "result.json"
     path.write_text(json.dumps(data))
     return path
@@ -72,7 +82,11 @@ def _result(tmp_path: Path, **kw: object) -> Path:
 @needs_socat
 def test_send_against_simulate_prints_each_point(simulator, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     port, _sim = simulator
-    res = _result(tmp_path, sampling_points_arm=[[10.0, 20.0, -1.0], [11.5, 21.25, -1.0]])
+    res = _result(
+        tmp_path,
+        sampling_points=[[1.0, 2.0, 0.0], [2.5, 3.25, 0.0]],
+        sampling_points_arm=[[10.0, 20.0, -1.0], [11.5, 21.25, -1.0]],
+    )
     run = subprocess.run(
         [*CLI, "arm", "send", str(res), "--port", port, "--parity", "N", "--baud", "115200"],
         capture_output=True,
@@ -164,20 +178,85 @@ def test_plan_points_choose_the_arm_frame_and_refuse_bad_results() -> None:
     from hardware.arm.plan import plan_points
 
     scanner = [[1.0, 2.0, 0.0]]
+    corners = _corners_around(scanner)
     pts, arm = plan_points(
-        {"ok": True, "sampling_points": scanner, "sampling_points_arm": [[5.0, 6.0, 7.0]]}
+        {
+            "ok": True,
+            "corners": corners,
+            "sampling_points": scanner,
+            "sampling_points_arm": [[5.0, 6.0, 7.0]],
+        }
     )
     assert arm and pts.tolist() == [[5.0, 6.0, 7.0]]
-    pts, arm = plan_points({"ok": True, "sampling_points": scanner, "sampling_points_arm": None})
+    pts, arm = plan_points(
+        {"ok": True, "corners": corners, "sampling_points": scanner, "sampling_points_arm": None}
+    )
     assert not arm and pts.tolist() == scanner
     for bad in (
         {"ok": False, "error": "x", "sampling_points": scanner},
         {"ok": True},
-        {"ok": True, "sampling_points": [[1.0, "a", 0.0]]},
-        {"ok": True, "sampling_points": [[1.0, float("nan"), 0.0]]},
+        {"ok": True, "corners": corners, "sampling_points": [[1.0, "a", 0.0]]},
+        {"ok": True, "corners": corners, "sampling_points": [[1.0, float("nan"), 0.0]]},
     ):
         with pytest.raises(InputError, match=r"nothing was sent|not numbers|finite"):
             plan_points(bad)
+
+
+def _good_result() -> dict[str, object]:
+    points = [[1.0, 2.0, 0.0], [2.5, 3.25, 0.0], [0.5, 0.5, 0.0]]
+    return {
+        "schema_version": 1,
+        "ok": True,
+        "error": None,
+        "corners": _corners_around(points),
+        "sampling_points": points,
+        "sampling_points_arm": [[p[0] + 9.0, p[1] + 18.0, p[2] - 1.0] for p in points],
+    }
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"sampling_points": 5}, "list of"),
+        ({"sampling_points_arm": 5}, "list of"),
+        ({"sampling_points": [[True, False, True]]}, "triples of numbers"),
+        ({"sampling_points": [["1", "2", "3"]]}, "triples of numbers"),
+        ({"sampling_points": [[1.0, 2.0, 0.0]] * 33}, "1..32"),
+        ({"sampling_points": [[100.0, 100.0, 0.0]]}, "outside the compartment"),
+        ({"sampling_points": [[1.0, 2.0, 3.0]]}, "outside the compartment"),
+        ({"corners": None}, "no corners"),
+        ({"corners": [[0.0, 0.0, 0.0]] * 3}, "4 points"),
+        ({"corners": [[-1, -1, 0], [4, -1, 0], [-1, 5, 0], [9, 9, 0]]}, r"c4 != c2 \+ c3 - c1"),
+        ({"corners": [[0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0]]}, "do not span"),
+        ({"sampling_points_arm": []}, "0 arm-frame points for 3"),
+        ({"sampling_points_arm": [[9.0, 9.0, 9.0]] * 3}, "moved rigidly"),
+        ({"schema_version": 2}, "schema_version 2"),
+        ({"error": "rear panel not found"}, "also gives an error"),
+    ],
+)
+def test_plan_points_refuse_results_that_do_not_hold_together(
+    change: dict[str, object], message: str
+) -> None:
+    from core.errors import InputError
+    from hardware.arm.plan import plan_points
+
+    pts, arm = plan_points(_good_result())
+    assert arm and pts.shape == (3, 3)
+    bad = {**_good_result(), **change}
+    with pytest.raises(InputError, match=message):
+        plan_points(bad)
+
+
+def test_send_refuses_a_hand_edited_result_in_one_line(tmp_path: Path) -> None:
+    res = _result(tmp_path, sampling_points=5)
+    run = subprocess.run(
+        [*CLI, "arm", "send", str(res), "--port", str(tmp_path / "ttyNONE"), "--parity", "N"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert run.returncode == 2 and "Traceback" not in run.stderr
+    assert len(run.stderr.strip().splitlines()) == 1 and "sampling_points" in run.stderr
 
 
 @needs_socat
