@@ -50,6 +50,8 @@ def run(args: argparse.Namespace) -> int:
     density = float(args.density)
     if math.isnan(density) or not 0.0 < density <= 1.0:
         raise InputError(f"--density must be in (0, 1], got {args.density}")
+    if args.seed < 0:
+        raise InputError(f"--seed must be 0 or more, got {args.seed}")
     check_choices(args.truck, args.side, args.rear, args.hard)
     out = prepare_out_dir(args.out)
 
@@ -57,6 +59,10 @@ def run(args: argparse.Namespace) -> int:
     scene = make_scene(args.truck, args.seed, side=args.side, rear=args.rear, hard=args.hard)
     sim = simulate_scan(scene, density=density, seed=args.seed)
     seconds = time.perf_counter() - t0
+    if len(sim.cloud) == 0:
+        raise InputError(
+            f"--density {density:g} keeps no LiDAR returns of the 40 s scan; nothing was written"
+        )
     paths = write_outputs(sim, out)
 
     meta, spec, truth = sim.cloud.metadata, scene.spec, sim.truth

@@ -103,6 +103,7 @@ def test_cli_simulate_writes_the_three_files(
         (["--hard", "snow"], "unknown hard case"),
         (["--side", "top"], "invalid choice"),
         (["--density", "lots"], "invalid float"),
+        (["--seed", "-1"], "--seed must be 0 or more"),
     ],
 )
 def test_bad_arguments_exit_2_with_one_line_and_write_nothing(
@@ -117,6 +118,16 @@ def test_bad_arguments_exit_2_with_one_line_and_write_nothing(
     err = capsys.readouterr().err
     assert word in err and len(err.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_a_density_that_keeps_no_returns_exits_2_and_writes_no_scan(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "out"
+    assert main(["simulate", "--out", str(out), "--density", "1e-9"]) == 2
+    err = capsys.readouterr().err
+    assert "keeps no LiDAR returns" in err and len(err.strip().splitlines()) == 1
+    assert not (out / "scan.pcd").exists() and not (out / "site.toml").exists()
 
 
 def test_unwritable_output_folder_exits_2_in_a_subprocess(tmp_path: Path) -> None:
