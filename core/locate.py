@@ -16,9 +16,7 @@ import numpy as np
 from core.cloud import Cloud, atomic_write
 from core.corners import (
     PanelFit,
-    far_side_offset,
     fit_panel,
-    interior_end,
     rear_extent,
     reference_line,
     refit_on_ends,
@@ -26,6 +24,7 @@ from core.corners import (
 )
 from core.errors import InputError
 from core.ground import Levelling, calibrate_ground, levelling_for
+from core.inside import far_side_offset, interior_end
 from core.lines import LineModel, intersect
 from core.roi import RoiFrame, crop_roi, derive_layout, roi_frame
 from core.sampling import draw_sampling_points

@@ -1,0 +1,152 @@
+"""Scan formats besides PCD: PLY (ascii / binary), LAS/LAZ (laspy with lazrs) and NumPy
+.npy / .npz, each turned into a Cloud by the same rules as the PCD reader."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from core.cloud import Cloud, _split_columns, make_cloud
+from core.errors import ScanError
+
+# ---------------------------------------------------------------- PLY
+
+_PLY_TYPES = {
+    "char": "i1",
+    "int8": "i1",
+    "uchar": "u1",
+    "uint8": "u1",
+    "short": "i2",
+    "int16": "i2",
+    "ushort": "u2",
+    "uint16": "u2",
+    "int": "i4",
+    "int32": "i4",
+    "uint": "u4",
+    "uint32": "u4",
+    "float": "f4",
+    "float32": "f4",
+    "double": "f8",
+    "float64": "f8",
+}
+
+
+def read_ply(path: Path) -> Cloud:
+    with open(path, "rb") as fh:
+        raw_head = fh.read(65536)
+        end = raw_head.find(b"end_header")
+        if not raw_head.startswith(b"ply") or end < 0:
+            raise ScanError("not a PLY file (no 'ply' magic or no end_header)")
+        nl = raw_head.find(b"\n", end)
+        if nl < 0:
+            raise ScanError("truncated PLY header")
+        data_offset = nl + 1
+        lines = raw_head[:end].decode("ascii", errors="replace").splitlines()
+        fmt = None
+        elements: list[tuple[str, int, list[tuple[str, str]], bool]] = []
+        for line in lines[1:]:
+            parts = line.split()
+            if not parts or parts[0] in ("comment", "obj_info"):
+                continue
+            if parts[0] == "format" and len(parts) >= 2:
+                fmt = parts[1]
+            elif parts[0] == "element" and len(parts) == 3:
+                elements.append((parts[1], int(parts[2]), [], False))
+            elif parts[0] == "property" and elements:
+                name, count, props, has_list = elements[-1]
+                if len(parts) >= 2 and parts[1] == "list":
+                    elements[-1] = (name, count, props, True)
+                elif len(parts) == 3 and parts[1] in _PLY_TYPES:
+                    props.append((parts[2], _PLY_TYPES[parts[1]]))
+                else:
+                    raise ScanError(f"PLY property line not understood: {line.strip()!r}")
+        if fmt not in ("ascii", "binary_little_endian", "binary_big_endian"):
+            raise ScanError(f"PLY format {fmt!r} is not ascii or binary")
+        if not elements or elements[0][0] != "vertex":
+            raise ScanError("PLY file does not start with a vertex element")
+        _, count, props, has_list = elements[0]
+        if has_list or not props:
+            raise ScanError("PLY vertex element has list or no properties")
+        if count < 0:
+            raise ScanError("PLY vertex count is negative")
+        names = [p[0] for p in props]
+        if fmt == "ascii":
+            fh.seek(data_offset)
+            body = fh.read().decode("ascii", errors="replace").splitlines()
+            if len(body) < count:
+                raise ScanError(
+                    f"truncated PLY: header says {count} vertices, file holds {len(body)}"
+                )
+            table = (
+                np.array(" ".join(body[:count]).split(), dtype=np.float64) if count else np.empty(0)
+            )
+            if table.size != count * len(props):
+                raise ScanError("PLY vertex lines do not hold one value per property")
+            table = table.reshape(count, len(props))
+            columns = {n: table[:, i] for i, n in enumerate(names)}
+        else:
+            order = "<" if fmt == "binary_little_endian" else ">"
+            dtype = np.dtype([(n, order + t) for n, t in props])
+            fh.seek(data_offset)
+            data = np.fromfile(fh, dtype=dtype, count=count)
+            if data.shape[0] < count:
+                raise ScanError(
+                    f"truncated PLY: header says {count} vertices, file holds {len(data)}"
+                )
+            columns = {n: data[n] for n in names}
+    xyz, fields = _split_columns(names, columns)
+    return make_cloud(xyz, fields, source=str(path))
+
+
+# ---------------------------------------------------------------- LAS / LAZ, NumPy
+
+
+def read_las(path: Path) -> Cloud:
+    import laspy
+
+    las = laspy.read(str(path))
+    xyz = np.column_stack([np.asarray(las.x), np.asarray(las.y), np.asarray(las.z)])
+    fields: dict[str, np.ndarray] = {}
+    dims = set(las.point_format.dimension_names)
+    if "intensity" in dims:
+        fields["intensity"] = np.asarray(las.intensity)
+    if "gps_time" in dims:
+        fields["time"] = np.asarray(las.gps_time)
+    return make_cloud(xyz, fields, source=str(path))
+
+
+def _columns_to_cloud(arr: np.ndarray, path: Path, extra: dict[str, np.ndarray]) -> Cloud:
+    if arr.dtype.names:
+        return make_cloud(
+            *_split_columns(list(arr.dtype.names), {n: arr[n] for n in arr.dtype.names}),
+            source=str(path),
+        )
+    if arr.ndim != 2 or arr.shape[1] < 3:
+        raise ScanError(f"array must be N x 3 or more columns, got shape {arr.shape}")
+    if not np.issubdtype(arr.dtype, np.number) or np.iscomplexobj(arr):
+        raise ScanError(f"array must hold real numbers, got {arr.dtype}")
+    fields: dict[str, np.ndarray] = {}
+    for col, name in zip(range(3, arr.shape[1]), ("intensity", "ring", "time"), strict=False):
+        fields[name] = arr[:, col]
+    for name, values in extra.items():
+        if values.ndim == 1 and values.shape[0] == arr.shape[0] and values.dtype.kind in "fiu":
+            fields[name] = values
+    return make_cloud(arr[:, :3], fields, source=str(path))
+
+
+def read_npy(path: Path) -> Cloud:
+    arr = np.load(path, allow_pickle=False)
+    return _columns_to_cloud(arr, path, {})
+
+
+def read_npz(path: Path) -> Cloud:
+    with np.load(path, allow_pickle=False) as npz:
+        key = next((k for k in ("xyz", "points") if k in npz.files), None)
+        if key is None:
+            raise ScanError(
+                f"npz has no array named 'xyz' or 'points' (has: {', '.join(npz.files)})"
+            )
+        arr = npz[key]
+        extra = {k: npz[k] for k in ("intensity", "ring", "time") if k in npz.files}
+    return _columns_to_cloud(arr, path, extra)

@@ -1,0 +1,97 @@
+"""Past the paper: what the 3-D cloud knows about the compartment's inside, seen from above.
+The inside's height tells where the compartment ends (a cab begins), and the far side panel's
+inner face measures the width when the rear panel is only seen from inside."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from core.corners import PanelFit
+from core.site import MethodConfig
+
+
+def interior_end(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    width: float,
+    limit: float,
+    m: MethodConfig,
+    max_points: int = 300_000,
+) -> tuple[float | None, float]:
+    """Past the paper: where the compartment's inside ends, from the 3-D cloud.
+
+    Along the side line, the median height of what lies inside the truck (the grain or the
+    floor, seen from above) stays level over the compartment and changes where a cab or other
+    body begins. Returns (distance from c1 of the first sustained change or None, level).
+    """
+    step = max(1, ab.shape[0] // max_points)
+    pts, zz = ab[::step], z[::step]
+    rel = pts - c1
+    t = rel @ side.line.direction
+    d = rel @ inward
+    lo, hi = m.interior_margin, max(m.interior_margin + 0.2, width - m.interior_margin)
+    sel = (d >= lo) & (d <= hi) & (t >= 0) & (t < limit)
+    t, zz = t[sel], zz[sel]
+    if t.size < 50:
+        return None, float("nan")
+    cell = m.cell
+    n = int(np.ceil(limit / cell))
+    k = np.minimum((t / cell).astype(np.int64), n - 1)
+    order = np.lexsort((zz, k))
+    ks, zs = k[order], zz[order]
+    counts = np.bincount(ks, minlength=n)
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    med = np.full(n, np.nan)
+    filled = counts >= m.interior_min_points
+    med[filled] = zs[starts[filled] + counts[filled] // 2]
+    look = max(1, m.lookahead)
+    first = np.nonzero(filled)[0]
+    if first.size < look + 1:
+        return None, float("nan")
+    level = float(np.nanmedian(med[first[: max(look, first.size // 4)]]))
+    off = ~filled | (np.abs(med - level) > m.interior_step)
+    settled = False  # the inside must first be seen level for a few cells
+    for i in range(int(first[0]), n):
+        if not settled:
+            settled = i + look <= n and not off[i : i + look].any()
+            continue
+        run = off[i : i + look]
+        if run.size == look and run.all():
+            return float(i * cell), level
+    return None, level
+
+
+def far_side_offset(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    length: float,
+    m: MethodConfig,
+) -> float | None:
+    """Distance from the near side's outer face to the far side panel's inner face.
+
+    Seen over the near panel, the far panel's inner face above the grain is a long, dense line
+    parallel to the side line; it measures the width far better than the far end of a rear
+    panel seen edge-on from inside.
+    """
+    rel = ab - c1
+    t = rel @ side.line.direction
+    d = rel @ inward
+    top = side.height
+    if not np.isfinite(top):
+        return None
+    sel = (t > 0.1 * length) & (t < 0.9 * length) & (d > m.min_width - 0.3) & (d < m.max_width)
+    sel &= (z > top - m.far_face_depth) & (z < top - 0.03)
+    d = d[sel]
+    if d.size < 50:
+        return None
+    bins = np.arange(m.min_width - 0.3, m.max_width + 0.01, 0.01)
+    hist = np.convolve(np.histogram(d, bins=bins)[0].astype(float), np.ones(3) / 3, "same")
+    peak = bins[int(np.argmax(hist))] + 0.005
+    near = d[np.abs(d - peak) <= 0.03]
+    return float(np.median(near)) if near.size >= 20 else None
