@@ -278,3 +278,48 @@ def test_ctrl_c_aborts_the_plan(simulator, tmp_path: Path) -> None:  # type: ign
     assert proc.returncode == 4, err
     assert "interrupted: aborting the plan" in out
     assert "aborted after" in err and "of 20 points" in err
+
+
+@pytest.mark.parametrize(
+    ("argv", "code", "message"),
+    [
+        (["simulate", "--seconds-per-point", "nan"], 2, "--seconds-per-point must be a positive"),
+        (["simulate", "--fault-hold", "-1"], 2, "--fault-hold must be 0 or more"),
+        (["simulate", "--port", "/dev/ttyNOPE-truckloc"], 4, "no such port"),
+        (["status", "--port", "/dev/ttyNOPE-truckloc", "--baud", "99999999999"], 2, "--baud must"),
+    ],
+)
+def test_bad_line_options_are_one_line(
+    argv: list[str], code: int, message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["arm", *argv]) == code
+    err = capsys.readouterr().err.strip()
+    assert message in err and len(err.splitlines()) == 1
+    assert "parity" not in err  # a missing port is not a parity problem
+
+
+def test_the_built_in_simulated_controller_says_so(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["arm", "status"]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    assert "SIMULATED arm controller" in first and "use --port" in first
+
+
+def test_sigterm_stops_simulate_and_removes_its_pty_folder() -> None:
+    proc = subprocess.Popen(
+        [*CLI, "arm", "simulate", "--seconds-per-point", "0.1"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    assert proc.stdout is not None
+    port = ""
+    for _ in range(6):
+        line = proc.stdout.readline()
+        if line.startswith("connect truckloc to: "):
+            port = line.split(": ", 1)[1].strip()
+            break
+    assert port and os.path.exists(os.path.dirname(port))
+    proc.send_signal(signal.SIGTERM)
+    out, _ = proc.communicate(timeout=10)
+    assert proc.returncode == 0 and "simulated controller stopped" in out
+    assert not os.path.exists(os.path.dirname(port))

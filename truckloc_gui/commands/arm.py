@@ -7,6 +7,9 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import math
+import os
+import signal
 import threading
 import time
 from pathlib import Path
@@ -19,6 +22,7 @@ from hardware.arm.plan import plan_points
 
 NAME = "arm"
 HELP = "Sampling arm link: status, send a result's plan, or run the simulated controller."
+MAX_BAUD = 12_000_000  # the fastest USB serial adapters (FT232H); beyond it is a typo
 
 
 def _line_options(p: argparse.ArgumentParser, port_required: bool) -> None:
@@ -78,8 +82,8 @@ def _arm_table(args: argparse.Namespace) -> Any:
         )
         if v is not None
     }
-    if args.baud is not None and args.baud <= 0:
-        raise InputError(f"--baud must be positive, got {args.baud}")
+    if args.baud is not None and not 0 < args.baud <= MAX_BAUD:
+        raise InputError(f"--baud must be 1..{MAX_BAUD}, got {args.baud}")
     if args.unit is not None and not 0 <= args.unit <= 247:
         raise InputError(f"--unit must be 0..247, got {args.unit}")
     return dataclasses.replace(arm, **changes), station
@@ -94,6 +98,19 @@ def _open_link(args: argparse.Namespace) -> Any:
     return link
 
 
+def _where(link: Any) -> str:
+    """The port, and a plain warning when it is the station's built-in simulated controller, so
+    nobody takes a simulated plan for a sampled truck."""
+    port = link.settings.line.port
+    from hardware.arm.factory import SimulatedArm
+
+    if isinstance(link, SimulatedArm):
+        return (
+            f"the SIMULATED arm controller ({port}; the station's [arm] port is 'sim': use --port)"
+        )
+    return port
+
+
 def run(args: argparse.Namespace) -> int:
     return {"status": _status, "send": _send, "simulate": _simulate}[args.arm_command](args)
 
@@ -106,7 +123,7 @@ def _status(args: argparse.Namespace) -> int:
         regs = link.read_status()
     finally:
         link.disconnect()
-    print(f"arm controller on {link.settings.line.port}: {status_names(regs)}")
+    print(f"arm controller on {_where(link)}: {status_names(regs)}")
     for name, value in regs.items():
         print(f"  {name:<11} {value}")
     return 0
@@ -157,7 +174,7 @@ def _send(args: argparse.Namespace) -> int:
         finally:
             finished.set()
 
-    print(f"sending {len(points)} points to the arm on {link.settings.line.port}", flush=True)
+    print(f"sending {len(points)} points to {_where(link)}", flush=True)
     worker = threading.Thread(target=work, daemon=True)
     worker.start()
     try:
@@ -183,15 +200,20 @@ def _send(args: argparse.Namespace) -> int:
 
 
 def _simulate(args: argparse.Namespace) -> int:
-    from hardware.arm import registers as rm
     from hardware.ptycable import PtyCable
     from hardware.sim.controller import ControllerSettings, SimController
 
     arm, _station = _arm_table(args)
-    if args.seconds_per_point <= 0:
-        raise InputError("--seconds-per-point must be positive")
+    if not (math.isfinite(args.seconds_per_point) and args.seconds_per_point > 0):
+        raise InputError(
+            f"--seconds-per-point must be a positive number, got {args.seconds_per_point}"
+        )
+    if not (math.isfinite(args.fault_hold) and args.fault_hold >= 0):
+        raise InputError(f"--fault-hold must be 0 or more seconds, got {args.fault_hold}")
     cable = None
     port = args.port
+    if port is not None and "://" not in port and port.startswith("/") and not os.path.exists(port):
+        raise DeviceError(f"cannot serve the simulated controller on {port}: no such port")
     if port is None:
         cable = PtyCable()
         port = cable.b_path
@@ -200,21 +222,39 @@ def _simulate(args: argparse.Namespace) -> int:
         seconds_per_point=args.seconds_per_point, fault_hold_seconds=args.fault_hold
     )
     ctl = SimController(port, baudrate=arm.baud, parity=parity, unit=arm.unit, settings=settings)
+    # a service manager's SIGTERM stops it as Ctrl-C does, so the pty folder goes too
+    previous = signal.signal(signal.SIGTERM, signal.default_int_handler)
     try:
-        ctl.start()
-    except Exception as err:
+        try:
+            ctl.start()
+        except Exception as err:
+            hint = (
+                " (a Linux pseudo-terminal refuses even parity: use --parity N)"
+                if parity == "E"
+                else ""
+            )
+            raise DeviceError(
+                f"cannot serve the simulated controller on {port}: {err}{hint}"
+            ) from err
+        _serve(ctl, arm, parity, args.seconds_per_point, cable, port)
+    except KeyboardInterrupt:
+        print("simulated controller stopped", flush=True)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        ctl.stop()
         if cable is not None:
             cable.close()
-        hint = (
-            " (a Linux pseudo-terminal refuses even parity: use --parity N)"
-            if parity == "E"
-            else ""
-        )
-        raise DeviceError(f"cannot serve the simulated controller on {port}: {err}{hint}") from err
+    return 0
+
+
+def _serve(ctl: Any, arm: Any, parity: str, seconds: float, cable: Any, port: str) -> None:
+    """Say where to connect, then print each change of the controller's state until Ctrl-C."""
+    from hardware.arm import registers as rm
+
     where = cable.a_path if cable is not None else f"the other end of {port}"
     print(
         f"simulated arm controller, unit {arm.unit}, {arm.baud} baud, parity {parity}, "
-        f"{args.seconds_per_point:g} s per point",
+        f"{seconds:g} s per point",
         flush=True,
     )
     print(f"connect truckloc to: {where}", flush=True)
@@ -222,24 +262,16 @@ def _simulate(args: argparse.Namespace) -> int:
         print(f"  e.g. truckloc arm send RESULT.json --port {cable.a_path} --parity N", flush=True)
     print("Ctrl-C stops it", flush=True)
     last: tuple[int, ...] = ()
-    try:
-        while True:
-            with ctl.model.lock:
-                ctl.model.advance()
-                r = ctl.model.regs
-                now = (r[rm.STATE], r[rm.DONE_COUNT], r[rm.ACK_PLAN], r[rm.FAULT])
-            if now != last:
-                print(
-                    f"state {rm.STATE_NAMES.get(now[0], now[0])}, done {now[1]}, "
-                    f"plan {now[2]}, fault {now[3]}",
-                    flush=True,
-                )
-                last = now
-            time.sleep(0.1)
-    except KeyboardInterrupt:
-        print("simulated controller stopped", flush=True)
-    finally:
-        ctl.stop()
-        if cable is not None:
-            cable.close()
-    return 0
+    while True:
+        with ctl.model.lock:
+            ctl.model.advance()
+            r = ctl.model.regs
+            now = (r[rm.STATE], r[rm.DONE_COUNT], r[rm.ACK_PLAN], r[rm.FAULT])
+        if now != last:
+            print(
+                f"state {rm.STATE_NAMES.get(now[0], now[0])}, done {now[1]}, "
+                f"plan {now[2]}, fault {now[3]}",
+                flush=True,
+            )
+            last = now
+        time.sleep(0.1)
