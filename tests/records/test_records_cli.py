@@ -140,3 +140,36 @@ def test_history_lists_verifications_and_audit(
     }
     setting = next(r for r in rows if r["action"] == "setting")
     assert (setting["old"], setting["new"], setting["who"]) == (90, 30, "Tech")
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["history", "--min-length", "nan"], "--min-length must be a number"),
+        (["history", "--max-width", "inf"], "--max-width must be a number"),
+        (["report", "99999999999999999999999", "--out", "{tmp}/r.pdf"], "no run 9999"),
+        (["history", "--csv", "{blocker}/sel.csv"], "cannot write {blocker}/sel.csv"),
+        (["report", "1", "--out", "{blocker}/r.pdf"], "cannot write the report {blocker}/r.pdf"),
+    ],
+)
+def test_odd_arguments_are_one_line_not_a_traceback(
+    filled: str, tmp_path: Path, argv: list[str], message: str
+) -> None:
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a folder")
+    fill = {"tmp": str(tmp_path), "blocker": str(blocker)}
+    argv = [a.format(**fill) for a in argv]
+    proc = subprocess.run(
+        [sys.executable, "-m", "truckloc_gui.cli", *argv, "--db", filled],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and message.format(**fill) in lines[0], proc.stderr
+
+
+def test_a_huge_limit_means_all(filled: str, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["history", "--db", filled, "--limit", str(10**30)]) == 0
+    assert "6 of 6 runs" in capsys.readouterr().out

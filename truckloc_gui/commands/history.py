@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from datetime import UTC, datetime
 from pathlib import Path
@@ -80,6 +81,12 @@ def build_filter(args: argparse.Namespace) -> RunFilter:
 def run(args: argparse.Namespace) -> int:
     if args.limit < 0:
         raise InputError("--limit must be 0 (all) or more")
+    if args.limit >= 2**63:  # more than any database holds: all of them
+        args.limit = 0
+    for name in ("min_length", "max_length", "min_width", "max_width"):
+        value = getattr(args, name)
+        if value is not None and not math.isfinite(value):
+            raise InputError(f"--{name.replace('_', '-')} must be a number of metres, got {value}")
     if args.verifications or args.audit:
         return _run_other(args)
     flt = build_filter(args)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import json
@@ -66,7 +67,8 @@ def export_csv(db: HistoryDatabase, run_ids: Iterable[int], path: str | os.PathL
         tmp.write_text(buf.getvalue(), encoding="utf-8", newline="")
         os.replace(tmp, dst)
     except OSError as err:
-        tmp.unlink(missing_ok=True)
+        with contextlib.suppress(OSError):  # e.g. the folder is a file: nothing to remove
+            tmp.unlink()
         raise InputError(f"cannot write {dst}: {err.strerror}") from err
     return len(records)
 

@@ -235,6 +235,8 @@ def list_runs(
 def get_run(db: HistoryDatabase, run_id: int) -> RunRecord:
     """The whole record of one run; InputError when there is no such run."""
     r_, sv, ap = schema.runs, schema.site_versions, schema.arm_points
+    if not 0 < int(run_id) < 2**63:  # no such id can exist; the database would overflow on it
+        raise InputError(f"no run {run_id} in the history at {db.display_url}")
     with db.connect() as conn:
         row = conn.execute(
             sa.select(r_, sv.c.text.label("site_text"))

@@ -3,6 +3,7 @@ sampling points, and the figures a depot shows when a sampling is questioned."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import textwrap
 from pathlib import Path
@@ -229,6 +230,7 @@ def render_report(
             meta["Creator"] = "truckloc"
         os.replace(tmp, out)
     except OSError as err:
-        tmp.unlink(missing_ok=True)
+        with contextlib.suppress(OSError):  # e.g. the folder is a file: nothing to remove
+            tmp.unlink()
         raise InputError(f"cannot write the report {out}: {err.strerror}") from err
     return out
