@@ -6,6 +6,7 @@ site saves; the station file's [records] table."""
 from __future__ import annotations
 
 import copy
+import os
 import sys
 import threading
 from collections.abc import Iterator
@@ -406,3 +407,40 @@ def test_records_translation_ships(qapp) -> None:  # type: ignore[no-untyped-def
     )
     # the window's dialog subclass finds its base class's texts
     assert t.translate("WindowVerificationDialog", "Measure") == ZH_CN["Measure"]
+
+
+PG_URL = os.environ.get("TRUCKLOC_TEST_PG_URL")
+
+
+@pytest.mark.skipif(not PG_URL, reason="TRUCKLOC_TEST_PG_URL not set (scripts/start-postgres.sh)")
+def test_window_records_into_postgresql(window, qtbot, seeded, tmp_path):  # type: ignore[no-untyped-def]
+    import sqlalchemy as sa
+
+    from hardware.sim import write_outputs
+    from truckloc_gui.records import schema
+
+    engine = sa.create_engine(PG_URL)
+    schema.metadata.drop_all(engine)
+    engine.dispose()
+    w, ui = window, window.records
+    st = _station(tmp_path, seeded[0])
+    st.records.url, st.records.scan_dir = PG_URL, str(tmp_path / "pg-scans")
+    open_station(w, station=st)
+    files = write_outputs(seeded[1], tmp_path / "sim")
+    w.set_site(copy.deepcopy(seeded[1].site))
+    w.open_scan(files["scan"])
+    qtbot.waitUntil(lambda: w.flow.step == Step.SCANNED, timeout=30_000)
+    assert ui.db is not None and not ui.db.is_sqlite
+    w.operator.locate_button.click()
+    qtbot.waitUntil(lambda: w.flow.step != Step.LOCATING, timeout=60_000)
+    w.operator.next_button.click()
+    _wait_recorded(ui, qtbot, 1)
+    run = get_run(ui.db, ui.recorder.last_run_id)
+    assert run.decision in ("refused", "failed") and run.station == "lane-7"
+    assert Path(run.scan_path).parent == tmp_path / "pg-scans"
+    assert ui.history.model.rowCount() == 1
+    ui.open_run(run.id)
+    qtbot.waitUntil(
+        lambda: w.flow.step == Step.SCANNED and w.flow.cloud is not None, timeout=30_000
+    )
+    assert str(run.id) in w.operator.status_line.text()
