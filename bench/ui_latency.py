@@ -24,6 +24,9 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--seconds", type=float, default=40.0, help="stop the scan after this long")
     p.add_argument("--station", type=Path, help="station file (default: the simulated station)")
+    p.add_argument(
+        "--baseline", type=float, default=10.0, help="seconds of probing an idle window first"
+    )
     args = p.parse_args(argv)
 
     display = None
@@ -33,13 +36,13 @@ def main(argv: list[str] | None = None) -> int:
         display = Display(visible=False, size=(1600, 1000), color_depth=24)
         display.start()
     try:
-        return run(args.seconds, args.station)
+        return run(args.seconds, args.station, args.baseline)
     finally:
         if display is not None:
             display.stop()
 
 
-def run(seconds: float, station: Path | None) -> int:
+def run(seconds: float, station: Path | None, baseline: float = 10.0) -> int:
     from PySide6.QtCore import QElapsedTimer, QSettings, QTimer
 
     QSettings.setPath(QSettings.Format.IniFormat, QSettings.Scope.UserScope, "/tmp/truckloc-bench")
@@ -86,6 +89,20 @@ def run(seconds: float, station: Path | None) -> int:
     timer = QTimer()
     timer.setInterval(PROBE_MS)
     timer.timeout.connect(probe)
+    idle = np.array([0.0])
+    if baseline > 0:
+        # the machine's own noise: the same probe on the idle window (other processes, Xvfb)
+        clock.start()
+        timer.start()
+        t_idle = time.perf_counter()
+        while time.perf_counter() - t_idle < baseline:
+            app.processEvents()
+            time.sleep(0.0005)
+        timer.stop()
+        idle = np.array(lateness)
+        lateness.clear()
+        late_at.clear()
+        last[0] = 0.0
     t0 = time.perf_counter()
     w.start_scan()
     clock.start()
@@ -114,6 +131,12 @@ def run(seconds: float, station: Path | None) -> int:
         f"{np.percentile(lat, 95):6.1f} ms   p99 {np.percentile(lat, 99):6.1f} ms   "
         f"max {lat.max():6.1f} ms   ({len(lat)} probes; target p99 < 50 ms)"
     )
+    if baseline > 0:
+        print(
+            f"  idle window         p50 {np.percentile(idle, 50):6.1f} ms   p95 "
+            f"{np.percentile(idle, 95):6.1f} ms   p99 {np.percentile(idle, 99):6.1f} ms   "
+            f"max {idle.max():6.1f} ms   (the machine's own noise; load {os.getloadavg()[0]:.1f})"
+        )
     if len(fr):
         print(
             f"  3-D frames          {len(fr)} drawn, median {np.median(fr):.1f} ms, "

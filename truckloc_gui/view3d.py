@@ -3,6 +3,7 @@ picking by mouse, all on the GUI thread (VTK must never be touched from a worker
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 
 import numpy as np
@@ -17,7 +18,9 @@ from truckloc_gui.live_actor import LiveChunkActor
 
 DISPLAY_BUDGET = 400_000  # points drawn for a finished scan (llvmpipe: ~0.2 s per million)
 LIVE_BUDGET = 40_000  # points drawn while a scan streams in, so a frame stays short
-LIVE_RENDER_INTERVAL_MS = 500
+LIVE_RENDER_INTERVAL_MS = 500  # fastest live refresh
+LIVE_RENDER_MAX_MS = 1500  # slowest, on a loaded machine
+LIVE_FRAME_SHARE = 0.08  # share of the event loop's time live frames may take
 PICK_RADIUS_PX = 10.0
 CLICK_SLOP_PX = 4.0
 DEPTH_TOLERANCE = 2e-3  # window depth units: a point behind the drawn surface is hidden
@@ -391,7 +394,17 @@ class CloudView(QWidget):
     def render_now(self) -> None:
         self._dirty = False
         self._sync_live()
+        t0 = time.perf_counter()
         self.plotter.render()
+        if self._live is not None:
+            self._pace_live(time.perf_counter() - t0)
+
+    def _pace_live(self, frame_s: float) -> None:
+        """Space live frames so they take about LIVE_FRAME_SHARE of the event loop: a frame
+        costs its render plus about as much again for Qt to compose the GL window."""
+        interval = 2.0 * frame_s / LIVE_FRAME_SHARE * 1000.0
+        ms = int(min(max(interval, LIVE_RENDER_INTERVAL_MS), LIVE_RENDER_MAX_MS))
+        self._render_timer.setInterval(ms)
 
     def screenshot(self, path: str) -> None:
         self.render_now()
