@@ -67,11 +67,11 @@ def _check_rigid(scanner: np.ndarray, arm: np.ndarray, name: str) -> None:
         )
 
 
-def plan_points(result: Mapping[str, Any], name: str = "the result") -> tuple[np.ndarray, bool]:
-    """(K, 3) points to send and whether they are in the arm frame: ``sampling_points_arm`` when
-    the site has an arm transform, else ``sampling_points``. InputError unless ``ok`` is true,
-    the result is of this schema, holds 1..32 finite points inside its four corners, and its arm
-    points (when given) are its scanner points moved rigidly."""
+def plan_points(result: Mapping[str, Any], name: str = "the result") -> np.ndarray:
+    """(K, 3) arm-frame points to send (``sampling_points_arm``). InputError unless ``ok`` is
+    true, the result is of this schema, holds 1..32 finite points inside its four corners, and its
+    arm points are its scanner points moved rigidly; scanner-frame points are never sent, since
+    the arm would take them for its own frame."""
     if result.get("ok") is not True:
         why = result.get("error") or "no reason given"
         raise InputError(f"{name} is not ok ({why}); nothing was sent to the arm")
@@ -106,7 +106,10 @@ def plan_points(result: Mapping[str, Any], name: str = "the result") -> tuple[np
     _check_inside(scanner, corners, name)
     raw_arm = result.get("sampling_points_arm")
     if raw_arm is None:
-        return scanner, False
+        raise InputError(
+            f"{name} has no arm-frame points: set [arm] transform in the site file (the identity "
+            "when the arm works in the site frame) and locate again; nothing was sent to the arm"
+        )
     arm = _triples(raw_arm, name, "sampling_points_arm")
     if len(arm) != len(scanner):
         raise InputError(
@@ -114,4 +117,4 @@ def plan_points(result: Mapping[str, Any], name: str = "the result") -> tuple[np
             "nothing was sent to the arm"
         )
     _check_rigid(scanner, arm, name)
-    return arm, True
+    return arm

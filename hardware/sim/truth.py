@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from core.site import GroundConfig, LayoutConfig, RoiConfig, SamplingConfig, Site
+from core.site import ArmConfig, GroundConfig, LayoutConfig, RoiConfig, SamplingConfig, Site
 from hardware.sim.scene import Scene
 
 PICK_ERROR_XY = 0.03  # m, sigma of a technician's pick on the screen, along the ground
@@ -80,7 +80,8 @@ def _picks(rng: np.random.Generator, xy: np.ndarray) -> np.ndarray:
 
 
 def site_of(scene: Scene, seed: int | None = None) -> Site:
-    """The site a technician would set up on this scan: ground patch, parking rectangle, layout."""
+    """The site a technician would set up on this scan: ground patch, parking rectangle, layout,
+    and the identity arm transform, since the simulated arm works in the site frame."""
     seed = scene.seed if seed is None else seed
     rng = np.random.default_rng([scene.seed, seed, 0x517E])
     patch = scene.to_scanner(_picks(rng, scene.ground_patch))
@@ -90,4 +91,5 @@ def site_of(scene: Scene, seed: int | None = None) -> Site:
         roi=RoiConfig(corners=roi, min_height=0.3),
         layout=LayoutConfig(side=scene.side, rear=scene.rear),
         sampling=SamplingConfig(seed=seed),
+        arm=ArmConfig(transform=np.eye(4)),
     )

@@ -74,6 +74,8 @@ def _result(tmp_path: Path, **kw: object) -> Path:
     points = data["sampling_points"]
     if "corners" not in kw and isinstance(points, list) and points:
         data["corners"] = _corners_around(points)  # type: ignore[arg-type]
+    if "sampling_points_arm" not in kw and isinstance(points, list):
+        data["sampling_points_arm"] = points  # the identity transform
     path = tmp_path / "result.json"
     path.write_text(json.dumps(data))
     return path
@@ -179,7 +181,7 @@ def test_plan_points_choose_the_arm_frame_and_refuse_bad_results() -> None:
 
     scanner = [[1.0, 2.0, 0.0]]
     corners = _corners_around(scanner)
-    pts, arm = plan_points(
+    pts = plan_points(
         {
             "ok": True,
             "corners": corners,
@@ -187,11 +189,9 @@ def test_plan_points_choose_the_arm_frame_and_refuse_bad_results() -> None:
             "sampling_points_arm": [[5.0, 6.0, 7.0]],
         }
     )
-    assert arm and pts.tolist() == [[5.0, 6.0, 7.0]]
-    pts, arm = plan_points(
-        {"ok": True, "corners": corners, "sampling_points": scanner, "sampling_points_arm": None}
-    )
-    assert not arm and pts.tolist() == scanner
+    assert pts.tolist() == [[5.0, 6.0, 7.0]]
+    with pytest.raises(InputError, match=r"no arm-frame points: set \[arm\] transform"):
+        plan_points({"ok": True, "corners": corners, "sampling_points": scanner})
     for bad in (
         {"ok": False, "error": "x", "sampling_points": scanner},
         {"ok": True},
@@ -240,8 +240,8 @@ def test_plan_points_refuse_results_that_do_not_hold_together(
     from core.errors import InputError
     from hardware.arm.plan import plan_points
 
-    pts, arm = plan_points(_good_result())
-    assert arm and pts.shape == (3, 3)
+    pts = plan_points(_good_result())
+    assert pts.shape == (3, 3)
     bad = {**_good_result(), **change}
     with pytest.raises(InputError, match=message):
         plan_points(bad)

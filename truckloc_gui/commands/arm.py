@@ -139,13 +139,7 @@ def load_plan(path: Path) -> np.ndarray:
         raise InputError(f"result file {path} cannot be read as JSON: {err}") from err
     if not isinstance(data, dict):
         raise InputError(f"result file {path} is not a truckloc result")
-    arr, arm_frame = plan_points(data, f"result {path}")
-    if not arm_frame:
-        print(
-            "note: the result has no arm-frame points (no [arm] transform); "
-            "sending sampling_points as they are"
-        )
-    return arr
+    return plan_points(data, f"result {path}")
 
 
 def _send(args: argparse.Namespace) -> int:
