@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from PySide6.QtCore import QPoint, Qt
 
@@ -29,6 +31,7 @@ def click_world(qtbot, view, point: np.ndarray) -> QPoint:  # type: ignore[no-un
     return pos
 
 
+@functools.lru_cache(maxsize=4)
 def passing_sim(truck: str = "table1-1", density: float = 0.1):  # type: ignore[no-untyped-def]
     """The first simulator seed whose low-density scan the method passes, within 0.3 m of the
     truth (the GUI tests are
