@@ -581,15 +581,9 @@ def test_a_huge_roi_is_refused_or_right(scene: Scene, tmp_path: Path) -> None:
         _one_line(proc, (2, 3))
 
 
-@_xfail(
-    "core/locate.py: table1-3 seed 115 --hard rotated-roi (full density): the side walk stops "
-    "at a 'gap' 2.1 m from the rear, the interior check exempts stop='gap', and the result is "
-    "ok=true, length 2.12 m for a 12.97 m compartment (corner errors 10.9 m)"
-)
-def test_a_truck_with_a_false_gap_is_refused_or_right(tmp_path: Path) -> None:
+def _simulate_and_locate(tmp_path: Path, *argv: str) -> tuple[dict, dict]:  # type: ignore[type-arg]
     out = tmp_path / "sim"
-    argv = ["--truck", "table1-3", "--seed", "115", "--hard", "rotated-roi", "--out", str(out)]
-    assert cli("simulate", *argv).returncode == 0
+    assert cli("simulate", *argv, "--out", str(out)).returncode == 0
     proc = cli(
         "locate",
         str(out / "scan.pcd"),
@@ -600,7 +594,56 @@ def test_a_truck_with_a_false_gap_is_refused_or_right(tmp_path: Path) -> None:
         "--quiet",
     )
     assert proc.returncode in (0, 3), proc.stderr
-    result = json.loads((out / "r.json").read_text())
+    truth = json.loads((out / "truth.json").read_text())
+    return json.loads((out / "r.json").read_text()), truth
+
+
+def _outside_safe_zone(result: dict, truth: dict, margin: float) -> float:  # type: ignore[type-arg]
+    """How far (m) the worst sampling point lies outside the true outline shrunk by margin."""
+    c1, c2, c3 = (np.array(c) for c in truth["corners"][:3])
+    e1, e2 = c2 - c1, c3 - c1
+    l1, l2 = float(np.linalg.norm(e1)), float(np.linalg.norm(e2))
+    p = np.array(result["sampling_points"]) - c1
+    s, u = p @ e1 / l1, p @ e2 / l2
+    return float(
+        max(
+            np.max(margin - s), np.max(s - l1 + margin), np.max(margin - u), np.max(u - l2 + margin)
+        )
+    )
+
+
+@_xfail(
+    "core/locate.py: table1-3 seed 115 --hard rotated-roi (full density): the side walk stops "
+    "at a 'gap' 2.1 m from the rear, the interior check exempts stop='gap', and the result is "
+    "ok=true with length 2.10 m for a 12.97 m compartment (corner errors 10.9 m)"
+)
+def test_a_truck_with_a_false_gap_is_refused_or_right(tmp_path: Path) -> None:
+    result, truth = _simulate_and_locate(
+        tmp_path, "--truck", "table1-3", "--seed", "115", "--hard", "rotated-roi"
+    )
     if result["ok"]:
-        truth = json.loads((out / "truth.json").read_text())
+        assert max(_corner_errors(result, truth)) <= 0.05
+
+
+@_xfail(
+    "core/locate.py: random seed 215 --hard cab-gap tarp-bows (also table1-3 seed 214, any "
+    "density): the side walk runs on over the gap into the cab, ok=true with length 6.11 m "
+    "for a 3.96 m compartment, and a sampling point 1.25 m outside the compartment (on the "
+    "cab side): the arm would be sent there"
+)
+def test_a_cab_behind_tarp_bows_is_refused_or_right(tmp_path: Path) -> None:
+    result, truth = _simulate_and_locate(
+        tmp_path,
+        "--truck",
+        "random",
+        "--seed",
+        "215",
+        "--hard",
+        "cab-gap",
+        "tarp-bows",
+        "--density",
+        "0.3",
+    )
+    if result["ok"]:
+        assert _outside_safe_zone(result, truth, 0.2 - 0.05) <= 0
         assert max(_corner_errors(result, truth)) <= 0.05
