@@ -171,6 +171,9 @@ CHOICES: dict[tuple[str, str], tuple[str, ...]] = {
     ("sim", "side"): ("", "left", "right"),
     ("sim", "rear"): ("", "near", "far"),
 }
+# whole-number keys with a range: a Modbus unit id answers only in 1..247 (0 is broadcast), and
+# no serial adapter runs past 12 Mbaud
+RANGES: dict[str, tuple[int, int]] = {"unit": (1, 247), "baud": (1, 12_000_000)}
 POSITIVE = {
     "baud",
     "speed_rpm",
@@ -242,6 +245,9 @@ class _Reader:
                 raise self.fail(table, key, f"must be a whole number, got {value!r}")
             if value < 0 or (key in POSITIVE and value <= 0):
                 raise self.fail(table, key, f"must be positive, got {value}")
+            low, high = RANGES.get(key, (value, value))
+            if not low <= value <= high:
+                raise self.fail(table, key, f"must be {low}..{high}, got {value}")
             return value
         if isinstance(current, float):
             if isinstance(value, bool) or not isinstance(value, int | float):

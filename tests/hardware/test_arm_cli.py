@@ -287,6 +287,7 @@ def test_ctrl_c_aborts_the_plan(simulator, tmp_path: Path) -> None:  # type: ign
         (["simulate", "--fault-hold", "-1"], 2, "--fault-hold must be 0 or more"),
         (["simulate", "--port", "/dev/ttyNOPE-truckloc"], 4, "no such port"),
         (["status", "--port", "/dev/ttyNOPE-truckloc", "--baud", "99999999999"], 2, "--baud must"),
+        (["status", "--port", "/dev/ttyNOPE-truckloc", "--unit", "0"], 2, "0 is Modbus broadcast"),
     ],
 )
 def test_bad_line_options_are_one_line(

@@ -44,6 +44,9 @@ def test_shipped_station_files_load() -> None:
         ("[lidra]\nport = 1\n", r"line 1: unknown table or key 'lidra'"),
         ("schema_version = 7\n", r"schema_version 7 is not supported"),
         ("[arm\nport = 1\n", r"is not valid TOML"),
+        ("[arm]\nunit = 0\n", r"line 2: \[arm\] unit: must be 1..247, got 0"),
+        ("[motor]\nunit = 300\n", r"\[motor\] unit: must be 1..247, got 300"),
+        ("[arm]\nbaud = 99999999999\n", r"\[arm\] baud: must be 1..12000000"),
     ],
 )
 def test_typos_are_named_with_key_and_line(tmp_path: Path, text: str, match: str) -> None:

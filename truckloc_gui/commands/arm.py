@@ -84,8 +84,10 @@ def _arm_table(args: argparse.Namespace) -> Any:
     }
     if args.baud is not None and not 0 < args.baud <= MAX_BAUD:
         raise InputError(f"--baud must be 1..{MAX_BAUD}, got {args.baud}")
-    if args.unit is not None and not 0 <= args.unit <= 247:
-        raise InputError(f"--unit must be 0..247, got {args.unit}")
+    if args.unit is not None and not 1 <= args.unit <= 247:
+        raise InputError(
+            f"--unit must be 1..247, got {args.unit} (0 is Modbus broadcast: nothing answers it)"
+        )
     return dataclasses.replace(arm, **changes), station
 
 
