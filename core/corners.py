@@ -47,6 +47,8 @@ class PanelFit:
             "bulge": round(self.bulge, 3),
             "shadows_bridged": self.bridged,
             "thickness": self.info.get("thickness"),
+            "thickness_rough": self.info.get("thickness_rough"),
+            "thickness_edge": self.info.get("thickness_edge"),
         }
 
 
@@ -175,6 +177,7 @@ def walk_panel(
     t, zz = t_all[keep], zz[keep]
     in_range = (t_orth_all >= 0) & (t_orth_all <= limit)
     t_orth = t_orth_all[in_range]
+    z_orth = panel.band_z[on][in_range]
     tight = (np.abs(res[on]) <= m.end_tolerance)[keep]
     if t.size == 0:
         panel.stop = "empty"
@@ -209,6 +212,15 @@ def walk_panel(
     # past the paper: the panel's top height must stay the compartment's
     first = np.nonzero(counts > 0)[0]
     height = float(np.median(top[first[: max(3, look)]])) if first.size else float("nan")
+    # the panel's end is read on its upper part only: wheels stand out past a compartment's end
+    # right under the panel, and the chassis and steps below it
+    if np.isfinite(height):
+        upper = zz >= height - m.end_depth
+        upper_orth = z_orth >= height - m.end_depth
+        if np.count_nonzero(upper_orth) < 0.2 * upper_orth.size:
+            upper, upper_orth = np.ones_like(zz, dtype=bool), np.ones_like(z_orth, dtype=bool)
+    else:
+        upper, upper_orth = np.ones_like(zz, dtype=bool), np.ones_like(z_orth, dtype=bool)
     for i in range(end_cell + 1):
         run = top[i : i + look]
         if run.size == look and np.all(np.abs(run - height) > m.height_step) and counts[i] > 0:
@@ -258,6 +270,7 @@ def walk_panel(
         last = np.flatnonzero(occ)
         end = (last[-1] + 1) * FINE if last.size else span
         gap_end = end + 0.3
+    hole_start = end
     # a panel end that faces the scanner shows its end face (the panel's thickness): only
     # points right on the face count there
     facing = float((scanner[:2] - c1) @ line.direction) > end
@@ -265,9 +278,13 @@ def walk_panel(
         # and only those on the scanner's side of the face: the end face lies behind it
         toward = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
         front = (res[on] * toward >= 0)[keep]
-        end = edge_position(t[tight & front], end, gap_end)
+        end = edge_position(t[tight & front & upper], end, gap_end)
+        face = face_position(panel, line, c1, res * toward, height - m.end_depth, end, m)
+        panel.info["end_count"] = end
+        if face is not None:
+            end = face
     else:
-        end = edge_position(t_orth, end, gap_end)
+        end = edge_position(t_orth[upper_orth], end, gap_end)
     panel.end = end
     panel.stop = stop
     panel.bridged = bridged
@@ -279,7 +296,39 @@ def walk_panel(
     wide = np.bincount((t[t < end] / FINE).astype(np.int64), minlength=nf)[:nf]
     used = wide[: max(1, int(np.ceil(end / FINE)))] > 0
     panel.coverage = float(used.mean()) if used.size else 0.0
-    panel.info = {"rho": rho, "top": top, "min_hole": min_hole, "holes": seen}
+    panel.info = {
+        "rho": rho,
+        "top": top,
+        "min_hole": min_hole,
+        "holes": seen,
+        "hole_start": hole_start,
+        "facing": facing,
+    }
+
+
+def face_position(
+    panel: PanelFit,
+    line: LineModel,
+    c1: np.ndarray,
+    depth: np.ndarray,
+    z_min: float,
+    guess: float,
+    m: MethodConfig,
+) -> float | None:
+    """Where a panel end that faces the scanner lies, from its end face (and the front panel's
+    face beside it): the points just behind the outer face around the end, orthogonally
+    projected, sit on the end's plane; range noise spreads them evenly, so the median is
+    unbiased, where the outer face's last points are carried past the end by the face's own
+    points."""
+    along = line.along(panel.band_ab, origin=c1)
+    behind = (depth <= -m.face_min_depth) & (depth >= -m.line_band) & (panel.band_z >= z_min)
+    centre = guess
+    for w in (2 * m.face_window, m.face_window):
+        sel = behind & (np.abs(along - centre) <= w)
+        if np.count_nonzero(sel) < m.face_min_points:
+            return None
+        centre = float(np.median(along[sel]))
+    return centre
 
 
 def cell_quantile(k: np.ndarray, values: np.ndarray, n: int, q: float) -> np.ndarray:
@@ -344,7 +393,16 @@ def rear_extent(
     while i > 0 and hist[i - 1] >= m.hole_fraction * ref:
         i -= 1
     back = t[(t >= edges[i]) & (t < 0)]
-    return float(min(reach, -back.min())) if back.size else 0.0
+    rough = float(min(reach, -back.min())) if back.size else 0.0
+    # the count-preserving end of the outer face's upper part behind c1, as for any far end
+    # (the walk's last points and the rough step above are carried out by noise and bloom)
+    upper = side.band_z[on] >= side.height - m.end_depth
+    back_t = 1.0 - line.along(side.band_ab[on][upper], origin=c1)
+    refined = edge_position(back_t, 1.0 + max(rough, 0.03), 1.0 + max(rough, 0.03) + 0.2) - 1.0
+    refined = float(np.clip(refined, 0.0, reach))
+    side.info["thickness_rough"] = round(rough, 4)
+    side.info["thickness_edge"] = round(refined, 4)
+    return (rough + refined) / 2.0
 
 
 def _holes(occ: np.ndarray, step: float) -> list[tuple[float, float]]:

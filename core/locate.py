@@ -241,6 +241,8 @@ def locate(
         thresholds={k: getattr(m, k) for k in _THRESHOLDS},
     )
     reason = _judge(side, rear, angle, length, width, local, frame, m)
+    if reason is None and layout.rear == "far":
+        reason = _judge_thickness(rear.info, m)
     if (
         reason is None
         and inside_end is not None
@@ -304,6 +306,9 @@ _THRESHOLDS = (
     "min_coverage",
     "max_corner_angle_error",
     "max_bulge",
+    "thickness_agreement",
+    "min_thickness",
+    "max_thickness",
     "roi_tolerance",
     "min_length",
     "max_length",
@@ -351,7 +356,28 @@ def _refine(
         rear.end = float(np.linalg.norm(c2 - new_c1))
         side.end = float(np.linalg.norm(c3 - new_c1))
         rear.info["thickness"] = round(thickness, 4)
+        rear.info["thickness_rough"] = side.info.get("thickness_rough")
+        rear.info["thickness_edge"] = side.info.get("thickness_edge")
     return new_c1, c2, c3
+
+
+def _judge_thickness(info: dict[str, Any], m: Any) -> str | None:
+    """Rear far: c1 and the width rest on the measured panel thickness; refuse when its two
+    estimates disagree or it is not a panel's."""
+    rough, edge = info.get("thickness_rough"), info.get("thickness_edge")
+    thickness = info.get("thickness", 0.0)
+    if rough is None or edge is None or abs(rough - edge) > m.thickness_agreement:
+        return (
+            "The rear panel is seen only from inside and its thickness could not be measured "
+            f"consistently ({rough} m against {edge} m, tolerance {m.thickness_agreement} m)."
+        )
+    if not m.min_thickness <= thickness <= m.max_thickness:
+        return (
+            f"The measured panel thickness {100 * thickness:.1f} cm is outside "
+            f"{100 * m.min_thickness:.0f}..{100 * m.max_thickness:.0f} cm; the rear corners "
+            "are not certain."
+        )
+    return None
 
 
 def _foot(line: LineModel, p: np.ndarray) -> np.ndarray:

@@ -75,6 +75,10 @@ class MethodConfig:
     ransac_tolerance: float = 0.04  # inlier distance to a candidate line, m
     ransac_sample: int = 10  # points drawn per RANSAC candidate
     end_tolerance: float = 0.012  # m: points this close to the face fix a panel's end
+    end_depth: float = 0.4  # m below the panel top where its ends are read (wheels stand out)
+    face_min_depth: float = 0.02  # m behind the outer face where an end face's points are read
+    face_window: float = 0.06  # m either side of the end where its end face is looked for
+    face_min_points: int = 10  # end-face points needed to place a facing end from its face
     end_stretch: float = 1.0  # m at each panel end used to refit the line (bulged panels)
     # density walk (paper section 2.D)
     cell: float = 0.3  # l, m
@@ -101,6 +105,9 @@ class MethodConfig:
     min_coverage: float = 0.5  # occupied fraction of a panel's length
     max_corner_angle_error: float = 3.0  # deg from a right angle between side and rear
     max_bulge: float = 0.3  # m
+    thickness_agreement: float = 0.03  # m: rear far, the two panel-thickness estimates must agree
+    min_thickness: float = 0.02  # m: rear far, a measured panel thickness below this is refused
+    max_thickness: float = 0.1  # m: and above this
     roi_tolerance: float = 0.3  # m a corner may lie outside the ROI
     min_length: float = 2.0  # m
     max_length: float = 20.0  # m

@@ -121,7 +121,9 @@ def test_cli_locate_writes_the_contract_json(station: dict[str, Path], tmp_path:
     truth = json.loads(station["truth"].read_text())
     err = np.linalg.norm(np.array(data["corners"]) - np.array(truth["corners"]), axis=1)
     assert err.max() < 0.05
-    assert "sampling_points_arm" not in data
+    # the arm frame is in the JSON exactly when the site registers the arm
+    has_arm = load_site(station["site"]).arm.transform is not None
+    assert ("sampling_points_arm" in data) == has_arm
 
 
 def test_cli_calibrate_ground_then_locate(station: dict[str, Path], tmp_path: Path) -> None:
