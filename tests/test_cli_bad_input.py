@@ -410,6 +410,39 @@ OPEN_CASES = [
         id="method cell 1e-9",
     ),
     pytest.param(
+        "method ransac_iterations 1e20",
+        site_case(lambda t: t + "\n[method]\nransac_iterations = 100000000000000000000\n"),
+        (2, 3),
+        None,
+        marks=_xfail(
+            "core/site.py + core/lines.py: a huge [method] ransac_iterations reaches numpy: "
+            "'ValueError: Maximum allowed dimension exceeded' traceback"
+        ),
+        id="method ransac_iterations 1e20",
+    ),
+    pytest.param(
+        "method cell 1e300",
+        site_case(lambda t: t + "\n[method]\ncell = 1e300\n"),
+        (2, 3),
+        None,
+        marks=_xfail(
+            "core/site.py + core/corners.py walk_panel: [method] cell = 1e300 ends in "
+            "'OverflowError: Python int too large to convert to C long' traceback"
+        ),
+        id="method cell 1e300",
+    ),
+    pytest.param(
+        "method max_height 1e300",
+        site_case(lambda t: t + "\n[method]\nmax_height = 1e300\n"),
+        (2, 3),
+        None,
+        marks=_xfail(
+            "core: [method] max_height = 1e300 prints numpy overflow RuntimeWarnings: 7 lines "
+            "on stderr instead of one"
+        ),
+        id="method max_height 1e300",
+    ),
+    pytest.param(
         "ROI corners at 1e300",
         site_case(
             _regex(
@@ -647,3 +680,16 @@ def test_a_cab_behind_tarp_bows_is_refused_or_right(tmp_path: Path) -> None:
     if result["ok"]:
         assert _outside_safe_zone(result, truth, 0.2 - 0.05) <= 0
         assert max(_corner_errors(result, truth)) <= 0.05
+
+
+@_xfail(
+    "core/locate.py: a refusal reads 'its thickness could not be measured consistently (None m "
+    "against None m, tolerance 0.03 m)': None is not a measurement a technician can act on"
+)
+def test_a_refusal_names_no_none(tmp_path: Path) -> None:
+    result, _truth = _simulate_and_locate(
+        tmp_path, "--truck", "table1-4", "--seed", "304", "--density", "0.1"
+    )
+    if result["ok"]:
+        pytest.skip("this scene is no longer refused: pick another")
+    assert "None" not in result["error"], result["error"]
