@@ -1,0 +1,64 @@
+"""Panel ends on constructed data: wheels standing out past the end under the panel, and an
+end that faces the scanner placed from its end face despite range noise along the rays."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from core.corners import PanelFit, walk_panel
+from core.lines import LineFit, LineModel
+from core.site import MethodConfig
+
+
+def _walk(ab: np.ndarray, z: np.ndarray, scanner: np.ndarray, m: MethodConfig) -> PanelFit:
+    line = LineModel(np.array([0.0, 0.0]), np.array([1.0, 0.0]))
+    fit = LineFit(model=line, inliers=np.ones(len(ab), bool), n_inliers=len(ab), rms=0.005)
+    panel = PanelFit(line=line, fit=fit, n_band=len(ab), band_ab=ab, band_z=z)
+    walk_panel(panel, np.zeros(2), ab, z, scanner, 15.0, m)
+    return panel
+
+
+def _ray_noise(xyz: np.ndarray, scanner: np.ndarray, sigma: float, seed: int) -> np.ndarray:
+    """Range noise: each point moves along its ray from the scanner."""
+    ray = xyz - scanner
+    ray /= np.linalg.norm(ray, axis=1)[:, None]
+    return xyz + np.random.default_rng(seed).normal(0, sigma, (len(xyz), 1)) * ray
+
+
+def test_wheels_past_the_end_do_not_carry_it() -> None:
+    rng = np.random.default_rng(11)
+    # a panel 0..7.3 m on the line y = 0, its top at 2.5 m; a wheel 7.1..7.45 m just inside
+    # the panel's outer face, 0.3..1.0 m high
+    x = rng.uniform(0, 7.3, 20000)
+    panel = np.column_stack([x, rng.normal(0, 0.005, x.size), rng.uniform(1.2, 2.5, x.size)])
+    wx = rng.uniform(7.1, 7.45, 3000)
+    wheel = np.column_stack([wx, rng.normal(-0.02, 0.005, wx.size), rng.uniform(0.3, 1.0, wx.size)])
+    pts = np.vstack([panel, wheel])
+    scanner = np.array([-3.0, 3.0, 5.0])
+    ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert ended.end == pytest.approx(7.3, abs=0.02)
+    # read over the whole height, the wheel carries the end past 7.3 m: the test has teeth
+    whole = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig(end_depth=10.0))
+    assert whole.end > 7.33
+
+
+def test_an_end_facing_the_scanner_is_placed_from_its_end_face() -> None:
+    rng = np.random.default_rng(12)
+    # a 5 m panel 5 cm thick (outer face y = 0, inner y = -0.05), the front panel across the
+    # truck at its end, and a cab 0.5 m beyond; the scanner stands beyond the end, outside
+    n = 30000
+    x = rng.uniform(0, 5.0, n)
+    outer = np.column_stack([x, np.zeros(n), rng.uniform(1.2, 2.5, n)])
+    face_n = 4000
+    face = np.column_stack(
+        [np.full(face_n, 5.0), rng.uniform(-0.25, 0.0, face_n), rng.uniform(1.2, 2.5, face_n)]
+    )
+    cx = rng.uniform(5.5, 7.0, 8000)
+    cab = np.column_stack([cx, np.full(cx.size, -0.03), rng.uniform(1.0, 2.8, cx.size)])
+    scanner = np.array([9.0, 3.0, 5.0])
+    pts = _ray_noise(np.vstack([outer, face, cab]), scanner, 0.025, 13)
+    m = MethodConfig()
+    ended = _walk(pts[:, :2], pts[:, 2], scanner, m)
+    assert ended.info["facing"]
+    assert ended.end == pytest.approx(5.0, abs=0.015)
