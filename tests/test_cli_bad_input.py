@@ -436,10 +436,6 @@ OPEN_CASES = [
         site_case(lambda t: t + "\n[method]\nmax_height = 1e300\n"),
         (2, 3),
         None,
-        marks=_xfail(
-            "core: [method] max_height = 1e300 prints numpy overflow RuntimeWarnings: 7 lines "
-            "on stderr instead of one"
-        ),
         id="method max_height 1e300",
     ),
     pytest.param(
@@ -453,10 +449,6 @@ OPEN_CASES = [
         ),
         (2, 3),
         None,
-        marks=_xfail(
-            "core/ground.py, core/roi.py, core/cloud.py: numpy RuntimeWarnings (overflow, "
-            "invalid value) go to stderr: 11 lines instead of one"
-        ),
         id="ROI corners at 1e300",
     ),
 ]
@@ -511,11 +503,9 @@ def test_a_site_file_with_a_utf8_bom_is_read(scene: Scene, tmp_path: Path) -> No
     assert proc.returncode == 0, proc.stderr
 
 
-@_xfail(
-    "core/ground.py smooth_patch: ground_smoothing = 1e-9 overflows the int64 grid size "
-    "(RuntimeWarning on stderr of a successful run; the size guard is bypassed)"
-)
 def test_a_tiny_ground_smoothing_prints_no_warning(scene: Scene, tmp_path: Path) -> None:
+    """ground_smoothing = 1e-9 overflows core/ground.py's int64 grid size (its size guard is
+    bypassed); the CLI's RuntimeWarning filter keeps the notes off a successful run's stderr."""
     site = _write(tmp_path / "s.toml", scene.site_text + "\n[method]\nground_smoothing = 1e-9\n")
     proc = cli("locate", str(scene.scan), "--site", str(site), "--quiet")
     assert proc.returncode in (0, 3) and proc.stderr.count("\n") <= 1, proc.stderr
