@@ -258,6 +258,7 @@ def _read_pcd(path: Path) -> Cloud:
         head = fh.read(65536)
         header = _parse_pcd_header(head)
         if header.data == "binary":
+            check_records_fit(path, header.data_offset, header.points, header.dtype.itemsize, "PCD")
             fh.seek(header.data_offset)
             data = np.fromfile(fh, dtype=header.dtype, count=header.points)
             if data.shape[0] < header.points:
@@ -421,11 +422,32 @@ def _json_default(value: Any) -> Any:
     return str(value)
 
 
+def check_records_fit(path: Path, offset: int, count: int, itemsize: int, kind: str) -> None:
+    """Refuse a header that promises more records than the file holds, before allocating them."""
+    available = max(path.stat().st_size - offset, 0) // max(itemsize, 1)
+    if count > available:
+        raise ScanError(f"truncated {kind}: header says {count} points, file holds {available}")
+
+
+def _new_file_mode(path: Path) -> int:
+    """The mode the replaced file had, else the umask's default for a new file."""
+    try:
+        return path.stat().st_mode & 0o7777
+    except OSError:
+        umask = os.umask(0)
+        os.umask(umask)
+        return 0o666 & ~umask
+
+
 def atomic_write(path: Path, write: Any, *, mode: str = "wb") -> None:
-    """Write via a temp file in the same folder and os.replace, so readers never see half a file."""
-    path = Path(path)
+    """Write via a temp file in the same folder and os.replace, so readers never see half a file.
+
+    A symlinked target is written through (the link stays), and the file keeps its permissions.
+    """
+    path = Path(os.path.realpath(path))
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
     try:
+        os.fchmod(fd, _new_file_mode(path))
         with os.fdopen(fd, mode) as fh:
             write(fh)
             fh.flush()

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from core.cloud import Cloud, _split_columns, make_cloud
+from core.cloud import Cloud, _split_columns, check_records_fit, make_cloud
 from core.errors import ScanError
 
 # ---------------------------------------------------------------- PLY
@@ -88,6 +88,7 @@ def read_ply(path: Path) -> Cloud:
         else:
             order = "<" if fmt == "binary_little_endian" else ">"
             dtype = np.dtype([(n, order + t) for n, t in props])
+            check_records_fit(path, data_offset, count, dtype.itemsize, "PLY")
             fh.seek(data_offset)
             data = np.fromfile(fh, dtype=dtype, count=count)
             if data.shape[0] < count:
@@ -102,9 +103,26 @@ def read_ply(path: Path) -> Cloud:
 # ---------------------------------------------------------------- LAS / LAZ, NumPy
 
 
+def _check_las_header(path: Path) -> None:
+    """laspy walks every VLR the header announces: refuse counts the file cannot hold."""
+    with open(path, "rb") as fh:
+        head = fh.read(227)
+    if len(head) < 227 or head[:4] != b"LASF":
+        raise ScanError("not a LAS file (no LASF header)")
+    size = path.stat().st_size
+    offset_to_points = int.from_bytes(head[96:100], "little")
+    n_vlrs = int.from_bytes(head[100:104], "little")
+    if offset_to_points > size or n_vlrs * 54 > size:
+        raise ScanError(
+            f"truncated LAS: header announces {n_vlrs} variable-length records and points from "
+            f"byte {offset_to_points}, the file has {size} bytes"
+        )
+
+
 def read_las(path: Path) -> Cloud:
     import laspy
 
+    _check_las_header(path)
     las = laspy.read(str(path))
     xyz = np.column_stack([np.asarray(las.x), np.asarray(las.y), np.asarray(las.z)])
     fields: dict[str, np.ndarray] = {}
@@ -136,7 +154,12 @@ def _columns_to_cloud(arr: np.ndarray, path: Path, extra: dict[str, np.ndarray])
 
 
 def read_npy(path: Path) -> Cloud:
-    arr = np.load(path, allow_pickle=False)
+    try:
+        arr = np.load(path, allow_pickle=False)
+    except ValueError as err:
+        raise ScanError(
+            "not a valid .npy array file (a NumPy array of numbers, N x 3 or more, is expected)"
+        ) from err
     return _columns_to_cloud(arr, path, {})
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -37,3 +38,21 @@ def test_demo_rejects_a_density_out_of_range(capsys: pytest.CaptureFixture[str])
     assert main(["demo", "--headless", "--density", "1.5"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "--density" in err
+
+
+def test_a_defect_is_one_line_exit_1_with_the_traceback_in_a_file(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import truckloc_gui.commands.ports as ports
+
+    def broken(_: object) -> int:
+        raise AttributeError("'MethodConfig' object has no attribute 'x'")
+
+    monkeypatch.setattr(ports, "run", broken)
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path))
+    monkeypatch.setenv("HOME", str(tmp_path))
+    assert main(["ports"]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "internal error (AttributeError" in err
+    report = Path(err.rsplit("with ", 1)[1].strip())
+    assert report.is_file() and "Traceback" in report.read_text()

@@ -11,7 +11,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 from collections.abc import Sequence
+from pathlib import Path
 from types import ModuleType
 
 from core.errors import TruckLocError
@@ -33,6 +35,7 @@ EXIT_OK = 0
 EXIT_BAD_INPUT = 2
 EXIT_LOCALIZATION_FAILED = 3
 EXIT_DEVICE = 4
+EXIT_INTERNAL = 1
 EXIT_INTERRUPTED = 130
 
 
@@ -104,7 +107,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser(chosen if chosen in COMMANDS else None)
     args = parser.parse_args(argv)
     try:
-        return int(args._run(args))
+        with warnings.catch_warnings():
+            # numpy's overflow/invalid-value notes on absurd input are not for the user: the
+            # command's own checks say what is wrong, in one line
+            warnings.simplefilter("ignore", RuntimeWarning)
+            return int(args._run(args))
     except TruckLocError as err:
         print(f"truckloc: {err}", file=sys.stderr)
         return err.exit_code
@@ -118,6 +125,31 @@ def main(argv: Sequence[str] | None = None) -> int:
     except MemoryError:
         print("truckloc: out of memory; try a scan with fewer points", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except Exception as err:  # a defect of ours: one line for the user, the traceback to a file
+        where = _write_crash_report(err)
+        print(
+            f"truckloc: internal error ({type(err).__name__}: {err}); nothing was sent. "
+            f"Please report it with {where}",
+            file=sys.stderr,
+        )
+        return EXIT_INTERNAL
+
+
+def _write_crash_report(err: BaseException) -> str:
+    """Keep the traceback for the developers where the user can find and send it."""
+    import time
+    import traceback
+
+    try:
+        from platformdirs import user_log_dir
+
+        folder = Path(user_log_dir("truckloc", appauthor=False))
+        folder.mkdir(parents=True, exist_ok=True)
+        path = folder / time.strftime("crash-%Y%m%d-%H%M%S.txt")
+        path.write_text("".join(traceback.format_exception(err)), encoding="utf-8")
+        return str(path)
+    except OSError:
+        return "the command line you ran"
 
 
 if __name__ == "__main__":

@@ -52,11 +52,25 @@ def summary(result: Any) -> str:
     return "\n".join(lines)
 
 
+def _drop_previous_result(path: Path) -> None:
+    """A failed run must not leave the last truck's ok result where a script will send it."""
+    from core.errors import InputError
+
+    if path.is_dir():
+        raise InputError(f"--json {path} is a folder; give a file name")
+    try:
+        path.unlink(missing_ok=True)
+    except OSError as err:
+        raise InputError(f"cannot replace {path}: {err.strerror or err}") from err
+
+
 def run(args: argparse.Namespace) -> int:
     from core.cloud import load_cloud
     from core.locate import locate, write_result_json
     from core.site import load_site
 
+    if args.json is not None:
+        _drop_previous_result(args.json)
     site = load_site(args.site)
     t0 = time.perf_counter()
     cloud = load_cloud(args.scan)
