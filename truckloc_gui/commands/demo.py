@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import sys
 import time
 from pathlib import Path
 
@@ -46,6 +47,8 @@ def _has_display() -> bool:
 def run(args: argparse.Namespace) -> int:
     if not 0.0 < args.density <= 1.0:
         raise InputError(f"--density must be in (0, 1], got {args.density}")
+    if args.seed < 0:
+        raise InputError(f"--seed must be 0 or more, got {args.seed}")
     if _has_display() and not args.headless:
         from truckloc_gui.app import main as gui_main
 
@@ -84,7 +87,7 @@ def run_headless_pipeline(out: Path, *, truck: str, seed: int, density: float) -
     print(f"  wrote result {result_path}")
     method_s = sum(result.timings.values())
     if not result.ok:
-        print(f"REFUSED: {result.error}")
+        print(f"truckloc: not localized: {result.error}", file=sys.stderr)
         return 3
 
     err = np.linalg.norm(result.corners - sim.truth.corners, axis=1)
