@@ -350,10 +350,6 @@ OPEN_CASES = [
         scan_case("v.las", lambda s: b"LASF" + np.random.default_rng(0).bytes(400)),
         (2,),
         None,
-        marks=_xfail(
-            "core/cloud.py _read_las: a 404-byte 'LASF'+random file makes laspy loop over "
-            "~4e9 VLR headers: the command hangs (no message, never exits)"
-        ),
         id="las header with billions of VLRs",
     ),
     pytest.param(
@@ -361,11 +357,6 @@ OPEN_CASES = [
         scan_case("big.pcd", lambda s: _header(s, (f"POINTS {_n(s)}", "POINTS 1000000000000"))),
         (2,),
         "out of memory",
-        marks=_xfail(
-            "core/cloud.py _read_pcd: np.fromfile(count=POINTS) allocates POINTS records first: "
-            "a PCD whose header claims 1e12 points says 'out of memory; try a scan with fewer "
-            "points' instead of 'truncated PCD'"
-        ),
         id="pcd POINTS far beyond the file",
     ),
     pytest.param(
@@ -379,10 +370,6 @@ OPEN_CASES = [
         ),
         (2,),
         "out of memory",
-        marks=_xfail(
-            "core/cloud.py _read_ply: 'element vertex 1e12' in a 100-byte file says 'out of "
-            "memory; try a scan with fewer points' instead of 'truncated PLY'"
-        ),
         id="ply vertex count far beyond the file",
     ),
     pytest.param(
@@ -390,11 +377,6 @@ OPEN_CASES = [
         scan_case("x.npy", lambda s: np.random.default_rng(2).bytes(300)),
         (2,),
         "pickle",
-        marks=_xfail(
-            "core/cloud.py _read_npy: a random or truncated .npy is reported with numpy's 'This "
-            "file contains pickled (object) data. If you trust the file you can load it "
-            "unsafely ...': misleading, and invites an unsafe load"
-        ),
         id="npy that is not an npy",
     ),
     pytest.param(
@@ -528,11 +510,6 @@ def test_a_failed_locate_leaves_no_stale_ok_result(scene: Scene, tmp_path: Path)
     assert not out.exists() or json.loads(out.read_text())["ok"] is False
 
 
-@_xfail(
-    "core/cloud.py atomic_write: os.replace puts a new private (0600) file where the target "
-    "was: calibrate-ground through a symlinked site file replaces the link (the real site is "
-    "never updated) and turns a 0644 site into 0600"
-)
 def test_calibrate_ground_updates_a_symlinked_site_in_place(scene: Scene, tmp_path: Path) -> None:
     real = _write(tmp_path / "real.toml", scene.site_text)
     real.chmod(0o644)
@@ -558,18 +535,10 @@ def test_json_to_a_fifo_does_not_replace_it(scene: Scene, tmp_path: Path) -> Non
     assert proc.returncode in (0, 2)
 
 
-@_xfail(
-    "truckloc_gui/commands/demo.py: demo --seed -1 ends in numpy's 'expected non-negative "
-    "integer' traceback"
-)
 def test_demo_with_a_negative_seed_is_one_line(tmp_path: Path) -> None:
     _one_line(cli("demo", "--headless", "--seed", "-1", "--out", str(tmp_path / "o")), (2,))
 
 
-@_xfail(
-    "truckloc_gui/commands/demo.py: a refused demo exits 3 with REFUSED on stdout and nothing "
-    "on stderr (locate prints 'truckloc: not localized: ...' there)"
-)
 def test_a_refused_demo_says_so_on_stderr(tmp_path: Path) -> None:
     proc = cli("demo", "--headless", "--density", "0.1", "--out", str(tmp_path / "o"))
     if proc.returncode == 0:  # table1-1 seed 1 at 10 % is refused today (rear panel too thin)
@@ -582,10 +551,6 @@ def _corner_errors(result: dict[str, object], truth: dict[str, object]) -> list[
     return [math.dist(a, b) for a, b in pairs]
 
 
-@_xfail(
-    "core: an ROI of +-1e6 m (a typo in [roi] corners) is accepted: ok=true with corners "
-    "metres off (the ROI tolerance check cannot fire and nothing checks the ROI's size)"
-)
 def test_a_huge_roi_is_refused_or_right(scene: Scene, tmp_path: Path) -> None:
     site = _write(
         tmp_path / "s.toml",
@@ -635,11 +600,6 @@ def _outside_safe_zone(result: dict, truth: dict, margin: float) -> float:  # ty
     )
 
 
-@_xfail(
-    "core/locate.py: table1-3 seed 115 --hard rotated-roi (full density): the side walk stops "
-    "at a 'gap' 2.1 m from the rear, the interior check exempts stop='gap', and the result is "
-    "ok=true with length 2.10 m for a 12.97 m compartment (corner errors 10.9 m)"
-)
 def test_a_truck_with_a_false_gap_is_refused_or_right(tmp_path: Path) -> None:
     result, truth = _simulate_and_locate(
         tmp_path, "--truck", "table1-3", "--seed", "115", "--hard", "rotated-roi"
