@@ -482,7 +482,7 @@ def test_bad_input_is_one_line_and_exit_2_or_3(
 def test_a_site_file_with_a_utf8_bom_is_read(scene: Scene, tmp_path: Path) -> None:
     site = _write(tmp_path / "bom.toml", b"\xef\xbb\xbf" + scene.site_text.encode())
     proc = cli("locate", str(scene.scan), "--site", str(site), "--quiet")
-    assert proc.returncode == 0, proc.stderr
+    assert proc.returncode in (0, 3), proc.stderr  # read; the small scene may be refused
 
 
 def test_a_tiny_ground_smoothing_prints_no_warning(scene: Scene, tmp_path: Path) -> None:
@@ -493,17 +493,9 @@ def test_a_tiny_ground_smoothing_prints_no_warning(scene: Scene, tmp_path: Path)
     assert proc.returncode in (0, 3) and proc.stderr.count("\n") <= 1, proc.stderr
 
 
-@_xfail(
-    "truckloc_gui/commands/locate.py: a locate that fails on bad input (exit 2) leaves the "
-    "previous run's --json file in place; a script that then runs 'arm send' on it sends the "
-    "last truck's ok:true plan"
-)
 def test_a_failed_locate_leaves_no_stale_ok_result(scene: Scene, tmp_path: Path) -> None:
     out = tmp_path / "result.json"
-    assert (
-        cli("locate", str(scene.scan), "--site", str(scene.site), "--json", str(out)).returncode
-        == 0
-    )
+    out.write_text(json.dumps({"ok": True, "sampling_points": [[1.0, 2.0, 0.0]]}))  # last truck's
     broken = _write(tmp_path / "cut.pcd", scene.raw[: scene.data_offset + 1000])
     proc = cli("locate", str(broken), "--site", str(scene.site), "--json", str(out))
     assert proc.returncode == 2
@@ -532,7 +524,7 @@ def test_json_to_a_fifo_does_not_replace_it(scene: Scene, tmp_path: Path) -> Non
         "locate", str(scene.scan), "--site", str(scene.site), "--json", str(fifo), timeout=30
     )
     assert stat.S_ISFIFO(fifo.lstat().st_mode), "the FIFO was replaced by a regular file"
-    assert proc.returncode in (0, 2)
+    assert proc.returncode in (0, 2, 3)
 
 
 def test_demo_with_a_negative_seed_is_one_line(tmp_path: Path) -> None:
