@@ -635,3 +635,16 @@ def test_a_refusal_names_no_none(tmp_path: Path) -> None:
     if result["ok"]:
         pytest.skip("this scene is no longer refused: pick another")
     assert "None" not in result["error"], result["error"]
+
+
+@_xfail(
+    "core/locate.py: random seed 419 --hard person dust (full density): ok=true with length "
+    "2.80 m for an 11.31 m compartment (c3/c4 8.5 m off); the side panel's end is taken where "
+    "the person or the dust interrupts it"
+)
+def test_a_person_in_the_dust_is_refused_or_right(tmp_path: Path) -> None:
+    result, truth = _simulate_and_locate(
+        tmp_path, "--truck", "random", "--seed", "419", "--hard", "person", "dust"
+    )
+    if result["ok"]:
+        assert max(_corner_errors(result, truth)) <= 0.05
