@@ -71,179 +71,184 @@
 <context>
     <name>RecordsUi</name>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="86" />
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="143" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="92" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="149" />
         <source>History</source>
         <translation>历史记录</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="109" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="115" />
         <source>Report (PDF)...</source>
         <translation>报告 (PDF)…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="110" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="116" />
         <source>Verify with this run...</source>
         <translation>用此记录校验…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="127" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="133" />
         <source>Verification</source>
         <translation>校验</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="145" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="151" />
         <source>Report of the selected run (PDF)...</source>
         <translation>所选记录的报告 (PDF)…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="147" />
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="169" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="153" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="175" />
         <source>Verify against a reference truck...</source>
         <translation>用参考车辆校验…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="150" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="156" />
         <source>Operator name...</source>
         <translation>操作员姓名…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="152" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="158" />
         <source>&amp;Records</source>
         <translation>记录(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="168" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="174" />
         <source>Sign in for the audit trail...</source>
         <translation>登录（用于审计记录）…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="172" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="178" />
         <source>Site saves and verifications are recorded with the signed-in technician's name. Leaving technician mode signs out.</source>
         <translation>保存场地文件和校验时会记录已登录技术员的姓名。退出技术员模式即注销。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="180" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="186" />
         <source>Records</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="225" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="231" />
         <source>History unavailable: %s</source>
         <translation>历史记录不可用：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="282" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="290" />
         <source>Run %d recorded in the history.</source>
         <translation>第 %d 次作业已记入历史。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="298" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="309" />
         <source>Signed in: %s</source>
         <translation>已登录：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="300" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="311" />
         <source>Not signed in: saving the site asks for your name and PIN.</source>
         <translation>未登录：保存场地文件时会要求输入姓名和 PIN。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="334" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="340" />
+        <source>Sign in as a technician first (Records tab of technician mode).</source>
+        <translation>请先以技术员身份登录（技术员模式的“记录”页）。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="362" />
         <source>The site was not saved: no history to audit it.</source>
         <translation>场地文件未保存：没有可写入审计记录的历史库。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="340" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="368" />
         <source>Site not saved: a technician must sign in with a name and PIN.</source>
         <translation>场地文件未保存：技术员须用姓名和 PIN 登录。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="352" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="380" />
         <source>Site saved to %s by %s; %d change(s) audited (previous kept as .bak)</source>
         <translation>场地文件已保存到 %s（技术员 %s）；已审计 %d 项更改（旧文件保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="387" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="415" />
         <source>PASS</source>
         <translation>合格</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="387" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="415" />
         <source>FAIL</source>
         <translation>不合格</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="389" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="417" />
         <source>Verification recorded: %s, deviation %.1f cm.</source>
         <translation>校验已记录：%s，偏差 %.1f cm。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="409" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="437" />
         <source>Finish the current truck first (send it, or press Next truck).</source>
         <translation>请先完成当前车辆（发送给机械臂，或按“下一辆车”）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="442" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="470" />
         <source>Run %d: PASS, %s</source>
         <translation>第 %d 次作业：合格，%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="442" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="470" />
         <source>Run %d: REFUSED, %s</source>
         <translation>第 %d 次作业：拒绝，%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="450" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="478" />
         <source>Run %d of %s (%s) shown; Locate runs it again.</source>
         <translation>已显示第 %d 次作业（%s，%s）；按“定位”可重新定位。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="456" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="484" />
         <source>Run %d of %s (%s) shown without its scan (pruned).</source>
         <translation>已显示第 %d 次作业（%s，%s），其扫描文件已按保留期删除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="465" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="493" />
         <source>sent</source>
         <translation>已发送</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="466" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="494" />
         <source>refused</source>
         <translation>已拒绝</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="467" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="495" />
         <source>aborted</source>
         <translation>已中止</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="468" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="496" />
         <source>failed</source>
         <translation>未定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="484" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="513" />
         <source>Select a run in the history first.</source>
         <translation>请先在历史记录中选择一次作业。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="487" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="516" />
         <source>Save the run's report</source>
         <translation>保存作业报告</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="504" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="535" />
         <source>Report saved to %s</source>
         <translation>报告已保存到 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="510" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="541" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_ui/ui.py" line="511" />
+        <location filename="../../truckloc_gui/records_ui/ui.py" line="542" />
         <source>Name recorded with each run:</source>
         <translation>每次作业记录的姓名：</translation>
     </message>

@@ -109,10 +109,7 @@ def _wait_recorded(ui: RecordsUi, qtbot: Any, n: int) -> None:
 
 
 def _sign_in_technician(ui: RecordsUi, name: str = "Tess", pin: str = "2468") -> None:
-    assert ui.db is not None
-    if not ui.db.has_technician():
-        ui.db.set_technician_pin(name, pin)
-    ui.technician = ui.db.authenticate(name, pin)
+    assert ui.sign_in_with(name, pin).name == name
 
 
 def test_sent_truck_is_recorded_opened_again_and_reported(window, qtbot, seeded, tmp_path):  # type: ignore[no-untyped-def]
@@ -331,6 +328,7 @@ def test_site_save_goes_through_the_audit_trail(window, qtbot, seeded, tmp_path)
     save_site(seeded[1].site, path)
     w.load_site(path)
     w.tech_action.setChecked(True)  # technician mode, as toggle_technician leaves it
+    ui.interactive = True  # this window has no message boxes; the sign-in dialog is tested here
 
     def sign_in_first(name: str, pin: str, repeat: str) -> None:
         d = ui.sign_in_dialog
@@ -360,6 +358,12 @@ def test_site_save_goes_through_the_audit_trail(window, qtbot, seeded, tmp_path)
     w.technician.files.save_site_button.click()
     assert load_site(path).sampling.count == 7
     assert len([e for e in list_audit(ui.db) if e.action == "site-change"]) == 1
+
+    # a window without message boxes (headless) does not block on the dialog: it says why
+    ui.interactive = False
+    w.save_site(path)
+    assert load_site(path).sampling.count == 7
+    assert "Site not saved" in w.statusBar().currentMessage()
 
 
 def test_station_records_table(tmp_path: Path) -> None:

@@ -19,6 +19,7 @@ ZH_CN: dict[str, str] = {
     "History unavailable: %s": "历史记录不可用：%s",
     "Run %d recorded in the history.": "第 %d 次作业已记入历史。",
     "Signed in: %s": "已登录：%s",
+    "Sign in as a technician first (Records tab of technician mode).": "请先以技术员身份登录（技术员模式的“记录”页）。",
     "Not signed in: saving the site asks for your name and PIN.": "未登录：保存场地文件时会要求输入姓名和 PIN。",
     "The site was not saved: no history to audit it.": "场地文件未保存：没有可写入审计记录的历史库。",
     "Site not saved: a technician must sign in with a name and PIN.": "场地文件未保存：技术员须用姓名和 PIN 登录。",

@@ -3,6 +3,7 @@ banner, a Records tab in technician mode, and site saves that go through the aud
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 from typing import Any
 
@@ -46,6 +47,8 @@ from truckloc_gui.records_ui.recorded import recorded_result, sampled_count
 from truckloc_gui.records_ui.recorder import RunRecorder
 from truckloc_gui.records_ui.verify import WindowVerificationDialog
 
+log = logging.getLogger(__name__)
+
 # While a truck is being scanned, located, reviewed or sampled, a past run cannot replace it.
 BUSY_STEPS = (Step.SCANNING, Step.LOCATING, Step.PASSED, Step.SENDING)
 
@@ -67,6 +70,9 @@ class RecordsUi(QObject):
         self._failed_location: HistoryLocation | None = None
         self._result_runs: dict[int, int] = {}  # id(result) -> run id
         self._jobs = JobOwner()
+        self._closing = False
+        # a window without message boxes (tests, headless) never blocks on the sign-in dialog
+        self.interactive = bool(getattr(window.reporter, "dialogs", True))
         self._build_dock()
         self._build_banner()
         self._build_actions()
@@ -275,6 +281,8 @@ class RecordsUi(QObject):
         result = self.recorder.last_result
         if result is not None:
             self._result_runs = {id(result): run_id}
+        if self._closing:
+            return  # no message timers or table resets once the window has shut down
         if self.history is not None:
             self.history.refresh()
         self.update_banner()
@@ -284,7 +292,10 @@ class RecordsUi(QObject):
 
     @Slot(object)
     def _on_record_failed(self, err: BaseException) -> None:
-        self.window.reporter.report(err)
+        if self._closing:
+            log.error("the run could not be recorded while closing: %s", err)
+        else:
+            self.window.reporter.report(err)
 
     @Slot(bool)
     def _on_technician_mode(self, on: bool) -> None:
@@ -305,6 +316,18 @@ class RecordsUi(QObject):
         self.sign_in_button.setEnabled(self.db is not None)
 
     # ---- technician ----
+    def sign_in_with(self, name: str, pin: str) -> Actor:
+        """Sign a technician in without the dialog (scripts, tests); the first one is created,
+        as the dialog does. Raises PermissionDeniedError on a wrong name or PIN."""
+        db, _ = self.database()
+        if db is None:
+            raise InputError("no history is open")
+        if not db.has_technician():
+            db.set_technician_pin(name, pin)
+        self.technician = db.authenticate(name, pin)
+        self._show_technician()
+        return self.technician
+
     def sign_in(self) -> Actor | None:
         """The signed-in technician, asking for a name and PIN when there is none."""
         db, _ = self.database()
@@ -312,6 +335,11 @@ class RecordsUi(QObject):
             return None
         if self.technician is not None and db.is_technician(self.technician):
             return self.technician
+        if not self.interactive:
+            self.window.statusBar().showMessage(
+                self.tr("Sign in as a technician first (Records tab of technician mode)."), 8000
+            )
+            return None
         dialog = TechnicianSignInDialog(db, self.window)
         self.sign_in_dialog = dialog
         if dialog.exec() and dialog.actor is not None:
@@ -423,7 +451,7 @@ class RecordsUi(QObject):
     def _on_run_loaded(self, payload: object) -> None:
         record, cloud = payload  # type: ignore[misc]
         w = self.window
-        if w.flow.step in BUSY_STEPS:
+        if self._closing or w.flow.step in BUSY_STEPS:
             return
         shown = recorded_result(record)
         w.view.clear_overlays()
@@ -471,7 +499,8 @@ class RecordsUi(QObject):
 
     @Slot(object)
     def _on_job_error(self, err: BaseException) -> None:
-        self.window.reporter.report(err)
+        if not self._closing:
+            self.window.reporter.report(err)
 
     @Slot()
     def save_report_dialog(self) -> None:
@@ -501,6 +530,8 @@ class RecordsUi(QObject):
 
     @Slot(object)
     def _on_report_saved(self, path: object) -> None:
+        if self._closing:
+            return
         self.window.statusBar().showMessage(self.tr("Report saved to %s") % path, 8000)
 
     @Slot()
@@ -517,6 +548,7 @@ class RecordsUi(QObject):
     # ---- shutdown ----
     def shutdown(self) -> None:
         """Record the truck at hand, wait for every write and report, close the history."""
+        self._closing = True
         self.recorder.shutdown()
         self._jobs.shutdown(120_000)
         if self.verification_dialog is not None:
@@ -547,6 +579,9 @@ def install_translator(code: str | None = None) -> QTranslator | None:
 
 def attach_records(window: Any) -> RecordsUi:
     """Give ``window`` (a MainWindow) its history, reports, verification and audited saves."""
+    existing = getattr(window, "records", None)
+    if isinstance(existing, RecordsUi):
+        return existing
     ui = RecordsUi(window)
     window.records = ui
     return ui
