@@ -214,13 +214,14 @@ def walk_panel(
     height = float(np.median(top[first[: max(3, look)]])) if first.size else float("nan")
     # the panel's end is read on its upper part only: wheels stand out past a compartment's end
     # right under the panel, and the chassis and steps below it
+    z_cut = -np.inf
     if np.isfinite(height):
-        upper = zz >= height - m.end_depth
-        upper_orth = z_orth >= height - m.end_depth
-        if np.count_nonzero(upper_orth) < 0.2 * upper_orth.size:
-            upper, upper_orth = np.ones_like(zz, dtype=bool), np.ones_like(z_orth, dtype=bool)
-    else:
-        upper, upper_orth = np.ones_like(zz, dtype=bool), np.ones_like(z_orth, dtype=bool)
+        walked = (end_cell + 1) * cell
+        mid = (t > 0.35 * walked) & (t < 0.65 * walked)
+        low = float(np.percentile(zz[mid] if np.count_nonzero(mid) >= 50 else zz, 5))
+        z_cut = low + m.end_fraction * max(height - low, 0.0)
+    upper = zz >= z_cut
+    upper_orth = z_orth >= z_cut
     for i in range(end_cell + 1):
         run = top[i : i + look]
         if run.size == look and np.all(np.abs(run - height) > m.height_step) and counts[i] > 0:
@@ -279,12 +280,14 @@ def walk_panel(
         toward = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
         front = (res[on] * toward >= 0)[keep]
         end = edge_position(t[tight & front & upper], end, gap_end)
-        face = face_position(panel, line, c1, res * toward, height - m.end_depth, end, m)
+        face = face_position(panel, line, c1, res * toward, z_cut, end, m)
         panel.info["end_count"] = end
         if face is not None:
             end = face
     else:
-        end = edge_position(t_orth[upper_orth], end, gap_end)
+        # a height stop is only known to the cell; a hole to the fine bin
+        slack = cell if stop == "height" else FINE
+        end = far_end_position(t_orth[upper_orth], t_orth, end, gap_end, slack, m)
     panel.end = end
     panel.stop = stop
     panel.bridged = bridged
@@ -303,7 +306,32 @@ def walk_panel(
         "holes": seen,
         "hole_start": hole_start,
         "facing": facing,
+        "z_cut": z_cut,
     }
+
+
+def far_end_position(
+    t_up: np.ndarray,
+    t_all: np.ndarray,
+    hole: float,
+    gap_end: float,
+    slack: float,
+    m: MethodConfig,
+) -> float:
+    """A panel end turned away from the scanner, from its upper part's points (orthogonal feet).
+
+    Grazing rays carry range noise along the panel; the count-preserving estimate undoes it
+    from the last upper point back, with a long reference (scan-line stripes make the density
+    uneven over centimetres), and never lies past that last point (the last upper point
+    within ``slack`` of where the panel's occupancy ended).
+    """
+    before = t_up[t_up <= hole + slack]
+    if before.size < m.face_min_points:
+        return edge_position(t_all, hole, gap_end)
+    last = float(before.max())
+    h1 = min(last + 0.3, max(gap_end, last + 2 * FINE))
+    est = edge_position(t_up, last, h1, reach=m.end_reach, ref_len=m.end_reference)
+    return min(est, last)
 
 
 def face_position(
@@ -396,7 +424,7 @@ def rear_extent(
     rough = float(min(reach, -back.min())) if back.size else 0.0
     # the count-preserving end of the outer face's upper part behind c1, as for any far end
     # (the walk's last points and the rough step above are carried out by noise and bloom)
-    upper = side.band_z[on] >= side.height - m.end_depth
+    upper = side.band_z[on] >= side.info.get("z_cut", -np.inf)
     back_t = 1.0 - line.along(side.band_ab[on][upper], origin=c1)
     refined = edge_position(back_t, 1.0 + max(rough, 0.03), 1.0 + max(rough, 0.03) + 0.2) - 1.0
     refined = float(np.clip(refined, 0.0, reach))

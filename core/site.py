@@ -75,7 +75,10 @@ class MethodConfig:
     ransac_tolerance: float = 0.04  # inlier distance to a candidate line, m
     ransac_sample: int = 10  # points drawn per RANSAC candidate
     end_tolerance: float = 0.012  # m: points this close to the face fix a panel's end
-    end_depth: float = 0.4  # m below the panel top where its ends are read (wheels stand out)
+    end_fraction: float = 0.5  # ends are read above this fraction of the panel's height (wheels
+    # stand out past the end under it)
+    end_reach: float = 0.06  # m inside a far end where its count-preserving estimate starts
+    end_reference: float = 0.6  # m of panel before that whose density the estimate uses
     face_min_depth: float = 0.02  # m behind the outer face where an end face's points are read
     face_window: float = 0.06  # m either side of the end where its end face is looked for
     face_min_points: int = 10  # end-face points needed to place a facing end from its face

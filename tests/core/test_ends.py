@@ -39,7 +39,7 @@ def test_wheels_past_the_end_do_not_carry_it() -> None:
     ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
     assert ended.end == pytest.approx(7.3, abs=0.02)
     # read over the whole height, the wheel carries the end past 7.3 m: the test has teeth
-    whole = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig(end_depth=10.0))
+    whole = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig(end_fraction=-1.0))
     assert whole.end > 7.33
 
 
