@@ -424,13 +424,31 @@ def rear_extent(
     rough = float(min(reach, -back.min())) if back.size else 0.0
     # the count-preserving end of the outer face's upper part behind c1, as for any far end
     # (the walk's last points and the rough step above are carried out by noise and bloom)
-    upper = side.band_z[on] >= side.info.get("z_cut", -np.inf)
-    back_t = 1.0 - line.along(side.band_ab[on][upper], origin=c1)
-    refined = edge_position(back_t, 1.0 + max(rough, 0.03), 1.0 + max(rough, 0.03) + 0.2) - 1.0
-    refined = float(np.clip(refined, 0.0, reach))
+    refined = _back_end(side, c1, on, reach, m)
     side.info["thickness_rough"] = round(rough, 4)
     side.info["thickness_edge"] = round(refined, 4)
     return (rough + refined) / 2.0
+
+
+def _back_end(
+    side: PanelFit, c1: np.ndarray, on: np.ndarray, reach: float, m: MethodConfig
+) -> float:
+    """How far the side's outer face runs behind c1, placed as any far end is: where its fine
+    occupancy ends, then from the upper part's last point back (``far_end_position``)."""
+    shift = 2.0  # keeps the reference stretch at positive coordinates
+    s_all = shift - side.line.along(side.band_ab[on], origin=c1)
+    s_up = s_all[side.band_z[on] >= side.info.get("z_cut", -np.inf)]
+    edges = np.arange(shift - 0.6, shift + reach + 0.1 + FINE / 2, FINE)
+    hist = np.convolve(np.histogram(s_all, bins=edges)[0].astype(float), np.ones(3) / 3.0, "same")
+    centres = edges[:-1] + FINE / 2
+    ref_bins = centres < shift - 0.1
+    ref = float(hist[ref_bins].mean()) if ref_bins.any() else 0.0
+    if ref <= 0:
+        return 0.0
+    empty = np.nonzero((centres > shift - 0.02) & (hist < m.hole_fraction * ref))[0]
+    hole = float(edges[empty[0]]) if empty.size else shift + reach
+    est = far_end_position(s_up, s_all, hole, hole + 0.3, FINE, m) - shift
+    return float(np.clip(est, 0.0, reach))
 
 
 def _holes(occ: np.ndarray, step: float) -> list[tuple[float, float]]:
