@@ -256,6 +256,16 @@ def locate(
             f"compartment changes height at {inside_end:.2f} m (a cab or load close to it?);"
             " the compartment's end is not certain."
         )
+    if (
+        reason is None
+        and inside_end is not None
+        and side.stop == "gap"
+        and side.end < inside_end - m.gap_interior_after
+    ):
+        reason = (
+            f"The side panel shows a gap {side.end:.2f} m from the rear, but the inside of the "
+            f"compartment stays level to {inside_end:.2f} m; the compartment's end is not certain."
+        )
     if reason is not None:
         return refuse(reason)
     with clock.stage("sampling"):
@@ -307,6 +317,7 @@ _THRESHOLDS = (
     "max_corner_angle_error",
     "max_bulge",
     "thickness_agreement",
+    "gap_interior_after",
     "min_thickness",
     "max_thickness",
     "roi_tolerance",

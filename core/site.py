@@ -100,6 +100,8 @@ class MethodConfig:
     interior_min_points: int = 10  # points a cell of the inside needs
     interior_after: float = 0.9  # m the panel may run on past where the inside changes
     interior_before: float = 1.2  # m the panel may end before it (the gap to a cab)
+    gap_interior_after: float = 3.5  # m the inside may stay level past a gap that ends the side
+    # panel (over a cab roof at grain height: cab length + gap); farther, the gap is refused
     far_face_depth: float = 0.4  # m below the panel top where the far side's inner face is read
     # refusal thresholds (ok = false beyond them)
     max_line_rms: float = 0.05  # m

@@ -196,3 +196,13 @@ def test_arm_transform_maps_the_sampling_points() -> None:
     np.testing.assert_allclose(result.sampling_points_arm, site_pts @ t[:3, :3].T + t[:3, 3])
     assert "sampling_points_arm" in result.to_json_dict()
     assert result.seed == scan.site.sampling.seed
+
+
+def test_a_false_gap_on_a_long_rear_far_truck_is_refused() -> None:
+    # full density: a scan-line stripe 3.1 m from the rear passed the gap test and the truck
+    # came out 3 m long (9.8 m off, ok: true); the inside, level to 12.3 m, now refuses it
+    scene = sim.make_scene("table1-1", 71, side="right", rear="far")
+    scan = sim.simulate_scan(scene, density=1.0, seed=71)
+    result = locate(scan.cloud, scan.site)
+    assert not result.ok and "stays level" in result.error
+    assert result.quality["side"]["stop"] == "gap"
