@@ -267,6 +267,12 @@ def walk_panel(
         end, stop = h0, ("gap" if not trailing else stop)
         gap_end = h1 if not trailing else h0 + 0.3
         break
+    # a height stop without a hole is only known to the cell; a hole to the fine bin
+    slack = cell if end is None and stop == "height" and not seen else FINE
+    if end is None and stop == "height" and seen:
+        # the top height changes within two cells: a hole bridged there (the cab behind it
+        # stops the rays) is where the panel ends, not the cab's last points
+        end, gap_end = seen[0][0], seen[0][1]
     if end is None:
         last = np.flatnonzero(occ)
         end = (last[-1] + 1) * FINE if last.size else span
@@ -285,8 +291,6 @@ def walk_panel(
         if face is not None:
             end = face
     else:
-        # a height stop is only known to the cell; a hole to the fine bin
-        slack = cell if stop == "height" else FINE
         end = far_end_position(t_orth[upper_orth], t_orth, end, gap_end, slack, m)
     panel.end = end
     panel.stop = stop
