@@ -12,12 +12,11 @@ from PySide6.QtCore import QSettings, QTimer
 
 from truckloc_gui.controllers.jobs import Job
 
-ARTIFACTS = Path(__file__).resolve().parents[2] / "artifacts"
-
 
 @pytest.fixture(autouse=True)
-def _isolated_settings(tmp_path: Path) -> Iterator[None]:
+def _isolated_settings(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
     QSettings.setPath(QSettings.Format.IniFormat, QSettings.Scope.UserScope, str(tmp_path / "cfg"))
+    monkeypatch.setenv("TRUCKLOC_DB", str(tmp_path / "history.sqlite3"))
     yield
 
 

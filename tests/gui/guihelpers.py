@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import functools
+from pathlib import Path
 
 import numpy as np
 from PySide6.QtCore import QPoint, Qt
+
+ARTIFACTS = Path(__file__).resolve().parents[2] / "artifacts"
 
 
 def ground_and_box(spacing: float = 0.1) -> tuple[np.ndarray, np.ndarray]:

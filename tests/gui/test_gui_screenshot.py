@@ -6,8 +6,7 @@ from __future__ import annotations
 import copy
 
 import numpy as np
-from conftest import ARTIFACTS
-from guihelpers import passing_sim
+from guihelpers import ARTIFACTS, passing_sim
 from PySide6.QtGui import QImage
 
 from truckloc_gui.controllers.flow import Step

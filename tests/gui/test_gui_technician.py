@@ -113,6 +113,7 @@ def test_kabsch_refuses_collinear_marks() -> None:
 
 def test_site_save_keeps_a_backup(window, tmp_path):  # type: ignore[no-untyped-def]
     w = _prepare(window)
+    w.records.sign_in_with("Tess", "2468")  # a save is audited under a technician's name
     path = tmp_path / "site.toml"
     w.save_site(path)
     first = path.read_text()

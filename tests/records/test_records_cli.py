@@ -9,8 +9,8 @@ from datetime import timedelta
 from pathlib import Path
 
 import pytest
-from conftest import T0, make_result
 from pypdf import PdfReader
+from recordsdata import T0, make_result
 
 from truckloc_gui.cli import main
 from truckloc_gui.records import record_run, record_verification

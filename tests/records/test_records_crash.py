@@ -22,7 +22,7 @@ CHILD = textwrap.dedent(
     from datetime import UTC, datetime
     import sqlalchemy as sa
     sys.path.insert(0, sys.argv[3])
-    from conftest import make_result
+    from recordsdata import make_result
     from truckloc_gui.records import ArmPointReport, record_run
     from truckloc_gui.records.database import HistoryDatabase
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import sqlalchemy as sa
-from conftest import T0, make_result
+from recordsdata import T0, make_result
 
 from core.errors import InputError
 from hardware.protocols import PlanOutcome, PlanProgress

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import make_result
 from pypdf import PdfReader
+from recordsdata import make_result
 
 from core.cloud import make_cloud, save_pcd
 from core.errors import InputError

@@ -5,7 +5,7 @@ from __future__ import annotations
 from datetime import timedelta
 
 import pytest
-from conftest import T0
+from recordsdata import T0
 
 from core.errors import InputError
 from truckloc_gui.records import (
