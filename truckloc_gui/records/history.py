@@ -119,13 +119,7 @@ def record_run(
     }
     try:
         with db.begin() as conn:
-            known = conn.execute(
-                sa.select(schema.site_versions.c.hash).where(schema.site_versions.c.hash == h)
-            ).first()
-            if known is None:
-                conn.execute(
-                    sa.insert(schema.site_versions).values(hash=h, text=site_text, first_seen=now)
-                )
+            _insert_site_version(conn, h, site_text, now)
             run_id = int(conn.execute(sa.insert(schema.runs).values(**row)).inserted_primary_key[0])
             if arm_points:
                 conn.execute(
@@ -334,3 +328,14 @@ def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reas
         if r.scan_path and Path(r.scan_path).resolve().parent == db.scan_dir.resolve():
             Path(r.scan_path).unlink(missing_ok=True)
     return len(records)
+
+
+def _insert_site_version(conn: Any, digest: str, text: str, now: Any) -> None:
+    """Store a site text once: two lanes recording the same new version at the same moment
+    must not make one of them fail on the unique hash (check-then-insert would race)."""
+    if conn.dialect.name == "postgresql":
+        from sqlalchemy.dialects.postgresql import insert
+    else:
+        from sqlalchemy.dialects.sqlite import insert
+    stmt = insert(schema.site_versions).values(hash=digest, text=text, first_seen=now)
+    conn.execute(stmt.on_conflict_do_nothing(index_elements=["hash"]))
