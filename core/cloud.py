@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from core.errors import ScanError
+from core.errors import InputError, ScanError
 
 # Field names as other tools write them -> the Cloud's names, and the Cloud's dtypes.
 FIELD_ALIASES: dict[str, str] = {
@@ -445,6 +445,8 @@ def atomic_write(path: Path, write: Any, *, mode: str = "wb") -> None:
     A symlinked target is written through (the link stays), and the file keeps its permissions.
     """
     path = Path(os.path.realpath(path))
+    if path.exists() and not path.is_file():
+        raise InputError(f"{path} is not a regular file (a folder, device or pipe)")
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
     try:
         os.fchmod(fd, _new_file_mode(path))

@@ -336,10 +336,28 @@ def _parse_method(r: _Reader, data: dict[str, Any]) -> MethodConfig:
     for key, value in data.items():
         default = fields[key].default
         if isinstance(default, int) and not isinstance(default, bool):
-            setattr(out, key, _integer(r, "method", key, value, minimum=1))
+            number: float = _integer(r, "method", key, value, minimum=1)
         else:
-            setattr(out, key, _number(r, "method", key, value, positive=True))
+            number = _number(r, "method", key, value, positive=True)
+        if key not in UNBOUNDED_METHOD_KEYS:
+            _check_method_range(r, key, number, default)
+        setattr(out, key, number)
     return out
+
+
+# A method parameter may be tuned far from its default, but not so far that the method's grids
+# or loops grow without bound (cell = 1e-9 would ask for terabytes): within these factors.
+METHOD_RANGE_FACTOR = 1000.0
+UNBOUNDED_METHOD_KEYS = frozenset({"ransac_seed"})
+
+
+def _check_method_range(r: _Reader, key: str, value: float, default: float) -> None:
+    low, high = default / METHOD_RANGE_FACTOR, default * METHOD_RANGE_FACTOR
+    if isinstance(default, int):
+        low = max(1, math.ceil(low))
+    if not low <= value <= high:
+        span = f"between {low:g} and {high:g} (default {default:g})"
+        raise r.fail("method", key, f"must be {span}, got {value:g}")
 
 
 def parse_site(text: str, path: str = "<site>") -> Site:
@@ -391,7 +409,7 @@ def load_site(path: str | Path) -> Site:
     except OSError as err:
         raise SiteError(f"{path}: cannot read site file ({err.strerror or err})") from err
     try:
-        text = raw.decode("utf-8")
+        text = raw.decode("utf-8-sig")  # Windows editors may start the file with a BOM
     except UnicodeDecodeError as err:
         raise SiteError(f"{path}: site file is not UTF-8 text") from err
     return parse_site(text, str(path))

@@ -384,11 +384,6 @@ OPEN_CASES = [
         site_case(lambda t: t + "\n[method]\ncell = 1e-9\n"),
         (2,),
         "out of memory",
-        marks=_xfail(
-            "core/site.py: [method] values are only checked > 0; cell = 1e-9 (or "
-            "ransac_iterations = 1e9, cell = 1e9) ends in 'out of memory; try a scan with "
-            "fewer points', which blames the scan, not the site key"
-        ),
         id="method cell 1e-9",
     ),
     pytest.param(
@@ -396,10 +391,6 @@ OPEN_CASES = [
         site_case(lambda t: t + "\n[method]\nransac_iterations = 100000000000000000000\n"),
         (2, 3),
         None,
-        marks=_xfail(
-            "core/site.py + core/lines.py: a huge [method] ransac_iterations reaches numpy: "
-            "'ValueError: Maximum allowed dimension exceeded' traceback"
-        ),
         id="method ransac_iterations 1e20",
     ),
     pytest.param(
@@ -407,10 +398,6 @@ OPEN_CASES = [
         site_case(lambda t: t + "\n[method]\ncell = 1e300\n"),
         (2, 3),
         None,
-        marks=_xfail(
-            "core/site.py + core/corners.py walk_panel: [method] cell = 1e300 ends in "
-            "'OverflowError: Python int too large to convert to C long' traceback"
-        ),
         id="method cell 1e300",
     ),
     pytest.param(
@@ -475,22 +462,19 @@ def test_bad_input_is_one_line_and_exit_2_or_3(
 # ------------------------------------------------------------------ open findings, one by one
 
 
-@_xfail(
-    "core/site.py load_site decodes with 'utf-8', not 'utf-8-sig': a site file saved by "
-    "Windows Notepad (UTF-8 with BOM) is 'line 1: not valid TOML (Empty key ...)'"
-)
 def test_a_site_file_with_a_utf8_bom_is_read(scene: Scene, tmp_path: Path) -> None:
     site = _write(tmp_path / "bom.toml", b"\xef\xbb\xbf" + scene.site_text.encode())
     proc = cli("locate", str(scene.scan), "--site", str(site), "--quiet")
     assert proc.returncode in (0, 3), proc.stderr  # read; the small scene may be refused
 
 
-def test_a_tiny_ground_smoothing_prints_no_warning(scene: Scene, tmp_path: Path) -> None:
-    """ground_smoothing = 1e-9 overflows core/ground.py's int64 grid size (its size guard is
-    bypassed); the CLI's RuntimeWarning filter keeps the notes off a successful run's stderr."""
+def test_a_tiny_ground_smoothing_is_refused_by_name(scene: Scene, tmp_path: Path) -> None:
+    """ground_smoothing = 1e-9 once overflowed core/ground.py's grid size; the site file now
+    bounds every [method] value, and says which."""
     site = _write(tmp_path / "s.toml", scene.site_text + "\n[method]\nground_smoothing = 1e-9\n")
     proc = cli("locate", str(scene.scan), "--site", str(site), "--quiet")
-    assert proc.returncode in (0, 3) and proc.stderr.count("\n") <= 1, proc.stderr
+    _one_line(proc, (2,))
+    assert "method.ground_smoothing: must be between" in proc.stderr
 
 
 def test_a_failed_locate_leaves_no_stale_ok_result(scene: Scene, tmp_path: Path) -> None:
@@ -513,10 +497,6 @@ def test_calibrate_ground_updates_a_symlinked_site_in_place(scene: Scene, tmp_pa
     assert stat.S_IMODE(real.stat().st_mode) == 0o644
 
 
-@_xfail(
-    "core/cloud.py atomic_write: --json naming a FIFO or a device (as root: /dev/null, "
-    "/dev/full) replaces the special file with a regular one; it should write into it or refuse"
-)
 def test_json_to_a_fifo_does_not_replace_it(scene: Scene, tmp_path: Path) -> None:
     fifo = tmp_path / "pipe.json"
     os.mkfifo(fifo)
@@ -637,11 +617,6 @@ def test_a_refusal_names_no_none(tmp_path: Path) -> None:
     assert "None" not in result["error"], result["error"]
 
 
-@_xfail(
-    "core/locate.py: random seed 419 --hard person dust (full density): ok=true with length "
-    "2.80 m for an 11.31 m compartment (c3/c4 8.5 m off); the side panel's end is taken where "
-    "the person or the dust interrupts it"
-)
 def test_a_person_in_the_dust_is_refused_or_right(tmp_path: Path) -> None:
     result, truth = _simulate_and_locate(
         tmp_path, "--truck", "random", "--seed", "419", "--hard", "person", "dust"

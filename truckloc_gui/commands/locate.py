@@ -56,8 +56,8 @@ def _drop_previous_result(path: Path) -> None:
     """A failed run must not leave the last truck's ok result where a script will send it."""
     from core.errors import InputError
 
-    if path.is_dir():
-        raise InputError(f"--json {path} is a folder; give a file name")
+    if path.exists() and not path.is_file():
+        raise InputError(f"--json {path} is not a regular file (a folder, device or pipe)")
     try:
         path.unlink(missing_ok=True)
     except OSError as err:
