@@ -24,15 +24,14 @@ def sources() -> list[Path]:
     return sorted(p for p in files if p.name not in SKIP)
 
 
-def fill(ts: Path) -> list[str]:
-    """Write every known translation into ``ts``; returns the sources left untranslated."""
-    tree = ET.parse(ts)
+def translate_messages(root: ET.Element, table: dict[str, str]) -> list[str]:
+    """Put ``table``'s text into every message of a .ts tree; returns the sources it lacks."""
     missing = []
-    for message in tree.getroot().iter("message"):
+    for message in root.iter("message"):
         source = message.findtext("source") or ""
         tr = message.find("translation")
         assert tr is not None
-        text = ZH_CN.get(source)
+        text = table.get(source)
         if text is None:
             missing.append(source)
             continue
@@ -44,6 +43,13 @@ def fill(ts: Path) -> list[str]:
             tr.text = None
         else:
             tr.text = text
+    return missing
+
+
+def fill(ts: Path) -> list[str]:
+    """Write every known translation into ``ts``; returns the sources left untranslated."""
+    tree = ET.parse(ts)
+    missing = translate_messages(tree.getroot(), ZH_CN)
     tree.write(ts, encoding="utf-8", xml_declaration=True)
     return missing
 

@@ -41,22 +41,22 @@
 <context>
     <name>CloudView</name>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="337" />
+        <location filename="../../truckloc_gui/view3d.py" line="340" />
         <source>5 m</source>
         <translation>5 米</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="536" />
+        <location filename="../../truckloc_gui/view3d.py" line="549" />
         <source>intensity</source>
         <translation>反射强度</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="539" />
+        <location filename="../../truckloc_gui/view3d.py" line="552" />
         <source>height (m)</source>
         <translation>高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="541" />
+        <location filename="../../truckloc_gui/view3d.py" line="554" />
         <source>z (m)</source>
         <translation>z (m)</translation>
     </message>
@@ -285,344 +285,344 @@ Correct the file or value and try again.</source>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="52" />
+        <location filename="../../truckloc_gui/main_window.py" line="53" />
         <source>truckloc — grain truck sampling station</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="72" />
+        <location filename="../../truckloc_gui/main_window.py" line="73" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="77" />
+        <location filename="../../truckloc_gui/main_window.py" line="78" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="109" />
+        <location filename="../../truckloc_gui/main_window.py" line="111" />
         <source>Open scan...</source>
         <translation>打开扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="110" />
+        <location filename="../../truckloc_gui/main_window.py" line="112" />
         <source>Save scan...</source>
         <translation>保存扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="111" />
+        <location filename="../../truckloc_gui/main_window.py" line="113" />
         <source>Top view</source>
         <translation>俯视图</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="112" />
+        <location filename="../../truckloc_gui/main_window.py" line="114" />
         <source>Perspective</source>
         <translation>透视图</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="113" />
+        <location filename="../../truckloc_gui/main_window.py" line="115" />
         <source>Fit view</source>
         <translation>适应视图</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="114" />
+        <location filename="../../truckloc_gui/main_window.py" line="116" />
         <source>Technician mode</source>
         <translation>技术员模式</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="118" />
+        <location filename="../../truckloc_gui/main_window.py" line="120" />
         <source>Colour by height</source>
         <translation>按高度着色</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="121" />
+        <location filename="../../truckloc_gui/main_window.py" line="123" />
         <source>Colour by intensity</source>
         <translation>按强度着色</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="128" />
+        <location filename="../../truckloc_gui/main_window.py" line="130" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="145" />
+        <location filename="../../truckloc_gui/main_window.py" line="147" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="149" />
-        <location filename="../../truckloc_gui/main_window.py" line="665" />
+        <location filename="../../truckloc_gui/main_window.py" line="151" />
+        <location filename="../../truckloc_gui/main_window.py" line="667" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="150" />
+        <location filename="../../truckloc_gui/main_window.py" line="152" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="159" />
+        <location filename="../../truckloc_gui/main_window.py" line="161" />
         <source>&amp;Technician</source>
         <translation>技术员(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="161" />
+        <location filename="../../truckloc_gui/main_window.py" line="163" />
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="179" />
-        <location filename="../../truckloc_gui/main_window.py" line="207" />
-        <location filename="../../truckloc_gui/main_window.py" line="305" />
-        <location filename="../../truckloc_gui/main_window.py" line="369" />
+        <location filename="../../truckloc_gui/main_window.py" line="181" />
+        <location filename="../../truckloc_gui/main_window.py" line="209" />
+        <location filename="../../truckloc_gui/main_window.py" line="307" />
+        <location filename="../../truckloc_gui/main_window.py" line="371" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="180" />
-        <location filename="../../truckloc_gui/main_window.py" line="310" />
+        <location filename="../../truckloc_gui/main_window.py" line="182" />
+        <location filename="../../truckloc_gui/main_window.py" line="312" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="181" />
+        <location filename="../../truckloc_gui/main_window.py" line="183" />
         <source>no site file</source>
         <translation>无场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="254" />
+        <location filename="../../truckloc_gui/main_window.py" line="256" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="253" />
+        <location filename="../../truckloc_gui/main_window.py" line="255" />
         <location filename="../../truckloc_gui/session.py" line="38" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="231" />
+        <location filename="../../truckloc_gui/main_window.py" line="233" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="249" />
+        <location filename="../../truckloc_gui/main_window.py" line="251" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="267" />
+        <location filename="../../truckloc_gui/main_window.py" line="269" />
         <source>site: %s (changed, not saved)</source>
         <translation>场地：%s（已修改，未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="275" />
+        <location filename="../../truckloc_gui/main_window.py" line="277" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="285" />
+        <location filename="../../truckloc_gui/main_window.py" line="287" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="295" />
+        <location filename="../../truckloc_gui/main_window.py" line="297" />
         <source>disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="296" />
+        <location filename="../../truckloc_gui/main_window.py" line="298" />
         <source>connected</source>
         <translation>已连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="297" />
+        <location filename="../../truckloc_gui/main_window.py" line="299" />
         <source>busy</source>
         <translation>工作中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="298" />
+        <location filename="../../truckloc_gui/main_window.py" line="300" />
         <source>fault</source>
         <translation>故障</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="328" />
+        <location filename="../../truckloc_gui/main_window.py" line="330" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="339" />
+        <location filename="../../truckloc_gui/main_window.py" line="341" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="359" />
+        <location filename="../../truckloc_gui/main_window.py" line="361" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="368" />
+        <location filename="../../truckloc_gui/main_window.py" line="370" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="374" />
+        <location filename="../../truckloc_gui/main_window.py" line="376" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="385" />
+        <location filename="../../truckloc_gui/main_window.py" line="387" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="392" />
+        <location filename="../../truckloc_gui/main_window.py" line="394" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="396" />
+        <location filename="../../truckloc_gui/main_window.py" line="398" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="406" />
+        <location filename="../../truckloc_gui/main_window.py" line="408" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="409" />
+        <location filename="../../truckloc_gui/main_window.py" line="411" />
         <source>Refused: %s Ask the driver to re-park, then scan again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="415" />
+        <location filename="../../truckloc_gui/main_window.py" line="417" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="422" />
+        <location filename="../../truckloc_gui/main_window.py" line="424" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="437" />
+        <location filename="../../truckloc_gui/main_window.py" line="439" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="442" />
+        <location filename="../../truckloc_gui/main_window.py" line="444" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="449" />
+        <location filename="../../truckloc_gui/main_window.py" line="451" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="456" />
+        <location filename="../../truckloc_gui/main_window.py" line="458" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="210" />
-        <location filename="../../truckloc_gui/main_window.py" line="457" />
+        <location filename="../../truckloc_gui/main_window.py" line="212" />
+        <location filename="../../truckloc_gui/main_window.py" line="459" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="464" />
+        <location filename="../../truckloc_gui/main_window.py" line="466" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="467" />
+        <location filename="../../truckloc_gui/main_window.py" line="469" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="470" />
+        <location filename="../../truckloc_gui/main_window.py" line="472" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="482" />
+        <location filename="../../truckloc_gui/main_window.py" line="484" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="488" />
+        <location filename="../../truckloc_gui/main_window.py" line="490" />
         <source>Open a recorded scan</source>
         <translation>打开已记录的扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="497" />
+        <location filename="../../truckloc_gui/main_window.py" line="499" />
         <source>Opening %s...</source>
         <translation>正在打开 %s…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="512" />
+        <location filename="../../truckloc_gui/main_window.py" line="514" />
         <source>Opened %s (%s points). Press Locate.</source>
         <translation>已打开 %s（%s 个点）。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="525" />
+        <location filename="../../truckloc_gui/main_window.py" line="527" />
         <source>Save the scan</source>
         <translation>保存扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="536" />
+        <location filename="../../truckloc_gui/main_window.py" line="538" />
         <source>Scan saved to %s</source>
         <translation>扫描已保存到 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="544" />
+        <location filename="../../truckloc_gui/main_window.py" line="546" />
         <source>Load a site file</source>
         <translation>加载场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="560" />
+        <location filename="../../truckloc_gui/main_window.py" line="562" />
         <source>Save the site file</source>
         <translation>保存场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="581" />
+        <location filename="../../truckloc_gui/main_window.py" line="583" />
         <source>Site saved to %s (previous kept as .bak)</source>
         <translation>场地文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="587" />
+        <location filename="../../truckloc_gui/main_window.py" line="589" />
         <source>Load a station file</source>
         <translation>加载站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="605" />
+        <location filename="../../truckloc_gui/main_window.py" line="607" />
         <source>Save the station file</source>
         <translation>保存站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="619" />
+        <location filename="../../truckloc_gui/main_window.py" line="621" />
         <source>Station saved to %s (previous kept as .bak)</source>
         <translation>站点文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="639" />
+        <location filename="../../truckloc_gui/main_window.py" line="641" />
         <source>Wrong PIN.</source>
         <translation>密码错误。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="646" />
+        <location filename="../../truckloc_gui/main_window.py" line="648" />
         <source>Language</source>
         <translation>语言</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="647" />
+        <location filename="../../truckloc_gui/main_window.py" line="649" />
         <source>The new language is used the next time truckloc starts.</source>
         <translation>新语言将在下次启动 truckloc 时生效。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="665" />
+        <location filename="../../truckloc_gui/main_window.py" line="667" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>

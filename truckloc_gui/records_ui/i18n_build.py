@@ -11,6 +11,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from truckloc_gui.i18n import I18N_DIR
+from truckloc_gui.i18n_build import translate_messages
 from truckloc_gui.records_ui.i18n_zh import ZH_CN
 
 PACKAGE = Path(__file__).resolve().parent.parent
@@ -37,23 +38,7 @@ def fill(ts: Path) -> list[str]:
     tree = ET.parse(ts)
     root = tree.getroot()
     add_messages(root, computed_texts())
-    missing = []
-    for message in root.iter("message"):
-        source = message.findtext("source") or ""
-        tr = message.find("translation")
-        assert tr is not None
-        text = ZH_CN.get(source)
-        if text is None:
-            missing.append(source)
-            continue
-        tr.attrib.pop("type", None)
-        if message.get("numerus") == "yes":
-            for child in list(tr):
-                tr.remove(child)
-            ET.SubElement(tr, "numerusform").text = text
-            tr.text = None
-        else:
-            tr.text = text
+    missing = translate_messages(root, ZH_CN)
     contexts = {c.findtext("name"): c for c in root.iter("context")}
     for base, subs in SUBCLASSES.items():
         if base not in contexts:
