@@ -12,62 +12,38 @@ from PySide6.QtCore import QObject, Signal, Slot
 
 from core.errors import DeviceDisconnected, DeviceError, InputError
 from hardware.protocols import Arm, DeviceState, PlanOutcome, PlanProgress
-from truckloc_gui.controllers.jobs import Job, JobOwner
+from truckloc_gui.controllers.device import DeviceController
+from truckloc_gui.controllers.jobs import Job
 
 
 class RefusedPlanError(InputError):
     """A refused (or missing) result can never be sent to the arm."""
 
 
-class ArmController(QObject):
-    state_changed = Signal(object)  # DeviceState
+class ArmController(DeviceController):
     progress = Signal(object)  # PlanProgress
     finished = Signal(object)  # PlanOutcome
     failed = Signal(object)  # exception while a plan was being sent or followed
-    connect_failed = Signal(object)  # exception from Connect (no plan was running)
+
+    kind = "arm"
 
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self.arm: Arm | None = None
-        self._state = DeviceState.DISCONNECTED
-        self._jobs = JobOwner()
         self._plan_job: Job | None = None
         self._stop: threading.Event | None = None
 
     @property
-    def state(self) -> DeviceState:
-        return self._state
+    def device(self) -> Arm | None:
+        return self.arm
 
     @property
     def sending(self) -> bool:
         return self._plan_job is not None
 
-    def sync_state(self) -> None:
-        """Show the device's own state (it may have been connected before it was handed over)."""
-        if self.arm is not None:
-            self._set_state(self.arm.state)
-
-    def _set_state(self, state: DeviceState) -> None:
-        if state != self._state:
-            self._state = state
-            self.state_changed.emit(state)
-
     def set_arm(self, arm: Arm | None) -> None:
         self.arm = arm
         self._set_state(DeviceState.DISCONNECTED)
-
-    def connect_device(self) -> None:
-        if self.arm is None:
-            return
-        arm = self.arm
-        job = Job("arm-connect", lambda report: arm.connect())
-        job.done.connect(self._on_connected)
-        job.error.connect(self._on_connect_error)
-        self._jobs.start(job)
-
-    @Slot(object)
-    def _on_connected(self, _: object) -> None:
-        self._set_state(DeviceState.CONNECTED)
 
     def send(self, result: Any) -> None:
         """Send ``result``'s arm-frame sampling points; refuses anything but a passed result."""
@@ -107,13 +83,6 @@ class ArmController(QObject):
         if self.arm is not None and self._plan_job is not None:
             arm = self.arm
             self._jobs.start(Job("arm-abort", lambda report: arm.abort()))
-
-    @Slot(object)
-    def _on_connect_error(self, err: object) -> None:
-        self._set_state(
-            DeviceState.DISCONNECTED if isinstance(err, DeviceDisconnected) else DeviceState.FAULT
-        )
-        self.connect_failed.emit(err)
 
     @Slot(object)
     def _on_progress(self, p: object) -> None:

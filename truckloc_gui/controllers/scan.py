@@ -17,7 +17,8 @@ from PySide6.QtCore import QObject, QTimer, Signal, Slot
 from core.errors import DeviceDisconnected, DeviceError, ScanError
 from hardware.protocols import DeviceState, Scanner
 from hardware.scanslice import ScanSlice
-from truckloc_gui.controllers.jobs import Job, JobOwner
+from truckloc_gui.controllers.device import DeviceController
+from truckloc_gui.controllers.jobs import Job
 
 DRAIN_INTERVAL_MS = 66
 QUEUE_SLICES = 256
@@ -36,22 +37,20 @@ class SliceBatch:
     points_total: int
 
 
-class ScanController(QObject):
+class ScanController(DeviceController):
     """Connects the scanner, runs one scan in a worker, hands the GUI live batches and the
     assembled cloud (every point, assembled by ``hardware.assembly``)."""
 
-    state_changed = Signal(object)  # DeviceState
     batch = Signal(object)  # SliceBatch, on the GUI thread
     finished = Signal(object)  # core.cloud.Cloud
     failed = Signal(object)  # exception: the scan did not complete
-    connect_failed = Signal(object)  # exception from Connect (no scan was running)
     stopped = Signal()  # stopped by the user
+
+    kind = "scanner"
 
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self.scanner: Scanner | None = None
-        self._state = DeviceState.DISCONNECTED
-        self._jobs = JobOwner()
         self._queue: queue.Queue[Any] = queue.Queue(maxsize=QUEUE_SLICES)
         self._scan_job: Job | None = None
         self._points = 0
@@ -61,22 +60,12 @@ class ScanController(QObject):
         self.assemble: Callable[[list[ScanSlice], dict[str, Any]], Any] | None = None
 
     @property
-    def state(self) -> DeviceState:
-        return self._state
+    def device(self) -> Scanner | None:
+        return self.scanner
 
     @property
     def scanning(self) -> bool:
         return self._scan_job is not None
-
-    def sync_state(self) -> None:
-        """Show the device's own state (it may have been connected before it was handed over)."""
-        if self.scanner is not None:
-            self._set_state(self.scanner.state)
-
-    def _set_state(self, state: DeviceState) -> None:
-        if state != self._state:
-            self._state = state
-            self.state_changed.emit(state)
 
     def set_scanner(self, scanner: Scanner | None) -> None:
         self.abort()
@@ -84,26 +73,6 @@ class ScanController(QObject):
         self._set_state(DeviceState.DISCONNECTED)
 
     # ---- connect ----
-    def connect_device(self) -> None:
-        if self.scanner is None:
-            return
-        scanner = self.scanner
-        job = Job("scanner-connect", lambda report: scanner.connect())
-        job.done.connect(self._on_connected)
-        job.error.connect(self._on_connect_error)
-        self._jobs.start(job)
-
-    @Slot(object)
-    def _on_connected(self, _: object) -> None:
-        self._set_state(DeviceState.CONNECTED)
-
-    @Slot(object)
-    def _on_connect_error(self, err: object) -> None:
-        self._set_state(
-            DeviceState.DISCONNECTED if isinstance(err, DeviceDisconnected) else DeviceState.FAULT
-        )
-        self.connect_failed.emit(err)
-
     def disconnect_device(self) -> None:
         self.abort()
         if self.scanner is not None:
