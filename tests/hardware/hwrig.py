@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
+from pathlib import Path
 
 import pytest
 
@@ -59,3 +60,14 @@ def arm_rig(cable: PtyCable) -> Iterator[ArmRig]:
     finally:
         link.disconnect()
         ctl.stop()
+
+
+def shared_data_dir() -> Path:
+    """The real recordings: shared/data beside the checkout (as CI lays it), else /work/shared."""
+    import os
+
+    env = os.environ.get("TRUCKLOC_SHARED_DATA")
+    candidates = [Path(env)] if env else []
+    beside = Path(__file__).resolve().parents[3] / "shared" / "data"
+    candidates += [beside, Path("/work/shared/data")]
+    return next((c for c in candidates if c.is_dir()), candidates[0])

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import velodyne_decoder as vd
+from hwrig import shared_data_dir
 from scipy.spatial import cKDTree
 
 from core.errors import DeviceTimeout, InputError
@@ -22,7 +23,7 @@ from hardware.lidar.simsensor import VLP16_VERTICAL_OFFSET_MM, returns_to_packet
 from hardware.sim import make_scene, stream_slices
 from hardware.sim.lidar import LASER_RING, VLP16_ELEVATION_DEG
 
-DATA = Path("/work/shared/data")
+DATA = shared_data_dir()
 VLP16_PCAP = DATA / "mrpt_sample_velodyne_vlp16_gps.pcap"
 HDL32_PCAP = DATA / "mrpt_sample_velodyne_hdl32.pcap"
 needs_data = pytest.mark.skipif(not DATA.is_dir(), reason=f"real recordings folder {DATA} absent")

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hwrig import shared_data_dir
 from scipy.spatial import cKDTree
 
 from core.cloud import load_cloud
@@ -247,7 +248,7 @@ def test_lost_packets_make_the_scan_untrusted(cable: PtyCable) -> None:
     assert cloud.metadata["coverage"]["lost_fraction"] > 0.05
 
 
-@pytest.mark.skipif(not Path("/work/shared/data").is_dir(), reason="real recordings absent")
+@pytest.mark.skipif(not shared_data_dir().is_dir(), reason="real recordings absent")
 def test_pcap_replay_without_motor_is_a_scan_of_revolutions() -> None:
     st = Station()
     st.lidar = dataclasses.replace(
@@ -255,7 +256,7 @@ def test_pcap_replay_without_motor_is_a_scan_of_revolutions() -> None:
         source="pcap",
         pace=0.0,
         revolutions=3,
-        pcap="/work/shared/data/mrpt_sample_velodyne_vlp16_gps.pcap",
+        pcap=str(shared_data_dir() / "mrpt_sample_velodyne_vlp16_gps.pcap"),
     )
     st.motor = dataclasses.replace(st.motor, port="none")
     scanner = RotatingScanner(st)
