@@ -6,6 +6,7 @@ from __future__ import annotations
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
+from collections.abc import Callable
 from pathlib import Path
 
 from truckloc_gui.i18n import I18N_DIR
@@ -54,19 +55,23 @@ def fill(ts: Path) -> list[str]:
     return missing
 
 
-def main() -> int:
+def build_translation(ts: Path, files: list[Path], fill_ts: Callable[[Path], list[str]]) -> int:
+    """lupdate ``files`` into ``ts``, fill it, lrelease the .qm; 1 when a text is untranslated."""
     bin_dir = Path(sys.executable).parent
-    ts = I18N_DIR / "truckloc_zh_CN.ts"
     I18N_DIR.mkdir(parents=True, exist_ok=True)
     subprocess.run(
-        [str(bin_dir / "pyside6-lupdate"), *map(str, sources()), "-no-obsolete", "-ts", str(ts)],
+        [str(bin_dir / "pyside6-lupdate"), *map(str, files), "-no-obsolete", "-ts", str(ts)],
         check=True,
     )
-    missing = fill(ts)
+    missing = fill_ts(ts)
     subprocess.run([str(bin_dir / "pyside6-lrelease"), str(ts)], check=True)
     for m in missing:
         print(f"untranslated: {m!r}", file=sys.stderr)
     return 1 if missing else 0
+
+
+def main() -> int:
+    return build_translation(I18N_DIR / "truckloc_zh_CN.ts", sources(), fill)
 
 
 if __name__ == "__main__":

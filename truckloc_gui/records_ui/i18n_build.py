@@ -5,13 +5,12 @@ A separate file from the window's own translation, installed beside it by ``atta
 from __future__ import annotations
 
 import copy
-import subprocess
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from truckloc_gui.i18n import I18N_DIR
-from truckloc_gui.i18n_build import translate_messages
+from truckloc_gui.i18n_build import build_translation, translate_messages
 from truckloc_gui.records_ui.i18n_zh import ZH_CN
 
 PACKAGE = Path(__file__).resolve().parent.parent
@@ -72,17 +71,7 @@ def add_messages(root: ET.Element, texts: dict[str, tuple[str, ...]]) -> None:
 
 
 def main() -> int:
-    bin_dir = Path(sys.executable).parent
-    I18N_DIR.mkdir(parents=True, exist_ok=True)
-    subprocess.run(
-        [str(bin_dir / "pyside6-lupdate"), *map(str, sources()), "-no-obsolete", "-ts", str(TS)],
-        check=True,
-    )
-    missing = fill(TS)
-    subprocess.run([str(bin_dir / "pyside6-lrelease"), str(TS)], check=True)
-    for m in missing:
-        print(f"untranslated: {m!r}", file=sys.stderr)
-    return 1 if missing else 0
+    return build_translation(TS, sources(), fill)
 
 
 if __name__ == "__main__":
