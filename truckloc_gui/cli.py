@@ -127,8 +127,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_BAD_INPUT
     except Exception as err:  # a defect of ours: one line for the user, the traceback to a file
         where = _write_crash_report(err)
+        first = (str(err).splitlines() or [""])[0]
         print(
-            f"truckloc: internal error ({type(err).__name__}: {err}); nothing was sent. "
+            f"truckloc: internal error ({type(err).__name__}: {first}). "
             f"Please report it with {where}",
             file=sys.stderr,
         )
@@ -137,6 +138,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _write_crash_report(err: BaseException) -> str:
     """Keep the traceback for the developers where the user can find and send it."""
+    import os
     import time
     import traceback
 
@@ -145,7 +147,7 @@ def _write_crash_report(err: BaseException) -> str:
 
         folder = Path(user_log_dir("truckloc", appauthor=False))
         folder.mkdir(parents=True, exist_ok=True)
-        path = folder / time.strftime("crash-%Y%m%d-%H%M%S.txt")
+        path = folder / f"crash-{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}.txt"
         path.write_text("".join(traceback.format_exception(err)), encoding="utf-8")
         return str(path)
     except OSError:
