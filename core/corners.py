@@ -49,6 +49,7 @@ class PanelFit:
             "thickness": self.info.get("thickness"),
             "thickness_rough": self.info.get("thickness_rough"),
             "thickness_edge": self.info.get("thickness_edge"),
+            "continuation": self.info.get("continuation"),
         }
 
 
@@ -536,6 +537,24 @@ def refit_on_ends(
         panel.bulge = float(np.percentile(r, 90) if np.median(r) > 0 else -np.percentile(r, 10))
     panel.line = new
     panel.info["end_fit_rms"] = fit.rms
+
+
+def continuation_past_end(
+    panel: PanelFit, c1: np.ndarray, ab: np.ndarray, z: np.ndarray, m: MethodConfig
+) -> tuple[float, int]:
+    """Upper-panel points just past the panel's end, per point just before it, and their count.
+
+    A compartment's end is followed by a gap or open space; a panel that goes on there (its end
+    placed too early, on a bulge or a shadow) shows nearly as many points past the end as before.
+    """
+    res = np.abs(panel.line.residuals(ab))
+    t = panel.line.along(ab, origin=c1)
+    h = panel.height if np.isfinite(panel.height) else float(np.max(z, initial=0.0))
+    upper = (res < m.continuation_band) & (z > h - m.continuation_depth) & (z < h + 0.1)
+    lo, hi = 0.05, 0.05 + m.continuation_window
+    past = int(np.count_nonzero(upper & (t > panel.end + lo) & (t < panel.end + hi)))
+    before = int(np.count_nonzero(upper & (t < panel.end - lo) & (t > panel.end - hi)))
+    return past / max(before, 1), past
 
 
 def corner_from(line: LineModel, c1: np.ndarray, end: float) -> np.ndarray:

@@ -16,6 +16,7 @@ import numpy as np
 from core.cloud import Cloud, atomic_write
 from core.corners import (
     PanelFit,
+    continuation_past_end,
     fit_panel,
     rear_extent,
     reference_line,
@@ -212,6 +213,10 @@ def locate(
         c1, c2, c3 = _refine(
             side, rear, c1, ab, z, scanner, limits, m, ransac_rng, rear_inside=layout.rear == "far"
         )
+        for panel in (side, rear):
+            ratio, past = continuation_past_end(panel, c1, ab, z, m)
+            panel.info["continuation"] = round(ratio, 3)
+            panel.info["continuation_points"] = past
         inward = (c2 - c1) / max(float(np.linalg.norm(c2 - c1)), 1e-9)
         inside_end, inside_level = interior_end(
             ab, z, side, c1, inward, float(np.linalg.norm(c2 - c1)), limits[0], m
@@ -241,6 +246,8 @@ def locate(
         thresholds={k: getattr(m, k) for k in _THRESHOLDS},
     )
     reason = _judge(side, rear, angle, length, width, local, frame, m)
+    if reason is None:
+        reason = _judge_continuation(side, rear, m)
     if reason is None and layout.rear == "far":
         reason = _judge_thickness(rear.info, m)
     if (
@@ -310,6 +317,7 @@ def locate(
 
 
 _THRESHOLDS = (
+    "max_continuation",
     "max_line_rms",
     "min_line_inliers",
     "min_inlier_fraction",
@@ -370,6 +378,20 @@ def _refine(
         rear.info["thickness_rough"] = side.info.get("thickness_rough")
         rear.info["thickness_edge"] = side.info.get("thickness_edge")
     return new_c1, c2, c3
+
+
+def _judge_continuation(side: PanelFit, rear: PanelFit, m: Any) -> str | None:
+    """Refuse an end that the panel runs on past: the walk stopped early (a bulge, a shadow)."""
+    for name, p in (("side", side), ("rear", rear)):
+        ratio = p.info.get("continuation", 0.0)
+        if p.info.get("continuation_points", 0) >= m.continuation_min_points and (
+            ratio > m.max_continuation
+        ):
+            return (
+                f"The {name} panel goes on past the end found {p.end:.2f} m from the rear corner "
+                f"({100 * ratio:.0f}% of its points continue there); its end is not certain."
+            )
+    return None
 
 
 def _judge_thickness(info: dict[str, Any], m: Any) -> str | None:

@@ -113,6 +113,11 @@ class MethodConfig:
     thickness_agreement: float = 0.03  # m: rear far, the two panel-thickness estimates must agree
     min_thickness: float = 0.02  # m: rear far, a measured panel thickness below this is refused
     max_thickness: float = 0.1  # m: and above this
+    max_continuation: float = 0.3  # upper-panel points past an end, per point before it
+    continuation_min_points: int = 10  # past the end, needed before that ratio counts
+    continuation_window: float = 0.2  # m past (and before) the end where they are counted
+    continuation_band: float = 0.12  # m either side of the panel line
+    continuation_depth: float = 0.3  # m below the panel top: its upper part
     roi_tolerance: float = 0.3  # m a corner may lie outside the ROI
     min_length: float = 2.0  # m
     max_length: float = 20.0  # m

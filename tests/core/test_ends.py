@@ -74,3 +74,33 @@ def test_rear_far_thickness_refused_when_its_estimates_disagree_or_are_not_a_pan
     assert "consistently" in (_judge_thickness(apart, m) or "")
     thin = {"thickness": 0.005, "thickness_rough": 0.0, "thickness_edge": 0.01}
     assert "outside" in (_judge_thickness(thin, m) or "")
+
+
+def _upper_panel(rng: np.random.Generator, x0: float, x1: float, n: int) -> np.ndarray:
+    x = rng.uniform(x0, x1, n)
+    return np.column_stack([x, rng.normal(0, 0.01, n), rng.uniform(1.2, 2.5, n)])
+
+
+def test_an_end_the_panel_runs_on_past_is_measured_as_continuing() -> None:
+    from core.corners import continuation_past_end
+
+    rng = np.random.default_rng(5)
+    m = MethodConfig()
+    line = LineModel(np.array([0.0, 0.0]), np.array([1.0, 0.0]))
+    fit = LineFit(model=line, inliers=np.ones(1, bool), n_inliers=1, rms=0.005)
+    # a panel 0..9 m; the end placed at 6 m (too early, as on a bulge) and at 9 m (right)
+    pts = _upper_panel(rng, 0.0, 9.0, 30000)
+    for end, expect_high in ((6.0, True), (9.0, False)):
+        panel = PanelFit(line=line, fit=fit, n_band=1, band_ab=pts[:, :2], band_z=pts[:, 2])
+        panel.end, panel.height = end, 2.5
+        ratio, past = continuation_past_end(panel, np.zeros(2), pts[:, :2], pts[:, 2], m)
+        if expect_high:
+            assert ratio > 0.8 and past > m.continuation_min_points
+        else:
+            assert ratio == 0.0 and past == 0
+    # a cab 0.4 m past the right end (a normal gap) does not count as the panel going on
+    cab = _upper_panel(rng, 9.4, 11.0, 5000)
+    both = np.vstack([pts, cab])
+    panel.end = 9.0
+    ratio, _ = continuation_past_end(panel, np.zeros(2), both[:, :2], both[:, 2], m)
+    assert ratio < m.max_continuation

@@ -200,9 +200,11 @@ def test_arm_transform_maps_the_sampling_points() -> None:
 
 def test_a_false_gap_on_a_long_rear_far_truck_is_refused() -> None:
     # full density: a scan-line stripe 3.1 m from the rear passed the gap test and the truck
-    # came out 3 m long (9.8 m off, ok: true); the inside, level to 12.3 m, now refuses it
+    # came out 3 m long (9.8 m off, ok: true); the inside, level to 12.3 m, and the panel
+    # going on past the stripe each refuse it now (the continuation check speaks first)
     scene = sim.make_scene("table1-1", 71, side="right", rear="far")
     scan = sim.simulate_scan(scene, density=1.0, seed=71)
     result = locate(scan.cloud, scan.site)
-    assert not result.ok and "stays level" in result.error
+    assert not result.ok
+    assert "goes on past the end" in result.error or "stays level" in result.error
     assert result.quality["side"]["stop"] == "gap"
