@@ -95,3 +95,43 @@ def far_side_offset(
     peak = bins[int(np.argmax(hist))] + 0.005
     near = d[np.abs(d - peak) <= 0.03]
     return float(np.median(near)) if near.size >= 20 else None
+
+
+def cross_wall_before_end(
+    ab: np.ndarray,
+    z: np.ndarray,
+    c1: np.ndarray,
+    c2: np.ndarray,
+    c3: np.ndarray,
+    top: float,
+    m: MethodConfig,
+) -> float | None:
+    """Where a wall at panel height crosses the compartment well before its far end, or None.
+
+    The compartment's front panel shows as a thin line of points at the panel top across the
+    whole width; found well inside the outline, it means the walk ran on over a cab or a load
+    standing level with the panels right in front of it.
+    """
+    length, width = float(np.linalg.norm(c3 - c1)), float(np.linalg.norm(c2 - c1))
+    if not np.isfinite(top) or length < 2 * m.wall_clearance + 0.5 or width < 1.0:
+        return None
+    u, w = (c3 - c1) / length, (c2 - c1) / width
+    rel = ab - c1
+    s, q = rel @ u, rel @ w
+    margin = m.interior_margin
+    sel = (q > margin) & (q < width - margin) & (np.abs(z - top) < m.wall_band)
+    sel &= (s > m.wall_clearance - 0.7) & (s < length - m.wall_clearance + 0.7)
+    step, sub = 0.1, 0.2
+    bins = ((s[sel] - (m.wall_clearance - 0.7)) / step).astype(np.int64)
+    n = int(np.ceil((length - 2 * m.wall_clearance + 1.4) / step)) + 1
+    counts = np.bincount(bins, minlength=n)[:n].astype(np.float64)
+    n_sub = max(int((width - 2 * margin) / sub), 1)
+    cells = np.unique(bins * n_sub + np.minimum(((q[sel] - margin) / sub).astype(np.int64), n_sub))
+    spans = np.bincount(cells // n_sub, minlength=n)[:n] / n_sub
+    for i in range(7, n - 7):  # bins inside the clearance at both ends; a loop over bins only
+        around = np.concatenate([counts[i - 6 : i - 2], counts[i + 3 : i + 7]])
+        base = max(float(np.median(around)), 1.0)
+        wall = counts[i] >= m.wall_min_points and counts[i] > m.wall_contrast * base
+        if wall and spans[i] >= m.wall_span:
+            return float(m.wall_clearance - 0.7 + (i + 0.5) * step)
+    return None

@@ -25,7 +25,7 @@ from core.corners import (
 )
 from core.errors import InputError
 from core.ground import Levelling, calibrate_ground, levelling_for
-from core.inside import far_side_offset, interior_end
+from core.inside import cross_wall_before_end, far_side_offset, interior_end
 from core.lines import LineModel, intersect
 from core.roi import RoiFrame, crop_roi, derive_layout, roi_frame
 from core.sampling import draw_sampling_points
@@ -221,9 +221,11 @@ def locate(
         inside_end, inside_level = interior_end(
             ab, z, side, c1, inward, float(np.linalg.norm(c2 - c1)), limits[0], m
         )
+        wall = cross_wall_before_end(ab, z, c1, c2, c3, side.height, m)
     quality["interior"] = {
         "end": None if inside_end is None else round(inside_end, 3),
         "level": None if not np.isfinite(inside_level) else round(inside_level, 3),
+        "cross_wall": None if wall is None else round(wall, 3),
     }
     c4 = c2 + c3 - c1
     local = np.array([c1, c2, c3, c4])
@@ -248,6 +250,12 @@ def locate(
     reason = _judge(side, rear, angle, length, width, local, frame, m)
     if reason is None:
         reason = _judge_continuation(side, rear, m)
+    if reason is None and wall is not None:
+        reason = (
+            f"A wall at panel height crosses the compartment {wall:.2f} m from the rear, "
+            f"{length - wall:.2f} m before the end found: the side panel may run on into a cab "
+            "or a load close in front; the compartment's end is not certain."
+        )
     if reason is None and layout.rear == "far":
         reason = _judge_thickness(rear.info, m)
     if (
@@ -318,6 +326,7 @@ def locate(
 
 _THRESHOLDS = (
     "max_continuation",
+    "wall_clearance",
     "max_line_rms",
     "min_line_inliers",
     "min_inlier_fraction",

@@ -118,6 +118,11 @@ class MethodConfig:
     continuation_window: float = 0.2  # m past (and before) the end where they are counted
     continuation_band: float = 0.12  # m either side of the panel line
     continuation_depth: float = 0.3  # m below the panel top: its upper part
+    wall_clearance: float = 1.0  # m from the rear and the far end where no cross wall may stand
+    wall_band: float = 0.04  # m about the panel top where a cross wall's top edge is read
+    wall_min_points: int = 30  # points a 10 cm slice needs to be a cross wall
+    wall_contrast: float = 4.0  # times the slices around it
+    wall_span: float = 0.8  # fraction of the inside's width it must cross
     roi_tolerance: float = 0.3  # m a corner may lie outside the ROI
     min_length: float = 2.0  # m
     max_length: float = 20.0  # m

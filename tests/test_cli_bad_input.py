@@ -580,12 +580,6 @@ def test_a_truck_with_a_false_gap_is_refused_or_right(tmp_path: Path) -> None:
         assert max(_corner_errors(result, truth)) <= 0.05
 
 
-@_xfail(
-    "core/locate.py: random seed 215 --hard cab-gap tarp-bows (also table1-3 seed 214, any "
-    "density): the side walk runs on over the gap into the cab, ok=true with length 6.11 m "
-    "for a 3.96 m compartment, and a sampling point 1.25 m outside the compartment (on the "
-    "cab side): the arm would be sent there"
-)
 def test_a_cab_behind_tarp_bows_is_refused_or_right(tmp_path: Path) -> None:
     result, truth = _simulate_and_locate(
         tmp_path,

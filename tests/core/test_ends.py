@@ -104,3 +104,29 @@ def test_an_end_the_panel_runs_on_past_is_measured_as_continuing() -> None:
     panel.end = 9.0
     ratio, _ = continuation_past_end(panel, np.zeros(2), both[:, :2], both[:, 2], m)
     assert ratio < m.max_continuation
+
+
+def test_a_front_wall_well_inside_the_outline_is_found_and_a_grain_plateau_is_not() -> None:
+    from core.inside import cross_wall_before_end
+
+    rng = np.random.default_rng(8)
+    m = MethodConfig()
+    top, width = 2.5, 2.5
+    # grain 0.3 m below the panel top over a 10 m compartment; then a cab roof level with it
+    n = 60000
+    grain = np.column_stack(
+        [rng.uniform(0, 8.0, n), rng.uniform(0, width, n), rng.normal(top - 0.3, 0.01, n)]
+    )
+    roof = np.column_stack(
+        [rng.uniform(8.1, 10.0, 20000), rng.uniform(0, width, 20000), rng.normal(top, 0.01, 20000)]
+    )
+    front = np.column_stack(
+        [rng.uniform(7.96, 8.0, 3000), rng.uniform(0, width, 3000), rng.normal(top, 0.01, 3000)]
+    )
+    c1, c2, c3 = np.zeros(2), np.array([0.0, width]), np.array([10.0, 0.0])
+    pts = np.vstack([grain, front, roof])
+    wall = cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m)
+    assert wall == pytest.approx(8.0, abs=0.1)
+    # without the front panel the roof is a plateau, not a wall: nothing to report
+    pts = np.vstack([grain, roof])
+    assert cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m) is None
