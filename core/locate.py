@@ -408,10 +408,16 @@ def _judge_thickness(info: dict[str, Any], m: Any) -> str | None:
     estimates disagree or it is not a panel's."""
     rough, edge = info.get("thickness_rough"), info.get("thickness_edge")
     thickness = info.get("thickness", 0.0)
-    if rough is None or edge is None or abs(rough - edge) > m.thickness_agreement:
+    if rough is None or edge is None:
         return (
             "The rear panel is seen only from inside and its thickness could not be measured "
-            f"consistently ({rough} m against {edge} m, tolerance {m.thickness_agreement} m)."
+            "(one of its two estimates found no points); the rear corners are not certain."
+        )
+    if abs(rough - edge) > m.thickness_agreement:
+        return (
+            "The rear panel is seen only from inside and its thickness could not be measured "
+            f"consistently ({100 * rough:.1f} cm against {100 * edge:.1f} cm, tolerance "
+            f"{100 * m.thickness_agreement:.0f} cm)."
         )
     if not m.min_thickness <= thickness <= m.max_thickness:
         return (

@@ -598,10 +598,6 @@ def test_a_cab_behind_tarp_bows_is_refused_or_right(tmp_path: Path) -> None:
         assert max(_corner_errors(result, truth)) <= 0.05
 
 
-@_xfail(
-    "core/locate.py: a refusal reads 'its thickness could not be measured consistently (None m "
-    "against None m, tolerance 0.03 m)': None is not a measurement a technician can act on"
-)
 def test_a_refusal_names_no_none(tmp_path: Path) -> None:
     result, _truth = _simulate_and_locate(
         tmp_path, "--truck", "table1-4", "--seed", "304", "--density", "0.1"
