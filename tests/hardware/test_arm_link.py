@@ -91,7 +91,9 @@ def test_corrupted_bytes_are_retried_and_the_plan_is_intact(arm_rig: ArmRig) -> 
     def noise() -> None:
         while not stop_noise.is_set():
             arm_rig.cable.corrupt(int(rng.integers(1, 3)), "ba" if rng.random() < 0.5 else "ab")
-            time.sleep(float(rng.uniform(0.1, 0.4)))
+            # longer than one transaction's whole retry budget (4 x 0.15 s + backoff), so the
+            # noise cannot spoil every try of one request; closer together it sometimes did
+            time.sleep(float(rng.uniform(1.2, 1.6)))
 
     t = threading.Thread(target=noise, daemon=True)
     t.start()
