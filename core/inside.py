@@ -119,11 +119,12 @@ def cross_wall_before_end(
     rel = ab - c1
     s, q = rel @ u, rel @ w
     margin = m.interior_margin
-    sel = (q > margin) & (q < width - margin) & (np.abs(z - top) < m.wall_band)
-    sel &= (s > m.wall_clearance - 0.7) & (s < length - m.wall_clearance + 0.7)
     step, sub = 0.1, 0.2
-    bins = ((s[sel] - (m.wall_clearance - 0.7)) / step).astype(np.int64)
-    n = int(np.ceil((length - 2 * m.wall_clearance + 1.4) / step)) + 1
+    first = m.wall_clearance - 7 * step  # 7 bins before the first candidate give its context
+    sel = (q > margin) & (q < width - margin) & (np.abs(z - top) < m.wall_band)
+    sel &= (s > first) & (s < length - first)
+    bins = ((s[sel] - first) / step).astype(np.int64)
+    n = int(np.ceil((length - 2 * first) / step)) + 1
     counts = np.bincount(bins, minlength=n)[:n].astype(np.float64)
     n_sub = max(int((width - 2 * margin) / sub), 1)
     cells = np.unique(bins * n_sub + np.minimum(((q[sel] - margin) / sub).astype(np.int64), n_sub))
@@ -133,5 +134,5 @@ def cross_wall_before_end(
         base = max(float(np.median(around)), 1.0)
         wall = counts[i] >= m.wall_min_points and counts[i] > m.wall_contrast * base
         if wall and spans[i] >= m.wall_span:
-            return float(m.wall_clearance - 0.7 + (i + 0.5) * step)
+            return float(first + (i + 0.5) * step)
     return None
