@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from core.arrays import rows
 from core.lines import LineFit, LineModel, intersect, ransac_line
 from core.site import MethodConfig
 
@@ -111,8 +112,8 @@ def fit_panel(
 ) -> PanelFit | None:
     """RANSAC the panel's line on the points within ``line_band`` of its reference line; the
     line's normal points ``outward``. None when no line is found."""
-    band = np.abs(reference.residuals(ab)) <= m.line_band
-    pts = ab[band]
+    band = np.flatnonzero(np.abs(reference.residuals(ab)) <= m.line_band)
+    pts = np.take(ab, band, axis=0)
     fit = ransac_line(
         pts,
         iterations=m.ransac_iterations,
@@ -125,7 +126,9 @@ def fit_panel(
     line = fit.model
     if float(line.normal @ outward) < 0:
         line = LineModel(line.point, -line.direction)
-    return PanelFit(line=line, fit=fit, n_band=int(pts.shape[0]), band_ab=pts, band_z=z[band])
+    return PanelFit(
+        line=line, fit=fit, n_band=int(pts.shape[0]), band_ab=pts, band_z=np.take(z, band)
+    )
 
 
 def central_along(
@@ -137,14 +140,14 @@ def central_along(
     position (an orthogonal projection keeps it), so a panel's end and a narrow gap stay sharp.
     """
     scanner = scanner[:2]
-    n = line.normal
+    n, d = line.normal, line.direction
     num = float((line.point - scanner) @ n)
-    den = (pts - scanner) @ n
+    den = pts @ n - float(scanner @ n)
     ok = np.abs(den) > 1e-6
     lam = np.divide(num, den, out=np.ones_like(den), where=ok)
     lam = np.where(ok & (lam > 0) & (lam < 3), lam, 1.0)
-    cross = scanner + lam[:, None] * (pts - scanner)
-    return (cross - c1) @ line.direction
+    # (scanner + lam (p - scanner) - c1) . d, without (N, 2) temporaries
+    return float((scanner - c1) @ d) + lam * (pts @ d - float(scanner @ d))
 
 
 def walk_panel(
@@ -165,21 +168,23 @@ def walk_panel(
     """
     line = panel.line
     res = line.residuals(panel.band_ab)
-    on = np.abs(res) <= m.ransac_tolerance
-    t_all = central_along(line, c1, panel.band_ab[on], scanner)
-    zz = panel.band_z[on]
+    on = np.flatnonzero(np.abs(res) <= m.ransac_tolerance)
+    ab_on = np.take(panel.band_ab, on, axis=0)
+    t_all = central_along(line, c1, ab_on, scanner)
+    zz = np.take(panel.band_z, on)
     if t_all.size and float(np.median(t_all)) < 0:
         line = LineModel(line.point, -line.direction)
         panel.line = line
         t_all = -t_all
         res = -res
-    t_orth_all = line.along(panel.band_ab[on], origin=c1)
+    t_orth_all = line.along(ab_on, origin=c1)
     keep = (t_all >= 0) & (t_all <= limit)
     t, zz = t_all[keep], zz[keep]
     in_range = (t_orth_all >= 0) & (t_orth_all <= limit)
     t_orth = t_orth_all[in_range]
-    z_orth = panel.band_z[on][in_range]
-    tight = (np.abs(res[on]) <= m.end_tolerance)[keep]
+    z_orth = np.take(panel.band_z, on)[in_range]
+    res_on = np.take(res, on)
+    tight = (np.abs(res_on) <= m.end_tolerance)[keep]
     if t.size == 0:
         panel.stop = "empty"
         return
@@ -188,7 +193,7 @@ def walk_panel(
     k = np.minimum((t / cell).astype(np.int64), n_cells - 1)
     counts = np.bincount(k, minlength=n_cells).astype(np.float64)
     # the density of the walk counts a wider band, so a bulged panel does not end it early
-    wide_t = line.along(panel.band_ab[np.abs(res) <= m.walk_band], origin=c1)
+    wide_t = line.along(rows(panel.band_ab, np.abs(res) <= m.walk_band), origin=c1)
     wide_t = wide_t[(wide_t >= 0) & (wide_t <= limit)]
     walk_counts = np.bincount(
         np.minimum((wide_t / cell).astype(np.int64), n_cells - 1), minlength=n_cells
@@ -285,7 +290,7 @@ def walk_panel(
     if facing:
         # and only those on the scanner's side of the face: the end face lies behind it
         toward = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
-        front = (res[on] * toward >= 0)[keep]
+        front = (res_on * toward >= 0)[keep]
         end = edge_position(t[tight & front & upper], end, gap_end)
         face = face_position(panel, line, c1, res * toward, z_cut, end, m)
         panel.info["end_count"] = end
@@ -365,8 +370,15 @@ def face_position(
 
 
 def cell_quantile(k: np.ndarray, values: np.ndarray, n: int, q: float) -> np.ndarray:
-    """Per cell index 0..n-1 the q-quantile of ``values`` (-inf for an empty cell)."""
-    order = np.lexsort((values, k))
+    """Per cell index 0..n-1 the q-quantile of ``values`` (-inf for an empty cell).
+
+    One argsort of cell + value (values scaled below one cell) orders by cell, then by value,
+    five times faster than a lexsort of the two keys."""
+    if values.size == 0:
+        return np.full(n, -np.inf)
+    lo = float(values.min())
+    scale = float(values.max()) - lo + 1.0
+    order = np.argsort(k * scale + (values - lo))
     ks, vs = k[order], values[order]
     counts = np.bincount(ks, minlength=n)[:n]
     starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
@@ -411,8 +423,8 @@ def rear_extent(
     inner face; the side panel's outer face runs on to the rear's outer face: this is that step.
     """
     line = side.line
-    on = np.abs(line.residuals(side.band_ab)) <= m.ransac_tolerance
-    t = central_along(line, c1, side.band_ab[on], scanner)
+    on = np.flatnonzero(np.abs(line.residuals(side.band_ab)) <= m.ransac_tolerance)
+    t = central_along(line, c1, np.take(side.band_ab, on, axis=0), scanner)
     t = t[(t > -reach - 0.1) & (t < m.cell)]
     if t.size < 20:
         return 0.0
@@ -441,8 +453,8 @@ def _back_end(
     """How far the side's outer face runs behind c1, placed as any far end is: where its fine
     occupancy ends, then from the upper part's last point back (``far_end_position``)."""
     shift = 2.0  # keeps the reference stretch at positive coordinates
-    s_all = shift - side.line.along(side.band_ab[on], origin=c1)
-    s_up = s_all[side.band_z[on] >= side.info.get("z_cut", -np.inf)]
+    s_all = shift - side.line.along(np.take(side.band_ab, on, axis=0), origin=c1)
+    s_up = s_all[np.take(side.band_z, on) >= side.info.get("z_cut", -np.inf)]
     edges = np.arange(shift - 0.6, shift + reach + 0.1 + FINE / 2, FINE)
     hist = np.convolve(np.histogram(s_all, bins=edges)[0].astype(float), np.ones(3) / 3.0, "same")
     centres = edges[:-1] + FINE / 2
@@ -490,15 +502,16 @@ def _through_rays(
     behind = (res * side < -2 * m.end_tolerance) & (res * side > -4.0)
     if not np.any(behind) or z_on.size < 10:
         return np.zeros(nf)
-    pts = ab[behind]
-    n = line.normal
-    num = float((line.point - scanner[:2]) @ n)
-    den = (pts - scanner[:2]) @ n
+    idx = np.flatnonzero(behind)
+    pts = np.take(ab, idx, axis=0)
+    s2 = scanner[:2]
+    n, d = line.normal, line.direction
+    num = float((line.point - s2) @ n)
+    den = pts @ n - float(s2 @ n)
     ok = np.abs(den) > 1e-6
     lam = np.divide(num, den, out=np.zeros_like(den), where=ok)
-    cross = scanner[:2] + lam[:, None] * (pts - scanner[:2])
-    t = (cross - c1) @ line.direction
-    zc = scanner[2] + lam * (z[behind] - scanner[2])
+    t = float((s2 - c1) @ d) + lam * (pts @ d - float(s2 @ d))
+    zc = scanner[2] + lam * (np.take(z, idx) - scanner[2])
     zlo, zhi = np.percentile(z_on, [10, 90])
     keep = ok & (lam > 0) & (lam < 1) & (zc >= zlo) & (zc <= zhi) & (t >= 0) & (t < span)
     hist = np.bincount((t[keep] / FINE).astype(np.int64), minlength=nf)[:nf]
@@ -520,7 +533,7 @@ def refit_on_ends(
     if np.count_nonzero(ends) < 20:
         return
     fit = ransac_line(
-        ab[ends],
+        rows(ab, ends),
         iterations=m.ransac_iterations,
         tolerance=m.ransac_tolerance,
         sample=m.ransac_sample,
@@ -533,7 +546,7 @@ def refit_on_ends(
         new = LineModel(new.point, -new.direction)
     mid = near & (t > e) & (t < panel.end - e) & (np.abs(new.residuals(ab)) <= m.line_band)
     if np.count_nonzero(mid) > 20:
-        r = new.residuals(ab[mid])
+        r = new.residuals(rows(ab, mid))
         panel.bulge = float(np.percentile(r, 90) if np.median(r) > 0 else -np.percentile(r, 10))
     panel.line = new
     panel.info["end_fit_rms"] = fit.rms

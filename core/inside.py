@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from core.corners import PanelFit
+from core.corners import PanelFit, cell_quantile
 from core.site import MethodConfig
 
 
@@ -29,9 +29,8 @@ def interior_end(
     """
     step = max(1, ab.shape[0] // max_points)
     pts, zz = ab[::step], z[::step]
-    rel = pts - c1
-    t = rel @ side.line.direction
-    d = rel @ inward
+    t = pts @ side.line.direction - float(c1 @ side.line.direction)
+    d = pts @ inward - float(c1 @ inward)
     lo, hi = m.interior_margin, max(m.interior_margin + 0.2, width - m.interior_margin)
     sel = (d >= lo) & (d <= hi) & (t >= 0) & (t < limit)
     t, zz = t[sel], zz[sel]
@@ -40,13 +39,9 @@ def interior_end(
     cell = m.cell
     n = int(np.ceil(limit / cell))
     k = np.minimum((t / cell).astype(np.int64), n - 1)
-    order = np.lexsort((zz, k))
-    ks, zs = k[order], zz[order]
-    counts = np.bincount(ks, minlength=n)
-    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-    med = np.full(n, np.nan)
+    counts = np.bincount(k, minlength=n)
     filled = counts >= m.interior_min_points
-    med[filled] = zs[starts[filled] + counts[filled] // 2]
+    med = np.where(filled, cell_quantile(k, zz, n, 0.5), np.nan)
     look = max(1, m.lookahead)
     first = np.nonzero(filled)[0]
     if first.size < look + 1:
@@ -79,9 +74,8 @@ def far_side_offset(
     parallel to the side line; it measures the width far better than the far end of a rear
     panel seen edge-on from inside.
     """
-    rel = ab - c1
-    t = rel @ side.line.direction
-    d = rel @ inward
+    t = ab @ side.line.direction - float(c1 @ side.line.direction)
+    d = ab @ inward - float(c1 @ inward)
     top = side.height
     if not np.isfinite(top):
         return None
@@ -116,8 +110,7 @@ def cross_wall_before_end(
     if not np.isfinite(top) or length < 2 * m.wall_clearance + 0.5 or width < 1.0:
         return None
     u, w = (c3 - c1) / length, (c2 - c1) / width
-    rel = ab - c1
-    s, q = rel @ u, rel @ w
+    s, q = ab @ u - float(c1 @ u), ab @ w - float(c1 @ w)
     margin = m.interior_margin
     step, sub = 0.1, 0.2
     first = m.wall_clearance - 7 * step  # 7 bins before the first candidate give its context

@@ -7,6 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from core.arrays import rows
+
 
 @dataclass(frozen=True)
 class LineModel:
@@ -37,12 +39,13 @@ class LineModel:
 
     def residuals(self, points: np.ndarray) -> np.ndarray:
         """Signed distance of (N, 2) points from the line, positive on the ``normal`` side."""
-        return (np.asarray(points) - self.point) @ self.normal
+        n = self.normal
+        return np.asarray(points) @ n - float(self.point @ n)  # no (N, 2) temporary
 
     def along(self, points: np.ndarray, origin: np.ndarray | None = None) -> np.ndarray:
         """Coordinate of (N, 2) points along the direction, from ``origin`` (default ``point``)."""
         o = self.point if origin is None else origin
-        return (np.asarray(points) - o) @ self.direction
+        return np.asarray(points) @ self.direction - float(np.asarray(o) @ self.direction)
 
     def at(self, t: float | np.ndarray, origin: np.ndarray | None = None) -> np.ndarray:
         o = self.point if origin is None else origin
@@ -122,9 +125,9 @@ def ransac_line(
     for _ in range(2):
         if np.count_nonzero(inliers) < 2:
             break
-        model = LineModel.from_estimate(pts[inliers])
+        model = LineModel.from_estimate(rows(pts, inliers))
         inliers = np.abs(model.residuals(pts)) <= tolerance
-    res = model.residuals(pts[inliers]) if np.any(inliers) else np.zeros(1)
+    res = model.residuals(rows(pts, inliers)) if np.any(inliers) else np.zeros(1)
     return LineFit(
         model=model,
         inliers=inliers,

@@ -149,7 +149,7 @@ def locate(
             )
         scanner_xy = lev.to_site(np.zeros((1, 3)))[0, :2]
         layout = derive_layout(frame, site.layout, scanner_xy)
-        ab = frame.to_local(pts.xyz[:, :2].astype(np.float64))
+        ab = frame.to_local(pts.xyz[:, :2])
         z = pts.xyz[:, 2]
     quality["roi_points"] = int(pts.xyz.shape[0])
     quality["layout"] = {"side": layout.side, "rear": layout.rear, "derived": layout.derived}

@@ -25,8 +25,8 @@ class RoiFrame:
     half_width: float
 
     def to_local(self, xy: np.ndarray) -> np.ndarray:
-        d = np.asarray(xy) - self.centre
-        return np.stack([d @ self.along, d @ self.across], axis=-1)
+        basis = np.column_stack([self.along, self.across])
+        return np.asarray(xy) @ basis - self.centre @ basis  # no (N, 2) temporary
 
     def to_site(self, ab: np.ndarray) -> np.ndarray:
         ab = np.asarray(ab, dtype=np.float64)
