@@ -63,11 +63,12 @@ def make_cloud(
     if not np.issubdtype(xyz.dtype, np.number):
         raise ScanError(f"scan coordinates must be numbers, got {xyz.dtype}")
     n = xyz.shape[0]
-    if xyz.dtype == np.float32 and xyz.strides[1] == 4:
-        xyz32 = xyz  # a strided view into the file's records: no copy on the load path
+    all_finite = True
+    if xyz.dtype == np.float32 and xyz.flags.c_contiguous:
+        xyz32 = xyz
+        all_finite = bool(np.isfinite(xyz32).all())
     else:
-        with np.errstate(over="ignore", invalid="ignore"):
-            xyz32 = np.ascontiguousarray(xyz, dtype=np.float32)
+        xyz32, all_finite = _contiguous_checked(xyz)
     out_fields: dict[str, np.ndarray] = {}
     for name, values in (fields or {}).items():
         values = np.asarray(values)
@@ -79,7 +80,7 @@ def make_cloud(
                 values = _cast_field(values, dtype)
         out_fields[name] = values
     dropped = 0
-    if not np.isfinite(xyz32).all():
+    if not all_finite:
         finite = np.isfinite(xyz32).all(axis=1)
         dropped = int(n - np.count_nonzero(finite))
         xyz32 = xyz32[finite]
@@ -91,6 +92,20 @@ def make_cloud(
         source=source,
         metadata=dict(metadata or {}),
     )
+
+
+def _contiguous_checked(xyz: np.ndarray, chunk: int = 65_536) -> tuple[np.ndarray, bool]:
+    """A C-contiguous float32 copy and whether every value is finite, in one pass of cache-sized
+    chunks: every later pass over a scan (the ROI, the ground patch) reads a third of the bytes
+    it reads from a file's interleaved records, and the check runs on the copy while it is hot."""
+    out = np.empty(xyz.shape, dtype=np.float32)
+    finite = True
+    with np.errstate(over="ignore", invalid="ignore"):
+        for start in range(0, xyz.shape[0], chunk):
+            block = out[start : start + chunk]
+            block[...] = xyz[start : start + chunk]
+            finite = finite and bool(np.isfinite(block).all())
+    return out, finite
 
 
 def _cast_field(values: np.ndarray, dtype: np.dtype) -> np.ndarray:
