@@ -94,18 +94,17 @@ def make_cloud(
     )
 
 
-def _contiguous_checked(xyz: np.ndarray, chunk: int = 65_536) -> tuple[np.ndarray, bool]:
-    """A C-contiguous float32 copy and whether every value is finite, in one pass of cache-sized
-    chunks: every later pass over a scan (the ROI, the ground patch) reads a third of the bytes
-    it reads from a file's interleaved records, and the check runs on the copy while it is hot."""
-    out = np.empty(xyz.shape, dtype=np.float32)
-    finite = True
-    with np.errstate(over="ignore", invalid="ignore"):
-        for start in range(0, xyz.shape[0], chunk):
-            block = out[start : start + chunk]
-            block[...] = xyz[start : start + chunk]
-            finite = finite and bool(np.isfinite(block).all())
-    return out, finite
+def _contiguous_checked(xyz: np.ndarray) -> tuple[np.ndarray, bool]:
+    """A C-contiguous float32 copy and whether every value is finite: every later pass over a
+    scan (the ROI, the ground patch) then reads a third of the bytes it reads from a file's
+    interleaved records. Rows of three adjacent float32 are copied as 12-byte items, which
+    numpy moves three times faster than a strided (N, 3) float copy."""
+    if xyz.dtype == np.float32 and xyz.strides[1] == 4:
+        out = np.ascontiguousarray(xyz.view("V12")).view(np.float32).reshape(-1, 3)
+    else:
+        with np.errstate(over="ignore", invalid="ignore"):
+            out = np.ascontiguousarray(xyz, dtype=np.float32)
+    return out, bool(np.isfinite(out).all())
 
 
 def _cast_field(values: np.ndarray, dtype: np.dtype) -> np.ndarray:
