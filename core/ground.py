@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from core.arrays import rows
 from core.cloud import Cloud, box_indices
 from core.errors import InputError
 from core.site import Site
@@ -62,8 +63,9 @@ def rotation_about_z(angle: float) -> np.ndarray:
 def fit_plane(points: np.ndarray) -> tuple[np.ndarray, float]:
     """Plane through (N, 3) points by SVD of the centred covariance (paper eqs. 1-2); normal up."""
     pts = np.asarray(points, dtype=np.float64)
-    centroid = pts.mean(axis=0)
-    cov = (pts - centroid).T @ (pts - centroid)
+    centroid = pts.sum(axis=0) / max(pts.shape[0], 1)
+    d = pts - centroid
+    cov = d.T @ d
     _, _, vt = np.linalg.svd(cov)
     normal = vt[-1]
     if normal[2] < 0:
@@ -113,14 +115,14 @@ def patch_points(cloud: Cloud, site: Site) -> np.ndarray:
     lo, hi = polygon.min(axis=0), polygon.max(axis=0)
     zlo, zhi = picks[:, 2].min() - 1.0, picks[:, 2].max() + 1.0
     idx = box_indices(cloud.xyz, np.array([lo[0], lo[1], zlo]), np.array([hi[0], hi[1], zhi]))
-    cand = cloud.xyz[idx].astype(np.float64)
-    cand = cand[inside_convex(cand[:, :2], polygon)]
+    cand = np.take(cloud.xyz, idx, axis=0).astype(np.float64)
+    cand = rows(cand, inside_convex(cand[:, :2], polygon))
     band = site.method.ground_band
     if picks.shape[0] >= 3 and np.linalg.matrix_rank(picks[:3] - picks[0], tol=1e-6) >= 2:
         normal, offset = fit_plane(picks)
-        cand = cand[np.abs(cand @ normal + offset) <= band]
+        cand = rows(cand, np.abs(cand @ normal + offset) <= band)
     else:
-        cand = cand[np.abs(cand[:, 2] - np.median(picks[:, 2])) <= band]
+        cand = rows(cand, np.abs(cand[:, 2] - np.median(picks[:, 2])) <= band)
     return cand
 
 
@@ -148,12 +150,12 @@ def smooth_patch(points: np.ndarray, sigma: float) -> np.ndarray:
     cell = sigma / 2.0
     normal, offset = fit_plane(points)
     height = points @ normal + offset
-    lo = points[:, :2].min(axis=0)
-    ij = np.floor((points[:, :2] - lo) / cell).astype(np.int64)
-    shape = ij.max(axis=0) + 1
+    i = np.floor((points[:, 0] - points[:, 0].min()) / cell).astype(np.int64)
+    j = np.floor((points[:, 1] - points[:, 1].min()) / cell).astype(np.int64)
+    shape = (int(i.max()) + 1, int(j.max()) + 1)
     if shape[0] * shape[1] > 1_000_000:
         return points
-    flat = ij[:, 0] * shape[1] + ij[:, 1]
+    flat = i * shape[1] + j
     total = np.bincount(flat, weights=height, minlength=shape[0] * shape[1]).reshape(shape)
     count = np.bincount(flat, minlength=shape[0] * shape[1]).reshape(shape).astype(np.float64)
     sm_total = _gaussian_grid(total, 2.0)
@@ -175,7 +177,7 @@ def calibrate_ground(cloud: Cloud, site: Site) -> GroundFit:
     rms = float(np.sqrt(np.mean(dist**2)))
     keep = np.abs(dist) <= max(3.0 * rms, 0.01)
     if 3 <= np.count_nonzero(keep) < pts.shape[0]:
-        pts = pts[keep]
+        pts = rows(pts, keep)
         normal, offset = fit_plane(smooth_patch(pts, site.method.ground_smoothing))
         dist = pts @ normal + offset
         rms = float(np.sqrt(np.mean(dist**2)))
