@@ -6,6 +6,7 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import re
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -269,10 +270,10 @@ def _parse_pcd_header(raw: bytes) -> _PcdHeader:
 
 def _read_pcd(path: Path) -> Cloud:
     with open(path, "rb") as fh:
-        head = fh.read(65536)
-        header = _parse_pcd_header(head)
+        header = _parse_pcd_header(_read_pcd_head(fh))
         if header.data == "binary":
             check_records_fit(path, header.data_offset, header.points, header.dtype.itemsize, "PCD")
+            _check_no_extra_records(path, header)
             fh.seek(header.data_offset)
             data = np.fromfile(fh, dtype=header.dtype, count=header.points)
             if data.shape[0] < header.points:
@@ -293,6 +294,37 @@ def _read_pcd(path: Path) -> Cloud:
     view = _xyz_view(data) if header.data != "binary_compressed" else None
     xyz, fields = _split_columns(names, columns, view)
     return make_cloud(xyz, fields, source=str(path), metadata=header.metadata)
+
+
+PCD_HEADER_LIMIT = 16 * 1024 * 1024  # bytes: a longer header is not a scan's
+
+
+def _read_pcd_head(fh: Any) -> bytes:
+    """The file's first bytes, up to and including its DATA line (a header with long comments
+    or metadata can run past any fixed first read)."""
+    head = fh.read(65536)
+    while not re.search(rb"(^|\n)[ \t]*DATA[^\n]*\n", head, re.IGNORECASE):
+        more = fh.read(len(head))
+        if not more:
+            break
+        head += more
+        if len(head) > PCD_HEADER_LIMIT:
+            raise ScanError(
+                f"PCD header runs past {PCD_HEADER_LIMIT // 2**20} MiB with no DATA line"
+            )
+    return head
+
+
+def _check_no_extra_records(path: Path, header: _PcdHeader) -> None:
+    """Refuse binary data holding whole records past POINTS: header and data disagree, and
+    reading the first POINTS of them would silently drop part of the scan."""
+    size = header.dtype.itemsize
+    extra = path.stat().st_size - header.data_offset - header.points * size
+    if extra >= size > 0:
+        raise ScanError(
+            f"PCD header says {header.points} points, but the file holds "
+            f"{header.points + extra // size}: the header's POINTS or WIDTH/HEIGHT is wrong"
+        )
 
 
 def _xyz_view(data: np.ndarray) -> np.ndarray | None:

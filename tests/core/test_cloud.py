@@ -131,6 +131,27 @@ def test_truncated_and_missing_files_are_scan_errors(tmp_path: Path) -> None:
         load_cloud(tmp_path / "empty.pcd")
 
 
+def test_pcd_with_more_records_than_points_is_refused(tmp_path: Path) -> None:
+    path = tmp_path / "s.pcd"
+    save_pcd(path, make_cloud(np.arange(30, dtype=np.float32).reshape(10, 3)))
+    raw = path.read_bytes()
+    path.write_bytes(raw.replace(b"POINTS 10", b"POINTS 8").replace(b"WIDTH 10", b"WIDTH 8"))
+    with pytest.raises(ScanError, match="says 8 points, but the file holds 10"):
+        load_cloud(path)
+    path.write_bytes(raw + b"\n")  # a stray newline after the data is not a record
+    assert len(load_cloud(path)) == 10
+
+
+def test_pcd_header_longer_than_the_first_read_is_parsed(tmp_path: Path) -> None:
+    path = tmp_path / "s.pcd"
+    save_pcd(path, make_cloud(np.arange(30, dtype=np.float32).reshape(10, 3)))
+    raw = path.read_bytes()
+    comments = b"".join(b"# technician's note %d: " % i + b"x" * 100 + b"\n" for i in range(2000))
+    path.write_bytes(comments + raw)
+    cloud = load_cloud(path)
+    np.testing.assert_array_equal(cloud.xyz, np.arange(30, dtype=np.float32).reshape(10, 3))
+
+
 def test_save_is_atomic_and_leaves_no_temp_file(tmp_path: Path) -> None:
     save_pcd(tmp_path / "a.pcd", _cloud(10))
     assert [p.name for p in tmp_path.iterdir()] == ["a.pcd"]
