@@ -1,14 +1,18 @@
 """Velodyne packets -> points in the LiDAR's own frame, through velodyne-decoder, so every model
-it knows (VLP-16, VLP-32C, HDL-32E, ...) goes through one path."""
+it knows (VLP-16, VLP-32C, HDL-32E, ...) goes through one path. Point times are the sensor's own
+clock put on the host clock, never one packet's arrival stamp (which may come late)."""
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
 import velodyne_decoder as vd
 
 from core.errors import DeviceError, InputError
+from hardware.lidar.clock import SensorClock
+from hardware.lidar.packets import packet_stamp_us
 
 # velodyne-decoder returns x forward / y left (ROS); truckloc's LiDAR frame is Velodyne's own
 # (x right, y forward, z up): x_native = -y_decoder, y_native = x_decoder.
@@ -23,18 +27,25 @@ class Revolution:
     intensity: np.ndarray  # (M,) float32
     ring: np.ndarray  # (M,) uint16, 0 = lowest beam
     time: np.ndarray  # (M,) float64 host seconds (the clock the packets were stamped with)
-    stamp: float  # host stamp of the revolution
+    stamp: float  # host time of the revolution's last packet (sensor clock on the host clock)
 
 
-def decoder_config(model: str) -> vd.Config:
+def decoder_config(model: str, cut_angle: float | None = None) -> vd.Config:
+    """velodyne-decoder's settings; ``cut_angle`` (degrees) ends every revolution at that
+    azimuth (without it the decoder places its cut itself and one early revolution runs ~1.5
+    turns)."""
     if model not in MODELS:
         raise InputError(f"unknown LiDAR model {model!r}; known: {', '.join(MODELS)}")
-    return vd.Config(model=MODELS[model])
+    config = vd.Config(model=MODELS[model])
+    if cut_angle is not None:
+        config.cut_angle = float(cut_angle)
+    return config
 
 
 def to_revolution(stamp: float, pts: np.ndarray) -> Revolution:
     """Turn velodyne-decoder's (M, 8) array (x y z intensity time column ring return) into a
-    Revolution in Velodyne's frame; ``stamp`` is the host stamp the decoder returned."""
+    Revolution in Velodyne's frame; ``stamp`` is the host time of the packet the decoder's
+    point times count from (the one that completed the revolution)."""
     xyz = np.empty((pts.shape[0], 3), dtype=np.float64)
     xyz[:, 0] = -pts[:, 1]
     xyz[:, 1] = pts[:, 0]
@@ -49,27 +60,41 @@ def to_revolution(stamp: float, pts: np.ndarray) -> Revolution:
 
 
 class PacketDecoder:
-    """Feeds raw data packets to velodyne-decoder; returns whole revolutions as they complete."""
+    """Feeds raw data packets to velodyne-decoder; returns whole revolutions as they complete,
+    timed by the sensor's clock on the host clock (``clock``)."""
 
-    def __init__(self, model: str = "VLP16") -> None:
+    def __init__(
+        self, model: str = "VLP16", clock: SensorClock | None = None, cut_angle: float | None = None
+    ) -> None:
         self.model = model
-        self._decoder = vd.StreamDecoder(decoder_config(model))
+        self._decoder = vd.StreamDecoder(decoder_config(model, cut_angle))
+        # the HDL-64E S1 puts no timestamp in its packets: only the arrival stamps are there
+        self.clock = None if model == "HDL64E_S1" else clock or SensorClock()
         self.bad_packets = 0
+        self._fed: deque[tuple[float, float]] = deque(maxlen=2)  # (arrival, sensor s) of the last
 
     def feed(self, stamp: float, packet: bytes) -> Revolution | None:
         if len(packet) != vd.PACKET_SIZE:
             self.bad_packets += 1
             return None
+        sensor_s = self.clock.observe(stamp, packet_stamp_us(packet)) if self.clock else stamp
+        self._fed.append((stamp, sensor_s))
         try:
             out = self._decoder.decode(stamp, packet)
         except Exception as err:  # the C++ decoder raises RuntimeError/ValueError on bad data
             raise DeviceError(f"LiDAR packet could not be decoded as {self.model}: {err}") from err
         if out is None:
             return None
-        return to_revolution(out[0].host, out[1])
+        return to_revolution(self._host_time_of(out[0].host), out[1])
 
     def finish(self) -> Revolution | None:
         out = self._decoder.finish()
         if out is None:
             return None
-        return to_revolution(out[0].host, out[1])
+        return to_revolution(self._host_time_of(out[0].host), out[1])
+
+    def _host_time_of(self, arrival: float) -> float:
+        """Host time, by the sensor's clock, of the packet the decoder's times count from: the
+        last one fed, or the one before when a late arrival (0.3 s) made the decoder cut early."""
+        fed = [s for a, s in self._fed if a == arrival] or [self._fed[-1][1]]
+        return self.clock.host_time(fed[-1]) if self.clock else arrival

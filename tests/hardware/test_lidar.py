@@ -15,6 +15,7 @@ from hwrig import shared_data_dir
 from scipy.spatial import cKDTree
 
 from core.errors import DeviceTimeout, InputError
+from hardware.lidar.clock import SensorClock
 from hardware.lidar.decode import PacketDecoder, Revolution
 from hardware.lidar.packets import PACKET_SIZE, encode_vlp16, packet_stamp_us
 from hardware.lidar.pcap import read_pcap_packets, replay_udp
@@ -123,6 +124,31 @@ def test_counter_handles_hour_wrap_and_dual_returns() -> None:
         base[1200:1204] = int(stamp % 3_600_000_000).to_bytes(4, "little")
         c.add(bytes(base))
     assert c.received == 7 and c.lost == 2
+
+
+def test_revolutions_are_timed_by_the_sensor_clock_not_a_late_arrival() -> None:
+    r, _lidar = _sim_returns(6)
+    packets, packet_t = returns_to_packets(
+        r["time"], r["laser"], r["range"], r["intensity"], t0_us=3_600_000_000 - 250_000
+    )  # the sensor's hour wraps inside the second revolution
+    on_time = 1_797_000_000.0 + packet_t + 0.0003
+    late = on_time.copy()
+    for k in (70, 71, 75, 150, 151, 300):  # held up 20-80 ms, some ending a revolution
+        late[k:] = np.maximum(late[k:], on_time[k] + 0.02 + 0.01 * (k % 7))
+    timed = []
+    for stamps in (on_time, late):
+        decoder = PacketDecoder("VLP16")
+        fed = (decoder.feed(float(t), p) for t, p in zip(stamps, packets, strict=True))
+        timed.append([v for v in fed if v is not None])
+    assert len(timed[0]) == len(timed[1]) >= 4
+    for a, b in zip(*timed, strict=True):
+        assert np.allclose(a.time, b.time, rtol=0, atol=1e-6)
+        assert a.stamp == pytest.approx(b.stamp, abs=1e-6)
+    # the sensor restarting its clock is followed at once, not held to the old offset
+    clock = SensorClock()
+    clock.observe(100.0, 5_000_000)
+    s = clock.observe(100.5, 200_000)
+    assert clock.host_time(s) == pytest.approx(100.5)
 
 
 def test_receiver_times_out_and_filters_senders() -> None:
