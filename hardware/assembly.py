@@ -21,37 +21,69 @@ TWO_PI = 2.0 * math.pi
 
 @dataclass
 class EncoderTrack:
-    """Encoder readings (host time, counts) -> motor angle at any time; and their checks."""
+    """Encoder readings (host time, counts) -> motor angle at any time; and their checks.
+
+    Each reading is stamped at the middle of its transaction and was latched somewhere inside it,
+    so a slow transaction (the polling thread descheduled, a retry) has an uncertain time: angles
+    and speeds come from the quick readings only."""
 
     counts_per_rev: int
     expected_rpm: float
     speed_tolerance: float = 0.05
     stall_seconds: float = 0.5
+    quick_slack: float = 0.005  # s a quick transaction may take beyond the fastest one
     t: list[float] = field(default_factory=list)
     counts: list[int] = field(default_factory=list)
+    spread: list[float] = field(default_factory=list)  # each reading's transaction duration, s
     checked: int = 0  # readings already checked for jumps
 
-    def add(self, stamp: float, counts: int) -> None:
+    def add(self, stamp: float, counts: int, spread: float = 0.0) -> None:
         if self.t and stamp <= self.t[-1]:
             return
         self.t.append(stamp)
         self.counts.append(int(counts))
+        self.spread.append(max(0.0, float(spread)))
 
     @property
     def last_time(self) -> float:
         return self.t[-1] if self.t else -math.inf
 
+    def _fast(self) -> np.ndarray:
+        s = np.asarray(self.spread)
+        if s.size == 0:
+            return np.zeros(0, dtype=bool)
+        fastest = float(s.min())
+        return s <= max(2.0 * fastest, fastest + self.quick_slack)
+
+    def quick(self) -> np.ndarray:
+        """Readings whose transaction took at most twice the fastest one (or the fastest plus
+        ``quick_slack``), and any after the last of those, so the track reaches the present."""
+        mask = self._fast()
+        if mask.size:
+            mask[np.flatnonzero(mask)[-1] + 1 :] = True
+        return mask
+
+    @property
+    def last_quick_time(self) -> float:
+        """Time of the newest quick reading (angles up to it do not change any more)."""
+        fast = np.flatnonzero(self._fast())
+        return self.t[int(fast[-1])] if fast.size else -math.inf
+
     def angle_at(self, times: np.ndarray) -> np.ndarray:
-        """Motor angle (rad, not wrapped) at each time, linear between readings."""
+        """Motor angle (rad, not wrapped) at each time, linear between quick readings."""
         if len(self.t) < 2:
             raise DeviceError("the motor encoder gave fewer than two readings")
-        c = np.asarray(self.counts, dtype=np.float64)
-        return np.interp(times, np.asarray(self.t), c) * (TWO_PI / self.counts_per_rev)
+        use = self.quick()
+        if np.count_nonzero(use) < 2:
+            use[:] = True
+        t = np.asarray(self.t)[use]
+        c = np.asarray(self.counts, dtype=np.float64)[use]
+        return np.interp(times, t, c) * (TWO_PI / self.counts_per_rev)
 
     def rpm_between(self, t0: float, t1: float) -> float:
-        """Mean measured speed over [t0, t1] from the readings inside it."""
+        """Mean measured speed over [t0, t1] from the quick readings inside it."""
         t = np.asarray(self.t)
-        inside = np.flatnonzero((t >= t0) & (t <= t1))
+        inside = np.flatnonzero((t >= t0) & (t <= t1) & self.quick())
         if inside.size < 2:
             return float("nan")
         i, j = inside[0], inside[-1]

@@ -149,8 +149,12 @@ class ModbusLine:
                 f"{self.name}: refused to read registers {address}..{address + count - 1} ({rr})"
             )
         regs = list(rr.registers)
-        if len(regs) != count:
-            raise ProtocolError(f"{self.name}: answered {len(regs)} registers, asked for {count}")
+        if len(regs) != count:  # RTU has no transaction ids: a late answer to an earlier request
+            self.errors += 1
+            raise DeviceTimeout(
+                f"{self.name}: answered {len(regs)} registers, asked for {count} (a late answer "
+                "to an earlier request)"
+            )
         return regs
 
     def _write_once(self, client: ModbusSerialClient, address: int, values: list[int]) -> None:

@@ -102,7 +102,7 @@ class RotatingScanner:
         window = max(0.3, 6 * m.poll_s)  # speed measured over the last readings
         while time.monotonic() < deadline:
             status = drive.read_status()
-            track.add(status.stamp, status.counts)
+            track.add(status.stamp, status.counts, status.spread)
             if status.fault:
                 raise DeviceError("motor drive reports a fault; check the drive and its display")
             measured = track.rpm_between(status.stamp - window, status.stamp)
@@ -129,12 +129,12 @@ class RotatingScanner:
     ) -> None:
         while not halt.is_set():
             try:
-                counts, stamp = drive.read_encoder_stamped()
+                counts, stamp, spread = drive.read_encoder_stamped()
             except DeviceError as err:
                 errors.append(err)
                 return
             with lock:
-                track.add(stamp, counts)
+                track.add(stamp, counts, spread)
             halt.wait(self.station.motor.poll_s)
 
     def _packets(self, stop: threading.Event) -> Iterator[tuple[float, bytes]]:
@@ -193,16 +193,21 @@ class RotatingScanner:
         lock: threading.Lock,
         errors: list[BaseException],
     ) -> np.ndarray:
-        """Motor angle per point; waits for an encoder reading after the revolution's end."""
+        """Motor angle per point; waits for a quick encoder reading after the revolution's end
+        (a slow one is used only when no quick one comes within ``10 * poll_s``)."""
         m = self.station.motor
         deadline = time.monotonic() + 4 * m.poll_s + m.timeout * (m.retries + 1) + 0.5
         end = float(rev.time.max())
+        settle: float | None = None
         while True:
             if errors:
                 raise DeviceError(f"motor encoder could not be read: {errors[0]}") from errors[0]
             with lock:
                 if track.last_time >= end:
-                    return track.angle_at(rev.time)
+                    now = time.monotonic()
+                    settle = now + 10 * m.poll_s if settle is None else settle
+                    if track.last_quick_time >= end or now > settle:
+                        return track.angle_at(rev.time)
             if time.monotonic() > deadline:
                 raise DeviceError("motor encoder readings stopped arriving")
             time.sleep(m.poll_s / 4)
@@ -218,7 +223,8 @@ class RotatingScanner:
         ready: float,
     ) -> Iterator[ScanSlice]:
         lidar = self.station.lidar
-        decoder = PacketDecoder(lidar.model)
+        # on the motor every slice is one LiDAR turn, cut at one azimuth, so slice steps are even
+        decoder = PacketDecoder(lidar.model, cut_angle=0.0 if has_motor else None)
         start_t: float | None = None
         a0 = 0.0
         index = 0

@@ -70,9 +70,12 @@ def send_packets(
     pace: float = 1.0,
     stop: threading.Event | None = None,
     drop: set[int] | None = None,
+    pauses: dict[int, float] | None = None,
 ) -> int:
     """Send packets over UDP at ``pace`` times real time (0: flat out), skipping indices in
-    ``drop`` (to test loss accounting). Returns the number sent."""
+    ``drop`` (to test loss accounting) and holding back before the indices in ``pauses`` for
+    that many seconds, then catching up (a sender or network stack that was descheduled).
+    Returns the number sent."""
     sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     start = time.perf_counter()
     t_first = float(packet_t[0]) if len(packet_t) else 0.0
@@ -85,6 +88,8 @@ def send_packets(
                 wait = start + (float(packet_t[i]) - t_first) / pace - time.perf_counter()
                 if wait > 0:
                     time.sleep(wait)
+            if pauses and i in pauses:
+                time.sleep(pauses[i])
             if drop and i in drop:
                 continue
             sock.sendto(data, (host, port))

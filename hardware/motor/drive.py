@@ -22,6 +22,7 @@ class DriveStatus:
     fault: bool
     counts: int
     stamp: float
+    spread: float = 0.0  # the encoder transaction's duration: it was read somewhere inside
 
 
 def line_settings(m: MotorSettings) -> LineSettings:
@@ -86,16 +87,18 @@ class ModbusDrive:
         hi, lo = self.line.read(self.settings.registers.encoder, 2)
         return _signed32(hi, lo)
 
-    def read_encoder_stamped(self) -> tuple[int, float]:
-        """Encoder counts and the host time they were taken (the transaction's midpoint)."""
+    def read_encoder_stamped(self) -> tuple[int, float, float]:
+        """Encoder counts, the host time they were taken (the transaction's midpoint) and the
+        transaction's duration (the drive latched the counts somewhere inside it)."""
         t0 = time.time()
         counts = self.read_encoder()
-        return counts, 0.5 * (t0 + time.time())
+        t1 = time.time()
+        return counts, 0.5 * (t0 + t1), t1 - t0
 
     def read_status(self) -> DriveStatus:
         regs = self.settings.registers
         status = self.line.read(regs.status, 1)[0]
-        counts, stamp = self.read_encoder_stamped()
+        counts, stamp, spread = self.read_encoder_stamped()
         s = self.settings
         return DriveStatus(
             running=bool(status >> s.status_running_bit & 1),
@@ -103,6 +106,7 @@ class ModbusDrive:
             fault=bool(status >> s.status_fault_bit & 1),
             counts=counts,
             stamp=stamp,
+            spread=spread,
         )
 
     def counts_to_angle(self, counts: int | float) -> float:

@@ -19,6 +19,7 @@ from scipy.spatial import cKDTree
 from core.cloud import load_cloud
 from core.errors import DeviceError
 from hardware.assembly import EncoderTrack, assemble_scan, save_scan
+from hardware.lidar.decode import PacketDecoder
 from hardware.lidar.simsensor import VLP16_VERTICAL_OFFSET_MM, returns_to_packets, send_packets
 from hardware.motor.drive import ModbusDrive
 from hardware.mount import lidar_to_scanner
@@ -123,7 +124,13 @@ def _station(cable: PtyCable, port: int, **motor: object) -> Station:
 class _Rig:
     """A rotating scanner on a simulated drive (pty) and a simulated VLP-16 (UDP)."""
 
-    def __init__(self, cable: PtyCable, drop: set[int] | None = None, **motor: object) -> None:
+    def __init__(
+        self,
+        cable: PtyCable,
+        drop: set[int] | None = None,
+        pauses: dict[int, float] | None = None,
+        **motor: object,
+    ) -> None:
         import socket
 
         probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -135,14 +142,29 @@ class _Rig:
         self.scanner = RotatingScanner(self.station)
         self.packets, self.packet_t, self.ideal = _sim_packets(3.5)
         self.stop = threading.Event()
-        self.port, self.drop = port, drop
+        self.port, self.drop, self.pauses = port, drop, pauses
+        self.sending = 0  # index of the packet the sender is at
+
+    def _counted(self) -> Iterator[bytes]:
+        for i, packet in enumerate(self.packets):
+            self.sending = i
+            yield packet
+
+    def revolution_ends(self) -> list[int]:
+        """Indices of the packets that complete a LiDAR revolution (where the decoder cuts)."""
+        decoder = PacketDecoder("VLP16")
+        return [
+            i
+            for i, (t, packet) in enumerate(zip(self.packet_t, self.packets, strict=True))
+            if decoder.feed(float(t), packet) is not None
+        ]
 
     def start_sender(self) -> threading.Thread:
         t = threading.Thread(
             target=send_packets,
             daemon=True,
-            args=(self.packets, self.packet_t, "127.0.0.1", self.port),
-            kwargs={"stop": self.stop, "drop": self.drop},
+            args=(self._counted(), self.packet_t, "127.0.0.1", self.port),
+            kwargs={"stop": self.stop, "drop": self.drop, "pauses": self.pauses},
         )
         t.start()
         return t
@@ -239,13 +261,51 @@ def test_motor_that_never_reaches_speed_is_refused(cable: PtyCable) -> None:
         _scan(rig)
 
 
-def test_lost_packets_make_the_scan_untrusted(cable: PtyCable) -> None:
+def test_lost_packets_and_a_hole_make_the_scan_untrusted(cable: PtyCable) -> None:
     rig = _Rig(cable, drop=set(range(40, 2000, 9)))
-    slices = _scan(rig)
+    assert rig.drop is not None
+
+    def hole() -> None:  # 150 packets in a row: 0.2 s, 48 degrees of the motor's turn
+        rig.drop.update(range(rig.sending + 10, rig.sending + 160))
+
+    slices = _scan(rig, fault=hole)
     with pytest.raises(DeviceError, match="packets were lost"):
         assemble_scan(slices)
-    cloud = assemble_scan(slices, strict=False)
-    assert cloud.metadata["coverage"]["lost_fraction"] > 0.05
+    # the hole is refused for itself, even where that much loss would be allowed
+    with pytest.raises(DeviceError, match="degree gap in the motor angle between slices"):
+        assemble_scan(slices, max_lost_fraction=1.0)
+    cov = assemble_scan(slices, strict=False).metadata["coverage"]
+    assert cov["lost_fraction"] > 0.05 and cov["max_gap_deg"] > 40.0
+
+
+def test_a_loaded_computer_late_packets_and_slow_encoder_answers(cable: PtyCable) -> None:
+    """The LiDAR's sender held up 80 ms just before a revolution's last packet, and every third
+    encoder answer 60 ms after the drive latched it: the scan is trusted and its motor angles
+    are the drive's own (LiDAR points timed by the sensor's clock, angles from quick reads)."""
+    rig = _Rig(cable)
+    rig.pauses = {i - 1: 0.08 for i in rig.revolution_ends()[3::3]}
+    model = rig.sim.model
+    truth: list[tuple[float, float]] = []
+    calls = itertools.count()
+    advance = model.advance
+
+    def slow_answer() -> None:  # the server latches the encoder here, then answers late
+        advance()
+        truth.append((time.time(), model.position))
+        if next(calls) % 3 == 0:
+            time.sleep(0.06)
+
+    model.advance = slow_answer  # type: ignore[method-assign]
+    slices = _scan(rig)
+    cov = assemble_scan(slices).metadata["coverage"]
+    assert cov["problems"] == [] and cov["max_gap_deg"] < 1.2 * cov["slice_step_deg"]
+    start = rig.scanner.scan_start
+    assert start is not None
+    t, pos = np.array(truth).T
+    turn = np.interp(start + np.array([s.t for s in slices]), t, pos)
+    true_deg = turn * 360.0 / rig.station.motor.counts_per_rev
+    err = (np.degrees([s.motor_angle for s in slices]) - true_deg + 180.0) % 360.0 - 180.0
+    assert np.abs(err).max() < 1.5, err
 
 
 @pytest.mark.skipif(not shared_data_dir().is_dir(), reason="real recordings absent")
