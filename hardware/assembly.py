@@ -24,8 +24,9 @@ class EncoderTrack:
     """Encoder readings (host time, counts) -> motor angle at any time; and their checks.
 
     Each reading is stamped at the middle of its transaction and was latched somewhere inside it,
-    so a slow transaction (the polling thread descheduled, a retry) has an uncertain time: angles
-    and speeds come from the quick readings only."""
+    so a slow transaction (the polling thread descheduled, a retry) has an uncertain time: speeds
+    come from the quick readings only, and a slow reading is placed inside its transaction where
+    the quick ones before it put it."""
 
     counts_per_rev: int
     expected_rpm: float
@@ -48,37 +49,43 @@ class EncoderTrack:
     def last_time(self) -> float:
         return self.t[-1] if self.t else -math.inf
 
-    def _fast(self) -> np.ndarray:
+    def quick(self) -> np.ndarray:
+        """Readings whose transaction took at most twice the fastest one (or the fastest plus
+        ``quick_slack``): their time is known to within a few milliseconds."""
         s = np.asarray(self.spread)
         if s.size == 0:
             return np.zeros(0, dtype=bool)
         fastest = float(s.min())
         return s <= max(2.0 * fastest, fastest + self.quick_slack)
 
-    def quick(self) -> np.ndarray:
-        """Readings whose transaction took at most twice the fastest one (or the fastest plus
-        ``quick_slack``), and any after the last of those, so the track reaches the present."""
-        mask = self._fast()
-        if mask.size:
-            mask[np.flatnonzero(mask)[-1] + 1 :] = True
-        return mask
-
     @property
     def last_quick_time(self) -> float:
-        """Time of the newest quick reading (angles up to it do not change any more)."""
-        fast = np.flatnonzero(self._fast())
+        """Time of the newest quick reading (angles up to it are settled)."""
+        fast = np.flatnonzero(self.quick())
         return self.t[int(fast[-1])] if fast.size else -math.inf
 
+    def times(self) -> np.ndarray:
+        """Each reading's best time: a quick one at its transaction's middle; a slow one where the
+        motor, at its set speed since the last quick reading, reached its counts, kept inside its
+        transaction (so a stall or a wrong speed costs at most half of that)."""
+        t = np.asarray(self.t)
+        quick = self.quick()
+        rate = self.expected_rpm / 60.0 * self.counts_per_rev  # counts per second
+        if quick.all() or not quick.any() or rate == 0:
+            return t
+        c = np.asarray(self.counts, dtype=np.float64)
+        half = 0.5 * np.asarray(self.spread)
+        prev = np.maximum.accumulate(np.where(quick, np.arange(t.size), -1))
+        p = np.maximum(prev, 0)
+        guess = np.clip(t[p] + (c - c[p]) / rate, t - half, t + half)
+        return np.maximum.accumulate(np.where(quick | (prev < 0), t, guess))
+
     def angle_at(self, times: np.ndarray) -> np.ndarray:
-        """Motor angle (rad, not wrapped) at each time, linear between quick readings."""
+        """Motor angle (rad, not wrapped) at each time, linear between the readings' best times."""
         if len(self.t) < 2:
             raise DeviceError("the motor encoder gave fewer than two readings")
-        use = self.quick()
-        if np.count_nonzero(use) < 2:
-            use[:] = True
-        t = np.asarray(self.t)[use]
-        c = np.asarray(self.counts, dtype=np.float64)[use]
-        return np.interp(times, t, c) * (TWO_PI / self.counts_per_rev)
+        c = np.asarray(self.counts, dtype=np.float64)
+        return np.interp(times, self.times(), c) * (TWO_PI / self.counts_per_rev)
 
     def rpm_between(self, t0: float, t1: float) -> float:
         """Mean measured speed over [t0, t1] from the quick readings inside it."""

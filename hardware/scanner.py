@@ -241,6 +241,8 @@ class RotatingScanner:
             else:
                 rev = decoder.finish()
                 finished = True
+            if rev is not None and len(rev.time) == 0:
+                rev = None  # the decoder can cut an empty revolution after a hole and a late packet
             if rev is not None and has_motor and rev.time.min() < ready:
                 rev = _select(rev, rev.time >= ready)
             if rev is None or len(rev.time) == 0:

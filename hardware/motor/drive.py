@@ -50,9 +50,15 @@ def _signed32(hi: int, lo: int) -> int:
 class ModbusDrive:
     """A drive on Modbus RTU with the register map of ``settings.registers``."""
 
+    # after a failed attempt the drive's late answer may come to one of the next requests (RTU
+    # has no transaction ids): their readings may be that old
+    SUSPECT_READINGS = 3
+
     def __init__(self, settings: MotorSettings, line: ModbusLine | None = None) -> None:
         self.settings = settings
         self.line = line or ModbusLine(line_settings(settings), name="motor drive")
+        self._suspect_since = 0.0  # start of the transaction whose late answers may still come
+        self._suspect_left = 0
 
     def connect(self) -> None:
         self.line.connect()
@@ -88,12 +94,21 @@ class ModbusDrive:
         return _signed32(hi, lo)
 
     def read_encoder_stamped(self) -> tuple[int, float, float]:
-        """Encoder counts, the host time they were taken (the transaction's midpoint) and the
-        transaction's duration (the drive latched the counts somewhere inside it)."""
+        """Encoder counts, the host time they were taken (the transaction's midpoint) and how far
+        from it the drive may have latched them, both ways: half the transaction, or back to a
+        failed attempt shortly before it, whose late answer this may be."""
         t0 = time.time()
+        errors = self.line.errors
         counts = self.read_encoder()
         t1 = time.time()
-        return counts, 0.5 * (t0 + t1), t1 - t0
+        stamp, start = 0.5 * (t0 + t1), t0
+        if self._suspect_left > 0:
+            start = min(t0, self._suspect_since)
+            self._suspect_left -= 1
+        if self.line.errors != errors:
+            self._suspect_since = start
+            self._suspect_left = self.SUSPECT_READINGS
+        return counts, stamp, 2.0 * (stamp - start)
 
     def read_status(self) -> DriveStatus:
         regs = self.settings.registers

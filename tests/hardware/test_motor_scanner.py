@@ -262,11 +262,13 @@ def test_motor_that_never_reaches_speed_is_refused(cable: PtyCable) -> None:
 
 
 def test_lost_packets_and_a_hole_make_the_scan_untrusted(cable: PtyCable) -> None:
-    rig = _Rig(cable, drop=set(range(40, 2000, 9)))
-    assert rig.drop is not None
+    rig = _Rig(cable, drop=set(range(40, 2000, 9)), pauses={})
+    assert rig.drop is not None and rig.pauses is not None
 
     def hole() -> None:  # 150 packets in a row: 0.2 s, 48 degrees of the motor's turn
         rig.drop.update(range(rig.sending + 10, rig.sending + 160))
+        rig.pauses[rig.sending + 160] = 0.12  # and the next ones late (the decoder may then
+        # cut an empty revolution, which the scanner skips)
 
     slices = _scan(rig, fault=hole)
     with pytest.raises(DeviceError, match="packets were lost"):
