@@ -109,7 +109,11 @@ class EncoderTrack:
         lo = max(self.checked, 1)
         dt = np.diff(t[lo - 1 :])
         dc = np.diff(c[lo - 1 :])
-        limit = np.maximum(3.0 * rate * dt, self.counts_per_rev / 180.0)
+        # further than 1.5x the set speed can turn between the two latches, at the most apart
+        # their spans allow (a slow poll alone no longer hides a jump)
+        spans = np.asarray(self.spread[lo - 1 :])
+        elapsed = dt + 0.5 * (spans[1:] + spans[:-1])
+        limit = np.maximum(1.5 * rate * elapsed, self.counts_per_rev / 180.0)
         bad = np.flatnonzero((dc > limit) | (dc < -self.counts_per_rev / 720.0))
         for k in bad[:3]:
             deg = dc[k] * 360.0 / self.counts_per_rev
