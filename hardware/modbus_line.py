@@ -161,6 +161,14 @@ class ModbusLine:
         rr = client.write_registers(address, values, device_id=self.settings.unit)
         if rr.isError():
             raise ProtocolError(f"{self.name}: refused to write registers from {address} ({rr})")
+        echo = tuple(getattr(rr, k, None) for k in ("function_code", "address", "count"))
+        if echo != (16, address, len(values)):  # RTU has no transaction ids: not this write's
+            self.errors += 1
+            raise DeviceTimeout(
+                f"{self.name}: the answer to writing {len(values)} registers at {address} was "
+                f"not its echo (function {echo[0]}, address {echo[1]}, count {echo[2]}): a late "
+                "answer to an earlier request"
+            )
 
     def _once(self, op: Callable[[ModbusSerialClient], T]) -> T:
         with self._lock:
