@@ -20,12 +20,15 @@ def interior_end(
     limit: float,
     m: MethodConfig,
     max_points: int = 300_000,
-) -> tuple[float | None, float]:
+) -> tuple[float | None, float | None, float]:
     """Past the paper: where the compartment's inside ends, from the 3-D cloud.
 
     Along the side line, the median height of what lies inside the truck (the grain or the
     floor, seen from above) stays level over the compartment and changes where a cab or other
-    body begins. Returns (distance from c1 of the first sustained change or None, level).
+    body begins. A cell nothing was seen in (a cab higher than the panels hides the inside's
+    front from a scanner beside it) is no evidence either way: the change is read on the cells
+    seen. Returns (distance from c1 of the first seen cell of the first sustained change or
+    None, the end of the last cell seen level before it or None, level).
     """
     step = max(1, ab.shape[0] // max_points)
     pts, zz = ab[::step], z[::step]
@@ -36,7 +39,7 @@ def interior_end(
     sel = (d >= lo) & (d <= hi) & (t >= 0) & (t < limit)
     t, zz = t[sel], zz[sel]
     if t.size < 50:
-        return None, float("nan")
+        return None, None, float("nan")
     cell = m.cell
     n = int(np.ceil(limit / cell))
     k = np.minimum((t / cell).astype(np.int64), n - 1)
@@ -48,20 +51,20 @@ def interior_end(
     filled = counts >= m.interior_min_points
     med[filled] = zs[starts[filled] + counts[filled] // 2]
     look = max(1, m.lookahead)
-    first = np.nonzero(filled)[0]
-    if first.size < look + 1:
-        return None, float("nan")
-    level = float(np.nanmedian(med[first[: max(look, first.size // 4)]]))
-    off = ~filled | (np.abs(med - level) > m.interior_step)
+    seen = np.nonzero(filled)[0]
+    if seen.size < look + 1:
+        return None, None, float("nan")
+    level = float(np.nanmedian(med[seen[: max(look, seen.size // 4)]]))
+    off = np.abs(med[seen] - level) > m.interior_step
     settled = False  # the inside must first be seen level for a few cells
-    for i in range(int(first[0]), n):
+    for j in range(seen.size):  # a loop over cells, not points
         if not settled:
-            settled = i + look <= n and not off[i : i + look].any()
+            settled = j + look <= seen.size and not off[j : j + look].any()
             continue
-        run = off[i : i + look]
+        run = off[j : j + look]
         if run.size == look and run.all():
-            return float(i * cell), level
-    return None, level
+            return float(seen[j] * cell), float((seen[j - 1] + 1) * cell), level
+    return None, None, level
 
 
 def far_side_offset(

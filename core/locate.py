@@ -218,12 +218,13 @@ def locate(
             panel.info["continuation"] = round(ratio, 3)
             panel.info["continuation_points"] = past
         inward = (c2 - c1) / max(float(np.linalg.norm(c2 - c1)), 1e-9)
-        inside_end, inside_level = interior_end(
+        inside_end, inside_last, inside_level = interior_end(
             ab, z, side, c1, inward, float(np.linalg.norm(c2 - c1)), limits[0], m
         )
         wall = cross_wall_before_end(ab, z, c1, c2, c3, side.height, m)
     quality["interior"] = {
         "end": None if inside_end is None else round(inside_end, 3),
+        "last_level": None if inside_last is None else round(inside_last, 3),
         "level": None if not np.isfinite(inside_level) else round(inside_level, 3),
         "cross_wall": None if wall is None else round(wall, 3),
     }
@@ -258,14 +259,7 @@ def locate(
         )
     if reason is None and layout.rear == "far":
         reason = _judge_thickness(rear.info, m)
-    if (
-        reason is None
-        and inside_end is not None
-        and (
-            side.end > inside_end + m.interior_after
-            or (side.end < inside_end - m.interior_before and side.stop not in ("gap", "density"))
-        )
-    ):
+    if reason is None and inside_end is not None and side.end > inside_end + m.interior_after:
         reason = (
             f"The side panel ends {side.end:.2f} m from the rear, but the inside of the "
             f"compartment changes height at {inside_end:.2f} m (a cab or load close to it?);"
@@ -273,13 +267,24 @@ def locate(
         )
     if (
         reason is None
-        and inside_end is not None
+        and inside_last is not None
+        and side.end < inside_last - m.interior_before
+        and side.stop not in ("gap", "density")
+    ):
+        reason = (
+            f"The side panel ends {side.end:.2f} m from the rear, but the inside of the "
+            f"compartment is seen level to {inside_last:.2f} m; the compartment's end is not"
+            " certain."
+        )
+    if (
+        reason is None
+        and inside_last is not None
         and side.stop == "gap"
-        and side.end < inside_end - m.gap_interior_after
+        and side.end < inside_last - m.gap_interior_after
     ):
         reason = (
             f"The side panel shows a gap {side.end:.2f} m from the rear, but the inside of the "
-            f"compartment stays level to {inside_end:.2f} m; the compartment's end is not certain."
+            f"compartment stays level to {inside_last:.2f} m; the compartment's end is not certain."
         )
     if reason is not None:
         return refuse(reason)
@@ -376,10 +381,13 @@ def _refine(
         toward_rear = -side.line.direction  # the walk turned it from c1 to the front
         new_c1 = new_c1 + thickness * toward_rear
         c2 = c2 + thickness * toward_rear
-        inward = rear.line.direction
+        # the far side's face is read square to the side line: along the rear line, a tenth of a
+        # degree of its angle would move a face 6 m down the truck by a centimetre
+        along_rear = rear.line.direction  # the walk turned it from c1 to the far side
+        inward = side.line.normal * (np.sign(float(side.line.normal @ along_rear)) or 1.0)
         offset = far_side_offset(ab, z, side, new_c1, inward, float(np.linalg.norm(c3 - new_c1)), m)
         if offset is not None:
-            c2 = new_c1 + (offset + thickness) * inward
+            c2 = new_c1 + (offset + thickness) / float(along_rear @ inward) * along_rear
             rear.info["far_side_offset"] = round(offset, 4)
         rear.end = float(np.linalg.norm(c2 - new_c1))
         side.end = float(np.linalg.norm(c3 - new_c1))
