@@ -49,6 +49,7 @@ class PanelFit:
             "thickness": self.info.get("thickness"),
             "thickness_rough": self.info.get("thickness_rough"),
             "thickness_edge": self.info.get("thickness_edge"),
+            "thickness_rim": self.info.get("thickness_rim"),
             "continuation": self.info.get("continuation"),
         }
 
@@ -517,6 +518,13 @@ def refit_on_ends(
     t = line.along(ab, origin=c1)
     e = min(m.end_stretch, panel.end / 3.0)
     ends = near & (((t >= 0) & (t <= e)) | ((t >= panel.end - e) & (t <= panel.end)))
+    # the outer face only: seen from above, the top rim lies inside it and, dense near the
+    # scanner, would pull that end of the line inward (the wheels and chassis lie below)
+    face = ends & (panel.band_z >= panel.info.get("z_cut", -np.inf))
+    if np.isfinite(panel.height):
+        face &= panel.band_z <= panel.height - m.rim_layer - 0.02
+    if np.count_nonzero(face) >= 20:
+        ends = face
     if np.count_nonzero(ends) < 20:
         return
     fit = ransac_line(
@@ -563,3 +571,75 @@ def corner_from(line: LineModel, c1: np.ndarray, end: float) -> np.ndarray:
 
 def cross_lines(side: PanelFit, rear: PanelFit) -> np.ndarray | None:
     return intersect(side.line, rear.line)
+
+
+def rim_width(side: PanelFit, c1: np.ndarray, scanner: np.ndarray, m: MethodConfig) -> float | None:
+    """The side panel's thickness, from its top rim on the stretch nearest the scanner.
+
+    Seen from above, the rim is a flat strip from the outer face inward; inside it the rays fall
+    on to the grain. Near the scanner the strip is dense, where the outer face's step behind a
+    far rear corner holds a handful of points. Carried along its ray to the rim's height, each
+    point loses its range noise: the rim's points fill [-thickness, 0] across the side line and
+    the outer face's upper points land outside it, so the inner edge is sharp.
+    """
+    line = side.line
+    toward = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
+    r = line.residuals(side.band_ab) * toward  # > 0 outside the outer face
+    t = line.along(side.band_ab, origin=c1)
+    z = side.band_z
+    t_s = float((scanner[:2] - c1) @ line.direction)
+    lo = float(np.clip(t_s - m.rim_stretch / 2.0, 0.3, max(side.end - 0.3 - m.rim_stretch, 0.3)))
+    near = (t > lo) & (t < min(lo + m.rim_stretch, side.end - 0.3))
+    face = near & (np.abs(r) < 0.015)
+    if np.count_nonzero(face) < m.rim_min_points:
+        return None
+    top = float(np.percentile(z[face], 99))
+    deepest = -(m.max_thickness + 0.03)
+    strip = near & (r < -0.01) & (r > deepest) & (z > top - 0.15) & (z < top + 0.05)
+    if np.count_nonzero(strip) < m.rim_min_points:
+        return None
+    z_bins = np.arange(top - 0.15, top + 0.05 + 1e-9, 0.01)
+    hz = np.convolve(np.histogram(z[strip], bins=z_bins)[0].astype(float), np.ones(3) / 3, "same")
+    z_rim = float(z_bins[int(np.argmax(hz))] + 0.005)
+    widths: list[float] = []
+    for _ in range(max(2, m.rim_passes)):  # each pass about the rim height its own points give
+        sel = near & (np.abs(z - z_rim) <= m.rim_layer) & (r > deepest - 0.03) & (r < 0.05)
+        pts, zs = side.band_ab[sel], z[sel]
+        below = np.where(np.abs(zs - scanner[2]) > 1e-6, zs - scanner[2], -1e-6)
+        on_rim = scanner[:2] + ((z_rim - scanner[2]) / below)[:, None] * (pts - scanner[:2])
+        rr = line.residuals(on_rim) * toward
+        width = _inner_edge(rr, deepest, m)
+        if width is None:
+            return None
+        inside = (rr > -width + 0.01) & (rr < -0.01)
+        if np.count_nonzero(inside) < m.rim_min_points // 4:
+            return None
+        z_rim = float(np.median(zs[inside]))
+        widths.append(width)
+    # a rim is where its own height settles; the outer face's top alone drifts away
+    return widths[-1] if abs(widths[-1] - widths[-2]) <= m.rim_settle else None
+
+
+def _inner_edge(r: np.ndarray, deepest: float, m: MethodConfig) -> float | None:
+    """How far in from 0 a strip of points on [-w, 0] reaches: where its density, going inward,
+    falls under half its own (the median over its inner part)."""
+    r = r[(r > deepest) & (r < 0.0)]
+    if r.size < m.rim_min_points:
+        return None
+    step = 0.005
+    edges = np.arange(deepest, step / 2, step)
+    hist = np.convolve(np.histogram(r, bins=edges)[0].astype(float), np.ones(3) / 3, "same")
+    centres = edges[:-1] + step / 2
+    guess = float(np.percentile(r, 5))
+    body = (centres > guess + 0.01) & (centres < -0.01)
+    own = float(np.median(hist[body])) if body.any() else float(hist.max())
+    if own <= 0:
+        return None
+    j = int(np.argmax(np.where(centres < -0.005, hist, -1.0)))  # inside the strip
+    while j > 0 and hist[j - 1] >= own / 2.0:
+        j -= 1
+    if j == 0:
+        return None
+    h_out, h_in = hist[j], hist[j - 1]  # the crossing lies between these two bins
+    frac = (h_out - own / 2.0) / max(h_out - h_in, 1e-9)
+    return float(-(centres[j] - frac * step))

@@ -21,6 +21,7 @@ from core.corners import (
     rear_extent,
     reference_line,
     refit_on_ends,
+    rim_width,
     walk_panel,
 )
 from core.errors import InputError
@@ -377,17 +378,26 @@ def _refine(
         # the rear panel was seen from inside: c1 and c2 sit on its inner face and on the far
         # side's inner face. The side panel's outer face runs on to the rear's outer face; that
         # step is the panel thickness, taken for the far side as well.
-        thickness = rear_extent(side, new_c1, scanner, m)
+        step = rear_extent(side, new_c1, scanner, m)
+        rim = rim_width(side, new_c1, scanner, m)
+        thickness = rim if rim is not None else step
+        rear.info["thickness_step"] = round(step, 4)
+        rear.info["thickness_rim"] = None if rim is None else round(rim, 4)
+        rear.info["seen_from_inside"] = bool(
+            float((scanner[:2] - new_c1) @ side.line.direction) > 0.0
+        )
         toward_rear = -side.line.direction  # the walk turned it from c1 to the front
         new_c1 = new_c1 + thickness * toward_rear
         c2 = c2 + thickness * toward_rear
-        # the far side's face is read square to the side line: along the rear line, a tenth of a
-        # degree of its angle would move a face 6 m down the truck by a centimetre
+        # the far side's face is read square to the side line, and c2 placed square to it: the
+        # rear line, seen from inside at the far end, is the least certain direction here (a
+        # tenth of a degree of it moves a face 6 m down the truck by a centimetre, and c2 by
+        # half a centimetre)
         along_rear = rear.line.direction  # the walk turned it from c1 to the far side
         inward = side.line.normal * (np.sign(float(side.line.normal @ along_rear)) or 1.0)
         offset = far_side_offset(ab, z, side, new_c1, inward, float(np.linalg.norm(c3 - new_c1)), m)
         if offset is not None:
-            c2 = new_c1 + (offset + thickness) / float(along_rear @ inward) * along_rear
+            c2 = new_c1 + (offset + thickness) * inward
             rear.info["far_side_offset"] = round(offset, 4)
         rear.end = float(np.linalg.norm(c2 - new_c1))
         side.end = float(np.linalg.norm(c3 - new_c1))
@@ -412,16 +422,32 @@ def _judge_continuation(side: PanelFit, rear: PanelFit, m: Any) -> str | None:
 
 
 def _judge_thickness(info: dict[str, Any], m: Any) -> str | None:
-    """Rear far: c1 and the width rest on the measured panel thickness; refuse when its two
-    estimates disagree or it is not a panel's."""
+    """Rear far: c1 and the width rest on the panel thickness (the side's top rim, else the
+    outer face's step behind c1); refuse when it is not a panel's or the evidence disagrees."""
+    if info.get("seen_from_inside") is False:
+        return (
+            "The rear panel should be seen from inside (rear far) but the scanner stands behind "
+            "it; the layout does not match this truck."
+        )
     rough, edge = info.get("thickness_rough"), info.get("thickness_edge")
     thickness = info.get("thickness", 0.0)
-    if rough is None or edge is None:
+    rim = info.get("thickness_rim")
+    if rim is not None:
+        # the step behind a far corner holds few points and often comes out short; far longer
+        # than the rim, the rear line is not on the rear panel's inner face
+        step = info.get("thickness_step", 0.0)
+        if step - rim > m.thickness_agreement:
+            return (
+                f"The side panel runs on {100 * step:.1f} cm behind the rear panel's line, more "
+                f"than its thickness ({100 * rim:.1f} cm at its top rim); the rear corners are "
+                "not certain."
+            )
+    elif rough is None or edge is None:
         return (
             "The rear panel is seen only from inside and its thickness could not be measured "
             "(one of its two estimates found no points); the rear corners are not certain."
         )
-    if abs(rough - edge) > m.thickness_agreement:
+    elif abs(rough - edge) > m.thickness_agreement:
         return (
             "The rear panel is seen only from inside and its thickness could not be measured "
             f"consistently ({100 * rough:.1f} cm against {100 * edge:.1f} cm, tolerance "

@@ -113,6 +113,11 @@ class MethodConfig:
     thickness_agreement: float = 0.03  # m: rear far, the two panel-thickness estimates must agree
     min_thickness: float = 0.02  # m: rear far, a measured panel thickness below this is refused
     max_thickness: float = 0.1  # m: and above this
+    rim_stretch: float = 3.0  # m of the side panel nearest the scanner where its top rim is read
+    rim_layer: float = 0.03  # m either side of the rim's height that holds its points
+    rim_min_points: int = 100  # rim points needed to measure the thickness from it
+    rim_passes: int = 4  # passes that re-read the rim's height from the rim's own points
+    rim_settle: float = 0.005  # m the last two passes may differ by
     max_continuation: float = 0.3  # upper-panel points past an end, per point before it
     continuation_min_points: int = 10  # past the end, needed before that ratio counts
     continuation_window: float = 0.2  # m past (and before) the end where they are counted
