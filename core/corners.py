@@ -594,6 +594,7 @@ def rim_width(side: PanelFit, c1: np.ndarray, scanner: np.ndarray, m: MethodConf
     if np.count_nonzero(face) < m.rim_min_points:
         return None
     top = float(np.percentile(z[face], 99))
+    side.info["face_top"] = top  # the panel top near the scanner, high by the range noise
     deepest = -(m.max_thickness + 0.03)
     strip = near & (r < -0.01) & (r > deepest) & (z > top - 0.15) & (z < top + 0.05)
     if np.count_nonzero(strip) < m.rim_min_points:
@@ -617,7 +618,10 @@ def rim_width(side: PanelFit, c1: np.ndarray, scanner: np.ndarray, m: MethodConf
         z_rim = float(np.median(zs[inside]))
         widths.append(width)
     # a rim is where its own height settles; the outer face's top alone drifts away
-    return widths[-1] if abs(widths[-1] - widths[-2]) <= m.rim_settle else None
+    if abs(widths[-1] - widths[-2]) > m.rim_settle:
+        return None
+    side.info["rim_height"] = z_rim  # the panel top, read where the panel is seen best
+    return widths[-1]
 
 
 def _inner_edge(r: np.ndarray, deepest: float, m: MethodConfig) -> float | None:

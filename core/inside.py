@@ -85,7 +85,8 @@ def far_side_offset(
     rel = ab - c1
     t = rel @ side.line.direction
     d = rel @ inward
-    top = side.height
+    # the panel top where it is seen best: the walk's is read at the far rear corner
+    top = side.info.get("rim_height", side.info.get("face_top", side.height))
     if not np.isfinite(top):
         return None
     sel = (t > 0.1 * length) & (t < 0.9 * length) & (d > m.min_width - 0.3) & (d < m.max_width)
