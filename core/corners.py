@@ -50,6 +50,7 @@ class PanelFit:
             "thickness_rough": self.info.get("thickness_rough"),
             "thickness_edge": self.info.get("thickness_edge"),
             "thickness_rim": self.info.get("thickness_rim"),
+            "thickness_step": self.info.get("thickness_step"),
             "continuation": self.info.get("continuation"),
         }
 

@@ -222,10 +222,7 @@ def locate(
         inside_end, inside_last, inside_level = interior_end(
             ab, z, side, c1, inward, float(np.linalg.norm(c2 - c1)), limits[0], m
         )
-        # rear far, the walk reads the top at the far rear corner, low by up to 0.2 m; the rim
-        # near the scanner gives it
-        top = side.info.get("rim_height", side.info.get("face_top", side.height))
-        wall = cross_wall_before_end(ab, z, c1, c2, c3, top, m)
+        wall = cross_wall_before_end(ab, z, c1, c2, c3, side.height, m)
     quality["interior"] = {
         "end": None if inside_end is None else round(inside_end, 3),
         "last_level": None if inside_last is None else round(inside_last, 3),
