@@ -51,6 +51,8 @@ class PanelFit:
             "thickness_edge": self.info.get("thickness_edge"),
             "thickness_rim": self.info.get("thickness_rim"),
             "thickness_step": self.info.get("thickness_step"),
+            "front_face": self.info.get("front_face"),
+            "end_walk": self.info.get("end_walk"),
             "continuation": self.info.get("continuation"),
         }
 

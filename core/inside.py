@@ -101,6 +101,43 @@ def far_side_offset(
     return float(np.median(near)) if near.size >= 20 else None
 
 
+def front_face_position(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    width: float,
+    top: float,
+    m: MethodConfig,
+) -> float | None:
+    """Distance from c1 along the side line to the front panel's inner face, near the side's end.
+
+    With the rear near the scanner, the front panel's inner face above the grain faces it across
+    the whole width: a dense wall whose range noise runs along the rays, nearly along the side
+    line, and so spreads its points evenly about it. The side's far end, seen at grazing
+    incidence through scan-line stripes, is placed from its last few points only.
+    """
+    if not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
+        return None
+    rel = ab - c1
+    t = rel @ side.line.direction
+    q = rel @ inward
+    lo, hi = side.end - m.front_face_window, side.end + 0.3
+    sel = (q > m.interior_margin) & (q < width - m.interior_margin) & (t > lo) & (t < hi)
+    sel &= (z > top - m.far_face_depth) & (z < top - 0.03)
+    t = t[sel]
+    if t.size < 50:
+        return None
+    bins = np.arange(lo, hi + 0.005, 0.01)
+    hist = np.convolve(np.histogram(t, bins=bins)[0].astype(float), np.ones(3) / 3, "same")
+    i = int(np.argmax(hist))
+    if hist[i] < m.wall_contrast * max(float(np.median(hist)), 1.0):
+        return None  # no wall stands out of the grain
+    near = t[np.abs(t - (bins[i] + 0.005)) <= 0.03]
+    return float(np.median(near)) if near.size >= m.face_min_points * 2 else None
+
+
 def cross_wall_before_end(
     ab: np.ndarray,
     z: np.ndarray,

@@ -26,7 +26,12 @@ from core.corners import (
 )
 from core.errors import InputError
 from core.ground import Levelling, calibrate_ground, levelling_for
-from core.inside import cross_wall_before_end, far_side_offset, interior_end
+from core.inside import (
+    cross_wall_before_end,
+    far_side_offset,
+    front_face_position,
+    interior_end,
+)
 from core.lines import LineModel, intersect
 from core.roi import RoiFrame, crop_roi, derive_layout, roi_frame
 from core.sampling import draw_sampling_points
@@ -374,12 +379,13 @@ def _refine(
     walk_panel(rear, new_c1, ab, z, scanner, limits[1], m)
     c3 = side.line.at(side.end, origin=new_c1)
     c2 = rear.line.at(rear.end, origin=new_c1)
+    rim = rim_width(side, new_c1, scanner, m)
+    side.info["thickness_rim"] = None if rim is None else round(rim, 4)
     if rear_inside:
         # the rear panel was seen from inside: c1 and c2 sit on its inner face and on the far
         # side's inner face. The side panel's outer face runs on to the rear's outer face; that
         # step is the panel thickness, taken for the far side as well.
         step = rear_extent(side, new_c1, scanner, m)
-        rim = rim_width(side, new_c1, scanner, m)
         thickness = rim if rim is not None else step
         rear.info["thickness_step"] = round(step, 4)
         rear.info["thickness_rim"] = None if rim is None else round(rim, 4)
@@ -404,6 +410,19 @@ def _refine(
         rear.info["thickness"] = round(thickness, 4)
         rear.info["thickness_rough"] = side.info.get("thickness_rough")
         rear.info["thickness_edge"] = side.info.get("thickness_edge")
+    elif rim is not None and not side.info.get("facing", True):
+        # the side's far end is turned away: the front panel's inner face, seen from inside
+        # across the whole width, plus the thickness places it
+        width = float(np.linalg.norm(c2 - new_c1))
+        inward = (c2 - new_c1) / max(width, 1e-9)
+        top = side.info.get("rim_height", side.height)
+        face = front_face_position(ab, z, side, new_c1, inward, width, top, m)
+        if face is not None:
+            side.info["front_face"] = round(face, 4)
+            if abs(face + rim - side.end) <= m.front_face_agreement:
+                side.info["end_walk"] = round(side.end, 4)
+                side.end = face + rim
+                c3 = side.line.at(side.end, origin=new_c1)
     return new_c1, c2, c3
 
 

@@ -103,6 +103,10 @@ class MethodConfig:
     gap_interior_after: float = 3.5  # m the inside may stay level past a gap that ends the side
     # panel (over a cab roof at grain height: cab length + gap); farther, the gap is refused
     far_face_depth: float = 0.4  # m below the panel top where the far side's inner face is read
+    front_face_window: float = 0.5  # m before the side's far end where the front panel's inner
+    # face is looked for (rear near)
+    front_face_agreement: float = 0.15  # m the front face (plus the thickness) may lie from the
+    # walk's far end for it to place the end
     # refusal thresholds (ok = false beyond them)
     max_line_rms: float = 0.05  # m
     min_line_inliers: int = 50

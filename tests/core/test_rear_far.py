@@ -120,3 +120,37 @@ def test_an_inside_hidden_by_a_cab_is_no_change_of_its_height() -> None:
     assert level == pytest.approx(2.0, abs=0.02)
     assert change == pytest.approx(13.5, abs=0.01)
     assert last_level == pytest.approx(12.3, abs=0.01)
+
+
+def test_the_front_panels_inner_face_places_a_far_end_through_range_noise() -> None:
+    from core.inside import front_face_position
+
+    rng = np.random.default_rng(9)
+    m = MethodConfig()
+    width, top, inner = 2.4, 2.5, 11.95
+    # seen from a scanner behind the rear: grain 0.3 m below the top, the front panel's inner
+    # face from the grain up to the top across the width; range noise runs along the rays,
+    # nearly along the side line
+    scanner = np.array([-2.0, -3.0, 5.0])
+    n = 40000
+    grain = np.column_stack(
+        [rng.uniform(0.0, inner, n), rng.uniform(0.0, width, n), np.full(n, top - 0.3)]
+    )
+    f = 3000
+    face = np.column_stack(
+        [np.full(f, inner), rng.uniform(0.0, width, f), rng.uniform(top - 0.3, top, f)]
+    )
+    pts = np.vstack([grain, face])
+    ray = pts - scanner
+    ray /= np.linalg.norm(ray, axis=1)[:, None]
+    pts = pts + rng.normal(0, 0.025, (len(pts), 1)) * ray
+    side = _panel(pts, end=12.02)
+    at = front_face_position(
+        pts[:, :2], pts[:, 2], side, np.zeros(2), np.array([0.0, 1.0]), width, top, m
+    )
+    assert at == pytest.approx(inner, abs=0.005)
+    # without the face (the grain alone) there is no wall to place the end by
+    flat = front_face_position(
+        grain[:, :2], grain[:, 2], side, np.zeros(2), np.array([0.0, 1.0]), width, top, m
+    )
+    assert flat is None
