@@ -21,7 +21,6 @@ from core.corners import (
     rear_extent,
     reference_line,
     refit_on_ends,
-    rim_width,
     walk_panel,
 )
 from core.errors import InputError
@@ -36,6 +35,7 @@ from core.lines import LineModel, intersect
 from core.roi import RoiFrame, crop_roi, derive_layout, roi_frame
 from core.sampling import draw_sampling_points
 from core.site import Site
+from core.thickness import rim_width
 
 RESULT_SCHEMA_VERSION = 1
 
@@ -369,7 +369,9 @@ def _refine(
     rear_inside: bool,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Refit both lines on their end stretches (bulged panels), re-derive c1, walk again along
-    the refined lines (a small angle error moves a far panel end a lot) and give c1, c2, c3."""
+    the refined lines (a small angle error moves a far panel end a lot) and give c1, c2, c3;
+    rear far, move c1 and c2 out to the outer faces; rear near, place the far end from the
+    front panel's inner face when it is seen."""
     refit_on_ends(side, c1, m, rng)
     refit_on_ends(rear, c1, m, rng)
     new_c1 = intersect(side.line, rear.line)
@@ -383,8 +385,8 @@ def _refine(
     side.info["thickness_rim"] = None if rim is None else round(rim, 4)
     if rear_inside:
         # the rear panel was seen from inside: c1 and c2 sit on its inner face and on the far
-        # side's inner face. The side panel's outer face runs on to the rear's outer face; that
-        # step is the panel thickness, taken for the far side as well.
+        # side's inner face; both move out by the panel thickness (the rim's, else the step the
+        # side's outer face runs on behind c1), taken for the rear and the far side alike
         step = rear_extent(side, new_c1, scanner, m)
         thickness = rim if rim is not None else step
         rear.info["thickness_step"] = round(step, 4)

@@ -7,9 +7,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from core.corners import PanelFit, refit_on_ends, rim_width
+from core.corners import PanelFit, refit_on_ends
 from core.lines import LineFit, LineModel
 from core.site import MethodConfig
+from core.thickness import rim_width
 
 SCANNER = np.array([9.0, 4.0, 5.0])
 
