@@ -138,6 +138,39 @@ def front_face_position(
     return float(np.median(near)) if near.size >= m.face_min_points * 2 else None
 
 
+def facing_wall_before_end(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    width: float,
+    top: float,
+    m: MethodConfig,
+) -> float | None:
+    """Where a wall facing the scanner crosses the inside more than ``wall_clearance`` from both
+    ends (a slice below the panel top ``wall_contrast`` times denser than 5-15 cm either side of
+    it), or None: the front panel's inner face well inside the outline means the walk ran on
+    over a cab or load close in front."""
+    lo, hi = m.wall_clearance, side.end - m.wall_clearance
+    if hi - lo < 0.5 or not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
+        return None
+    rel = ab - c1
+    t = rel @ side.line.direction
+    q = rel @ inward
+    sel = (q > m.interior_margin) & (q < width - m.interior_margin)
+    sel &= (t > lo - 0.16) & (t < hi + 0.16) & (z > top - m.far_face_depth) & (z < top - 0.03)
+    bins = np.arange(lo - 0.155, hi + 0.16, 0.01)
+    hist = np.convolve(np.histogram(t[sel], bins=bins)[0].astype(float), np.ones(3) / 3, "same")
+    ctx = np.lib.stride_tricks.sliding_window_view(hist, 31)  # a window over bins, not points
+    around = np.median(np.concatenate([ctx[:, :10], ctx[:, 21:]], axis=1), axis=1)
+    score = hist[15:-15] / np.maximum(around, 1.0)
+    i = int(np.argmax(score))
+    if score[i] < m.wall_contrast or hist[15 + i] < m.face_min_points:
+        return None
+    return float(bins[15 + i] + 0.005)
+
+
 def cross_wall_before_end(
     ab: np.ndarray,
     z: np.ndarray,

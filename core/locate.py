@@ -27,6 +27,7 @@ from core.errors import InputError
 from core.ground import Levelling, calibrate_ground, levelling_for
 from core.inside import (
     cross_wall_before_end,
+    facing_wall_before_end,
     far_side_offset,
     front_face_position,
     interior_end,
@@ -228,11 +229,22 @@ def locate(
             ab, z, side, c1, inward, float(np.linalg.norm(c2 - c1)), limits[0], m
         )
         wall = cross_wall_before_end(ab, z, c1, c2, c3, side.height, m)
+        facing = facing_wall_before_end(
+            ab,
+            z,
+            side,
+            c1,
+            inward,
+            float(np.linalg.norm(c2 - c1)),
+            side.info.get("rim_height", side.height),
+            m,
+        )
     quality["interior"] = {
         "end": None if inside_end is None else round(inside_end, 3),
         "last_level": None if inside_last is None else round(inside_last, 3),
         "level": None if not np.isfinite(inside_level) else round(inside_level, 3),
         "cross_wall": None if wall is None else round(wall, 3),
+        "facing_wall": None if facing is None else round(facing, 3),
     }
     c4 = c2 + c3 - c1
     local = np.array([c1, c2, c3, c4])
@@ -261,6 +273,12 @@ def locate(
         reason = (
             f"A wall at panel height crosses the compartment {wall:.2f} m from the rear, "
             f"{length - wall:.2f} m before the end found: the side panel may run on into a cab "
+            "or a load close in front; the compartment's end is not certain."
+        )
+    if reason is None and facing is not None:
+        reason = (
+            f"A wall facing the scanner crosses the compartment {facing:.2f} m from the rear, "
+            f"{length - facing:.2f} m before the end found: the side panel may run on into a cab "
             "or a load close in front; the compartment's end is not certain."
         )
     if reason is None and layout.rear == "far":

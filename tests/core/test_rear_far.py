@@ -155,3 +155,32 @@ def test_the_front_panels_inner_face_places_a_far_end_through_range_noise() -> N
         grain[:, :2], grain[:, 2], side, np.zeros(2), np.array([0.0, 1.0]), width, top, m
     )
     assert flat is None
+
+
+def test_a_wall_facing_the_scanner_well_inside_the_outline_is_found_and_grain_is_not() -> None:
+    from core.inside import facing_wall_before_end
+
+    rng = np.random.default_rng(10)
+    m = MethodConfig()
+    width, top = 2.1, 1.95
+    # grain 0.15 m below the top over 0..3.9 m, seen at grazing incidence (sparse); the front
+    # panel's inner face at 3.9 m from the grain up to the top; a cab roof 4 cm under the top
+    # beyond it, out to 5.8 m where the walk ended
+    n = 8000
+    gx = 3.9 * np.sqrt(rng.uniform(0, 1, n))
+    grain = np.column_stack([gx, rng.uniform(0, width, n), np.full(n, top - 0.15)])
+    f = 1500
+    face = np.column_stack(
+        [rng.normal(3.9, 0.02, f), rng.uniform(0, width, f), rng.uniform(top - 0.15, top, f)]
+    )
+    r = 4000
+    roof = np.column_stack(
+        [rng.uniform(4.0, 5.8, r), rng.uniform(0, width, r), np.full(r, top - 0.04)]
+    )
+    with_face = np.vstack([grain, face, roof])
+    side = _panel(with_face, end=5.8)
+    args = (side, np.zeros(2), np.array([0.0, 1.0]), width, top, m)
+    at = facing_wall_before_end(with_face[:, :2], with_face[:, 2], *args)
+    assert at == pytest.approx(3.9, abs=0.03)
+    plain = np.vstack([grain, roof])
+    assert facing_wall_before_end(plain[:, :2], plain[:, 2], *args) is None
