@@ -50,6 +50,10 @@ class PanelFit:
             "thickness": self.info.get("thickness"),
             "thickness_rough": self.info.get("thickness_rough"),
             "thickness_edge": self.info.get("thickness_edge"),
+            "thickness_rim": self.info.get("thickness_rim"),
+            "thickness_step": self.info.get("thickness_step"),
+            "front_face": self.info.get("front_face"),
+            "end_walk": self.info.get("end_walk"),
             "continuation": self.info.get("continuation"),
         }
 
@@ -530,6 +534,13 @@ def refit_on_ends(
     t = line.along(ab, origin=c1)
     e = min(m.end_stretch, panel.end / 3.0)
     ends = near & (((t >= 0) & (t <= e)) | ((t >= panel.end - e) & (t <= panel.end)))
+    # the outer face only: seen from above, the top rim lies inside it and, dense near the
+    # scanner, would pull that end of the line inward (the wheels and chassis lie below)
+    face = ends & (panel.band_z >= panel.info.get("z_cut", -np.inf))
+    if np.isfinite(panel.height):
+        face &= panel.band_z <= panel.height - m.rim_layer - 0.02
+    if np.count_nonzero(face) >= 20:
+        ends = face
     if np.count_nonzero(ends) < 20:
         return
     fit = ransac_line(

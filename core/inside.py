@@ -20,12 +20,15 @@ def interior_end(
     limit: float,
     m: MethodConfig,
     max_points: int = 300_000,
-) -> tuple[float | None, float]:
+) -> tuple[float | None, float | None, float]:
     """Past the paper: where the compartment's inside ends, from the 3-D cloud.
 
     Along the side line, the median height of what lies inside the truck (the grain or the
     floor, seen from above) stays level over the compartment and changes where a cab or other
-    body begins. Returns (distance from c1 of the first sustained change or None, level).
+    body begins. A cell nothing was seen in (a cab higher than the panels hides the inside's
+    front from a scanner beside it) is no evidence either way: the change is read on the cells
+    seen. Returns (distance from c1 of the first seen cell of the first sustained change or
+    None, the end of the last cell seen level before it or None, level).
     """
     step = max(1, ab.shape[0] // max_points)
     pts, zz = ab[::step], z[::step]
@@ -35,7 +38,7 @@ def interior_end(
     sel = (d >= lo) & (d <= hi) & (t >= 0) & (t < limit)
     t, zz = t[sel], zz[sel]
     if t.size < 50:
-        return None, float("nan")
+        return None, None, float("nan")
     cell = m.cell
     n = int(np.ceil(limit / cell))
     k = np.minimum((t / cell).astype(np.int64), n - 1)
@@ -43,20 +46,20 @@ def interior_end(
     filled = counts >= m.interior_min_points
     med = np.where(filled, cell_quantile(k, zz, n, 0.5), np.nan)
     look = max(1, m.lookahead)
-    first = np.nonzero(filled)[0]
-    if first.size < look + 1:
-        return None, float("nan")
-    level = float(np.nanmedian(med[first[: max(look, first.size // 4)]]))
-    off = ~filled | (np.abs(med - level) > m.interior_step)
+    seen = np.nonzero(filled)[0]
+    if seen.size < look + 1:
+        return None, None, float("nan")
+    level = float(np.nanmedian(med[seen[: max(look, seen.size // 4)]]))
+    off = np.abs(med[seen] - level) > m.interior_step
     settled = False  # the inside must first be seen level for a few cells
-    for i in range(int(first[0]), n):
+    for j in range(seen.size):  # a loop over cells, not points
         if not settled:
-            settled = i + look <= n and not off[i : i + look].any()
+            settled = j + look <= seen.size and not off[j : j + look].any()
             continue
-        run = off[i : i + look]
+        run = off[j : j + look]
         if run.size == look and run.all():
-            return float(i * cell), level
-    return None, level
+            return float(seen[j] * cell), float((seen[j - 1] + 1) * cell), level
+    return None, None, level
 
 
 def far_side_offset(
@@ -76,7 +79,8 @@ def far_side_offset(
     """
     t = ab @ side.line.direction - float(c1 @ side.line.direction)
     d = ab @ inward - float(c1 @ inward)
-    top = side.height
+    # the panel top where it is seen best: the walk's is read at the far rear corner
+    top = side.info.get("rim_height", side.info.get("face_top", side.height))
     if not np.isfinite(top):
         return None
     sel = (t > 0.1 * length) & (t < 0.9 * length) & (d > m.min_width - 0.3) & (d < m.max_width)
@@ -89,6 +93,76 @@ def far_side_offset(
     peak = bins[int(np.argmax(hist))] + 0.005
     near = d[np.abs(d - peak) <= 0.03]
     return float(np.median(near)) if near.size >= 20 else None
+
+
+def front_face_position(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    width: float,
+    top: float,
+    m: MethodConfig,
+) -> float | None:
+    """Distance from c1 along the side line to the front panel's inner face, near the side's end.
+
+    With the rear near the scanner, the front panel's inner face above the grain faces it across
+    the whole width: a dense wall whose range noise runs along the rays, nearly along the side
+    line, and so spreads its points evenly about it. The side's far end, seen at grazing
+    incidence through scan-line stripes, is placed from its last few points only.
+    """
+    if not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
+        return None
+    rel = ab - c1
+    t = rel @ side.line.direction
+    q = rel @ inward
+    lo, hi = side.end - m.front_face_window, side.end + 0.3
+    sel = (q > m.interior_margin) & (q < width - m.interior_margin) & (t > lo) & (t < hi)
+    sel &= (z > top - m.far_face_depth) & (z < top - 0.03)
+    t = t[sel]
+    if t.size < 50:
+        return None
+    bins = np.arange(lo, hi + 0.005, 0.01)
+    hist = np.convolve(np.histogram(t, bins=bins)[0].astype(float), np.ones(3) / 3, "same")
+    i = int(np.argmax(hist))
+    if hist[i] < m.wall_contrast * max(float(np.median(hist)), 1.0):
+        return None  # no wall stands out of the grain
+    near = t[np.abs(t - (bins[i] + 0.005)) <= 0.03]
+    return float(np.median(near)) if near.size >= m.face_min_points * 2 else None
+
+
+def facing_wall_before_end(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    width: float,
+    top: float,
+    m: MethodConfig,
+) -> float | None:
+    """Where a wall facing the scanner crosses the inside more than ``wall_clearance`` from both
+    ends (a slice below the panel top ``wall_contrast`` times denser than 5-15 cm either side of
+    it), or None: the front panel's inner face well inside the outline means the walk ran on
+    over a cab or load close in front."""
+    lo, hi = m.wall_clearance, side.end - m.wall_clearance
+    if hi - lo < 0.5 or not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
+        return None
+    rel = ab - c1
+    t = rel @ side.line.direction
+    q = rel @ inward
+    sel = (q > m.interior_margin) & (q < width - m.interior_margin)
+    sel &= (t > lo - 0.16) & (t < hi + 0.16) & (z > top - m.far_face_depth) & (z < top - 0.03)
+    bins = np.arange(lo - 0.155, hi + 0.16, 0.01)
+    hist = np.convolve(np.histogram(t[sel], bins=bins)[0].astype(float), np.ones(3) / 3, "same")
+    ctx = np.lib.stride_tricks.sliding_window_view(hist, 31)  # a window over bins, not points
+    around = np.median(np.concatenate([ctx[:, :10], ctx[:, 21:]], axis=1), axis=1)
+    score = hist[15:-15] / np.maximum(around, 1.0)
+    i = int(np.argmax(score))
+    if score[i] < m.wall_contrast or hist[15 + i] < m.face_min_points:
+        return None
+    return float(bins[15 + i] + 0.005)
 
 
 def cross_wall_before_end(

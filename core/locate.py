@@ -25,11 +25,18 @@ from core.corners import (
 )
 from core.errors import InputError
 from core.ground import Levelling, calibrate_ground, levelling_for
-from core.inside import cross_wall_before_end, far_side_offset, interior_end
+from core.inside import (
+    cross_wall_before_end,
+    facing_wall_before_end,
+    far_side_offset,
+    front_face_position,
+    interior_end,
+)
 from core.lines import LineModel, intersect
 from core.roi import RoiFrame, crop_roi, derive_layout, roi_frame
 from core.sampling import draw_sampling_points
 from core.site import Site
+from core.thickness import rim_width
 
 RESULT_SCHEMA_VERSION = 1
 
@@ -218,14 +225,26 @@ def locate(
             panel.info["continuation"] = round(ratio, 3)
             panel.info["continuation_points"] = past
         inward = (c2 - c1) / max(float(np.linalg.norm(c2 - c1)), 1e-9)
-        inside_end, inside_level = interior_end(
+        inside_end, inside_last, inside_level = interior_end(
             ab, z, side, c1, inward, float(np.linalg.norm(c2 - c1)), limits[0], m
         )
         wall = cross_wall_before_end(ab, z, c1, c2, c3, side.height, m)
+        facing = facing_wall_before_end(
+            ab,
+            z,
+            side,
+            c1,
+            inward,
+            float(np.linalg.norm(c2 - c1)),
+            side.info.get("rim_height", side.height),
+            m,
+        )
     quality["interior"] = {
         "end": None if inside_end is None else round(inside_end, 3),
+        "last_level": None if inside_last is None else round(inside_last, 3),
         "level": None if not np.isfinite(inside_level) else round(inside_level, 3),
         "cross_wall": None if wall is None else round(wall, 3),
+        "facing_wall": None if facing is None else round(facing, 3),
     }
     c4 = c2 + c3 - c1
     local = np.array([c1, c2, c3, c4])
@@ -256,16 +275,15 @@ def locate(
             f"{length - wall:.2f} m before the end found: the side panel may run on into a cab "
             "or a load close in front; the compartment's end is not certain."
         )
+    if reason is None and facing is not None:
+        reason = (
+            f"A wall facing the scanner crosses the compartment {facing:.2f} m from the rear, "
+            f"{length - facing:.2f} m before the end found: the side panel may run on into a cab "
+            "or a load close in front; the compartment's end is not certain."
+        )
     if reason is None and layout.rear == "far":
         reason = _judge_thickness(rear.info, m)
-    if (
-        reason is None
-        and inside_end is not None
-        and (
-            side.end > inside_end + m.interior_after
-            or (side.end < inside_end - m.interior_before and side.stop not in ("gap", "density"))
-        )
-    ):
+    if reason is None and inside_end is not None and side.end > inside_end + m.interior_after:
         reason = (
             f"The side panel ends {side.end:.2f} m from the rear, but the inside of the "
             f"compartment changes height at {inside_end:.2f} m (a cab or load close to it?);"
@@ -273,13 +291,24 @@ def locate(
         )
     if (
         reason is None
-        and inside_end is not None
+        and inside_last is not None
+        and side.end < inside_last - m.interior_before
+        and side.stop not in ("gap", "density")
+    ):
+        reason = (
+            f"The side panel ends {side.end:.2f} m from the rear, but the inside of the "
+            f"compartment is seen level to {inside_last:.2f} m; the compartment's end is not"
+            " certain."
+        )
+    if (
+        reason is None
+        and inside_last is not None
         and side.stop == "gap"
-        and side.end < inside_end - m.gap_interior_after
+        and side.end < inside_last - m.gap_interior_after
     ):
         reason = (
             f"The side panel shows a gap {side.end:.2f} m from the rear, but the inside of the "
-            f"compartment stays level to {inside_end:.2f} m; the compartment's end is not certain."
+            f"compartment stays level to {inside_last:.2f} m; the compartment's end is not certain."
         )
     if reason is not None:
         return refuse(reason)
@@ -358,7 +387,9 @@ def _refine(
     rear_inside: bool,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Refit both lines on their end stretches (bulged panels), re-derive c1, walk again along
-    the refined lines (a small angle error moves a far panel end a lot) and give c1, c2, c3."""
+    the refined lines (a small angle error moves a far panel end a lot) and give c1, c2, c3;
+    rear far, move c1 and c2 out to the outer faces; rear near, place the far end from the
+    front panel's inner face when it is seen."""
     refit_on_ends(side, c1, m, rng)
     refit_on_ends(rear, c1, m, rng)
     new_c1 = intersect(side.line, rear.line)
@@ -368,15 +399,28 @@ def _refine(
     walk_panel(rear, new_c1, ab, z, scanner, limits[1], m)
     c3 = side.line.at(side.end, origin=new_c1)
     c2 = rear.line.at(rear.end, origin=new_c1)
+    rim = rim_width(side, new_c1, scanner, m)
+    side.info["thickness_rim"] = None if rim is None else round(rim, 4)
     if rear_inside:
         # the rear panel was seen from inside: c1 and c2 sit on its inner face and on the far
-        # side's inner face. The side panel's outer face runs on to the rear's outer face; that
-        # step is the panel thickness, taken for the far side as well.
-        thickness = rear_extent(side, new_c1, scanner, m)
+        # side's inner face; both move out by the panel thickness (the rim's, else the step the
+        # side's outer face runs on behind c1), taken for the rear and the far side alike
+        step = rear_extent(side, new_c1, scanner, m)
+        thickness = rim if rim is not None else step
+        rear.info["thickness_step"] = round(step, 4)
+        rear.info["thickness_rim"] = None if rim is None else round(rim, 4)
+        rear.info["seen_from_inside"] = bool(
+            float((scanner[:2] - new_c1) @ side.line.direction) > 0.0
+        )
         toward_rear = -side.line.direction  # the walk turned it from c1 to the front
         new_c1 = new_c1 + thickness * toward_rear
         c2 = c2 + thickness * toward_rear
-        inward = rear.line.direction
+        # the far side's face is read square to the side line, and c2 placed square to it: the
+        # rear line, seen from inside at the far end, is the least certain direction here (a
+        # tenth of a degree of it moves a face 6 m down the truck by a centimetre, and c2 by
+        # half a centimetre)
+        along_rear = rear.line.direction  # the walk turned it from c1 to the far side
+        inward = side.line.normal * (np.sign(float(side.line.normal @ along_rear)) or 1.0)
         offset = far_side_offset(ab, z, side, new_c1, inward, float(np.linalg.norm(c3 - new_c1)), m)
         if offset is not None:
             c2 = new_c1 + (offset + thickness) * inward
@@ -386,6 +430,19 @@ def _refine(
         rear.info["thickness"] = round(thickness, 4)
         rear.info["thickness_rough"] = side.info.get("thickness_rough")
         rear.info["thickness_edge"] = side.info.get("thickness_edge")
+    elif rim is not None and not side.info.get("facing", True):
+        # the side's far end is turned away: the front panel's inner face, seen from inside
+        # across the whole width, plus the thickness places it
+        width = float(np.linalg.norm(c2 - new_c1))
+        inward = (c2 - new_c1) / max(width, 1e-9)
+        top = side.info.get("rim_height", side.height)
+        face = front_face_position(ab, z, side, new_c1, inward, width, top, m)
+        if face is not None:
+            side.info["front_face"] = round(face, 4)
+            if abs(face + rim - side.end) <= m.front_face_agreement:
+                side.info["end_walk"] = round(side.end, 4)
+                side.end = face + rim
+                c3 = side.line.at(side.end, origin=new_c1)
     return new_c1, c2, c3
 
 
@@ -404,16 +461,32 @@ def _judge_continuation(side: PanelFit, rear: PanelFit, m: Any) -> str | None:
 
 
 def _judge_thickness(info: dict[str, Any], m: Any) -> str | None:
-    """Rear far: c1 and the width rest on the measured panel thickness; refuse when its two
-    estimates disagree or it is not a panel's."""
+    """Rear far: c1 and the width rest on the panel thickness (the side's top rim, else the
+    outer face's step behind c1); refuse when it is not a panel's or the evidence disagrees."""
+    if info.get("seen_from_inside") is False:
+        return (
+            "The rear panel should be seen from inside (rear far) but the scanner stands behind "
+            "it; the layout does not match this truck."
+        )
     rough, edge = info.get("thickness_rough"), info.get("thickness_edge")
     thickness = info.get("thickness", 0.0)
-    if rough is None or edge is None:
+    rim = info.get("thickness_rim")
+    if rim is not None:
+        # the step behind a far corner holds few points and often comes out short; far longer
+        # than the rim, the rear line is not on the rear panel's inner face
+        step = info.get("thickness_step", 0.0)
+        if step - rim > m.thickness_agreement:
+            return (
+                f"The side panel runs on {100 * step:.1f} cm behind the rear panel's line, more "
+                f"than its thickness ({100 * rim:.1f} cm at its top rim); the rear corners are "
+                "not certain."
+            )
+    elif rough is None or edge is None:
         return (
             "The rear panel is seen only from inside and its thickness could not be measured "
             "(one of its two estimates found no points); the rear corners are not certain."
         )
-    if abs(rough - edge) > m.thickness_agreement:
+    elif abs(rough - edge) > m.thickness_agreement:
         return (
             "The rear panel is seen only from inside and its thickness could not be measured "
             f"consistently ({100 * rough:.1f} cm against {100 * edge:.1f} cm, tolerance "
