@@ -114,9 +114,8 @@ def front_face_position(
     """
     if not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
         return None
-    rel = ab - c1
-    t = rel @ side.line.direction
-    q = rel @ inward
+    t = ab @ side.line.direction - float(c1 @ side.line.direction)
+    q = ab @ inward - float(c1 @ inward)
     lo, hi = side.end - m.front_face_window, side.end + 0.3
     sel = (q > m.interior_margin) & (q < width - m.interior_margin) & (t > lo) & (t < hi)
     sel &= (z > top - m.far_face_depth) & (z < top - 0.03)
@@ -149,9 +148,8 @@ def facing_wall_before_end(
     lo, hi = m.wall_clearance, side.end - m.wall_clearance
     if hi - lo < 0.5 or not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
         return None
-    rel = ab - c1
-    t = rel @ side.line.direction
-    q = rel @ inward
+    t = ab @ side.line.direction - float(c1 @ side.line.direction)
+    q = ab @ inward - float(c1 @ inward)
     sel = (q > m.interior_margin) & (q < width - m.interior_margin)
     sel &= (t > lo - 0.16) & (t < hi + 0.16) & (z > top - m.far_face_depth) & (z < top - 0.03)
     bins = np.arange(lo - 0.155, hi + 0.16, 0.01)
