@@ -6,6 +6,8 @@ points outside the outline shrunk by (margin - 5 cm). Run:
 
     .venv/bin/python bench/accuracy.py                 # full density (slow: ~5 M points a scan)
     .venv/bin/python bench/accuracy.py --density 0.2   # quick
+    .venv/bin/python bench/accuracy.py --sensors       # also 20 trucks under 5 other sensor
+                                                       # settings (is the method tuned to one?)
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -33,9 +35,19 @@ class Case:
     side: str | None = None
     rear: str | None = None
     hard: tuple[str, ...] = ()
+    lidar: tuple[tuple[str, float], ...] = ()  # LidarModel fields changed from the simulator's
 
 
-def cases(n_random: int) -> list[Case]:
+SENSOR_VARIANTS: dict[str, dict[str, float]] = {
+    "noise1.5cm": {"range_noise": 0.015},
+    "noise3.5cm": {"range_noise": 0.035},
+    "spin20Hz": {"spin_hz": 20.0},
+    "motor2rpm": {"motor_rpm": 2.0, "duration": 30.0},
+    "dropout10%": {"dropout": 0.10},
+}
+
+
+def cases(n_random: int, sensors: bool = False) -> list[Case]:
     out = []
     for i in range(1, 11):
         out.append(Case("table1", f"table1-{i}", SEED_BASE + i))
@@ -49,6 +61,12 @@ def cases(n_random: int) -> list[Case]:
             out.append(Case(hard, truck, SEED_BASE + 500 + 10 * j + k, side, rear, (hard,)))
     for k, (side, rear) in enumerate([("right", "near"), ("left", "far"), ("right", "far")]):
         out.append(Case("layouts", "random", SEED_BASE + 800 + k, side, rear))
+    if sensors:
+        trucks = [f"table1-{i}" for i in range(1, 11)] + ["random"] * 10
+        for name, fields in SENSOR_VARIANTS.items():
+            for i, truck in enumerate(trucks):
+                lidar = tuple(fields.items())
+                out.append(Case(f"sensor:{name}", truck, SEED_BASE + 300 + i, lidar=lidar))
     return out
 
 
@@ -65,6 +83,8 @@ def outside_safe_zone(points: np.ndarray, corners: np.ndarray, margin: float) ->
 
 def run_case(case: Case, density: float) -> dict:
     scene = make_scene(case.truck, case.seed, side=case.side, rear=case.rear, hard=case.hard)
+    if case.lidar:
+        scene = replace(scene, lidar=replace(scene.lidar, **dict(case.lidar)))
     sim = simulate_scan(scene, density=density, seed=case.seed)
     t0 = time.perf_counter()
     result = locate(sim.cloud, sim.site)
@@ -106,7 +126,7 @@ def summarise(group: str, rows: list[dict]) -> str:
     else:
         text = "no result"
     return (
-        f"{group:12s} n={len(rows):3d} ok {len(ok):3d} ({100 * len(ok) / len(rows):3.0f}%) "
+        f"{group:18s} n={len(rows):3d} ok {len(ok):3d} ({100 * len(ok) / len(rows):3.0f}%) "
         f"within 5 cm {len(good):3d} wrong-but-ok {wrong:2d} refused {len(rows) - len(ok):2d}"
         f" | {text}"
     )
@@ -117,18 +137,21 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--density", type=float, default=1.0, help="scan density 0..1")
     parser.add_argument("--random", type=int, default=30, help="number of random trucks")
     parser.add_argument("--group", action="append", help="only these groups")
+    parser.add_argument(
+        "--sensors", action="store_true", help="add 20 trucks under each of 5 sensor settings"
+    )
     parser.add_argument("-v", "--verbose", action="store_true", help="one line per case")
     args = parser.parse_args(argv)
     rows: dict[str, list[dict]] = {}
     start = time.perf_counter()
-    for case in cases(args.random):
+    for case in cases(args.random, args.sensors):
         if args.group and case.group not in args.group:
             continue
         row = run_case(case, args.density)
         rows.setdefault(case.group, []).append(row)
         if args.verbose:
             c = case
-            what = f"{c.group:10s} {c.truck:9s} seed {c.seed} {row['layout']:10s}"
+            what = f"{c.group:18s} {c.truck:9s} seed {c.seed} {row['layout']:10s}"
             if row["ok"]:
                 e = np.round(100 * row["corner_err"], 1)
                 flag = "" if row["corner_err"].max() <= TOLERANCE else "  <-- WRONG"
