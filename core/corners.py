@@ -53,6 +53,7 @@ class PanelFit:
             "thickness_rim": self.info.get("thickness_rim"),
             "thickness_step": self.info.get("thickness_step"),
             "front_face": self.info.get("front_face"),
+            "front_face_conflict": self.info.get("front_face_conflict"),
             "end_walk": self.info.get("end_walk"),
             "continuation": self.info.get("continuation"),
         }

@@ -269,6 +269,14 @@ def locate(
     reason = _judge(side, rear, angle, length, width, local, frame, m)
     if reason is None:
         reason = _judge_continuation(side, rear, m)
+    conflict = side.info.get("front_face_conflict")
+    if reason is None and conflict is not None:
+        reason = (
+            f"The side panel's end found by the walk ({side.end:.2f} m from the rear) and the "
+            f"front panel's inner face ({side.end + conflict:.2f} m with the panel thickness) "
+            f"disagree by {100 * abs(conflict):.0f} cm (tolerance "
+            f"{100 * m.front_face_agreement:.0f} cm); the compartment's end is not certain."
+        )
     if reason is None and wall is not None:
         reason = (
             f"A wall at panel height crosses the compartment {wall:.2f} m from the rear, "
@@ -355,6 +363,7 @@ def locate(
 
 _THRESHOLDS = (
     "max_continuation",
+    "front_face_agreement",
     "wall_clearance",
     "max_line_rms",
     "min_line_inliers",
@@ -443,6 +452,8 @@ def _refine(
                 side.info["end_walk"] = round(side.end, 4)
                 side.end = face + rim
                 c3 = side.line.at(side.end, origin=new_c1)
+            else:  # two readings of one end that disagree: neither is taken
+                side.info["front_face_conflict"] = round(face + rim - side.end, 4)
     return new_c1, c2, c3
 
 

@@ -208,3 +208,15 @@ def test_a_false_gap_on_a_long_rear_far_truck_is_refused() -> None:
     assert not result.ok
     assert "goes on past the end" in result.error or "stays level" in result.error
     assert result.quality["side"]["stop"] == "gap"
+
+
+def test_the_walk_and_the_front_face_disagreeing_is_a_refusal_not_a_choice() -> None:
+    scan = _scan("table1-9", 11, side="left", rear="near")
+    ok = locate(scan.cloud, scan.site)
+    face, walk = ok.quality["side"]["front_face"], ok.quality["side"]["length"]
+    assert face is not None  # the front panel's inner face was read and placed the end
+    scan.site.method.front_face_agreement = 1e-4  # now no reading can agree with the walk
+    refused = locate(scan.cloud, scan.site)
+    assert not refused.ok and "disagree" in refused.error, refused.error
+    assert refused.quality["side"]["front_face_conflict"] is not None
+    assert abs(walk - refused.quality["side"]["length"]) < 0.15
