@@ -324,3 +324,24 @@ def test_sigterm_stops_simulate_and_removes_its_pty_folder() -> None:
     out, _ = proc.communicate(timeout=10)
     assert proc.returncode == 0 and "simulated controller stopped" in out
     assert not os.path.exists(os.path.dirname(port))
+
+
+def test_ctrl_c_stops_a_simulator_started_from_a_background_job() -> None:
+    def ignore_ctrl_c() -> None:  # what a shell's background job inherits
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+    proc = subprocess.Popen(
+        [*CLI, "arm", "simulate", "--seconds-per-point", "0.1", "--baud", "115200"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        preexec_fn=ignore_ctrl_c,
+    )
+    assert proc.stdout is not None
+    assert "simulated arm controller" in proc.stdout.readline()
+    proc.send_signal(signal.SIGINT)
+    try:
+        proc.wait(10)
+    finally:
+        proc.kill()
+    assert proc.returncode is not None
