@@ -111,6 +111,12 @@ class ArmLink:
                         self.line.connect()
             self._hb_stop.wait(self.settings.heartbeat_s)
 
+    def _beat_now(self) -> None:
+        """One heartbeat right before a start: after a reconnect the heartbeat thread may still
+        be waiting out its period, and a machine whose heartbeat is stale stops the plan."""
+        self._hb_value = (self._hb_value + 1) & 0xFFFF
+        self.line.write(rm.HEARTBEAT, [self._hb_value])
+
     def read_status(self) -> dict[str, int]:
         """Every controller and truckloc register of the map, by name."""
         head = self.line.read(0, 5)
@@ -157,6 +163,7 @@ class ArmLink:
         self._state = DeviceState.BUSY
         try:
             self._write_verified(plan_id, mm)
+            self._beat_now()
             self._start_once(plan_id, mm)
             outcome = self._follow(plan_id, mm, on_progress, stop)
         finally:

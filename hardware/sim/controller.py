@@ -130,8 +130,10 @@ class ControllerModel:
                 self._command_at is not None
                 and now - self._command_at >= self.settings.accept_delay
             ):
+                # taken on the machine's own clock, not when somebody next asks
+                taken_at = self._command_at + self.settings.accept_delay
                 self._command_at = None
-                self._take_start(now)
+                self._take_start(taken_at)
             plan = self._plan
             if plan is not None and not plan.stopped:
                 stall_at = self._last_heartbeat + self.settings.heartbeat_timeout
