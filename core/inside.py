@@ -95,6 +95,28 @@ def far_side_offset(
     return float(np.median(near)) if near.size >= 20 else None
 
 
+def _inside_below_top(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    width: float,
+    top: float,
+    lo: float,
+    hi: float,
+    m: MethodConfig,
+) -> np.ndarray:
+    """Distances from c1 along the side line of the points inside the panels (``interior_margin``)
+    between ``lo`` and ``hi``, below the panel top (``far_face_depth``): where a wall standing
+    across the inside above the grain shows."""
+    t = ab @ side.line.direction - float(c1 @ side.line.direction)
+    q = ab @ inward - float(c1 @ inward)
+    sel = (q > m.interior_margin) & (q < width - m.interior_margin) & (t > lo) & (t < hi)
+    sel &= (z > top - m.far_face_depth) & (z < top - 0.03)
+    return t[sel]
+
+
 def front_face_position(
     ab: np.ndarray,
     z: np.ndarray,
@@ -114,12 +136,8 @@ def front_face_position(
     """
     if not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
         return None
-    t = ab @ side.line.direction - float(c1 @ side.line.direction)
-    q = ab @ inward - float(c1 @ inward)
     lo, hi = side.end - m.front_face_window, side.end + 0.3
-    sel = (q > m.interior_margin) & (q < width - m.interior_margin) & (t > lo) & (t < hi)
-    sel &= (z > top - m.far_face_depth) & (z < top - 0.03)
-    t = t[sel]
+    t = _inside_below_top(ab, z, side, c1, inward, width, top, lo, hi, m)
     if t.size < 50:
         return None
     bins = np.arange(lo, hi + 0.005, 0.01)
@@ -148,12 +166,9 @@ def facing_wall_before_end(
     lo, hi = m.wall_clearance, side.end - m.wall_clearance
     if hi - lo < 0.5 or not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
         return None
-    t = ab @ side.line.direction - float(c1 @ side.line.direction)
-    q = ab @ inward - float(c1 @ inward)
-    sel = (q > m.interior_margin) & (q < width - m.interior_margin)
-    sel &= (t > lo - 0.16) & (t < hi + 0.16) & (z > top - m.far_face_depth) & (z < top - 0.03)
+    t = _inside_below_top(ab, z, side, c1, inward, width, top, lo - 0.16, hi + 0.16, m)
     bins = np.arange(lo - 0.155, hi + 0.16, 0.01)
-    hist = np.convolve(np.histogram(t[sel], bins=bins)[0].astype(float), np.ones(3) / 3, "same")
+    hist = np.convolve(np.histogram(t, bins=bins)[0].astype(float), np.ones(3) / 3, "same")
     ctx = np.lib.stride_tricks.sliding_window_view(hist, 31)  # a window over bins, not points
     around = np.median(np.concatenate([ctx[:, :10], ctx[:, 21:]], axis=1), axis=1)
     score = hist[15:-15] / np.maximum(around, 1.0)
