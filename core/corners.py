@@ -176,7 +176,7 @@ def walk_panel(
     on = np.flatnonzero(np.abs(res) <= m.ransac_tolerance)
     ab_on = np.take(panel.band_ab, on, axis=0)
     t_all = central_along(line, c1, ab_on, scanner)
-    zz = np.take(panel.band_z, on)
+    z_on = np.take(panel.band_z, on)
     if t_all.size and float(np.median(t_all)) < 0:
         line = LineModel(line.point, -line.direction)
         panel.line = line
@@ -184,10 +184,10 @@ def walk_panel(
         res = -res
     t_orth_all = line.along(ab_on, origin=c1)
     keep = (t_all >= 0) & (t_all <= limit)
-    t, zz = t_all[keep], zz[keep]
+    t, zz = t_all[keep], z_on[keep]
     in_range = (t_orth_all >= 0) & (t_orth_all <= limit)
     t_orth = t_orth_all[in_range]
-    z_orth = np.take(panel.band_z, on)[in_range]
+    z_orth = z_on[in_range]
     res_on = np.take(res, on)
     tight = (np.abs(res_on) <= m.end_tolerance)[keep]
     if t.size == 0:
