@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from core.errors import SiteError
+from core.method_config import MethodConfig
 
 SCHEMA_VERSION = 1
 _HEADER = re.compile(r"^\[\[?\s*([A-Za-z_\"'][^\]]*)\]\]?\s*(#.*)?$")
@@ -59,88 +60,6 @@ class ArmConfig:
     """Rigid transform site frame -> arm frame, when the arm has been registered."""
 
     transform: np.ndarray | None = None
-
-
-@dataclass
-class MethodConfig:
-    """Every parameter of the localization method, with defaults tuned on the simulated station."""
-
-    # clipping
-    max_height: float = 6.0  # m above ground: points higher are not the truck
-    grid_min_points: int = 2  # points a 5 cm cell needs to count for the reference lines
-    # reference lines and RANSAC (paper section 2.D)
-    line_band: float = 0.25  # d: half-width of the band around a reference line, m
-    ransac_iterations: int = 200
-    ransac_seed: int = 1
-    ransac_tolerance: float = 0.04  # inlier distance to a candidate line, m
-    ransac_sample: int = 10  # points drawn per RANSAC candidate
-    end_tolerance: float = 0.012  # m: points this close to the face fix a panel's end
-    end_fraction: float = 0.5  # ends are read above this fraction of the panel's height (wheels
-    # stand out past the end under it)
-    end_reach: float = 0.06  # m inside a far end where its count-preserving estimate starts
-    end_reference: float = 0.6  # m of panel before that whose density the estimate uses
-    face_min_depth: float = 0.02  # m behind the outer face where an end face's points are read
-    face_window: float = 0.06  # m either side of the end where its end face is looked for
-    face_min_points: int = 10  # end-face points needed to place a facing end from its face
-    end_stretch: float = 1.0  # m at each panel end used to refit the line (bulged panels)
-    # density walk (paper section 2.D)
-    cell: float = 0.3  # l, m
-    density_drop: float = 0.6  # relative density variation (delta rho) that ends the walk
-    lookahead: int = 3  # m: following cells that must all show the drop
-    walk_band: float = 0.1  # m each side of the panel line counted by the density walk
-    # past the paper: 3-D and occlusion evidence
-    height_step: float = 0.25  # m: sustained change of the panel's top height ends it (a cab)
-    min_gap: float = 0.04  # m: shortest hole in a panel that ends it (a cab close behind)
-    gap_points: float = 15.0  # a hole must also be long enough to miss this many points
-    hole_fraction: float = 0.3  # a hole: fine density below this fraction of the panel's own
-    gap_through: float = 0.2  # a gap lets through at least this fraction of the rays the panel
-    # would have caught there (a shadow or a scan-line stripe lets none through)
-    interior_margin: float = 0.3  # m inside the panels where the compartment's inside is read
-    interior_step: float = 0.15  # m: sustained change of the inside's height ends the compartment
-    interior_min_points: int = 10  # points a cell of the inside needs
-    interior_after: float = 0.9  # m the panel may run on past where the inside changes
-    interior_before: float = 1.2  # m the panel may end before it (the gap to a cab)
-    gap_interior_after: float = 3.5  # m the inside may stay level past a gap that ends the side
-    # panel (over a cab roof at grain height: cab length + gap); farther, the gap is refused
-    far_face_depth: float = 0.4  # m below the panel top where the far side's inner face is read
-    front_face_window: float = 0.5  # m before the side's far end where the front panel's inner
-    # face is looked for (rear near)
-    front_face_agreement: float = 0.15  # m the front face (plus the thickness) may lie from the
-    # walk's far end for it to place the end
-    # refusal thresholds (ok = false beyond them)
-    max_line_rms: float = 0.05  # m
-    min_line_inliers: int = 50
-    min_inlier_fraction: float = 0.15
-    min_coverage: float = 0.5  # occupied fraction of a panel's length
-    max_corner_angle_error: float = 3.0  # deg from a right angle between side and rear
-    max_bulge: float = 0.3  # m
-    thickness_agreement: float = 0.03  # m: rear far, the two panel-thickness estimates must agree
-    min_thickness: float = 0.02  # m: rear far, a measured panel thickness below this is refused
-    max_thickness: float = 0.1  # m: and above this
-    rim_stretch: float = 3.0  # m of the side panel nearest the scanner where its top rim is read
-    rim_layer: float = 0.03  # m either side of the rim's height that holds its points
-    rim_min_points: int = 100  # rim points needed to measure the thickness from it
-    rim_passes: int = 4  # passes that re-read the rim's height from the rim's own points
-    rim_settle: float = 0.005  # m the last two passes may differ by
-    max_continuation: float = 0.3  # upper-panel points past an end, per point before it
-    continuation_min_points: int = 10  # past the end, needed before that ratio counts
-    continuation_window: float = 0.2  # m past (and before) the end where they are counted
-    continuation_band: float = 0.12  # m either side of the panel line
-    continuation_depth: float = 0.3  # m below the panel top: its upper part
-    wall_clearance: float = 1.0  # m from the rear and the far end where no cross wall may stand
-    wall_band: float = 0.04  # m about the panel top where a cross wall's top edge is read
-    wall_min_points: int = 30  # points a 10 cm slice needs to be a cross wall
-    wall_contrast: float = 4.0  # times the slices around it
-    wall_span: float = 0.8  # fraction of the inside's width it must cross
-    roi_tolerance: float = 0.3  # m a corner may lie outside the ROI
-    min_length: float = 2.0  # m
-    max_length: float = 20.0  # m
-    min_width: float = 1.5  # m
-    max_width: float = 3.2  # m
-    ground_band: float = (
-        0.1  # m: patch points farther than this from the picks' plane are not ground
-    )
-    ground_smoothing: float = 0.3  # m: Gaussian sigma of the ground patch smoothing
 
 
 @dataclass
