@@ -22,10 +22,10 @@ from pathlib import Path
 import numpy as np
 import sqlalchemy as sa
 
-from truckloc_gui.records import schema
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.history import site_hash
-from truckloc_gui.records.runs import RunFilter, to_json_text
+from records import schema
+from records.database import HistoryDatabase
+from records.history import site_hash
+from records.runs import RunFilter, to_json_text
 
 
 def fill(url: str, n: int) -> float:
@@ -119,11 +119,11 @@ def main() -> int:
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6.QtWidgets import QApplication
 
-    from truckloc_gui.records.widgets import HistoryWidget
+    from truckloc_gui.widgets.history_table import HistoryWidget
 
     tmp = tempfile.TemporaryDirectory()
     url = args.db or str(Path(tmp.name) / "history.sqlite3")
-    from truckloc_gui.records.database import resolve_url
+    from records.database import resolve_url
 
     url = resolve_url(url)
     print(f"filling {args.runs} runs into {sa.make_url(url).render_as_string()} ...")

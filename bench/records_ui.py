@@ -41,10 +41,10 @@ def main() -> int:
     QSettings.setPath(QSettings.Format.IniFormat, QSettings.Scope.UserScope, str(tmp / "cfg"))
     from core.locate import locate
     from hardware.sim import make_scene, simulate_scan
+    from records import count_runs
     from truckloc_gui.app import make_app
     from truckloc_gui.main_window import MainWindow
-    from truckloc_gui.records import count_runs
-    from truckloc_gui.records_ui import attach_records
+    from truckloc_gui.records_view import attach_records
 
     sim = simulate_scan(make_scene("table1-1", seed=0), density=args.density, seed=0)
     result = locate(sim.cloud, sim.site)

@@ -1,4 +1,5 @@
-"""The floors stand alone: core and hardware import without Qt or VTK; the layer contracts hold."""
+"""The floors stand alone: core, hardware and records import without Qt or VTK; the layer
+contracts hold."""
 
 from __future__ import annotations
 
@@ -17,12 +18,12 @@ BLOCKED = ("PySide6", "shiboken6", "pyvista", "pyvistaqt", "vtk", "vtkmodules", 
 class Block(importlib.abc.MetaPathFinder):
     def find_spec(self, name, path=None, target=None):
         if name.split(".")[0] in BLOCKED:
-            raise ImportError(f"{name} is blocked: core and hardware must not need it")
+            raise ImportError(f"{name} is blocked: core, hardware and records must not need it")
         return None
 sys.meta_path.insert(0, Block())
 import importlib, pkgutil
 names = []
-for pkg in ("core", "hardware"):
+for pkg in ("core", "hardware", "records"):
     mod = importlib.import_module(pkg)
     names.append(pkg)
     for info in pkgutil.walk_packages(mod.__path__, pkg + "."):
@@ -36,7 +37,7 @@ def _modules(pkg: str) -> list[str]:
     return [m.name for m in pkgutil.walk_packages([str(ROOT / pkg)], pkg + ".")]
 
 
-def test_core_and_hardware_import_without_qt_or_vtk() -> None:
+def test_core_hardware_and_records_import_without_qt_or_vtk() -> None:
     proc = subprocess.run(
         [sys.executable, "-c", BLOCKER], cwd=ROOT, capture_output=True, text=True, timeout=120
     )

@@ -31,7 +31,7 @@ from truckloc_gui.controllers.scan import ScanController, SliceBatch
 from truckloc_gui.errors_ui import ErrorReporter
 from truckloc_gui.files import save_with_backup
 from truckloc_gui.overlays import draw_result, draw_sampling_progress, draw_site
-from truckloc_gui.records_ui import attach_records
+from truckloc_gui.records_view import attach_records
 from truckloc_gui.view3d import CloudView
 from truckloc_gui.widgets.operator_panel import OperatorPanel
 from truckloc_gui.widgets.technician import TechnicianPanel, ask_pin

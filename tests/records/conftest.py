@@ -12,8 +12,8 @@ import pytest
 import sqlalchemy as sa
 from recordsdata import T0, make_result  # noqa: F401  (re-exported for the fixtures)
 
-from truckloc_gui.records import schema
-from truckloc_gui.records.database import HistoryDatabase
+from records import schema
+from records.database import HistoryDatabase
 
 PG_URL = os.environ.get("TRUCKLOC_TEST_PG_URL")
 BACKENDS = [

@@ -10,7 +10,7 @@ import pytest
 import sqlalchemy as sa
 
 from core.site import GroundConfig, RoiConfig, Site, load_site, save_site
-from truckloc_gui.records import (
+from records import (
     Actor,
     PermissionDeniedError,
     diff_sites,
@@ -21,7 +21,7 @@ from truckloc_gui.records import (
     schema,
     verify_pin,
 )
-from truckloc_gui.records.database import HistoryDatabase
+from records.database import HistoryDatabase
 
 
 def _site() -> Site:

@@ -12,9 +12,9 @@ import pytest
 from pypdf import PdfReader
 from recordsdata import T0, make_result
 
+from records import record_run, record_verification
+from records.database import HistoryDatabase
 from truckloc_gui.cli import main
-from truckloc_gui.records import record_run, record_verification
-from truckloc_gui.records.database import HistoryDatabase
 
 
 @pytest.fixture
@@ -173,3 +173,31 @@ def test_odd_arguments_are_one_line_not_a_traceback(
 def test_a_huge_limit_means_all(filled: str, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["history", "--db", filled, "--limit", str(10**30)]) == 0
     assert "6 of 6 runs" in capsys.readouterr().out
+
+
+NO_QT = r"""
+import sys
+from truckloc_gui.cli import main
+code = main(sys.argv[1:])
+GUI = ("PySide6", "shiboken6", "pyvista", "vtk")
+gui = sorted(m for m in sys.modules if m.split(".")[0] in GUI)
+print("GUI:" + ",".join(gui))
+sys.exit(code)
+"""
+
+
+@pytest.mark.parametrize("command", ["history", "report"])
+def test_history_and_report_import_no_qt(filled: str, tmp_path: Path, command: str) -> None:
+    """The command line's records commands run on a headless server without the GUI libraries."""
+    argv = ["history", "--db", filled]
+    if command == "report":
+        argv = ["report", "3", "--out", str(tmp_path / "r.pdf"), "--db", filled]
+    proc = subprocess.run(
+        [sys.executable, "-c", NO_QT, *argv],
+        cwd=Path(__file__).resolve().parents[2],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert proc.stdout.strip().splitlines()[-1] == "GUI:", proc.stdout[-500:]

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from truckloc_gui.records import count_runs, get_run, list_runs
-from truckloc_gui.records.database import HistoryDatabase
+from records import count_runs, get_run, list_runs
+from records.database import HistoryDatabase
 
 CHILD = textwrap.dedent(
     """
@@ -23,8 +23,8 @@ CHILD = textwrap.dedent(
     import sqlalchemy as sa
     sys.path.insert(0, sys.argv[3])
     from recordsdata import make_result
-    from truckloc_gui.records import ArmPointReport, record_run
-    from truckloc_gui.records.database import HistoryDatabase
+    from records import ArmPointReport, record_run
+    from records.database import HistoryDatabase
 
     db = HistoryDatabase(sys.argv[1], scan_dir=sys.argv[2])
     pause_after = int(sys.argv[4])

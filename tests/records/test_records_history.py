@@ -15,7 +15,7 @@ from recordsdata import T0, make_result
 
 from core.errors import InputError
 from hardware.protocols import PlanOutcome, PlanProgress
-from truckloc_gui.records import (
+from records import (
     Actor,
     ArmPointReport,
     PermissionDeniedError,
@@ -32,7 +32,7 @@ from truckloc_gui.records import (
     schema,
     site_hash,
 )
-from truckloc_gui.records.database import HistoryDatabase
+from records.database import HistoryDatabase
 
 SITE = "schema_version = 1\n[ground]\npatch = [[0,0,0],[1,0,0],[0,1,0]]\n"
 

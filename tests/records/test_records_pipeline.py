@@ -13,10 +13,10 @@ from pypdf import PdfReader
 from core.cloud import load_cloud
 from core.locate import locate
 from hardware.sim import make_scene, simulate_scan, write_outputs
-from truckloc_gui.records import get_run, list_verifications, record_run
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.report import cloud_site_xyz, render_report
-from truckloc_gui.records.widgets import VerificationDialog
+from records import get_run, list_verifications, record_run
+from records.database import HistoryDatabase
+from records.report import cloud_site_xyz, render_report
+from truckloc_gui.widgets.verification import VerificationDialog
 
 
 @pytest.fixture(scope="module")

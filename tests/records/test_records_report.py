@@ -12,9 +12,9 @@ from recordsdata import make_result
 
 from core.cloud import make_cloud, save_pcd
 from core.errors import InputError
-from truckloc_gui.records import ArmPointReport, get_run, load_run_scan, record_run
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.report import height_image, render_report
+from records import ArmPointReport, get_run, load_run_scan, record_run
+from records.database import HistoryDatabase
+from records.report import height_image, render_report
 
 
 def _truck_scan(path: Path, length: float, width: float) -> None:

@@ -20,9 +20,7 @@ from PySide6.QtCore import QSettings, Qt, QTimer
 
 from core.errors import SiteError
 from hardware.station import default_station_path, load_station
-from truckloc_gui.controllers.flow import Step
-from truckloc_gui.controllers.jobs import Job
-from truckloc_gui.records import (
+from records import (
     HistoryDatabase,
     count_runs,
     get_run,
@@ -31,8 +29,10 @@ from truckloc_gui.records import (
     record_run,
     record_verification,
 )
-from truckloc_gui.records_ui import RecordsUi, attach_records
-from truckloc_gui.records_ui.location import history_location
+from truckloc_gui.controllers.flow import Step
+from truckloc_gui.controllers.jobs import Job
+from truckloc_gui.records_view import RecordsUi, attach_records
+from truckloc_gui.records_view.location import history_location
 from truckloc_gui.session import open_station
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "gui"))
@@ -387,7 +387,7 @@ def test_station_records_table(tmp_path: Path) -> None:
 
 
 def test_simulated_station_keeps_its_own_history(monkeypatch: pytest.MonkeyPatch) -> None:
-    from truckloc_gui.records.database import default_data_dir
+    from records.database import default_data_dir
 
     monkeypatch.delenv("TRUCKLOC_DB")
     sim = history_location(load_station(default_station_path()), default_station_path())
@@ -399,7 +399,7 @@ def test_records_translation_ships(qapp) -> None:  # type: ignore[no-untyped-def
     from PySide6.QtCore import QTranslator
 
     from truckloc_gui.i18n import I18N_DIR
-    from truckloc_gui.records_ui.i18n_zh import ZH_CN
+    from truckloc_gui.records_view.i18n_zh import ZH_CN
 
     t = QTranslator()
     assert t.load(str(I18N_DIR / "records_zh_CN.qm"))
@@ -421,7 +421,7 @@ def test_window_records_into_postgresql(window, qtbot, seeded, tmp_path):  # typ
     import sqlalchemy as sa
 
     from hardware.sim import write_outputs
-    from truckloc_gui.records import schema
+    from records import schema
 
     engine = sa.create_engine(PG_URL)
     schema.metadata.drop_all(engine)

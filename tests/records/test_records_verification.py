@@ -8,7 +8,7 @@ import pytest
 from recordsdata import T0
 
 from core.errors import InputError
-from truckloc_gui.records import (
+from records import (
     Actor,
     PermissionDeniedError,
     last_passing,
@@ -17,7 +17,7 @@ from truckloc_gui.records import (
     needs_verification,
     record_verification,
 )
-from truckloc_gui.records.database import HistoryDatabase
+from records.database import HistoryDatabase
 
 
 def _verify(db: HistoryDatabase, actor: Actor, ml: float, mw: float, **kw: object):

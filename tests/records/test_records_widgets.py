@@ -12,21 +12,17 @@ from PySide6.QtCore import QItemSelectionModel, Qt
 from PySide6.QtWidgets import QDialog, QDialogButtonBox
 from recordsdata import make_result
 
-from truckloc_gui.records import (
+from records import (
     Actor,
     PermissionDeniedError,
     list_verifications,
     record_run,
     schema,
 )
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.widgets import (
-    PAGE_SIZE,
-    HistoryWidget,
-    TechnicianSignInDialog,
-    VerificationBanner,
-    VerificationDialog,
-)
+from records.database import HistoryDatabase
+from truckloc_gui.widgets.history_table import PAGE_SIZE, HistoryWidget
+from truckloc_gui.widgets.signin import TechnicianSignInDialog
+from truckloc_gui.widgets.verification import VerificationBanner, VerificationDialog
 
 N_RUNS = 1000
 

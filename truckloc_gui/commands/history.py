@@ -11,7 +11,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from core.errors import InputError
-from truckloc_gui.records import (
+from records import (
     HistoryDatabase,
     RunFilter,
     count_runs,
@@ -21,7 +21,7 @@ from truckloc_gui.records import (
     list_verifications,
     needs_verification,
 )
-from truckloc_gui.records.runs import DECISIONS
+from records.runs import DECISIONS
 
 NAME = "history"
 HELP = "List the recorded runs (newest first), filtered by date, dimensions and outcome."

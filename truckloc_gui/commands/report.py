@@ -5,9 +5,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from records import HistoryDatabase, get_run
+from records.report import render_report
 from truckloc_gui.commands.history import add_db_argument
-from truckloc_gui.records import HistoryDatabase, get_run
-from truckloc_gui.records.report import render_report
 
 NAME = "report"
 HELP = "Write the PDF report of one recorded run (top view, dimensions, quality, arm points)."

@@ -1,5 +1,5 @@
 """Simplified Chinese for the records in the window (this package and records.widgets), kept
-as data so ``python -m truckloc_gui.records_ui.i18n_build`` can compile the .qm it ships."""
+as data so ``python -m truckloc_gui.records_view.i18n_build`` can compile the .qm it ships."""
 
 # ruff: noqa: E501  (keys are the exact source strings)
 

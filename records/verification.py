@@ -11,9 +11,9 @@ from pathlib import Path
 import sqlalchemy as sa
 
 from core.errors import InputError, LocalizationError
-from truckloc_gui.records import schema
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.pins import Actor
+from records import schema
+from records.database import HistoryDatabase
+from records.pins import Actor
 
 
 @dataclass(frozen=True)

@@ -25,10 +25,10 @@ from PySide6.QtWidgets import (
 )
 
 from core.errors import TruckLocError
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.history import get_run
-from truckloc_gui.records.pins import Actor
-from truckloc_gui.records.verification import (
+from records.database import HistoryDatabase
+from records.history import get_run
+from records.pins import Actor
+from records.verification import (
     Verification,
     measure_scan,
     needs_verification,

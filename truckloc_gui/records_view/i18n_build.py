@@ -11,7 +11,7 @@ from pathlib import Path
 
 from truckloc_gui.i18n import I18N_DIR
 from truckloc_gui.i18n_build import build_translation, translate_messages
-from truckloc_gui.records_ui.i18n_zh import ZH_CN
+from truckloc_gui.records_view.i18n_zh import ZH_CN
 
 PACKAGE = Path(__file__).resolve().parent.parent
 TS = I18N_DIR / "records_zh_CN.ts"
@@ -21,14 +21,15 @@ SUBCLASSES = {"VerificationDialog": ("WindowVerificationDialog",)}
 
 def computed_texts() -> dict[str, tuple[str, ...]]:
     """Texts the widgets pass to tr() from variables, which lupdate cannot see."""
-    from truckloc_gui.records.runs import DECISIONS
-    from truckloc_gui.records.widgets.history_table import HistoryModel
+    from records.runs import DECISIONS
+    from truckloc_gui.widgets.history_table import HistoryModel
 
     return {"HistoryModel": tuple(HistoryModel.COLUMNS), "HistoryWidget": DECISIONS}
 
 
 def sources() -> list[Path]:
-    files = [*PACKAGE.glob("records_ui/*.py"), *PACKAGE.glob("records/widgets/*.py")]
+    files = [*PACKAGE.glob("records_view/*.py")]
+    files += [PACKAGE / "widgets" / f"{n}.py" for n in ("history_table", "signin", "verification")]
     return sorted(p for p in files if not p.name.startswith("i18n"))
 
 

@@ -23,11 +23,7 @@ from PySide6.QtWidgets import (
 )
 
 from core.errors import InputError, TruckLocError
-from truckloc_gui.controllers.flow import Step
-from truckloc_gui.controllers.jobs import Job, JobOwner
-from truckloc_gui.files import save_with_backup
-from truckloc_gui.overlays import draw_result, draw_site
-from truckloc_gui.records import (
+from records import (
     Actor,
     HistoryDatabase,
     RunRecord,
@@ -35,17 +31,23 @@ from truckloc_gui.records import (
     load_run_scan,
     save_site_audited,
 )
-from truckloc_gui.records.report import render_report
-from truckloc_gui.records.widgets import HistoryWidget, TechnicianSignInDialog, VerificationBanner
-from truckloc_gui.records_ui.location import (
+from records.report import render_report
+from truckloc_gui.controllers.flow import Step
+from truckloc_gui.controllers.jobs import Job, JobOwner
+from truckloc_gui.files import save_with_backup
+from truckloc_gui.overlays import draw_result, draw_site
+from truckloc_gui.records_view.location import (
     HistoryLocation,
     history_location,
     operator_name,
     set_operator_name,
 )
-from truckloc_gui.records_ui.recorded import recorded_result, sampled_count
-from truckloc_gui.records_ui.recorder import RunRecorder
-from truckloc_gui.records_ui.verify import WindowVerificationDialog
+from truckloc_gui.records_view.recorded import recorded_result, sampled_count
+from truckloc_gui.records_view.recorder import RunRecorder
+from truckloc_gui.records_view.verify import WindowVerificationDialog
+from truckloc_gui.widgets.history_table import HistoryWidget
+from truckloc_gui.widgets.signin import TechnicianSignInDialog
+from truckloc_gui.widgets.verification import VerificationBanner
 
 log = logging.getLogger(__name__)
 

@@ -16,9 +16,9 @@ import numpy as np
 import sqlalchemy as sa
 
 from core.errors import InputError
-from truckloc_gui.records import schema
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.runs import (
+from records import schema
+from records.database import HistoryDatabase
+from records.runs import (
     ARM_STATUSES,
     DECISIONS,
     ArmPointReport,
@@ -28,7 +28,7 @@ from truckloc_gui.records.runs import (
     array_or_none,
     to_json_text,
 )
-from truckloc_gui.records.scans import keep_scan_file, prune_scans
+from records.scans import keep_scan_file, prune_scans
 
 _OPS = {">=": operator.ge, "<": operator.lt, "<=": operator.le, "==": operator.eq}
 

@@ -14,10 +14,10 @@ from typing import Any
 from PySide6.QtCore import QObject, Signal, Slot
 
 from hardware.protocols import PlanOutcome, PlanProgress
+from records import HistoryDatabase, arm_points_from_plan, diff_sites, record_run
 from truckloc_gui.controllers.flow import Step
 from truckloc_gui.controllers.jobs import Job, JobOwner
-from truckloc_gui.records import HistoryDatabase, arm_points_from_plan, diff_sites, record_run
-from truckloc_gui.records_ui.location import HistoryLocation
+from truckloc_gui.records_view.location import HistoryLocation
 
 # Leaving the review for one of these steps, without sending, is the operator's refusal.
 LEFT_REVIEW = (Step.READY, Step.SCANNING, Step.SCANNED, Step.LOCATING)

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from core.ground import Levelling
-from truckloc_gui.records.runs import RunRecord
+from records.runs import RunRecord
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from truckloc_gui.records.database import DB_ENV, default_data_dir, resolve_url
+from records.database import DB_ENV, default_data_dir, resolve_url
 
 OPERATOR_KEY = "records/operator"
 SIM_HISTORY = "history-sim.sqlite3"

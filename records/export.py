@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 
 from core.errors import InputError
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.history import get_run
+from records.database import HistoryDatabase
+from records.history import get_run
 
 CSV_COLUMNS = (
     "id",

@@ -3,7 +3,7 @@ technician scans the reference truck, locates it and records the check without l
 
 from __future__ import annotations
 
-from truckloc_gui.records.widgets import VerificationDialog
+from truckloc_gui.widgets.verification import VerificationDialog
 
 
 class WindowVerificationDialog(VerificationDialog):

@@ -13,9 +13,9 @@ from typing import Any
 import sqlalchemy as sa
 
 from core.errors import InputError
-from truckloc_gui.records import schema
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.runs import RunRecord
+from records import schema
+from records.database import HistoryDatabase
+from records.runs import RunRecord
 
 ORPHAN_GRACE = timedelta(hours=1)
 

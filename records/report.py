@@ -15,7 +15,7 @@ from matplotlib.backends.backend_pdf import FigureCanvasPdf, PdfPages
 from matplotlib.figure import Figure
 
 from core.errors import InputError, ScanError
-from truckloc_gui.records.runs import RunRecord
+from records.runs import RunRecord
 
 MAX_REPORT_POINTS = 400_000
 CELL = 0.05  # m, pixel of the top-down picture

@@ -14,8 +14,8 @@ from PySide6.QtWidgets import (
 )
 
 from core.errors import TruckLocError
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.pins import Actor
+from records.database import HistoryDatabase
+from records.pins import Actor
 
 
 class TechnicianSignInDialog(QDialog):

@@ -14,10 +14,10 @@ from typing import Any
 import numpy as np
 import sqlalchemy as sa
 
-from truckloc_gui.records import schema
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.pins import Actor
-from truckloc_gui.records.runs import json_ready
+from records import schema
+from records.database import HistoryDatabase
+from records.pins import Actor
+from records.runs import json_ready
 
 
 @dataclass(frozen=True)

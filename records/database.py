@@ -24,8 +24,8 @@ from sqlalchemy.exc import (
 )
 
 from core.errors import InputError
-from truckloc_gui.records import schema
-from truckloc_gui.records.pins import (
+from records import schema
+from records.pins import (
     Actor,
     PermissionDeniedError,
     Role,

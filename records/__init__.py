@@ -1,7 +1,8 @@
 """Records: the run history, the six-monthly verification, the calibration audit trail and the
-per-run report. No Qt here except in ``records.widgets``."""
+per-run report. No Qt here: the records' views are in ``truckloc_gui.widgets`` and
+``truckloc_gui.records_view``."""
 
-from truckloc_gui.records.audit import (
+from records.audit import (
     AuditEntry,
     SiteChange,
     diff_sites,
@@ -9,9 +10,9 @@ from truckloc_gui.records.audit import (
     record_site_changes,
     save_site_audited,
 )
-from truckloc_gui.records.database import HistoryDatabase, RecordsSettings, resolve_url
-from truckloc_gui.records.export import export_csv
-from truckloc_gui.records.history import (
+from records.database import HistoryDatabase, RecordsSettings, resolve_url
+from records.export import export_csv
+from records.history import (
     count_runs,
     delete_runs,
     get_run,
@@ -19,16 +20,16 @@ from truckloc_gui.records.history import (
     record_run,
     site_hash,
 )
-from truckloc_gui.records.pins import Actor, PermissionDeniedError, Role, hash_pin, verify_pin
-from truckloc_gui.records.runs import (
+from records.pins import Actor, PermissionDeniedError, Role, hash_pin, verify_pin
+from records.runs import (
     ArmPointReport,
     RunFilter,
     RunRecord,
     RunSummary,
     arm_points_from_plan,
 )
-from truckloc_gui.records.scans import load_run_scan, prune_scans
-from truckloc_gui.records.verification import (
+from records.scans import load_run_scan, prune_scans
+from records.verification import (
     Verification,
     last_passing,
     list_verifications,

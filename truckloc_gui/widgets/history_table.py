@@ -33,10 +33,10 @@ from PySide6.QtWidgets import (
 )
 
 from core.errors import TruckLocError
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.export import export_csv
-from truckloc_gui.records.history import count_runs, list_runs
-from truckloc_gui.records.runs import DECISIONS, RunFilter, RunSummary
+from records.database import HistoryDatabase
+from records.export import export_csv
+from records.history import count_runs, list_runs
+from records.runs import DECISIONS, RunFilter, RunSummary
 
 PAGE_SIZE = 200
 PAGES_CACHED = 64
