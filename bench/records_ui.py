@@ -56,7 +56,7 @@ def main() -> int:
     w.resize(1400, 880)
     w.show()
     if args.no_scan:
-        from hardware.station import Station
+        from hardware.station_settings import Station
 
         w.station = Station()
         w.station.records.keep_scans = False

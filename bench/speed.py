@@ -115,7 +115,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     files = make_scan(args.cache, args.truck, args.seed)
 
-    from core.cloud import load_cloud
+    from core.formats import load_cloud
 
     cloud = load_cloud(files["scan"])
     nbytes = cloud.xyz.shape[0] * 12 + sum(v.nbytes for v in cloud.fields.values())

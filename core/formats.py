@@ -1,5 +1,6 @@
-"""Scan formats besides PCD: PLY (ascii / binary), LAS/LAZ (laspy with lazrs) and NumPy
-.npy / .npz, each turned into a Cloud by the same rules as the PCD reader."""
+"""Scan files in: ``load_cloud`` picks the reader by extension (PCD in ``core.pcd``; PLY ascii /
+binary, LAS/LAZ with laspy and lazrs, NumPy .npy / .npz here), each turned into a Cloud by the
+same rules."""
 
 from __future__ import annotations
 
@@ -7,8 +8,47 @@ from pathlib import Path
 
 import numpy as np
 
-from core.cloud import Cloud, _split_columns, check_records_fit, make_cloud
+from core.cloud import Cloud, make_cloud, split_columns
 from core.errors import ScanError
+from core.fileio import check_records_fit
+from core.pcd import read_pcd
+
+
+def load_cloud(path: str | Path) -> Cloud:
+    """Read a scan file (PCD, PLY, LAS/LAZ, .npy, .npz) by extension; ScanError if unusable."""
+    path = Path(path)
+    readers = {
+        ".pcd": read_pcd,
+        ".ply": read_ply,
+        ".las": read_las,
+        ".laz": read_las,
+        ".npy": read_npy,
+        ".npz": read_npz,
+    }
+    reader = readers.get(path.suffix.lower())
+    if reader is None:
+        raise ScanError(
+            f"{path}: unknown scan format {path.suffix!r} (use .pcd .ply .las .laz .npy or .npz)"
+        )
+    if not path.exists():
+        raise ScanError(f"{path}: scan file not found")
+    if path.is_dir():
+        raise ScanError(f"{path}: is a folder, not a scan file")
+    try:
+        cloud = reader(path)
+    except ScanError as err:
+        msg = str(err)
+        raise ScanError(msg if msg.startswith(str(path)) else f"{path}: {msg}") from err
+    except MemoryError:
+        raise
+    except OSError as err:
+        raise ScanError(f"{path}: cannot read scan file ({err.strerror or err})") from err
+    except Exception as err:  # a library's own error on a malformed file
+        raise ScanError(f"{path}: malformed scan file ({type(err).__name__}: {err})") from err
+    if len(cloud) == 0:
+        raise ScanError(f"{path}: scan holds no finite points")
+    return cloud
+
 
 # ---------------------------------------------------------------- PLY
 
@@ -96,7 +136,7 @@ def read_ply(path: Path) -> Cloud:
                     f"truncated PLY: header says {count} vertices, file holds {len(data)}"
                 )
             columns = {n: data[n] for n in names}
-    xyz, fields = _split_columns(names, columns)
+    xyz, fields = split_columns(names, columns)
     return make_cloud(xyz, fields, source=str(path))
 
 
@@ -137,7 +177,7 @@ def read_las(path: Path) -> Cloud:
 def _columns_to_cloud(arr: np.ndarray, path: Path, extra: dict[str, np.ndarray]) -> Cloud:
     if arr.dtype.names:
         return make_cloud(
-            *_split_columns(list(arr.dtype.names), {n: arr[n] for n in arr.dtype.names}),
+            *split_columns(list(arr.dtype.names), {n: arr[n] for n in arr.dtype.names}),
             source=str(path),
         )
     if arr.ndim != 2 or arr.shape[1] < 3:

@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from core.cloud import atomic_write
+from core.fileio import atomic_write
 from core.ground import Levelling
 
 RESULT_SCHEMA_VERSION = 1

@@ -432,7 +432,7 @@ def render_site(site: Site, existing: str | None = None) -> str:
 
 def save_site(site: Site, path: str | Path) -> None:
     """Write the site atomically; an existing file keeps its comments and other keys."""
-    from core.cloud import atomic_write
+    from core.fileio import atomic_write
 
     path = Path(path)
     existing = None

@@ -12,8 +12,9 @@ from typing import Any
 
 import numpy as np
 
-from core.cloud import Cloud, make_cloud, save_pcd
+from core.cloud import Cloud, make_cloud
 from core.errors import DeviceError
+from core.pcd import save_pcd
 from hardware.scanslice import ScanSlice
 
 TWO_PI = 2.0 * math.pi

@@ -22,7 +22,7 @@ from hardware.motor.drive import ModbusDrive
 from hardware.mount import lidar_to_scanner
 from hardware.protocols import DeviceState
 from hardware.scanslice import ScanSlice
-from hardware.station import Station
+from hardware.station_settings import Station
 
 
 class RotatingScanner:

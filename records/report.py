@@ -30,7 +30,7 @@ def cloud_site_xyz(record: RunRecord, xyz: np.ndarray | None = None) -> np.ndarr
     if xyz is None:
         if not record.scan_path or not Path(record.scan_path).is_file():
             return None
-        from core.cloud import load_cloud
+        from core.formats import load_cloud
 
         try:
             xyz = load_cloud(record.scan_path).xyz

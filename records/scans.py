@@ -106,6 +106,6 @@ def load_run_scan(record: RunRecord) -> Any | None:
     """The run's kept scan as a ``core.cloud.Cloud``, to show it again; None once pruned."""
     if not record.scan_path or not Path(record.scan_path).is_file():
         return None
-    from core.cloud import load_cloud
+    from core.formats import load_cloud
 
     return load_cloud(record.scan_path)

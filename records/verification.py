@@ -136,7 +136,7 @@ def measure_scan(
     site_path: str | os.PathLike[str],
 ) -> tuple[float, float]:
     """Length and width the method measures on a recorded scan of the reference truck."""
-    from core.cloud import load_cloud
+    from core.formats import load_cloud
     from core.locate import locate
     from core.site import load_site
 

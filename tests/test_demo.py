@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from core.cloud import load_cloud
+from core.formats import load_cloud
 from core.site import load_site
 from truckloc_gui.cli import main
 

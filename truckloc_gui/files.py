@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from core.cloud import atomic_write
+from core.fileio import atomic_write
 
 
 def backup_path(path: Path) -> Path:

@@ -494,7 +494,7 @@ class MainWindow(QMainWindow):
 
     def open_scan(self, path: Path) -> None:
         """Load a recorded scan in a worker (a 12 M point file takes seconds)."""
-        from core.cloud import load_cloud
+        from core.formats import load_cloud
 
         self.operator.status_line.setText(self.tr("Opening %s...") % path.name)
         job = Job("open-scan", lambda report: load_cloud(path))
@@ -530,7 +530,7 @@ class MainWindow(QMainWindow):
             self.save_scan(Path(path))
 
     def save_scan(self, path: Path) -> Job:
-        from core.cloud import save_pcd
+        from core.pcd import save_pcd
 
         cloud = self.flow.cloud
         job = Job("save-scan", lambda report: save_pcd(path, cloud))

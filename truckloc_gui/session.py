@@ -22,7 +22,8 @@ def open_station(
 ) -> None:
     """Load the station file (default: the simulated station), or take ``station`` as given,
     open its devices in the window and load its site (``site_path`` overrides)."""
-    from hardware.station import default_station_path, load_station, open_arm, open_scanner
+    from hardware.factory import open_arm, open_scanner
+    from hardware.station import default_station_path, load_station
 
     if station is None:
         path = Path(path) if path is not None else default_station_path()

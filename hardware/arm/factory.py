@@ -11,7 +11,7 @@ from hardware.modbus_line import LineSettings
 
 if TYPE_CHECKING:
     from hardware.sim.controller import SimController
-    from hardware.station import ArmStationSettings, SimSettings
+    from hardware.station_settings import ArmStationSettings, SimSettings
 
 
 def arm_settings(arm: ArmStationSettings) -> ArmSettings:

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 from core.errors import DeviceError
 from hardware.modbus_line import LineSettings, ModbusLine
-from hardware.station import MotorSettings
+from hardware.station_settings import MotorSettings
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from pymodbus.simulator import SimDevice
 
 from hardware.rtu_server import RtuServerThread, model_device
-from hardware.station import MotorSettings
+from hardware.station_settings import MotorSettings
 
 
 @dataclass

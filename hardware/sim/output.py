@@ -9,8 +9,8 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from core.cloud import save_pcd
 from core.errors import InputError
+from core.pcd import save_pcd
 from core.site import save_site
 from hardware.sim.scan import SimScan
 

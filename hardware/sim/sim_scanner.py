@@ -10,7 +10,7 @@ from collections.abc import Iterator
 
 from hardware.protocols import DeviceState
 from hardware.scanslice import ScanSlice
-from hardware.station import Station
+from hardware.station_settings import Station
 
 
 class SimScanner:
@@ -29,7 +29,7 @@ class SimScanner:
 
     def connect(self) -> None:
         from hardware.sim import make_scene
-        from hardware.station import MountSettings
+        from hardware.station_settings import MountSettings
 
         sim = self.station.sim
         # the station's mount calibration, unless left at its default (the simulator's own then)

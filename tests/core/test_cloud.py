@@ -11,8 +11,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from core.cloud import load_cloud, make_cloud, save_pcd
+from core.cloud import make_cloud
 from core.errors import ScanError
+from core.formats import load_cloud
+from core.pcd import save_pcd
 
 
 def _cloud(n: int = 500, seed: int = 3):

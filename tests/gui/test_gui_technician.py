@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 from guihelpers import click_world, ground_and_box
 
-from core.cloud import Cloud, save_pcd
+from core.cloud import Cloud
+from core.pcd import save_pcd
 from core.site import GroundConfig, RoiConfig, Site, load_site
 from truckloc_gui import prefs
 from truckloc_gui.controllers.flow import Step
@@ -138,7 +139,7 @@ def test_open_and_save_recorded_scan(window, qtbot, tmp_path):  # type: ignore[n
     out = tmp_path / "copy.pcd"
     job = window.save_scan(out)
     qtbot.waitUntil(job.isFinished, timeout=10_000)
-    from core.cloud import load_cloud
+    from core.formats import load_cloud
 
     assert len(load_cloud(out)) == len(xyz)
 

@@ -16,8 +16,8 @@ import pytest
 from hwrig import shared_data_dir
 from scipy.spatial import cKDTree
 
-from core.cloud import load_cloud
 from core.errors import DeviceError
+from core.formats import load_cloud
 from hardware.assembly import EncoderTrack, assemble_scan, save_scan
 from hardware.lidar.decode import PacketDecoder
 from hardware.lidar.simsensor import VLP16_VERTICAL_OFFSET_MM, returns_to_packets, send_packets
@@ -29,7 +29,7 @@ from hardware.scanslice import ScanSlice
 from hardware.sim import make_scene, stream_slices
 from hardware.sim.drive import SimDrive
 from hardware.sim.lidar import VLP16_ELEVATION_DEG
-from hardware.station import MotorRegisters, MotorSettings, Station
+from hardware.station_settings import MotorRegisters, MotorSettings, Station
 
 FAST_RPM = 40.0  # 1.5 s per motor revolution in tests
 
@@ -330,8 +330,9 @@ def test_pcap_replay_without_motor_is_a_scan_of_revolutions() -> None:
 
 
 def test_simulated_scanner_through_the_protocol() -> None:
+    from hardware.factory import open_scanner
     from hardware.protocols import Scanner
-    from hardware.station import default_station_path, load_station, open_scanner
+    from hardware.station import default_station_path, load_station
 
     st = load_station(default_station_path())
     st.sim.realtime = 0.0

@@ -8,15 +8,9 @@ from pathlib import Path
 import pytest
 
 from core.errors import SiteError
+from hardware.factory import open_arm, open_scanner
 from hardware.protocols import Arm, Scanner
-from hardware.station import (
-    Station,
-    default_station_path,
-    load_station,
-    open_arm,
-    open_scanner,
-    save_station,
-)
+from hardware.station import Station, default_station_path, load_station, save_station
 
 ROOT = Path(__file__).resolve().parents[2]
 

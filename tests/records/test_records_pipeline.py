@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from pypdf import PdfReader
 
-from core.cloud import load_cloud
+from core.formats import load_cloud
 from core.locate import locate
 from hardware.sim import make_scene, simulate_scan, write_outputs
 from records import get_run, list_verifications, record_run

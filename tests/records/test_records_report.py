@@ -10,8 +10,9 @@ import pytest
 from pypdf import PdfReader
 from recordsdata import make_result
 
-from core.cloud import make_cloud, save_pcd
+from core.cloud import make_cloud
 from core.errors import InputError
+from core.pcd import save_pcd
 from records import ArmPointReport, get_run, load_run_scan, record_run
 from records.database import HistoryDatabase
 from records.report import height_image, render_report

@@ -312,7 +312,7 @@ def test_truck_the_method_refuses_is_recorded_as_failed(window, qtbot, seeded, t
     run = get_run(ui.db, ui.recorder.last_run_id)
     assert (run.decision, run.ok, run.error) == ("failed", False, w.flow.result.error)
     assert run.scan_path and Path(run.scan_path).parent == tmp_path / "default" / "scans"
-    from core.cloud import load_cloud
+    from core.formats import load_cloud
 
     assert len(load_cloud(run.scan_path)) == len(cloud)  # the cloud in memory, saved as PCD
     w.operator.next_button.click()

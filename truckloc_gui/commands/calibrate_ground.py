@@ -19,8 +19,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from core.cloud import load_cloud
     from core.errors import InputError
+    from core.formats import load_cloud
     from core.ground import calibrate_ground
     from core.site import load_site, save_site
 

@@ -65,7 +65,7 @@ def _drop_previous_result(path: Path) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from core.cloud import load_cloud
+    from core.formats import load_cloud
     from core.locate import locate, write_result_json
     from core.site import load_site
 

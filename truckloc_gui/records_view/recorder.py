@@ -65,7 +65,7 @@ def site_text(site: Any, path: Path | None) -> str:
 
 def write_record(db: HistoryDatabase, run: RunToRecord) -> int:
     """Keep the scan (the opened file, or the scanned cloud saved as PCD) and record the run."""
-    from core.cloud import save_pcd
+    from core.pcd import save_pcd
 
     p = run.pending
     scan_path: Path | None = None

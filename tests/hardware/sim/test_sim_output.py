@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from pypcd4 import PointCloud
 
-from core.cloud import load_cloud
+from core.formats import load_cloud
 from core.site import load_site
 from hardware.sim import SimScan, write_outputs
 from truckloc_gui.cli import main
