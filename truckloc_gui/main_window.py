@@ -8,16 +8,10 @@ from typing import Any
 
 import numpy as np
 from PySide6.QtCore import QSize, Qt, Slot
-from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence
+from PySide6.QtGui import QCloseEvent
 from PySide6.QtWidgets import (
-    QDockWidget,
-    QFileDialog,
-    QLabel,
     QMainWindow,
     QMessageBox,
-    QScrollArea,
-    QToolBar,
-    QWidget,
 )
 
 from core.errors import InputError
@@ -25,27 +19,20 @@ from hardware.protocols import DeviceState
 from truckloc_gui import prefs
 from truckloc_gui.controllers.arm import ArmController
 from truckloc_gui.controllers.flow import OperatorFlow, Step
-from truckloc_gui.controllers.jobs import Job, JobOwner
+from truckloc_gui.controllers.jobs import JobOwner
 from truckloc_gui.controllers.locate import LocateController
 from truckloc_gui.controllers.scan import ScanController, SliceBatch
 from truckloc_gui.errors_ui import ErrorReporter
-from truckloc_gui.files import save_with_backup
 from truckloc_gui.overlays import draw_result, draw_sampling_progress, draw_site
 from truckloc_gui.records_view import attach_records
 from truckloc_gui.view3d import CloudView
 from truckloc_gui.widgets.operator_panel import OperatorPanel
 from truckloc_gui.widgets.technician import TechnicianPanel, ask_pin
-
-SCAN_FILTER = "Point clouds (*.pcd *.ply *.las *.laz *.npy *.npz);;All files (*)"
-STATE_COLORS = {
-    DeviceState.DISCONNECTED: "#9e9e9e",
-    DeviceState.CONNECTED: "#66bb6a",
-    DeviceState.BUSY: "#42a5f5",
-    DeviceState.FAULT: "#ef5350",
-}
+from truckloc_gui.window_files import WindowFiles
+from truckloc_gui.window_frame import WindowFrame
 
 
-class MainWindow(QMainWindow):
+class MainWindow(WindowFrame, WindowFiles, QMainWindow):
     """One truck at a time. ``site`` and ``station`` are the loaded calibration files."""
 
     def __init__(self, *, dialogs: bool = True) -> None:
@@ -86,139 +73,6 @@ class MainWindow(QMainWindow):
         self._wire()
         self._on_step(self.flow.step)
         self.records = attach_records(self)
-
-    # ---- construction ----
-    def _dock(self, name: str, title: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
-        dock = QDockWidget(title, self)
-        dock.setObjectName(name)
-        scroll = QScrollArea()
-        scroll.setWidgetResizable(True)
-        scroll.setWidget(widget)
-        dock.setWidget(scroll)
-        dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetMovable)
-        dock.setMinimumWidth(420)
-        self.addDockWidget(area, dock)
-        return dock
-
-    def _action(self, text: str, slot: Any, shortcut: str | None = None) -> QAction:
-        a = QAction(text, self)
-        a.triggered.connect(slot)
-        if shortcut:
-            a.setShortcut(QKeySequence(shortcut))
-        return a
-
-    def _build_actions(self) -> None:
-        self.open_action = self._action(self.tr("Open scan..."), self.open_scan_dialog, "Ctrl+O")
-        self.save_action = self._action(self.tr("Save scan..."), self.save_scan_dialog, "Ctrl+S")
-        self.top_action = self._action(self.tr("Top view"), self.view.view_top, "T")
-        self.persp_action = self._action(self.tr("Perspective"), self.view.view_perspective, "P")
-        self.reset_action = self._action(self.tr("Fit view"), self.view.reset_camera, "F")
-        self.tech_action = self._action(self.tr("Technician mode"), self.toggle_technician)
-        self.tech_action.setCheckable(True)
-        color_group = QActionGroup(self)
-        self.height_action = self._action(
-            self.tr("Colour by height"), lambda: self.view.set_color_mode("height")
-        )
-        self.intensity_action = self._action(
-            self.tr("Colour by intensity"), lambda: self.view.set_color_mode("intensity")
-        )
-        for a in (self.height_action, self.intensity_action):
-            a.setCheckable(True)
-            color_group.addAction(a)
-        self.height_action.setChecked(True)
-
-        bar = QToolBar(self.tr("Main"))
-        bar.setObjectName("main_toolbar")
-        bar.setMovable(False)
-        bar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
-        for a in (self.open_action, self.save_action):
-            bar.addAction(a)
-        bar.addSeparator()
-        for a in (self.top_action, self.persp_action, self.reset_action):
-            bar.addAction(a)
-        bar.addSeparator()
-        bar.addAction(self.height_action)
-        bar.addAction(self.intensity_action)
-        bar.addSeparator()
-        bar.addAction(self.tech_action)
-        self.addToolBar(bar)
-
-        m = self.menuBar()
-        file_menu = m.addMenu(self.tr("&File"))
-        file_menu.addAction(self.open_action)
-        file_menu.addAction(self.save_action)
-        file_menu.addSeparator()
-        file_menu.addAction(self._action(self.tr("Quit"), self.close, "Ctrl+Q"))
-        view_menu = m.addMenu(self.tr("&View"))
-        for a in (
-            self.top_action,
-            self.persp_action,
-            self.reset_action,
-            self.height_action,
-            self.intensity_action,
-        ):
-            view_menu.addAction(a)
-        tech_menu = m.addMenu(self.tr("&Technician"))
-        tech_menu.addAction(self.tech_action)
-        lang_menu = m.addMenu(self.tr("&Language"))
-        lang_group = QActionGroup(self)
-        current = prefs.language() or "en"
-        for code, label in (("en", "English"), ("zh_CN", "简体中文")):
-            a = self._action(label, lambda checked=False, c=code: self.set_language(c))
-            a.setCheckable(True)
-            a.setChecked(current == code)
-            lang_group.addAction(a)
-            lang_menu.addAction(a)
-
-    def _build_status_bar(self) -> None:
-        sb = self.statusBar()
-        self.scanner_status = QLabel()
-        self.arm_status = QLabel()
-        self.site_status = QLabel()
-        for w in (self.scanner_status, self.arm_status, self.site_status):
-            w.setMargin(2)
-            sb.addPermanentWidget(w)
-        self._show_device(self.scanner_status, self.tr("Scanner"), DeviceState.DISCONNECTED)
-        self._show_device(self.arm_status, self.tr("Arm"), DeviceState.DISCONNECTED)
-        self.site_status.setText(self.tr("no site file"))
-        self._on_scanner_state(DeviceState.DISCONNECTED)
-        self._on_arm_state(DeviceState.DISCONNECTED)
-
-    def _wire(self) -> None:
-        op = self.operator
-        op.scan_button.clicked.connect(self.start_scan)
-        op.locate_button.clicked.connect(self.start_locate)
-        op.send_button.clicked.connect(self.send_to_arm)
-        op.next_button.clicked.connect(self.next_truck)
-        op.abort_button.clicked.connect(self.abort)
-        op.connect_button.clicked.connect(self.connect_devices)
-        self.flow.changed.connect(self._on_step)
-        self.scan_ctl.state_changed.connect(self._on_scanner_state)
-        self.scan_ctl.batch.connect(self._on_batch)
-        self.scan_ctl.finished.connect(self._on_scan_finished)
-        self.scan_ctl.failed.connect(self._on_scan_failed)
-        self.scan_ctl.stopped.connect(self._on_scan_stopped)
-        self.locate_ctl.stage.connect(self._on_locate_stage)
-        self.locate_ctl.result.connect(self._on_located)
-        self.locate_ctl.failed.connect(self._on_locate_failed)
-        self.arm_ctl.state_changed.connect(self._on_arm_state)
-        self.arm_ctl.progress.connect(self._on_plan_progress)
-        self.arm_ctl.finished.connect(self._on_plan_finished)
-        self.arm_ctl.failed.connect(self._on_plan_failed)
-        self.scan_ctl.connect_failed.connect(
-            lambda err: self.reporter.report(err, self.tr("Scanner"))
-        )
-        self.arm_ctl.connect_failed.connect(
-            lambda err: self.reporter.report(err, self.tr("Sampling arm"))
-        )
-        self.technician.site_edited.connect(self._on_site_edited)
-        self.technician.settings.station_applied.connect(self._on_station_edited)
-        f = self.technician.files
-        f.load_site_button.clicked.connect(self.load_site_dialog)
-        f.save_site_button.clicked.connect(lambda: self.save_site(self.site_path))
-        f.save_site_as_button.clicked.connect(self.save_site_as_dialog)
-        f.load_station_button.clicked.connect(self.load_station_dialog)
-        f.save_station_button.clicked.connect(lambda: self.save_station(self.station_path))
 
     # ---- context the technician tabs use ----
     @property
@@ -291,16 +145,6 @@ class MainWindow(QMainWindow):
     def connect_devices(self) -> None:
         self.scan_ctl.connect_device()
         self.arm_ctl.connect_device()
-
-    def _show_device(self, label: QLabel, name: str, state: DeviceState) -> None:
-        names = {
-            DeviceState.DISCONNECTED: self.tr("disconnected"),
-            DeviceState.CONNECTED: self.tr("connected"),
-            DeviceState.BUSY: self.tr("busy"),
-            DeviceState.FAULT: self.tr("fault"),
-        }
-        label.setText(f"  {name}: {names[state]}  ")
-        label.setStyleSheet(f"background:{STATE_COLORS[state]}; color:black; border-radius:3px;")
 
     @Slot(object)
     def _on_scanner_state(self, state: DeviceState) -> None:
@@ -482,144 +326,6 @@ class MainWindow(QMainWindow):
         self.operator.show_scan_progress(0.0, 0.0, 0)
         self.flow.next_truck()
         self.flow.go(Step.READY, self.tr("Waiting for a truck."))
-
-    # ---- files ----
-    @Slot()
-    def open_scan_dialog(self) -> None:
-        path, _ = QFileDialog.getOpenFileName(
-            self, self.tr("Open a recorded scan"), "", SCAN_FILTER
-        )
-        if path:
-            self.open_scan(Path(path))
-
-    def open_scan(self, path: Path) -> None:
-        """Load a recorded scan in a worker (a 12 M point file takes seconds)."""
-        from core.formats import load_cloud
-
-        self.operator.status_line.setText(self.tr("Opening %s...") % path.name)
-        job = Job("open-scan", lambda report: load_cloud(path))
-        job.done.connect(self._on_scan_opened)
-        job.error.connect(self._on_file_error)
-        self._jobs.start(job)
-
-    @Slot(object)
-    def _on_scan_opened(self, cloud: Any) -> None:
-        self.view.clear_overlays()
-        self.show_cloud(cloud)
-        self.operator.show_verdict(None)
-        self.operator.show_plan(None, 0)
-        self.flow.set_cloud(cloud)
-        self.flow.go(
-            Step.SCANNED,
-            self.tr("Opened %s (%s points). Press Locate.")
-            % (Path(cloud.source or "").name, f"{len(cloud):,}"),
-        )
-
-    @Slot(object)
-    def _on_file_error(self, err: BaseException) -> None:
-        self.reporter.report(err)
-
-    @Slot()
-    def save_scan_dialog(self) -> None:
-        if self.flow.cloud is None:
-            return
-        path, _ = QFileDialog.getSaveFileName(
-            self, self.tr("Save the scan"), "scan.pcd", "PCD (*.pcd)"
-        )
-        if path:
-            self.save_scan(Path(path))
-
-    def save_scan(self, path: Path) -> Job:
-        from core.pcd import save_pcd
-
-        cloud = self.flow.cloud
-        job = Job("save-scan", lambda report: save_pcd(path, cloud))
-        job.done.connect(
-            lambda _: self.statusBar().showMessage(self.tr("Scan saved to %s") % path, 8000)
-        )
-        job.error.connect(self._on_file_error)
-        return self._jobs.start(job)
-
-    @Slot()
-    def load_site_dialog(self) -> None:
-        path, _ = QFileDialog.getOpenFileName(
-            self, self.tr("Load a site file"), "", "TOML (*.toml)"
-        )
-        if path:
-            self.load_site(Path(path))
-
-    def load_site(self, path: Path) -> None:
-        from core.site import load_site
-
-        try:
-            self.set_site(load_site(path), path)
-        except InputError as err:
-            self.reporter.report(err)
-
-    @Slot()
-    def save_site_as_dialog(self) -> None:
-        path, _ = QFileDialog.getSaveFileName(
-            self, self.tr("Save the site file"), "site.toml", "TOML (*.toml)"
-        )
-        if path:
-            self.save_site(Path(path))
-
-    def save_site(self, path: Path | None) -> None:
-        from core.site import save_site
-
-        if self.site is None:
-            return
-        if path is None:
-            self.save_site_as_dialog()
-            return
-        site = self.site
-        try:
-            save_with_backup(path, lambda p: save_site(site, p))
-        except (OSError, InputError) as err:
-            self.reporter.report(err)
-            return
-        self.set_site(site, Path(path))
-        self.statusBar().showMessage(
-            self.tr("Site saved to %s (previous kept as .bak)") % path, 8000
-        )
-
-    @Slot()
-    def load_station_dialog(self) -> None:
-        path, _ = QFileDialog.getOpenFileName(
-            self, self.tr("Load a station file"), "", "TOML (*.toml)"
-        )
-        if path:
-            from truckloc_gui.session import open_station
-
-            try:
-                open_station(self, Path(path))
-            except InputError as err:
-                self.reporter.report(err)
-
-    def save_station(self, path: Path | None) -> None:
-        """Save the station file; the shipped simulated station is never overwritten."""
-        from hardware.station import default_station_path, save_station
-
-        if self.station is None:
-            return
-        if path is None or Path(path).resolve() == default_station_path().resolve():
-            chosen, _ = QFileDialog.getSaveFileName(
-                self, self.tr("Save the station file"), "station.toml", "TOML (*.toml)"
-            )
-            if not chosen:
-                return
-            path = Path(chosen)
-        station = self.station
-        try:
-            save_with_backup(path, lambda p: save_station(station, p))
-        except (OSError, InputError) as err:
-            self.reporter.report(err)
-            return
-        self.station_path = Path(path)
-        self.technician.files.station_label.setText(str(path))
-        self.statusBar().showMessage(
-            self.tr("Station saved to %s (previous kept as .bak)") % path, 8000
-        )
 
     # ---- technician mode, language ----
     @Slot()

@@ -4,14 +4,12 @@ banner, a Records tab in technician mode, and site saves that go through the aud
 from __future__ import annotations
 
 import logging
-from pathlib import Path
 from typing import Any
 
 from PySide6.QtCore import QCoreApplication, QEvent, QObject, Qt, QTranslator, Slot
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
     QDockWidget,
-    QFileDialog,
     QHBoxLayout,
     QInputDialog,
     QLabel,
@@ -22,40 +20,31 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from core.errors import InputError, TruckLocError
+from core.errors import TruckLocError
 from records import (
     Actor,
     HistoryDatabase,
     RunRecord,
-    get_run,
-    load_run_scan,
-    save_site_audited,
 )
-from records.report import render_report
 from truckloc_gui.controllers.flow import Step
-from truckloc_gui.controllers.jobs import Job, JobOwner
-from truckloc_gui.files import save_with_backup
-from truckloc_gui.overlays import draw_result, draw_site
+from truckloc_gui.controllers.jobs import JobOwner
 from truckloc_gui.records_view.location import (
     HistoryLocation,
     history_location,
     operator_name,
     set_operator_name,
 )
-from truckloc_gui.records_view.recorded import recorded_result, sampled_count
+from truckloc_gui.records_view.past_runs import PastRuns
 from truckloc_gui.records_view.recorder import RunRecorder
+from truckloc_gui.records_view.technician import TechnicianRecords
 from truckloc_gui.records_view.verify import WindowVerificationDialog
 from truckloc_gui.widgets.history_table import HistoryWidget
-from truckloc_gui.widgets.signin import TechnicianSignInDialog
 from truckloc_gui.widgets.verification import VerificationBanner
 
 log = logging.getLogger(__name__)
 
-# While a truck is being scanned, located, reviewed or sampled, a past run cannot replace it.
-BUSY_STEPS = (Step.SCANNING, Step.LOCATING, Step.PASSED, Step.SENDING)
 
-
-class RecordsUi(QObject):
+class RecordsUi(TechnicianRecords, PastRuns, QObject):
     """The records side of one MainWindow; ``db`` follows the station file's [records] table."""
 
     def __init__(self, window: Any) -> None:
@@ -316,225 +305,6 @@ class RecordsUi(QObject):
         self.verify_action.setEnabled(on)
         self.tab_verify_button.setEnabled(self.db is not None)
         self.sign_in_button.setEnabled(self.db is not None)
-
-    # ---- technician ----
-    def sign_in_with(self, name: str, pin: str) -> Actor:
-        """Sign a technician in without the dialog (scripts, tests); the first one is created,
-        as the dialog does. Raises PermissionDeniedError on a wrong name or PIN."""
-        db, _ = self.database()
-        if db is None:
-            raise InputError("no history is open")
-        if not db.has_technician():
-            db.set_technician_pin(name, pin)
-        self.technician = db.authenticate(name, pin)
-        self._show_technician()
-        return self.technician
-
-    def sign_in(self) -> Actor | None:
-        """The signed-in technician, asking for a name and PIN when there is none."""
-        db, _ = self.database()
-        if db is None:
-            return None
-        if self.technician is not None and db.is_technician(self.technician):
-            return self.technician
-        if not self.interactive:
-            self.window.statusBar().showMessage(
-                self.tr("Sign in as a technician first (Records tab of technician mode)."), 8000
-            )
-            return None
-        dialog = TechnicianSignInDialog(db, self.window)
-        self.sign_in_dialog = dialog
-        if dialog.exec() and dialog.actor is not None:
-            self.technician = dialog.actor
-        self.sign_in_dialog = None
-        self._show_technician()
-        return self.technician
-
-    def save_site(self, path: Path | None) -> None:
-        """The window's site save, with the changes audited under the technician's name."""
-        w = self.window
-        if w.site is None:
-            return
-        if path is None:
-            w.save_site_as_dialog()
-            return
-        db, _ = self.database()
-        if db is None:
-            w.reporter.report(
-                InputError(self.tr("The site was not saved: no history to audit it."))
-            )
-            return
-        tech = self.sign_in()
-        if tech is None:
-            w.statusBar().showMessage(
-                self.tr("Site not saved: a technician must sign in with a name and PIN."), 8000
-            )
-            return
-        site = w.site
-        try:
-            changes: list[Any] = []
-            save_with_backup(path, lambda p: changes.extend(save_site_audited(db, tech, site, p)))
-        except (OSError, TruckLocError) as err:
-            w.reporter.report(err)
-            return
-        w.set_site(site, Path(path))
-        w.statusBar().showMessage(
-            self.tr("Site saved to %s by %s; %d change(s) audited (previous kept as .bak)")
-            % (path, tech.name, len(changes)),
-            8000,
-        )
-
-    def open_verification(self, *, from_history: bool = False) -> WindowVerificationDialog | None:
-        """The verification dialog, filled from the located truck (unless ``from_history``) or
-        the run selected in the history."""
-        tech = self.sign_in()
-        db = self.db
-        if tech is None or db is None:
-            return None
-        w = self.window
-        dialog = WindowVerificationDialog(db, tech, parent=w)
-        result = w.flow.result
-        selected = self.selected_run_id()
-        if (selected is None or not from_history) and result is not None and result.ok:
-            source = getattr(w.flow.cloud, "source", None)
-            dialog.use_current(
-                result.length,
-                result.width,
-                run_id=self._result_runs.get(id(result)),
-                scan_path=source,
-                site_path=str(w.site_path) if w.site_path else None,
-            )
-        elif selected is not None:
-            dialog.run_id.setValue(selected)
-        dialog.verified.connect(self._on_verified)
-        self.verification_dialog = dialog
-        dialog.open()
-        return dialog
-
-    @Slot(object)
-    def _on_verified(self, v: Any) -> None:
-        self.update_banner()
-        verdict = self.tr("PASS") if v.passed else self.tr("FAIL")
-        self.window.statusBar().showMessage(
-            self.tr("Verification recorded: %s, deviation %.1f cm.") % (verdict, v.deviation * 100),
-            10000,
-        )
-
-    # ---- past runs ----
-    def selected_run_id(self) -> int | None:
-        if self.history is None:
-            return None
-        ids = self.history.selected_run_ids()
-        if ids:
-            return ids[0]
-        index = self.history.view.currentIndex()
-        return self.history.model.run_id(index.row()) if index.isValid() else None
-
-    @Slot(int)
-    def open_run(self, run_id: int) -> Job | None:
-        """Show a past run's scan and result in the view (the scan is read in a worker)."""
-        w = self.window
-        if w.flow.step in BUSY_STEPS or self.db is None:
-            w.statusBar().showMessage(
-                self.tr("Finish the current truck first (send it, or press Next truck)."), 8000
-            )
-            return None
-        try:
-            record = get_run(self.db, run_id)
-        except TruckLocError as err:
-            w.reporter.report(err)
-            return None
-        job = Job("open-run", lambda report: (record, load_run_scan(record)))
-        job.done.connect(self._on_run_loaded)
-        job.error.connect(self._on_job_error)
-        return self._jobs.start(job)
-
-    @Slot(object)
-    def _on_run_loaded(self, payload: object) -> None:
-        record, cloud = payload  # type: ignore[misc]
-        w = self.window
-        if self._closing or w.flow.step in BUSY_STEPS:
-            return
-        shown = recorded_result(record)
-        w.view.clear_overlays()
-        if cloud is not None:
-            w.show_cloud(cloud)
-            w.flow.set_cloud(cloud)
-        else:
-            w.view.clear_cloud()
-            draw_site(w.view, w.site)
-            w.flow.next_truck()
-        draw_result(w.view, shown)
-        w.view.view_top()
-        w.operator.show_verdict(shown)
-        # a past run is a record, not a truck ready to sample: say so on the verdict
-        w.operator.verdict.setText(
-            (self.tr("Run %d: PASS, %s") if shown.ok else self.tr("Run %d: REFUSED, %s"))
-            % (record.id, self.decision_text(record.decision))
-        )
-        points = shown.sampling_points_arm if shown.sampling_points_arm is not None else None
-        w.operator.show_plan(points, sampled_count(record))
-        self.shown_run = record
-        when = f"{record.started_at:%Y-%m-%d %H:%M}"
-        if cloud is not None:
-            message = self.tr("Run %d of %s (%s) shown; Locate runs it again.") % (
-                record.id,
-                when,
-                self.decision_text(record.decision),
-            )
-        else:
-            message = self.tr("Run %d of %s (%s) shown without its scan (pruned).") % (
-                record.id,
-                when,
-                self.decision_text(record.decision),
-            )
-        w.flow.go(w.flow.step, message)
-
-    def decision_text(self, decision: str) -> str:
-        names = {
-            "sent": self.tr("sent"),
-            "refused": self.tr("refused"),
-            "aborted": self.tr("aborted"),
-            "failed": self.tr("failed"),
-        }
-        return names.get(decision, decision)
-
-    @Slot(object)
-    def _on_job_error(self, err: BaseException) -> None:
-        if not self._closing:
-            self.window.reporter.report(err)
-
-    @Slot()
-    def save_report_dialog(self) -> None:
-        run_id = self.selected_run_id()
-        if run_id is None and self.shown_run is not None:
-            run_id = self.shown_run.id
-        if run_id is None:
-            run_id = self.recorder.last_run_id
-        if run_id is None:
-            self.window.statusBar().showMessage(self.tr("Select a run in the history first."), 8000)
-            return
-        path, _ = QFileDialog.getSaveFileName(
-            self.window, self.tr("Save the run's report"), f"run-{run_id}.pdf", "PDF (*.pdf)"
-        )
-        if path:
-            self.save_report(run_id, Path(path))
-
-    def save_report(self, run_id: int, path: Path) -> Job | None:
-        """Render the run's PDF report in a worker (it reads and draws the kept scan)."""
-        db = self.db
-        if db is None:
-            return None
-        job = Job("run-report", lambda report: render_report(get_run(db, run_id), path))
-        job.done.connect(self._on_report_saved)
-        job.error.connect(self._on_job_error)
-        return self._jobs.start(job)
-
-    @Slot(object)
-    def _on_report_saved(self, path: object) -> None:
-        if self._closing:
-            return
-        self.window.statusBar().showMessage(self.tr("Report saved to %s") % path, 8000)
 
     @Slot()
     def ask_operator_name(self) -> None:
