@@ -19,6 +19,12 @@ from hardware.scanslice import ScanSlice
 TWO_PI = 2.0 * math.pi
 
 
+def reading_stamp(t_start: float, t_end: float) -> tuple[float, float]:
+    """An encoder reading's time (its transaction's middle) and spread (the transaction's
+    length: the drive latched the counts somewhere inside it)."""
+    return 0.5 * (t_start + t_end), max(0.0, t_end - t_start)
+
+
 @dataclass
 class EncoderTrack:
     """Encoder readings (host time, counts) -> motor angle at any time; and their checks.

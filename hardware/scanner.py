@@ -10,18 +10,17 @@ import math
 import threading
 import time
 from collections.abc import Iterator
-
-import numpy as np
+from pathlib import Path
 
 from core.errors import DeviceError
-from hardware.assembly import TWO_PI, EncoderTrack
-from hardware.lidar.decode import PacketDecoder, Revolution
+from hardware.assembly import EncoderTrack
 from hardware.lidar.pcap import paced, read_pcap_packets
 from hardware.lidar.receiver import PacketCounter, UdpReceiver
 from hardware.motor.drive import ModbusDrive
-from hardware.mount import lidar_to_scanner
 from hardware.protocols import DeviceState
+from hardware.recording import RecordingWriter
 from hardware.scanslice import ScanSlice
+from hardware.slicing import AssemblySettings, LiveReadings, SliceMaker
 from hardware.station import Station
 
 
@@ -38,7 +37,11 @@ class RotatingScanner:
         self._sim_parts: list[object] = []  # pty cable and simulated drive when motor port "sim"
         self.counter = PacketCounter()
         self.track: EncoderTrack | None = None
+        self.maker: SliceMaker | None = None
         self.scan_start: float | None = None  # host time of the scan's first point
+        self.record = True  # keep the raw packets and encoder readings of each scan
+        self.record_parent: Path | None = None  # where recordings are made (None: temp dir)
+        self.recording: Path | None = None  # the last complete scan's recording
 
     @property
     def state(self) -> DeviceState:
@@ -94,7 +97,9 @@ class RotatingScanner:
         self._state = DeviceState.DISCONNECTED
 
     # ----- the motor -----
-    def _spin_up(self, drive: ModbusDrive, track: EncoderTrack) -> None:
+    def _spin_up(self, drive: ModbusDrive, track: EncoderTrack, live: LiveReadings) -> float:
+        """Start the motor and wait until it turns at its speed; returns the host time from
+        which the LiDAR's returns are used."""
         m = self.station.motor
         drive.set_speed(m.speed_rpm)
         drive.start()
@@ -103,6 +108,7 @@ class RotatingScanner:
         while time.monotonic() < deadline:
             status = drive.read_status()
             track.add(status.stamp, status.counts, status.spread)
+            live.append((status.t_start, status.t_end, status.counts))
             if status.fault:
                 raise DeviceError("motor drive reports a fault; check the drive and its display")
             measured = track.rpm_between(status.stamp - window, status.stamp)
@@ -111,7 +117,7 @@ class RotatingScanner:
                 and math.isfinite(measured)
                 and abs(measured - m.speed_rpm) <= m.speed_tolerance * m.speed_rpm
             ):
-                return
+                return status.t_end
             time.sleep(m.poll_s)
         rpm = track.rpm_between(track.last_time - window, track.last_time)
         raise DeviceError(
@@ -119,64 +125,66 @@ class RotatingScanner:
             f"(measured {rpm:.3f} rpm)"
         )
 
-    def _poll(
-        self,
-        drive: ModbusDrive,
-        track: EncoderTrack,
-        lock: threading.Lock,
-        halt: threading.Event,
-        errors: list[BaseException],
-    ) -> None:
+    def _poll(self, drive: ModbusDrive, live: LiveReadings, halt: threading.Event) -> None:
         while not halt.is_set():
             try:
-                counts, stamp, spread = drive.read_encoder_stamped()
+                counts, t0, t1 = drive.read_encoder_span()
             except DeviceError as err:
-                errors.append(err)
+                live.errors.append(err)
                 return
-            with lock:
-                track.add(stamp, counts, spread)
+            live.append((t0, t1, counts))
             halt.wait(self.station.motor.poll_s)
 
     def _packets(self, stop: threading.Event) -> Iterator[tuple[float, bytes]]:
         if self._rx is not None:
-            self.counter = self._rx.counter
             yield from self._rx.packets(stop)
         elif self._pcap is not None:
-            self.counter = PacketCounter()
-            for stamp, data in paced(self._pcap, self.station.lidar.pace, stop):
-                self.counter.add(data)
-                yield stamp, data
+            yield from paced(self._pcap, self.station.lidar.pace, stop)
         else:
             raise DeviceError("scanner is not connected")
 
+    def _recorded(
+        self, packets: Iterator[tuple[float, bytes]], writer: RecordingWriter | None
+    ) -> Iterator[tuple[float, bytes]]:
+        for stamp, data in packets:
+            if writer is not None:
+                writer.packet(stamp, data)
+            yield stamp, data
+
     # ----- the scan -----
     def scan_slices(self, stop: threading.Event) -> Iterator[ScanSlice]:
+        """The scan's slices; after a complete one (not stopped) its raw recording is in
+        ``self.recording`` (a hidden directory under ``record_parent``, to be kept or removed)."""
         if self._state == DeviceState.DISCONNECTED:
             self.connect()
         m = self.station.motor
-        mount = self.station.mount.to_mount()
+        settings = AssemblySettings.from_station(self.station)
         drive = self.drive
-        track = EncoderTrack(
-            m.counts_per_rev, m.speed_rpm, m.speed_tolerance, stall_seconds=max(0.2, 4 * m.poll_s)
-        )
-        self.track = track
-        lock = threading.Lock()
+        live = LiveReadings(4 * m.poll_s + m.timeout * (m.retries + 1) + 0.5)
+        self.track = settings.new_track()  # the spin-up's readings and speed
+        self.recording = None
+        writer = RecordingWriter(self.record_parent) if self.record else None
         halt = threading.Event()
-        errors: list[BaseException] = []
         poller: threading.Thread | None = None
         self._state = DeviceState.BUSY
+        complete = False
         try:
+            ready = -math.inf
             if drive is not None:
-                self._spin_up(drive, track)
+                ready = self._spin_up(drive, self.track, live)
                 poller = threading.Thread(
-                    target=self._poll,
-                    args=(drive, track, lock, halt, errors),
-                    daemon=True,
-                    name="encoder-poll",
+                    target=self._poll, args=(drive, live, halt), daemon=True, name="encoder-poll"
                 )
                 poller.start()
-            ready = time.time()  # returns measured while the motor was ramping are not used
-            yield from self._revolutions(stop, track, lock, errors, mount, drive is not None, ready)
+            maker = SliceMaker(settings, self.station.mount.to_mount(), live, ready)
+            self.maker = maker
+            self.counter = maker.counter
+            self.track = maker.track
+            packets = self._recorded(self._packets(stop), writer)
+            for piece in maker.slices(packets):
+                self.scan_start = maker.scan_start
+                yield piece
+            complete = not stop.is_set()
         finally:
             halt.set()
             if poller is not None:
@@ -185,117 +193,15 @@ class RotatingScanner:
                 with contextlib.suppress(DeviceError):
                     drive.stop()
             self._state = DeviceState.CONNECTED
-
-    def _angles(
-        self,
-        rev: Revolution,
-        track: EncoderTrack,
-        lock: threading.Lock,
-        errors: list[BaseException],
-    ) -> np.ndarray:
-        """Motor angle per point; waits for a quick encoder reading after the revolution's end
-        (a slow one is used only when no quick one comes within ``10 * poll_s``)."""
-        m = self.station.motor
-        deadline = time.monotonic() + 4 * m.poll_s + m.timeout * (m.retries + 1) + 0.5
-        end = float(rev.time.max())
-        settle: float | None = None
-        while True:
-            if errors:
-                raise DeviceError(f"motor encoder could not be read: {errors[0]}") from errors[0]
-            with lock:
-                if track.last_time >= end:
-                    now = time.monotonic()
-                    settle = now + 10 * m.poll_s if settle is None else settle
-                    if track.last_quick_time >= end or now > settle:
-                        return track.angle_at(rev.time)
-            if time.monotonic() > deadline:
-                raise DeviceError("motor encoder readings stopped arriving")
-            time.sleep(m.poll_s / 4)
-
-    def _revolutions(
-        self,
-        stop: threading.Event,
-        track: EncoderTrack,
-        lock: threading.Lock,
-        errors: list[BaseException],
-        mount: object,
-        has_motor: bool,
-        ready: float,
-    ) -> Iterator[ScanSlice]:
-        lidar = self.station.lidar
-        # on the motor every slice is one LiDAR turn, cut at one azimuth, so slice steps are even
-        decoder = PacketDecoder(lidar.model, cut_angle=0.0 if has_motor else None)
-        start_t: float | None = None
-        a0 = 0.0
-        index = 0
-        slow = 0
-        seen = lost = 0
-        packets = self._packets(stop)
-        finished = False
-        while not finished:
-            rev: Revolution | None = None
-            for stamp, data in packets:
-                rev = decoder.feed(stamp, data)
-                if rev is not None:
-                    break
-            else:
-                rev = decoder.finish()
-                finished = True
-            if rev is not None and len(rev.time) == 0:
-                rev = None  # the decoder can cut an empty revolution after a hole and a late packet
-            if rev is not None and has_motor and rev.time.min() < ready:
-                rev = _select(rev, rev.time >= ready)
-            if rev is None or len(rev.time) == 0:
-                if finished:
-                    return
-                continue
-            if has_motor:
-                angles = self._angles(rev, track, lock, errors)
-            else:
-                angles = np.zeros(len(rev.time))
-            if start_t is None:
-                start_t, a0 = float(rev.time.min()), float(angles[np.argmin(rev.time)])
-                self.scan_start = start_t
-            turned = angles - a0
-            keep = turned < TWO_PI if has_motor else np.ones(len(turned), dtype=bool)
-            xyz = lidar_to_scanner(rev.xyz[keep], angles[keep], mount)  # type: ignore[arg-type]
-            received, lost_now = self.counter.received, self.counter.lost
-            problems: list[str] = []
-            if has_motor:
-                with lock:
-                    problems = track.problems()
-                    t_end = float(rev.time.max())
-                    t_from = max(ready, t_end - max(1.0, 20 * self.station.motor.poll_s))
-                    speed = track.speed_problem(t_from, t_end) if t_end - t_from >= 0.5 else None
-                slow = slow + 1 if speed and index > 0 else 0
-                if speed and slow >= 3:  # a wrong speed that lasts, not a stall seen early
-                    problems.append(speed)
-                progress = float(min(1.0, turned.max() / TWO_PI))
-            else:
-                progress = min(1.0, (index + 1) / max(1, lidar.revolutions))
-            first = int(np.argmin(rev.time))
-            yield ScanSlice(
-                index=index,
-                t=float(rev.time[first] - start_t),
-                motor_angle=float(angles[first] % TWO_PI),
-                progress=progress,
-                xyz=xyz.astype(np.float32),
-                intensity=rev.intensity[keep],
-                ring=rev.ring[keep],
-                time=rev.time[keep] - start_t,
-                info={
-                    "packets": received - seen,
-                    "lost_packets": lost_now - lost,
-                    "problems": problems,
-                },
-            )
-            seen, lost = received, lost_now
-            if problems:
-                raise DeviceError("scan stopped: " + "; ".join(problems))
-            index += 1
-            if (has_motor and progress >= 1.0) or (not has_motor and index >= lidar.revolutions):
-                return
-
-
-def _select(rev: Revolution, keep: np.ndarray) -> Revolution:
-    return Revolution(rev.xyz[keep], rev.intensity[keep], rev.ring[keep], rev.time[keep], rev.stamp)
+            if writer is not None:
+                if complete:
+                    self.recording = writer.finish(
+                        live.take(0, len(live.readings)),
+                        settings,
+                        self.station.mount,
+                        ready=ready,
+                        lost_packets=self.counter.lost,
+                        scanner=self.name,
+                    )
+                else:
+                    writer.discard()

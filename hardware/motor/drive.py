@@ -9,6 +9,7 @@ import time
 from dataclasses import dataclass
 
 from core.errors import DeviceError
+from hardware.assembly import reading_stamp
 from hardware.modbus_line import LineSettings, ModbusLine
 from hardware.station import MotorSettings
 
@@ -23,6 +24,8 @@ class DriveStatus:
     counts: int
     stamp: float
     spread: float = 0.0  # the encoder transaction's duration: it was read somewhere inside
+    t_start: float = 0.0  # host time the encoder transaction started (or its failed attempt)
+    t_end: float = 0.0  # host time it ended
 
 
 def line_settings(m: MotorSettings) -> LineSettings:
@@ -93,27 +96,35 @@ class ModbusDrive:
         hi, lo = self.line.read(self.settings.registers.encoder, 2)
         return _signed32(hi, lo)
 
-    def read_encoder_stamped(self) -> tuple[int, float, float]:
-        """Encoder counts, the host time they were taken (the transaction's midpoint) and how far
-        from it the drive may have latched them, both ways: half the transaction, or back to a
-        failed attempt shortly before it, whose late answer this may be."""
+    def read_encoder_span(self) -> tuple[int, float, float]:
+        """Encoder counts and the host times between which the drive latched them: the
+        transaction's start (or a failed attempt shortly before it, whose late answer this may
+        be) and its end."""
         t0 = time.time()
         errors = self.line.errors
         counts = self.read_encoder()
         t1 = time.time()
-        stamp, start = 0.5 * (t0 + t1), t0
+        start = t0
         if self._suspect_left > 0:
             start = min(t0, self._suspect_since)
             self._suspect_left -= 1
         if self.line.errors != errors:
             self._suspect_since = start
             self._suspect_left = self.SUSPECT_READINGS
-        return counts, stamp, 2.0 * (stamp - start)
+        return counts, start, t1
+
+    def read_encoder_stamped(self) -> tuple[int, float, float]:
+        """Encoder counts, the host time they were taken (the middle of the span they were
+        latched in) and that span's length."""
+        counts, t0, t1 = self.read_encoder_span()
+        stamp, spread = reading_stamp(t0, t1)
+        return counts, stamp, spread
 
     def read_status(self) -> DriveStatus:
         regs = self.settings.registers
         status = self.line.read(regs.status, 1)[0]
-        counts, stamp, spread = self.read_encoder_stamped()
+        counts, t0, t1 = self.read_encoder_span()
+        stamp, spread = reading_stamp(t0, t1)
         s = self.settings
         return DriveStatus(
             running=bool(status >> s.status_running_bit & 1),
@@ -122,6 +133,8 @@ class ModbusDrive:
             counts=counts,
             stamp=stamp,
             spread=spread,
+            t_start=t0,
+            t_end=t1,
         )
 
     def counts_to_angle(self, counts: int | float) -> float:
