@@ -61,7 +61,8 @@ class Recording:
     @property
     def ready(self) -> float:
         """Host time from which returns were used (the motor was at speed)."""
-        return float(self.info.get("ready", -math.inf))
+        ready = self.info.get("ready")
+        return -math.inf if ready is None else float(ready)
 
 
 class RecordingWriter:

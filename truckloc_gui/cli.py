@@ -26,6 +26,9 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("demo", "the simulated station end to end (window, or headless without a display)"),
     "simulate": ("simulate", "simulate a scan of a truck; write scan, site and truth files"),
     "locate": ("locate", "localize the compartment in a scan file and write the result JSON"),
+    "scan": ("scan", "one headless scan from the station's scanner: scan, recording, result"),
+    "replay": ("replay", "assemble a raw recording into its scan again, bit for bit"),
+    "station": ("station", "station file tools: check each device of a station"),
     "calibrate-ground": ("calibrate_ground", "fit the ground plane and write it into the site"),
     "ports": ("ports", "list the serial ports of this computer"),
     "arm": ("arm", "sampling arm link: status, send a plan, simulated controller"),
@@ -83,7 +86,8 @@ class _VersionAction(argparse.Action):
 
 
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
-    """Build the parser; with ``only`` set, import just that command's module (fast start)."""
+    """Build the parser; with ``only`` set, import just that command's module; without it
+    (``truckloc --help``, ``--version``) import none: the list needs only the one-line helps."""
     parser = _Parser(
         prog="truckloc",
         description="Grain-truck compartment localization and sampling station.",
@@ -92,8 +96,8 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for name, (_, short_help) in COMMANDS.items():
-        module = _load_command(name) if only in (None, name) else None
-        if only in (None, name) and module is None:
+        module = _load_command(name) if only == name else None
+        if only == name and module is None:
             continue
         p = sub.add_parser(name, help=short_help, description=getattr(module, "HELP", short_help))
         if module is not None:

@@ -1,0 +1,51 @@
+"""``truckloc --help`` and ``--version`` import no command module (the records, SQLAlchemy,
+matplotlib, Qt): they took about 2 s; bench/startup.py prints the times."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+HEAVY = {"sqlalchemy", "matplotlib", "PySide6", "numpy", "pymodbus"}
+PROBE = """
+import contextlib, io, json, sys
+from truckloc_gui.cli import main
+with contextlib.redirect_stdout(io.StringIO()):
+    try:
+        main(sys.argv[1:])
+    except SystemExit:
+        pass
+print(json.dumps(sorted(sys.modules)))
+"""
+
+
+@pytest.mark.parametrize("flag", ["--help", "--version"])
+def test_help_and_version_import_no_command(flag: str) -> None:
+    proc = subprocess.run(
+        [sys.executable, "-c", PROBE, flag],
+        env=dict(os.environ, PYTHONPATH=str(ROOT)),
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    modules = json.loads(proc.stdout.splitlines()[-1])
+    loaded = [
+        m for m in modules if m.split(".")[0] in HEAVY or m.startswith("truckloc_gui.records")
+    ]
+    assert loaded == [], f"truckloc {flag} imported {loaded[:5]}"
+
+
+def test_top_level_help_lists_every_command(capsys) -> None:  # type: ignore[no-untyped-def]
+    from truckloc_gui.cli import COMMANDS, main
+
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    out = capsys.readouterr().out
+    for name in ("scan", "replay", "station", *COMMANDS):
+        assert name in out

@@ -1,0 +1,172 @@
+"""``truckloc scan --station FILE --out DIR``: one scan from the station's scanner without the
+window, so a technician can scan from a shell at the depot and take the raw data to the lab.
+
+Everything goes into a hidden folder beside DIR that is renamed to DIR only once complete:
+Ctrl-C (which stops the motor) or a device failure leaves nothing half-written."""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import shutil
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+from core.errors import DeviceError, InputError
+
+NAME = "scan"
+HELP = (
+    "Run one scan from the station's scanner (simulated, live LiDAR + drive, or a pcap) and write "
+    "DIR/scan.pcd, DIR/recording/ (the raw packets and encoder readings, real devices) and, with "
+    "--site, DIR/result.json (exit 3 if not localized, 4 on a device failure)."
+)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--station", type=Path, required=True, help="station file (TOML)")
+    parser.add_argument("--out", type=Path, required=True, help="new output folder")
+    parser.add_argument("--site", type=Path, help="site file: also locate and write result.json")
+    parser.add_argument("--quiet", action="store_true", help="no progress, only errors")
+
+
+class Progress:
+    """Degrees turned, points and lost packets on one terminal line (a line per 10% when piped)."""
+
+    def __init__(self, quiet: bool) -> None:
+        self.quiet = quiet
+        self.tty = sys.stdout.isatty()
+        self.points = 0
+        self.lost = 0
+        self._shown = -1
+        self.t0 = time.monotonic()
+
+    def slice(self, s: Any) -> None:
+        self.points += len(s)
+        self.lost += int(s.info.get("lost_packets", 0))
+        if self.quiet:
+            return
+        deg = 360.0 * float(s.progress)
+        line = f"scanning: {deg:5.1f} degrees, {self.points:,} points, {self.lost} lost packets"
+        if self.tty:
+            print("\r" + line, end="", flush=True)
+        elif int(deg // 36) > self._shown:
+            self._shown = int(deg // 36)
+            print(line, flush=True)
+
+    def done(self) -> None:
+        if not self.quiet and self.tty:
+            print()
+
+
+def _fresh_out(out: Path) -> None:
+    if out.exists() and (not out.is_dir() or any(out.iterdir())):
+        raise InputError(f"--out {out} already exists and is not an empty folder; name a new one")
+
+
+def scan_once(scanner: Any, stop: threading.Event, progress: Progress) -> list[Any]:
+    """The scan's slices; the generator is closed whatever happens, so the motor is stopped."""
+    slices: list[Any] = []
+    gen = scanner.scan_slices(stop)
+    try:
+        for s in gen:
+            slices.append(s)
+            progress.slice(s)
+    finally:
+        gen.close()
+        progress.done()
+    if not slices:
+        raise DeviceError("the scanner returned no points; check the LiDAR")
+    return slices
+
+
+def run(args: argparse.Namespace) -> int:
+    from core.site import load_site
+    from hardware.station import load_station, open_scanner
+
+    station = load_station(args.station)
+    site = load_site(args.site) if args.site is not None else None
+    out: Path = args.out
+    _fresh_out(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix=f".{out.name}.part-", dir=out.parent))
+    scanner = open_scanner(station)
+    if hasattr(scanner, "record_parent"):
+        scanner.record_parent = work  # type: ignore[attr-defined]
+    try:
+        code = _scan_into(scanner, station, site, work, args.quiet)
+        if out.exists():
+            out.rmdir()
+        work.rename(out)
+    except DeviceError as err:
+        kept = _keep_refused_recording(scanner, work, out)
+        if kept is not None:
+            raise DeviceError(f"{err} (its raw recording is kept in {kept})") from err
+        raise
+    finally:
+        with contextlib.suppress(Exception):
+            scanner.disconnect()
+        if work.exists():
+            shutil.rmtree(work, ignore_errors=True)
+    if not args.quiet:
+        print(f"wrote {out}")
+    return code
+
+
+def _scan_into(scanner: Any, station: Any, site: Any, work: Path, quiet: bool) -> int:
+    from hardware.assembly import assemble_scan, save_scan
+    from hardware.recording import keep_recording, scan_metadata
+
+    stop = threading.Event()
+    progress = Progress(quiet)
+    scanner.connect()
+    try:
+        slices = scan_once(scanner, stop, progress)
+    except KeyboardInterrupt:
+        stop.set()
+        raise
+    recording = getattr(scanner, "recording", None)
+    if recording is not None:
+        keep_recording(recording, work / "recording")
+    name = str(getattr(scanner, "name", "scanner"))
+    cloud = assemble_scan(
+        slices, scan_metadata(name, slices), max_lost_fraction=station.lidar.max_lost_fraction
+    )
+    save_scan(cloud, work / "scan.pcd")
+    cov = cloud.metadata["coverage"]
+    if not quiet:
+        print(
+            f"scan: {len(cloud):,} points, {cov['turn_deg']:.1f} degrees, largest gap "
+            f"{cov['max_gap_deg']:.2f} degrees, {cov['lost_packets']} lost packets"
+        )
+    if site is None:
+        return 0
+    from core.locate import locate, write_result_json
+    from truckloc_gui.commands.locate import summary
+
+    result = locate(cloud, site)
+    write_result_json(result, work / "result.json")
+    if not quiet:
+        print(summary(result))
+    if not result.ok:
+        print(f"truckloc: not localized: {result.error}", file=sys.stderr)
+        return 3
+    return 0
+
+
+def _keep_refused_recording(scanner: Any, work: Path, out: Path) -> Path | None:
+    """A complete scan the assembly refused: its raw recording alone goes to DIR/recording, the
+    lab's way to see why (no scan.pcd, no result)."""
+    rec = work / "recording"
+    if not rec.is_dir():
+        return None
+    for child in work.iterdir():
+        if child != rec:
+            shutil.rmtree(child) if child.is_dir() else child.unlink()
+    if out.exists():
+        out.rmdir()
+    work.rename(out)
+    return out / "recording"
