@@ -251,9 +251,6 @@ def save_pcd(path: str | Path, cloud: Cloud, *, encoding: str = "binary") -> Non
     dtype = np.dtype(
         [(name, a.dtype.newbyteorder("<")) for name, a in zip(names, arrays, strict=True)]
     )
-    record = np.empty(n, dtype=dtype)
-    for name, a in zip(names, arrays, strict=True):
-        record[name] = a
     sizes = [str(dtype[name].itemsize) for name in names]
     types = [{"f": "F", "i": "I", "u": "U"}[dtype[name].kind] for name in names]
     lines = ["# .PCD v0.7 - Point Cloud Data file format (truckloc)"]
@@ -272,22 +269,23 @@ def save_pcd(path: str | Path, cloud: Cloud, *, encoding: str = "binary") -> Non
         f"DATA {encoding}",
     ]
     header = ("\n".join(lines) + "\n").encode("ascii")
+    columns = list(zip(names, arrays, strict=True))
 
     def write(fh: Any) -> None:
         fh.write(header)
         if encoding == "binary":
-            record.tofile(fh)
+            _write_binary_records(fh, names, arrays, dtype)
         elif encoding == "binary_compressed":
             import lzf
 
-            raw = b"".join(np.ascontiguousarray(record[name]).tobytes() for name in names)
+            raw = b"".join(np.ascontiguousarray(a, dtype[name]).tobytes() for name, a in columns)
             packed = lzf.compress(raw) if raw else b""
             if packed is None:  # incompressible: lzf needs a little room
                 packed = lzf.compress(raw, len(raw) + len(raw) // 16 + 64)
             fh.write(np.array([len(packed), len(raw)], dtype="<u4").tobytes())
             fh.write(packed)
         else:
-            cols = [np.asarray(record[name]) for name in names]
+            cols = [np.asarray(a, dtype[name]) for name, a in columns]
             fmts = ["%.9g" if c.dtype.kind == "f" else "%d" for c in cols]
             if n:
                 table = np.empty((n, len(cols)), dtype=object)
@@ -296,6 +294,25 @@ def save_pcd(path: str | Path, cloud: Cloud, *, encoding: str = "binary") -> Non
                 np.savetxt(fh, table, fmt=fmts, delimiter=" ")
 
     atomic_write(path, write)
+
+
+WRITE_CHUNK = 262_144  # points interleaved per write: each numpy call holds the GIL briefly
+
+
+def _write_binary_records(
+    fh: Any, names: list[str], arrays: list[np.ndarray], dtype: np.dtype
+) -> None:
+    """Interleave the columns into records a chunk at a time: one whole-scan interleave holds
+    the GIL for tens of ms (page faults on a fresh 100 MB array), which the window's event
+    loop feels when a run is recorded in a worker; a chunk is reused and takes ~2 ms."""
+    n = arrays[0].shape[0] if arrays else 0
+    buf = np.empty(min(n, WRITE_CHUNK), dtype=dtype)
+    for start in range(0, n, WRITE_CHUNK):
+        stop = min(start + WRITE_CHUNK, n)
+        part = buf[: stop - start]
+        for name, a in zip(names, arrays, strict=True):
+            part[name] = a[start:stop]
+        fh.write(part.data)
 
 
 def _json_default(value: Any) -> Any:

@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from core.cloud import make_cloud
 from core.errors import ScanError
 from core.formats import load_cloud
-from core.pcd import save_pcd
+from core.pcd import WRITE_CHUNK, save_pcd
 
 
 def _cloud(n: int = 500, seed: int = 3):
@@ -41,6 +41,22 @@ def test_pcd_round_trip_keeps_points_fields_and_metadata(tmp_path: Path, encodin
     np.testing.assert_array_equal(back.fields["ring"], cloud.fields["ring"])
     assert back.metadata == {"coverage": {"sectors": [1, 2]}}
     assert back.source == str(path)
+
+
+@pytest.mark.parametrize("n", [0, 1, WRITE_CHUNK, 2 * WRITE_CHUNK + 17])
+def test_binary_pcd_written_in_chunks_round_trips(tmp_path: Path, n: int) -> None:
+    """The binary writer interleaves a chunk at a time: every chunk edge and a partial last
+    chunk must land where the header says."""
+    cloud = _cloud(n, seed=n)
+    path = tmp_path / "scan.pcd"
+    save_pcd(path, cloud)
+    if n == 0:
+        assert b"POINTS 0" in path.read_bytes()
+        return
+    back = load_cloud(path)
+    np.testing.assert_array_equal(back.xyz, cloud.xyz)
+    for name in ("intensity", "ring", "time"):
+        np.testing.assert_array_equal(back.fields[name], cloud.fields[name])
 
 
 def test_non_finite_points_are_dropped_and_counted(tmp_path: Path) -> None:

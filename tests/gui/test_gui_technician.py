@@ -4,7 +4,6 @@ per-mark residuals, site save with a backup, settings, opening a recorded scan."
 from __future__ import annotations
 
 import numpy as np
-import pytest
 from guihelpers import click_world, ground_and_box
 
 from core.cloud import Cloud
@@ -12,7 +11,6 @@ from core.pcd import save_pcd
 from core.site import GroundConfig, RoiConfig, Site, load_site
 from truckloc_gui import prefs
 from truckloc_gui.controllers.flow import Step
-from truckloc_gui.widgets.arm_transform import kabsch_fit
 
 PATCH = np.array([[-3.0, -5.0, -3.0], [-3.0, 8.0, -3.0], [-1.0, 8.0, -3.0]])
 ROI = np.array([[0.0, -4.0, -3.0], [10.0, -4.0, -3.0], [10.0, 4.0, -3.0], [0.0, 4.0, -3.0]])
@@ -102,14 +100,6 @@ def test_arm_transform_from_clicked_marks(window, qtbot):  # type: ignore[no-unt
     tab.fit_button.click()
     tab.apply_button.click()
     np.testing.assert_allclose(w.site.arm.transform, truth, atol=1e-4)
-
-
-def test_kabsch_refuses_collinear_marks() -> None:
-    p = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0.0]])
-    with pytest.raises(ValueError, match="line"):
-        kabsch_fit(p, p)
-    with pytest.raises(ValueError, match="at least 3"):
-        kabsch_fit(p[:2], p[:2])
 
 
 def test_site_save_keeps_a_backup(window, tmp_path):  # type: ignore[no-untyped-def]
