@@ -155,6 +155,7 @@ class Coverage:
     turn_deg: float = 0.0  # how much of the motor revolution the slices cover
     max_gap_deg: float = 0.0  # largest motor-angle step between consecutive slices
     slice_step_deg: float = 0.0  # the usual step (median)
+    revolutions_wanted: int = 0  # LiDAR revolutions a scan without a motor asks for (0: motor)
     problems: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
@@ -171,6 +172,7 @@ def measure_coverage(slices: list[ScanSlice]) -> Coverage:
     cov.lost_fraction = cov.lost_packets / total if total else 0.0
     if slices:
         cov.turn_deg = float(slices[-1].progress) * 360.0
+        cov.revolutions_wanted = int(slices[-1].info.get("revolutions_wanted", 0))
         angles = np.unwrap(np.array([s.motor_angle for s in slices], dtype=np.float64))
         if angles.size > 2:
             steps = np.abs(np.diff(angles))
@@ -198,7 +200,12 @@ def assemble_scan(
             f"{cov.lost_fraction:.1%} of the LiDAR packets were lost "
             f"({cov.lost_packets} of {cov.packets + cov.lost_packets})"
         )
-    if cov.turn_deg < min_turn_deg:
+    if cov.turn_deg < min_turn_deg and cov.revolutions_wanted:
+        fatal.append(
+            f"{cov.slices} of the {cov.revolutions_wanted} LiDAR revolutions wanted "
+            "([lidar] revolutions) were found: the recording or the stream ended early"
+        )
+    elif cov.turn_deg < min_turn_deg:
         fatal.append(f"the scan covers {cov.turn_deg:.1f} of 360 degrees")
     if cov.max_gap_deg > max(max_gap_deg, 1.6 * cov.slice_step_deg):
         fatal.append(f"a {cov.max_gap_deg:.1f} degree gap in the motor angle between slices")

@@ -237,6 +237,8 @@ class SliceMaker:
                 "lost_packets": counter.lost - lost,
                 "problems": problems,
             }
+            if not has_motor:
+                info["revolutions_wanted"] = s.revolutions
             if self.keep_lidar:
                 info["lidar_xyz"] = rev.xyz[keep]
                 info["angles"] = angles[keep]

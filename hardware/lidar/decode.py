@@ -17,6 +17,38 @@ from hardware.lidar.packets import packet_stamp_us
 # velodyne-decoder returns x forward / y left (ROS); truckloc's LiDAR frame is Velodyne's own
 # (x right, y forward, z up): x_native = -y_decoder, y_native = x_decoder.
 MODELS = {name: getattr(vd.Model, name) for name in vd.Model.__members__}
+# the product id in each data packet's last byte (Velodyne manuals); models not listed (HDL-64E,
+# VLP-32A/B) are not checked
+PRODUCT_IDS = {
+    "HDL32E": 0x21,
+    "VLP16": 0x22,
+    "PuckLite": 0x22,
+    "PuckHiRes": 0x24,
+    "VLP32C": 0x28,
+    "VLS128": 0xA1,
+    "AlphaPrime": 0xA1,
+}
+MODEL_OF_ID = {0x21: "HDL32E", 0x22: "VLP16", 0x24: "PuckHiRes", 0x28: "VLP32C", 0xA1: "VLS128"}
+
+
+def model_in_packet(packet: bytes) -> tuple[int, str | None]:
+    """The packet's product id and the model it names (None if unknown)."""
+    pid = packet[-1] if packet else 0
+    return pid, MODEL_OF_ID.get(pid)
+
+
+def check_model(model: str, packet: bytes) -> None:
+    """DeviceError naming both models when the packet is from another model than ``model``."""
+    want = PRODUCT_IDS.get(model)
+    pid, found = model_in_packet(packet)
+    if want is None or pid == want:
+        return
+    seen = f"a {found} (model id {pid})" if found else f"an unknown model (model id {pid})"
+    fix = f'model = "{found}"' if found else "model"
+    raise DeviceError(
+        f"the LiDAR's packets are from {seen} but [lidar] model is {model} (model id {want}); "
+        f"set [lidar] {fix} in the station file, or check which sensor sends to this port"
+    )
 
 
 @dataclass(frozen=True)
@@ -71,12 +103,16 @@ class PacketDecoder:
         # the HDL-64E S1 puts no timestamp in its packets: only the arrival stamps are there
         self.clock = None if model == "HDL64E_S1" else clock or SensorClock()
         self.bad_packets = 0
+        self.checked = False  # the first packet's model id was checked
         self._fed: deque[tuple[float, float]] = deque(maxlen=2)  # (arrival, sensor s) of the last
 
     def feed(self, stamp: float, packet: bytes) -> Revolution | None:
         if len(packet) != vd.PACKET_SIZE:
             self.bad_packets += 1
             return None
+        if not self.checked:
+            check_model(self.model, packet)
+            self.checked = True
         sensor_s = self.clock.observe(stamp, packet_stamp_us(packet)) if self.clock else stamp
         self._fed.append((stamp, sensor_s))
         try:
@@ -88,7 +124,10 @@ class PacketDecoder:
         return to_revolution(self._host_time_of(out[0].host), out[1])
 
     def finish(self) -> Revolution | None:
-        out = self._decoder.finish()
+        try:
+            out = self._decoder.finish()
+        except Exception as err:  # as in feed: the C++ decoder's own errors
+            raise DeviceError(f"LiDAR packets could not be decoded as {self.model}: {err}") from err
         if out is None:
             return None
         return to_revolution(self._host_time_of(out[0].host), out[1])

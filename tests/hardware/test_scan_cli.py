@@ -54,15 +54,25 @@ def test_scan_of_the_simulated_station_with_locate(tmp_path: Path, capsys) -> No
     assert [p.name for p in tmp_path.iterdir() if ".part-" in p.name] == []
 
 
-def _pcap_station(tmp_path: Path, revolutions: int = 5) -> Path:
-    packets, packet_t, _ = _sim_packets(1.0)
+def _pcap_station(
+    tmp_path: Path,
+    revolutions: int = 5,
+    seconds: float = 1.0,
+    model: str = "VLP16",
+    pid: int = 0,
+    first: int = 0,
+) -> Path:
+    packets, packet_t, _ = _sim_packets(seconds)
+    if first:
+        packets, packet_t = packets[:first], packet_t[:first]
     with PcapWriter(tmp_path / "lane.pcap") as w:
         for t, p in zip(packet_t, packets, strict=True):
-            w.write(1.7e9 + float(t), p)
+            w.write(1.7e9 + float(t), p[:-1] + bytes([pid]) if pid else p)
     st = Station()
     st.lidar = dataclasses.replace(
-        st.lidar, source="pcap", pcap=str(tmp_path / "lane.pcap"), pace=0.0, revolutions=revolutions
-    )
+        st.lidar, source="pcap", pcap=str(tmp_path / "lane.pcap"), pace=0.0,
+        revolutions=revolutions, model=model,
+    )  # fmt: skip
     st.motor = dataclasses.replace(st.motor, port="none")
     return _station_file(tmp_path / "station.toml", st)
 
@@ -97,6 +107,25 @@ def test_scan_into_an_existing_folder_is_refused(tmp_path: Path, capsys) -> None
     assert main(["scan", "--station", str(station), "--out", str(tmp_path / "out")]) == 2
     assert "already exists" in capsys.readouterr().err
     assert main(["replay", str(tmp_path / "nowhere")]) == 2
+
+
+def test_packets_of_another_model_are_named_in_one_line(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    """A short pcap of model-id 33 packets with VLP32C configured: the decoder's own
+    RuntimeError escaped from finish() as an internal error."""
+    station = _pcap_station(tmp_path, seconds=0.1, model="VLP32C", pid=33, first=20)
+    assert main(["scan", "--station", str(station), "--out", str(tmp_path / "out")]) == 4
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "HDL32E (model id 33)" in err[0] and "VLP32C (model id 40)" in err[0]
+    assert not (tmp_path / "out").exists()
+
+
+def test_fewer_revolutions_than_wanted_says_wanted_and_found(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    station = _pcap_station(tmp_path, revolutions=20, seconds=0.35)
+    assert main(["scan", "--station", str(station), "--out", str(tmp_path / "out")]) == 4
+    err = capsys.readouterr().err
+    assert "3 of the 20 LiDAR revolutions wanted ([lidar] revolutions) were found" in err, err
+    # the raw recording of the refused scan is kept, alone, for the lab
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["recording"]
 
 
 def _free_udp_port() -> int:
