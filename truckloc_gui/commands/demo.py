@@ -52,6 +52,7 @@ def run(args: argparse.Namespace) -> int:
     if _has_display() and not args.headless:
         from truckloc_gui.app import main as gui_main
 
+        print(history_note())
         return gui_main([])
     code = run_headless_pipeline(args.out, truck=args.truck, seed=args.seed, density=args.density)
     if code != 0 or args.no_station:
@@ -59,7 +60,22 @@ def run(args: argparse.Namespace) -> int:
     from truckloc_gui.app import run_demo
 
     print("running the station's operator flow headless (scan, locate, send to the arm) ...")
-    return run_demo(args.out / "station", headless=True)
+    code = run_demo(args.out / "station", headless=True)
+    print(history_note())
+    return code
+
+
+def history_note() -> str:
+    """Where the simulated station's runs are recorded, and how to list them."""
+    from hardware.station import default_station_path, load_station
+    from truckloc_gui.records_ui.location import history_location
+
+    path = default_station_path()
+    where = history_location(load_station(path), path).url.removeprefix("sqlite:///")
+    return (
+        f"  history:    the simulated station's runs are recorded in {where}; "
+        "list them with: truckloc history --sim"
+    )
 
 
 def run_headless_pipeline(out: Path, *, truck: str, seed: int, density: float) -> int:

@@ -22,6 +22,7 @@ from truckloc_gui.records import (
     needs_verification,
 )
 from truckloc_gui.records.runs import DECISIONS
+from truckloc_gui.records_ui.location import sim_history_url
 
 NAME = "history"
 HELP = "List the recorded runs (newest first), filtered by date, dimensions and outcome."
@@ -37,12 +38,44 @@ def parse_date(text: str) -> datetime:
 
 
 def add_db_argument(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument(
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument(
         "--db",
         metavar="URL",
         help="history database: a file path or URL (postgresql://...); "
         "default $TRUCKLOC_DB or the platform data directory",
     )
+    where.add_argument(
+        "--sim",
+        action="store_true",
+        help="the simulated station's history (where truckloc demo records its runs)",
+    )
+
+
+def open_history(args: argparse.Namespace) -> HistoryDatabase | None:
+    """The history the arguments name; None when none has been made yet at the default place
+    (no run recorded on this machine), which is an empty history, not an error."""
+    from truckloc_gui.records.database import resolve_url
+
+    explicit = getattr(args, "db", None)
+    url = sim_history_url() if getattr(args, "sim", False) else explicit
+    resolved = resolve_url(url)
+    sqlite = resolved.startswith("sqlite:///")
+    if sqlite and explicit is None and not Path(resolved.removeprefix("sqlite:///")).is_file():
+        return None
+    return HistoryDatabase(url, must_exist=True)
+
+
+def no_runs_note(args: argparse.Namespace) -> str:
+    """What to say when there are no runs: and where the demo's runs are, if elsewhere."""
+    from truckloc_gui.records.database import resolve_url
+
+    text = "no runs recorded yet"
+    if not getattr(args, "sim", False) and getattr(args, "db", None) is None:
+        sim = resolve_url(sim_history_url())
+        if sim != resolve_url(None) and Path(sim.removeprefix("sqlite:///")).is_file():
+            text += " (truckloc demo records the simulated station's runs: truckloc history --sim)"
+    return text
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -90,12 +123,20 @@ def run(args: argparse.Namespace) -> int:
     if args.verifications or args.audit:
         return _run_other(args)
     flt = build_filter(args)
-    with HistoryDatabase(args.db, must_exist=True) as db:
+    history = open_history(args)
+    if history is None:
+        print("[]" if args.json else no_runs_note(args))
+        return 0
+    with history as db:
         runs = list_runs(db, flt, limit=args.limit or None)
         total = count_runs(db, flt)
         if args.csv:
             export_csv(db, [r.id for r in runs], args.csv)
         due = needs_verification(db)
+        empty = total == 0 and count_runs(db, RunFilter()) == 0
+    if empty and not args.json:
+        print(no_runs_note(args))
+        return 0
     if args.json:
         rows = [
             {
@@ -139,7 +180,11 @@ def _run_other(args: argparse.Namespace) -> int:
     """``--verifications`` / ``--audit``: the station's checks and calibration changes."""
     since = parse_date(args.since) if args.since else None
     limit = args.limit or None
-    with HistoryDatabase(args.db, must_exist=True) as db:
+    history = open_history(args)
+    if history is None:
+        print("[]" if args.json else "(none)")
+        return 0
+    with history as db:
         if args.verifications:
             items = [v for v in list_verifications(db) if since is None or v.at >= since][:limit]
             rows = [

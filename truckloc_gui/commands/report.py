@@ -5,8 +5,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from truckloc_gui.commands.history import add_db_argument
-from truckloc_gui.records import HistoryDatabase, get_run
+from core.errors import InputError
+from truckloc_gui.commands.history import add_db_argument, no_runs_note, open_history
+from truckloc_gui.records import get_run
 from truckloc_gui.records.report import render_report
 
 NAME = "report"
@@ -20,7 +21,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    with HistoryDatabase(args.db, must_exist=True) as db:
+    history = open_history(args)
+    if history is None:
+        raise InputError(f"no run {args.run_id}: {no_runs_note(args)}")
+    with history as db:
         record = get_run(db, args.run_id)
     out = render_report(record, args.out)
     print(f"report of run {record.id} written to {out}")

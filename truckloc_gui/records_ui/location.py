@@ -26,6 +26,11 @@ class HistoryLocation:
     station: str
 
 
+def sim_history_url() -> str:
+    """The simulated station's own history (``truckloc demo`` records there), unresolved."""
+    return os.environ.get(DB_ENV) or str(default_data_dir() / SIM_HISTORY)
+
+
 def history_location(station: Any, station_path: Path | None) -> HistoryLocation:
     """The history named by ``station`` (a ``hardware.station.Station`` or None)."""
     rec = getattr(station, "records", None)
@@ -37,7 +42,7 @@ def history_location(station: Any, station_path: Path | None) -> HistoryLocation
         name = Path(path).stem if path else "station"
     if not url and getattr(getattr(station, "lidar", None), "source", "") == "sim":
         # simulated trucks never mix with a real station's history
-        url = os.environ.get(DB_ENV) or str(default_data_dir() / SIM_HISTORY)
+        url = sim_history_url()
     return HistoryLocation(
         url=resolve_url(url or None),
         scan_dir=str(Path(scan_dir).expanduser()) if scan_dir else None,
