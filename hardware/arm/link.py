@@ -154,16 +154,8 @@ class ArmLink:
         if not self.line.connected or self._state == DeviceState.DISCONNECTED:
             self.connect()
         self._abort_requested.clear()
-        status = self._wait_ready()
-        if status["STATE"] != rm.STATE_READY:
-            raise DeviceError(
-                f"arm controller is not ready ({status_names(status)}); nothing was sent"
-            )
-        plan_id = rm.next_plan_id(status["ACK_PLAN"])
-        self._state = DeviceState.BUSY
+        plan_id = self._prepare(mm)
         try:
-            self._write_verified(plan_id, mm)
-            self._beat_now()
             self._start_once(plan_id, mm)
             outcome = self._follow(plan_id, mm, on_progress, stop)
         finally:
@@ -171,6 +163,47 @@ class ArmLink:
         if outcome.state == rm.STATE_FAULT:
             self._state = DeviceState.FAULT
         return outcome
+
+    def _prepare(self, mm: np.ndarray) -> int:
+        """Ready check, write and read back, one heartbeat; returns the plan id. Nothing is
+        started before this returns, so a lost line is waited for (up to link_lost_timeout)
+        and the whole preparation done again, as it is during a plan."""
+        lost_since: float | None = None
+        written = False
+        while True:
+            self._state = DeviceState.CONNECTED
+            try:
+                status = self._wait_ready()
+                if status["STATE"] != rm.STATE_READY:
+                    what = "it was not started" if written else "nothing was sent"
+                    raise DeviceError(
+                        f"arm controller is not ready ({status_names(status)}); {what}"
+                    )
+                plan_id = rm.next_plan_id(status["ACK_PLAN"])
+                self._state = DeviceState.BUSY
+                written = True
+                self._write_verified(plan_id, mm)
+                self._beat_now()
+                return plan_id
+            except (DeviceTimeout, DeviceDisconnected) as err:
+                self._state = DeviceState.CONNECTED
+                lost_since = lost_since or time.monotonic()
+                lost = time.monotonic() - lost_since
+                if lost > self.settings.link_lost_timeout:
+                    what = (
+                        "the plan's points may have been written in part, but it was not started"
+                        if written
+                        else "nothing was written"
+                    )
+                    raise type(err)(
+                        f"lost the arm link before the plan was started, for {lost:.1f} s "
+                        f"({err}); {what}"
+                    ) from err
+                time.sleep(self.settings.poll_s)
+            except BaseException:
+                if self._state == DeviceState.BUSY:
+                    self._state = DeviceState.CONNECTED
+                raise
 
     def _wait_ready(self) -> dict[str, int]:
         """The controller's registers once it is ready; a plan just done or aborted shows that
