@@ -25,7 +25,7 @@ from hardware.lidar.pcapfile import PcapWriter, iter_pcap_udp
 from hardware.mount import LidarMount
 from hardware.scanslice import ScanSlice
 from hardware.slicing import AssemblySettings, Reading, RecordedReadings, SliceMaker
-from hardware.station import MountSettings
+from hardware.station_settings import MountSettings
 
 FORMAT = "truckloc-recording"
 VERSION = 1

@@ -21,7 +21,7 @@ from hardware.protocols import DeviceState
 from hardware.recording import RecordingWriter
 from hardware.scanslice import ScanSlice
 from hardware.slicing import AssemblySettings, LiveReadings, SliceMaker
-from hardware.station import Station
+from hardware.station_settings import Station
 
 
 class RotatingScanner:

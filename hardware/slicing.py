@@ -18,7 +18,7 @@ from hardware.lidar.decode import PacketDecoder, Revolution
 from hardware.lidar.receiver import PacketCounter
 from hardware.mount import LidarMount, lidar_to_scanner
 from hardware.scanslice import ScanSlice
-from hardware.station import Station
+from hardware.station_settings import Station
 
 Reading = tuple[float, float, int]  # host seconds of the transaction's start and end, counts
 SETTLE_POLLS = 10  # a slow reading places a revolution's end only after this many poll periods

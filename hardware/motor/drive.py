@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from core.errors import DeviceError
 from hardware.assembly import reading_stamp
 from hardware.modbus_line import LineSettings, ModbusLine
-from hardware.station import MotorSettings
+from hardware.station_settings import MotorSettings
 
 
 @dataclass(frozen=True)

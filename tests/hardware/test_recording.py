@@ -25,7 +25,7 @@ from hardware.recording import (
     scan_metadata,
 )
 from hardware.scanner import RotatingScanner
-from hardware.station import MountSettings
+from hardware.station_settings import MountSettings
 
 
 def test_pcap_keeps_every_arrival_stamp_and_opens_in_velodyne_decoder(tmp_path: Path) -> None:

@@ -19,12 +19,13 @@ from pathlib import Path
 import pytest
 from test_motor_scanner import FAST_RPM, _sim_packets
 
-from core.cloud import load_cloud
+from core.formats import load_cloud
 from hardware.lidar.pcapfile import PcapWriter
 from hardware.lidar.simsensor import send_packets
 from hardware.ptycable import PtyCable
 from hardware.sim.drive import SimDrive
-from hardware.station import MotorSettings, Station, save_station
+from hardware.station import save_station
+from hardware.station_settings import MotorSettings, Station
 from truckloc_gui.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]

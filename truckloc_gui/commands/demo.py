@@ -68,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
 def history_note() -> str:
     """Where the simulated station's runs are recorded, and how to list them."""
     from hardware.station import default_station_path, load_station
-    from truckloc_gui.records_ui.location import history_location
+    from truckloc_gui.records_view.location import history_location
 
     path = default_station_path()
     where = history_location(load_station(path), path).url.removeprefix("sqlite:///")

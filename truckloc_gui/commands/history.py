@@ -11,7 +11,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from core.errors import InputError
-from truckloc_gui.records import (
+from records import (
     HistoryDatabase,
     RunFilter,
     count_runs,
@@ -21,8 +21,8 @@ from truckloc_gui.records import (
     list_verifications,
     needs_verification,
 )
-from truckloc_gui.records.runs import DECISIONS
-from truckloc_gui.records_ui.location import sim_history_url
+from records.runs import DECISIONS
+from truckloc_gui.records_view.location import sim_history_url
 
 NAME = "history"
 HELP = "List the recorded runs (newest first), filtered by date, dimensions and outcome."
@@ -55,7 +55,7 @@ def add_db_argument(parser: argparse.ArgumentParser) -> None:
 def open_history(args: argparse.Namespace) -> HistoryDatabase | None:
     """The history the arguments name; None when none has been made yet at the default place
     (no run recorded on this machine), which is an empty history, not an error."""
-    from truckloc_gui.records.database import resolve_url
+    from records.database import resolve_url
 
     explicit = getattr(args, "db", None)
     url = sim_history_url() if getattr(args, "sim", False) else explicit
@@ -68,7 +68,7 @@ def open_history(args: argparse.Namespace) -> HistoryDatabase | None:
 
 def no_runs_note(args: argparse.Namespace) -> str:
     """What to say when there are no runs: and where the demo's runs are, if elsewhere."""
-    from truckloc_gui.records.database import resolve_url
+    from records.database import resolve_url
 
     text = "no runs recorded yet"
     if not getattr(args, "sim", False) and getattr(args, "db", None) is None:

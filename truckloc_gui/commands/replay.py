@@ -45,7 +45,7 @@ def differences(a: object, b: object) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from core.cloud import load_cloud
+    from core.formats import load_cloud
     from hardware.assembly import save_scan
     from hardware.recording import assemble_recording, load_recording
 

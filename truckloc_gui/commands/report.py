@@ -6,9 +6,9 @@ import argparse
 from pathlib import Path
 
 from core.errors import InputError
+from records import get_run
+from records.report import render_report
 from truckloc_gui.commands.history import add_db_argument, no_runs_note, open_history
-from truckloc_gui.records import get_run
-from truckloc_gui.records.report import render_report
 
 NAME = "report"
 HELP = "Write the PDF report of one recorded run (top view, dimensions, quality, arm points)."

@@ -85,7 +85,8 @@ def scan_once(scanner: Any, stop: threading.Event, progress: Progress) -> list[A
 
 def run(args: argparse.Namespace) -> int:
     from core.site import load_site
-    from hardware.station import load_station, open_scanner
+    from hardware.factory import open_scanner
+    from hardware.station import load_station
 
     station = load_station(args.station)
     site = load_site(args.site) if args.site is not None else None
