@@ -53,6 +53,15 @@ def default_data_dir() -> Path:
     return Path(platformdirs.user_data_dir(APP_NAME, appauthor=False))
 
 
+SIM_HISTORY = "history-sim.sqlite3"
+
+
+def sim_history_url() -> str:
+    """The simulated station's own history (``truckloc demo`` records there), unresolved:
+    simulated trucks never mix with a real station's runs."""
+    return os.environ.get(DB_ENV) or str(default_data_dir() / SIM_HISTORY)
+
+
 def resolve_url(url_or_path: str | os.PathLike[str] | None = None) -> str:
     """A SQLAlchemy URL from a URL, a file path, ``$TRUCKLOC_DB`` or nothing (the default file)."""
     if url_or_path is None:

@@ -21,8 +21,8 @@ from records import (
     list_verifications,
     needs_verification,
 )
+from records.database import sim_history_url
 from records.runs import DECISIONS
-from truckloc_gui.records_view.location import sim_history_url
 
 NAME = "history"
 HELP = "List the recorded runs (newest first), filtered by date, dimensions and outcome."

@@ -5,15 +5,13 @@ simulated station's default is a file of its own."""
 from __future__ import annotations
 
 import getpass
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from records.database import DB_ENV, default_data_dir, resolve_url
+from records.database import SIM_HISTORY, resolve_url, sim_history_url  # noqa: F401
 
 OPERATOR_KEY = "records/operator"
-SIM_HISTORY = "history-sim.sqlite3"
 
 
 @dataclass(frozen=True)
@@ -24,11 +22,6 @@ class HistoryLocation:
     scan_dir: str | None  # None: the history's own default
     keep_scans: bool
     station: str
-
-
-def sim_history_url() -> str:
-    """The simulated station's own history (``truckloc demo`` records there), unresolved."""
-    return os.environ.get(DB_ENV) or str(default_data_dir() / SIM_HISTORY)
 
 
 def history_location(station: Any, station_path: Path | None) -> HistoryLocation:
