@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-HEAVY = {"sqlalchemy", "matplotlib", "PySide6", "numpy", "pymodbus"}
+HEAVY = {"sqlalchemy", "matplotlib", "PySide6", "numpy", "pymodbus", "records"}
 PROBE = """
 import contextlib, io, json, sys
 from truckloc_gui.cli import main
@@ -36,7 +36,7 @@ def test_help_and_version_import_no_command(flag: str) -> None:
     )
     modules = json.loads(proc.stdout.splitlines()[-1])
     loaded = [
-        m for m in modules if m.split(".")[0] in HEAVY or m.startswith("truckloc_gui.records")
+        m for m in modules if m.split(".")[0] in HEAVY or m.startswith("truckloc_gui.records_view")
     ]
     assert loaded == [], f"truckloc {flag} imported {loaded[:5]}"
 

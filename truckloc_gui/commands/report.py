@@ -5,9 +5,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from records import HistoryDatabase, get_run
+from core.errors import InputError
+from records import get_run
 from records.report import render_report
-from truckloc_gui.commands.history import add_db_argument
+from truckloc_gui.commands.history import add_db_argument, no_runs_note, open_history
 
 NAME = "report"
 HELP = "Write the PDF report of one recorded run (top view, dimensions, quality, arm points)."
@@ -20,7 +21,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    with HistoryDatabase(args.db, must_exist=True) as db:
+    history = open_history(args)
+    if history is None:
+        raise InputError(f"no run {args.run_id}: {no_runs_note(args)}")
+    with history as db:
         record = get_run(db, args.run_id)
     out = render_report(record, args.out)
     print(f"report of run {record.id} written to {out}")
