@@ -1,66 +1,40 @@
 """Corner extraction (paper section 2.D and past it): reference lines by the nearest-point
-principle, RANSAC panel lines, c1 at their intersection, c2 and c3 by the density walk made
-robust with a fine gap test, an occluder test and the panel's height profile."""
+principle, RANSAC panel lines, c1 at their intersection, the rear-far step behind c1 and the
+refit on the panel ends; the walk along each panel is in core/walk.py."""
 
 from __future__ import annotations
-
-from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
 from core.arrays import rows
-from core.lines import LineFit, LineModel, intersect, ransac_line
-from core.site import MethodConfig
+from core.lines import LineModel, intersect, ransac_line
+from core.method_config import MethodConfig
+from core.panel import PanelFit
+from core.walk import (
+    FINE,
+    cell_quantile,
+    central_along,
+    edge_position,
+    far_end_position,
+    walk_panel,
+)
+
+__all__ = [
+    "FINE",
+    "GRID",
+    "PanelFit",
+    "cell_quantile",
+    "central_along",
+    "continuation_past_end",
+    "edge_position",
+    "fit_panel",
+    "rear_extent",
+    "reference_line",
+    "refit_on_ends",
+    "walk_panel",
+]
 
 GRID = 0.05  # m, occupancy grid cell for the reference lines
-FINE = 0.02  # m, bin of the fine occupancy along a panel
-
-
-@dataclass
-class PanelFit:
-    """One panel's outer face line (direction from c1 to its far end) and the walk's evidence."""
-
-    line: LineModel
-    fit: LineFit
-    n_band: int
-    band_ab: np.ndarray  # (B, 2) local points within line_band of the reference line
-    band_z: np.ndarray  # (B,) their heights
-    end: float = 0.0  # m from c1 along line.direction
-    stop: str = ""
-    density_step: float = float("nan")
-    coverage: float = float("nan")
-    height: float = float("nan")
-    bulge: float = 0.0
-    bridged: int = 0
-    info: dict[str, Any] = field(default_factory=dict)
-
-    def quality(self) -> dict[str, Any]:
-        return {
-            "line_rms": round(self.fit.rms, 4),
-            "inliers": self.fit.n_inliers,
-            "inlier_fraction": round(self.fit.n_inliers / max(self.n_band, 1), 3),
-            "length": round(self.end, 3),
-            "stop": self.stop,
-            "density_step": _r(self.density_step),
-            "coverage": _r(self.coverage),
-            "top_height": _r(self.height),
-            "bulge": round(self.bulge, 3),
-            "shadows_bridged": self.bridged,
-            "thickness": self.info.get("thickness"),
-            "thickness_rough": self.info.get("thickness_rough"),
-            "thickness_edge": self.info.get("thickness_edge"),
-            "thickness_rim": self.info.get("thickness_rim"),
-            "thickness_step": self.info.get("thickness_step"),
-            "front_face": self.info.get("front_face"),
-            "front_face_conflict": self.info.get("front_face_conflict"),
-            "end_walk": self.info.get("end_walk"),
-            "continuation": self.info.get("continuation"),
-        }
-
-
-def _r(v: float) -> float | None:
-    return None if not np.isfinite(v) else round(float(v), 3)
 
 
 def reference_line(
@@ -136,283 +110,6 @@ def fit_panel(
     )
 
 
-def central_along(
-    line: LineModel, c1: np.ndarray, pts: np.ndarray, scanner: np.ndarray
-) -> np.ndarray:
-    """Where each point's ray from the scanner crosses the line, as distance from c1.
-
-    Range noise moves a point along its ray; this projection removes it from the along-panel
-    position (an orthogonal projection keeps it), so a panel's end and a narrow gap stay sharp.
-    """
-    scanner = scanner[:2]
-    n, d = line.normal, line.direction
-    num = float((line.point - scanner) @ n)
-    den = pts @ n - float(scanner @ n)
-    ok = np.abs(den) > 1e-6
-    lam = np.divide(num, den, out=np.ones_like(den), where=ok)
-    lam = np.where(ok & (lam > 0) & (lam < 3), lam, 1.0)
-    # (scanner + lam (p - scanner) - c1) . d, without (N, 2) temporaries
-    return float((scanner - c1) @ d) + lam * (pts @ d - float(scanner @ d))
-
-
-def walk_panel(
-    panel: PanelFit,
-    c1: np.ndarray,
-    ab: np.ndarray,
-    z: np.ndarray,
-    scanner: np.ndarray,
-    limit: float,
-    m: MethodConfig,
-) -> None:
-    """Walk from c1 along the panel line until the panel ends; sets end, stop and evidence.
-
-    The paper's test: cells of length l, density rho = N / l, the walk ends at the first cell
-    whose density is followed by ``lookahead`` cells all lower by more than ``density_drop``.
-    Past it: a hole in the fine occupancy that no occluder explains also ends the panel (a cab
-    close behind the compartment), and so does a sustained change of the panel's top height.
-    """
-    line = panel.line
-    res = line.residuals(panel.band_ab)
-    on = np.flatnonzero(np.abs(res) <= m.ransac_tolerance)
-    ab_on = np.take(panel.band_ab, on, axis=0)
-    t_all = central_along(line, c1, ab_on, scanner)
-    z_on = np.take(panel.band_z, on)
-    if t_all.size and float(np.median(t_all)) < 0:
-        line = LineModel(line.point, -line.direction)
-        panel.line = line
-        t_all = -t_all
-        res = -res
-    t_orth_all = line.along(ab_on, origin=c1)
-    keep = (t_all >= 0) & (t_all <= limit)
-    t, zz = t_all[keep], z_on[keep]
-    in_range = (t_orth_all >= 0) & (t_orth_all <= limit)
-    t_orth = t_orth_all[in_range]
-    z_orth = z_on[in_range]
-    res_on = np.take(res, on)
-    tight = (np.abs(res_on) <= m.end_tolerance)[keep]
-    if t.size == 0:
-        panel.stop = "empty"
-        return
-    cell = m.cell
-    n_cells = max(1, int(np.ceil(limit / cell)))
-    k = np.minimum((t / cell).astype(np.int64), n_cells - 1)
-    counts = np.bincount(k, minlength=n_cells).astype(np.float64)
-    # the density of the walk counts a wider band, so a bulged panel does not end it early
-    wide_t = line.along(rows(panel.band_ab, np.abs(res) <= m.walk_band), origin=c1)
-    wide_t = wide_t[(wide_t >= 0) & (wide_t <= limit)]
-    walk_counts = np.bincount(
-        np.minimum((wide_t / cell).astype(np.int64), n_cells - 1), minlength=n_cells
-    ).astype(np.float64)
-    rho = walk_counts / cell
-    top = cell_quantile(k, zz, n_cells, 0.9)  # a high quantile: dust and bows are sparse
-
-    # the paper's density walk
-    end_cell = n_cells - 1
-    stop = "roi"
-    drop = 1.0 - m.density_drop
-    look = max(1, m.lookahead)
-    for i in range(n_cells):
-        if rho[i] <= 0:
-            continue
-        nxt = rho[i + 1 : i + 1 + look]
-        if nxt.size == 0:
-            break
-        if np.all(nxt <= drop * rho[i]):
-            end_cell, stop = i, "density"
-            break
-    # past the paper: the panel's top height must stay the compartment's
-    first = np.nonzero(counts > 0)[0]
-    height = float(np.median(top[first[: max(3, look)]])) if first.size else float("nan")
-    # the panel's end is read on its upper part only: wheels stand out past a compartment's end
-    # right under the panel, and the chassis and steps below it
-    z_cut = -np.inf
-    if np.isfinite(height):
-        walked = (end_cell + 1) * cell
-        mid = (t > 0.35 * walked) & (t < 0.65 * walked)
-        low = float(np.percentile(zz[mid] if np.count_nonzero(mid) >= 50 else zz, 5))
-        z_cut = low + m.end_fraction * max(height - low, 0.0)
-    upper = zz >= z_cut
-    upper_orth = z_orth >= z_cut
-    for i in range(end_cell + 1):
-        run = top[i : i + look]
-        if run.size == look and np.all(np.abs(run - height) > m.height_step) and counts[i] > 0:
-            end_cell, stop = max(i - 1, 0), "height"
-            break
-    # past the paper: a fine density walk up to the end cell; the first stretch where the
-    # density falls below hole_fraction of the panel's own, longer than a gap and not a shadow
-    span = (min(end_cell + 2, n_cells)) * cell
-    nf = max(1, int(np.ceil(span / FINE)))
-    # the orthogonal foot of each point: an inset surface behind a gap (a cab's back wall)
-    # stays where it is, where the projection along the rays would carry it into the gap
-    tf = t_orth[t_orth < span]
-    fine = np.bincount((tf / FINE).astype(np.int64), minlength=nf)[:nf].astype(float)
-    fine = np.convolve(fine, np.ones(3) / 3.0, mode="same")
-    win = max(1, round(cell / FINE))
-    csum = np.concatenate([[0.0], np.cumsum(fine)])
-    idx = np.arange(nf)
-    lo_i = np.maximum(idx - win, 0)
-    ref = (csum[idx] - csum[lo_i]) / np.maximum(idx - lo_i, 1)
-    ref[:win] = max(float(fine[:win].mean()), 1e-9)
-    occ = (fine >= m.hole_fraction * ref) & (fine > 0)
-    dense = counts[: end_cell + 1] > 0
-    density = float(np.median(rho[: end_cell + 1][dense])) if dense.any() else 0.0
-    min_hole = max(m.min_gap, m.gap_points / max(density, 1e-6))
-    through: np.ndarray | None = None
-    end = None
-    bridged = 0
-    seen: list[tuple[float, float, float, float]] = []
-    for h0, h1 in _holes(occ, FINE):
-        i0, i1 = round(h0 / FINE), round(h1 / FINE)
-        local = ref[min(i0, nf - 1)] / FINE  # points per metre before it
-        trailing = h1 >= span - 1e-9
-        if h1 - h0 < max(min_hole, m.gap_points / max(local, 1e-6)) and not trailing:
-            continue
-        expected = ref[min(i0, nf - 1)] * (i1 - i0)
-        if not trailing and through is None:
-            through = _through_rays(line, c1, ab, z, zz, scanner, span, nf, m)
-        passed = float(through[i0:i1].sum()) if through is not None else 0.0
-        seen.append((round(h0, 2), round(h1, 2), passed, round(float(expected), 1)))
-        if not trailing and passed < m.gap_through * expected:
-            bridged += 1  # no rays crossed the panel there: a shadow or a scan-line stripe
-            continue
-        end, stop = h0, ("gap" if not trailing else stop)
-        gap_end = h1 if not trailing else h0 + 0.3
-        break
-    # a height stop without a hole is only known to the cell; a hole to the fine bin
-    slack = cell if end is None and stop == "height" and not seen else FINE
-    if end is None and stop == "height" and seen:
-        # the top height changes within two cells: a hole bridged there (the cab behind it
-        # stops the rays) is where the panel ends, not the cab's last points
-        end, gap_end = seen[0][0], seen[0][1]
-    if end is None:
-        last = np.flatnonzero(occ)
-        end = (last[-1] + 1) * FINE if last.size else span
-        gap_end = end + 0.3
-    hole_start = end
-    # a panel end that faces the scanner shows its end face (the panel's thickness): only
-    # points right on the face count there
-    facing = float((scanner[:2] - c1) @ line.direction) > end
-    if facing:
-        # and only those on the scanner's side of the face: the end face lies behind it
-        toward = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
-        front = (res_on * toward >= 0)[keep]
-        end = edge_position(t[tight & front & upper], end, gap_end)
-        face = face_position(panel, line, c1, res * toward, z_cut, end, m)
-        panel.info["end_count"] = end
-        if face is not None:
-            end = face
-    else:
-        end = far_end_position(t_orth[upper_orth], t_orth, end, gap_end, slack, m)
-    panel.end = end
-    panel.stop = stop
-    panel.bridged = bridged
-    panel.height = height
-    ec = min(int(end / cell), n_cells - 1)
-    before = rho[ec - 1] if ec > 0 else rho[ec]
-    after = rho[ec + 1 : ec + 1 + look]
-    panel.density_step = float(after.mean() / before) if after.size and before > 0 else 0.0
-    wide = np.bincount((t[t < end] / FINE).astype(np.int64), minlength=nf)[:nf]
-    used = wide[: max(1, int(np.ceil(end / FINE)))] > 0
-    panel.coverage = float(used.mean()) if used.size else 0.0
-    panel.info = {
-        "rho": rho,
-        "top": top,
-        "min_hole": min_hole,
-        "holes": seen,
-        "hole_start": hole_start,
-        "facing": facing,
-        "z_cut": z_cut,
-    }
-
-
-def far_end_position(
-    t_up: np.ndarray,
-    t_all: np.ndarray,
-    hole: float,
-    gap_end: float,
-    slack: float,
-    m: MethodConfig,
-) -> float:
-    """A panel end turned away from the scanner, from its upper part's points (orthogonal feet).
-
-    Grazing rays carry range noise along the panel; the count-preserving estimate undoes it
-    from the last upper point back, with a long reference (scan-line stripes make the density
-    uneven over centimetres), and never lies past that last point (the last upper point
-    within ``slack`` of where the panel's occupancy ended).
-    """
-    before = t_up[t_up <= hole + slack]
-    if before.size < m.face_min_points:
-        return edge_position(t_all, hole, gap_end)
-    last = float(before.max())
-    h1 = min(last + 0.3, max(gap_end, last + 2 * FINE))
-    est = edge_position(t_up, last, h1, reach=m.end_reach, ref_len=m.end_reference)
-    return min(est, last)
-
-
-def face_position(
-    panel: PanelFit,
-    line: LineModel,
-    c1: np.ndarray,
-    depth: np.ndarray,
-    z_min: float,
-    guess: float,
-    m: MethodConfig,
-) -> float | None:
-    """Where a panel end that faces the scanner lies, from its end face (and the front panel's
-    face beside it): the points just behind the outer face around the end, orthogonally
-    projected, sit on the end's plane; range noise spreads them evenly, so the median is
-    unbiased, where the outer face's last points are carried past the end by the face's own
-    points."""
-    along = line.along(panel.band_ab, origin=c1)
-    behind = (depth <= -m.face_min_depth) & (depth >= -m.line_band) & (panel.band_z >= z_min)
-    centre = guess
-    for w in (2 * m.face_window, m.face_window):
-        sel = behind & (np.abs(along - centre) <= w)
-        if np.count_nonzero(sel) < m.face_min_points:
-            return None
-        centre = float(np.median(along[sel]))
-    return centre
-
-
-def cell_quantile(k: np.ndarray, values: np.ndarray, n: int, q: float) -> np.ndarray:
-    """Per cell index 0..n-1 the q-quantile of ``values`` (-inf for an empty cell).
-
-    The points grouped by cell with one stable integer sort (a radix sort for small cell
-    counts), then one partition per cell: twice as fast as a full sort by cell and value."""
-    out = np.full(n, -np.inf)
-    if values.size == 0:
-        return out
-    order = np.argsort(k.astype(np.int16) if n < 32_768 else k, kind="stable")
-    grouped = values[order]
-    counts = np.bincount(k, minlength=n)[:n]
-    ends = np.cumsum(counts)
-    for c in np.flatnonzero(counts):  # a loop over cells, not points
-        seg = grouped[ends[c] - counts[c] : ends[c]]
-        i = min(int(q * counts[c]), counts[c] - 1)
-        out[c] = np.partition(seg, i)[i]
-    return out
-
-
-def edge_position(
-    t: np.ndarray, h0: float, h1: float, reach: float = 0.15, ref_len: float = 0.3
-) -> float:
-    """Where a panel ends, from the count of its points past a point well inside it.
-
-    Noise blurs the end symmetrically but keeps the count: with density rho just before, the
-    points found from ``h0 - reach`` up to the middle of the hole [h0, h1] put the end at
-    a + N / rho. Unbiased whatever the noise, unlike the farthest point.
-    """
-    a = h0 - reach
-    b = max(h0 + FINE, (h0 + h1) / 2.0)
-    n_ref = np.count_nonzero((t >= a - ref_len) & (t < a))
-    if n_ref < 10 or a - ref_len < 0:
-        inside = t[t <= h0 + 1e-9]
-        return float(inside.max()) if inside.size else h0
-    rho = n_ref / ref_len
-    n_edge = np.count_nonzero((t >= a) & (t < b))
-    return float(np.clip(a + n_edge / rho, a, b))
-
-
 def rear_extent(
     side: PanelFit,
     c1: np.ndarray,
@@ -469,56 +166,6 @@ def _back_end(
     hole = float(edges[empty[0]]) if empty.size else shift + reach
     est = far_end_position(s_up, s_all, hole, hole + 0.3, FINE, m) - shift
     return float(np.clip(est, 0.0, reach))
-
-
-def _holes(occ: np.ndarray, step: float) -> list[tuple[float, float]]:
-    """Runs of empty bins between occupied ones, as (start, end) in metres."""
-    if occ.size == 0 or not occ.any():
-        return []
-    padded = np.concatenate([[1], occ.astype(np.int8), [1]])
-    diff = np.diff(padded)
-    starts = np.nonzero(diff == -1)[0]
-    ends = np.nonzero(diff == 1)[0]
-    first_occ = np.argmax(occ)
-    return [(s * step, e * step) for s, e in zip(starts, ends, strict=True) if s > first_occ]
-
-
-def _through_rays(
-    line: LineModel,
-    c1: np.ndarray,
-    ab: np.ndarray,
-    z: np.ndarray,
-    z_on: np.ndarray,
-    scanner: np.ndarray,
-    span: float,
-    nf: int,
-    m: MethodConfig,
-    max_points: int = 400_000,
-) -> np.ndarray:
-    """Per fine bin along the panel, how many rays crossed the panel's plane there, within the
-    panel's height, and hit something behind it: a real gap lets rays through, a shadow or a
-    scan-line stripe does not."""
-    step = max(1, ab.shape[0] // max_points)  # a regular subsample, counts scaled back
-    ab, z = ab[::step], z[::step]
-    res = line.residuals(ab)
-    side = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
-    behind = (res * side < -2 * m.end_tolerance) & (res * side > -4.0)
-    if not np.any(behind) or z_on.size < 10:
-        return np.zeros(nf)
-    idx = np.flatnonzero(behind)
-    pts = np.take(ab, idx, axis=0)
-    s2 = scanner[:2]
-    n, d = line.normal, line.direction
-    num = float((line.point - s2) @ n)
-    den = pts @ n - float(s2 @ n)
-    ok = np.abs(den) > 1e-6
-    lam = np.divide(num, den, out=np.zeros_like(den), where=ok)
-    t = float((s2 - c1) @ d) + lam * (pts @ d - float(s2 @ d))
-    zc = scanner[2] + lam * (np.take(z, idx) - scanner[2])
-    zlo, zhi = np.percentile(z_on, [10, 90])
-    keep = ok & (lam > 0) & (lam < 1) & (zc >= zlo) & (zc <= zhi) & (t >= 0) & (t < span)
-    hist = np.bincount((t[keep] / FINE).astype(np.int64), minlength=nf)[:nf]
-    return hist.astype(float) * step
 
 
 def refit_on_ends(
