@@ -28,6 +28,7 @@ __all__ = [
     "continuation_past_end",
     "edge_position",
     "fit_panel",
+    "fit_rear",
     "rear_extent",
     "reference_line",
     "refit_on_ends",
@@ -201,6 +202,12 @@ def refit_on_ends(
     new = fit.model
     if float(new.direction @ line.direction) < 0:
         new = LineModel(new.point, -new.direction)
+    turn = np.degrees(np.arccos(min(1.0, float(new.direction @ line.direction))))
+    if turn > m.max_corner_angle_error:
+        # a bulge moves a line by centimetres; a turn this large is another face caught at an
+        # end (the far side panel's first stretch inside a rear panel's band)
+        panel.info["end_fit_turn"] = round(float(turn), 2)
+        return
     mid = near & (t > e) & (t < panel.end - e) & (np.abs(new.residuals(ab)) <= m.line_band)
     if np.count_nonzero(mid) > 20:
         r = new.residuals(rows(ab, mid))
@@ -233,3 +240,61 @@ def corner_from(line: LineModel, c1: np.ndarray, end: float) -> np.ndarray:
 
 def cross_lines(side: PanelFit, rear: PanelFit) -> np.ndarray | None:
     return intersect(side.line, rear.line)
+
+
+def fit_rear(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    rear_out: np.ndarray,
+    m: MethodConfig,
+    rng: np.random.Generator,
+) -> PanelFit | None:
+    """The rear panel's line, in the frame of the side line: rows across the truck, outward to
+    the rear, only as far in from the side as a compartment can be wide.
+
+    A rear seen edge-on or from inside (the truck's rear stopped near the scanner's position
+    along the lane) holds few points, and the side panel's dense first stretch inside the band
+    can win the fit with a line along the side; then the rear is looked for again on the points
+    away from the side panel (``rear_side_clearance``) near the panel top (``rear_top_depth``),
+    and the fit nearer a right angle kept.
+    """
+    u = side.line.direction * np.sign(float(side.line.direction @ rear_out) or 1)
+    v = side.line.normal
+    v_side = float(side.line.point @ v)
+    row_range = (v_side - m.max_width - 0.2, v_side + 0.2)
+    first = _fit_rear_on(ab, z, u, v, row_range, m, rng)
+    if first is not None and _off_square(side, first) <= m.max_corner_angle_error:
+        return first
+    # its upper part only (the top rim seen from above, the face under it): the grain's edge
+    # and the bumper lie inside and under the rear in the same band
+    on_side = np.abs(side.line.residuals(side.band_ab)) <= m.ransac_tolerance
+    top = float(np.percentile(side.band_z[on_side], 98)) if on_side.any() else np.inf
+    away = np.abs(side.line.residuals(ab)) > m.rear_side_clearance
+    away &= (z > top - m.rear_top_depth) & (z < top + 0.1)
+    again = _fit_rear_on(ab[away], z[away], u, v, row_range, m, rng)
+    if again is None:
+        return first
+    if first is None or _off_square(side, again) < _off_square(side, first):
+        again.info["refit_away_from_side"] = True
+        return again
+    return first
+
+
+def _fit_rear_on(
+    ab: np.ndarray,
+    z: np.ndarray,
+    u: np.ndarray,
+    v: np.ndarray,
+    row_range: tuple[float, float],
+    m: MethodConfig,
+    rng: np.random.Generator,
+) -> PanelFit | None:
+    ref = reference_line(ab, v, u, m.grid_min_points, rng, row_range=row_range)
+    return None if ref is None else fit_panel(ab, z, ref, u, m, rng)
+
+
+def _off_square(side: PanelFit, rear: PanelFit) -> float:
+    """Degrees the two panel lines are off a right angle."""
+    cos = abs(float(side.line.direction @ rear.line.direction))
+    return 90.0 - float(np.degrees(np.arccos(min(cos, 1.0))))

@@ -10,33 +10,47 @@ from typing import Any
 
 import numpy as np
 
+from core.checks import Evidence, judge
 from core.cloud import Cloud
 from core.corners import (
     PanelFit,
     continuation_past_end,
     fit_panel,
+    fit_rear,
     rear_extent,
     reference_line,
     refit_on_ends,
     walk_panel,
 )
 from core.errors import InputError
+from core.freespace import rays_through_walls
 from core.ground import Levelling, calibrate_ground, levelling_for
 from core.inside import (
     cross_wall_before_end,
     facing_wall_before_end,
     far_side_offset,
     front_face_position,
-    interior_end,
 )
-from core.lines import LineModel, intersect
+from core.lines import intersect
+from core.reasons import Reason, register
 from core.result import LocateResult, write_result_json
-from core.roi import RoiFrame, crop_roi, derive_layout, roi_frame
+from core.roi import crop_roi, derive_layout, roi_frame
 from core.sampling import draw_sampling_points
 from core.site import Site
 from core.thickness import rim_width
 
 __all__ = ["LocateResult", "locate", "write_result_json"]
+
+R_NO_SIDE = register("side_not_found", "No side panel was found in the parking rectangle.")
+R_NO_REAR = register("rear_not_found", "No rear panel was found in the parking rectangle.")
+R_PARALLEL = register(
+    "lines_parallel", "The side and rear panel lines are parallel; the panels were not found."
+)
+R_TOO_SMALL = register(
+    "too_small",
+    "The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of "
+    "{margin} m.",
+)
 
 
 class _Clock:
@@ -100,12 +114,14 @@ def locate(
     quality["layout"] = {"side": layout.side, "rear": layout.rear, "derived": layout.derived}
     overlay: dict[str, np.ndarray] = {"roi": frame.polygon.copy()}
 
-    def refuse(reason: str) -> LocateResult:
+    def refuse(reason: Reason) -> LocateResult:
         clock.timings["total"] = time.perf_counter() - t0
-        quality["refused"] = reason
+        quality["refused"] = reason.text
         return LocateResult(
             ok=False,
-            error=reason,
+            error=reason.text,
+            error_id=reason.id,
+            error_args=dict(reason.figures),
             corners=None,
             corners_site=None,
             length=None,
@@ -129,29 +145,15 @@ def locate(
         if side_ref is not None:
             side = fit_panel(ab, z, side_ref, layout.side_out, m, ransac_rng)
         if side is not None:
-            # the rear panel, in the frame of the side line: rows across the truck, outward to
-            # the rear, only as far in from the side as a compartment can be wide
-            u = side.line.direction * np.sign(float(side.line.direction @ layout.rear_out) or 1)
-            v = side.line.normal
-            v_side = float(side.line.point @ v)
-            rear_ref = reference_line(
-                ab,
-                v,
-                u,
-                m.grid_min_points,
-                ransac_rng,
-                row_range=(v_side - m.max_width - 0.2, v_side + 0.2),
-            )
-            if rear_ref is not None:
-                rear = fit_panel(ab, z, rear_ref, u, m, ransac_rng)
+            rear = fit_rear(ab, z, side, layout.rear_out, m, ransac_rng)
     if side is None:
-        return refuse("No side panel was found in the parking rectangle.")
+        return refuse(Reason(R_NO_SIDE))
     if rear is None:
-        return refuse("No rear panel was found in the parking rectangle.")
+        return refuse(Reason(R_NO_REAR))
     with clock.stage("corners"):
         c1 = intersect(side.line, rear.line)
         if c1 is None:
-            return refuse("The side and rear panel lines are parallel; the panels were not found.")
+            return refuse(Reason(R_PARALLEL))
         limits = (2 * frame.half_length + 1.0, 2 * frame.half_width + 1.0)
         walk_panel(side, c1, ab, z, scanner, limits[0], m)
         walk_panel(rear, c1, ab, z, scanner, limits[1], m)
@@ -163,9 +165,6 @@ def locate(
             panel.info["continuation"] = round(ratio, 3)
             panel.info["continuation_points"] = past
         inward = (c2 - c1) / max(float(np.linalg.norm(c2 - c1)), 1e-9)
-        inside_end, inside_last, inside_level = interior_end(
-            ab, z, side, c1, inward, float(np.linalg.norm(c2 - c1)), limits[0], m
-        )
         wall = cross_wall_before_end(ab, z, c1, c2, c3, side.height, m)
         facing = facing_wall_before_end(
             ab,
@@ -178,14 +177,14 @@ def locate(
             m,
         )
     quality["interior"] = {
-        "end": None if inside_end is None else round(inside_end, 3),
-        "last_level": None if inside_last is None else round(inside_last, 3),
-        "level": None if not np.isfinite(inside_level) else round(inside_level, 3),
         "cross_wall": None if wall is None else round(wall, 3),
         "facing_wall": None if facing is None else round(facing, 3),
     }
     c4 = c2 + c3 - c1
     local = np.array([c1, c2, c3, c4])
+    top = side.info.get("rim_height", side.height)
+    carve = rays_through_walls(ab, z, scanner, local, top, side.info.get("z_cut", top - 0.5), m)
+    quality["free_space"] = [vars(w) for w in carve]
     corners_site = frame.to_site(local)
     overlay.update(
         corners=corners_site,
@@ -204,58 +203,23 @@ def locate(
         corner_angle_deg=round(angle, 3),
         thresholds={k: getattr(m, k) for k in _THRESHOLDS},
     )
-    reason = _judge(side, rear, angle, length, width, local, frame, m)
-    if reason is None:
-        reason = _judge_continuation(side, rear, m)
-    conflict = side.info.get("front_face_conflict")
-    if reason is None and conflict is not None:
-        reason = (
-            f"The side panel's end found by the walk ({side.end:.2f} m from the rear) and the "
-            f"front panel's inner face ({side.end + conflict:.2f} m with the panel thickness) "
-            f"disagree by {100 * abs(conflict):.0f} cm (tolerance "
-            f"{100 * m.front_face_agreement:.0f} cm); the compartment's end is not certain."
-        )
-    if reason is None and wall is not None:
-        reason = (
-            f"A wall at panel height crosses the compartment {wall:.2f} m from the rear, "
-            f"{length - wall:.2f} m before the end found: the side panel may run on into a cab "
-            "or a load close in front; the compartment's end is not certain."
-        )
-    if reason is None and facing is not None:
-        reason = (
-            f"A wall facing the scanner crosses the compartment {facing:.2f} m from the rear, "
-            f"{length - facing:.2f} m before the end found: the side panel may run on into a cab "
-            "or a load close in front; the compartment's end is not certain."
-        )
-    if reason is None and layout.rear == "far":
-        reason = _judge_thickness(rear.info, m)
-    if reason is None and inside_end is not None and side.end > inside_end + m.interior_after:
-        reason = (
-            f"The side panel ends {side.end:.2f} m from the rear, but the inside of the "
-            f"compartment changes height at {inside_end:.2f} m (a cab or load close to it?);"
-            " the compartment's end is not certain."
-        )
-    if (
-        reason is None
-        and inside_last is not None
-        and side.end < inside_last - m.interior_before
-        and side.stop not in ("gap", "density")
-    ):
-        reason = (
-            f"The side panel ends {side.end:.2f} m from the rear, but the inside of the "
-            f"compartment is seen level to {inside_last:.2f} m; the compartment's end is not"
-            " certain."
-        )
-    if (
-        reason is None
-        and inside_last is not None
-        and side.stop == "gap"
-        and side.end < inside_last - m.gap_interior_after
-    ):
-        reason = (
-            f"The side panel shows a gap {side.end:.2f} m from the rear, but the inside of the "
-            f"compartment stays level to {inside_last:.2f} m; the compartment's end is not certain."
-        )
+    evidence = Evidence(
+        side=side,
+        rear=rear,
+        angle=angle,
+        length=length,
+        width=width,
+        local=local,
+        frame=frame,
+        m=m,
+        rear_far=layout.rear == "far",
+        cross_wall=wall,
+        facing_wall=facing,
+        rays=carve,
+    )
+    quality["checks"], failed, reason = judge(evidence)
+    if failed is not None:
+        quality["refused_by"] = failed.name
     if reason is not None:
         return refuse(reason)
     with clock.stage("sampling"):
@@ -270,8 +234,7 @@ def locate(
         )
     if plan is None:
         return refuse(
-            f"The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin "
-            f"of {site.sampling.margin} m."
+            Reason(R_TOO_SMALL, {"length": length, "width": width, "margin": site.sampling.margin})
         )
     overlay.update(safe_zone=plan.safe_zone, sampling=plan.points)
     corners_scanner = lev.to_scanner(np.column_stack([corners_site, np.zeros(4)]))
@@ -310,7 +273,8 @@ _THRESHOLDS = (
     "max_corner_angle_error",
     "max_bulge",
     "thickness_agreement",
-    "gap_interior_after",
+    "max_carve_fraction",
+    "carve_min_rays",
     "min_thickness",
     "max_thickness",
     "roi_tolerance",
@@ -393,124 +357,3 @@ def _refine(
             else:  # two readings of one end that disagree: neither is taken
                 side.info["front_face_conflict"] = round(face + rim - side.end, 4)
     return new_c1, c2, c3
-
-
-def _judge_continuation(side: PanelFit, rear: PanelFit, m: Any) -> str | None:
-    """Refuse an end that the panel runs on past: the walk stopped early (a bulge, a shadow)."""
-    for name, p in (("side", side), ("rear", rear)):
-        ratio = p.info.get("continuation", 0.0)
-        if p.info.get("continuation_points", 0) >= m.continuation_min_points and (
-            ratio > m.max_continuation
-        ):
-            return (
-                f"The {name} panel goes on past the end found {p.end:.2f} m from the rear corner "
-                f"({100 * ratio:.0f}% of its points continue there); its end is not certain."
-            )
-    return None
-
-
-def _judge_thickness(info: dict[str, Any], m: Any) -> str | None:
-    """Rear far: c1 and the width rest on the panel thickness (the side's top rim, else the
-    outer face's step behind c1); refuse when it is not a panel's or the evidence disagrees."""
-    if info.get("seen_from_inside") is False:
-        return (
-            "The rear panel should be seen from inside (rear far) but the scanner stands behind "
-            "it; the layout does not match this truck."
-        )
-    rough, edge = info.get("thickness_rough"), info.get("thickness_edge")
-    thickness = info.get("thickness", 0.0)
-    rim = info.get("thickness_rim")
-    if rim is not None:
-        # the step behind a far corner holds few points and often comes out short; far longer
-        # than the rim, the rear line is not on the rear panel's inner face
-        step = info.get("thickness_step", 0.0)
-        if step - rim > m.thickness_agreement:
-            return (
-                f"The side panel runs on {100 * step:.1f} cm behind the rear panel's line, more "
-                f"than its thickness ({100 * rim:.1f} cm at its top rim); the rear corners are "
-                "not certain."
-            )
-    elif rough is None or edge is None:
-        return (
-            "The rear panel is seen only from inside and its thickness could not be measured "
-            "(one of its two estimates found no points); the rear corners are not certain."
-        )
-    elif abs(rough - edge) > m.thickness_agreement:
-        return (
-            "The rear panel is seen only from inside and its thickness could not be measured "
-            f"consistently ({100 * rough:.1f} cm against {100 * edge:.1f} cm, tolerance "
-            f"{100 * m.thickness_agreement:.0f} cm)."
-        )
-    if not m.min_thickness <= thickness <= m.max_thickness:
-        return (
-            f"The measured panel thickness {100 * thickness:.1f} cm is outside "
-            f"{100 * m.min_thickness:.0f}..{100 * m.max_thickness:.0f} cm; the rear corners "
-            "are not certain."
-        )
-    return None
-
-
-def _foot(line: LineModel, p: np.ndarray) -> np.ndarray:
-    return line.point + float((p - line.point) @ line.direction) * line.direction
-
-
-def _judge(
-    side: PanelFit,
-    rear: PanelFit,
-    angle: float,
-    length: float,
-    width: float,
-    local: np.ndarray,
-    frame: RoiFrame,
-    m: Any,
-) -> str | None:
-    """The first named threshold the result breaks, as one sentence, or None."""
-    for name, p in (("side", side), ("rear", rear)):
-        if p.fit.n_inliers < m.min_line_inliers:
-            return (
-                f"Too few points on the {name} panel ({p.fit.n_inliers}, need "
-                f"{m.min_line_inliers}) to trust its line."
-            )
-        if p.fit.n_inliers < m.min_inlier_fraction * p.n_band:
-            return (
-                f"The {name} panel is not one straight face: only "
-                f"{100 * p.fit.n_inliers / max(p.n_band, 1):.0f}% of its points fit a line."
-            )
-        if p.fit.rms > m.max_line_rms:
-            return (
-                f"The {name} panel is not straight enough (line RMS {100 * p.fit.rms:.1f} cm, "
-                f"limit {100 * m.max_line_rms:.1f} cm)."
-            )
-        if p.stop == "roi":
-            return (
-                f"The {name} panel runs to the edge of the parking rectangle; its far end "
-                "is not seen."
-            )
-        if p.coverage < m.min_coverage:
-            return (
-                f"Only {100 * p.coverage:.0f}% of the {name} panel is visible; something hides it."
-            )
-        if abs(p.bulge) > m.max_bulge:
-            return f"The {name} panel bulges by {100 * p.bulge:.0f} cm; the truck is deformed."
-    if abs(90.0 - angle) > m.max_corner_angle_error:
-        return (
-            f"The side and rear panels meet at {angle:.1f} deg, not at a right angle; the "
-            "panels were not found reliably."
-        )
-    if not m.min_length <= length <= m.max_length:
-        return (
-            f"The measured compartment length {length:.2f} m is outside "
-            f"{m.min_length}..{m.max_length} m."
-        )
-    if not m.min_width <= width <= m.max_width:
-        return (
-            f"The measured compartment width {width:.2f} m is outside "
-            f"{m.min_width}..{m.max_width} m."
-        )
-    a_out = np.abs(local[:, 0]) - frame.half_length
-    b_out = np.abs(local[:, 1]) - frame.half_width
-    if max(a_out.max(), b_out.max()) > m.roi_tolerance:
-        return (
-            "The compartment reaches outside the parking rectangle; the truck is not parked in it."
-        )
-    return None

@@ -41,23 +41,34 @@ class MethodConfig:
     gap_through: float = 0.2  # a gap lets through at least this fraction of the rays the panel
     # would have caught there (a shadow or a scan-line stripe lets none through)
     interior_margin: float = 0.3  # m inside the panels where the compartment's inside is read
-    interior_step: float = 0.15  # m: sustained change of the inside's height ends the compartment
-    interior_min_points: int = 10  # points a cell of the inside needs
-    interior_after: float = 0.9  # m the panel may run on past where the inside changes
-    interior_before: float = 1.2  # m the panel may end before it (the gap to a cab)
-    gap_interior_after: float = 3.5  # m the inside may stay level past a gap that ends the side
-    # panel (over a cab roof at grain height: cab length + gap); farther, the gap is refused
+    # retired: the inside's height profile no longer judges the end (a load poured in heaps
+    # changes height every few metres); kept so a site file that sets them still loads
+    interior_step: float = 0.15
+    interior_min_points: int = 10
+    interior_after: float = 0.9
+    interior_before: float = 1.2
+    gap_interior_after: float = 3.5
     far_face_depth: float = 0.4  # m below the panel top where the far side's inner face is read
     front_face_window: float = 0.5  # m before the side's far end where the front panel's inner
     # face is looked for (rear near)
     front_face_agreement: float = 0.15  # m the front face (plus the thickness) may lie from the
     # walk's far end for it to place the end
+    # free-space carving: rays through the located panels refute them
+    carve_top_margin: float = 0.1  # m under the panel top where a claimed wall's band ends
+    carve_clearance: float = 0.2  # m in from a wall's corners where its rays are counted
+    carve_depth: float = 0.15  # m behind a wall a return must lie to have passed through it
+    carve_window: float = 0.3  # m of wall over which rays through are counted
+    carve_min_rays: float = 20.0  # rays through a window before its fraction counts
+    max_carve_fraction: float = 0.5  # rays through a wall per ray that reached it there
     # refusal thresholds (ok = false beyond them)
     max_line_rms: float = 0.05  # m
     min_line_inliers: int = 50
     min_inlier_fraction: float = 0.15
     min_coverage: float = 0.5  # occupied fraction of a panel's length
     max_corner_angle_error: float = 3.0  # deg from a right angle between side and rear
+    rear_side_clearance: float = 0.2  # m from the side line: a rear fit along the side is looked
+    # for again on the points farther from it (a rear seen edge-on or from inside)
+    rear_top_depth: float = 0.3  # m under the side panel's top where the rear is looked for again
     max_bulge: float = 0.3  # m
     thickness_agreement: float = 0.03  # m: rear far, the two panel-thickness estimates must agree
     min_thickness: float = 0.02  # m: rear far, a measured panel thickness below this is refused

@@ -32,6 +32,8 @@ class LocateResult:
     timings: dict[str, float]
     levelling: Levelling
     overlay: dict[str, np.ndarray] = field(default_factory=dict)
+    error_id: str | None = None  # the refusal's id in core.reasons (None when ok)
+    error_args: dict[str, Any] = field(default_factory=dict)  # the figures its sentence quotes
 
     def to_json_dict(self) -> dict[str, Any]:
         def arr(a: np.ndarray | None) -> list[Any] | None:
@@ -41,6 +43,8 @@ class LocateResult:
             "schema_version": RESULT_SCHEMA_VERSION,
             "ok": self.ok,
             "error": self.error,
+            "error_id": self.error_id,
+            "error_args": _jsonable(self.error_args),
             "corners": arr(self.corners),
             "corners_site": arr(self.corners_site),
             "length": None if self.length is None else round(self.length, 4),

@@ -84,20 +84,36 @@ def walk_panel(
     rho = walk_counts / cell
     top = cell_quantile(k, zz, n_cells, 0.9)  # a high quantile: dust and bows are sparse
 
-    # the paper's density walk
+    # the paper's density walk; past it, a drop the panel comes back from and no rays passed
+    # through is a dark span of the panel (few returns), not its end
     end_cell = n_cells - 1
     stop = "roi"
     drop = 1.0 - m.density_drop
     look = max(1, m.lookahead)
-    for i in range(n_cells):
+    through_all: np.ndarray | None = None
+    dark: list[tuple[float, float]] = []
+    i = 0
+    while i < n_cells:
         if rho[i] <= 0:
+            i += 1
             continue
         nxt = rho[i + 1 : i + 1 + look]
         if nxt.size == 0:
             break
         if np.all(nxt <= drop * rho[i]):
+            back = np.flatnonzero(rho[i + 1 :] > drop * rho[i])
+            if back.size:
+                j = i + 1 + int(back[0])
+                if through_all is None:
+                    nf_all = int(np.ceil(limit / FINE))
+                    through_all = _through_rays(line, c1, ab, z, zz, scanner, limit, nf_all, m)
+                if _dark_span(through_all, counts[i] / cell, (i + 1) * cell, j * cell, m):
+                    dark.append((round((i + 1) * cell, 2), round(j * cell, 2)))
+                    i = j
+                    continue
             end_cell, stop = i, "density"
             break
+        i += 1
     # past the paper: the panel's top height must stay the compartment's
     first = np.nonzero(counts > 0)[0]
     height = float(np.median(top[first[: max(3, look)]])) if first.size else float("nan")
@@ -200,6 +216,7 @@ def walk_panel(
         "hole_start": hole_start,
         "facing": facing,
         "z_cut": z_cut,
+        "dark_spans": dark,
     }
 
 
@@ -339,3 +356,16 @@ def _through_rays(
     keep = ok & (lam > 0) & (lam < 1) & (zc >= zlo) & (zc <= zhi) & (t >= 0) & (t < span)
     hist = np.bincount((t[keep] / FINE).astype(np.int64), minlength=nf)[:nf]
     return hist.astype(float) * step
+
+
+def _dark_span(through: np.ndarray, per_m: float, lo: float, hi: float, m: MethodConfig) -> bool:
+    """A stretch of panel with few returns is dark (or in a shadow), not open, when no 10 cm of
+    it let through ``gap_through`` of the rays the panel catches there: an end or a gap lets the
+    rays go on to what stands behind, a dark panel stops them and returns nothing."""
+    i0, i1 = int(lo / FINE), int(np.ceil(hi / FINE))
+    seg = through[i0:i1]
+    win = max(1, round(0.1 / FINE))
+    if seg.size < win:
+        return False
+    passed = np.convolve(seg, np.ones(win), "valid")
+    return bool(passed.max() < m.gap_through * per_m * win * FINE)

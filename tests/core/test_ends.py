@@ -65,15 +65,15 @@ def test_an_end_facing_the_scanner_is_placed_from_its_end_face() -> None:
 
 
 def test_rear_far_thickness_refused_when_its_estimates_disagree_or_are_not_a_panels() -> None:
-    from core.locate import _judge_thickness
+    from core.checks import thickness_reason
 
     m = MethodConfig()
     agree = {"thickness": 0.05, "thickness_rough": 0.045, "thickness_edge": 0.055}
-    assert _judge_thickness(agree, m) is None
+    assert thickness_reason(agree, m) is None
     apart = {"thickness": 0.06, "thickness_rough": 0.03, "thickness_edge": 0.09}
-    assert "consistently" in (_judge_thickness(apart, m) or "")
+    assert "consistently" in str(thickness_reason(apart, m))
     thin = {"thickness": 0.005, "thickness_rough": 0.0, "thickness_edge": 0.01}
-    assert "outside" in (_judge_thickness(thin, m) or "")
+    assert "outside" in str(thickness_reason(thin, m))
 
 
 def _upper_panel(rng: np.random.Generator, x0: float, x1: float, n: int) -> np.ndarray:

@@ -87,18 +87,18 @@ def test_a_dense_top_rim_does_not_pull_the_side_line_off_the_outer_face() -> Non
 
 
 def test_rear_far_thickness_judged_on_the_rim_when_it_is_seen() -> None:
-    from core.locate import _judge_thickness
+    from core.checks import thickness_reason
 
     m = MethodConfig()
     rim = {"thickness": 0.05, "thickness_rim": 0.05, "seen_from_inside": True}
     # a far rear corner holds few points: a short step does not refuse a measured rim
-    assert _judge_thickness({**rim, "thickness_step": 0.0}, m) is None
+    assert thickness_reason({**rim, "thickness_step": 0.0}, m) is None
     # a step far longer than the rim: the rear line is not on the rear panel's inner face
-    assert "runs on" in (_judge_thickness({**rim, "thickness_step": 0.09}, m) or "")
+    assert "runs on" in str(thickness_reason({**rim, "thickness_step": 0.09}, m))
     behind = {**rim, "thickness_step": 0.05, "seen_from_inside": False}
-    assert "layout" in (_judge_thickness(behind, m) or "")
+    assert "layout" in str(thickness_reason(behind, m))
     thick = {**rim, "thickness": 0.15, "thickness_rim": 0.15, "thickness_step": 0.15}
-    assert "outside" in (_judge_thickness(thick, m) or "")
+    assert "outside" in str(thickness_reason(thick, m))
 
 
 def test_an_inside_hidden_by_a_cab_is_no_change_of_its_height() -> None:

@@ -1,0 +1,96 @@
+"""Free-space carving: what the located outline says the scanner could not have seen.
+
+A return at p means the segment from the scanner to p was empty. The located compartment puts
+four panels where they stand, from the panel's middle up to just under its top: a ray that
+crossed one of them there and went on to a return well behind it refutes that panel (a claimed
+end short of the real one, a side that runs on over a gap, a width too narrow). The grain, the
+floor and the load's shape never enter: only where rays went, and the walls the outline claims.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from core.method_config import MethodConfig
+
+WALLS = ("rear", "side", "front", "far_side")
+BIN = 0.1  # m along a wall
+
+
+@dataclass(frozen=True)
+class WallRays:
+    """Per claimed wall, the worst stretch of it: rays that crossed it and returned behind it,
+    against the returns on it there."""
+
+    wall: str
+    at: float  # m from the wall's first corner to the middle of the worst stretch
+    through: float  # rays through that stretch (scaled back from the subsample)
+    on: float  # returns on the wall there
+    fraction: float  # through / (through + on)
+
+
+def rays_through_walls(
+    ab: np.ndarray,
+    z: np.ndarray,
+    scanner: np.ndarray,
+    corners: np.ndarray,
+    top: float,
+    bottom: float,
+    m: MethodConfig,
+    max_points: int = 250_000,
+) -> list[WallRays]:
+    """For each claimed wall (rear c1-c2, side c1-c3, front c3-c4, far side c2-c4), the stretch
+    of ``carve_window`` m where the most rays passed through its upper part (``bottom`` up to
+    ``carve_top_margin`` under ``top``, ``carve_clearance`` in from its corners) to a return more
+    than ``carve_depth`` behind it, as a fraction of those rays and the returns on it there."""
+    step = max(1, ab.shape[0] // max_points)  # a regular subsample, counts scaled back
+    pts, zz = ab[::step], z[::step]
+    s_xy, s_z = scanner[:2], float(scanner[2])
+    c1, c2, c3, c4 = corners
+    z_hi = top - m.carve_top_margin
+    z_lo = min(bottom, z_hi - 0.1)
+    out = []
+    for name, (a, b) in zip(WALLS, ((c1, c2), (c1, c3), (c3, c4), (c2, c4)), strict=True):
+        length = float(np.linalg.norm(b - a))
+        if length < 2 * m.carve_clearance + m.carve_window:
+            continue
+        d = (b - a) / length
+        n = np.array([-d[1], d[0]])
+        s_a = float((a - s_xy) @ n)  # the scanner's signed distance to the wall's plane
+        if abs(s_a) < 1e-3:
+            continue
+        s_p = pts @ n - float(s_xy @ n)  # each return's, same sign as s_a: on the scanner's side
+        depth = (s_p - s_a) * np.sign(s_a)  # > 0 behind the wall as seen from the scanner
+        lam = np.divide(s_a, s_p, out=np.full_like(s_p, 2.0), where=np.abs(s_p) > 1e-6)
+        t = float((s_xy - a) @ d) + lam * (pts @ d - float(s_xy @ d))
+        zc = s_z + lam * (zz - s_z)
+        in_wall = (t >= m.carve_clearance) & (t <= length - m.carve_clearance)
+        through = in_wall & (depth > m.carve_depth) & (lam > 0) & (lam < 1)
+        through &= (zc >= z_lo) & (zc <= z_hi)
+        t_p = pts @ d - float(a @ d)
+        on = (np.abs(depth) <= m.carve_depth) & (zz >= z_lo) & (zz <= z_hi)
+        on &= (t_p >= m.carve_clearance) & (t_p <= length - m.carve_clearance)
+        nb = int(np.ceil(length / BIN))
+        h_t = np.bincount((t[through] / BIN).astype(np.int64), minlength=nb)[:nb] * float(step)
+        h_o = np.bincount((t_p[on] / BIN).astype(np.int64), minlength=nb)[:nb] * float(step)
+        w = max(1, round(m.carve_window / BIN))
+        k = np.ones(w)
+        w_t = np.convolve(h_t, k, "valid")
+        w_o = np.convolve(h_o, k, "valid")
+        frac = w_t / np.maximum(w_t + w_o, 1.0)
+        score = np.where(w_t >= m.carve_min_rays, frac, 0.0)
+        i = int(np.argmax(score)) if score.size else 0
+        if score.size == 0:
+            continue
+        out.append(
+            WallRays(
+                wall=name,
+                at=round((i + w / 2) * BIN, 2),
+                through=float(w_t[i]),
+                on=float(w_o[i]),
+                fraction=float(frac[i]) if w_t[i] >= m.carve_min_rays else 0.0,
+            )
+        )
+    return out
