@@ -11,9 +11,9 @@ from pathlib import Path
 import sqlalchemy as sa
 
 from core.errors import InputError, LocalizationError
-from truckloc_gui.records import schema
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.pins import Actor
+from records import schema
+from records.database import HistoryDatabase
+from records.pins import Actor
 
 
 @dataclass(frozen=True)
@@ -136,7 +136,7 @@ def measure_scan(
     site_path: str | os.PathLike[str],
 ) -> tuple[float, float]:
     """Length and width the method measures on a recorded scan of the reference truck."""
-    from core.cloud import load_cloud
+    from core.formats import load_cloud
     from core.locate import locate
     from core.site import load_site
 

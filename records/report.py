@@ -15,7 +15,7 @@ from matplotlib.backends.backend_pdf import FigureCanvasPdf, PdfPages
 from matplotlib.figure import Figure
 
 from core.errors import InputError, ScanError
-from truckloc_gui.records.runs import RunRecord
+from records.runs import RunRecord
 
 MAX_REPORT_POINTS = 400_000
 CELL = 0.05  # m, pixel of the top-down picture
@@ -30,7 +30,7 @@ def cloud_site_xyz(record: RunRecord, xyz: np.ndarray | None = None) -> np.ndarr
     if xyz is None:
         if not record.scan_path or not Path(record.scan_path).is_file():
             return None
-        from core.cloud import load_cloud
+        from core.formats import load_cloud
 
         try:
             xyz = load_cloud(record.scan_path).xyz

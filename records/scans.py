@@ -13,9 +13,9 @@ from typing import Any
 import sqlalchemy as sa
 
 from core.errors import InputError
-from truckloc_gui.records import schema
-from truckloc_gui.records.database import HistoryDatabase
-from truckloc_gui.records.runs import RunRecord
+from records import schema
+from records.database import HistoryDatabase
+from records.runs import RunRecord
 
 ORPHAN_GRACE = timedelta(hours=1)
 
@@ -106,6 +106,6 @@ def load_run_scan(record: RunRecord) -> Any | None:
     """The run's kept scan as a ``core.cloud.Cloud``, to show it again; None once pruned."""
     if not record.scan_path or not Path(record.scan_path).is_file():
         return None
-    from core.cloud import load_cloud
+    from core.formats import load_cloud
 
     return load_cloud(record.scan_path)
