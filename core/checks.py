@@ -143,6 +143,12 @@ R_INCONSISTENT = register(
     "The rear panel is seen only from inside and its thickness could not be measured "
     "consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).",
 )
+R_SPARSE = register(
+    "too_sparse",
+    "The scan is too sparse to judge: {found:.0f} returns per square degree over the parking "
+    "rectangle, the method is validated from {need:.0f}; check the scan's duration and the "
+    "scanner's settings.",
+)
 R_THICKNESS = register(
     "thickness_range",
     "The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; "
@@ -378,6 +384,25 @@ CHECKS: list[Check] = [
         free_space,
     ),
 ]
+
+
+SPARSE_CHECK = "sampling_density"
+
+
+def sampling_density(found: float, m: MethodConfig) -> tuple[dict[str, Any], Reason | None]:
+    """Up front, before any panel is looked for: the scanner's sampling (returns per square
+    degree of its view over the parking rectangle, core/density.py) against the sparsest the
+    bench validates the method at (``min_returns_per_deg2``)."""
+    need = m.min_returns_per_deg2
+    why = Reason(R_SPARSE, {"found": found, "need": need}) if found < need else None
+    row = {
+        "name": SPARSE_CHECK,
+        "evidence": "returns per square degree of the scanner's view over the parking rectangle",
+        "figure": _fig(found),
+        "threshold": float(need),
+        "fired": why is not None,
+    }
+    return row, why
 
 
 def judge(

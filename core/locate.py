@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from core.checks import Evidence, judge
+from core.checks import Evidence, judge, sampling_density
 from core.cloud import Cloud
 from core.corners import (
     PanelFit,
@@ -22,6 +22,7 @@ from core.corners import (
     refit_on_ends,
     walk_panel,
 )
+from core.density import returns_per_square_degree
 from core.errors import InputError
 from core.freespace import rays_through_walls
 from core.ground import Levelling, calibrate_ground, levelling_for
@@ -111,6 +112,11 @@ def locate(
         ab = frame.to_local(pts.xyz[:, :2])
         z = pts.xyz[:, 2]
     quality["roi_points"] = int(pts.xyz.shape[0])
+    scanner_site = np.append(scanner_xy, lev.translation[2])
+    found = returns_per_square_degree(pts.xyz, scanner_site)
+    quality["returns_per_deg2"] = round(found, 1)
+    density_row, sparse = sampling_density(found, m)
+    quality["checks"] = [density_row]
     quality["layout"] = {"side": layout.side, "rear": layout.rear, "derived": layout.derived}
     overlay: dict[str, np.ndarray] = {"roi": frame.polygon.copy()}
 
@@ -135,6 +141,9 @@ def locate(
             overlay=overlay,
         )
 
+    if sparse is not None:
+        quality["refused_by"] = density_row["name"]
+        return refuse(sparse)
     ransac_rng = np.random.default_rng(m.ransac_seed)
     scanner = np.append(frame.to_local(scanner_xy[None, :])[0], lev.translation[2])
     with clock.stage("lines"):
@@ -217,7 +226,8 @@ def locate(
         facing_wall=facing,
         rays=carve,
     )
-    quality["checks"], failed, reason = judge(evidence)
+    table, failed, reason = judge(evidence)
+    quality["checks"] = [density_row, *table]
     if failed is not None:
         quality["refused_by"] = failed.name
     if reason is not None:
@@ -273,6 +283,7 @@ _THRESHOLDS = (
     "max_corner_angle_error",
     "max_bulge",
     "thickness_agreement",
+    "min_returns_per_deg2",
     "max_carve_fraction",
     "carve_min_rays",
     "min_thickness",
@@ -356,4 +367,17 @@ def _refine(
                 c3 = side.line.at(side.end, origin=new_c1)
             else:  # two readings of one end that disagree: neither is taken
                 side.info["front_face_conflict"] = round(face + rim - side.end, 4)
+    if not rear_inside and rim is not None and rear.info.get("refit_away_from_side"):
+        # the rear seen edge-on holds few points and its line's direction is the least certain:
+        # the far side's inner face (long and dense) plus the thickness, square to the side
+        # line, places c2
+        along_rear = (c2 - new_c1) / max(float(np.linalg.norm(c2 - new_c1)), 1e-9)
+        inward = side.line.normal * (np.sign(float(side.line.normal @ along_rear)) or 1.0)
+        length = float(np.linalg.norm(c3 - new_c1))
+        offset = far_side_offset(ab, z, side, new_c1, inward, length, m)
+        if offset is not None and abs(offset + rim - rear.end) <= m.front_face_agreement:
+            rear.info["far_side_offset"] = round(offset, 4)
+            rear.info["end_walk"] = round(rear.end, 4)
+            c2 = new_c1 + (offset + rim) * inward
+            rear.end = float(np.linalg.norm(c2 - new_c1))
     return new_c1, c2, c3

@@ -61,6 +61,8 @@ class MethodConfig:
     carve_min_rays: float = 20.0  # rays through a window before its fraction counts
     max_carve_fraction: float = 0.5  # rays through a wall per ray that reached it there
     # refusal thresholds (ok = false beyond them)
+    min_returns_per_deg2: float = 40.0  # the scan's sampling (core/density.py): the bench at 30 %
+    # density reads 50-60 with the simulated VLP-16, full density 185-210; sparser is refused
     max_line_rms: float = 0.05  # m
     min_line_inliers: int = 50
     min_inlier_fraction: float = 0.15

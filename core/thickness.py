@@ -30,7 +30,7 @@ def rim_width(side: PanelFit, c1: np.ndarray, scanner: np.ndarray, m: MethodConf
     face = near & (np.abs(r) < 0.015)
     if np.count_nonzero(face) < m.rim_min_points:
         return None
-    top = float(np.percentile(z[face], 99))
+    top = min(float(np.percentile(z[face], 99)), _dense_top(z[face]) + 0.03)
     side.info["face_top"] = top  # the panel top near the scanner, high by the range noise
     deepest = -(m.max_thickness + 0.03)
     strip = near & (r < -0.01) & (r > deepest) & (z > top - 0.15) & (z < top + 0.05)
@@ -84,3 +84,14 @@ def _inner_edge(r: np.ndarray, deepest: float, m: MethodConfig) -> float | None:
     h_out, h_in = hist[j], hist[j - 1]  # the crossing lies between these two bins
     frac = (h_out - own / 2.0) / max(h_out - h_in, 1e-9)
     return float(-(centres[j] - frac * step))
+
+
+def _dense_top(z: np.ndarray, step: float = 0.01) -> float:
+    """The top of a face from its points' heights: the highest bin still holding a quarter of
+    the face's own density. Posts standing on the panel (tarp bows) rise above it, sparse along
+    its length, where a high quantile of the heights would follow them up."""
+    lo = float(z.min())
+    hist = np.bincount(((z - lo) / step).astype(np.int64))
+    own = float(np.median(hist[hist > 0]))
+    dense = np.flatnonzero(hist >= own / 4.0)
+    return lo + (float(dense[-1]) + 1.0) * step

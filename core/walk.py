@@ -208,16 +208,18 @@ def walk_panel(
     wide = np.bincount((t[t < end] / FINE).astype(np.int64), minlength=nf)[:nf]
     used = wide[: max(1, int(np.ceil(end / FINE)))] > 0
     panel.coverage = float(used.mean()) if used.size else 0.0
-    panel.info = {
-        "rho": rho,
-        "top": top,
-        "min_hole": min_hole,
-        "holes": seen,
-        "hole_start": hole_start,
-        "facing": facing,
-        "z_cut": z_cut,
-        "dark_spans": dark,
-    }
+    panel.info.update(
+        {
+            "rho": rho,
+            "top": top,
+            "min_hole": min_hole,
+            "holes": seen,
+            "hole_start": hole_start,
+            "facing": facing,
+            "z_cut": z_cut,
+            "dark_spans": dark,
+        }
+    )
 
 
 def far_end_position(
