@@ -27,7 +27,7 @@ class WallRays:
     wall: str
     at: float  # m from the wall's first corner to the middle of the worst stretch
     through: float  # rays through that stretch (scaled back from the subsample)
-    on: float  # returns on the wall there
+    on: float  # returns on the wall there (scaled back)
     fraction: float  # through / (through + on)
 
 
@@ -39,7 +39,7 @@ def rays_through_walls(
     top: float,
     bottom: float,
     m: MethodConfig,
-    max_points: int = 250_000,
+    max_points: int = 150_000,
 ) -> list[WallRays]:
     """For each claimed wall (rear c1-c2, side c1-c3, front c3-c4, far side c2-c4), the stretch
     of ``carve_window`` m where the most rays passed through its upper part (``bottom`` up to
@@ -73,8 +73,8 @@ def rays_through_walls(
         on = (np.abs(depth) <= m.carve_depth) & (zz >= z_lo) & (zz <= z_hi)
         on &= (t_p >= m.carve_clearance) & (t_p <= length - m.carve_clearance)
         nb = int(np.ceil(length / BIN))
-        h_t = np.bincount((t[through] / BIN).astype(np.int64), minlength=nb)[:nb] * float(step)
-        h_o = np.bincount((t_p[on] / BIN).astype(np.int64), minlength=nb)[:nb] * float(step)
+        h_t = np.bincount((t[through] / BIN).astype(np.int64), minlength=nb)[:nb]
+        h_o = np.bincount((t_p[on] / BIN).astype(np.int64), minlength=nb)[:nb]
         w = max(1, round(m.carve_window / BIN))
         k = np.ones(w)
         w_t = np.convolve(h_t, k, "valid")
@@ -88,8 +88,8 @@ def rays_through_walls(
             WallRays(
                 wall=name,
                 at=round((i + w / 2) * BIN, 2),
-                through=float(w_t[i]),
-                on=float(w_o[i]),
+                through=float(w_t[i]) * step,
+                on=float(w_o[i]) * step,
                 fraction=float(frac[i]) if w_t[i] >= m.carve_min_rays else 0.0,
             )
         )

@@ -1,65 +1,14 @@
-"""Past the paper: what the 3-D cloud knows about the compartment's inside, seen from above.
-The inside's height tells where the compartment ends (a cab begins), and the far side panel's
-inner face measures the width when the rear panel is only seen from inside."""
+"""Past the paper: the walls the 3-D cloud shows inside the compartment, seen from above: the
+far side panel's inner face (the width), the front panel's inner face (the far end, rear near),
+and a wall standing across the inside (a cab or load close in front). The load's height is no
+evidence: grain poured in heaps changes height every few metres."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from core.corners import PanelFit, cell_quantile
+from core.corners import PanelFit
 from core.site import MethodConfig
-
-
-def interior_end(
-    ab: np.ndarray,
-    z: np.ndarray,
-    side: PanelFit,
-    c1: np.ndarray,
-    inward: np.ndarray,
-    width: float,
-    limit: float,
-    m: MethodConfig,
-    max_points: int = 300_000,
-) -> tuple[float | None, float | None, float]:
-    """Past the paper: where the compartment's inside ends, from the 3-D cloud.
-
-    Along the side line, the median height of what lies inside the truck (the grain or the
-    floor, seen from above) stays level over the compartment and changes where a cab or other
-    body begins. A cell nothing was seen in (a cab higher than the panels hides the inside's
-    front from a scanner beside it) is no evidence either way: the change is read on the cells
-    seen. Returns (distance from c1 of the first seen cell of the first sustained change or
-    None, the end of the last cell seen level before it or None, level).
-    """
-    step = max(1, ab.shape[0] // max_points)
-    pts, zz = ab[::step], z[::step]
-    t = pts @ side.line.direction - float(c1 @ side.line.direction)
-    d = pts @ inward - float(c1 @ inward)
-    lo, hi = m.interior_margin, max(m.interior_margin + 0.2, width - m.interior_margin)
-    sel = (d >= lo) & (d <= hi) & (t >= 0) & (t < limit)
-    t, zz = t[sel], zz[sel]
-    if t.size < 50:
-        return None, None, float("nan")
-    cell = m.cell
-    n = int(np.ceil(limit / cell))
-    k = np.minimum((t / cell).astype(np.int64), n - 1)
-    counts = np.bincount(k, minlength=n)
-    filled = counts >= m.interior_min_points
-    med = np.where(filled, cell_quantile(k, zz, n, 0.5), np.nan)
-    look = max(1, m.lookahead)
-    seen = np.nonzero(filled)[0]
-    if seen.size < look + 1:
-        return None, None, float("nan")
-    level = float(np.nanmedian(med[seen[: max(look, seen.size // 4)]]))
-    off = np.abs(med[seen] - level) > m.interior_step
-    settled = False  # the inside must first be seen level for a few cells
-    for j in range(seen.size):  # a loop over cells, not points
-        if not settled:
-            settled = j + look <= seen.size and not off[j : j + look].any()
-            continue
-        run = off[j : j + look]
-        if run.size == look and run.all():
-            return float(seen[j] * cell), float((seen[j - 1] + 1) * cell), level
-    return None, None, level
 
 
 def far_side_offset(

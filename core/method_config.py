@@ -58,7 +58,7 @@ class MethodConfig:
     carve_clearance: float = 0.2  # m in from a wall's corners where its rays are counted
     carve_depth: float = 0.15  # m behind a wall a return must lie to have passed through it
     carve_window: float = 0.3  # m of wall over which rays through are counted
-    carve_min_rays: float = 20.0  # rays through a window before its fraction counts
+    carve_min_rays: float = 8.0  # subsampled rays through a window before its fraction counts
     max_carve_fraction: float = 0.5  # rays through a wall per ray that reached it there
     # refusal thresholds (ok = false beyond them)
     min_returns_per_deg2: float = 40.0  # the scan's sampling (core/density.py): the bench at 30 %

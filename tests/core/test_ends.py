@@ -130,3 +130,37 @@ def test_a_front_wall_well_inside_the_outline_is_found_and_a_grain_plateau_is_no
     # without the front panel the roof is a plateau, not a wall: nothing to report
     pts = np.vstack([grain, roof])
     assert cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m) is None
+
+
+def _dark_span_scene(through: bool) -> tuple[np.ndarray, np.ndarray]:
+    """A 10 m panel on y = 0 (its top at 2.5 m) whose stretch 3.0..4.2 m returns a tenth of its
+    points; with ``through``, that stretch is open and the rays go on to what lies behind it."""
+    rng = np.random.default_rng(21)
+    scanner = np.array([5.0, 3.0, 5.0])
+    x = rng.uniform(0, 10.0, 60000)
+    span = (x > 3.0) & (x < 4.2)
+    keep = ~span | (rng.random(x.size) < 0.1)
+    panel = np.column_stack([x, rng.normal(0, 0.004, x.size), rng.uniform(1.2, 2.5, x.size)])[keep]
+    if not through:
+        return panel, scanner
+    # seen through the opening: the chassis and ground behind it, under the panel's top
+    n = 200000
+    behind = np.column_stack(
+        [rng.uniform(1.0, 6.0, n), rng.uniform(-2.0, -0.3, n), rng.uniform(0.0, 1.0, n)]
+    )
+    lam = scanner[1] / (scanner[1] - behind[:, 1])  # where each ray crosses y = 0
+    xc = scanner[0] + lam * (behind[:, 0] - scanner[0])
+    zc = scanner[2] + lam * (behind[:, 2] - scanner[2])
+    seen = (xc > 3.0) & (xc < 4.2) & (zc > 1.2) & (zc < 2.5)
+    return np.vstack([panel, behind[seen]]), scanner
+
+
+def test_a_dark_span_the_rays_did_not_pass_does_not_end_the_panel() -> None:
+    pts, scanner = _dark_span_scene(through=False)
+    ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert ended.end == pytest.approx(10.0, abs=0.05)
+    assert ended.info["dark_spans"], ended.info
+    # the same stretch open, with rays through it to what stands behind: the panel ends there
+    pts, scanner = _dark_span_scene(through=True)
+    opened = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert opened.end < 3.2 and not opened.info["dark_spans"]

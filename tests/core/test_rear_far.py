@@ -1,6 +1,6 @@
 """Rear far on constructed data: the panel thickness from the side panel's top rim through
-range noise, a side line kept on the outer face by a dense rim, the thickness judgement, and
-an inside whose front a cab hides."""
+range noise, a side line kept on the outer face by a dense rim, the thickness judgement, a
+rear seen edge-on, and tarp-bow posts on the rim."""
 
 from __future__ import annotations
 
@@ -101,28 +101,6 @@ def test_rear_far_thickness_judged_on_the_rim_when_it_is_seen() -> None:
     assert "outside" in str(thickness_reason(thick, m))
 
 
-def test_an_inside_hidden_by_a_cab_is_no_change_of_its_height() -> None:
-    from core.inside import interior_end
-
-    rng = np.random.default_rng(4)
-    m = MethodConfig()
-    width = 2.4
-    # grain level over 0..12.3 m, nothing seen 12.3..12.9 m (a cab above the panels hides it
-    # from the scanner), then the cab roof 0.7 m higher from 13.5 m on
-    n = 60000
-    grain = np.column_stack([rng.uniform(0, 12.3, n), rng.uniform(0.1, width, n)])
-    roof = np.column_stack([rng.uniform(13.5, 15.5, 8000), rng.uniform(0.1, width, 8000)])
-    ab = np.vstack([grain, roof])
-    z = np.concatenate([rng.normal(2.0, 0.01, n), rng.normal(2.7, 0.01, 8000)])
-    side = _panel(np.column_stack([ab, z]), end=12.9)
-    change, last_level, level = interior_end(
-        ab, z, side, np.zeros(2), np.array([0.0, 1.0]), width, 16.0, m
-    )
-    assert level == pytest.approx(2.0, abs=0.02)
-    assert change == pytest.approx(13.5, abs=0.01)
-    assert last_level == pytest.approx(12.3, abs=0.01)
-
-
 def test_the_front_panels_inner_face_places_a_far_end_through_range_noise() -> None:
     from core.inside import front_face_position
 
@@ -184,3 +162,52 @@ def test_a_wall_facing_the_scanner_well_inside_the_outline_is_found_and_grain_is
     assert at == pytest.approx(3.9, abs=0.03)
     plain = np.vstack([grain, roof])
     assert facing_wall_before_end(plain[:, :2], plain[:, 2], *args) is None
+
+
+def test_a_rear_seen_edge_on_is_not_taken_along_the_side_panel() -> None:
+    from core.corners import _fit_rear_on, _off_square, fit_rear
+
+    rng = np.random.default_rng(31)
+    m = MethodConfig()
+    # the truck's rear stopped beside the scanner: the side panel (outer face y = 0) dense near
+    # the rear corner, the rear panel (x = 0) seen edge-on: its top rim only, sparse, with the
+    # bumper under it and the grain's edge just inside it
+    n = 60000
+    side_x = np.concatenate([rng.uniform(0, 12, n), rng.uniform(0, 0.4, n // 2)])
+    side = np.column_stack(
+        [side_x, rng.normal(0, 0.006, side_x.size), rng.uniform(1.2, 2.5, side_x.size)]
+    )
+    rim = np.column_stack(
+        [rng.normal(0.0, 0.01, 700), rng.uniform(-2.4, 0, 700), rng.uniform(2.44, 2.5, 700)]
+    )
+    bumper = np.column_stack(
+        [rng.uniform(0.1, 0.2, 3000), rng.uniform(-2.0, -0.3, 3000), rng.uniform(0.4, 0.6, 3000)]
+    )
+    grain = np.column_stack(
+        [rng.uniform(0.15, 3, 20000), rng.uniform(-2.35, -0.05, 20000), np.full(20000, 2.0)]
+    )
+    pts = np.vstack([side, rim, bumper, grain])
+    ab, z = pts[:, :2], pts[:, 2]
+    line = LineModel(np.zeros(2), np.array([1.0, 0.0]))
+    band = np.abs(ab[:, 1]) < 0.25
+    fit = LineFit(model=line, inliers=band[band], n_inliers=int(band.sum()), rms=0.006)
+    panel = PanelFit(line=line, fit=fit, n_band=int(band.sum()), band_ab=ab[band], band_z=z[band])
+    u, v = np.array([-1.0, 0.0]), line.normal
+    rows = (-m.max_width - 0.2, 0.2)
+    first = _fit_rear_on(ab, z, u, v, rows, m, np.random.default_rng(1))
+    assert first is None or _off_square(panel, first) > m.max_corner_angle_error  # has teeth
+    rear = fit_rear(ab, z, panel, u, m, np.random.default_rng(1))
+    assert rear is not None and rear.info.get("refit_away_from_side")
+    assert _off_square(panel, rear) < 1.0
+    assert abs(float(rear.line.residuals(np.zeros((1, 2)))[0])) < 0.02  # on the rim at x = 0
+
+
+def test_posts_standing_on_the_rim_do_not_raise_the_panel_top() -> None:
+    from core.thickness import _dense_top
+
+    rng = np.random.default_rng(32)
+    face = rng.uniform(1.2, 2.5, 40000)
+    posts = rng.uniform(2.5, 3.4, 1500)  # tarp-bow posts every metre, a few cm wide
+    top = _dense_top(np.concatenate([face, posts]))
+    assert top == pytest.approx(2.5, abs=0.02)
+    assert np.percentile(np.concatenate([face, posts]), 99) > 3.0  # what a quantile reads
