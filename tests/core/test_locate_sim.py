@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from core.locate import locate, write_result_json
+from core.reasons import REASONS
 from core.sampling import shrink_parallelogram
 from core.site import load_site, save_site
 
@@ -80,6 +81,25 @@ def test_refusal_is_a_value_with_a_reason() -> None:
     assert not result.ok and "straight" in result.error
     d = result.to_json_dict()
     assert d["ok"] is False and d["sampling_points"] is None and d["corners"] is None
+    # the reason as an id with its figures (the window translates it), the sentence kept
+    assert d["error_id"] == "line_rms" and d["error_args"]["panel"] == "side"
+    assert REASONS[d["error_id"]].format(**d["error_args"]) == d["error"]
+    q = result.quality
+    assert q["refused_by"] == "side_line_rms" and q["refused"] == result.error
+    names = [c["name"] for c in q["checks"]]
+    assert names[0] == "sampling_density" and "rays_through_walls" in names
+    assert next(c["name"] for c in q["checks"] if c["fired"]) == "side_line_rms"
+
+
+def test_a_located_result_reports_every_check_unfired() -> None:
+    scan = _scan("table1-9", 41, side="left", rear="near")
+    result = locate(scan.cloud, scan.site)
+    d = result.to_json_dict()
+    assert d["ok"] and d["error_id"] is None and d["error_args"] == {}
+    assert "refused_by" not in result.quality
+    checks = d["quality"]["checks"]
+    assert len(checks) > 20 and not any(c["fired"] for c in checks)
+    assert all(set(c) == {"name", "evidence", "figure", "threshold", "fired"} for c in checks)
 
 
 def _truckloc(*args: str) -> subprocess.CompletedProcess[str]:
