@@ -35,8 +35,8 @@ def click_world(qtbot, view, point: np.ndarray) -> QPoint:  # type: ignore[no-un
 
 
 @functools.lru_cache(maxsize=4)
-def passing_sim(truck: str = "table1-1", density: float = 0.1):  # type: ignore[no-untyped-def]
-    """The first simulator seed whose low-density scan the method passes, within 0.3 m of the
+def passing_sim(truck: str = "table1-1", density: float = 0.3):  # type: ignore[no-untyped-def]
+    """The first simulator seed whose 30 %-density scan the method passes (the lowest it is validated at), within 0.3 m of the
     truth (the GUI tests are
     about the window, not the method's tuning, which moves while the method is worked on)."""
     from core.locate import locate
@@ -50,7 +50,7 @@ def passing_sim(truck: str = "table1-1", density: float = 0.1):  # type: ignore[
     raise AssertionError(f"the method passes none of 12 {truck} scans at density {density}")
 
 
-def fast_station(seed: int = 0, density: float = 0.1):  # type: ignore[no-untyped-def]
+def fast_station(seed: int = 0, density: float = 0.3):  # type: ignore[no-untyped-def]
     """The default simulated station, sped up for tests: 40x real time, low density, a fast arm."""
     from hardware.station import default_station_path, load_station
 

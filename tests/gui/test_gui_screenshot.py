@@ -13,7 +13,7 @@ from truckloc_gui.controllers.flow import Step
 
 
 def test_screenshot_after_located_truck(window, qtbot):  # type: ignore[no-untyped-def]
-    _, sim = passing_sim(density=0.1)
+    _, sim = passing_sim(density=0.3)
     site = copy.deepcopy(sim.site)
     site.arm.transform = np.eye(4)
     window.set_site(site)
