@@ -36,9 +36,9 @@ def click_world(qtbot, view, point: np.ndarray) -> QPoint:  # type: ignore[no-un
 
 @functools.lru_cache(maxsize=4)
 def passing_sim(truck: str = "table1-1", density: float = 0.3):  # type: ignore[no-untyped-def]
-    """The first simulator seed whose 30 %-density scan the method passes (the lowest it is validated at), within 0.3 m of the
-    truth (the GUI tests are
-    about the window, not the method's tuning, which moves while the method is worked on)."""
+    """The first simulator seed whose 30 %-density scan (the lowest density the method is
+    validated at) the method passes, within 0.3 m of the truth (the GUI tests are about the
+    window, not the method's tuning, which moves while the method is worked on)."""
     from core.locate import locate
     from hardware.sim import make_scene, simulate_scan
 
