@@ -21,7 +21,7 @@ from truckloc_gui.widgets.verification import VerificationDialog
 
 @pytest.fixture(scope="module")
 def scanned(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
-    sim = simulate_scan(make_scene("table1-1", seed=0), density=0.2, seed=0)
+    sim = simulate_scan(make_scene("table1-1", seed=0), density=0.3, seed=0)
     return write_outputs(sim, tmp_path_factory.mktemp("sim"))
 
 
