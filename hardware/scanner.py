@@ -40,6 +40,7 @@ class RotatingScanner:
         self.maker: SliceMaker | None = None
         self.scan_start: float | None = None  # host time of the scan's first point
         self.record = True  # keep the raw packets and encoder readings of each scan
+        self.keep_lidar = False  # also keep LiDAR-frame points and angles in each slice
         self.record_parent: Path | None = None  # where recordings are made (None: temp dir)
         self.recording: Path | None = None  # the last complete scan's recording
 
@@ -176,7 +177,9 @@ class RotatingScanner:
                     target=self._poll, args=(drive, live, halt), daemon=True, name="encoder-poll"
                 )
                 poller.start()
-            maker = SliceMaker(settings, self.station.mount.to_mount(), live, ready)
+            maker = SliceMaker(
+                settings, self.station.mount.to_mount(), live, ready, keep_lidar=self.keep_lidar
+            )
             self.maker = maker
             self.counter = maker.counter
             self.track = maker.track

@@ -25,6 +25,7 @@ class DriveModel:
     clock: Callable[[], float] = time.monotonic
     speed_factor: float = 1.0  # < 1: the motor cannot reach the commanded speed
     stalled: bool = False
+    direction: int = 1  # -1: the encoder counts down while the motor turns forward (wired so)
 
     def __post_init__(self) -> None:
         self.lock = threading.RLock()
@@ -61,7 +62,8 @@ class DriveModel:
                 start = self.rpm
                 self.rpm = min(goal, start + step) if goal > start else max(goal, start - step)
                 mean_rpm = 0.5 * (start + self.rpm)
-                self.position += mean_rpm / 60.0 * dt * self.settings.counts_per_rev
+                turned = mean_rpm / 60.0 * dt * self.settings.counts_per_rev
+                self.position += self.direction * turned
             self._store()
 
     def _store(self) -> None:
