@@ -22,6 +22,7 @@ from truckloc_gui.widgets.arm_transform import ArmTransformTab
 from truckloc_gui.widgets.ground_tab import GroundTab
 from truckloc_gui.widgets.pick_panel import PickPanel
 from truckloc_gui.widgets.settings_tab import SettingsTab
+from truckloc_gui.widgets.station_check import StationCheckTab
 
 
 class TechnicianPanel(QTabWidget):
@@ -51,11 +52,13 @@ class TechnicianPanel(QTabWidget):
         self.settings = SettingsTab(context)
         self.arm = ArmTransformTab(view, context)
         self.files = FilesTab()
+        self.check = StationCheckTab(context)
         self.addTab(self.ground, self.tr("Ground"))
         self.addTab(roi_page, self.tr("ROI"))
         self.addTab(self.settings, self.tr("Settings"))
         self.addTab(self.arm, self.tr("Arm"))
         self.addTab(self.files, self.tr("Files"))
+        self.addTab(self.check, self.tr("Station check"))
         self.ground.accepted.connect(self._on_ground)
         self.roi_picker.applied.connect(self._on_roi)
         self.settings.applied.connect(self.site_edited)
@@ -97,6 +100,7 @@ class TechnicianPanel(QTabWidget):
     def shutdown(self) -> None:
         self.cancel_picking()
         self.ground.shutdown()
+        self.check.shutdown()
 
 
 class FilesTab(QWidget):
