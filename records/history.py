@@ -28,7 +28,13 @@ from records.runs import (
     array_or_none,
     to_json_text,
 )
-from records.scans import keep_scan_file, prune_scans
+from records.scans import (
+    keep_recording_dir,
+    keep_scan_file,
+    prune_scans,
+    recording_of,
+    remove_kept_scan,
+)
 
 _OPS = {">=": operator.ge, "<": operator.lt, "<=": operator.le, "==": operator.eq}
 
@@ -69,12 +75,14 @@ def record_run(
     arm_points: Sequence[ArmPointReport] = (),
     plan_id: int | None = None,
     arm_state: int | None = None,
+    recording_path: str | os.PathLike[str] | None = None,
 ) -> int:
     """Record one run (a LocateResult or its JSON dict) and return its id; all or nothing.
 
     ``decision`` is the operator's: sent, refused or aborted ("failed" when the truck could not
     be localized). With ``keep_scan`` the scan file is kept in the history's scan folder and old
-    kept scans are pruned by the retention setting.
+    kept scans are pruned by the retention setting. ``recording_path``, the scan's raw
+    recording (a directory), is kept beside the kept scan and pruned with it.
     """
     if decision not in DECISIONS:
         raise InputError(f"decision must be one of {', '.join(DECISIONS)}, not {decision!r}")
@@ -143,8 +151,18 @@ def record_run(
             kept.unlink(missing_ok=True)
         raise
     if kept is not None:
+        if recording_path:
+            keep_recording_dir(recording_path, kept)
         prune_scans(db, now=now)
     return run_id
+
+
+def _recording_path(row: Any) -> str | None:
+    """The run's kept raw recording (beside its kept scan), None if none or pruned."""
+    if not row.scan_path or row.scan_pruned:
+        return None
+    rec = recording_of(row.scan_path)
+    return str(rec) if rec.is_dir() else None
 
 
 def _float_or_none(v: Any) -> float | None:
@@ -221,6 +239,9 @@ def list_runs(
             width=r.width,
             seed=None if r.seed is None else int(r.seed),
             scan_kept=bool(r.scan_path) and not r.scan_pruned,
+            recording_kept=bool(r.scan_path)
+            and not r.scan_pruned
+            and recording_of(r.scan_path).is_dir(),
         )
         for r in rows
     ]
@@ -270,6 +291,7 @@ def get_run(db: HistoryDatabase, run_id: int) -> RunRecord:
         site_path=row.site_path,
         scan_path=None if row.scan_pruned else row.scan_path,
         scan_pruned=row.scan_pruned,
+        recording_path=_recording_path(row),
         plan_id=row.plan_id,
         arm_state=row.arm_state,
         arm_points=[
@@ -326,7 +348,7 @@ def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reas
             )
     for r in records:
         if r.scan_path and Path(r.scan_path).resolve().parent == db.scan_dir.resolve():
-            Path(r.scan_path).unlink(missing_ok=True)
+            remove_kept_scan(Path(r.scan_path))
     return len(records)
 
 

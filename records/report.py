@@ -171,6 +171,8 @@ def report_lines(record: RunRecord) -> list[str]:
         f"Site version {record.site_hash[:12]}    Site file {_short(record.site_path or '-')}",
         f"Scan file {_short(record.scan_path or ('pruned' if record.scan_pruned else '-'))}",
     ]
+    if record.recording_path:
+        lines.append(f"Raw recording {_short(record.recording_path)} (truckloc replay)")
     if record.quality:
         lines.append("Quality:")
         lines += [f"  {k}: {_fmt(v)}" for k, v in sorted(record.quality.items())]

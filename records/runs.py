@@ -72,6 +72,7 @@ class RunSummary:
     width: float | None
     seed: int | None
     scan_kept: bool
+    recording_kept: bool = False  # the scan's raw recording is kept beside it
 
 
 @dataclass(frozen=True)
@@ -104,6 +105,7 @@ class RunRecord:
     plan_id: int | None
     arm_state: int | None
     arm_points: list[ArmPointReport] = field(default_factory=list)
+    recording_path: str | None = None  # the scan's raw recording (a directory), if kept
 
     @property
     def quality(self) -> dict[str, Any]:

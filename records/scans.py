@@ -18,6 +18,37 @@ from records.database import HistoryDatabase
 from records.runs import RunRecord
 
 ORPHAN_GRACE = timedelta(hours=1)
+RECORDING_SUFFIX = ".recording"
+
+
+def recording_of(scan_path: str | os.PathLike[str]) -> Path:
+    """Where a kept scan's raw recording (hardware.recording) lives: beside it, same name."""
+    p = Path(scan_path)
+    return p.with_name(p.name.split(".")[0] + RECORDING_SUFFIX)
+
+
+def keep_recording_dir(recording: str | os.PathLike[str], kept_scan: Path) -> Path | None:
+    """Move a scan's raw recording beside its kept scan; None when it cannot be (the run stays
+    recorded; only the raw data is not kept)."""
+    src, dst = Path(recording), recording_of(kept_scan)
+    if not src.is_dir() or dst.exists():
+        return None
+    try:
+        os.replace(src, dst)
+    except OSError:
+        try:
+            shutil.copytree(src, dst)
+        except OSError:
+            shutil.rmtree(dst, ignore_errors=True)
+            return None
+        shutil.rmtree(src, ignore_errors=True)
+    return dst
+
+
+def remove_kept_scan(path: Path) -> None:
+    """A kept scan file and its raw recording, if any."""
+    path.unlink(missing_ok=True)
+    shutil.rmtree(recording_of(path), ignore_errors=True)
 
 
 def keep_scan_file(db: HistoryDatabase, scan_path: str | os.PathLike[str], when: datetime) -> Path:
@@ -70,7 +101,7 @@ def prune_scans(db: HistoryDatabase, *, now: datetime | None = None) -> int:
             for r in rows:
                 path = Path(r.scan_path)
                 if path.resolve().parent == root:
-                    path.unlink(missing_ok=True)
+                    remove_kept_scan(path)
                     removed += 1
             ids = [r.id for r in rows if Path(r.scan_path).resolve().parent == root]
             for i in range(0, len(ids), 500):
@@ -95,9 +126,18 @@ def _remove_orphans(conn: sa.Connection, root: Path, now: datetime) -> int:
     }
     removed = 0
     cutoff = (now - ORPHAN_GRACE).timestamp()
+    scans = {name.split(".")[0] for name in referenced}
     for entry in root.iterdir():
         if entry.is_file() and entry.name not in referenced and entry.stat().st_mtime < cutoff:
             entry.unlink(missing_ok=True)
+            removed += 1
+        elif (
+            entry.is_dir()
+            and entry.name.endswith(RECORDING_SUFFIX)
+            and entry.name.split(".")[0] not in scans
+            and entry.stat().st_mtime < cutoff
+        ):
+            shutil.rmtree(entry, ignore_errors=True)  # a recording whose scan is gone
             removed += 1
     return removed
 

@@ -150,6 +150,7 @@ def run(args: argparse.Namespace) -> int:
                 "width": r.width,
                 "seed": r.seed,
                 "scan_kept": r.scan_kept,
+                "recording_kept": r.recording_kept,
             }
             for r in runs
         ]

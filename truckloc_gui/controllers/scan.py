@@ -58,6 +58,7 @@ class ScanController(DeviceController):
         self._drain_timer.setInterval(DRAIN_INTERVAL_MS)
         self._drain_timer.timeout.connect(self.drain)
         self.assemble: Callable[[list[ScanSlice], dict[str, Any]], Any] | None = None
+        self._recordings: list[tuple[Any, Any]] = []  # (cloud, raw recording dir) of each scan
 
     @property
     def device(self) -> Scanner | None:
@@ -151,7 +152,25 @@ class ScanController(DeviceController):
             self.stopped.emit()
         else:
             self._set_state(DeviceState.CONNECTED)
+            if end.recording is not None:
+                self._recordings = [*self._recordings[-3:], (end.cloud, end.recording)]
             self.finished.emit(end.cloud)
+
+    def recording_for(self, cloud: Any) -> Any:
+        """The raw recording (a directory, hardware.recording) of the scan that gave ``cloud``,
+        while it has not been kept elsewhere; None for a simulated scan or a file."""
+        for c, path in reversed(self._recordings):
+            if c is cloud:
+                return path if path.is_dir() else None
+        return None
+
+    def _drop_recordings(self) -> None:
+        """Raw recordings nobody kept (the run was not recorded) go with the window."""
+        import shutil
+
+        for _c, path in self._recordings:
+            shutil.rmtree(path, ignore_errors=True)
+        self._recordings = []
 
     @Slot(object)
     def _on_worker_error(self, err: object) -> None:
@@ -162,6 +181,7 @@ class ScanController(DeviceController):
         self._jobs.shutdown()
         self._drain_timer.stop()
         self._scan_job = None
+        self._drop_recordings()
         if self.scanner is not None:
             with contextlib.suppress(Exception):  # a dead link must not stop closing
                 self.scanner.disconnect()
@@ -171,6 +191,7 @@ class ScanController(DeviceController):
 class _End:
     cloud: Any
     error: BaseException | None
+    recording: Any = None  # the scan's raw recording directory (real scanner)
 
 
 def _display(a: np.ndarray) -> np.ndarray:
@@ -212,7 +233,7 @@ def _scan_worker(
             end = _End(None, ScanError("the scanner returned no points; check the LiDAR"))
         else:
             meta = {"scanner": getattr(scanner, "name", "scanner"), "slices": len(slices)}
-            end = _End(assemble(slices, meta), None)
+            end = _End(assemble(slices, meta), None, getattr(scanner, "recording", None))
     except BaseException as err:
         end = _End(None, err)
     while True:
