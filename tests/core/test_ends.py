@@ -65,15 +65,15 @@ def test_an_end_facing_the_scanner_is_placed_from_its_end_face() -> None:
 
 
 def test_rear_far_thickness_refused_when_its_estimates_disagree_or_are_not_a_panels() -> None:
-    from core.locate import _judge_thickness
+    from core.checks import thickness_reason
 
     m = MethodConfig()
     agree = {"thickness": 0.05, "thickness_rough": 0.045, "thickness_edge": 0.055}
-    assert _judge_thickness(agree, m) is None
+    assert thickness_reason(agree, m) is None
     apart = {"thickness": 0.06, "thickness_rough": 0.03, "thickness_edge": 0.09}
-    assert "consistently" in (_judge_thickness(apart, m) or "")
+    assert "consistently" in str(thickness_reason(apart, m))
     thin = {"thickness": 0.005, "thickness_rough": 0.0, "thickness_edge": 0.01}
-    assert "outside" in (_judge_thickness(thin, m) or "")
+    assert "outside" in str(thickness_reason(thin, m))
 
 
 def _upper_panel(rng: np.random.Generator, x0: float, x1: float, n: int) -> np.ndarray:
@@ -130,3 +130,37 @@ def test_a_front_wall_well_inside_the_outline_is_found_and_a_grain_plateau_is_no
     # without the front panel the roof is a plateau, not a wall: nothing to report
     pts = np.vstack([grain, roof])
     assert cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m) is None
+
+
+def _dark_span_scene(through: bool) -> tuple[np.ndarray, np.ndarray]:
+    """A 10 m panel on y = 0 (its top at 2.5 m) whose stretch 3.0..4.2 m returns a tenth of its
+    points; with ``through``, that stretch is open and the rays go on to what lies behind it."""
+    rng = np.random.default_rng(21)
+    scanner = np.array([5.0, 3.0, 5.0])
+    x = rng.uniform(0, 10.0, 60000)
+    span = (x > 3.0) & (x < 4.2)
+    keep = ~span | (rng.random(x.size) < 0.1)
+    panel = np.column_stack([x, rng.normal(0, 0.004, x.size), rng.uniform(1.2, 2.5, x.size)])[keep]
+    if not through:
+        return panel, scanner
+    # seen through the opening: the chassis and ground behind it, under the panel's top
+    n = 200000
+    behind = np.column_stack(
+        [rng.uniform(1.0, 6.0, n), rng.uniform(-2.0, -0.3, n), rng.uniform(0.0, 1.0, n)]
+    )
+    lam = scanner[1] / (scanner[1] - behind[:, 1])  # where each ray crosses y = 0
+    xc = scanner[0] + lam * (behind[:, 0] - scanner[0])
+    zc = scanner[2] + lam * (behind[:, 2] - scanner[2])
+    seen = (xc > 3.0) & (xc < 4.2) & (zc > 1.2) & (zc < 2.5)
+    return np.vstack([panel, behind[seen]]), scanner
+
+
+def test_a_dark_span_the_rays_did_not_pass_does_not_end_the_panel() -> None:
+    pts, scanner = _dark_span_scene(through=False)
+    ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert ended.end == pytest.approx(10.0, abs=0.05)
+    assert ended.info["dark_spans"], ended.info
+    # the same stretch open, with rays through it to what stands behind: the panel ends there
+    pts, scanner = _dark_span_scene(through=True)
+    opened = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert opened.end < 3.2 and not opened.info["dark_spans"]
