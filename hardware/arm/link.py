@@ -151,8 +151,6 @@ class ArmLink:
     ) -> PlanOutcome:
         """Send one plan and follow it to done, aborted or fault (contract sequence)."""
         mm = self._check_points(points_arm)
-        if not self.line.connected or self._state == DeviceState.DISCONNECTED:
-            self.connect()
         self._abort_requested.clear()
         plan_id = self._prepare(mm)
         try:
@@ -171,8 +169,10 @@ class ArmLink:
         lost_since: float | None = None
         written = False
         while True:
-            self._state = DeviceState.CONNECTED
             try:
+                if not self.line.connected or self._state == DeviceState.DISCONNECTED:
+                    self.connect()
+                self._state = DeviceState.CONNECTED
                 status = self._wait_ready()
                 if status["STATE"] != rm.STATE_READY:
                     what = "it was not started" if written else "nothing was sent"
@@ -186,7 +186,8 @@ class ArmLink:
                 self._beat_now()
                 return plan_id
             except (DeviceTimeout, DeviceDisconnected) as err:
-                self._state = DeviceState.CONNECTED
+                if self._state == DeviceState.BUSY:
+                    self._state = DeviceState.CONNECTED
                 lost_since = lost_since or time.monotonic()
                 lost = time.monotonic() - lost_since
                 if lost > self.settings.link_lost_timeout:

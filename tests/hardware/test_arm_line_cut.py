@@ -5,6 +5,7 @@ anything was written, and nothing was started."""
 from __future__ import annotations
 
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -17,12 +18,19 @@ def _points(k: int, seed: int = 0) -> np.ndarray:
     return np.random.default_rng(seed).uniform(-20.0, 20.0, (k, 3))
 
 
-def test_a_cut_just_before_the_start_is_waited_for(arm_rig: ArmRig) -> None:
+@pytest.mark.parametrize("noticed", [False, True])
+def test_a_cut_just_before_the_start_is_waited_for(arm_rig: ArmRig, noticed: bool) -> None:
+    """``noticed``: the heartbeat found the line gone (and closed it) before the send began."""
     link, cable = arm_rig.link, arm_rig.cable
     link.connect()
     link.settings.link_lost_timeout = 4.0
     pts = _points(4, seed=5)
     cable.pull()
+    if noticed:
+        end = time.monotonic() + 3.0
+        while link.line.connected and time.monotonic() < end:
+            time.sleep(0.02)
+        assert not link.line.connected
     timer = threading.Timer(2.5, cable.plug)
     timer.start()
     try:

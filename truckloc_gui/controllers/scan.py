@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import contextlib
 import queue
+import shutil
 import threading
 import time
 from collections.abc import Callable
@@ -153,7 +154,9 @@ class ScanController(DeviceController):
         else:
             self._set_state(DeviceState.CONNECTED)
             if end.recording is not None:
-                self._recordings = [*self._recordings[-3:], (end.cloud, end.recording)]
+                self._recordings.append((end.cloud, end.recording))
+                while len(self._recordings) > 4:  # long settled: their runs kept them or not
+                    shutil.rmtree(self._recordings.pop(0)[1], ignore_errors=True)
             self.finished.emit(end.cloud)
 
     def recording_for(self, cloud: Any) -> Any:
@@ -166,8 +169,6 @@ class ScanController(DeviceController):
 
     def _drop_recordings(self) -> None:
         """Raw recordings nobody kept (the run was not recorded) go with the window."""
-        import shutil
-
         for _c, path in self._recordings:
             shutil.rmtree(path, ignore_errors=True)
         self._recordings = []
@@ -236,6 +237,9 @@ def _scan_worker(
             end = _End(assemble(slices, meta), None, getattr(scanner, "recording", None))
     except BaseException as err:
         end = _End(None, err)
+        leftover = getattr(scanner, "recording", None)  # a complete scan the checks refused
+        if leftover is not None:
+            shutil.rmtree(leftover, ignore_errors=True)
     while True:
         try:
             q.put(end, timeout=0.1)
