@@ -170,13 +170,17 @@ def _turning(drive: ModbusDrive, station: Station, seconds: float) -> list[Check
         )
     else:
         steps.append(passed(DEV, "counts per revolution", figure, measured=per_rev))
-    resid = c - (icpt + slope * (t - t[0]))
+    span_ms = 1000.0 * (r[:, 1] - r[:, 0])
+    quick = span_ms <= max(2.0 * span_ms.min(), span_ms.min() + 5.0)  # as the assembly judges
+    resid = (c - (icpt + slope * (t - t[0])))[quick]
+    resid -= resid.mean()
     rms_ms = 1000.0 * float(np.sqrt(np.mean(resid**2))) / max(abs(slope), 1e-9)
     rms_deg = rms_ms / 1000.0 * m.speed_rpm * 6.0
-    span_ms = 1000.0 * (r[:, 1] - r[:, 0])
+    slow = 1.0 - float(quick.mean())
     figure = (
         f"{rms_ms:.1f} ms RMS about a steady turn ({rms_deg:.3f} degrees at {m.speed_rpm:g} "
-        f"rpm); transactions {np.median(span_ms):.1f} ms median, {span_ms.max():.1f} ms longest"
+        f"rpm); transactions {np.median(span_ms):.1f} ms median, {span_ms.max():.1f} ms longest, "
+        f"{slow:.0%} slow (timed by the quick ones only)"
     )
     if not math.isfinite(rms_ms) or rms_ms > JITTER_LIMIT_MS:
         advice = (

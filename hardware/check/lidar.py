@@ -21,6 +21,7 @@ from hardware.station_settings import Station
 DEV = "lidar"
 VLP16_FAMILY = ("VLP16", "PuckLite", "PuckHiRes")
 RETURN_DUAL = 0x39
+DRIFT_LIMIT_PPM = 5000.0  # a couple of seconds show gross errors only (quartz: < 100 ppm)
 
 
 def expected_rate(model: str, packet: bytes) -> float | None:
@@ -138,12 +139,16 @@ def _clock_step(packets: list[tuple[float, bytes]], where: str) -> CheckStep:
     span = float(h[-1] - h[0])
     if span < 0.5:
         return passed(DEV, "sensor clock", "too short a sample to measure its rate", late_ms=0.0)
-    drift = (float(s[-1] - s[0]) / span - 1.0) * 1e6
+    # the least-delayed packets of the first and last quarter: a late one does not count
+    q = max(1, len(h) // 4)
+    off = h - s
+    a, b = int(np.argmin(off[:q])), len(h) - q + int(np.argmin(off[-q:]))
+    drift = (off[b] - off[a]) / float(s[b] - s[a]) * 1e6 if s[b] > s[a] else 0.0
     worst = 1000.0 * float(np.max(late))
     figure = f"runs at the host's rate within {drift:+.0f} ppm; packets up to {worst:.0f} ms late"
     if where == "pcap":
         figure += " (as recorded)"
-    if abs(drift) > 2000:
+    if abs(drift) > DRIFT_LIMIT_PPM:
         return failed(
             DEV,
             "sensor clock",
