@@ -3,11 +3,30 @@ can turn them into one line or one dialog without a traceback."""
 
 from __future__ import annotations
 
+from typing import Any, Self
+
+from core.reasons import REASONS
+
 
 class TruckLocError(Exception):
-    """Base of every error truckloc raises on purpose; ``str(err)`` is a message for a person."""
+    """Base of every error truckloc raises on purpose; ``str(err)`` is a message for a person.
+
+    One raised with ``of(msg_id, **figures)`` also carries its registered message id
+    (core.reasons) and figures, so the window can say it in the operator's language."""
 
     exit_code: int = 2
+
+    def __init__(
+        self, *args: object, msg_id: str | None = None, figures: dict[str, Any] | None = None
+    ) -> None:
+        super().__init__(*args)
+        self.msg_id = msg_id
+        self.figures: dict[str, Any] = dict(figures or {})
+
+    @classmethod
+    def of(cls, msg_id: str, **figures: Any) -> Self:
+        """The error with a registered message's English sentence, its id and its figures."""
+        return cls(REASONS[msg_id].format(**figures), msg_id=msg_id, figures=figures)
 
 
 class InputError(TruckLocError):

@@ -18,10 +18,29 @@ from pymodbus.exceptions import ConnectionException, ModbusException, ModbusIOEx
 from pymodbus.framer import FramerType
 
 from core.errors import DeviceDisconnected, DeviceError, DeviceTimeout, ProtocolError
+from core.reasons import register
 
 T = TypeVar("T")
 MAX_READ = 120
 MAX_WRITE = 120
+
+# the device errors an operator meets most, as registered messages (translated in the window)
+_OPEN_HINT = "; check the cable and the port name ('truckloc ports' lists them)"
+M_PORT_FAILED = register("port_open_failed", "{device}: cannot open {port}: {detail}" + _OPEN_HINT)
+M_PTY_PARITY = register(
+    "port_pty_parity",
+    "{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: "
+    "use parity N)" + _OPEN_HINT,
+)
+M_PORT_ERROR = register("port_open_error", "{device}: cannot open {port} ({detail})" + _OPEN_HINT)
+M_PORT_HELD = register(
+    "port_held",
+    "{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists "
+    "them) and that no other program holds it",
+)
+M_NO_ANSWER = register(
+    "device_no_answer", "{device}: no valid answer within {timeout:g} s on {port}"
+)
 
 
 @dataclass
@@ -77,12 +96,12 @@ class ModbusLine:
                 finally:
                     probe.close()
             except Exception as err:  # pyserial raises termios.error and others, undocumented
-                hint = ""
-                if s.parity != "N" and ("22" in str(err) or "Invalid argument" in str(err)):
-                    hint = " (a Linux pseudo-terminal refuses even/odd parity: use parity N)"
-                raise DeviceDisconnected(
-                    f"{self.name}: cannot open {s.port}: {err}{hint}; check the cable and the "
-                    "port name ('truckloc ports' lists them)"
+                pty = s.parity != "N" and ("22" in str(err) or "Invalid argument" in str(err))
+                raise DeviceDisconnected.of(
+                    M_PTY_PARITY if pty else M_PORT_FAILED,
+                    device=self.name,
+                    port=s.port,
+                    detail=str(err),
                 ) from err
             client = ModbusSerialClient(
                 s.port,
@@ -97,15 +116,11 @@ class ModbusLine:
             try:
                 ok = client.connect()
             except (serial.SerialException, OSError, ValueError) as err:
-                raise DeviceDisconnected(
-                    f"{self.name}: cannot open {s.port} ({err}); check the cable and the port "
-                    "name ('truckloc ports' lists them)"
+                raise DeviceDisconnected.of(
+                    M_PORT_ERROR, device=self.name, port=s.port, detail=str(err)
                 ) from err
             if not ok:
-                raise DeviceDisconnected(
-                    f"{self.name}: cannot open {s.port}; check the cable, the port name "
-                    "('truckloc ports' lists them) and that no other program holds it"
-                )
+                raise DeviceDisconnected.of(M_PORT_HELD, device=self.name, port=s.port)
             self._client = client
 
     def close(self) -> None:
@@ -181,9 +196,11 @@ class ModbusLine:
                 raise
             except ModbusIOException as err:
                 self.errors += 1
-                raise DeviceTimeout(
-                    f"{self.name}: no valid answer within {self.settings.timeout:g} s on "
-                    f"{self.settings.port}"
+                raise DeviceTimeout.of(
+                    M_NO_ANSWER,
+                    device=self.name,
+                    timeout=self.settings.timeout,
+                    port=self.settings.port,
                 ) from err
             except (ConnectionException, serial.SerialException, OSError) as err:
                 self.errors += 1

@@ -21,13 +21,14 @@ from core.errors import (
     ProtocolError,
     TruckLocError,
 )
+from truckloc_gui.i18n import error_text
 
 log = logging.getLogger("truckloc_gui")
 
 
 def user_message(err: BaseException, device: str | None = None) -> tuple[str, str]:
     """(title, message) for a person: what happened, then what to do next."""
-    what = str(err) or type(err).__name__
+    what = error_text(err)
     dev = device or QCoreApplication.translate("Errors", "The device")
     if isinstance(err, DeviceDisconnected):
         return QCoreApplication.translate(

@@ -1,17 +1,24 @@
-"""Translations: the UI's strings go through tr(); a compiled .qm per language ships in
-resources/i18n, chosen by the language preference (or the system locale)."""
+"""Translations: the UI's strings go through tr(); one compiled .qm per language ships in
+resources/i18n, chosen by the language preference (or the system locale) and switched while
+the window runs. Refusal reasons and device errors carry a message id and figures (core.reasons)
+and are said here in the operator's language; the CLI and the JSON keep the English."""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
-from PySide6.QtCore import QLibraryInfo, QLocale, QTranslator
+from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 from PySide6.QtGui import QFont, QFontDatabase
 from PySide6.QtWidgets import QApplication
+
+from core.reasons import REASONS
 
 I18N_DIR = Path(__file__).resolve().parent.parent / "resources" / "i18n"
 LANGUAGES = {"en": "English", "zh_CN": "简体中文"}
 CJK_FONTS = ("WenQuanYi Micro Hei", "Noto Sans CJK SC", "Source Han Sans SC", "Microsoft YaHei")
+REASON_CONTEXT = "Reasons"  # the catalogue's context of the registered messages
+FIGURE_CONTEXT = "Figures"  # words quoted as figures: panel and device names
 
 
 def resolve_language(preference: str) -> str:
@@ -22,25 +29,76 @@ def resolve_language(preference: str) -> str:
     return system if system in LANGUAGES else "en"
 
 
+def current_language() -> str:
+    """The language the application's translators say (``en`` before any is installed)."""
+    app = QCoreApplication.instance()
+    return str(getattr(app, "_truckloc_language", "en")) if app is not None else "en"
+
+
 def install_translators(app: QApplication, code: str) -> list[QTranslator]:
-    """Install truckloc's and Qt's own translators for ``code``; returns them (keep them alive)."""
-    if code == "en":
-        return []
-    installed = []
-    ours = QTranslator(app)
-    if ours.load(str(I18N_DIR / f"truckloc_{code}.qm")):
-        app.installTranslator(ours)
-        installed.append(ours)
-    qt = QTranslator(app)
-    if qt.load(f"qtbase_{code}", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)):
-        app.installTranslator(qt)
-        installed.append(qt)
+    """Put ``code``'s translators (truckloc's catalogue and Qt's own) in place of the ones
+    installed before; Qt then sends every widget a LanguageChange. Returns the new ones."""
+    for old in getattr(app, "_truckloc_translators", None) or []:
+        app.removeTranslator(old)
+    installed: list[QTranslator] = []
+    if code != "en":
+        ours = QTranslator(app)
+        if ours.load(str(I18N_DIR / f"truckloc_{code}.qm")):
+            app.installTranslator(ours)
+            installed.append(ours)
+        qt = QTranslator(app)
+        if qt.load(f"qtbase_{code}", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)):
+            app.installTranslator(qt)
+            installed.append(qt)
+    app._truckloc_translators = installed  # type: ignore[attr-defined]
+    app._truckloc_language = code if installed or code == "en" else "en"  # type: ignore[attr-defined]
+    _choose_font(app, code)
+    return installed
+
+
+def _choose_font(app: QApplication, code: str) -> None:
+    """A CJK font for Chinese, the font the application started with otherwise."""
+    base = getattr(app, "_truckloc_base_font", None)
+    if base is None:
+        base = app._truckloc_base_font = QFont(app.font())  # type: ignore[attr-defined]
     if code.startswith("zh"):
         families = set(QFontDatabase.families())
         for name in CJK_FONTS:
             if name in families:
                 font = QFont(name)
-                font.setPointSize(app.font().pointSize())
+                font.setPointSize(base.pointSize())
                 app.setFont(font)
-                break
-    return installed
+                return
+    app.setFont(base)
+
+
+def translate_message(msg_id: str | None, figures: dict[str, Any], english: str) -> str:
+    """A registered message in the UI's language; ``english`` when the id is unknown, has no
+    translation, or its translation does not take these figures."""
+    template = REASONS.get(msg_id or "")
+    if template is None:
+        return english
+    translated = QCoreApplication.translate(REASON_CONTEXT, template)
+    if translated == template:
+        return english
+    said = {
+        k: QCoreApplication.translate(FIGURE_CONTEXT, v) if isinstance(v, str) else v
+        for k, v in figures.items()
+    }
+    try:
+        return translated.format(**said)
+    except (KeyError, IndexError, ValueError):
+        return english
+
+
+def refusal_text(result: Any) -> str:
+    """Why a result was refused, in the UI's language (its English ``error`` as fallback)."""
+    english = str(getattr(result, "error", None) or "")
+    figures = getattr(result, "error_args", None) or {}
+    return translate_message(getattr(result, "error_id", None), dict(figures), english)
+
+
+def error_text(err: BaseException) -> str:
+    """An error's message for a person, in the UI's language when it carries a message id."""
+    english = str(err) or type(err).__name__
+    return translate_message(getattr(err, "msg_id", None), getattr(err, "figures", {}), english)

@@ -7,12 +7,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from PySide6.QtCore import QSize, Qt, Slot
+from PySide6.QtCore import QEvent, QSize, Qt, Slot
 from PySide6.QtGui import QCloseEvent
-from PySide6.QtWidgets import (
-    QMainWindow,
-    QMessageBox,
-)
+from PySide6.QtWidgets import QApplication, QMainWindow, QMessageBox
 
 from core.errors import InputError
 from hardware.protocols import DeviceState
@@ -23,8 +20,10 @@ from truckloc_gui.controllers.jobs import JobOwner
 from truckloc_gui.controllers.locate import LocateController
 from truckloc_gui.controllers.scan import ScanController, SliceBatch
 from truckloc_gui.errors_ui import ErrorReporter
+from truckloc_gui.i18n import current_language, install_translators, refusal_text
 from truckloc_gui.overlays import draw_result, draw_sampling_progress, draw_site
 from truckloc_gui.records_view import attach_records
+from truckloc_gui.retranslate import retranslate_tree, say_again
 from truckloc_gui.view3d import CloudView
 from truckloc_gui.widgets.operator_panel import OperatorPanel
 from truckloc_gui.widgets.technician import TechnicianPanel, ask_pin
@@ -72,6 +71,7 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
         self._build_status_bar()
         self._wire()
         self._on_step(self.flow.step)
+        self.language = current_language()
         self.records = attach_records(self)
 
     # ---- context the technician tabs use ----
@@ -251,10 +251,13 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
         if result.ok:
             self.flow.message = self.tr("Review the result, then press Send to arm.")
         else:
-            self.flow.message = self.tr(
-                "Refused: %s Ask the driver to re-park, then scan again."
-            ) % (result.error or "")
+            self.flow.message = self._refused_message(result)
         self._on_step(self.flow.step)
+
+    def _refused_message(self, result: Any) -> str:
+        return self.tr("Refused: %s Ask the driver to re-park, then scan again.") % refusal_text(
+            result
+        )
 
     @Slot(object)
     def _on_locate_failed(self, err: BaseException) -> None:
@@ -348,12 +351,36 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
         return ok
 
     def set_language(self, code: str) -> None:
+        """Switch the language now (and keep it for the next start): Qt sends LanguageChange."""
         prefs.set_language(code)
-        QMessageBox.information(
-            self,
-            self.tr("Language"),
-            self.tr("The new language is used the next time truckloc starts."),
-        )
+        app = QApplication.instance()
+        if isinstance(app, QApplication) and code != current_language():
+            install_translators(app, code)
+
+    def changeEvent(self, event: QEvent) -> None:
+        if event.type() == QEvent.Type.LanguageChange:
+            self.retranslate()
+        super().changeEvent(event)
+
+    def retranslate(self) -> None:
+        """Say everything the window shows again in the language just installed."""
+        old, new = self.language, current_language()
+        if old == new:
+            return
+        self.language = new
+        retranslate_tree(self, old, new)
+        self.flow.message = say_again(self.flow.message, old, new)
+        result = self.flow.result
+        if result is not None and not result.ok:  # the reason, said from its id and figures
+            self.operator.show_verdict(result)
+            if self.flow.step == Step.REFUSED:
+                self.flow.message = self._refused_message(result)
+                self.operator.status_line.setText(self.flow.message)
+        self._on_scanner_state(self.scan_ctl.state)  # the lamps are put together from parts
+        self._on_arm_state(self.arm_ctl.state)
+        self.view.retranslate()
+        for a in self.language_actions:
+            a.setChecked(a.data() == new)
 
     # ---- shutdown ----
     def shutdown(self) -> None:

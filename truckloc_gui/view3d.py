@@ -403,6 +403,16 @@ class CloudView(ViewPicking, QWidget):
         ms = int(min(max(interval, LIVE_RENDER_INTERVAL_MS), LIVE_RENDER_MAX_MS))
         self._render_timer.setInterval(ms)
 
+    def retranslate(self) -> None:
+        """The 3-D labels (colour bar, ruler) drawn again in the language just installed."""
+        if self.home is not None:
+            self._draw_scale()
+        if self._cloud_xyz is not None:
+            for title in list(self.plotter.scalar_bars.keys()):
+                self.plotter.remove_scalar_bar(title, render=False)
+            self._draw_cloud()
+        self.request_render()
+
     def screenshot(self, path: str) -> None:
         self.render_now()
         self.plotter.screenshot(path)

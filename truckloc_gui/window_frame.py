@@ -10,7 +10,7 @@ from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import QDockWidget, QLabel, QScrollArea, QToolBar, QWidget
 
 from hardware.protocols import DeviceState
-from truckloc_gui import prefs
+from truckloc_gui.i18n import LANGUAGES, current_language
 
 STATE_COLORS = {
     DeviceState.DISCONNECTED: "#9e9e9e",
@@ -97,13 +97,15 @@ class WindowFrame:
         tech_menu.addAction(self.tech_action)
         lang_menu = m.addMenu(self.tr("&Language"))
         lang_group = QActionGroup(self)
-        current = prefs.language() or "en"
-        for code, label in (("en", "English"), ("zh_CN", "简体中文")):
+        self.language_actions: list[QAction] = []
+        for code, label in LANGUAGES.items():
             a = self._action(label, lambda checked=False, c=code: self.set_language(c))
             a.setCheckable(True)
-            a.setChecked(current == code)
+            a.setData(code)
+            a.setChecked(current_language() == code)
             lang_group.addAction(a)
             lang_menu.addAction(a)
+            self.language_actions.append(a)
 
     def _build_status_bar(self) -> None:
         sb = self.statusBar()

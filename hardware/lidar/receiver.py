@@ -13,6 +13,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 
 from core.errors import DeviceDisconnected, DeviceTimeout
+from core.reasons import register
 from hardware.lidar.packets import PACKET_SIZE, packet_stamp_us
 
 HOUR_US = 3_600_000_000
@@ -20,6 +21,12 @@ HOUR_US = 3_600_000_000
 # datagram on arrival, so a consumer that falls behind still gets true arrival times.
 SO_TIMESTAMPNS = 35 if sys.platform.startswith("linux") else None
 _TIMESPEC = struct.Struct("@qq")
+
+M_NO_PACKETS = register(
+    "lidar_no_packets",
+    "no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and "
+    "that it sends to this computer's address",
+)
 
 
 @dataclass
@@ -132,9 +139,8 @@ class UdpReceiver:
                 data, anc, _flags, addr = sock.recvmsg(2048, 64)
             except TimeoutError:
                 if time.monotonic() - last > self.timeout:
-                    raise DeviceTimeout(
-                        f"no LiDAR packet on UDP port {self.port} for {self.timeout:g} s: check "
-                        "the sensor's power, cable and that it sends to this computer's address"
+                    raise DeviceTimeout.of(
+                        M_NO_PACKETS, port=self.port, timeout=self.timeout
                     ) from None
                 continue
             except OSError as err:

@@ -3,37 +3,37 @@
 <context>
     <name>ArmTransformTab</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="89" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="52" />
         <source>Click three or more reference marks the arm's probe was jogged to, Apply, then type the arm's coordinates of each mark (metres).</source>
         <translation>在点云中点击三个或更多标定标记（机械臂探头点动到过的位置），点“应用”，再输入每个标记的机械臂坐标（米）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="96" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="59" />
         <source>residual (mm)</source>
         <translation>残差 (mm)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="105" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="68" />
         <source>Fit transform</source>
         <translation>拟合变换</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="106" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="69" />
         <source>Use this transform</source>
         <translation>采用此变换</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="133" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="96" />
         <source>Enter the arm coordinates of each mark, then Fit.</source>
         <translation>输入每个标记的机械臂坐标，然后点“拟合”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="147" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="110" />
         <source>Mark %d has no valid arm coordinates.</source>
         <translation>标记 %d 没有有效的机械臂坐标。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="167" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="130" />
         <source>RMS %.1f mm; largest residual %.1f mm at mark %d.</source>
         <translation>均方根 %.1f mm；最大残差 %.1f mm，位于标记 %d。</translation>
     </message>
@@ -41,22 +41,22 @@
 <context>
     <name>CloudView</name>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="340" />
+        <location filename="../../truckloc_gui/view3d.py" line="337" />
         <source>5 m</source>
         <translation>5 米</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="549" />
+        <location filename="../../truckloc_gui/view3d.py" line="437" />
         <source>intensity</source>
         <translation>反射强度</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="552" />
+        <location filename="../../truckloc_gui/view3d.py" line="440" />
         <source>height (m)</source>
         <translation>高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="554" />
+        <location filename="../../truckloc_gui/view3d.py" line="442" />
         <source>z (m)</source>
         <translation>z (m)</translation>
     </message>
@@ -64,17 +64,17 @@
 <context>
     <name>Errors</name>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="31" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="32" />
         <source>The device</source>
         <translation>该设备</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="33" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="34" />
         <source>Device disconnected</source>
         <translation>设备已断开</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="35" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="36" />
         <source>%s: %s
 
 Check its cable and power, then press Connect and try again.</source>
@@ -83,12 +83,12 @@ Check its cable and power, then press Connect and try again.</source>
 请检查电缆和电源，然后点“连接”并重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="39" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="40" />
         <source>Device not answering</source>
         <translation>设备无应答</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="41" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="42" />
         <source>%s: %s
 
 Check that it is switched on and that the port settings in the station file are right, then try again.</source>
@@ -97,12 +97,12 @@ Check that it is switched on and that the port settings in the station file are 
 请确认设备已开机、站点文件中的端口设置正确，然后重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="47" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="48" />
         <source>Device answered wrongly</source>
         <translation>设备应答错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="49" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="50" />
         <source>%s: %s
 
 Check the port, baud rate and unit id in the station file; if it persists, call the maintenance technician.</source>
@@ -111,12 +111,12 @@ Check the port, baud rate and unit id in the station file; if it persists, call 
 请检查站点文件中的端口、波特率和从站地址；如仍出现，请联系维护技术员。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="55" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="56" />
         <source>Device fault</source>
         <translation>设备故障</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="55" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="56" />
         <source>%s: %s
 
 Clear the fault on the device, then press Connect and try again.</source>
@@ -125,12 +125,12 @@ Clear the fault on the device, then press Connect and try again.</source>
 请在设备上清除故障，然后点“连接”并重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="59" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="60" />
         <source>Cannot use this input</source>
         <translation>无法使用此输入</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="61" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="62" />
         <source>%s
 
 Correct the file or value and try again.</source>
@@ -139,32 +139,32 @@ Correct the file or value and try again.</source>
 请修正文件或数值后重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="65" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="66" />
         <source>Cannot continue</source>
         <translation>无法继续</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="67" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="68" />
         <source>Out of memory</source>
         <translation>内存不足</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="67" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="68" />
         <source>Not enough memory; open a scan with fewer points.</source>
         <translation>内存不足；请打开点数更少的扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="72" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="73" />
         <source>File or device error</source>
         <translation>文件或设备错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="75" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="76" />
         <source>Unexpected error</source>
         <translation>意外错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="75" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="76" />
         <source>Something went wrong inside truckloc (%s: %s). The details are in the log file %s. Press Next truck to start over; if it happens again, call the maintenance technician.</source>
         <translation>truckloc 内部出错（%s：%s）。详细信息见日志文件 %s。请点“下一辆车”重新开始；如再次出现，请联系维护技术员。</translation>
     </message>
@@ -283,351 +283,259 @@ Correct the file or value and try again.</source>
     </message>
 </context>
 <context>
+    <name>HistoryWidget</name>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="171" />
+        <source>From</source>
+        <translation>从</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="172" />
+        <source>To</source>
+        <translation>到</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="181" />
+        <source>any outcome</source>
+        <translation>任意结果</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="184" />
+        <source>Filter</source>
+        <translation>筛选</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="185" />
+        <source>Export selected to CSV…</source>
+        <translation>导出所选为 CSV…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="186" />
+        <source>Open run</source>
+        <translation>打开作业</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="207" />
+        <source>Length</source>
+        <translation>长度</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="211" />
+        <source>Width</source>
+        <translation>宽度</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="267" />
+        <source>%n run(s)</source>
+        <translation><numerusform>%n 次作业</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="277" />
+        <source>Select the runs to export first.</source>
+        <translation>请先选择要导出的作业。</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="284" />
+        <source>%n run(s) exported to </source>
+        <translation><numerusform>已导出 %n 次作业到 </numerusform></translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="289" />
+        <source>Export runs</source>
+        <translation>导出作业</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="289" />
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+<message><source>sent</source><translation>已发送</translation></message><message><source>refused</source><translation>已拒绝</translation></message><message><source>aborted</source><translation>已中止</translation></message><message><source>failed</source><translation>未定位</translation></message></context>
+<context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="53" />
+        <location filename="../../truckloc_gui/main_window.py" line="39" />
         <source>truckloc — grain truck sampling station</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="73" />
+        <location filename="../../truckloc_gui/main_window.py" line="59" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="78" />
+        <location filename="../../truckloc_gui/main_window.py" line="64" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="111" />
-        <source>Open scan...</source>
-        <translation>打开扫描…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="112" />
-        <source>Save scan...</source>
-        <translation>保存扫描…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="113" />
-        <source>Top view</source>
-        <translation>俯视图</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="114" />
-        <source>Perspective</source>
-        <translation>透视图</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="115" />
-        <source>Fit view</source>
-        <translation>适应视图</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="116" />
-        <source>Technician mode</source>
-        <translation>技术员模式</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="120" />
-        <source>Colour by height</source>
-        <translation>按高度着色</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="123" />
-        <source>Colour by intensity</source>
-        <translation>按强度着色</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="130" />
-        <source>Main</source>
-        <translation>主工具栏</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="147" />
-        <source>&amp;File</source>
-        <translation>文件(&amp;F)</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="151" />
-        <location filename="../../truckloc_gui/main_window.py" line="667" />
+        <location filename="../../truckloc_gui/main_window.py" line="400" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="152" />
-        <source>&amp;View</source>
-        <translation>视图(&amp;V)</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="161" />
-        <source>&amp;Technician</source>
-        <translation>技术员(&amp;T)</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="163" />
-        <source>&amp;Language</source>
-        <translation>语言(&amp;L)</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="181" />
-        <location filename="../../truckloc_gui/main_window.py" line="209" />
-        <location filename="../../truckloc_gui/main_window.py" line="307" />
-        <location filename="../../truckloc_gui/main_window.py" line="371" />
+        <location filename="../../truckloc_gui/main_window.py" line="151" />
+        <location filename="../../truckloc_gui/main_window.py" line="215" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="182" />
-        <location filename="../../truckloc_gui/main_window.py" line="312" />
+        <location filename="../../truckloc_gui/main_window.py" line="156" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="183" />
-        <source>no site file</source>
-        <translation>无场地文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="256" />
+        <location filename="../../truckloc_gui/main_window.py" line="110" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="255" />
-        <location filename="../../truckloc_gui/session.py" line="38" />
+        <location filename="../../truckloc_gui/main_window.py" line="109" />
+        <location filename="../../truckloc_gui/session.py" line="39" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="233" />
+        <location filename="../../truckloc_gui/main_window.py" line="87" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="251" />
+        <location filename="../../truckloc_gui/main_window.py" line="105" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="269" />
+        <location filename="../../truckloc_gui/main_window.py" line="123" />
         <source>site: %s (changed, not saved)</source>
         <translation>场地：%s（已修改，未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="277" />
+        <location filename="../../truckloc_gui/main_window.py" line="131" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="287" />
+        <location filename="../../truckloc_gui/main_window.py" line="141" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="297" />
-        <source>disconnected</source>
-        <translation>未连接</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="298" />
-        <source>connected</source>
-        <translation>已连接</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="299" />
-        <source>busy</source>
-        <translation>工作中</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="300" />
-        <source>fault</source>
-        <translation>故障</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="330" />
+        <location filename="../../truckloc_gui/main_window.py" line="174" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="341" />
+        <location filename="../../truckloc_gui/main_window.py" line="185" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="361" />
+        <location filename="../../truckloc_gui/main_window.py" line="205" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="370" />
+        <location filename="../../truckloc_gui/main_window.py" line="214" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="376" />
+        <location filename="../../truckloc_gui/main_window.py" line="220" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="387" />
+        <location filename="../../truckloc_gui/main_window.py" line="231" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="394" />
+        <location filename="../../truckloc_gui/main_window.py" line="238" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="398" />
+        <location filename="../../truckloc_gui/main_window.py" line="242" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="408" />
+        <location filename="../../truckloc_gui/main_window.py" line="252" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="411" />
+        <location filename="../../truckloc_gui/main_window.py" line="258" />
         <source>Refused: %s Ask the driver to re-park, then scan again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="417" />
+        <location filename="../../truckloc_gui/main_window.py" line="264" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="424" />
+        <location filename="../../truckloc_gui/main_window.py" line="271" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="439" />
+        <location filename="../../truckloc_gui/main_window.py" line="286" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="444" />
+        <location filename="../../truckloc_gui/main_window.py" line="291" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="451" />
+        <location filename="../../truckloc_gui/main_window.py" line="298" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="458" />
+        <location filename="../../truckloc_gui/main_window.py" line="305" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="212" />
-        <location filename="../../truckloc_gui/main_window.py" line="459" />
+        <location filename="../../truckloc_gui/main_window.py" line="306" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="466" />
+        <location filename="../../truckloc_gui/main_window.py" line="313" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="469" />
+        <location filename="../../truckloc_gui/main_window.py" line="316" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="472" />
+        <location filename="../../truckloc_gui/main_window.py" line="319" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="484" />
+        <location filename="../../truckloc_gui/main_window.py" line="331" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="490" />
-        <source>Open a recorded scan</source>
-        <translation>打开已记录的扫描</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="499" />
-        <source>Opening %s...</source>
-        <translation>正在打开 %s…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="514" />
-        <source>Opened %s (%s points). Press Locate.</source>
-        <translation>已打开 %s（%s 个点）。请点“定位”。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="527" />
-        <source>Save the scan</source>
-        <translation>保存扫描</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="538" />
-        <source>Scan saved to %s</source>
-        <translation>扫描已保存到 %s</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="546" />
-        <source>Load a site file</source>
-        <translation>加载场地文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="562" />
-        <source>Save the site file</source>
-        <translation>保存场地文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="583" />
-        <source>Site saved to %s (previous kept as .bak)</source>
-        <translation>场地文件已保存到 %s（上一版保留为 .bak）</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="589" />
-        <source>Load a station file</source>
-        <translation>加载站点文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="607" />
-        <source>Save the station file</source>
-        <translation>保存站点文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="621" />
-        <source>Station saved to %s (previous kept as .bak)</source>
-        <translation>站点文件已保存到 %s（上一版保留为 .bak）</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="641" />
+        <location filename="../../truckloc_gui/main_window.py" line="350" />
         <source>Wrong PIN.</source>
         <translation>密码错误。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="648" />
-        <source>Language</source>
-        <translation>语言</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="649" />
-        <source>The new language is used the next time truckloc starts.</source>
-        <translation>新语言将在下次启动 truckloc 时生效。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="667" />
+        <location filename="../../truckloc_gui/main_window.py" line="400" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/session.py" line="50" />
+        <location filename="../../truckloc_gui/session.py" line="51" />
         <source>(from the simulator)</source>
         <translation>（来自模拟器）</translation>
     </message>
@@ -635,200 +543,263 @@ Correct the file or value and try again.</source>
 <context>
     <name>OperatorPanel</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="52" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="53" />
         <source>1 Scan</source>
         <translation>1 扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="53" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="54" />
         <source>2 Locate</source>
         <translation>2 定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="54" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="55" />
         <source>3 Review</source>
         <translation>3 核对</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="55" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="56" />
         <source>4 Sample</source>
         <translation>4 扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="56" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="57" />
         <source>5 Done</source>
         <translation>5 完成</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="66" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="67" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="69" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="70" />
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="70" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="71" />
         <source>State:</source>
         <translation>状态：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="75" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="76" />
         <source>Progress:</source>
         <translation>进度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="78" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="79" />
         <source>Motor angle:</source>
         <translation>电机角度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="79" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="80" />
         <source>Points:</source>
         <translation>点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="82" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="83" />
         <source>Next action</source>
         <translation>下一步操作</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="84" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
         <source>Scan</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="86" />
         <source>Locate</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="86" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="87" />
         <source>Send to arm</source>
         <translation>发送到机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="87" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="88" />
         <source>Next truck</source>
         <translation>下一辆车</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="88" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="89" />
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="97" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="98" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="102" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="103" />
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="114" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="115" />
         <source>Length:</source>
         <translation>长度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="115" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="116" />
         <source>Width:</source>
         <translation>宽度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="116" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="117" />
         <source>Quality:</source>
         <translation>质量：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="118" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="119" />
         <source>Corner</source>
         <translation>角点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="122" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="123" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="127" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="207" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="128" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="208" />
         <source>%v of %m points</source>
         <translation>%v / %m 个点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="129" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="130" />
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="177" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="178" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="184" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="185" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="189" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="190" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="211" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="212" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="213" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="214" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="213" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="214" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="215" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="216" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="245" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="246" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="249" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="250" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="250" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="251" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="256" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="257" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="262" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="263" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="268" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="269" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
+    </message>
+</context>
+<context>
+    <name>PastRuns</name>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="41" />
+        <source>Finish the current truck first (send it, or press Next truck).</source>
+        <translation>请先完成当前车辆（发送给机械臂，或按“下一辆车”）。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="74" />
+        <source>Run %d: PASS, %s</source>
+        <translation>第 %d 次作业：合格，%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="74" />
+        <source>Run %d: REFUSED, %s</source>
+        <translation>第 %d 次作业：拒绝，%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="82" />
+        <source>Run %d of %s (%s) shown; Locate runs it again.</source>
+        <translation>已显示第 %d 次作业（%s，%s）；按“定位”可重新定位。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="88" />
+        <source>Run %d of %s (%s) shown without its scan (pruned).</source>
+        <translation>已显示第 %d 次作业（%s，%s），其扫描文件已按保留期删除。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="97" />
+        <source>sent</source>
+        <translation>已发送</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="98" />
+        <source>refused</source>
+        <translation>已拒绝</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="99" />
+        <source>aborted</source>
+        <translation>已中止</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="100" />
+        <source>failed</source>
+        <translation>未定位</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="117" />
+        <source>Select a run in the history first.</source>
+        <translation>请先在历史记录中选择一次作业。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="120" />
+        <source>Save the run's report</source>
+        <translation>保存作业报告</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="139" />
+        <source>Report saved to %s</source>
+        <translation>报告已保存到 %s</translation>
     </message>
 </context>
 <context>
@@ -857,6 +828,96 @@ Correct the file or value and try again.</source>
         <location filename="../../truckloc_gui/widgets/pick_panel.py" line="150" />
         <source>click %n more point(s) in the view</source>
         <translation><numerusform>请在视图中再点击 %n 个点</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>RecordsUi</name>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="82" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="139" />
+        <source>History</source>
+        <translation>历史记录</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="105" />
+        <source>Report (PDF)...</source>
+        <translation>报告 (PDF)…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="106" />
+        <source>Verify with this run...</source>
+        <translation>用此记录校验…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="123" />
+        <source>Verification</source>
+        <translation>校验</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="141" />
+        <source>Report of the selected run (PDF)...</source>
+        <translation>所选记录的报告 (PDF)…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="143" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="165" />
+        <source>Verify against a reference truck...</source>
+        <translation>用参考车辆校验…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="146" />
+        <source>Operator name...</source>
+        <translation>操作员姓名…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="148" />
+        <source>&amp;Records</source>
+        <translation>记录(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="164" />
+        <source>Sign in for the audit trail...</source>
+        <translation>登录（用于审计记录）…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="168" />
+        <source>Site saves and verifications are recorded with the signed-in technician's name. Leaving technician mode signs out.</source>
+        <translation>保存场地文件和校验时会记录已登录技术员的姓名。退出技术员模式即注销。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="176" />
+        <source>Records</source>
+        <translation>记录</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="221" />
+        <source>History unavailable: %s</source>
+        <translation>历史记录不可用：%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="280" />
+        <source>Run %d recorded in the history.</source>
+        <translation>第 %d 次作业已记入历史。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="299" />
+        <source>Signed in: %s</source>
+        <translation>已登录：%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="301" />
+        <source>Not signed in: saving the site asks for your name and PIN.</source>
+        <translation>未登录：保存场地文件时会要求输入姓名和 PIN。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="312" />
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="313" />
+        <source>Name recorded with each run:</source>
+        <translation>每次作业记录的姓名：</translation>
     </message>
 </context>
 <context>
@@ -1016,4 +1077,361 @@ Correct the file or value and try again.</source>
         <translation>技术员密码：</translation>
     </message>
 </context>
-</TS>
+<context>
+    <name>TechnicianRecords</name>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="42" />
+        <source>Sign in as a technician first (Records tab of technician mode).</source>
+        <translation>请先以技术员身份登录（技术员模式的“记录”页）。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="64" />
+        <source>The site was not saved: no history to audit it.</source>
+        <translation>场地文件未保存：没有可写入审计记录的历史库。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="70" />
+        <source>Site not saved: a technician must sign in with a name and PIN.</source>
+        <translation>场地文件未保存：技术员须用姓名和 PIN 登录。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="82" />
+        <source>Site saved to %s by %s; %d change(s) audited (previous kept as .bak)</source>
+        <translation>场地文件已保存到 %s（技术员 %s）；已审计 %d 项更改（旧文件保留为 .bak）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="117" />
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="117" />
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="119" />
+        <source>Verification recorded: %s, deviation %.1f cm.</source>
+        <translation>校验已记录：%s，偏差 %.1f cm。</translation>
+    </message>
+</context>
+<context>
+    <name>TechnicianSignInDialog</name>
+    <message>
+        <location filename="../../truckloc_gui/widgets/signin.py" line="32" />
+        <source>Technician sign-in</source>
+        <translation>技术员登录</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/signin.py" line="42" />
+        <source>No technician yet: create the first one.</source>
+        <translation>尚无技术员：请创建第一位。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/signin.py" line="43" />
+        <source>Name</source>
+        <translation>姓名</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/signin.py" line="44" />
+        <source>PIN</source>
+        <translation>PIN</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/signin.py" line="46" />
+        <source>PIN again</source>
+        <translation>再次输入 PIN</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/signin.py" line="62" />
+        <source>The two PINs differ.</source>
+        <translation>两次输入的 PIN 不一致。</translation>
+    </message>
+</context>
+<context>
+    <name>VerificationBanner</name>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="57" />
+        <source>The station has never been verified against a reference truck.</source>
+        <translation>本站从未用参考车辆校验过。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="59" />
+        <source>Verification due since </source>
+        <translation>校验已于 </translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="61" />
+        <source>: measure a reference truck in technician mode.</source>
+        <translation> 到期：请在技术员模式下测量参考车辆。</translation>
+    </message>
+</context>
+<context>
+    <name>VerificationDialog</name>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="85" />
+        <source>Verify against a reference truck</source>
+        <translation>用参考车辆校验</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="90" />
+        <source>plate or fleet number</source>
+        <translation>车牌号或车队编号</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="102" />
+        <source>Recorded run</source>
+        <translation>已记录的作业</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="103" />
+        <source>Scan file</source>
+        <translation>扫描文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="109" />
+        <source>Measure</source>
+        <translation>测量</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="114" />
+        <source>Record verification</source>
+        <translation>记录校验</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="118" />
+        <source>Technician</source>
+        <translation>技术员</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="119" />
+        <source>Reference truck</source>
+        <translation>参考车辆</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="120" />
+        <source>Tape length</source>
+        <translation>卷尺长度</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="121" />
+        <source>Tape width</source>
+        <translation>卷尺宽度</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="122" />
+        <source>Limit</source>
+        <translation>限值</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="125" />
+        <source>Site file</source>
+        <translation>场地文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="127" />
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="132" />
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="152" />
+        <source>that run did not localize the truck</source>
+        <translation>该次作业未能定位车辆</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="173" />
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/verification.py" line="173" />
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+</context>
+<context>
+    <name>WindowFiles</name>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="26" />
+        <source>Open a recorded scan</source>
+        <translation>打开已记录的扫描</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="35" />
+        <source>Opening %s...</source>
+        <translation>正在打开 %s…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="50" />
+        <source>Opened %s (%s points). Press Locate.</source>
+        <translation>已打开 %s（%s 个点）。请点“定位”。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="63" />
+        <source>Save the scan</source>
+        <translation>保存扫描</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="74" />
+        <source>Scan saved to %s</source>
+        <translation>扫描已保存到 %s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="82" />
+        <source>Load a site file</source>
+        <translation>加载场地文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="98" />
+        <source>Save the site file</source>
+        <translation>保存场地文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="119" />
+        <source>Site saved to %s (previous kept as .bak)</source>
+        <translation>场地文件已保存到 %s（上一版保留为 .bak）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="125" />
+        <source>Load a station file</source>
+        <translation>加载站点文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="143" />
+        <source>Save the station file</source>
+        <translation>保存站点文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="157" />
+        <source>Station saved to %s (previous kept as .bak)</source>
+        <translation>站点文件已保存到 %s（上一版保留为 .bak）</translation>
+    </message>
+</context>
+<context>
+    <name>WindowFrame</name>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="46" />
+        <source>Open scan...</source>
+        <translation>打开扫描…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="47" />
+        <source>Save scan...</source>
+        <translation>保存扫描…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="48" />
+        <source>Top view</source>
+        <translation>俯视图</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="49" />
+        <source>Perspective</source>
+        <translation>透视图</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="50" />
+        <source>Fit view</source>
+        <translation>适应视图</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="51" />
+        <source>Technician mode</source>
+        <translation>技术员模式</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="55" />
+        <source>Colour by height</source>
+        <translation>按高度着色</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="58" />
+        <source>Colour by intensity</source>
+        <translation>按强度着色</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="65" />
+        <source>Main</source>
+        <translation>主工具栏</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="82" />
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="86" />
+        <source>Quit</source>
+        <translation>退出</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="87" />
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="96" />
+        <source>&amp;Technician</source>
+        <translation>技术员(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="98" />
+        <source>&amp;Language</source>
+        <translation>语言(&amp;L)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="118" />
+        <location filename="../../truckloc_gui/window_frame.py" line="146" />
+        <source>Scanner</source>
+        <translation>扫描仪</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="119" />
+        <source>Arm</source>
+        <translation>机械臂</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="120" />
+        <source>no site file</source>
+        <translation>无场地文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="149" />
+        <source>Sampling arm</source>
+        <translation>扦样机械臂</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="162" />
+        <source>disconnected</source>
+        <translation>未连接</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="163" />
+        <source>connected</source>
+        <translation>已连接</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="164" />
+        <source>busy</source>
+        <translation>工作中</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_frame.py" line="165" />
+        <source>fault</source>
+        <translation>故障</translation>
+    </message>
+</context>
+<context>
+    <name>WindowVerificationDialog</name>
+    <message>
+        <location filename="../../truckloc_gui/records_view/verify.py" line="30" />
+        <source>from the truck located in the window</source>
+        <translation>取自窗口中刚定位的车辆</translation>
+    </message>
+</context>
+<context><name>HistoryModel</name><message><source>Run</source><translation>作业</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Length (m)</source><translation>长度 (m)</translation></message><message><source>Width (m)</source><translation>宽度 (m)</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Scan</source><translation>扫描</translation></message></context><context><name>Reasons</name><message><source>{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}（Linux 伪终端不接受奇偶校验，请用校验位 N）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}（{detail}）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it</source><translation>{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口</translation></message><message><source>{device}: no valid answer within {timeout:g} s on {port}</source><translation>{device}：在 {port} 上 {timeout:g} 秒内没有有效应答</translation></message><message><source>no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address</source><translation>UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址</translation></message><message><source>Too few points on the {panel} panel ({inliers}, need {need}) to trust its line.</source><translation>{panel}板上的点太少（{inliers} 个，至少需要 {need} 个），无法可靠拟合其直线。</translation></message><message><source>The {panel} panel is not one straight face: only {percent:.0f}% of its points fit a line.</source><translation>{panel}板不是一个平直的面：只有 {percent:.0f}% 的点落在一条直线上。</translation></message><message><source>The {panel} panel is not straight enough (line RMS {rms_cm:.1f} cm, limit {limit_cm:.1f} cm).</source><translation>{panel}板不够平直（直线均方根 {rms_cm:.1f} cm，上限 {limit_cm:.1f} cm）。</translation></message><message><source>The {panel} panel runs to the edge of the parking rectangle; its far end is not seen.</source><translation>{panel}板一直延伸到停车区域边缘，看不到它的远端。</translation></message><message><source>Only {percent:.0f}% of the {panel} panel is visible; something hides it.</source><translation>{panel}板只有 {percent:.0f}% 可见，有物体遮挡。</translation></message><message><source>The {panel} panel bulges by {bulge_cm:.0f} cm; the truck is deformed.</source><translation>{panel}板鼓出 {bulge_cm:.0f} cm，车厢已变形。</translation></message><message><source>The side and rear panels meet at {angle:.1f} deg, not at a right angle; the panels were not found reliably.</source><translation>侧板与后板的夹角为 {angle:.1f} 度，不是直角；未能可靠找到车厢板。</translation></message><message><source>The measured compartment length {length:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢长度 {length:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The measured compartment width {width:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢宽度 {width:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The compartment reaches outside the parking rectangle; the truck is not parked in it.</source><translation>车厢超出了停车区域，车辆没有停在区域内。</translation></message><message><source>The {panel} panel goes on past the end found {end:.2f} m from the rear corner ({percent:.0f}% of its points continue there); its end is not certain.</source><translation>{panel}板在距后角 {end:.2f} m 处找到的端点之后仍在延续（{percent:.0f}% 的点继续延伸），其端点不确定。</translation></message><message><source>The side panel's end found by the walk ({walk:.2f} m from the rear) and the front panel's inner face ({face:.2f} m with the panel thickness) disagree by {apart_cm:.0f} cm (tolerance {tol_cm:.0f} cm); the compartment's end is not certain.</source><translation>沿侧板找到的端点（距后部 {walk:.2f} m）与前板内侧面（计入板厚为 {face:.2f} m）相差 {apart_cm:.0f} cm（容差 {tol_cm:.0f} cm），车厢端点不确定。</translation></message><message><source>A wall at panel height crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道与车厢板同高的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall facing the scanner crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道面向扫描仪的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>Rays from the scanner passed through the {wall} panel found, {at:.2f} m from its corner ({percent:.0f}% of the rays that reached it there, limit {limit:.0f}%): no panel stands there; the compartment is not where it was found.</source><translation>扫描仪的光线在距角点 {at:.2f} m 处穿过了找到的{wall}板（到达该处的光线中 {percent:.0f}% 穿过，上限 {limit:.0f}%）：那里没有车厢板，车厢不在找到的位置。</translation></message><message><source>The rear panel should be seen from inside (rear far) but the scanner stands behind it; the layout does not match this truck.</source><translation>后板应从车厢内侧看到（后部在远端），但扫描仪位于其后方；布局设置与此车不符。</translation></message><message><source>The side panel runs on {step_cm:.1f} cm behind the rear panel's line, more than its thickness ({rim_cm:.1f} cm at its top rim); the rear corners are not certain.</source><translation>侧板越过后板直线 {step_cm:.1f} cm，超过板厚（顶沿处 {rim_cm:.1f} cm），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured (one of its two estimates found no points); the rear corners are not certain.</source><translation>后板只能从内侧看到，无法测量其厚度（两种估计之一没有找到点），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).</source><translation>后板只能从内侧看到，其厚度测量结果不一致（{rough_cm:.1f} cm 与 {edge_cm:.1f} cm，容差 {tol_cm:.0f} cm）。</translation></message><message><source>The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; the rear corners are not certain.</source><translation>测得的板厚 {thickness_cm:.1f} cm 超出 {lo_cm:.0f}..{hi_cm:.0f} cm 范围，后角不确定。</translation></message><message><source>No side panel was found in the parking rectangle.</source><translation>在停车区域内没有找到侧板。</translation></message><message><source>No rear panel was found in the parking rectangle.</source><translation>在停车区域内没有找到后板。</translation></message><message><source>The side and rear panel lines are parallel; the panels were not found.</source><translation>侧板与后板的直线平行，未能找到车厢板。</translation></message><message><source>The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of {margin} m.</source><translation>车厢（{length:.2f} x {width:.2f} m）太小，无法留出 {margin} m 的扦样边距。</translation></message></context><context><name>Figures</name><message><source>side</source><translation>侧</translation></message><message><source>rear</source><translation>后</translation></message><message><source>front</source><translation>前</translation></message><message><source>arm controller</source><translation>机械臂控制器</translation></message><message><source>motor drive</source><translation>电机驱动器</translation></message><message><source>simulated arm</source><translation>模拟机械臂</translation></message></context></TS>

@@ -44,8 +44,7 @@ def test_simplified_chinese_translation_loads(qapp):  # type: ignore[no-untyped-
         assert panel.send_button.text() == "发送到机械臂"
         panel.deleteLater()
     finally:
-        for t in installed:
-            qapp.removeTranslator(t)
+        install_translators(qapp, "en")
 
 
 def test_ports_from_the_machine_and_reconnect(window):  # type: ignore[no-untyped-def]

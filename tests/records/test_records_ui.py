@@ -399,18 +399,25 @@ def test_records_translation_ships(qapp) -> None:  # type: ignore[no-untyped-def
     from PySide6.QtCore import QTranslator
 
     from truckloc_gui.i18n import I18N_DIR
-    from truckloc_gui.records_view.i18n_zh import ZH_CN
+    from truckloc_gui.i18n_zh import ZH_CN
 
     t = QTranslator()
-    assert t.load(str(I18N_DIR / "records_zh_CN.qm"))
+    assert t.load(str(I18N_DIR / "truckloc_zh_CN.qm"))
     assert t.translate("RecordsUi", "History") == ZH_CN["History"]
-    assert t.translate("RecordsUi", "sent") == ZH_CN["sent"]
+    assert t.translate("PastRuns", "sent") == ZH_CN["sent"]  # RecordsUi finds it by its MRO
     assert (
         t.translate("VerificationBanner", "Verification due since ")
         == ZH_CN["Verification due since "]
     )
-    # the window's dialog subclass finds its base class's texts
-    assert t.translate("WindowVerificationDialog", "Measure") == ZH_CN["Measure"]
+    # the window's dialog subclass finds its base class's texts (PySide6 tries each class)
+    from truckloc_gui.i18n import install_translators
+    from truckloc_gui.records_view.verify import WindowVerificationDialog
+
+    install_translators(qapp, "zh_CN")
+    try:
+        assert WindowVerificationDialog.tr("Measure") == ZH_CN["Measure"]
+    finally:
+        install_translators(qapp, "en")
 
 
 PG_URL = os.environ.get("TRUCKLOC_TEST_PG_URL")

@@ -6,7 +6,7 @@ from __future__ import annotations
 import logging
 from typing import Any
 
-from PySide6.QtCore import QCoreApplication, QEvent, QObject, Qt, QTranslator, Slot
+from PySide6.QtCore import QEvent, QObject, Qt, Slot
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
     QDockWidget,
@@ -49,7 +49,6 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
 
     def __init__(self, window: Any) -> None:
         super().__init__(window)
-        install_translator()
         self.window = window
         self.db: HistoryDatabase | None = None
         self.location: HistoryLocation | None = None
@@ -327,26 +326,6 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
             self.verification_dialog.close()
         if self.db is not None:
             self.db.close()
-
-
-def install_translator(code: str | None = None) -> QTranslator | None:
-    """The records' own translation beside the window's (chosen by the same preference)."""
-    from truckloc_gui import prefs
-    from truckloc_gui.i18n import I18N_DIR, resolve_language
-
-    app = QCoreApplication.instance()
-    if app is None:
-        return None
-    code = code or resolve_language(prefs.language())
-    current = getattr(app, "_truckloc_records_translator", None)
-    if current is not None or code == "en":
-        return current
-    translator = QTranslator(app)
-    if not translator.load(str(I18N_DIR / f"records_{code}.qm")):
-        return None
-    app.installTranslator(translator)
-    app._truckloc_records_translator = translator  # type: ignore[attr-defined]
-    return translator
 
 
 def attach_records(window: Any) -> RecordsUi:

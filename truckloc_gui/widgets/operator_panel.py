@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
 )
 
 from truckloc_gui.controllers.flow import Step
+from truckloc_gui.i18n import refusal_text
 
 STEP_ORDER = (
     (Step.READY, Step.SCANNING),
@@ -186,7 +187,7 @@ class OperatorPanel(QWidget):
                 "background:#2e7d32; color:white; font-size:16pt; font-weight:bold; padding:6px;"
             )
         else:
-            self.verdict.setText(self.tr("REFUSED: %s") % (result.error or ""))
+            self.verdict.setText(self.tr("REFUSED: %s") % refusal_text(result))
             self.verdict.setStyleSheet(
                 "background:#b3261e; color:white; font-size:12pt; font-weight:bold; padding:6px;"
             )

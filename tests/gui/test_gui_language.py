@@ -1,0 +1,117 @@
+"""The window in the operator's language: switched from the menu while it runs (no restart),
+a refusal said in Chinese from its reason id and figures (the result JSON keeps the English),
+a device error the same, and back to English."""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import re
+from collections.abc import Iterator
+
+import pytest
+from guihelpers import ARTIFACTS, passing_sim
+
+from core.errors import DeviceTimeout
+from core.reasons import REASONS, register
+from truckloc_gui.controllers.flow import Step
+from truckloc_gui.i18n import current_language, install_translators
+from truckloc_gui.i18n_zh import ZH_CN
+
+LENGTH_RANGE = "The measured compartment length {length:.2f} m is outside {lo}..{hi} m."
+
+
+@pytest.fixture
+def english_after(qapp) -> Iterator[None]:  # type: ignore[no-untyped-def]
+    """The application is shared by every test: leave it in English."""
+    yield
+    install_translators(qapp, "en")
+
+
+def _switch(window, qtbot, code: str) -> None:  # type: ignore[no-untyped-def]
+    action = next(a for a in window.language_actions if a.data() == code)
+    action.trigger()
+    qtbot.waitUntil(lambda: window.language == code, timeout=5000)
+    assert current_language() == code
+
+
+def _with_reason_id(result, site):  # type: ignore[no-untyped-def]
+    """The refusal as the method gives it: its registered id and figures beside the English."""
+    if getattr(result, "error_id", None):
+        return result
+    if "length_range" not in REASONS:
+        register("length_range", LENGTH_RANGE)
+    measured = float(re.search(r"length ([\d.]+) m", result.error).group(1))
+    figures = {"length": measured, "lo": site.method.min_length, "hi": site.method.max_length}
+    assert LENGTH_RANGE.format(**figures) == result.error
+    fields = {f.name for f in dataclasses.fields(result)}
+    if "error_id" in fields:
+        return dataclasses.replace(result, error_id="length_range", error_args=figures)
+    object.__setattr__(result, "error_id", "length_range")
+    object.__setattr__(result, "error_args", figures)
+    return result
+
+
+def test_language_switches_live_from_the_menu(window, qtbot, english_after):  # type: ignore[no-untyped-def]
+    w = window
+    assert w.operator.scan_button.text() == "Scan"
+    history_title = w.records.dock.windowTitle()
+    _switch(w, qtbot, "zh_CN")
+    assert w.operator.scan_button.text() == ZH_CN["Scan"]
+    assert w.operator.send_button.text() == ZH_CN["Send to arm"]
+    assert w.tech_action.text() == ZH_CN["Technician mode"]
+    assert w.records.dock.windowTitle() == ZH_CN[history_title]
+    assert w.operator.verdict.text() == ZH_CN["No result yet"]
+    assert [a.isChecked() for a in w.language_actions] == [False, True]
+    _switch(w, qtbot, "en")
+    assert w.operator.scan_button.text() == "Scan"
+    assert w.tech_action.text() == "Technician mode"
+    assert w.records.dock.windowTitle() == history_title
+
+
+def test_refusal_shown_in_chinese_json_keeps_english(window, qtbot, english_after):  # type: ignore[no-untyped-def]
+    w = window
+    _, sim = passing_sim(density=0.1)
+    site = copy.deepcopy(sim.site)
+    site.method.max_length = 5.0  # the 13 m truck is out of range: refused
+    w.set_site(site)
+    w.show_cloud(sim.cloud)
+    w.flow.set_cloud(sim.cloud)
+    from core.locate import locate
+
+    result = _with_reason_id(locate(sim.cloud, site), site)
+    assert not result.ok and result.error_id
+    english = result.error
+    _switch(w, qtbot, "zh_CN")
+    w.flow.go(Step.LOCATING)
+    w.locate_ctl.result.emit(result)
+    assert w.flow.step == Step.REFUSED
+    verdict = w.operator.verdict.text()
+    assert english not in verdict
+    if result.error_id == "length_range":
+        length = result.error_args["length"]
+        assert f"测得的车厢长度 {length:.2f} m 超出" in verdict
+    assert verdict.startswith(ZH_CN["REFUSED: %s"].replace("%s", ""))
+    assert result.to_json_dict()["error"] == english  # the CLI and the JSON keep English
+    w.view.render_now()
+    ARTIFACTS.mkdir(exist_ok=True)
+    assert w.grab().save(str(ARTIFACTS / "gui_refused_zh.png"))
+    _switch(w, qtbot, "en")  # the reason is said again in English, not left in Chinese
+    assert english in w.operator.verdict.text()
+    assert english in w.operator.status_line.text()
+
+
+def test_device_error_said_in_chinese(window, qtbot, english_after):  # type: ignore[no-untyped-def]
+    import hardware.modbus_line  # noqa: F401  (registers the device messages)
+    from truckloc_gui.errors_ui import user_message
+
+    err = DeviceTimeout.of(
+        "device_no_answer", device="arm controller", timeout=0.5, port="/dev/ttyUSB0"
+    )
+    assert str(err) == "arm controller: no valid answer within 0.5 s on /dev/ttyUSB0"
+    _switch(window, qtbot, "zh_CN")
+    title, message = user_message(err)
+    assert title == ZH_CN["Device not answering"]
+    assert "机械臂控制器：在 /dev/ttyUSB0 上 0.5 秒内没有有效应答" in message
+    _switch(window, qtbot, "en")
+    assert "arm controller: no valid answer within 0.5 s" in user_message(err)[1]
