@@ -5,15 +5,13 @@ simulated station's default is a file of its own."""
 from __future__ import annotations
 
 import getpass
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from records.database import DB_ENV, default_data_dir, resolve_url
+from records.database import SIM_HISTORY, resolve_url, sim_history_url  # noqa: F401
 
 OPERATOR_KEY = "records/operator"
-SIM_HISTORY = "history-sim.sqlite3"
 
 
 @dataclass(frozen=True)
@@ -37,7 +35,7 @@ def history_location(station: Any, station_path: Path | None) -> HistoryLocation
         name = Path(path).stem if path else "station"
     if not url and getattr(getattr(station, "lidar", None), "source", "") == "sim":
         # simulated trucks never mix with a real station's history
-        url = os.environ.get(DB_ENV) or str(default_data_dir() / SIM_HISTORY)
+        url = sim_history_url()
     return HistoryLocation(
         url=resolve_url(url or None),
         scan_dir=str(Path(scan_dir).expanduser()) if scan_dir else None,
