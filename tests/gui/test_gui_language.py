@@ -5,20 +5,16 @@ a device error the same, and back to English."""
 from __future__ import annotations
 
 import copy
-import dataclasses
-import re
 from collections.abc import Iterator
 
 import pytest
-from guihelpers import ARTIFACTS, passing_sim
+from guihelpers import ARTIFACTS
 
 from core.errors import DeviceTimeout
-from core.reasons import REASONS, register
+from core.reasons import REASONS
 from truckloc_gui.controllers.flow import Step
 from truckloc_gui.i18n import current_language, install_translators
-from truckloc_gui.i18n_zh import ZH_CN
-
-LENGTH_RANGE = "The measured compartment length {length:.2f} m is outside {lo}..{hi} m."
+from truckloc_gui.i18n_zh import ZH_CN, ZH_CN_FIGURES, ZH_CN_REASONS
 
 
 @pytest.fixture
@@ -33,23 +29,6 @@ def _switch(window, qtbot, code: str) -> None:  # type: ignore[no-untyped-def]
     action.trigger()
     qtbot.waitUntil(lambda: window.language == code, timeout=5000)
     assert current_language() == code
-
-
-def _with_reason_id(result, site):  # type: ignore[no-untyped-def]
-    """The refusal as the method gives it: its registered id and figures beside the English."""
-    if getattr(result, "error_id", None):
-        return result
-    if "length_range" not in REASONS:
-        register("length_range", LENGTH_RANGE)
-    measured = float(re.search(r"length ([\d.]+) m", result.error).group(1))
-    figures = {"length": measured, "lo": site.method.min_length, "hi": site.method.max_length}
-    assert LENGTH_RANGE.format(**figures) == result.error
-    fields = {f.name for f in dataclasses.fields(result)}
-    if "error_id" in fields:
-        return dataclasses.replace(result, error_id="length_range", error_args=figures)
-    object.__setattr__(result, "error_id", "length_range")
-    object.__setattr__(result, "error_args", figures)
-    return result
 
 
 def test_language_switches_live_from_the_menu(window, qtbot, english_after):  # type: ignore[no-untyped-def]
@@ -70,28 +49,30 @@ def test_language_switches_live_from_the_menu(window, qtbot, english_after):  # 
 
 
 def test_refusal_shown_in_chinese_json_keeps_english(window, qtbot, english_after):  # type: ignore[no-untyped-def]
+    from core.locate import locate
+    from hardware.sim import make_scene, simulate_scan
+
     w = window
-    _, sim = passing_sim(density=0.1)
+    sim = simulate_scan(make_scene("table1-1", seed=0), density=0.3, seed=0)
     site = copy.deepcopy(sim.site)
     site.method.max_length = 5.0  # the 13 m truck is out of range: refused
     w.set_site(site)
     w.show_cloud(sim.cloud)
     w.flow.set_cloud(sim.cloud)
-    from core.locate import locate
-
-    result = _with_reason_id(locate(sim.cloud, site), site)
-    assert not result.ok and result.error_id
+    result = locate(sim.cloud, site)
+    assert not result.ok and result.error_id in REASONS
     english = result.error
+    said = {
+        k: ZH_CN_FIGURES.get(v, v) if isinstance(v, str) else v
+        for k, v in result.error_args.items()
+    }
+    chinese = ZH_CN_REASONS[REASONS[result.error_id]].format(**said)
     _switch(w, qtbot, "zh_CN")
     w.flow.go(Step.LOCATING)
     w.locate_ctl.result.emit(result)
     assert w.flow.step == Step.REFUSED
-    verdict = w.operator.verdict.text()
-    assert english not in verdict
-    if result.error_id == "length_range":
-        length = result.error_args["length"]
-        assert f"测得的车厢长度 {length:.2f} m 超出" in verdict
-    assert verdict.startswith(ZH_CN["REFUSED: %s"].replace("%s", ""))
+    assert w.operator.verdict.text() == ZH_CN["REFUSED: %s"] % chinese
+    assert chinese in w.operator.status_line.text() and english not in w.operator.status_line.text()
     assert result.to_json_dict()["error"] == english  # the CLI and the JSON keep English
     w.view.render_now()
     ARTIFACTS.mkdir(exist_ok=True)
