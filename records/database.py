@@ -200,18 +200,25 @@ class HistoryDatabase:
                     name=name, role=Role.TECHNICIAN.value, pin_hash=hash_pin(pin), created_at=now
                 )
             )
+            _audit_pin(conn, now, who, name, "(changed)")
+
+    def adopt_technician(self, name: str, pin_hash: str) -> None:
+        """Create the first technician from a PIN hash made elsewhere (the window's old PIN,
+        migrated once); refused once a technician exists or when the hash is not scrypt's."""
+        name = name.strip()
+        parts = pin_hash.split("$")
+        if not name or len(parts) != 6 or parts[0] != "scrypt":
+            raise InputError("a migrated technician needs a name and a scrypt PIN hash")
+        if self.has_technician():
+            raise PermissionDeniedError("the history has technicians: a PIN is not migrated")
+        now = datetime.now(UTC)
+        with self.begin() as conn:
             conn.execute(
-                sa.insert(schema.audit).values(
-                    at=now,
-                    who=who,
-                    role=Role.TECHNICIAN.value,
-                    action="pin",
-                    target=name,
-                    key="pin",
-                    old_value=None,
-                    new_value=json.dumps("(changed)"),
+                sa.insert(schema.users).values(
+                    name=name, role=Role.TECHNICIAN.value, pin_hash=pin_hash, created_at=now
                 )
             )
+            _audit_pin(conn, now, name, name, "(migrated from the window's PIN)")
 
     def authenticate(self, name: str, pin: str) -> Actor:
         """Check a technician's PIN and return the actor that may calibrate and manage history."""
@@ -290,3 +297,19 @@ def _validate_settings(s: RecordsSettings) -> None:
 def _first_line(err: BaseException) -> str:
     text = str(getattr(err, "orig", None) or err).strip()
     return text.splitlines()[0] if text else type(err).__name__
+
+
+def _audit_pin(conn: Connection, at: datetime, who: str, name: str, what: str) -> None:
+    """A technician's PIN set or changed, in the audit trail (never the PIN itself)."""
+    conn.execute(
+        sa.insert(schema.audit).values(
+            at=at,
+            who=who,
+            role=Role.TECHNICIAN.value,
+            action="pin",
+            target=name,
+            key="pin",
+            old_value=None,
+            new_value=json.dumps(what),
+        )
+    )

@@ -1,5 +1,5 @@
 """The station's main window: the 3-D view in the middle, the operator's panel on the right,
-technician mode behind a PIN, a status bar with each device's state."""
+technician mode behind a technician's sign-in, a status bar with each device's state."""
 
 from __future__ import annotations
 
@@ -26,7 +26,7 @@ from truckloc_gui.records_view import attach_records
 from truckloc_gui.retranslate import retranslate_tree, say_again
 from truckloc_gui.view3d import CloudView
 from truckloc_gui.widgets.operator_panel import OperatorPanel
-from truckloc_gui.widgets.technician import TechnicianPanel, ask_pin
+from truckloc_gui.widgets.technician import TechnicianPanel
 from truckloc_gui.window_files import WindowFiles
 from truckloc_gui.window_frame import WindowFrame
 
@@ -345,9 +345,24 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
             self.tech_action.setChecked(False)
 
     def unlock_technician(self) -> bool:
-        ok = ask_pin(self)
+        """Technician mode opens for a technician signed in with their own name and PIN from
+        the history; the same name audits what they save."""
+        if self.records.db is None:
+            self.reporter.report(
+                InputError(
+                    self.tr(
+                        "Technician mode needs the history's technician accounts, and the "
+                        "history is not open: %s"
+                    )
+                    % self.records.unavailable.text()
+                )
+            )
+            return False
+        ok = self.records.sign_in() is not None
         if not ok:
-            self.statusBar().showMessage(self.tr("Wrong PIN."), 5000)
+            self.statusBar().showMessage(
+                self.tr("Not signed in: technician mode stays locked."), 5000
+            )
         return ok
 
     def set_language(self, code: str) -> None:

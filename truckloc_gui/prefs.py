@@ -1,16 +1,14 @@
-"""App preferences (language, technician PIN, window layout, last files), kept apart from the
-site file: QSettings, with the PIN stored only as a salted scrypt hash."""
+"""App preferences (language, window layout, last files), kept apart from the site file in
+QSettings; and the window's old technician PIN, read once to migrate it to the records."""
 
 from __future__ import annotations
 
-import hashlib
-import hmac
-import os
 from pathlib import Path
 
 from PySide6.QtCore import QSettings
 
-DEFAULT_PIN = "1234"
+# the scrypt parameters the window's old PIN was hashed with (n, r, p; 32-byte digest)
+LEGACY_SCRYPT = "16384$8$1"
 ORGANIZATION = "truckloc"
 APPLICATION = "truckloc-gui"
 
@@ -21,32 +19,29 @@ def settings() -> QSettings:
     )
 
 
-def hash_pin(pin: str, salt: bytes | None = None) -> str:
-    """``salt$hash`` in hex; scrypt so a copied settings file does not give the PIN away."""
-    salt = salt if salt is not None else os.urandom(16)
-    digest = hashlib.scrypt(pin.encode(), salt=salt, n=2**14, r=8, p=1, dklen=32)
-    return f"{salt.hex()}${digest.hex()}"
-
-
-def check_pin(pin: str, stored: str | None) -> bool:
-    """True when ``pin`` matches ``stored`` (or the default PIN when none was ever set)."""
-    if not stored:
-        return hmac.compare_digest(pin, DEFAULT_PIN)
-    try:
-        salt_hex, _ = stored.split("$", 1)
-        expected = hash_pin(pin, bytes.fromhex(salt_hex))
-    except ValueError:
-        return False
-    return hmac.compare_digest(expected, stored)
-
-
-def verify_pin(pin: str) -> bool:
-    return check_pin(pin, str(settings().value("technician/pin_hash", "") or ""))
-
-
-def set_pin(pin: str) -> None:
+def legacy_pin_hash() -> str | None:
+    """The window's own technician PIN from before technician accounts (salted scrypt), as a
+    records PIN hash; None when none was ever set or it was migrated already."""
     s = settings()
-    s.setValue("technician/pin_hash", hash_pin(pin))
+    if s.value("technician/pin_migrated", False, type=bool):
+        return None
+    stored = str(s.value("technician/pin_hash", "") or "")
+    salt_hex, _, digest_hex = stored.partition("$")
+    if not salt_hex or not digest_hex:
+        return None
+    return f"scrypt${LEGACY_SCRYPT}${salt_hex}${digest_hex}"
+
+
+def legacy_pin_pending() -> bool:
+    """True until the window's old PIN has been dealt with once (migrated, or retired)."""
+    return not settings().value("technician/pin_migrated", False, type=bool)
+
+
+def retire_legacy_pin() -> None:
+    """The old PIN is migrated (or there was none): it never opens anything again."""
+    s = settings()
+    s.remove("technician/pin_hash")
+    s.setValue("technician/pin_migrated", True)
     s.sync()
 
 

@@ -172,68 +172,68 @@ Correct the file or value and try again.</source>
 <context>
     <name>FilesTab</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="112" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="113" />
         <source>Load site file...</source>
         <translation>加载场地文件…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="113" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="114" />
         <source>Save site file</source>
         <translation>保存场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="114" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="115" />
         <source>Save site file as...</source>
         <translation>场地文件另存为…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="115" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="116" />
         <source>Load station file...</source>
         <translation>加载站点文件…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="116" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="117" />
         <source>Save station file</source>
         <translation>保存站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="117" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="118" />
         <source>Change technician PIN...</source>
         <translation>修改技术员密码…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="118" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="119" />
         <source>Site file:</source>
         <translation>场地文件：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="122" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="123" />
         <source>Station file:</source>
         <translation>站点文件：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="126" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="127" />
         <source>Every save keeps the previous file as &lt;name&gt;.bak.</source>
         <translation>每次保存都会把上一版保留为 &lt;文件名&gt;.bak。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="135" />
-        <location filename="../../truckloc_gui/widgets/technician.py" line="142" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="138" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="145" />
         <source>New PIN</source>
         <translation>新密码</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="136" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="139" />
         <source>New technician PIN (4 or more digits):</source>
         <translation>新的技术员密码（4 位或更多数字）：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="142" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="145" />
         <source>Repeat the new PIN:</source>
         <translation>再次输入新密码：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="148" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="151" />
         <source>PIN not changed: the two entries differ or are not 4+ digits.</source>
         <translation>密码未修改：两次输入不一致或不足 4 位数字。</translation>
     </message>
@@ -368,7 +368,17 @@ Correct the file or value and try again.</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="400" />
+        <location filename="../../truckloc_gui/main_window.py" line="354" />
+        <source>Technician mode needs the history's technician accounts, and the history is not open: %s</source>
+        <translation>技术员模式需要历史记录中的技术员账户，但历史记录未打开：%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="364" />
+        <source>Not signed in: technician mode stays locked.</source>
+        <translation>未登录：技术员模式保持锁定。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="415" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
@@ -525,12 +535,7 @@ Correct the file or value and try again.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="350" />
-        <source>Wrong PIN.</source>
-        <translation>密码错误。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="400" />
+        <location filename="../../truckloc_gui/main_window.py" line="415" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -833,89 +838,89 @@ Correct the file or value and try again.</source>
 <context>
     <name>RecordsUi</name>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="82" />
-        <location filename="../../truckloc_gui/records_view/ui.py" line="139" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="83" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="140" />
         <source>History</source>
         <translation>历史记录</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="105" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="106" />
         <source>Report (PDF)...</source>
         <translation>报告 (PDF)…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="106" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="107" />
         <source>Verify with this run...</source>
         <translation>用此记录校验…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="123" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="124" />
         <source>Verification</source>
         <translation>校验</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="141" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="142" />
         <source>Report of the selected run (PDF)...</source>
         <translation>所选记录的报告 (PDF)…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="143" />
-        <location filename="../../truckloc_gui/records_view/ui.py" line="165" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="144" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="166" />
         <source>Verify against a reference truck...</source>
         <translation>用参考车辆校验…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="146" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="147" />
         <source>Operator name...</source>
         <translation>操作员姓名…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="148" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="149" />
         <source>&amp;Records</source>
         <translation>记录(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="164" />
-        <source>Sign in for the audit trail...</source>
-        <translation>登录（用于审计记录）…</translation>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="165" />
+        <source>Sign in as another technician...</source>
+        <translation>以其他技术员身份登录…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="168" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="169" />
         <source>Site saves and verifications are recorded with the signed-in technician's name. Leaving technician mode signs out.</source>
         <translation>保存场地文件和校验时会记录已登录技术员的姓名。退出技术员模式即注销。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="176" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="177" />
         <source>Records</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="221" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="223" />
         <source>History unavailable: %s</source>
         <translation>历史记录不可用：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="280" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="282" />
         <source>Run %d recorded in the history.</source>
         <translation>第 %d 次作业已记入历史。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="299" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="301" />
         <source>Signed in: %s</source>
         <translation>已登录：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="301" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="303" />
         <source>Not signed in: saving the site asks for your name and PIN.</source>
         <translation>未登录：保存场地文件时会要求输入姓名和 PIN。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="312" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="314" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="313" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="315" />
         <source>Name recorded with each run:</source>
         <translation>每次作业记录的姓名：</translation>
     </message>
@@ -1037,113 +1042,128 @@ Correct the file or value and try again.</source>
 <context>
     <name>TechnicianPanel</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="43" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="42" />
         <source>Click the four corners of the parking rectangle in order around it. Drag a numbered corner to move it; Cancel keeps the old ROI.</source>
         <translation>按顺序点击停车矩形的四个角点。拖动带编号的角点可移动它；“取消”保留原 ROI。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="54" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="53" />
         <source>Ground</source>
         <translation>地面</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="55" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="54" />
         <source>ROI</source>
         <translation>ROI</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="56" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="55" />
         <source>Settings</source>
         <translation>设置</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="57" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="56" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="58" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="57" />
         <source>Files</source>
         <translation>文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="158" />
-        <source>Technician mode</source>
-        <translation>技术员模式</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="159" />
-        <source>Technician PIN:</source>
-        <translation>技术员密码：</translation>
     </message>
 </context>
 <context>
     <name>TechnicianRecords</name>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="42" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="46" />
         <source>Sign in as a technician first (Records tab of technician mode).</source>
         <translation>请先以技术员身份登录（技术员模式的“记录”页）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="64" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="63" />
+        <source>Sign in as a technician first.</source>
+        <translation>请先以技术员身份登录。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="71" />
+        <source>PIN of %s changed.</source>
+        <translation>%s 的 PIN 已更改。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="84" />
         <source>The site was not saved: no history to audit it.</source>
         <translation>场地文件未保存：没有可写入审计记录的历史库。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="70" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="90" />
         <source>Site not saved: a technician must sign in with a name and PIN.</source>
         <translation>场地文件未保存：技术员须用姓名和 PIN 登录。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="82" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="102" />
         <source>Site saved to %s by %s; %d change(s) audited (previous kept as .bak)</source>
         <translation>场地文件已保存到 %s（技术员 %s）；已审计 %d 项更改（旧文件保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="117" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="137" />
         <source>PASS</source>
         <translation>合格</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="117" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="137" />
         <source>FAIL</source>
         <translation>不合格</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="119" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="139" />
         <source>Verification recorded: %s, deviation %.1f cm.</source>
         <translation>校验已记录：%s，偏差 %.1f cm。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="156" />
+        <source>Technician mode now opens with your own name and PIN from the history; the window's old PIN no longer works.</source>
+        <translation>技术员模式现在使用您在历史记录中的姓名和 PIN 进入；窗口原来的 PIN 已失效。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="163" />
+        <source>Technician mode now opens with a technician account of the history; the old window PIN (1234) no longer works. Create the first account here.</source>
+        <translation>技术员模式现在使用历史记录中的技术员账户进入；窗口原来的 PIN（1234）已失效。请在此创建第一个账户。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="171" />
+        <source>The window's technician PIN is now the PIN of the account '%s': sign in with that name and your old PIN, then give each technician an account of their own.</source>
+        <translation>窗口原来的技术员 PIN 现在是账户“%s”的 PIN：请用该名称和原来的 PIN 登录，然后为每位技术员建立各自的账户。</translation>
     </message>
 </context>
 <context>
     <name>TechnicianSignInDialog</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="32" />
+        <location filename="../../truckloc_gui/widgets/signin.py" line="35" />
         <source>Technician sign-in</source>
         <translation>技术员登录</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="42" />
+        <location filename="../../truckloc_gui/widgets/signin.py" line="49" />
         <source>No technician yet: create the first one.</source>
         <translation>尚无技术员：请创建第一位。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="43" />
+        <location filename="../../truckloc_gui/widgets/signin.py" line="50" />
         <source>Name</source>
         <translation>姓名</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="44" />
+        <location filename="../../truckloc_gui/widgets/signin.py" line="51" />
         <source>PIN</source>
         <translation>PIN</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="46" />
+        <location filename="../../truckloc_gui/widgets/signin.py" line="53" />
         <source>PIN again</source>
         <translation>再次输入 PIN</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="62" />
+        <location filename="../../truckloc_gui/widgets/signin.py" line="69" />
         <source>The two PINs differ.</source>
         <translation>两次输入的 PIN 不一致。</translation>
     </message>

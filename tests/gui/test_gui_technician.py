@@ -1,5 +1,6 @@
-"""Technician mode: PIN, ground fit by clicks (accept), arm transform from clicked marks with
-per-mark residuals, site save with a backup, settings, opening a recorded scan."""
+"""Technician mode (its sign-in: test_gui_signin.py): ground fit by clicks (accept), arm
+transform from clicked marks with per-mark residuals, site save with a backup, settings,
+opening a recorded scan."""
 
 from __future__ import annotations
 
@@ -9,7 +10,6 @@ from guihelpers import click_world, ground_and_box
 from core.cloud import Cloud
 from core.pcd import save_pcd
 from core.site import GroundConfig, RoiConfig, Site, load_site
-from truckloc_gui import prefs
 from truckloc_gui.controllers.flow import Step
 
 PATCH = np.array([[-3.0, -5.0, -3.0], [-3.0, 8.0, -3.0], [-1.0, 8.0, -3.0]])
@@ -28,24 +28,6 @@ def _prepare(window):  # type: ignore[no-untyped-def]
     window.toggle_technician()
     window.view.view_top()
     return window
-
-
-def test_pin_is_salted_scrypt_and_default_works() -> None:
-    assert prefs.verify_pin(prefs.DEFAULT_PIN)
-    prefs.set_pin("4711")
-    stored = str(prefs.settings().value("technician/pin_hash"))
-    assert "4711" not in stored and "$" in stored
-    assert prefs.verify_pin("4711") and not prefs.verify_pin(prefs.DEFAULT_PIN)
-    assert prefs.hash_pin("4711") != prefs.hash_pin("4711")  # salted
-
-
-def test_wrong_pin_keeps_technician_mode_locked(window, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr("truckloc_gui.main_window.ask_pin", lambda parent: prefs.verify_pin("0000"))
-    window.toggle_technician()
-    assert not window.tech_dock.isVisible() and not window.tech_action.isChecked()
-    monkeypatch.setattr("truckloc_gui.main_window.ask_pin", lambda parent: prefs.verify_pin("1234"))
-    window.toggle_technician()
-    assert window.tech_dock.isVisible()
 
 
 def test_ground_fit_by_clicks_accept(window, qtbot):  # type: ignore[no-untyped-def]

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import sqlalchemy as sa
 
+from core.errors import InputError
 from core.site import GroundConfig, RoiConfig, Site, load_site, save_site
 from records import (
     Actor,
@@ -117,3 +118,15 @@ def test_pin_is_stored_only_as_salted_scrypt(db: HistoryDatabase) -> None:
         db.authenticate("Tech One", "4821")
     pin_entries = [e for e in list_audit(db) if e.action == "pin"]
     assert len(pin_entries) == 3 and all("4821" not in str(e.new) for e in pin_entries)
+
+
+def test_a_pin_hash_made_elsewhere_becomes_the_first_technician(sqlite_db) -> None:  # type: ignore[no-untyped-def]
+    db = sqlite_db
+    with pytest.raises(InputError, match="scrypt"):
+        db.adopt_technician("technician", "salt$digest")
+    db.adopt_technician("technician", hash_pin("4711"))
+    assert db.authenticate("technician", "4711").name == "technician"
+    with pytest.raises(PermissionDeniedError):
+        db.adopt_technician("other", hash_pin("1111"))
+    pins = [e for e in list_audit(db) if e.action == "pin"]
+    assert [(e.who, e.new) for e in pins] == [("technician", "(migrated from the window's PIN)")]

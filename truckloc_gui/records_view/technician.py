@@ -6,10 +6,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import Slot
+from PySide6.QtCore import QCoreApplication, Slot
 
 from core.errors import InputError, TruckLocError
-from records import Actor, save_site_audited
+from records import Actor, HistoryDatabase, save_site_audited
+from truckloc_gui import prefs
 from truckloc_gui.files import save_with_backup
 from truckloc_gui.records_view.verify import WindowVerificationDialog
 from truckloc_gui.widgets.signin import TechnicianSignInDialog
@@ -24,31 +25,50 @@ class TechnicianRecords:
         db, _ = self.database()
         if db is None:
             raise InputError("no history is open")
+        self.migration_note = migrate_window_pin(db) or self.migration_note
         if not db.has_technician():
             db.set_technician_pin(name, pin)
         self.technician = db.authenticate(name, pin)
         self._show_technician()
         return self.technician
 
-    def sign_in(self) -> Actor | None:
-        """The signed-in technician, asking for a name and PIN when there is none."""
+    def sign_in(self, *, another: bool = False) -> Actor | None:
+        """The signed-in technician, asking for a name and PIN when there is none (or when
+        ``another`` technician takes over)."""
         db, _ = self.database()
         if db is None:
             return None
-        if self.technician is not None and db.is_technician(self.technician):
+        if not another and self.technician is not None and db.is_technician(self.technician):
             return self.technician
+        self.migration_note = migrate_window_pin(db) or self.migration_note
         if not self.interactive:
             self.window.statusBar().showMessage(
                 self.tr("Sign in as a technician first (Records tab of technician mode)."), 8000
             )
             return None
-        dialog = TechnicianSignInDialog(db, self.window)
+        dialog = TechnicianSignInDialog(db, self.window, note=self.migration_note)
         self.sign_in_dialog = dialog
         if dialog.exec() and dialog.actor is not None:
             self.technician = dialog.actor
+            self.migration_note = ""  # said once, to the first who signs in
         self.sign_in_dialog = None
         self._show_technician()
         return self.technician
+
+    @Slot(str)
+    def change_own_pin(self, pin: str) -> None:
+        """The signed-in technician's new PIN, in the history (audited)."""
+        db, tech = self.db, self.technician
+        if db is None or tech is None:
+            self.window.statusBar().showMessage(self.tr("Sign in as a technician first."), 8000)
+            return
+        try:
+            db.set_technician_pin(tech.name, pin, by=tech)
+        except TruckLocError as err:
+            self.window.reporter.report(err)
+            return
+        self.technician = db.authenticate(tech.name, pin)
+        self.window.statusBar().showMessage(self.tr("PIN of %s changed.") % tech.name, 8000)
 
     def save_site(self, path: Path | None) -> None:
         """The window's site save, with the changes audited under the technician's name."""
@@ -119,3 +139,39 @@ class TechnicianRecords:
             self.tr("Verification recorded: %s, deviation %.1f cm.") % (verdict, v.deviation * 100),
             10000,
         )
+
+
+MIGRATED_NAME = "technician"  # the account the window's old PIN becomes
+
+
+def migrate_window_pin(db: HistoryDatabase) -> str:
+    """Once per computer: the window's old technician PIN (QSettings) becomes the history's
+    first technician account, or is retired when the history has technicians already.
+    Returns what to tell whoever signs in next ("" when there was nothing to do)."""
+    if not prefs.legacy_pin_pending():
+        return ""
+    legacy = prefs.legacy_pin_hash()
+    if db.has_technician():
+        prefs.retire_legacy_pin()
+        return QCoreApplication.translate(
+            "TechnicianRecords",
+            "Technician mode now opens with your own name and PIN from the history; the "
+            "window's old PIN no longer works.",
+        )
+    if legacy is None:
+        prefs.retire_legacy_pin()
+        return QCoreApplication.translate(
+            "TechnicianRecords",
+            "Technician mode now opens with a technician account of the history; the old "
+            "window PIN (1234) no longer works. Create the first account here.",
+        )
+    db.adopt_technician(MIGRATED_NAME, legacy)
+    prefs.retire_legacy_pin()
+    return (
+        QCoreApplication.translate(
+            "TechnicianRecords",
+            "The window's technician PIN is now the PIN of the account '%s': sign in with that "
+            "name and your old PIN, then give each technician an account of their own.",
+        )
+        % MIGRATED_NAME
+    )

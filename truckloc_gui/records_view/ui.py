@@ -59,6 +59,7 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
         self.banner: VerificationBanner | None = None
         self._failed_location: HistoryLocation | None = None
         self._result_runs: dict[int, int] = {}  # id(result) -> run id
+        self.migration_note = ""  # the one-time word on the window's old PIN
         self._jobs = JobOwner()
         self._closing = False
         # a window without message boxes (tests, headless) never blocks on the sign-in dialog
@@ -161,7 +162,7 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
         lay = QVBoxLayout(tab)
         self.signed_in_label = QLabel()
         self.signed_in_label.setWordWrap(True)
-        self.sign_in_button = QPushButton(self.tr("Sign in for the audit trail..."))
+        self.sign_in_button = QPushButton(self.tr("Sign in as another technician..."))
         self.tab_verify_button = QPushButton(self.tr("Verify against a reference truck..."))
         note = QLabel(
             self.tr(
@@ -174,7 +175,8 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
             lay.addWidget(x)
         lay.addStretch(1)
         self.window.technician.addTab(tab, self.tr("Records"))
-        self.sign_in_button.clicked.connect(self.sign_in)
+        self.sign_in_button.clicked.connect(lambda: self.sign_in(another=True))
+        self.window.technician.files.pin_entered.connect(self.change_own_pin)
         self.tab_verify_button.clicked.connect(lambda: self.open_verification())
         self._show_technician()
 

@@ -22,9 +22,12 @@ class TechnicianSignInDialog(QDialog):
     """Name + PIN; ``actor`` holds the signed-in technician after ``accept``.
 
     With no technician in the history yet, the dialog creates the first one (PIN asked twice).
+    ``note`` is said above the fields (the one-time word on the window's old PIN).
     """
 
-    def __init__(self, db: HistoryDatabase, parent: QWidget | None = None) -> None:
+    def __init__(
+        self, db: HistoryDatabase, parent: QWidget | None = None, *, note: str = ""
+    ) -> None:
         super().__init__(parent)
         self._db = db
         self.actor: Actor | None = None
@@ -38,6 +41,10 @@ class TechnicianSignInDialog(QDialog):
         self.error_label = QLabel("")
         self.error_label.setStyleSheet("color: #b00020;")
         form = QFormLayout()
+        if note:  # said once: how technician mode opens now
+            self.note = QLabel(note)
+            self.note.setWordWrap(True)
+            form.addRow(self.note)
         if self.first:
             form.addRow(QLabel(self.tr("No technician yet: create the first one.")))
         form.addRow(self.tr("Name"), self.name)

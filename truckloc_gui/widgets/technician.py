@@ -1,11 +1,11 @@
-"""Technician mode: calibration tabs behind a PIN (ground, ROI, settings, arm transform, files),
-so an operator cannot change the calibration by accident."""
+"""Technician mode: calibration tabs behind a technician's sign-in (ground, ROI, settings, arm
+transform, files), so an operator cannot change the calibration by accident."""
 
 from __future__ import annotations
 
 from typing import Any
 
-from PySide6.QtCore import QCoreApplication, Signal, Slot
+from PySide6.QtCore import Signal, Slot
 from PySide6.QtWidgets import (
     QInputDialog,
     QLabel,
@@ -16,7 +16,6 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from truckloc_gui import prefs
 from truckloc_gui.view3d import CloudView
 from truckloc_gui.widgets.arm_transform import ArmTransformTab
 from truckloc_gui.widgets.ground_tab import GroundTab
@@ -102,6 +101,8 @@ class TechnicianPanel(QTabWidget):
 class FilesTab(QWidget):
     """Load and save the site and station files (atomic, last version kept as .bak), PIN."""
 
+    pin_entered = Signal(str)  # the signed-in technician's new PIN, asked twice
+
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         lay = QVBoxLayout(self)
@@ -130,6 +131,8 @@ class FilesTab(QWidget):
 
     @Slot()
     def change_pin(self) -> None:
+        """Ask for the signed-in technician's new PIN twice; ``pin_entered`` carries it to the
+        records, where technicians' PINs live."""
         pin, ok = QInputDialog.getText(
             self,
             self.tr("New PIN"),
@@ -148,15 +151,4 @@ class FilesTab(QWidget):
                 self.tr("PIN not changed: the two entries differ or are not 4+ digits."), 8000
             )
             return
-        prefs.set_pin(pin)
-
-
-def ask_pin(parent: QWidget) -> bool:
-    """Ask for the technician PIN; True when it matches the stored hash (or the default)."""
-    pin, ok = QInputDialog.getText(
-        parent,
-        QCoreApplication.translate("TechnicianPanel", "Technician mode"),
-        QCoreApplication.translate("TechnicianPanel", "Technician PIN:"),
-        QLineEdit.EchoMode.Password,
-    )
-    return bool(ok) and prefs.verify_pin(pin)
+        self.pin_entered.emit(pin)
