@@ -9,56 +9,28 @@ Cases marked xfail(strict=True) are open findings of the QA pass in the files of
 
 from __future__ import annotations
 
-import json
-import math
-import os
 import re
-import stat
 import subprocess
-import sys
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 import pytest
-
-CLI = [sys.executable, "-m", "truckloc_gui.cli"]
-Case = Callable[[Path, "Scene"], list[str]]
-
-
-class Scene:
-    """One small simulated scan, its site text and truth, shared by every case of the module."""
-
-    def __init__(self, folder: Path) -> None:
-        self.folder = folder
-        self.scan = folder / "scan.pcd"
-        self.site = folder / "site.toml"
-        self.raw = self.scan.read_bytes()
-        self.site_text = self.site.read_text()
-        self.data_offset = self.raw.index(b"DATA binary\n") + len(b"DATA binary\n")
-        self.header = self.raw[: self.data_offset].decode()
-
-
-def cli(*argv: str, timeout: float = 120) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([*CLI, *argv], capture_output=True, text=True, timeout=timeout)
+from clihelpers import (
+    CORNERS,
+    Case,
+    Scene,
+    cli,
+    make_scene,
+    one_line,
+    site_regex,
+    write_file,
+)
 
 
 @pytest.fixture(scope="module")
 def scene(tmp_path_factory: pytest.TempPathFactory) -> Scene:
-    folder = tmp_path_factory.mktemp("scene")
-    proc = cli(
-        "simulate", "--truck", "table1-8", "--seed", "5", "--density", "0.05", "--out", str(folder)
-    )
-    assert proc.returncode == 0, proc.stderr
-    return Scene(folder)
-
-
-def _write(path: Path, data: bytes | str) -> Path:
-    if isinstance(data, str):
-        path.write_text(data)
-    else:
-        path.write_bytes(data)
-    return path
+    return make_scene(tmp_path_factory)
 
 
 # ------------------------------------------------------------------ scan files
@@ -69,7 +41,7 @@ def _locate(scan: Path, s: Scene, tmp: Path) -> list[str]:
 
 
 def scan_case(name: str, make: Callable[[Scene], bytes | str]) -> Case:
-    return lambda tmp, s: _locate(_write(tmp / name, make(s)), s, tmp)
+    return lambda tmp, s: _locate(write_file(tmp / name, make(s)), s, tmp)
 
 
 def _header(s: Scene, *subs: tuple[str, str], body: bytes | None = None) -> bytes:
@@ -202,7 +174,7 @@ SCAN_CASES: dict[str, Case] = {
 
 def site_case(edit: Callable[[str], str], command: str = "locate") -> Case:
     def make(tmp: Path, s: Scene) -> list[str]:
-        site = _write(tmp / "site.toml", edit(s.site_text))
+        site = write_file(tmp / "site.toml", edit(s.site_text))
         if command == "calibrate-ground":
             return ["calibrate-ground", str(s.scan), "--site", str(site)]
         return ["locate", str(s.scan), "--site", str(site), "--json", str(tmp / "out.json")]
@@ -218,12 +190,7 @@ def _sub(old: str, new: str) -> Callable[[str], str]:
     return edit
 
 
-def _regex(pattern: str, new: str) -> Callable[[str], str]:
-    return lambda text: re.sub(pattern, new, text, count=1, flags=re.S)
-
-
 PATCH = r"patch = \[.*?\n\]\n"
-CORNERS = r"corners = \[.*?\n\]\n"
 
 SITE_CASES: dict[str, Case] = {
     "site missing": lambda tmp, s: ["locate", str(s.scan), "--site", str(tmp / "none.toml")],
@@ -235,33 +202,33 @@ SITE_CASES: dict[str, Case] = {
         "locate",
         str(s.scan),
         "--site",
-        str(_write(tmp / "l.toml", s.site_text.encode() + b"# \xe9\n")),
+        str(write_file(tmp / "l.toml", s.site_text.encode() + b"# \xe9\n")),
     ],
     "table typo": site_case(_sub("[roi]", "[roii]")),
     "key typo": site_case(_sub("min_height", "min_heigth")),
-    "missing ground table": site_case(_regex(r"\[ground\]\n" + PATCH, "")),
-    "missing patch": site_case(_regex(PATCH, "")),
-    "missing corners": site_case(_regex(CORNERS, "")),
-    "patch a string": site_case(_regex(PATCH, 'patch = "abc"\n')),
-    "two ground points": site_case(_regex(PATCH, "patch = [[0, 0, -5.8], [1, 0, -5.8]]\n")),
+    "missing ground table": site_case(site_regex(r"\[ground\]\n" + PATCH, "")),
+    "missing patch": site_case(site_regex(PATCH, "")),
+    "missing corners": site_case(site_regex(CORNERS, "")),
+    "patch a string": site_case(site_regex(PATCH, 'patch = "abc"\n')),
+    "two ground points": site_case(site_regex(PATCH, "patch = [[0, 0, -5.8], [1, 0, -5.8]]\n")),
     "ground points off the scan": site_case(
-        _regex(PATCH, "patch = [[100, 100, 0], [101, 100, 0], [100, 101, 0]]\n")
+        site_regex(PATCH, "patch = [[100, 100, 0], [101, 100, 0], [100, 101, 0]]\n")
     ),
-    "ground point of 2 numbers": site_case(_regex(PATCH, "patch = [[0, 0], [1, 0], [0, 1]]\n")),
+    "ground point of 2 numbers": site_case(site_regex(PATCH, "patch = [[0, 0], [1, 0], [0, 1]]\n")),
     "three ROI corners": site_case(
-        _regex(CORNERS, "corners = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n")
+        site_regex(CORNERS, "corners = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n")
     ),
     "ROI corners all the same": site_case(
-        _regex(
+        site_regex(
             CORNERS,
             "corners = [[2.8, 1.0, -5.6], [2.8, 1.0, -5.6], [2.8, 1.0, -5.6], [2.8, 1.0, -5.6]]\n",
         )
     ),
     "ROI corners collinear": site_case(
-        _regex(CORNERS, "corners = [[0, 0, -5.6], [1, 1, -5.6], [2, 2, -5.6], [3, 3, -5.6]]\n")
+        site_regex(CORNERS, "corners = [[0, 0, -5.6], [1, 1, -5.6], [2, 2, -5.6], [3, 3, -5.6]]\n")
     ),
     "ROI away from the scan": site_case(
-        _regex(
+        site_regex(
             CORNERS,
             "corners = [[100, 100, -5.8], [110, 100, -5.8], [110, 120, -5.8], [100, 120, -5.8]]\n",
         )
@@ -285,7 +252,7 @@ SITE_CASES: dict[str, Case] = {
     "ground normal without offset": site_case(_sub("[ground]\n", "[ground]\nnormal = [0,0,1]\n")),
     "calibrate-ground, key typo": site_case(_sub("min_height", "min_heigth"), "calibrate-ground"),
     "calibrate-ground, two points": site_case(
-        _regex(PATCH, "patch = [[0, 0, -5.8], [1, 0, -5.8]]\n"), "calibrate-ground"
+        site_regex(PATCH, "patch = [[0, 0, -5.8], [1, 0, -5.8]]\n"), "calibrate-ground"
     ),
 }
 
@@ -332,7 +299,7 @@ ARG_CASES: dict[str, Case] = {
     "arm send, result not ok": lambda tmp, s: [
         "arm",
         "send",
-        str(_write(tmp / "r.json", '{"ok": false, "error": "x"}')),
+        str(write_file(tmp / "r.json", '{"ok": false, "error": "x"}')),
         "--port",
         str(tmp / "ttyNONE"),
     ],
@@ -410,7 +377,7 @@ OPEN_CASES = [
     pytest.param(
         "ROI corners at 1e300",
         site_case(
-            _regex(
+            site_regex(
                 CORNERS,
                 "corners = [[-1e300, -1e300, -5.8], [1e300, -1e300, -5.8], "
                 "[1e300, 1e300, -5.8], [-1e300, 1e300, -5.8]]\n",
@@ -421,14 +388,6 @@ OPEN_CASES = [
         id="ROI corners at 1e300",
     ),
 ]
-
-
-def _one_line(proc: subprocess.CompletedProcess[str], codes: tuple[int, ...]) -> None:
-    lines = proc.stderr.strip().splitlines()
-    assert "Traceback" not in proc.stderr, proc.stderr[-2000:]
-    assert proc.returncode in codes, (proc.returncode, proc.stderr[-2000:])
-    assert len(lines) == 1, proc.stderr[-2000:]
-    assert lines[0].startswith("truckloc: ")
 
 
 ALL_CASES = [
@@ -453,163 +412,7 @@ def test_bad_input_is_one_line_and_exit_2_or_3(
         proc = cli(*argv, timeout=30)
     except subprocess.TimeoutExpired:
         pytest.fail(f"{name}: no answer in 30 s")
-    _one_line(proc, codes)
+    one_line(proc, codes)
     assert forbid is None or forbid not in proc.stderr, proc.stderr
     assert not (tmp_path / "out.json").exists() or proc.returncode == 3
     assert not list(tmp_path.glob(".*.tmp")), "a temp file was left behind"
-
-
-# ------------------------------------------------------------------ open findings, one by one
-
-
-def test_a_site_file_with_a_utf8_bom_is_read(scene: Scene, tmp_path: Path) -> None:
-    site = _write(tmp_path / "bom.toml", b"\xef\xbb\xbf" + scene.site_text.encode())
-    proc = cli("locate", str(scene.scan), "--site", str(site), "--quiet")
-    assert proc.returncode in (0, 3), proc.stderr  # read; the small scene may be refused
-
-
-def test_a_tiny_ground_smoothing_is_refused_by_name(scene: Scene, tmp_path: Path) -> None:
-    """ground_smoothing = 1e-9 once overflowed core/ground.py's grid size; the site file now
-    bounds every [method] value, and says which."""
-    site = _write(tmp_path / "s.toml", scene.site_text + "\n[method]\nground_smoothing = 1e-9\n")
-    proc = cli("locate", str(scene.scan), "--site", str(site), "--quiet")
-    _one_line(proc, (2,))
-    assert "method.ground_smoothing: must be between" in proc.stderr
-
-
-def test_a_failed_locate_leaves_no_stale_ok_result(scene: Scene, tmp_path: Path) -> None:
-    out = tmp_path / "result.json"
-    out.write_text(json.dumps({"ok": True, "sampling_points": [[1.0, 2.0, 0.0]]}))  # last truck's
-    broken = _write(tmp_path / "cut.pcd", scene.raw[: scene.data_offset + 1000])
-    proc = cli("locate", str(broken), "--site", str(scene.site), "--json", str(out))
-    assert proc.returncode == 2
-    assert not out.exists() or json.loads(out.read_text())["ok"] is False
-
-
-def test_calibrate_ground_updates_a_symlinked_site_in_place(scene: Scene, tmp_path: Path) -> None:
-    real = _write(tmp_path / "real.toml", scene.site_text)
-    real.chmod(0o644)
-    link = tmp_path / "site.toml"
-    link.symlink_to(real.name)
-    proc = cli("calibrate-ground", str(scene.scan), "--site", str(link))
-    assert proc.returncode == 0, proc.stderr
-    assert link.is_symlink() and "normal" in real.read_text()
-    assert stat.S_IMODE(real.stat().st_mode) == 0o644
-
-
-def test_json_to_a_fifo_does_not_replace_it(scene: Scene, tmp_path: Path) -> None:
-    fifo = tmp_path / "pipe.json"
-    os.mkfifo(fifo)
-    proc = cli(
-        "locate", str(scene.scan), "--site", str(scene.site), "--json", str(fifo), timeout=30
-    )
-    assert stat.S_ISFIFO(fifo.lstat().st_mode), "the FIFO was replaced by a regular file"
-    assert proc.returncode in (0, 2, 3)
-
-
-def test_demo_with_a_negative_seed_is_one_line(tmp_path: Path) -> None:
-    _one_line(cli("demo", "--headless", "--seed", "-1", "--out", str(tmp_path / "o")), (2,))
-
-
-def test_a_refused_demo_says_so_on_stderr(tmp_path: Path) -> None:
-    proc = cli("demo", "--headless", "--density", "0.1", "--out", str(tmp_path / "o"))
-    if proc.returncode == 0:  # table1-1 seed 1 at 10 % is refused today (rear panel too thin)
-        pytest.skip("the demo's truck is no longer refused at this density: pick another")
-    _one_line(proc, (3,))
-
-
-def _corner_errors(result: dict[str, object], truth: dict[str, object]) -> list[float]:
-    pairs = zip(result["corners"], truth["corners"], strict=True)  # type: ignore[arg-type]
-    return [math.dist(a, b) for a, b in pairs]
-
-
-def test_a_huge_roi_is_refused_or_right(scene: Scene, tmp_path: Path) -> None:
-    site = _write(
-        tmp_path / "s.toml",
-        _regex(
-            CORNERS,
-            "corners = [[-1e6, -1e6, -5.8], [1e6, -1e6, -5.8], [1e6, 1e6, -5.8], "
-            "[-1e6, 1e6, -5.8]]\n",
-        )(scene.site_text),
-    )
-    out = tmp_path / "r.json"
-    proc = cli("locate", str(scene.scan), "--site", str(site), "--json", str(out), "--quiet")
-    if proc.returncode == 0:
-        truth = json.loads((scene.folder / "truth.json").read_text())
-        assert max(_corner_errors(json.loads(out.read_text()), truth)) <= 0.05
-    else:
-        _one_line(proc, (2, 3))
-
-
-def _simulate_and_locate(tmp_path: Path, *argv: str) -> tuple[dict, dict]:  # type: ignore[type-arg]
-    out = tmp_path / "sim"
-    assert cli("simulate", *argv, "--out", str(out)).returncode == 0
-    proc = cli(
-        "locate",
-        str(out / "scan.pcd"),
-        "--site",
-        str(out / "site.toml"),
-        "--json",
-        str(out / "r.json"),
-        "--quiet",
-    )
-    assert proc.returncode in (0, 3), proc.stderr
-    truth = json.loads((out / "truth.json").read_text())
-    return json.loads((out / "r.json").read_text()), truth
-
-
-def _outside_safe_zone(result: dict, truth: dict, margin: float) -> float:  # type: ignore[type-arg]
-    """How far (m) the worst sampling point lies outside the true outline shrunk by margin."""
-    c1, c2, c3 = (np.array(c) for c in truth["corners"][:3])
-    e1, e2 = c2 - c1, c3 - c1
-    l1, l2 = float(np.linalg.norm(e1)), float(np.linalg.norm(e2))
-    p = np.array(result["sampling_points"]) - c1
-    s, u = p @ e1 / l1, p @ e2 / l2
-    return float(
-        max(
-            np.max(margin - s), np.max(s - l1 + margin), np.max(margin - u), np.max(u - l2 + margin)
-        )
-    )
-
-
-def test_a_truck_with_a_false_gap_is_refused_or_right(tmp_path: Path) -> None:
-    result, truth = _simulate_and_locate(
-        tmp_path, "--truck", "table1-3", "--seed", "115", "--hard", "rotated-roi"
-    )
-    if result["ok"]:
-        assert max(_corner_errors(result, truth)) <= 0.05
-
-
-def test_a_cab_behind_tarp_bows_is_refused_or_right(tmp_path: Path) -> None:
-    result, truth = _simulate_and_locate(
-        tmp_path,
-        "--truck",
-        "random",
-        "--seed",
-        "215",
-        "--hard",
-        "cab-gap",
-        "tarp-bows",
-        "--density",
-        "0.3",
-    )
-    if result["ok"]:
-        assert _outside_safe_zone(result, truth, 0.2 - 0.05) <= 0
-        assert max(_corner_errors(result, truth)) <= 0.05
-
-
-def test_a_refusal_names_no_none(tmp_path: Path) -> None:
-    result, _truth = _simulate_and_locate(
-        tmp_path, "--truck", "table1-4", "--seed", "304", "--density", "0.1"
-    )
-    if result["ok"]:
-        pytest.skip("this scene is no longer refused: pick another")
-    assert "None" not in result["error"], result["error"]
-
-
-def test_a_person_in_the_dust_is_refused_or_right(tmp_path: Path) -> None:
-    result, truth = _simulate_and_locate(
-        tmp_path, "--truck", "random", "--seed", "419", "--hard", "person", "dust"
-    )
-    if result["ok"]:
-        assert max(_corner_errors(result, truth)) <= 0.05
