@@ -6,7 +6,7 @@ from __future__ import annotations
 import logging
 from typing import Any
 
-from PySide6.QtCore import QCoreApplication, QEvent, QObject, Qt, QTranslator, Slot
+from PySide6.QtCore import QEvent, QObject, Qt, Slot
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
     QDockWidget,
@@ -49,7 +49,6 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
 
     def __init__(self, window: Any) -> None:
         super().__init__(window)
-        install_translator()
         self.window = window
         self.db: HistoryDatabase | None = None
         self.location: HistoryLocation | None = None
@@ -60,6 +59,7 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
         self.banner: VerificationBanner | None = None
         self._failed_location: HistoryLocation | None = None
         self._result_runs: dict[int, int] = {}  # id(result) -> run id
+        self.migration_note = ""  # the one-time word on the window's old PIN
         self._jobs = JobOwner()
         self._closing = False
         # a window without message boxes (tests, headless) never blocks on the sign-in dialog
@@ -162,7 +162,7 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
         lay = QVBoxLayout(tab)
         self.signed_in_label = QLabel()
         self.signed_in_label.setWordWrap(True)
-        self.sign_in_button = QPushButton(self.tr("Sign in for the audit trail..."))
+        self.sign_in_button = QPushButton(self.tr("Sign in as another technician..."))
         self.tab_verify_button = QPushButton(self.tr("Verify against a reference truck..."))
         note = QLabel(
             self.tr(
@@ -175,7 +175,8 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
             lay.addWidget(x)
         lay.addStretch(1)
         self.window.technician.addTab(tab, self.tr("Records"))
-        self.sign_in_button.clicked.connect(self.sign_in)
+        self.sign_in_button.clicked.connect(lambda: self.sign_in(another=True))
+        self.window.technician.files.pin_entered.connect(self.change_own_pin)
         self.tab_verify_button.clicked.connect(lambda: self.open_verification())
         self._show_technician()
 
@@ -327,26 +328,6 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
             self.verification_dialog.close()
         if self.db is not None:
             self.db.close()
-
-
-def install_translator(code: str | None = None) -> QTranslator | None:
-    """The records' own translation beside the window's (chosen by the same preference)."""
-    from truckloc_gui import prefs
-    from truckloc_gui.i18n import I18N_DIR, resolve_language
-
-    app = QCoreApplication.instance()
-    if app is None:
-        return None
-    code = code or resolve_language(prefs.language())
-    current = getattr(app, "_truckloc_records_translator", None)
-    if current is not None or code == "en":
-        return current
-    translator = QTranslator(app)
-    if not translator.load(str(I18N_DIR / f"records_{code}.qm")):
-        return None
-    app.installTranslator(translator)
-    app._truckloc_records_translator = translator  # type: ignore[attr-defined]
-    return translator
 
 
 def attach_records(window: Any) -> RecordsUi:
