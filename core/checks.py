@@ -242,6 +242,9 @@ def _continuation(name: str) -> Check:
         p, m = (ev.side if name == "side" else ev.rear), ev.m
         ratio = float(p.info.get("continuation", 0.0))
         counted = p.info.get("continuation_points", 0) >= m.continuation_min_points
+        # an end at a gap the rays passed through is read on those rays: what follows the gap
+        # (a cab's side close in front) is another body, not this panel going on
+        counted &= p.stop != "gap"
         why = Reason(R_CONTINUATION, {"panel": name, "end": p.end, "percent": 100 * ratio})
         return Outcome(
             _fig(ratio), m.max_continuation, why if counted and ratio > m.max_continuation else None
@@ -249,7 +252,8 @@ def _continuation(name: str) -> Check:
 
     return Check(
         f"{name}_continuation",
-        f"the {name} panel's upper-part points just past its end, per point just before it",
+        f"the {name} panel's upper-part points just past its end, per point just before it "
+        "(not asked at a gap the rays passed through)",
         run,
     )
 
