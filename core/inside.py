@@ -165,3 +165,38 @@ def cross_wall_before_end(
         if wall and spans[i] >= m.wall_span:
             return float(first + (i + 0.5) * step)
     return None
+
+
+def straight_across(
+    ab: np.ndarray,
+    z: np.ndarray,
+    c1: np.ndarray,
+    c2: np.ndarray,
+    c3: np.ndarray,
+    at: float,
+    z_lo: float,
+    z_hi: float,
+    m: MethodConfig,
+) -> float:
+    """How much of the inside's width a wall found ``at`` m from c1 crosses straight and square
+    to the side: per 20 cm strip across the inside, where its points between z_lo and z_hi are
+    densest within ``wall_window`` of it (2 cm bins), and the fraction of the strips holding
+    points whose densest bin lies within ``wall_straightness`` of ``at`` (1 when fewer than half
+    the strips hold points: too few to tell, the wall stands). A panel is straight; the front of
+    a heap of grain reaching the panel top curves away across the width."""
+    length, width = float(np.linalg.norm(c3 - c1)), float(np.linalg.norm(c2 - c1))
+    u, w = (c3 - c1) / max(length, 1e-9), (c2 - c1) / max(width, 1e-9)
+    s = ab @ u - float(c1 @ u)
+    q = ab @ w - float(c1 @ w)
+    margin, half = m.interior_margin, m.wall_window
+    sel = (q > margin) & (q < width - margin) & (np.abs(s - at) < half) & (z >= z_lo) & (z <= z_hi)
+    n_strips = max(int((width - 2 * margin) / 0.2), 1)
+    n_bins = int(np.ceil(2 * half / 0.02))
+    strip = np.minimum(((q[sel] - margin) / 0.2).astype(np.int64), n_strips - 1)
+    b = np.minimum(((s[sel] - at + half) / 0.02).astype(np.int64), n_bins - 1)
+    grid = np.bincount(strip * n_bins + b, minlength=n_strips * n_bins).reshape(n_strips, n_bins)
+    seen = grid.sum(axis=1) >= 5
+    if np.count_nonzero(seen) < max(2, n_strips // 2):
+        return 1.0  # too few points across to tell: the wall is taken as found
+    mode = -half + (np.argmax(grid[seen], axis=1) + 0.5) * 0.02
+    return float(np.count_nonzero(np.abs(mode) <= m.wall_straightness)) / np.count_nonzero(seen)

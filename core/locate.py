@@ -31,6 +31,7 @@ from core.inside import (
     facing_wall_before_end,
     far_side_offset,
     front_face_position,
+    straight_across,
 )
 from core.lines import intersect
 from core.reasons import Reason, register
@@ -185,13 +186,25 @@ def locate(
             side.info.get("rim_height", side.height),
             m,
         )
+    top = side.info.get("rim_height", side.height)
+    bands = {
+        "cross_wall": (top - m.wall_band, top + m.wall_band),
+        "facing_wall": (top - m.far_face_depth, top - 0.03),
+    }
+    for key, at in (("cross_wall", wall), ("facing_wall", facing)):
+        if at is not None:
+            straight = straight_across(ab, z, c1, c2, c3, at, *bands[key], m)
+            quality[f"{key}_straight"] = round(straight, 3)
+            if straight < m.wall_straight_fraction:
+                # not straight and square across the width: the front of a heap of grain
+                wall = None if key == "cross_wall" else wall
+                facing = None if key == "facing_wall" else facing
     quality["interior"] = {
         "cross_wall": None if wall is None else round(wall, 3),
         "facing_wall": None if facing is None else round(facing, 3),
     }
     c4 = c2 + c3 - c1
     local = np.array([c1, c2, c3, c4])
-    top = side.info.get("rim_height", side.height)
     carve = rays_through_walls(ab, z, scanner, local, top, side.info.get("z_cut", top - 0.5), m)
     quality["free_space"] = [vars(w) for w in carve]
     corners_site = frame.to_site(local)

@@ -90,6 +90,9 @@ class MethodConfig:
     wall_min_points: int = 30  # points a 10 cm slice needs to be a cross wall
     wall_contrast: float = 4.0  # times the slices around it
     wall_span: float = 0.8  # fraction of the inside's width it must cross
+    wall_window: float = 0.3  # m either side of a wall found where its straightness is read
+    wall_straightness: float = 0.05  # m: a 20 cm strip's densest bin this near the wall is on it
+    wall_straight_fraction: float = 0.6  # of the inside's strips a wall must cross straight
     roi_tolerance: float = 0.3  # m a corner may lie outside the ROI
     min_length: float = 2.0  # m
     max_length: float = 20.0  # m

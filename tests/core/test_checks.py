@@ -245,3 +245,24 @@ def test_the_sampling_density_is_physical_and_refuses_a_sparse_scan() -> None:
     assert why is not None and why.id == "too_sparse" and row["fired"]
     assert f"{thin:.0f} returns per square degree" in why.text
     assert "validated from 15" in why.text
+
+
+def test_a_wall_across_is_straight_the_front_of_a_heap_is_not() -> None:
+    from core.inside import straight_across
+
+    m = MethodConfig()
+    rng = np.random.default_rng(41)
+    c1, c2, c3 = CORNERS[0], CORNERS[1], CORNERS[2]
+    n = 20000
+    # a front panel's top edge 8 m from the rear, across the whole inside, at the panel top
+    edge = np.column_stack([rng.normal(8.0, 0.01, n), rng.uniform(-WIDTH, 0, n)])
+    z_edge = rng.normal(TOP, 0.01, n)
+    assert straight_across(edge, z_edge, c1, c2, c3, 8.0, TOP - 0.04, TOP + 0.04, m) > 0.9
+    # a cone of grain heaped over the rim: where its surface crosses the panel top is a circle
+    xy = np.column_stack([rng.uniform(4, 12, 8 * n), rng.uniform(-WIDTH, 0, 8 * n)])
+    r = np.hypot(xy[:, 0] - 9.5, xy[:, 1] + WIDTH / 2)
+    zc = TOP + 0.4 - np.tan(np.radians(25)) * r
+    band = np.abs(zc - TOP) < 0.04
+    front = 9.5 - 0.4 / np.tan(np.radians(25))  # where the circle meets the truck's middle
+    got = straight_across(xy[band], zc[band], c1, c2, c3, front, TOP - 0.04, TOP + 0.04, m)
+    assert got < m.wall_straight_fraction
