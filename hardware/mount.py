@@ -17,21 +17,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from core.mount_geometry import NOMINAL_MOUNT_ROTATION, points_to_scanner, rotation_from_rpy
 
-def rotation_from_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """Rotation matrix R = Rz(yaw) @ Ry(pitch) @ Rx(roll), angles in radians."""
-    cr, sr = np.cos(roll), np.sin(roll)
-    cp, sp = np.cos(pitch), np.sin(pitch)
-    cy, sy = np.cos(yaw), np.sin(yaw)
-    rx = np.array([[1.0, 0.0, 0.0], [0.0, cr, -sr], [0.0, sr, cr]])
-    ry = np.array([[cp, 0.0, sp], [0.0, 1.0, 0.0], [-sp, 0.0, cp]])
-    rz = np.array([[cy, -sy, 0.0], [sy, cy, 0.0], [0.0, 0.0, 1.0]])
-    return rz @ ry @ rx
-
-
-# The nominal mount turns the LiDAR's spin axis (its z) horizontal, onto the scanner's +X,
-# and its forward axis (y) onto the scanner's +Z: the 16 beam fans then sweep vertical planes.
-NOMINAL_MOUNT_ROTATION = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+__all__ = ["NOMINAL_MOUNT_ROTATION", "LidarMount", "lidar_to_scanner", "rotation_from_rpy"]
 
 
 @dataclass(frozen=True)
@@ -65,11 +53,4 @@ def lidar_to_scanner(
 ) -> np.ndarray:
     """Points (N, 3) in the LiDAR frame, taken at motor angle(s) theta (rad, scalar or (N,)),
     into the scanner frame, (N, 3) float64; vectorised over points."""
-    p = np.asarray(points_lidar, dtype=np.float64) @ mount.rotation.T + mount.translation
-    theta = np.broadcast_to(np.asarray(motor_angle, dtype=np.float64), (p.shape[0],))
-    c, s = np.cos(theta), np.sin(theta)
-    out = np.empty_like(p)
-    out[:, 0] = c * p[:, 0] - s * p[:, 1]
-    out[:, 1] = s * p[:, 0] + c * p[:, 1]
-    out[:, 2] = p[:, 2]
-    return out
+    return points_to_scanner(points_lidar, motor_angle, mount.rotation, mount.translation)
