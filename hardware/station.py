@@ -197,8 +197,9 @@ def _merge(doc: Any, values: dict[str, Any]) -> None:
             doc[key] = value
 
 
-def save_station(station: Station, path: str | Path) -> None:
-    """Write the station file atomically; an existing file keeps its comments and layout."""
+def save_station(station: Station, path: str | Path, tables: tuple[str, ...] = ()) -> None:
+    """Write the station file atomically; an existing file keeps its comments and layout.
+    With ``tables`` only those tables are written (the rest of the file left as it is)."""
     p = Path(path)
     doc = tomlkit.document()
     if p.exists():
@@ -206,7 +207,10 @@ def save_station(station: Station, path: str | Path) -> None:
             doc = tomlkit.parse(p.read_text(encoding="utf-8"))
         except Exception as err:  # tomlkit raises its own parse errors
             raise SiteError(f"station file {p} is not valid TOML: {err}") from err
-    _merge(doc, station_to_dict(station))
+    values = station_to_dict(station)
+    if tables:
+        values = {name: values[name] for name in tables}
+    _merge(doc, values)
     p.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", dir=p.parent)
     try:

@@ -97,6 +97,18 @@ class MountSettings:
 
 
 @dataclass
+class SimMountError(MountSettings):
+    """[sim] mount_error: where the simulated LiDAR really sits on its motor (on top of the
+    nominal mount), whatever ``[mount]`` says; by default the simulator's own seat
+    (hardware.sim.scene.SIM_MOUNT: 3 cm off the axis, about 0.1 degree off square)."""
+
+    offset: list[float] = field(default_factory=lambda: [0.03, -0.01, 0.0])
+    roll_deg: float = math.degrees(0.002)
+    pitch_deg: float = math.degrees(-0.0015)
+    yaw_deg: float = math.degrees(0.001)
+
+
+@dataclass
 class ArmStationSettings:
     """[arm]: the sampling arm controller's serial link (contract register map)."""
 
@@ -128,6 +140,7 @@ class SimSettings:
     rear: str = ""  # "" | "near" | "far"
     hard: list[str] = field(default_factory=list)
     seconds_per_point: float = 3.0  # simulated arm: time per sampling point
+    mount_error: SimMountError = field(default_factory=SimMountError)
 
 
 @dataclass

@@ -30,6 +30,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "replay": ("replay", "assemble a raw recording into its scan again, bit for bit"),
     "station": ("station", "station file tools: check each device of a station"),
     "calibrate-ground": ("calibrate_ground", "fit the ground plane and write it into the site"),
+    "calibrate-mount": ("calibrate_mount", "the LiDAR's mount from a recording, into [mount]"),
     "ports": ("ports", "list the serial ports of this computer"),
     "arm": ("arm", "sampling arm link: status, send a plan, simulated controller"),
     "history": ("history", "list recorded runs, verifications and calibration changes"),

@@ -44,7 +44,8 @@ class SimScan:
 class Returns:
     """The returns of a run of firings, in firing order."""
 
-    xyz: np.ndarray  # (M, 3) float32 scanner frame
+    xyz: np.ndarray  # (M, 3) float32 scanner frame (assembled with the scene's assembly mount)
+    lidar_xyz: np.ndarray  # (M, 3) float32 LiDAR frame, as the sensor measured it
     intensity: np.ndarray  # (M,) float32
     ring: np.ndarray  # (M,) uint16
     time: np.ndarray  # (M,) float64 s since the scan started
@@ -141,9 +142,11 @@ def simulate_firings(scene: Scene, index: np.ndarray, seed: int) -> Returns:
     inten = intensity_of(refl[keep], cos_inc[keep]) + 4.0 * (u_int[keep] - 0.5)
     inten = np.clip(np.round(inten), 0.0, 255.0).astype(np.float32)
     motor = back.motor_angle(lidar)
-    xyz = lidar_to_scanner(back.dir_lidar() * rng_m[:, None], motor, scene.mount)
+    q = back.dir_lidar() * rng_m[:, None]
+    xyz = lidar_to_scanner(q, motor, scene.assembly_mount)
     return Returns(
         xyz=xyz.astype(np.float32),
+        lidar_xyz=q.astype(np.float32),
         intensity=inten,
         ring=LASER_RING[back.laser],
         time=back.time(lidar),
@@ -198,6 +201,24 @@ def simulate_scan(scene: Scene, *, density: float = 1.0, seed: int | None = None
     return SimScan(cloud=cloud, truth=truth_of(scene), site=site_of(scene, seed), scene=scene)
 
 
+def simulate_lidar_turn(
+    scene: Scene, *, density: float = 1.0, seed: int | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """One motor turn as the LiDAR saw it, for the mount fit: LiDAR-frame points (N, 3) float32
+    and each one's motor angle (N,) rad (the same returns as ``simulate_scan``)."""
+    density = _check_density(density)
+    seed = scene.seed if seed is None else int(seed)
+    n_seq = scene.lidar.n_sequences
+    block = max(BLOCK_SEQUENCES, int(BLOCK_SEQUENCES / density))
+    q: list[np.ndarray] = []
+    theta: list[np.ndarray] = []
+    for s in range(0, n_seq, block):
+        r = _returns_between(scene, s, min(s + block, n_seq), density, seed)
+        q.append(r.lidar_xyz)
+        theta.append(r.motor_angle)
+    return np.concatenate(q), np.concatenate(theta)
+
+
 def stream_slices(
     scene: Scene, *, density: float = 1.0, seed: int | None = None, slice_seconds: float = 0.1
 ) -> Iterator[ScanSlice]:
@@ -234,7 +255,7 @@ def _slices(
                 "azimuth": r.azimuth,
                 "range": r.range,
                 "motor_angle": r.motor_angle,
-                "mount": scene.mount,
+                "mount": scene.assembly_mount,
                 "laser": r.laser,
                 "firings": r.firings,
             },

@@ -69,6 +69,13 @@ class Scene:
     dust: DustCloud | None = None
     ground_reflectivity: float = GROUND_REFLECTIVITY
     params: dict[str, Any] = field(default_factory=dict)
+    assumed_mount: LidarMount | None = None  # what the scanner's assembly takes; None: ``mount``
+
+    @property
+    def assembly_mount(self) -> LidarMount:
+        """The mount the simulated scanner assembles with (the station's ``[mount]``), which
+        need not be where the simulated LiDAR really sits (``mount``)."""
+        return self.mount if self.assumed_mount is None else self.assumed_mount
 
     @property
     def truck(self) -> SceneObject:
@@ -125,8 +132,12 @@ def make_scene(
     rear: str | None = None,
     hard: Sequence[str] = (),
     mount: LidarMount | None = None,
+    assumed_mount: LidarMount | None = None,
 ) -> Scene:
-    """Build the station and park a truck in it; every free choice is drawn from ``seed``."""
+    """Build the station and park a truck in it; every free choice is drawn from ``seed``.
+
+    ``mount`` is where the LiDAR really sits on the motor (default ``SIM_MOUNT``);
+    ``assumed_mount`` is what the scanner's assembly takes it to be (default: ``mount``)."""
     check_choices(truck, side, rear, hard)
     hard = tuple(dict.fromkeys(hard))
     rng = np.random.default_rng(seed)
@@ -215,6 +226,7 @@ def make_scene(
         ground_patch=patch,
         dust=dust,
         params=params,
+        assumed_mount=assumed_mount,
     )
 
 

@@ -8,9 +8,28 @@ import threading
 import time
 from collections.abc import Iterator
 
+from hardware.mount import LidarMount
 from hardware.protocols import DeviceState
 from hardware.scanslice import ScanSlice
 from hardware.station_settings import Station
+
+
+def sensor_mount(station: Station) -> LidarMount:
+    """Where the simulated LiDAR really sits: ``[sim] mount_error`` on the nominal mount."""
+    from hardware.sim.scene import SIM_MOUNT
+    from hardware.station_settings import SimMountError
+
+    error = station.sim.mount_error
+    return SIM_MOUNT if error == SimMountError() else error.to_mount()
+
+
+def assembly_mount(station: Station) -> LidarMount:
+    """What the simulated scanner assembles with: the station's ``[mount]``; left all zeros
+    (never calibrated) it is the simulator's default seat, as a factory-set station would be."""
+    from hardware.sim.scene import SIM_MOUNT
+    from hardware.station_settings import MountSettings
+
+    return SIM_MOUNT if station.mount == MountSettings() else station.mount.to_mount()
 
 
 class SimScanner:
@@ -29,18 +48,16 @@ class SimScanner:
 
     def connect(self) -> None:
         from hardware.sim import make_scene
-        from hardware.station_settings import MountSettings
 
         sim = self.station.sim
-        # the station's mount calibration, unless left at its default (the simulator's own then)
-        mount = None if self.station.mount == MountSettings() else self.station.mount.to_mount()
         self._scene = make_scene(
             sim.truck,
             seed=sim.seed,
             side=sim.side or None,
             rear=sim.rear or None,
             hard=tuple(sim.hard),
-            mount=mount,
+            mount=sensor_mount(self.station),
+            assumed_mount=assembly_mount(self.station),
         )
         self._state = DeviceState.CONNECTED
 

@@ -3,6 +3,7 @@ is atomic and keeps a technician's comments, and open_arm/open_scanner honour th
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
@@ -106,3 +107,34 @@ def test_connect_all_reports_every_device(tmp_path: Path) -> None:
         assert "spare arm: arm disconnected: " in text
     finally:
         good.disconnect()
+
+
+def test_the_simulated_lidar_sits_where_sim_mount_error_says_not_where_mount_says(
+    tmp_path: Path,
+) -> None:
+    from hardware.sim.scene import SIM_MOUNT
+    from hardware.sim.sim_scanner import SimScanner, assembly_mount, sensor_mount
+
+    p = tmp_path / "station.toml"
+    p.write_text(
+        "[mount]\nroll_deg = 0.1\n"
+        "[sim]\nmount_error = {roll_deg = -0.5, pitch_deg = 0.8, yaw_deg = 0.2, "
+        "offset = [0.02, -0.03, 0.01]}\n"
+    )
+    st = load_station(p)
+    assert st.sim.mount_error.pitch_deg == 0.8 and st.sim.mount_error.offset == [0.02, -0.03, 0.01]
+    scanner = SimScanner(st)
+    scanner.connect()
+    scene = scanner.scene
+    assert math.isclose(scene.mount.roll, math.radians(-0.5)) and scene.mount.offset[1] == -0.03
+    assert math.isclose(sensor_mount(st).pitch, math.radians(0.8))
+    assert math.isclose(scene.assembly_mount.roll, math.radians(0.1))
+    assert assembly_mount(st).offset == (0.0, 0.0, 0.0)
+    # nothing said: the simulator's own seat, assembled as it is (a calibrated station)
+    default = SimScanner(Station())
+    default.connect()
+    assert default.scene.mount is SIM_MOUNT and default.scene.assembly_mount is SIM_MOUNT
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[sim]\nmount_error = {roll = 0.5}\n")
+    with pytest.raises(SiteError, match=r"\[sim.mount_error\] roll: unknown key"):
+        load_station(bad)
