@@ -245,3 +245,23 @@ def test_beam_footprint_blooms_the_panel_top_edge(scene: Scene, quiet_sim: SimSc
         counts.append(int((band & (p[:, 2] > spec.panel_top + 0.004)
                            & (p[:, 2] < spec.panel_top + 0.1)).sum()))  # fmt: skip
     assert counts[0] == 0 and counts[1] > 5
+
+
+def test_rays_follow_the_true_mount_and_points_the_assumed_one(scene: Scene) -> None:
+    """A LiDAR that sits off where the assembly assumes: the LiDAR sees the same returns (its
+    own frame), the cloud differs by exactly the assembly's view of them."""
+    from hardware.mount import LidarMount, lidar_to_scanner
+    from hardware.sim.scan import simulate_lidar_turn
+
+    true = LidarMount(offset=(0.02, -0.01, 0.0), roll=0.008, pitch=-0.01, yaw=0.004)
+    assumed = LidarMount()
+    honest = dataclasses.replace(scene, mount=true)
+    off = dataclasses.replace(scene, mount=true, assumed_mount=assumed)
+    assert off.assembly_mount is assumed and honest.assembly_mount is true
+    q, theta = simulate_lidar_turn(off, density=0.01)
+    a = simulate_scan(honest, density=0.01).cloud.xyz
+    b = simulate_scan(off, density=0.01).cloud.xyz
+    assert len(q) == len(a) == len(b)
+    assert np.allclose(lidar_to_scanner(q, theta, true), a, atol=1e-4)
+    assert np.allclose(lidar_to_scanner(q, theta, assumed), b, atol=1e-4)
+    assert np.abs(a - b).max() > 0.05  # a 0.6 degree error is centimetres at range
