@@ -41,20 +41,3 @@ def points_to_scanner(
     out[:, 1] = s * p[:, 0] + c * p[:, 1]
     out[:, 2] = p[:, 2]
     return out
-
-
-def scanner_to_points(
-    points_scanner: np.ndarray,
-    motor_angle: np.ndarray | float,
-    rotation: np.ndarray,
-    translation: np.ndarray,
-) -> np.ndarray:
-    """The inverse of ``points_to_scanner``: scanner-frame points back into the LiDAR frame."""
-    x = np.asarray(points_scanner, dtype=np.float64)
-    theta = np.broadcast_to(np.asarray(motor_angle, dtype=np.float64), (x.shape[0],))
-    c, s = np.cos(theta), np.sin(theta)
-    p = np.empty_like(x)
-    p[:, 0] = c * x[:, 0] + s * x[:, 1]
-    p[:, 1] = -s * x[:, 0] + c * x[:, 1]
-    p[:, 2] = x[:, 2]
-    return (p - translation) @ np.asarray(rotation)
