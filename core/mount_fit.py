@@ -329,6 +329,25 @@ def _solve_on(pairs: _Pairs, pose: MountPose, cfg: MountFitConfig) -> tuple[Moun
     return pose, cov
 
 
+def half_separation(
+    points_lidar: np.ndarray,
+    motor_angle: np.ndarray,
+    pose: MountPose,
+    half: np.ndarray | None = None,
+    config: MountFitConfig | None = None,
+) -> tuple[float, float]:
+    """How far apart the two half-scans of a motor turn lie under ``pose`` without fitting
+    (median distance of one half's surface from the other's, RMS under 0.3 m; m), for a check
+    that the station's mount still holds."""
+    cfg = config or MountFitConfig()
+    q = np.asarray(points_lidar, dtype=np.float64)
+    theta = np.asarray(motor_angle, dtype=np.float64)
+    half = spin_half(q) if half is None else np.asarray(half, dtype=bool)
+    _check_inputs(q, theta, half)
+    coarse = replace(cfg, max_points=cfg.coarse_points, max_queries=cfg.coarse_queries)
+    return _separation(_prepare(q, theta, half, coarse), pose, coarse)
+
+
 def fit_mount(
     points_lidar: np.ndarray,
     motor_angle: np.ndarray,

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from core.errors import InputError
-from core.mount_fit import MountPose, fit_mount, spin_half
+from core.mount_fit import MountPose, fit_mount, half_separation, spin_half
 
 ELEVATION = np.radians(np.arange(-15.0, 16.0, 2.0))
 # planes n . p = d in the scanner frame (the LiDAR 5 m above the ground)
@@ -105,6 +105,13 @@ def test_yaw_and_height_are_kept_not_guessed(turn) -> None:  # type: ignore[no-u
     expect = turned @ np.asarray(true.offset[:2])
     assert np.allclose(p.offset[:2], expect, atol=0.003)
     assert set(fit.not_observable) == {"yaw", "offset z"}
+
+
+def test_separation_without_fitting_tells_a_good_mount_from_a_wrong_one(turn) -> None:  # type: ignore[no-untyped-def]
+    true, q, theta = turn
+    good, _ = half_separation(q, theta, true)
+    wrong, _ = half_separation(q, theta, MountPose(yaw=true.yaw, offset=(0.0, 0.0, 0.0)))
+    assert good < 0.005 < 0.03 < wrong
 
 
 def test_halves_are_told_apart_by_the_sign_of_lidar_x() -> None:
