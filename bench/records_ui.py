@@ -41,12 +41,14 @@ def main() -> int:
     QSettings.setPath(QSettings.Format.IniFormat, QSettings.Scope.UserScope, str(tmp / "cfg"))
     from core.locate import locate
     from hardware.sim import make_scene, simulate_scan
+    from hardware.sim.scene import LEGACY
     from truckloc_gui.app import make_app
     from truckloc_gui.main_window import MainWindow
     from truckloc_gui.records import count_runs
     from truckloc_gui.records_ui import attach_records
 
-    sim = simulate_scan(make_scene("table1-1", seed=0), density=args.density, seed=0)
+    scene = make_scene("table1-1", seed=0, **LEGACY)  # a located run to record
+    sim = simulate_scan(scene, density=args.density, seed=0)
     result = locate(sim.cloud, sim.site)
     print(f"scan: {len(sim.cloud):,} points (density {args.density}); located ok={result.ok}")
 

@@ -26,6 +26,7 @@ CACHE = Path(tempfile.gettempdir()) / "truckloc-bench-speed"
 def make_scan(cache: Path, truck: str, seed: int) -> dict[str, Path]:
     """Simulate the full scan once and keep it (scan.pcd, site.toml, truth.json)."""
     from hardware.sim import make_scene, simulate_scan, write_outputs
+    from hardware.sim.scene import LEGACY
 
     marker = cache / f"{truck}-{seed}"
     if (marker / "scan.pcd").exists():
@@ -35,7 +36,8 @@ def make_scan(cache: Path, truck: str, seed: int) -> dict[str, Path]:
         }
     marker.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    sim = simulate_scan(make_scene(truck, seed), density=1.0, seed=seed)
+    # the flat load and old parking: the same scene as the cached scans and the earlier timings
+    sim = simulate_scan(make_scene(truck, seed, **LEGACY), density=1.0, seed=seed)
     print(f"simulated {len(sim.cloud):,} points in {time.perf_counter() - t0:.1f} s")
     return write_outputs(sim, marker)
 

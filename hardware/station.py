@@ -137,6 +137,9 @@ class SimSettings:
     rear: str = ""  # "" | "near" | "far"
     hard: list[str] = field(default_factory=list)
     seconds_per_point: float = 3.0  # simulated arm: time per sampling point
+    load: str = ""  # "" drawn from the seed, or one of hardware.sim.loads.LOAD_KINDS
+    dark: str = ""  # "" drawn, "yes" dark panel spans, "no" none
+    parking: str = "drivers"  # "drivers" (drawn as drivers park) or "legacy"
 
 
 @dataclass
@@ -170,6 +173,9 @@ CHOICES: dict[tuple[str, str], tuple[str, ...]] = {
     ("arm", "parity"): PARITIES,
     ("sim", "side"): ("", "left", "right"),
     ("sim", "rear"): ("", "near", "far"),
+    ("sim", "load"): ("", "flat", "heaps", "part", "empty", "above-rim"),  # LOAD_KINDS
+    ("sim", "dark"): ("", "yes", "no"),
+    ("sim", "parking"): ("drivers", "legacy"),
 }
 # whole-number keys with a range: a Modbus unit id answers only in 1..247 (0 is broadcast), and
 # no serial adapter runs past 12 Mbaud

@@ -12,9 +12,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from hardware.sim.solids import Solid, solid_entry
+
 MISS = -1
 GROUND = 0  # surface id of the ground; box k of the scene is surface k + 1
 _TINY = 1e-30
+FREE = 4  # normal_axis code: the hit's normal is in free_normal (a solid's slanted face)
 
 
 @dataclass(frozen=True, eq=False)
@@ -26,30 +29,43 @@ class Box:
     hi: tuple[float, float, float]
     reflectivity: float
     group: str
+    returns: float = 1.0  # chance a return that would be detected is kept (dark, wet surfaces)
 
 
 @dataclass(frozen=True, eq=False)
 class SceneObject:
-    """A rigid set of boxes (a truck, a person) placed on the ground by a yaw and an origin."""
+    """A rigid set of boxes (a truck, a person) placed on the ground by a yaw and an origin, with
+    optional convex solids (grain heaps) cast after the boxes. Surface k of the object is box k,
+    then solid k - len(boxes)."""
 
     name: str
     rotation: np.ndarray  # (3, 3) object frame -> ground frame
     origin: np.ndarray  # (3,) object origin in the ground frame
     boxes: tuple[Box, ...]
+    solids: tuple[Solid, ...] = ()
     lo: np.ndarray = field(init=False, repr=False)  # (K, 3) box minima, object frame
     hi: np.ndarray = field(init=False, repr=False)  # (K, 3) box maxima
-    reflectivity: np.ndarray = field(init=False, repr=False)  # (K,)
+    reflectivity: np.ndarray = field(init=False, repr=False)  # (K + J,) boxes, then solids
+    returns: np.ndarray = field(init=False, repr=False)  # (K + J,)
     groups: tuple[tuple[int, ...], ...] = field(init=False, repr=False)  # box indices per group
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "lo", np.array([b.lo for b in self.boxes], dtype=np.float64))
-        object.__setattr__(self, "hi", np.array([b.hi for b in self.boxes], dtype=np.float64))
-        refl = np.array([b.reflectivity for b in self.boxes], dtype=np.float64)
+        lo = np.array([b.lo for b in self.boxes], dtype=np.float64).reshape(-1, 3)
+        object.__setattr__(self, "lo", lo)
+        hi = np.array([b.hi for b in self.boxes], dtype=np.float64).reshape(-1, 3)
+        object.__setattr__(self, "hi", hi)
+        parts = (*self.boxes, *self.solids)
+        refl = np.array([b.reflectivity for b in parts], dtype=np.float64)
         object.__setattr__(self, "reflectivity", refl)
+        object.__setattr__(self, "returns", np.array([b.returns for b in parts], dtype=np.float64))
         groups: dict[str, list[int]] = {}
         for k, box in enumerate(self.boxes):
             groups.setdefault(box.group, []).append(k)
         object.__setattr__(self, "groups", tuple(tuple(g) for g in groups.values()))
+
+    @property
+    def n_surfaces(self) -> int:
+        return len(self.boxes) + len(self.solids)
 
     def to_ground(self, points: np.ndarray) -> np.ndarray:
         """Object-frame points (N, 3) into the ground frame."""
@@ -63,13 +79,15 @@ class SceneObject:
 @dataclass(frozen=True)
 class Hits:
     """Per ray: distance along the unit direction (inf on a miss), surface id, unit normal facing
-    the ray (ground frame), |cos| of the incidence angle and the surface's diffuse reflectivity."""
+    the ray (ground frame), |cos| of the incidence angle, the surface's diffuse reflectivity and
+    the chance its return is kept (below 1 on dark or wet surfaces)."""
 
     t: np.ndarray
     surface: np.ndarray
     normal: np.ndarray
     cos_incidence: np.ndarray
     reflectivity: np.ndarray
+    returns: np.ndarray
 
 
 Vec = tuple[np.ndarray, np.ndarray, np.ndarray]
@@ -111,7 +129,8 @@ def _inverse(d: Vec) -> Vec:
 
 def _ground_bounds(obj: SceneObject) -> tuple[np.ndarray, np.ndarray]:
     """Axis-aligned bounds of the object in the ground frame."""
-    lo, hi = obj.lo.min(axis=0), obj.hi.max(axis=0)
+    lo = np.vstack([obj.lo, *(s.lo for s in obj.solids)]).min(axis=0)
+    hi = np.vstack([obj.hi, *(s.hi for s in obj.solids)]).max(axis=0)
     corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
                         for z in (lo[2], hi[2])])  # fmt: skip
     g = obj.to_ground(corners)
@@ -128,8 +147,10 @@ def _cast_object(
     best_t: np.ndarray,
     surface: np.ndarray,
     normal_axis: np.ndarray,
+    free_normal: np.ndarray | None,
 ) -> None:
-    """Update best_t / surface / normal_axis (object-frame signed axis 1..3) in place."""
+    """Update best_t / surface / normal_axis (object-frame signed axis 1..3, or FREE with the
+    object-frame normal in free_normal) in place."""
     glo, ghi = _ground_bounds(obj)
     cand = np.flatnonzero(_bounds_mask(o_g, inv_g, glo, ghi, best_t))
     if cand.size == 0:
@@ -159,6 +180,41 @@ def _cast_object(
             ax = axis[hit]
             inv_ax = np.choose(ax, (invs[0][hit], invs[1][hit], invs[2][hit]))
             normal_axis[r] = np.where(inv_ax > 0, -(ax + 1), ax + 1)  # normal faces the ray
+    if obj.solids and free_normal is not None:
+        d: Vec = (dl[:, 0], dl[:, 1], dl[:, 2])
+        _cast_solids(obj, first_surface, cand, o, inv, d, best_t, surface, normal_axis, free_normal)
+
+
+def _cast_solids(
+    obj: SceneObject,
+    first_surface: int,
+    cand: np.ndarray,
+    o: Vec,
+    inv: Vec,
+    d: Vec,
+    best_t: np.ndarray,
+    surface: np.ndarray,
+    normal_axis: np.ndarray,
+    free_normal: np.ndarray,
+) -> None:
+    """The object's solids, each on the rays that enter its clip box before the nearest hit."""
+    first = first_surface + len(obj.boxes)
+    for j, solid in enumerate(obj.solids):
+        lo, hi = np.asarray(solid.lo), np.asarray(solid.hi)
+        sub = np.flatnonzero(_bounds_mask(o, inv, lo, hi, best_t[cand]))
+        if sub.size == 0:
+            continue
+        pick: tuple[Vec, ...] = tuple((c[0][sub], c[1][sub], c[2][sub]) for c in (o, inv, d))
+        t, n = solid_entry(solid, *pick)
+        rays = cand[sub]
+        hit = t < best_t[rays]
+        if not hit.any():
+            continue
+        r = rays[hit]
+        best_t[r] = t[hit]
+        surface[r] = first + j
+        normal_axis[r] = FREE
+        free_normal[r] = n[hit]
 
 
 def cast_rays(
@@ -178,25 +234,40 @@ def cast_rays(
     best_t = np.where(t_ground <= max_t, t_ground, np.inf)
     surface = np.where(np.isfinite(best_t), GROUND, MISS).astype(np.int32)
     normal_axis = np.where(surface == GROUND, 3, 0).astype(np.int8)
+    free_normal = np.zeros((n, 3)) if any(obj.solids for obj in objects) else None
     first = 1
     spans: list[tuple[int, SceneObject]] = []
     for obj in objects:
-        _cast_object(obj, first, o_g, inv_g, dirs, origins, best_t, surface, normal_axis)
+        _cast_object(
+            obj, first, o_g, inv_g, dirs, origins, best_t, surface, normal_axis, free_normal
+        )
         spans.append((first, obj))
-        first += len(obj.boxes)
+        first += obj.n_surfaces
     normal = np.zeros((n, 3), dtype=np.float64)
     refl = np.zeros(n, dtype=np.float64)
+    keep = np.ones(n, dtype=np.float64)
     ground = surface == GROUND
     normal[ground, 2] = 1.0
     refl[ground] = reflectivity_ground
     for start, obj in spans:
-        on = np.flatnonzero((surface >= start) & (surface < start + len(obj.boxes)))
+        on = np.flatnonzero((surface >= start) & (surface < start + obj.n_surfaces))
         if on.size == 0:
             continue
         ax = normal_axis[on].astype(np.int64)
         local = np.zeros((ax.size, 3))
-        local[np.arange(ax.size), np.abs(ax) - 1] = np.sign(ax)
+        boxed = np.abs(ax) < FREE
+        local[np.flatnonzero(boxed), np.abs(ax[boxed]) - 1] = np.sign(ax[boxed])
+        if free_normal is not None and not boxed.all():
+            local[~boxed] = free_normal[on[~boxed]]
         normal[on] = local @ obj.rotation.T
         refl[on] = obj.reflectivity[surface[on] - start]
+        keep[on] = obj.returns[surface[on] - start]
     cos_inc = np.abs(d_g[0] * normal[:, 0] + d_g[1] * normal[:, 1] + d_g[2] * normal[:, 2])
-    return Hits(t=best_t, surface=surface, normal=normal, cos_incidence=cos_inc, reflectivity=refl)
+    return Hits(
+        t=best_t,
+        surface=surface,
+        normal=normal,
+        cos_incidence=cos_inc,
+        reflectivity=refl,
+        returns=keep,
+    )

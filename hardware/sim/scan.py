@@ -116,6 +116,7 @@ def simulate_firings(scene: Scene, index: np.ndarray, seed: int) -> Returns:
         max_t=lidar.max_range + 1.0,
     )
     t, surface, refl, cos_inc = hits.t, hits.surface, hits.reflectivity, hits.cos_incidence
+    kept = hits.returns
     idx = f.index[beams.sel]
     if scene.dust is not None:
         t_dust = _dust_hits(scene, origins, dirs, t, idx, seed)
@@ -124,8 +125,10 @@ def simulate_firings(scene: Scene, index: np.ndarray, seed: int) -> Returns:
         surface = np.where(dusty, DUST_SURFACE, surface)
         refl = np.where(dusty, scene.dust.reflectivity, refl)
         cos_inc = np.where(dusty, 1.0, cos_inc)
+        kept = np.where(dusty, 1.0, kept)
     hit = np.flatnonzero(surface != MISS)
     t, surface, refl, cos_inc, idx = t[hit], surface[hit], refl[hit], cos_inc[hit], idx[hit]
+    kept = kept[hit]
 
     measured = t + lidar.range_noise * crng.normal(seed, crng.NOISE, idx)
     measured = np.round(measured / lidar.range_resolution) * lidar.range_resolution
@@ -133,7 +136,7 @@ def simulate_firings(scene: Scene, index: np.ndarray, seed: int) -> Returns:
     keep = (
         (measured >= lidar.min_range)
         & (measured <= lidar.max_range)
-        & (u_det < detection_probability(lidar, refl, cos_inc, t))
+        & (u_det < kept * detection_probability(lidar, refl, cos_inc, t))
     )
     keep = np.flatnonzero(keep)
     back = f.take(beams.sel[hit[keep]])

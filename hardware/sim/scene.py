@@ -19,8 +19,10 @@ import numpy as np
 from core.errors import InputError
 from hardware.mount import LidarMount
 from hardware.sim.lidar import LidarModel
+from hardware.sim.loads import Load, check_load, draw_load
+from hardware.sim.parking import Parking, ParkingChoice, draw_parking, park_truck, rectangle_around
 from hardware.sim.raycast import SceneObject
-from hardware.sim.truck_model import person_boxes, truck_boxes
+from hardware.sim.truck_model import person_boxes, truck_parts
 from hardware.sim.trucks import TRUCK_PRESETS, TruckSpec, random_truck, tight_cab
 
 HARD_CASES: tuple[str, ...] = (
@@ -36,6 +38,9 @@ REARS = ("near", "far")
 # The simulated assembly's LiDAR-on-motor calibration: a few cm off the axis, a few mrad off square.
 SIM_MOUNT = LidarMount(offset=(0.03, -0.01, 0.0), roll=0.002, pitch=-0.0015, yaw=0.001)
 GROUND_REFLECTIVITY = 0.2
+# make_scene(..., **LEGACY): the flat load and the parking of the simulator before issue 10, for
+# tests of things other than the load
+LEGACY: dict[str, Any] = {"load": "flat", "dark": False, "parking": ParkingChoice("legacy")}
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,6 +73,8 @@ class Scene:
     ground_patch: np.ndarray  # (K, 2) where the technician picks the ground, ground frame
     dust: DustCloud | None = None
     ground_reflectivity: float = GROUND_REFLECTIVITY
+    load: Load | None = None
+    parked: Parking | None = None  # None: the legacy parking model
     params: dict[str, Any] = field(default_factory=dict)
 
     @property
@@ -103,8 +110,18 @@ def _horizontal(rng: np.random.Generator) -> np.ndarray:
     return np.array([math.cos(a), math.sin(a), 0.0])
 
 
-def check_choices(truck: str, side: str | None, rear: str | None, hard: Sequence[str]) -> None:
+def check_choices(
+    truck: str,
+    side: str | None,
+    rear: str | None,
+    hard: Sequence[str],
+    load: str | None = None,
+    parking: ParkingChoice | None = None,
+) -> None:
     """Raise InputError naming the bad choice and the valid ones."""
+    check_load(load)
+    if parking is not None:
+        parking.check()
     if truck != "random" and truck not in TRUCK_PRESETS:
         names = ", ".join([*TRUCK_PRESETS, "random"])
         raise InputError(f"unknown truck {truck!r} (choose one of: {names})")
@@ -125,11 +142,24 @@ def make_scene(
     rear: str | None = None,
     hard: Sequence[str] = (),
     mount: LidarMount | None = None,
+    load: str | None = None,
+    dark: bool | None = None,
+    parking: ParkingChoice | None = None,
 ) -> Scene:
-    """Build the station and park a truck in it; every free choice is drawn from ``seed``."""
-    check_choices(truck, side, rear, hard)
+    """Build the station and park a truck in it; every free choice is drawn from ``seed``.
+
+    ``load`` (one of ``hardware.sim.loads.LOAD_KINDS``) and ``dark`` force the load, ``parking``
+    fixes some or all of the parking; left None they are drawn (their own random streams, so
+    forcing one leaves the station and the rest as drawn). ``load="flat", dark=False,
+    parking=ParkingChoice("legacy")`` is the scene the simulator made before loads and parking
+    were drawn.
+    """
+    choice = parking or ParkingChoice()
+    check_choices(truck, side, rear, hard, load, choice)
     hard = tuple(dict.fromkeys(hard))
     rng = np.random.default_rng(seed)
+    load_rng = np.random.default_rng([0x10AD, seed])
+    park_rng = np.random.default_rng([0x9A4C, seed])
     spec = random_truck(rng) if truck == "random" else TRUCK_PRESETS[truck]
     pick_side, pick_rear = str(rng.choice(SIDES)), str(rng.choice(REARS))
     side, rear = side or pick_side, rear or pick_rear
@@ -143,8 +173,10 @@ def make_scene(
     tilt = math.radians(float(rng.uniform(0.3, 1.5)))
     slope = math.radians(float(rng.uniform(0.5, 2.0)))
     tilt_axis, slope_axis = _horizontal(rng), _horizontal(rng)
+    legacy = choice.mode == "legacy"
     if "rotated-roi" in hard:
-        yaw = math.radians(float(rng.uniform(20.0, 35.0)) * float(rng.choice([-1.0, 1.0])))
+        turn = float(rng.uniform(20.0, 35.0 if legacy else 40.0))
+        yaw = math.radians(turn * float(rng.choice([-1.0, 1.0])))
     else:
         yaw = math.radians(float(rng.uniform(-2.0, 2.0)))
     rotation = _axis_angle(slope_axis, slope) @ _axis_angle(tilt_axis, tilt) @ yaw_rotation(yaw)
@@ -169,7 +201,25 @@ def make_scene(
     centre = parking.mean(axis=0) + np.array([dx, dy])
     truck_rot = yaw_rotation(phi)
     truck_origin = np.array([*centre, 0.0]) - truck_rot @ np.array([0.0, overall / 2.0, 0.0])
-    objects = [SceneObject("truck", truck_rot, truck_origin, truck_boxes(spec, hard, rng))]
+    the_load = draw_load(spec, load_rng, load, dark)
+    boxes, solids = truck_parts(spec, hard, rng, the_load)
+    parked = None
+    if not legacy:
+        parked = draw_parking(park_rng, choice)
+        phi, truck_origin = park_truck(parked, spec.width, overall, heading, s_x)
+        truck_rot = yaw_rotation(phi)
+        foot = np.array([[x, y, 0.0] for x in (-spec.width / 2, spec.width / 2)
+                         for y in (0.0, overall)])  # fmt: skip
+        footprint = (foot @ truck_rot.T + truck_origin)[:, :2]
+        parking = rectangle_around(park_rng, footprint, s_x)
+        x_near, x_far = parking[0, 0], parking[1, 0]
+        y_near, y_far = parking[0, 1], parking[2, 1]
+        rect_w, rect_l = abs(x_far - x_near), y_far - y_near
+        lateral_gap = abs(x_near)
+        truck_yaw = math.radians(parked.askew_deg)
+        centre_now = truck_origin[:2] + truck_rot[:2, :2] @ np.array([0.0, overall / 2.0])
+        dx, dy = (centre_now - parking.mean(axis=0)).tolist()
+    objects = [SceneObject("truck", truck_rot, truck_origin, boxes, solids)]
 
     if "person" in hard:
         objects.append(_place_person(rng, parking, objects[0], spec, side))
@@ -198,6 +248,8 @@ def make_scene(
         "truck_offset": [dx, dy],
         "parking_size": [rect_w, rect_l],
         "range_noise": lidar.range_noise,
+        "load": the_load.to_json_dict(),
+        "parking": {"mode": choice.mode, **(parked.to_json_dict() if parked else {})},
     }
     return Scene(
         truck_name=truck,
@@ -215,6 +267,8 @@ def make_scene(
         ground_patch=patch,
         dust=dust,
         params=params,
+        load=the_load,
+        parked=parked,
     )
 
 

@@ -29,6 +29,7 @@ class SimScanner:
 
     def connect(self) -> None:
         from hardware.sim import make_scene
+        from hardware.sim.parking import ParkingChoice
         from hardware.station import MountSettings
 
         sim = self.station.sim
@@ -41,6 +42,9 @@ class SimScanner:
             rear=sim.rear or None,
             hard=tuple(sim.hard),
             mount=mount,
+            load=sim.load or None,
+            dark={"yes": True, "no": False}.get(sim.dark),
+            parking=ParkingChoice(sim.parking),
         )
         self._state = DeviceState.CONNECTED
 

@@ -1,5 +1,6 @@
 """A truck (and a bystander) as boxes in their own frame, with the clutter that makes a real
-compartment hard to find: panel thickness, grain below the rim, a cab close in front, wheels.
+compartment hard to find: panel thickness, the load (``hardware.sim.loads``), a cab close in
+front, wheels.
 
 Truck frame: x to the driver's right, y forward (towards the cab), z up; origin on the ground
 under the middle of the rear panel's outer face. The compartment's outer walls are
@@ -9,38 +10,55 @@ x = +-width/2, y = 0 (rear) and y = length (front).
 from __future__ import annotations
 
 from collections.abc import Collection
+from dataclasses import replace
 
 import numpy as np
 
+from hardware.sim.loads import DARK, DarkSpan, Load, grain_parts
 from hardware.sim.raycast import Box
+from hardware.sim.solids import Solid
 from hardware.sim.trucks import TruckSpec
 
-PANEL, GRAIN, FLOOR, CAB, STEEL, TYRE, TARP, PERSON = 0.55, 0.35, 0.3, 0.5, 0.15, 0.05, 0.3, 0.3
+PANEL, FLOOR, CAB, STEEL, TYRE, TARP, PERSON = 0.55, 0.3, 0.5, 0.15, 0.05, 0.3, 0.3
 
 
-def compartment_boxes(spec: TruckSpec) -> list[Box]:
-    """Floor, the four panels with their thickness, and the grain inside below the panel top."""
+def _panel(label: str, lo: tuple, hi: tuple, dark: tuple[DarkSpan, ...]) -> list[Box]:
+    """A panel box, cut along its length where dark spans make it return few points."""
+    spans = sorted((d for d in dark if d.panel == label), key=lambda d: d.y0)
+    if not spans:
+        return [Box(label, lo, hi, PANEL, "compartment")]
+    if label == "rear":
+        return [Box(label, lo, hi, DARK, "compartment", returns=min(d.returns for d in spans))]
+    out, y = [], lo[1]
+    for i, d in enumerate(spans):
+        a, b = max(y, d.y0), min(hi[1], d.y1)
+        if b <= a:
+            continue
+        if a > y:
+            out.append(Box(label, (lo[0], y, lo[2]), (hi[0], a, hi[2]), PANEL, "compartment"))
+        out.append(Box(f"{label}-dark-{i}", (lo[0], a, lo[2]), (hi[0], b, hi[2]), DARK,
+                       "compartment", returns=d.returns))  # fmt: skip
+        y = b
+    if y < hi[1]:
+        out.append(Box(label, (lo[0], y, lo[2]), (hi[0], hi[1], hi[2]), PANEL, "compartment"))
+    return out
+
+
+def compartment_parts(spec: TruckSpec, load: Load) -> tuple[list[Box], list[Solid]]:
+    """Floor, the four panels with their thickness, and the load inside."""
     w2, length, t = spec.width / 2.0, spec.length, spec.panel_thickness
     hf, top = spec.floor_height, spec.panel_top
     low = hf - 0.18  # the panels' bottom rail reaches below the floor
-    grain_top = top - spec.fill_depth
-    heap = min(0.12, 0.5 * spec.fill_depth)
-    g = "compartment"
-    return [
+    g, dark = "compartment", load.dark
+    boxes = [
         Box("floor", (-w2 + t, t, hf - 0.12), (w2 - t, length - t, hf), FLOOR, g),
-        Box("side-left", (-w2, 0.0, low), (-w2 + t, length, top), PANEL, g),
-        Box("side-right", (w2 - t, 0.0, low), (w2, length, top), PANEL, g),
-        Box("rear", (-w2 + t, 0.0, low), (w2 - t, t, top), PANEL, g),
+        *_panel("side-left", (-w2, 0.0, low), (-w2 + t, length, top), dark),
+        *_panel("side-right", (w2 - t, 0.0, low), (w2, length, top), dark),
+        *_panel("rear", (-w2 + t, 0.0, low), (w2 - t, t, top), dark),
         Box("front", (-w2 + t, length - t, low), (w2 - t, length, top), PANEL, g),
-        Box("grain", (-w2 + t, t, hf), (w2 - t, length - t, grain_top), GRAIN, g),
-        Box(
-            "grain-heap",
-            (-w2 + t + 0.35, t + 0.6, grain_top),
-            (w2 - t - 0.35, length - t - 0.6, grain_top + heap),
-            GRAIN,
-            g,
-        ),
     ]
+    grain_boxes, solids = grain_parts(spec, load)
+    return boxes + grain_boxes, solids
 
 
 def cab_boxes(spec: TruckSpec) -> list[Box]:
@@ -137,16 +155,21 @@ def bulge_boxes(spec: TruckSpec, rng: np.random.Generator, segments: int = 12) -
     return boxes
 
 
-def truck_boxes(
-    spec: TruckSpec, hard: Collection[str], rng: np.random.Generator
-) -> tuple[Box, ...]:
-    """Every box of the truck, with the optional tarp bows and bulged sides."""
-    boxes = compartment_boxes(spec) + cab_boxes(spec) + chassis_boxes(spec) + wheel_boxes(spec)
+def truck_parts(
+    spec: TruckSpec, hard: Collection[str], rng: np.random.Generator, load: Load
+) -> tuple[tuple[Box, ...], tuple[Solid, ...]]:
+    """Every box and solid of the truck, with its load and the optional tarp bows and bulged
+    sides (a dark truck's tarp is dark too)."""
+    boxes, solids = compartment_parts(spec, load)
+    boxes += cab_boxes(spec) + chassis_boxes(spec) + wheel_boxes(spec)
     if "tarp-bows" in hard:
-        boxes += tarp_bow_boxes(spec, rng)
+        bows = tarp_bow_boxes(spec, rng)
+        if load.dark:
+            bows = [replace(b, reflectivity=DARK, returns=0.2) for b in bows]
+        boxes += bows
     if "bulged-side" in hard:
         boxes += bulge_boxes(spec, rng)
-    return tuple(boxes)
+    return tuple(boxes), tuple(solids)
 
 
 def person_boxes() -> tuple[Box, ...]:

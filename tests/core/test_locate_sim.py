@@ -16,11 +16,14 @@ from core.sampling import shrink_parallelogram
 from core.site import load_site, save_site
 
 sim = pytest.importorskip("hardware.sim")
+LEGACY = pytest.importorskip("hardware.sim.scene").LEGACY
 
 DENSITY = 0.3
 
 
 def _scan(truck: str, seed: int, **kw):
+    # pinned to the flat load and the old parking: each scene here was picked for one behaviour
+    kw = {**LEGACY, **kw}
     return sim.simulate_scan(sim.make_scene(truck, seed, **kw), density=DENSITY, seed=seed)
 
 
@@ -202,7 +205,7 @@ def test_a_false_gap_on_a_long_rear_far_truck_is_refused() -> None:
     # full density: a scan-line stripe 3.1 m from the rear passed the gap test and the truck
     # came out 3 m long (9.8 m off, ok: true); the inside, level to 12.3 m, and the panel
     # going on past the stripe each refuse it now (the continuation check speaks first)
-    scene = sim.make_scene("table1-1", 71, side="right", rear="far")
+    scene = sim.make_scene("table1-1", 71, side="right", rear="far", **LEGACY)
     scan = sim.simulate_scan(scene, density=1.0, seed=71)
     result = locate(scan.cloud, scan.site)
     assert not result.ok

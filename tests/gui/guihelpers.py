@@ -41,9 +41,11 @@ def passing_sim(truck: str = "table1-1", density: float = 0.1):  # type: ignore[
     about the window, not the method's tuning, which moves while the method is worked on)."""
     from core.locate import locate
     from hardware.sim import make_scene, simulate_scan
+    from hardware.sim.scene import LEGACY  # the flat load and old parking: a window test
 
     for seed in range(12):
-        sim = simulate_scan(make_scene(truck, seed=seed), density=density, seed=seed)
+        scene = make_scene(truck, seed=seed, **LEGACY)
+        sim = simulate_scan(scene, density=density, seed=seed)
         r = locate(sim.cloud, sim.site)
         if r.ok and abs(r.length - sim.truth.length) < 0.3 and abs(r.width - sim.truth.width) < 0.2:
             return seed, sim
@@ -58,6 +60,7 @@ def fast_station(seed: int = 0, density: float = 0.1):  # type: ignore[no-untype
     st.sim.realtime = 40.0
     st.sim.density = density
     st.sim.seed = seed
+    st.sim.load, st.sim.dark, st.sim.parking = "flat", "no", "legacy"  # as passing_sim pins
     st.sim.seconds_per_point = 0.1
     st.arm.poll_s = 0.02
     st.arm.heartbeat_s = 0.2

@@ -13,6 +13,7 @@ from pypdf import PdfReader
 from core.cloud import load_cloud
 from core.locate import locate
 from hardware.sim import make_scene, simulate_scan, write_outputs
+from hardware.sim.scene import LEGACY
 from truckloc_gui.records import get_run, list_verifications, record_run
 from truckloc_gui.records.database import HistoryDatabase
 from truckloc_gui.records.report import cloud_site_xyz, render_report
@@ -21,7 +22,8 @@ from truckloc_gui.records.widgets import VerificationDialog
 
 @pytest.fixture(scope="module")
 def scanned(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
-    sim = simulate_scan(make_scene("table1-1", seed=0), density=0.2, seed=0)
+    # pinned to the flat load and the old parking: a located run to record, not a load test
+    sim = simulate_scan(make_scene("table1-1", seed=0, **LEGACY), density=0.2, seed=0)
     return write_outputs(sim, tmp_path_factory.mktemp("sim"))
 
 

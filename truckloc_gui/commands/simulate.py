@@ -10,8 +10,10 @@ from pathlib import Path
 
 from core.errors import InputError
 from hardware.sim import HARD_CASES, TRUCK_PRESETS, make_scene, simulate_scan, write_outputs
+from hardware.sim.loads import LOAD_KINDS
 from hardware.sim.output import prepare_out_dir
-from hardware.sim.scene import check_choices
+from hardware.sim.parking import PARKING_MODES, ParkingChoice
+from hardware.sim.scene import Scene, check_choices
 
 NAME = "simulate"
 HELP = (
@@ -44,6 +46,33 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="CASE",
         help=f"hard cases: {', '.join(HARD_CASES)}",
     )
+    parser.add_argument(
+        "--load",
+        metavar="KIND",
+        help=f"the load ({', '.join(LOAD_KINDS)}); default: drawn from the seed",
+    )
+    parser.add_argument(
+        "--dark",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="dark or wet panel spans that return few points (--no-dark: none); default: drawn",
+    )
+    parser.add_argument(
+        "--parking",
+        default="drivers",
+        metavar="MODE",
+        help=f"parking model ({', '.join(PARKING_MODES)}); default drivers",
+    )
+    parser.add_argument(
+        "--stop",
+        type=float,
+        metavar="M",
+        help="the truck's near end stops M metres short of the scanner (negative: past it)",
+    )
+    parser.add_argument("--askew", type=float, metavar="DEG", help="the truck's yaw to the lane")
+    parser.add_argument(
+        "--side-gap", type=float, metavar="M", help="pillar to the scanned side panel, metres"
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -52,11 +81,21 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--density must be in (0, 1], got {args.density}")
     if args.seed < 0:
         raise InputError(f"--seed must be 0 or more, got {args.seed}")
-    check_choices(args.truck, args.side, args.rear, args.hard)
+    parking = ParkingChoice(args.parking, args.stop, args.askew, args.side_gap)
+    check_choices(args.truck, args.side, args.rear, args.hard, args.load, parking)
     out = prepare_out_dir(args.out)
 
     t0 = time.perf_counter()
-    scene = make_scene(args.truck, args.seed, side=args.side, rear=args.rear, hard=args.hard)
+    scene = make_scene(
+        args.truck,
+        args.seed,
+        side=args.side,
+        rear=args.rear,
+        hard=args.hard,
+        load=args.load,
+        dark=args.dark,
+        parking=parking,
+    )
     sim = simulate_scan(scene, density=density, seed=args.seed)
     seconds = time.perf_counter() - t0
     if len(sim.cloud) == 0:
@@ -72,6 +111,7 @@ def run(args: argparse.Namespace) -> int:
         f"{truth.width:.3f} m wide; {scene.side} side towards the scanner, rear {scene.rear}; "
         f"hard cases: {hard}"
     )
+    print(f"load: {describe_load(scene)}; parking: {describe_parking(scene)}")
     print(
         f"{meta['firings']:,} firings (density {density:g}) -> {len(sim.cloud):,} points "
         f"in {seconds:.1f} s"
@@ -79,3 +119,27 @@ def run(args: argparse.Namespace) -> int:
     for label, path in paths.items():
         print(f"wrote {label:<5} {path}")
     return 0
+
+
+def describe_load(scene: Scene) -> str:
+    """One phrase: the load's kind, its heaps and dark spans."""
+    load = scene.load
+    if load is None:
+        return "flat"
+    text = load.kind
+    if load.heaps:
+        text += f" ({len(load.heaps)} heap{'s' if len(load.heaps) > 1 else ''})"
+    if load.dark:
+        text += f", {len(load.dark)} dark span{'s' if len(load.dark) > 1 else ''}"
+    return text
+
+
+def describe_parking(scene: Scene) -> str:
+    p = scene.parked
+    if p is None:
+        return "legacy"
+    where = "short of" if p.stop >= 0 else "past"
+    return (
+        f"near end {abs(p.stop):.2f} m {where} the scanner, {p.askew_deg:+.1f} deg askew, "
+        f"{p.side_gap:.2f} m from the pillar"
+    )

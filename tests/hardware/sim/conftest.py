@@ -7,14 +7,15 @@ import dataclasses
 import pytest
 
 from hardware.sim import SimScan, make_scene, simulate_scan
-from hardware.sim.scene import Scene
+from hardware.sim.scene import LEGACY, Scene
 
 DENSITY = 0.05
 
 
 @pytest.fixture(scope="session")
 def scene() -> Scene:
-    return make_scene("table1-1", 3, side="left", rear="near")
+    # pinned to the flat load and the old parking: these tests are about the scan, not the load
+    return make_scene("table1-1", 3, side="left", rear="near", **LEGACY)
 
 
 @pytest.fixture(scope="session")

@@ -13,7 +13,7 @@ from core.errors import InputError
 from hardware.sim import SimScan, make_scene, simulate_scan, stream_slices
 from hardware.sim.lidar import LASER_RING, RING_ELEVATION_DEG, LidarModel
 from hardware.sim.raycast import cast_rays
-from hardware.sim.scene import Scene
+from hardware.sim.scene import LEGACY, Scene
 
 
 def _truck_frame(sim: SimScan) -> np.ndarray:
@@ -194,7 +194,7 @@ def test_ground_truth_plane_fits_the_ground_points(sim: SimScan) -> None:
 
 
 def test_hard_cases_show_in_the_scan() -> None:
-    scene = make_scene("table1-6", 4, hard=["person", "dust", "tarp-bows"], side="right")
+    scene = make_scene("table1-6", 4, hard=["person", "dust", "tarp-bows"], side="right", **LEGACY)
     sim = simulate_scan(scene, density=0.05)
     g = scene.to_ground(sim.cloud.xyz)
     person = scene.objects[1]

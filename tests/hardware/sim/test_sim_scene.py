@@ -9,6 +9,7 @@ import pytest
 
 from core.errors import InputError
 from hardware.sim import HARD_CASES, TRUCK_PRESETS, make_scene
+from hardware.sim.scene import LEGACY
 from hardware.sim.truth import truth_of
 
 TABLE1_CM = [
@@ -60,10 +61,10 @@ def test_layout_puts_the_named_side_and_end_towards_the_scanner(side: str, rear:
     assert (cross > 0) == (side == "right")
 
 
-def test_parking_varies_but_stays_inside_the_parking_rectangle() -> None:
+def test_legacy_parking_varies_but_stays_inside_the_parking_rectangle() -> None:
     yaws = []
     for seed in range(25):
-        scene = make_scene("table1-1", seed)
+        scene = make_scene("table1-1", seed, **LEGACY)
         yaws.append(scene.params["truck_yaw_deg"])
         assert max(abs(v) for v in scene.params["truck_offset"]) <= 1.0
         lo, hi = scene.parking.min(axis=0), scene.parking.max(axis=0)
@@ -73,17 +74,21 @@ def test_parking_varies_but_stays_inside_the_parking_rectangle() -> None:
     assert max(np.abs(yaws)) <= 8.0 and np.std(yaws) > 2.0
 
 
-def test_rotated_roi_turns_the_parking_rectangle_20_to_35_degrees_off_the_scanner_axes() -> None:
-    for seed in range(6):
-        scene = make_scene("table1-3", seed, hard=["rotated-roi"])
+@pytest.mark.parametrize(("pinned", "top"), [({}, 40.0), (LEGACY, 35.0)])
+def test_rotated_roi_turns_the_parking_rectangle_20_to_40_degrees_off_the_scanner_axes(
+    pinned: dict, top: float
+) -> None:
+    angles = []
+    for seed in range(8):
+        scene = make_scene("table1-3", seed, hard=["rotated-roi"], **pinned)
         p = scene.to_scanner(np.column_stack([scene.parking, np.zeros(4)]))
         long_side = p[3] - p[0]
-        angle = math.degrees(math.atan2(abs(long_side[0]), abs(long_side[1])))
-        assert 19.0 < angle < 36.0
+        angles.append(math.degrees(math.atan2(abs(long_side[0]), abs(long_side[1]))))
+    assert min(angles) > 19.0 and max(angles) < top + 1.0
 
 
 def test_hard_cases_add_their_objects() -> None:
-    plain = make_scene("table1-5", 2)
+    plain = make_scene("table1-5", 2, **LEGACY)
     labels = {b.label for b in plain.truck.boxes}
     assert {"side-left", "side-right", "rear", "front", "grain", "cab", "floor"} <= labels
     every = make_scene("table1-5", 2, hard=HARD_CASES)
@@ -96,10 +101,11 @@ def test_hard_cases_add_their_objects() -> None:
     assert abs(every.spec.cab_height - every.spec.panel_top) <= 0.1
 
 
-def test_grain_stays_below_the_panel_top() -> None:
+def test_flat_grain_stays_below_the_panel_top() -> None:
     for seed in range(10):
-        scene = make_scene("random", seed)
+        scene = make_scene("random", seed, load="flat")
         grain = [b for b in scene.truck.boxes if b.label.startswith("grain")]
+        assert len(grain) == 2 and not scene.truck.solids
         assert all(b.hi[2] < scene.spec.panel_top for b in grain)
 
 
@@ -111,6 +117,7 @@ def test_grain_stays_below_the_panel_top() -> None:
         ({"side": "up"}, "up"),
         ({"rear": "middle"}, "middle"),
         ({"hard": ["fog"]}, "fog"),
+        ({"load": "sand"}, "sand"),
     ],
 )
 def test_bad_choices_raise_input_error_naming_them(kwargs: dict, word: str) -> None:
