@@ -42,10 +42,10 @@ def main() -> int:
     from core.locate import locate
     from hardware.sim import make_scene, simulate_scan
     from hardware.sim.scene import LEGACY
+    from records import count_runs
     from truckloc_gui.app import make_app
     from truckloc_gui.main_window import MainWindow
-    from truckloc_gui.records import count_runs
-    from truckloc_gui.records_ui import attach_records
+    from truckloc_gui.records_view import attach_records
 
     scene = make_scene("table1-1", seed=0, **LEGACY)  # a located run to record
     sim = simulate_scan(scene, density=args.density, seed=0)
@@ -58,7 +58,7 @@ def main() -> int:
     w.resize(1400, 880)
     w.show()
     if args.no_scan:
-        from hardware.station import Station
+        from hardware.station_settings import Station
 
         w.station = Station()
         w.station.records.keep_scans = False
