@@ -1,11 +1,18 @@
 """Accuracy of the localization method on the simulated station: Table 1 trucks, random trucks
-and every hard case (with side/rear variants), on seeds the tests do not use.
+and every hard case (with side/rear variants), on seeds the tests do not use; or on scans from
+elsewhere (--external). Every simulated truck has its load (heaps, part, empty, above the rim,
+flat; dark panels) and its parking (near end 3 m short of the scanner to 0.5 m past it, askew,
+nearer or farther from the pillar) drawn from its seed, so every number includes them.
 
-Prints per group: success rate, max and mean corner error, max length/width error, and sampling
-points outside the outline shrunk by (margin - 5 cm). Run:
+Prints per group: right (ok and every corner within 5 cm), refused, wrong (ok but a corner
+further), max and mean corner error, max length/width error, sampling points outside the true
+outline shrunk by (margin - 5 cm); then the same by load kind and by where the truck stopped,
+and a table of refusals by check and group. Numbers only, no pass/fail. Run:
 
     .venv/bin/python bench/accuracy.py                 # full density (slow: ~5 M points a scan)
-    .venv/bin/python bench/accuracy.py --density 0.2   # quick
+    .venv/bin/python bench/accuracy.py --density 0.3 --jobs 2
+    .venv/bin/python bench/accuracy.py --external ../shared/data/external
+    .venv/bin/python bench/accuracy.py --group random --load heaps --stop 0.2 -v
     .venv/bin/python bench/accuracy.py --sensors       # also 20 trucks under 5 other sensor
                                                        # settings (is the method tuned to one?)
 """
@@ -13,21 +20,32 @@ points outside the outline shrunk by (margin - 5 cm). Run:
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
-from dataclasses import dataclass, replace
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field, replace
+from pathlib import Path
 
 import numpy as np
 
+from bench.accuracy_report import print_report
+from core.formats import load_cloud
 from core.locate import locate
 from core.sampling import shrink_parallelogram
-from hardware.sim import HARD_CASES, make_scene, simulate_scan
+from core.site import load_site
+from hardware.sim import make_scene, simulate_scan
+from hardware.sim.loads import LOAD_KINDS
+from hardware.sim.parking import ParkingChoice
 
 SEED_BASE = 7000  # tests use seeds below 1000
 TOLERANCE = 0.05
+HARD_GROUPS = ("cab-gap", "tarp-bows", "bulged-side", "person", "dust", "rotated-roi")
+LAYOUTS = [("left", "near"), ("right", "near"), ("left", "far"), ("right", "far")]
+PER_HARD_GROUP = 6
 
 
-@dataclass
+@dataclass(frozen=True)
 class Case:
     group: str
     truck: str
@@ -35,7 +53,18 @@ class Case:
     side: str | None = None
     rear: str | None = None
     hard: tuple[str, ...] = ()
+    dark: bool | None = None
     lidar: tuple[tuple[str, float], ...] = ()  # LidarModel fields changed from the simulator's
+    folder: str = ""  # an external scan's folder
+
+
+@dataclass(frozen=True)
+class Forced:
+    """What the command line fixes for every simulated case (None: drawn from the seed)."""
+
+    load: str | None = None
+    dark: bool | None = None
+    parking: ParkingChoice = field(default_factory=ParkingChoice)
 
 
 SENSOR_VARIANTS: dict[str, dict[str, float]] = {
@@ -48,25 +77,33 @@ SENSOR_VARIANTS: dict[str, dict[str, float]] = {
 
 
 def cases(n_random: int, sensors: bool = False) -> list[Case]:
-    out = []
-    for i in range(1, 11):
-        out.append(Case("table1", f"table1-{i}", SEED_BASE + i))
-    for i in range(n_random):
-        out.append(Case("random", "random", SEED_BASE + 100 + i))
-    for j, hard in enumerate(HARD_CASES):
-        for k, (side, rear) in enumerate(
-            [("left", "near"), ("right", "near"), ("left", "far"), ("right", "far")]
-        ):
-            truck = "table1-1" if k % 2 == 0 else "table1-8"
-            out.append(Case(hard, truck, SEED_BASE + 500 + 10 * j + k, side, rear, (hard,)))
-    for k, (side, rear) in enumerate([("right", "near"), ("left", "far"), ("right", "far")]):
+    out = [Case("table1", f"table1-{i}", SEED_BASE + i) for i in range(1, 11)]
+    out += [Case("random", "random", SEED_BASE + 100 + i) for i in range(n_random)]
+    trucks = ("table1-1", "table1-8", "random")
+    for j, hard in enumerate((*HARD_GROUPS, "dark")):
+        for k in range(PER_HARD_GROUP):
+            side, rear = LAYOUTS[k % 4]
+            seed = SEED_BASE + 500 + 10 * j + k
+            if hard == "dark":
+                out.append(Case("dark", trucks[k % 3], seed, side, rear, dark=True))
+            else:
+                out.append(Case(hard, trucks[k % 3], seed, side, rear, (hard,)))
+    for k, (side, rear) in enumerate(LAYOUTS):
         out.append(Case("layouts", "random", SEED_BASE + 800 + k, side, rear))
     if sensors:
-        trucks = [f"table1-{i}" for i in range(1, 11)] + ["random"] * 10
+        names = [f"table1-{i}" for i in range(1, 11)] + ["random"] * 10
         for name, fields in SENSOR_VARIANTS.items():
-            for i, truck in enumerate(trucks):
+            for i, truck in enumerate(names):
                 lidar = tuple(fields.items())
                 out.append(Case(f"sensor:{name}", truck, SEED_BASE + 300 + i, lidar=lidar))
+    return out
+
+
+def external_cases(folder: Path) -> list[Case]:
+    """One case per sub-folder holding truth.json, site.toml and a scan."""
+    out = []
+    for sub in sorted(p for p in folder.iterdir() if (p / "truth.json").is_file()):
+        out.append(Case("external", sub.name, 0, folder=str(sub)))
     return out
 
 
@@ -81,94 +118,173 @@ def outside_safe_zone(points: np.ndarray, corners: np.ndarray, margin: float) ->
     return int(np.count_nonzero((st < -1e-9).any(axis=1) | (st > 1 + 1e-9).any(axis=1)))
 
 
-def run_case(case: Case, density: float) -> dict:
-    scene = make_scene(case.truck, case.seed, side=case.side, rear=case.rear, hard=case.hard)
+def refusal_key(quality: dict, error: str | None) -> str:
+    """The check that refused: quality["refused_by"] when the method names it, else the first
+    words of the reason with its figures left out."""
+    name = quality.get("refused_by")
+    if name:
+        return str(name)
+    words = (error or "no reason").replace(",", " ").replace(";", " ").split()
+    kept = [w for w in words if not any(c.isdigit() for c in w) and w not in _UNITS]
+    return " ".join(kept[:6])
+
+
+_UNITS = {"m", "cm", "deg", "%", "s"}
+
+
+def _score(row: dict, result, truth_corners: np.ndarray, truth_length: float,
+           truth_width: float, margin: float) -> None:  # fmt: skip
+    quality = result.quality or {}
+    row["ok"], row["error"] = result.ok, result.error
+    row["checks"] = [(c.get("name"), bool(c.get("fired"))) for c in quality.get("checks", []) or []]
+    if not result.ok:
+        row["refused_by"] = refusal_key(quality, result.error)
+        return
+    truth_site = result.levelling.to_site(truth_corners)[:, :2]
+    row["corner_err"] = np.linalg.norm(result.corners_site - truth_site, axis=1)
+    row["length_err"] = abs(result.length - truth_length)
+    row["width_err"] = abs(result.width - truth_width)
+    row["outside"] = outside_safe_zone(result.overlay["sampling"], truth_site, margin)
+
+
+def run_case(case: Case, density: float, forced: Forced) -> dict:
+    if case.folder:
+        return _run_external(case)
+    dark = case.dark if forced.dark is None else forced.dark
+    scene = make_scene(case.truck, case.seed, side=case.side, rear=case.rear, hard=case.hard,
+                       load=forced.load, dark=dark, parking=forced.parking)  # fmt: skip
     if case.lidar:
         scene = replace(scene, lidar=replace(scene.lidar, **dict(case.lidar)))
     sim = simulate_scan(scene, density=density, seed=case.seed)
-    t0 = time.perf_counter()
-    result = locate(sim.cloud, sim.site)
-    elapsed = time.perf_counter() - t0
-    row = {
+    parked = scene.parked
+    row: dict = {
         "case": case,
-        "ok": result.ok,
-        "error": result.error,
-        "time": elapsed,
         "length": scene.spec.length,
         "layout": f"{scene.side}/{scene.rear}",
+        "load": scene.load.kind if scene.load else "flat",
+        "dark": bool(scene.load and scene.load.dark),
+        "stop": None if parked is None else parked.stop,
     }
-    if result.ok:
-        truth_site = result.levelling.to_site(sim.truth.corners)[:, :2]
-        err = np.linalg.norm(result.corners_site - truth_site, axis=1)
-        row.update(
-            corner_err=err,
-            length_err=abs(result.length - sim.truth.length),
-            width_err=abs(result.width - sim.truth.width),
-            outside=outside_safe_zone(
-                result.overlay["sampling"], truth_site, sim.site.sampling.margin
-            ),
-        )
+    t0 = time.perf_counter()
+    try:
+        result = locate(sim.cloud, sim.site)
+    except Exception as err:  # a crash is a result the bench must show, not stop at
+        row.update(ok=False, error=f"exception {err!r}", refused_by="exception", checks=[])
+        return row
+    row["time"] = time.perf_counter() - t0
+    truth = sim.truth
+    _score(row, result, truth.corners, truth.length, truth.width, sim.site.sampling.margin)
     return row
 
 
-def summarise(group: str, rows: list[dict]) -> str:
-    ok = [r for r in rows if r["ok"]]
-    good = [r for r in ok if r["corner_err"].max() <= TOLERANCE]
-    wrong = len(ok) - len(good)
-    if ok:
-        errs = np.concatenate([r["corner_err"] for r in ok])
-        text = (
-            f"max corner {100 * errs.max():5.1f} cm  mean {100 * errs.mean():4.1f} cm  "
-            f"max dL {100 * max(r['length_err'] for r in ok):5.1f} cm  "
-            f"max dW {100 * max(r['width_err'] for r in ok):4.1f} cm  "
-            f"outside safe zone {sum(r['outside'] for r in ok)}"
-        )
-    else:
-        text = "no result"
+def _run_external(case: Case) -> dict:
+    folder = Path(case.folder)
+    truth = json.loads((folder / "truth.json").read_text())
+    scan = next(p for p in (folder / "scan.laz", folder / "scan.las", folder / "scan.pcd")
+                if p.exists())  # fmt: skip
+    site = load_site(folder / "site.toml")
+    cloud = load_cloud(scan)
+    layout = truth.get("layout", {})
+    row: dict = {
+        "case": case,
+        "length": float(truth["length"]),
+        "layout": f"{layout.get('side')}/{layout.get('rear')}",
+        "load": truth.get("description", "").rsplit(";", 1)[-1].strip(),
+        "dark": "dark" in truth.get("description", ""),
+        "stop": None,
+    }
+    t0 = time.perf_counter()
+    try:
+        result = locate(cloud, site)
+    except Exception as err:
+        row.update(ok=False, error=f"exception {err!r}", refused_by="exception", checks=[])
+        return row
+    row["time"] = time.perf_counter() - t0
+    corners = np.asarray(truth["corners"], dtype=np.float64)
+    _score(row, result, corners, float(truth["length"]), float(truth["width"]),
+           site.sampling.margin)  # fmt: skip
+    return row
+
+
+def describe(row: dict) -> str:
+    c = row["case"]
+    stop = "" if row["stop"] is None else f"stop {row['stop']:+.2f}"
+    load = row["load"] + ("+dark" if row["dark"] and "dark" not in row["load"] else "")
+    what = f"{c.group:12s} {c.truck:9s} seed {c.seed:5d} {row['layout']:10s} {load:16s} {stop:10s}"
+    if not row["ok"]:
+        return f"{what} REFUSED [{row['refused_by']}] {row['error']}"
+    e = np.round(100 * row["corner_err"], 1)
+    flag = "" if row["corner_err"].max() <= TOLERANCE else "  <-- WRONG"
     return (
-        f"{group:18s} n={len(rows):3d} ok {len(ok):3d} ({100 * len(ok) / len(rows):3.0f}%) "
-        f"within 5 cm {len(good):3d} wrong-but-ok {wrong:2d} refused {len(rows) - len(ok):2d}"
-        f" | {text}"
+        f"{what} ok  corners cm {e} dL {100 * row['length_err']:.1f} "
+        f"dW {100 * row['width_err']:.1f} ({row['time']:.2f} s){flag}"
     )
 
 
-def main(argv: list[str] | None = None) -> int:
+def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--density", type=float, default=1.0, help="scan density 0..1")
-    parser.add_argument("--random", type=int, default=30, help="number of random trucks")
+    parser.add_argument("--random", type=int, default=50, help="number of random trucks")
     parser.add_argument("--group", action="append", help="only these groups")
+    parser.add_argument("--jobs", type=int, default=1, help="cases run in parallel")
+    parser.add_argument(
+        "--external", type=Path, metavar="DIR", help="score the scans in DIR instead"
+    )
+    parser.add_argument("--with-sim", action="store_true", help="with --external: both")
+    parser.add_argument("--load", choices=LOAD_KINDS, help="force this load on every truck")
+    parser.add_argument("--dark", action=argparse.BooleanOptionalAction, default=None,
+                        help="force dark panel spans on (or off) every truck")  # fmt: skip
+    parser.add_argument("--parking", choices=("drivers", "legacy"), default="drivers")
+    parser.add_argument("--stop", type=float, help="force the near end's stop (m short)")
+    parser.add_argument("--askew", type=float, help="force the truck's yaw to the lane (deg)")
+    parser.add_argument("--side-gap", type=float, help="force pillar to scanned side (m)")
     parser.add_argument(
         "--sensors", action="store_true", help="add 20 trucks under each of 5 sensor settings"
     )
     parser.add_argument("-v", "--verbose", action="store_true", help="one line per case")
-    args = parser.parse_args(argv)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    forced = Forced(
+        load=args.load,
+        dark=args.dark,
+        parking=ParkingChoice(args.parking, args.stop, args.askew, args.side_gap),
+    )
+    todo: list[Case] = []
+    if args.external is None or args.with_sim:
+        todo += cases(args.random, args.sensors)
+    if args.external is not None:
+        todo += external_cases(args.external)
+    if args.group:
+        todo = [c for c in todo if c.group in args.group]
     rows: dict[str, list[dict]] = {}
     start = time.perf_counter()
-    for case in cases(args.random, args.sensors):
-        if args.group and case.group not in args.group:
-            continue
-        row = run_case(case, args.density)
-        rows.setdefault(case.group, []).append(row)
-        if args.verbose:
-            c = case
-            what = f"{c.group:18s} {c.truck:9s} seed {c.seed} {row['layout']:10s}"
-            if row["ok"]:
-                e = np.round(100 * row["corner_err"], 1)
-                flag = "" if row["corner_err"].max() <= TOLERANCE else "  <-- WRONG"
-                print(
-                    f"{what} ok  corners cm {e} dL {100 * row['length_err']:.1f} "
-                    f"dW {100 * row['width_err']:.1f} ({row['time']:.2f} s){flag}",
-                    flush=True,
-                )
-            else:
-                print(f"{what} REFUSED {row['error']}", flush=True)
-    print(
-        f"density {args.density}, {sum(len(v) for v in rows.values())} scenes, "
-        f"{time.perf_counter() - start:.0f} s"
-    )
-    for group, group_rows in rows.items():
-        print(summarise(group, group_rows))
+    jobs = max(1, args.jobs)
+    with ProcessPoolExecutor(max_workers=jobs) if jobs > 1 else _Serial() as pool:
+        done = pool.map(run_case, todo, [args.density] * len(todo), [forced] * len(todo))
+        for row in done:
+            rows.setdefault(row["case"].group, []).append(row)
+            if args.verbose:
+                print(describe(row), flush=True)
+    scenes = sum(len(v) for v in rows.values())
+    print(f"density {args.density}, {scenes} scenes, {time.perf_counter() - start:.0f} s")
+    print_report(rows, TOLERANCE)
     return 0
+
+
+class _Serial:
+    """Stands in for a process pool with one job (same map, no processes)."""
+
+    def __enter__(self) -> _Serial:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        return None
+
+    def map(self, fn, *iterables):  # type: ignore[no-untyped-def]
+        return map(fn, *iterables)
 
 
 if __name__ == "__main__":
