@@ -30,9 +30,10 @@ from core.inside import (
     interior_end,
 )
 from core.lines import LineModel, intersect
+from core.reasons import Reason
 from core.result import LocateResult, write_result_json
 from core.roi import RoiFrame, crop_roi, derive_layout, roi_frame
-from core.sampling import draw_sampling_points
+from core.sampling_plan import plan_sampling, result_fields
 from core.site import Site
 from core.thickness import rim_width
 
@@ -259,20 +260,10 @@ def locate(
     if reason is not None:
         return refuse(reason)
     with clock.stage("sampling"):
-        plan = draw_sampling_points(
-            corners_site[0],
-            corners_site[1],
-            corners_site[2],
-            margin=site.sampling.margin,
-            count=site.sampling.count,
-            seed=site.sampling.seed,
-            rng=rng,
-        )
-    if plan is None:
-        return refuse(
-            f"The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin "
-            f"of {site.sampling.margin} m."
-        )
+        plan = plan_sampling(pts.xyz, corners_site, site.sampling, rng=rng)
+    if isinstance(plan, Reason):
+        return refuse(plan.text)
+    quality["sampling"] = plan.info
     overlay.update(safe_zone=plan.safe_zone, sampling=plan.points)
     corners_scanner = lev.to_scanner(np.column_stack([corners_site, np.zeros(4)]))
     ground_pts = np.column_stack([plan.points, np.zeros(len(plan.points))])
@@ -296,6 +287,7 @@ def locate(
         timings=clock.timings,
         levelling=lev,
         overlay=overlay,
+        **result_fields(plan, site.arm.transform),
     )
 
 

@@ -32,6 +32,11 @@ class LocateResult:
     timings: dict[str, float]
     levelling: Levelling
     overlay: dict[str, np.ndarray] = field(default_factory=dict)
+    # the plan's third dimension (contract: added fields); None when there is no plan
+    sampling: list[dict[str, Any]] | None = None
+    sampling_surface_arm: np.ndarray | None = None
+    sampling_depth_limit_arm: np.ndarray | None = None
+    obstacles: list[np.ndarray] | None = None
 
     def to_json_dict(self) -> dict[str, Any]:
         def arr(a: np.ndarray | None) -> list[Any] | None:
@@ -49,6 +54,13 @@ class LocateResult:
         }
         if self.sampling_points_arm is not None:
             out["sampling_points_arm"] = arr(self.sampling_points_arm)
+        if self.sampling is not None:
+            out["sampling"] = _jsonable(self.sampling)
+        for key in ("sampling_surface_arm", "sampling_depth_limit_arm"):
+            if getattr(self, key) is not None:
+                out[key] = arr(getattr(self, key))
+        if self.obstacles is not None:
+            out["obstacles"] = [arr(p) for p in self.obstacles]
         out["seed"] = self.seed
         out["quality"] = _jsonable(self.quality)
         out["timings"] = {k: round(v, 4) for k, v in self.timings.items()}

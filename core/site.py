@@ -15,6 +15,7 @@ import numpy as np
 
 from core.errors import SiteError
 from core.method_config import MethodConfig
+from core.sampling_config import SamplingConfig, parse_sampling, sampling_table
 
 SCHEMA_VERSION = 1
 _HEADER = re.compile(r"^\[\[?\s*([A-Za-z_\"'][^\]]*)\]\]?\s*(#.*)?$")
@@ -43,16 +44,6 @@ class LayoutConfig:
 
     side: str | None = None
     rear: str | None = None
-
-
-@dataclass
-class SamplingConfig:
-    """How sampling points are placed inside the compartment outline."""
-
-    margin: float = 0.2
-    count: int = 5
-    pattern: str = "random"
-    seed: int | None = None
 
 
 @dataclass
@@ -235,23 +226,7 @@ def _parse_layout(r: _Reader, data: dict[str, Any]) -> LayoutConfig:
 
 
 def _parse_sampling(r: _Reader, data: dict[str, Any]) -> SamplingConfig:
-    _check_keys(r, "sampling", data, ["margin", "count", "pattern", "seed"])
-    out = SamplingConfig()
-    if "margin" in data:
-        out.margin = _number(r, "sampling", "margin", data["margin"])
-        if out.margin < 0:
-            raise r.fail("sampling", "margin", f"must not be negative, got {out.margin}")
-    if "count" in data:
-        out.count = _integer(r, "sampling", "count", data["count"], minimum=1)
-        if out.count > 32:
-            raise r.fail(
-                "sampling", "count", f"must be at most 32 (the arm's plan size), got {out.count}"
-            )
-    if "pattern" in data:
-        out.pattern = _choice(r, "sampling", "pattern", data["pattern"], ("random",))
-    if "seed" in data:
-        out.seed = _integer(r, "sampling", "seed", data["seed"], minimum=0)
-    return out
+    return parse_sampling(r, data)
 
 
 def _parse_arm(r: _Reader, data: dict[str, Any]) -> ArmConfig:
@@ -376,12 +351,7 @@ def site_to_tables(site: Site) -> dict[str, dict[str, Any]]:
         },
         "roi": {"corners": _floats(site.roi.corners), "min_height": float(site.roi.min_height)},
         "layout": {"side": site.layout.side, "rear": site.layout.rear},
-        "sampling": {
-            "margin": float(site.sampling.margin),
-            "count": int(site.sampling.count),
-            "pattern": site.sampling.pattern,
-            "seed": None if site.sampling.seed is None else int(site.sampling.seed),
-        },
+        "sampling": sampling_table(site.sampling),
         "arm": {"transform": None if site.arm.transform is None else _floats(site.arm.transform)},
         "method": method,
     }

@@ -91,6 +91,7 @@ class Arm(Protocol):
         points_arm: np.ndarray,
         on_progress: Callable[[PlanProgress], None] | None = None,
         stop: threading.Event | None = None,
+        depths_arm: np.ndarray | None = None,
     ) -> PlanOutcome: ...
 
     def abort(self) -> None: ...

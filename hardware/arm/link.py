@@ -148,9 +148,13 @@ class ArmLink:
         points_arm: np.ndarray,
         on_progress: Callable[[PlanProgress], None] | None = None,
         stop: threading.Event | None = None,
+        depths_arm: np.ndarray | None = None,
     ) -> PlanOutcome:
-        """Send one plan and follow it to done, aborted or fault (contract sequence)."""
+        """Send one plan and follow it to done, aborted or fault (contract sequence);
+        ``depths_arm`` (K, 2): surface z and depth limit z per point, arm frame, for the DEPTH
+        block (left out for a plan without them)."""
         mm = self._check_points(points_arm)
+        depth_mm = self._check_depths(depths_arm, mm.shape[0])
         if not self.line.connected or self._state == DeviceState.DISCONNECTED:
             self.connect()
         self._abort_requested.clear()
@@ -162,7 +166,7 @@ class ArmLink:
         plan_id = rm.next_plan_id(status["ACK_PLAN"])
         self._state = DeviceState.BUSY
         try:
-            self._write_verified(plan_id, mm)
+            self._write_verified(plan_id, mm, depth_mm)
             self._beat_now()
             self._start_once(plan_id, mm)
             outcome = self._follow(plan_id, mm, on_progress, stop)
@@ -196,13 +200,27 @@ class ArmLink:
         except ValueError as err:
             raise InputError(str(err)) from err
 
-    def _write_verified(self, plan_id: int, mm: np.ndarray) -> None:
+    @staticmethod
+    def _check_depths(depths_arm: np.ndarray | None, count: int) -> np.ndarray | None:
+        if depths_arm is None:
+            return None
+        d = np.asarray(depths_arm, dtype=np.float64)
+        if d.shape != (count, 2):
+            raise InputError(f"a plan's depths must be {count} pairs of z; got shape {d.shape}")
+        try:
+            return rm.depths_to_mm(d[:, 0], d[:, 1])
+        except ValueError as err:
+            raise InputError(str(err)) from err
+
+    def _write_verified(self, plan_id: int, mm: np.ndarray, depth_mm: np.ndarray | None) -> None:
         words = rm.mm_to_words(mm)
         count = mm.shape[0]
         for _attempt in range(self.settings.verify_attempts):
             self.line.write(rm.POINTS, words)
+            if depth_mm is not None:
+                self.line.write(rm.DEPTH, rm.mm_to_words(depth_mm))
             self.line.write(rm.PLAN_ID, [plan_id, count])
-            if self._matches(plan_id, mm):
+            if self._matches(plan_id, mm) and self._depths_match(depth_mm):
                 return
         raise ProtocolError(
             f"arm controller does not hold the plan as written after "
@@ -213,6 +231,13 @@ class ArmLink:
         back = self.line.read(rm.PLAN_ID, 2)
         held = self.read_points(mm.shape[0])
         return back == [plan_id, mm.shape[0]] and np.array_equal(held, mm)
+
+    def read_depths(self, count: int) -> np.ndarray:
+        """(count, 2) int mm surface z and depth limit z the controller holds (DEPTH block)."""
+        return rm.words_to_depths(self.line.read(rm.DEPTH, rm.DEPTH_WORDS * count))
+
+    def _depths_match(self, depth_mm: np.ndarray | None) -> bool:
+        return depth_mm is None or np.array_equal(self.read_depths(depth_mm.shape[0]), depth_mm)
 
     def _start_once(self, plan_id: int, mm: np.ndarray) -> None:
         """Write COMMAND = 1 and wait for ACK_PLAN; re-issue only when the controller provably

@@ -118,3 +118,33 @@ def plan_points(result: Mapping[str, Any], name: str = "the result") -> np.ndarr
         )
     _check_rigid(scanner, arm, name)
     return arm
+
+
+def plan_depths(
+    result: Mapping[str, Any], count: int, name: str = "the result"
+) -> np.ndarray | None:
+    """(K, 2) arm-frame surface z and depth limit z for the DEPTH block, from the result's
+    ``sampling_surface_arm`` and ``sampling_depth_limit_arm``; None for a result made before
+    them. InputError when they are present but do not match the points."""
+    surface, limit = result.get("sampling_surface_arm"), result.get("sampling_depth_limit_arm")
+    if surface is None and limit is None:
+        return None
+    if surface is None or limit is None:
+        raise InputError(
+            f"{name} gives only one of sampling_surface_arm and sampling_depth_limit_arm; "
+            "nothing was sent to the arm"
+        )
+    s = _triples(surface, name, "sampling_surface_arm")
+    d = _triples(limit, name, "sampling_depth_limit_arm")
+    if len(s) != count or len(d) != count:
+        raise InputError(
+            f"{name} has surface and depth heights for {len(s)} and {len(d)} points, but "
+            f"{count} sampling points; nothing was sent to the arm"
+        )
+    if np.any(d[:, 2] >= s[:, 2]):
+        k = int(np.flatnonzero(d[:, 2] >= s[:, 2])[0])
+        raise InputError(
+            f"{name}: sampling point {k + 1}'s depth limit is not below its grain surface; "
+            "nothing was sent to the arm"
+        )
+    return np.column_stack([s[:, 2], d[:, 2]])

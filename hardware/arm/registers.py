@@ -17,7 +17,9 @@ HEARTBEAT = 13
 POINTS = 100
 POINT_WORDS = 6
 MAX_POINTS = 32
-REGISTER_SPAN = POINTS + POINT_WORDS * MAX_POINTS  # 292 holding registers, 0..291
+DEPTH = 300  # added: surface z, depth limit z of point k at 300 + 4k (a controller may ignore it)
+DEPTH_WORDS = 4
+REGISTER_SPAN = DEPTH + DEPTH_WORDS * MAX_POINTS  # 428 holding registers, 0..427
 
 STATE_READY = 0
 STATE_MOVING = 1
@@ -56,7 +58,7 @@ def points_to_mm(points: np.ndarray) -> np.ndarray:
 
 
 def mm_to_words(mm: np.ndarray) -> list[int]:
-    """(K, 3) int millimetres -> 6K register words, each int32 high word first."""
+    """(K, n) int millimetres -> 2nK register words, each int32 high word first."""
     u = np.asarray(mm, dtype=np.int64).reshape(-1) & 0xFFFFFFFF
     words = np.empty((u.size, 2), dtype=np.int64)
     words[:, 0] = u >> 16
@@ -70,3 +72,28 @@ def words_to_mm(words: list[int] | np.ndarray) -> np.ndarray:
     u = (w[:, 0] << 16) | w[:, 1]
     s = np.where(u >= 2**31, u - 2**32, u)
     return s.reshape(-1, 3)
+
+
+def depths_to_mm(surface_z: np.ndarray, depth_limit_z: np.ndarray) -> np.ndarray:
+    """(K,) surface and depth-limit heights in metres -> (K, 2) int64 mm; ValueError when a
+    height is not finite, out of int32 range, or the limit is not below the surface."""
+    d = np.column_stack([np.asarray(surface_z, np.float64), np.asarray(depth_limit_z, np.float64)])
+    if not np.all(np.isfinite(d)):
+        raise ValueError("a surface or depth-limit height is not a finite number")
+    if np.any(d[:, 1] >= d[:, 0]):
+        raise ValueError("a depth limit is not below its grain surface")
+    mm = np.rint(d * 1000.0)
+    if np.any(np.abs(mm) > INT32_MM_LIMIT):
+        raise ValueError("a height lies beyond the int32 millimetre range")
+    return mm.astype(np.int64)
+
+
+def words_to_depths(words: list[int] | np.ndarray) -> np.ndarray:
+    """4K register words -> (K, 2) int64 mm: surface z, depth limit z."""
+    return _words_to_int32(words).reshape(-1, 2)
+
+
+def _words_to_int32(words: list[int] | np.ndarray) -> np.ndarray:
+    w = np.asarray(words, dtype=np.int64).reshape(-1, 2)
+    u = (w[:, 0] << 16) | w[:, 1]
+    return np.where(u >= 2**31, u - 2**32, u)

@@ -8,11 +8,15 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from pymodbus.simulator import SimDevice
 
 from hardware.arm import registers as rm
 from hardware.rtu_server import RtuServerThread, model_device
+
+if TYPE_CHECKING:
+    from hardware.sim.probe_check import TruckGeometry
 
 FAULT_HEARTBEAT_LOST = 2
 FAULT_INJECTED = 7
@@ -29,6 +33,7 @@ class ControllerSettings:
     settle_seconds: float = 1.0  # s that done/aborted shows before STATE returns to ready
     boot_seconds: float = 0.5  # s of silence after a restart
     fault_hold_seconds: float | None = None  # a fault clears itself after this (None: stays)
+    truck: TruckGeometry | None = None  # when set, every probe is checked against it first
 
 
 @dataclass
@@ -39,6 +44,17 @@ class SampledPoint:
     index: int
     mm: tuple[int, int, int]
     at: float
+    depth_mm: tuple[int, int] | None = None  # surface z, depth limit z from the DEPTH block
+
+
+@dataclass
+class ProbeFault:
+    """A probe the simulated arm refused to drive: which point, the code and what it met."""
+
+    plan_id: int
+    index: int
+    code: int
+    what: str
 
 
 @dataclass
@@ -47,6 +63,7 @@ class _Plan:
     mm: list[tuple[int, int, int]]
     started: float
     stopped: bool = False
+    depths: list[tuple[int, int] | None] = field(default_factory=list)
 
 
 @dataclass
@@ -58,6 +75,7 @@ class ControllerModel:
     regs: list[int] = field(default_factory=lambda: [0] * (rm.REGISTER_SPAN + 1))
     starts: list[int] = field(default_factory=list)  # plan ids started, in order
     sampled: list[SampledPoint] = field(default_factory=list)
+    probe_faults: list[ProbeFault] = field(default_factory=list)
     silent_until: float = 0.0
     silent: bool = False
 
@@ -166,7 +184,12 @@ class ControllerModel:
             return
         words = regs[rm.POINTS : rm.POINTS + rm.POINT_WORDS * count]
         mm = [tuple(int(v) for v in row) for row in rm.words_to_mm(words)]
-        self._plan = _Plan(plan_id=plan_id, mm=mm, started=now)  # type: ignore[arg-type]
+        block = regs[rm.DEPTH : rm.DEPTH + rm.DEPTH_WORDS * count]
+        depths: list[tuple[int, int] | None] = [
+            None if (s == 0 and d == 0) else (int(s), int(d))  # all zero: a plan without them
+            for s, d in rm.words_to_depths(block)
+        ]
+        self._plan = _Plan(plan_id=plan_id, mm=mm, started=now, depths=depths)  # type: ignore[arg-type]
         self.starts.append(plan_id)
         regs[rm.ACK_PLAN] = plan_id
         regs[rm.DONE_COUNT] = 0
@@ -177,8 +200,18 @@ class ControllerModel:
         elapsed = max(0.0, now - plan.started)
         done = min(len(plan.mm), int(elapsed // per) if per > 0 else len(plan.mm))
         for k in range(self.regs[rm.DONE_COUNT], done):
+            code = self._probe_fault(plan, k)
+            if code:
+                plan.stopped = True
+                self.regs[rm.DONE_COUNT] = k
+                self.regs[rm.STATE] = rm.STATE_FAULT
+                self.regs[rm.FAULT] = code
+                self._fault_at = now
+                return
             self.sampled.append(
-                SampledPoint(plan.plan_id, k, plan.mm[k], plan.started + (k + 1) * per)
+                SampledPoint(
+                    plan.plan_id, k, plan.mm[k], plan.started + (k + 1) * per, plan.depths[k]
+                )
             )
         self.regs[rm.DONE_COUNT] = done
         if done >= len(plan.mm):
@@ -189,6 +222,18 @@ class ControllerModel:
         into = elapsed - done * per
         moving = into < per * self.settings.move_fraction
         self.regs[rm.STATE] = rm.STATE_MOVING if moving else rm.STATE_SAMPLING
+
+    def _probe_fault(self, plan: _Plan, k: int) -> int:
+        """The truck check of point k before the probe goes down: 0, or the fault's code."""
+        truck = self.settings.truck
+        if truck is None:
+            return 0
+        x, y, _z = (v / 1000.0 for v in plan.mm[k])
+        depth = plan.depths[k]
+        code, what = truck.check(x, y, None if depth is None else depth[1] / 1000.0)
+        if code:
+            self.probe_faults.append(ProbeFault(plan.plan_id, k, code, what))
+        return code
 
     def _stop_plan(self) -> None:
         if self._plan is not None:

@@ -19,6 +19,7 @@ import numpy as np
 from core.errors import InputError
 from hardware.mount import LidarMount
 from hardware.sim.lidar import LidarModel
+from hardware.sim.obstacles import OBSTACLE_CASES
 from hardware.sim.raycast import SceneObject
 from hardware.sim.truck_model import person_boxes, truck_boxes
 from hardware.sim.trucks import TRUCK_PRESETS, TruckSpec, random_truck, tight_cab
@@ -113,8 +114,9 @@ def check_choices(truck: str, side: str | None, rear: str | None, hard: Sequence
     if rear is not None and rear not in REARS:
         raise InputError(f"unknown rear {rear!r} (choose near or far)")
     for case in hard:
-        if case not in HARD_CASES:
-            raise InputError(f"unknown hard case {case!r} (choose from: {', '.join(HARD_CASES)})")
+        if case not in HARD_CASES + OBSTACLE_CASES:
+            names = ", ".join(HARD_CASES + OBSTACLE_CASES)
+            raise InputError(f"unknown hard case {case!r} (choose from: {names})")
 
 
 def make_scene(

@@ -12,6 +12,7 @@ from collections.abc import Collection
 
 import numpy as np
 
+from hardware.sim.obstacles import obstacle_boxes
 from hardware.sim.raycast import Box
 from hardware.sim.trucks import TruckSpec
 
@@ -146,6 +147,7 @@ def truck_boxes(
         boxes += tarp_bow_boxes(spec, rng)
     if "bulged-side" in hard:
         boxes += bulge_boxes(spec, rng)
+    boxes += obstacle_boxes(spec, hard, rng)
     return tuple(boxes)
 
 

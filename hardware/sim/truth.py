@@ -8,7 +8,9 @@ from typing import Any
 
 import numpy as np
 
+from core.sampling_config import NEW_SITE_PATTERN
 from core.site import ArmConfig, GroundConfig, LayoutConfig, RoiConfig, SamplingConfig, Site
+from hardware.sim.obstacles import solid_boxes
 from hardware.sim.scene import Scene
 
 PICK_ERROR_XY = 0.03  # m, sigma of a technician's pick on the screen, along the ground
@@ -30,6 +32,8 @@ class Truth:
     outline: np.ndarray  # (4, 3)
     side: str
     rear: str
+    floor_height: float = 0.0  # the floor's top above the ground, m
+    solids: tuple[dict[str, Any], ...] = ()  # oriented boxes, scanner frame (obstacles.py)
 
     def to_json_dict(self) -> dict[str, Any]:
         return {
@@ -41,6 +45,8 @@ class Truth:
             "outline": self.outline.tolist(),
             "side": self.side,
             "rear": self.rear,
+            "floor_height": self.floor_height,
+            "solids": list(self.solids),
         }
 
 
@@ -67,6 +73,8 @@ def truth_of(scene: Scene) -> Truth:
         outline=corners[[0, 1, 3, 2]].copy(),
         side=scene.side,
         rear=scene.rear,
+        floor_height=float(scene.spec.floor_height),
+        solids=tuple(solid_boxes(scene, scene.to_scanner)),
     )
 
 
@@ -90,6 +98,6 @@ def site_of(scene: Scene, seed: int | None = None) -> Site:
         ground=GroundConfig(patch=patch),
         roi=RoiConfig(corners=roi, min_height=0.3),
         layout=LayoutConfig(side=scene.side, rear=scene.rear),
-        sampling=SamplingConfig(seed=seed),
+        sampling=SamplingConfig(pattern=NEW_SITE_PATTERN, seed=seed),
         arm=ArmConfig(transform=np.eye(4)),
     )

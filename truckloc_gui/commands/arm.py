@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from core.errors import DeviceError, InputError
-from hardware.arm.plan import plan_points
+from hardware.arm.plan import plan_depths, plan_points
 
 NAME = "arm"
 HELP = "Sampling arm link: status, send a result's plan, or run the simulated controller."
@@ -58,6 +58,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=float,
         default=3.0,
         help="simulated time per sampling point (default 3)",
+    )
+    p.add_argument(
+        "--truth",
+        type=Path,
+        default=None,
+        help="truth.json of a simulated truck: every probe is checked against it first "
+        "(a path through a bow, a panel or a person, or a depth past the floor, is a fault)",
+    )
+    p.add_argument(
+        "--site",
+        type=Path,
+        default=None,
+        help="the site file with --truth (default: site.toml beside the truth file)",
     )
     p.add_argument(
         "--fault-hold",
@@ -133,6 +146,11 @@ def _status(args: argparse.Namespace) -> int:
 
 def load_plan(path: Path) -> np.ndarray:
     """The points to send from a result JSON: refused (InputError) unless ok with points."""
+    return load_plan_with_depths(path)[0]
+
+
+def load_plan_with_depths(path: Path) -> tuple[np.ndarray, np.ndarray | None]:
+    """The points to send and their DEPTH block (None for a result made before it)."""
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError as err:
@@ -141,14 +159,15 @@ def load_plan(path: Path) -> np.ndarray:
         raise InputError(f"result file {path} cannot be read as JSON: {err}") from err
     if not isinstance(data, dict):
         raise InputError(f"result file {path} is not a truckloc result")
-    return plan_points(data, f"result {path}")
+    points = plan_points(data, f"result {path}")
+    return points, plan_depths(data, len(points), f"result {path}")
 
 
 def _send(args: argparse.Namespace) -> int:
     from hardware.arm import registers as rm
     from hardware.protocols import PlanOutcome, PlanProgress
 
-    points = load_plan(args.result)
+    points, depths = load_plan_with_depths(args.result)
     link = _open_link(args)
     stop = threading.Event()
     result: dict[str, Any] = {}
@@ -164,7 +183,9 @@ def _send(args: argparse.Namespace) -> int:
 
     def work() -> None:
         try:
-            result["outcome"] = link.send_plan(points, on_progress=progress, stop=stop)
+            result["outcome"] = link.send_plan(
+                points, on_progress=progress, stop=stop, depths_arm=depths
+            )
         except BaseException as err:  # handed to the main thread
             result["error"] = err
         finally:
@@ -214,8 +235,15 @@ def _simulate(args: argparse.Namespace) -> int:
         cable = PtyCable()
         port = cable.b_path
     parity = "N" if cable is not None else arm.parity
+    truck = None
+    if args.truth is not None:
+        from hardware.sim.probe_check import load_geometry
+
+        truck = load_geometry(args.truth, args.site or args.truth.with_name("site.toml"))
+    elif args.site is not None:
+        raise InputError("--site goes with --truth (the simulated truck to check probes against)")
     settings = ControllerSettings(
-        seconds_per_point=args.seconds_per_point, fault_hold_seconds=args.fault_hold
+        seconds_per_point=args.seconds_per_point, fault_hold_seconds=args.fault_hold, truck=truck
     )
     ctl = SimController(port, baudrate=arm.baud, parity=parity, unit=arm.unit, settings=settings)
     # a service manager's SIGTERM stops it as Ctrl-C does, so the pty folder goes too

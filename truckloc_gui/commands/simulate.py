@@ -10,6 +10,7 @@ from pathlib import Path
 
 from core.errors import InputError
 from hardware.sim import HARD_CASES, TRUCK_PRESETS, make_scene, simulate_scan, write_outputs
+from hardware.sim.obstacles import OBSTACLE_CASES
 from hardware.sim.output import prepare_out_dir
 from hardware.sim.scene import check_choices
 
@@ -42,7 +43,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="extend",
         default=[],
         metavar="CASE",
-        help=f"hard cases: {', '.join(HARD_CASES)}",
+        help=f"hard cases: {', '.join(HARD_CASES + OBSTACLE_CASES)}",
     )
 
 

@@ -60,13 +60,18 @@ class ArmController(DeviceController):
             return
         arm = self.arm
         pts = np.array(points, dtype=np.float64)
+        surface = getattr(result, "sampling_surface_arm", None)
+        limit = getattr(result, "sampling_depth_limit_arm", None)
+        depths = None
+        if surface is not None and limit is not None:
+            depths = np.column_stack([np.asarray(surface)[:, 2], np.asarray(limit)[:, 2]])
         stop = threading.Event()
         self._stop = stop
 
         def work(report: Any) -> PlanOutcome:
             if arm.state != DeviceState.CONNECTED:
                 arm.connect()
-            return arm.send_plan(pts, report, stop)
+            return arm.send_plan(pts, report, stop, depths_arm=depths)
 
         job = Job("arm-plan", work, stop)
         job.progress.connect(self._on_progress)

@@ -1,0 +1,72 @@
+"""What stands above the grain inside the compartment, from the inside grid: its footprints as
+site-frame polygons (for the result and the window), and whether one of them is person-sized."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from core.sampling_surface import CELL, INSET, InsideGrid
+
+PERSON_BINS = (0.4, 1.0)  # m above the grain: a person's body fills this span
+PERSON_BIN = 0.1  # m
+PERSON_WINDOW = 0.5  # m square: a person's footprint fits in it
+PERSON_MIN_CELLS = 5  # occupied cells per height bin in the window (a rail or a post is 1-2)
+PERSON_MIN_BINS = 4  # of the bins in PERSON_BINS, that many so filled
+
+
+def footprints(grid: InsideGrid) -> list[np.ndarray]:
+    """Obstacle cells merged into rectangles (runs across the width, stacked along the length
+    while they keep their span), each a (4, 2) site-frame polygon."""
+    occ = grid.obstacle
+    if not occ.any():
+        return []
+    rects: list[tuple[int, int, int, int]] = []  # i0, i1 (exclusive), j0, j1
+    open_runs: dict[tuple[int, int], int] = {}
+    padded = np.zeros((occ.shape[0] + 1, occ.shape[1] + 2), dtype=np.int8)
+    padded[:-1, 1:-1] = occ
+    for i in range(padded.shape[0]):  # rows of the grid, not scan points
+        d = np.diff(padded[i])
+        runs = set(
+            zip(np.flatnonzero(d == 1).tolist(), np.flatnonzero(d == -1).tolist(), strict=True)
+        )
+        for span in list(open_runs):
+            if span not in runs:
+                rects.append((open_runs.pop(span), i, *span))
+        for span in runs:
+            open_runs.setdefault(span, i)
+    r = np.array(rects, dtype=np.float64)
+    l0, l1 = INSET + r[:, 0] * CELL, INSET + r[:, 1] * CELL
+    w0, w1 = INSET + r[:, 2] * CELL, INSET + r[:, 3] * CELL
+    lw = np.stack([np.column_stack(p) for p in ((l0, w0), (l1, w0), (l1, w1), (l0, w1))], axis=1)
+    return list(grid.frame.to_xy(lw))
+
+
+def person_sized(grid: InsideGrid) -> float | None:
+    """Height above the grain of a person-sized shape in the compartment, or None.
+
+    A person fills the span PERSON_BINS above the grain across a body's width in one window;
+    a tarp bow, a ridge bar, a ladder's rail or a post fills one height or one cell.
+    """
+    h = grid.obstacle_h
+    if h.size == 0:
+        return None
+    nbins = round((PERSON_BINS[1] - PERSON_BINS[0]) / PERSON_BIN)
+    hb = np.floor((h - PERSON_BINS[0]) / PERSON_BIN).astype(np.int64)
+    use = (hb >= 0) & (hb < nbins)
+    if not use.any():
+        return None
+    i, j = grid.cell_of(grid.obstacle_lw[use])
+    nl, nw = grid.shape
+    occ = np.zeros((nbins, nl, nw), dtype=np.float32)
+    occ[hb[use], i, j] = 1.0
+    w = max(1, round(PERSON_WINDOW / CELL))
+    filled = ndimage.uniform_filter(occ, size=(1, w, w), mode="constant") * (w * w)
+    bins_full = (filled >= PERSON_MIN_CELLS - 0.5).sum(axis=0)
+    where = bins_full >= PERSON_MIN_BINS
+    if not where.any():
+        return None
+    near = ndimage.binary_dilation(where, iterations=w)
+    ci, cj = grid.cell_of(grid.obstacle_lw)
+    mine = near[ci, cj]
+    return float(h[mine].max()) if mine.any() else float(h.max())

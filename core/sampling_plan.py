@@ -1,0 +1,213 @@
+"""The sampling plan in three dimensions: the pattern's points inside the shrunk outline, each on
+grain the scan saw, clear of what stands above the grain, with the surface height and the depth
+limit above the floor under it; or the reason no safe plan exists."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from core.obstacles import footprints, person_sized
+from core.reasons import Reason, register
+from core.sampling import shrink_parallelogram
+from core.sampling_config import SamplingConfig
+from core.sampling_patterns import pattern_layout
+from core.sampling_surface import (
+    CELL,
+    CompartmentFrame,
+    clearance_map,
+    inside_grid,
+    panel_lower_edge,
+    surface_at,
+    used_points,
+)
+
+MIN_SURFACE_POINTS = 3  # grain points under the probe for its surface to count as seen
+FLOOR_CUT_ABOVE_EDGE = 0.05  # m: points lower than the panel's lower edge + this are not inside
+MIN_DEPTH = 0.05  # m of grain between the surface and the depth limit worth a probe
+
+TOO_SMALL = register(
+    "sampling.too_small",
+    "The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of "
+    "{margin} m.",
+)
+PERSON = register(
+    "sampling.person",
+    "Someone may be on the load: a person-sized shape stands {height:.1f} m above the grain "
+    "inside the compartment; nothing is sampled until it is clear.",
+)
+NO_FLOOR = register(
+    "sampling.no_floor",
+    "The floor's height is not known: the scanned side panel's lower edge was not seen; set "
+    "[sampling] floor_height in the site file.",
+)
+BLOCKED = register(
+    "sampling.blocked",
+    "Sampling point {point} ({pattern}) cannot be placed {clearance:.2f} m clear of what stands "
+    "above the grain anywhere in its cell; the plan is refused.",
+)
+NO_SURFACE = register(
+    "sampling.no_surface",
+    "The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its "
+    "cell; the plan is refused.",
+)
+SHALLOW = register(
+    "sampling.shallow",
+    "There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point "
+    "{point} ({pattern}) anywhere in its cell; the plan is refused.",
+)
+
+MOVED_SURFACE = "surface not seen"
+MOVED_OBSTACLE = "too close to an obstacle"
+MOVED_SHALLOW = "grain too shallow"
+
+
+@dataclass(frozen=True)
+class SamplingPlan3D:
+    """Points (K, 2) site frame with their heights (site frame, ground at 0)."""
+
+    points: np.ndarray
+    safe_zone: np.ndarray  # (4, 2)
+    seed: int | None
+    surface_z: np.ndarray  # (K,)
+    depth_limit_z: np.ndarray  # (K,)
+    cells: np.ndarray  # (K,) int
+    moved: list[str | None]
+    obstacles: list[np.ndarray]  # (4, 2) site-frame polygons
+    info: dict[str, Any] = field(default_factory=dict)
+
+    def entries(self) -> list[dict[str, Any]]:
+        """The result's ``sampling`` list."""
+        return [
+            {
+                "site": [round(float(x), 6), round(float(y), 6)],
+                "surface_z": round(float(s), 4),
+                "depth_limit_z": round(float(d), 4),
+                "cell": int(c),
+                "moved": m,
+            }
+            for (x, y), s, d, c, m in zip(
+                self.points, self.surface_z, self.depth_limit_z, self.cells, self.moved, strict=True
+            )
+        ]
+
+
+def plan_sampling(
+    xyz_site: np.ndarray,
+    corners_site: np.ndarray,
+    cfg: SamplingConfig,
+    *,
+    rng: np.random.Generator | None = None,
+) -> SamplingPlan3D | Reason:
+    """The plan for a compartment with corners c1..c4 (4, 2) site frame, from the ROI's scan
+    points (N, 3) site frame; a Reason when no safe plan exists."""
+    c1, c2, c3 = (np.asarray(c, dtype=np.float64)[:2] for c in corners_site[:3])
+    frame = CompartmentFrame.from_corners(c1, c2, c3)
+    inner = shrink_parallelogram(c1, c2, c3, cfg.margin)
+    if inner is None:
+        return Reason(
+            TOO_SMALL, {"length": frame.length, "width": frame.width, "margin": cfg.margin}
+        )
+    origin, eu, ev = inner
+    used_seed: int | None = cfg.seed
+    if rng is None:
+        if used_seed is None:
+            used_seed = int(np.random.SeedSequence().entropy % (2**63))
+        rng = np.random.default_rng(used_seed)
+    else:
+        used_seed = None
+    zone_w, zone_l = float(np.linalg.norm(eu)), float(np.linalg.norm(ev))
+    count = cfg.count_for(frame.length)
+    layout = pattern_layout(cfg, zone_l, zone_w, count, rng)
+    cand_xy = origin + layout.candidates[..., 1:2] * eu + layout.candidates[..., 0:1] * ev
+    pts = used_points(np.asarray(xyz_site))
+    info: dict[str, Any] = {"pattern": cfg.pattern, "count": int(count), "points_used": len(pts)}
+    pts_lw = frame.to_lw(pts[:, :2])
+    floor, source = _floor(pts[:, 2], pts_lw, frame, cfg)
+    if floor is None:
+        return Reason(NO_FLOOR, {})
+    # what the scan shows under the floor came in below the panels' lower edge
+    cut = floor - cfg.floor_above_edge + FLOOR_CUT_ABOVE_EDGE
+    grid = inside_grid(pts, pts_lw, frame, z_min=cut)
+    if grid is not None:
+        height = person_sized(grid)
+        if height is not None:
+            return Reason(PERSON, {"height": height})
+    depth = floor + cfg.floor_clearance
+    info.update(floor_z=round(floor, 4), floor_source=source, depth_limit_z=round(depth, 4))
+    keep_out = cfg.probe_radius + cfg.obstacle_clearance
+    lw = frame.to_lw(cand_xy.reshape(-1, 2)).reshape(cand_xy.shape)
+    if grid is None:
+        surface = np.full(cand_xy.shape[:2], np.nan)
+        seen = np.zeros(cand_xy.shape[:2], dtype=bool)
+        clear = np.ones(cand_xy.shape[:2], dtype=bool)
+    else:
+        surface, n = surface_at(grid, lw, cfg.probe_radius)
+        seen = n >= MIN_SURFACE_POINTS
+        i, j = grid.cell_of(lw)
+        # cell centres stand for both places: the obstacle and the probe may each sit up to half
+        # a cell's diagonal from them
+        clear = clearance_map(grid)[i, j] - CELL * np.sqrt(2.0) > keep_out
+    deep = seen & (surface - depth >= MIN_DEPTH)
+    good = seen & clear & deep
+    chosen = np.argmax(good, axis=1)
+    k_idx = np.arange(count)
+    for k in np.flatnonzero(~good[k_idx, chosen]):
+        figures = {"point": int(k) + 1, "pattern": cfg.pattern}
+        if not clear[k].any():
+            return Reason(BLOCKED, {**figures, "clearance": keep_out})
+        if not (seen[k] & clear[k]).any():
+            return Reason(NO_SURFACE, figures)
+        return Reason(SHALLOW, {**figures, "depth": MIN_DEPTH})
+    moved: list[str | None] = []
+    for k, c in enumerate(chosen.tolist()):
+        if c == 0:
+            moved.append(None)
+        elif not clear[k, 0]:
+            moved.append(MOVED_OBSTACLE)
+        elif not seen[k, 0]:
+            moved.append(MOVED_SURFACE)
+        else:
+            moved.append(MOVED_SHALLOW)
+    obstacles = footprints(grid) if grid is not None else []
+    info.update(moved=sum(m is not None for m in moved), obstacles=len(obstacles))
+    zone = np.array([origin, origin + eu, origin + eu + ev, origin + ev])
+    return SamplingPlan3D(
+        points=cand_xy[k_idx, chosen],
+        safe_zone=zone,
+        seed=used_seed,
+        surface_z=surface[k_idx, chosen],
+        depth_limit_z=np.full(count, depth),
+        cells=k_idx.copy(),
+        moved=moved,
+        obstacles=obstacles,
+        info=info,
+    )
+
+
+def _floor(
+    z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame, cfg: SamplingConfig
+) -> tuple[float | None, str]:
+    if cfg.floor_height is not None:
+        return float(cfg.floor_height), "site"
+    edge = panel_lower_edge(z, lw, frame)
+    if edge is None:
+        return None, "none"
+    return edge + cfg.floor_above_edge, "panel edge"
+
+
+def result_fields(plan: SamplingPlan3D, transform: np.ndarray | None) -> dict[str, Any]:
+    """The LocateResult fields the plan adds: the ``sampling`` entries, the heights in the arm
+    frame when the site has an arm transform, and the obstacles' footprints."""
+    out: dict[str, Any] = {"sampling": plan.entries(), "obstacles": plan.obstacles}
+    if transform is not None:
+        t = np.asarray(transform, dtype=np.float64)
+        for key, z in (
+            ("sampling_surface_arm", plan.surface_z),
+            ("sampling_depth_limit_arm", plan.depth_limit_z),
+        ):
+            p = np.column_stack([plan.points, z])
+            out[key] = p @ t[:3, :3].T + t[:3, 3]
+    return out

@@ -1,0 +1,239 @@
+"""What the scan shows inside the compartment, on a grid in the compartment's own frame: the
+grain surface (a slope filter keeps the lower envelope and drops what stands on it, yet
+follows heaps), the scan points above it (obstacles), and the floor read from the
+scanned side panel's lower edge seen from outside."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+
+CELL = 0.05  # m, grid cell along the length and the width
+INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
+MAX_POINTS_USED = 600_000  # points of the ROI used, a stride of them when there are more
+SLOPE_RADIUS = 1.0  # m: how far the slope filter looks for grain beside a cell
+SLOPE = 0.7  # the steepest grain surface kept as surface (35 deg, past the angle of repose)
+STEP0 = 0.08  # m: a bump smaller than this is surface (scan noise)
+SURFACE_BAND = 0.15  # m above the lower envelope that is still grain (noise, a rough surface)
+SURFACE_TRIM = 0.07  # m either side of the grain's mean level: its points (about 3 sigma of noise)
+OBSTACLE_HEIGHT = 0.12  # m above the grain surface: a point higher stands on it
+OBSTACLE_MIN_POINTS = 3  # points a cell needs to hold an obstacle (a dust return is not one)
+EDGE_BAND = (-0.05, 0.02)  # m off the side panel's outer face (negative: outward) for its edge
+EDGE_BIN = 0.5  # m along the panel
+EDGE_POINTS = 8000  # a stride of the face's points is enough for its edge
+EDGE_QUANTILE = 0.02  # of each bin's heights: its lower edge (the minimum is noise)
+
+
+@dataclass(frozen=True)
+class CompartmentFrame:
+    """Site-frame xy <-> (l, w) metres: l from the rear along the scanned side, w from the
+    scanned side across; the outline is 0 <= l <= length, 0 <= w <= width (a parallelogram)."""
+
+    c1: np.ndarray
+    el: np.ndarray  # (2,) c3 - c1
+    ew: np.ndarray  # (2,) c2 - c1
+    length: float
+    width: float
+
+    @classmethod
+    def from_corners(cls, c1: np.ndarray, c2: np.ndarray, c3: np.ndarray) -> CompartmentFrame:
+        c1, c2, c3 = (np.asarray(c, dtype=np.float64)[:2] for c in (c1, c2, c3))
+        return cls(
+            c1, c3 - c1, c2 - c1, float(np.linalg.norm(c3 - c1)), float(np.linalg.norm(c2 - c1))
+        )
+
+    def to_lw(self, xy: np.ndarray) -> np.ndarray:
+        """(N, 2) site xy -> (N, 2) l, w metres, in the input's float type."""
+        inv = np.linalg.inv(np.column_stack([self.el, self.ew]))
+        m = (inv * np.array([[self.length], [self.width]])).T.astype(xy.dtype)
+        dx = xy[:, 0] - xy.dtype.type(self.c1[0])
+        dy = xy[:, 1] - xy.dtype.type(self.c1[1])
+        out = np.empty((xy.shape[0], 2), dtype=xy.dtype)
+        np.multiply(dx, m[0, 0], out=out[:, 0])
+        out[:, 0] += dy * m[1, 0]
+        np.multiply(dx, m[0, 1], out=out[:, 1])
+        out[:, 1] += dy * m[1, 1]
+        return out
+
+    def to_xy(self, lw: np.ndarray) -> np.ndarray:
+        lw = np.asarray(lw, dtype=np.float64)
+        return self.c1 + lw[..., :1] / self.length * self.el + lw[..., 1:2] / self.width * self.ew
+
+
+@dataclass(frozen=True)
+class InsideGrid:
+    """The inside on a CELL grid: cell (i, j) covers l in INSET + [i, i+1) * CELL, w likewise.
+
+    ``ground`` (nl, nw) the grain surface's lower envelope (every cell, filled); ``surf_sum`` and
+    ``surf_n`` the grain points' heights summed and counted per cell; ``obstacle`` the cells
+    something stands in; ``top`` the highest point per cell (-inf where none).
+    """
+
+    frame: CompartmentFrame
+    ground: np.ndarray
+    surf_sum: np.ndarray
+    surf_n: np.ndarray
+    obstacle: np.ndarray
+    top: np.ndarray
+    obstacle_lw: np.ndarray  # (P, 2) the obstacle points, l, w metres
+    obstacle_h: np.ndarray  # (P,) their height above the grain surface
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.ground.shape  # type: ignore[return-value]
+
+    def cell_of(self, lw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        nl, nw = self.shape
+        i = np.clip(((lw[..., 0] - INSET) / CELL).astype(np.int64), 0, nl - 1)
+        j = np.clip(((lw[..., 1] - INSET) / CELL).astype(np.int64), 0, nw - 1)
+        return i, j
+
+    def centres(self) -> np.ndarray:
+        nl, nw = self.shape
+        li = INSET + (np.arange(nl) + 0.5) * CELL
+        wj = INSET + (np.arange(nw) + 0.5) * CELL
+        g = np.meshgrid(li, wj, indexing="ij")
+        return np.stack(g, axis=-1)
+
+
+def used_points(xyz: np.ndarray) -> np.ndarray:
+    """A stride of the ROI points, at most MAX_POINTS_USED (a view, no copy)."""
+    stride = max(1, -(-xyz.shape[0] // MAX_POINTS_USED))
+    return xyz[::stride]
+
+
+def inside_grid(
+    xyz: np.ndarray, lw: np.ndarray, frame: CompartmentFrame, z_min: float
+) -> InsideGrid | None:
+    """Grid the points inside the outline shrunk by INSET and higher than ``z_min`` (below the
+    floor is the chassis, seen under the panels); ``lw`` the points in ``frame``. None when no
+    cell fits."""
+    nl = int((frame.length - 2 * INSET) // CELL)
+    nw = int((frame.width - 2 * INSET) // CELL)
+    if nl < 1 or nw < 1:
+        return None
+    i = np.floor((lw[:, 0] - INSET) / CELL)
+    j = np.floor((lw[:, 1] - INSET) / CELL)
+    keep = (i >= 0) & (i < nl) & (j >= 0) & (j < nw) & (xyz[:, 2] > z_min)
+    idx = (i[keep] * nw + j[keep]).astype(np.int64)
+    z = xyz[keep, 2].astype(np.float64)
+    lw = lw[keep]
+    n = nl * nw
+    zmin = np.full(n, np.inf)
+    np.minimum.at(zmin, idx, z)
+    seen = np.isfinite(zmin).reshape(nl, nw)
+    if not seen.any():
+        empty = np.zeros((nl, nw))
+        return InsideGrid(frame, empty, empty, empty, empty.astype(bool),
+                          np.full((nl, nw), -np.inf), np.zeros((0, 2)), np.zeros(0))  # fmt: skip
+    ground = _slope_ground(np.where(seen, zmin.reshape(nl, nw), 0.0), seen)
+    # the surface's own level (the envelope is the noise's low side), then only the points near
+    # that level: a post's foot or a sack's edge just above the band does not lift it
+    level = ground + 0.5 * SURFACE_BAND
+    for band in (0.5 * SURFACE_BAND, SURFACE_TRIM):
+        near = np.abs(z - level.reshape(-1)[idx]) <= band
+        surf_sum = np.bincount(idx[near], weights=z[near], minlength=n).reshape(nl, nw)
+        surf_n = np.bincount(idx[near], minlength=n).reshape(nl, nw).astype(np.float64)
+        level = np.where(surf_n > 0, surf_sum / np.maximum(surf_n, 1), level)
+        level = _fill_nearest(level, surf_n > 0)
+    above = z - level.reshape(-1)[idx]
+    high = above > OBSTACLE_HEIGHT
+    counts = np.bincount(idx[high], minlength=n).reshape(nl, nw)
+    obstacle = counts >= OBSTACLE_MIN_POINTS
+    top = np.full(n, -np.inf)
+    np.maximum.at(top, idx, z)
+    in_obstacle = high & obstacle.reshape(-1)[idx]
+    return InsideGrid(
+        frame=frame,
+        ground=level,
+        surf_sum=surf_sum,
+        surf_n=surf_n,
+        obstacle=obstacle,
+        top=top.reshape(nl, nw),
+        obstacle_lw=lw[in_obstacle].astype(np.float64),
+        obstacle_h=above[in_obstacle],
+    )
+
+
+def _fill_nearest(values: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    if valid.all() or not valid.any():
+        return values.copy()
+    _, (ii, jj) = ndimage.distance_transform_edt(~valid, return_indices=True)
+    return values[ii, jj]
+
+
+def _slope_ground(low: np.ndarray, seen: np.ndarray) -> np.ndarray:
+    """Slope-based filter (Vosselman 2000): a cell whose lowest point is higher than a seen cell
+    within SLOPE_RADIUS allows (its height + SLOPE x distance + STEP0) stands on the surface, not
+    in it; tested on cells twice as coarse, so a shadowed strip does not hide the grain beside."""
+    nl, nw = low.shape
+    pad = np.full((nl + nl % 2, nw + nw % 2), np.inf)
+    pad[:nl, :nw] = np.where(seen, low, np.inf)
+    coarse = pad.reshape(pad.shape[0] // 2, 2, pad.shape[1] // 2, 2).min(axis=(1, 3))
+    k = round(SLOPE_RADIUS / (2 * CELL))
+    off = np.arange(-k, k + 1) * (2 * CELL)
+    dist = np.hypot(*np.meshgrid(off, off, indexing="ij"))
+    footprint = dist <= SLOPE_RADIUS
+    envelope = ndimage.grey_erosion(
+        coarse, footprint=footprint, structure=-SLOPE * dist, mode="nearest"
+    )
+    allowed = np.repeat(np.repeat(envelope, 2, axis=0), 2, axis=1)[:nl, :nw] + STEP0 + CELL * SLOPE
+    kept = seen & (low <= allowed)
+    if not kept.any():
+        return _fill_nearest(low, seen)
+    return _fill_nearest(low, kept)
+
+
+def surface_at(grid: InsideGrid, lw: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """Grain surface height (mean of the grain points within ``radius`` of each place) and the
+    number of those points; places (..., 2) l, w metres. Vectorised over places."""
+    k = int(np.ceil(radius / CELL))
+    off = np.arange(-k, k + 1)
+    di, dj = np.meshgrid(off, off, indexing="ij")
+    disk = (np.hypot(di, dj) * CELL) <= max(radius, CELL)
+    di, dj = di[disk], dj[disk]
+    i, j = grid.cell_of(lw)
+    nl, nw = grid.shape
+    ii = i[..., None] + di
+    jj = j[..., None] + dj
+    ok = (ii >= 0) & (ii < nl) & (jj >= 0) & (jj < nw)
+    ii, jj = np.clip(ii, 0, nl - 1), np.clip(jj, 0, nw - 1)
+    s = np.where(ok, grid.surf_sum[ii, jj], 0.0).sum(axis=-1)
+    n = np.where(ok, grid.surf_n[ii, jj], 0.0).sum(axis=-1)
+    return np.where(n > 0, s / np.maximum(n, 1), np.nan), n
+
+
+def clearance_map(grid: InsideGrid) -> np.ndarray:
+    """Per cell, metres from its centre to the nearest obstacle cell's centre (inf: none)."""
+    if not grid.obstacle.any():
+        return np.full(grid.shape, np.inf)
+    return ndimage.distance_transform_edt(~grid.obstacle) * CELL
+
+
+def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> float | None:
+    """Height of the scanned side panel's lower edge: per EDGE_BIN along its middle 80 %, a low
+    quantile of the heights of the points on its outer face; their median (a wheel or a shadow
+    spoils a few bins, not the answer). None when too few bins see the face."""
+    on = (
+        (lw[:, 1] >= EDGE_BAND[0])
+        & (lw[:, 1] <= EDGE_BAND[1])
+        & (lw[:, 0] >= 0.1 * frame.length)
+        & (lw[:, 0] <= 0.9 * frame.length)
+    )
+    face = np.flatnonzero(on)
+    if face.size < 50:
+        return None
+    face = face[:: max(1, face.size // EDGE_POINTS)]
+    b = ((lw[face, 0] - 0.1 * frame.length) // EDGE_BIN).astype(np.int64)
+    z = z[face].astype(np.float64)
+    order = np.lexsort((z, b))
+    b, z = b[order], z[order]
+    starts = np.flatnonzero(np.r_[True, b[1:] != b[:-1]])
+    counts = np.diff(np.r_[starts, b.size])
+    full = counts >= 10
+    if np.count_nonzero(full) < 3:
+        return None
+    pick = starts[full] + (EDGE_QUANTILE * counts[full]).astype(np.int64)
+    return float(np.median(z[pick]))
