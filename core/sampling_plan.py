@@ -29,7 +29,7 @@ FLOOR_CUT_ABOVE_EDGE = 0.05  # m: points lower than the panel's lower edge + thi
 MIN_DEPTH = 0.05  # m of grain between the surface and the depth limit worth a probe
 
 TOO_SMALL = register(
-    "sampling.too_small",
+    "too_small",  # the id locate gave it before the plan moved here
     "The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of "
     "{margin} m.",
 )
