@@ -11,7 +11,7 @@ from core.sampling_surface import CELL, INSET, InsideGrid
 PERSON_BINS = (0.4, 1.0)  # m above the grain: a person's body fills this span
 PERSON_BIN = 0.1  # m
 PERSON_WINDOW = 0.5  # m square: a person's footprint fits in it
-PERSON_MIN_CELLS = 5  # occupied cells per height bin in the window (a rail or a post is 1-2)
+PERSON_MIN_CELLS = 8  # occupied cells per height bin in the window (a ladder's rails are 4-6)
 PERSON_MIN_BINS = 4  # of the bins in PERSON_BINS, that many so filled
 
 
