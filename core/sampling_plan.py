@@ -138,6 +138,7 @@ def plan_sampling(
     depth = floor + cfg.floor_clearance
     info.update(floor_z=round(floor, 4), floor_source=source, depth_limit_z=round(depth, 4))
     keep_out = cfg.probe_radius + cfg.obstacle_clearance
+    info["keep_out"] = round(keep_out, 4)
     lw = frame.to_lw(cand_xy.reshape(-1, 2)).reshape(cand_xy.shape)
     if grid is None:
         surface = np.full(cand_xy.shape[:2], np.nan)

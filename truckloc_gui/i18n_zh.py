@@ -140,6 +140,8 @@ ZH_CN: dict[str, str] = {
     "Sampling": "扦样",
     "%v of %m points": "%v / %m 个点",
     "Status": "状态",
+    "Surface (m)": "粮面 (m)",
+    "Depth limit (m)": "深度极限 (m)",
     "No result yet": "暂无结果",
     "PASS — ready to sample": "通过 — 可以扦样",
     "REFUSED: %s": "拒绝：%s",

@@ -247,7 +247,7 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
         self.operator.show_verdict(result)
         draw_result(self.view, result)
         self.view.view_top()
-        self.operator.show_plan(_plan_points(result), 0)
+        self.operator.show_plan(_plan_points(result), 0, heights=_plan_heights(result))
         if result.ok:
             self.flow.message = self.tr("Review the result, then press Send to arm.")
         else:
@@ -270,13 +270,19 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
     @Slot(object)
     def _on_plan_progress(self, p: Any) -> None:
         self.flow.done_count = p.done_count
-        self.operator.show_plan(_plan_points(self.flow.result), p.done_count, p.state)
+        self.operator.show_plan(
+            _plan_points(self.flow.result), p.done_count, p.state, _plan_heights(self.flow.result)
+        )
         draw_sampling_progress(self.view, self.flow.result, p.done_count, p.state)
 
     @Slot(object)
     def _on_plan_finished(self, outcome: Any) -> None:
         self.flow.done_count = outcome.done_count
-        self.operator.show_plan(_plan_points(self.flow.result), outcome.done_count)
+        self.operator.show_plan(
+            _plan_points(self.flow.result),
+            outcome.done_count,
+            heights=_plan_heights(self.flow.result),
+        )
         draw_sampling_progress(self.view, self.flow.result, outcome.done_count, outcome.state)
         if outcome.done:
             self.flow.go(
@@ -388,6 +394,17 @@ def _plan_points(result: Any) -> np.ndarray | None:
         else result.sampling_points
     )
     return None if pts is None else np.asarray(pts)
+
+
+def _plan_heights(result: Any) -> np.ndarray | None:
+    """(K, 2) surface and depth-limit z beside _plan_points: arm frame when those are."""
+    if result is None or not result.ok or not getattr(result, "sampling", None):
+        return None
+    if result.sampling_points_arm is not None and result.sampling_surface_arm is not None:
+        return np.column_stack(
+            [result.sampling_surface_arm[:, 2], result.sampling_depth_limit_arm[:, 2]]
+        )
+    return np.array([[e["surface_z"], e["depth_limit_z"]] for e in result.sampling])
 
 
 def _display_plane(site: Any) -> tuple[np.ndarray | None, float]:

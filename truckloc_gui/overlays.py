@@ -50,6 +50,42 @@ def draw_result(view: CloudView, result: Any) -> None:
     else:
         view.remove("corners")
     draw_sampling_progress(view, result, 0, 0)
+    draw_obstacles(view, result)
+
+
+def draw_obstacles(view: CloudView, result: Any) -> None:
+    """What stands on the load (red) and the keep-out around it (orange), at the grain's height."""
+    polys = getattr(result, "obstacles", None) or []
+    info = (getattr(result, "quality", None) or {}).get("sampling", {})
+    if not polys or not result.sampling:
+        view.remove("obstacles")
+        view.remove("keep_out")
+        return
+    z = float(np.median([e["surface_z"] for e in result.sampling]))
+    lifted = [lift_at(result, p, z) for p in polys]
+    view.set_polylines("obstacles", lifted)
+    grow = float(info.get("keep_out", 0.0))
+    view.set_polylines("keep_out", [lift_at(result, _grown(p, grow), z) for p in polys])
+
+
+def lift_at(result: Any, xy: np.ndarray, z: float) -> np.ndarray:
+    """Site-frame points (K, 2) at height z -> scanner frame (K, 3)."""
+    xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+    return np.asarray(result.levelling.to_scanner(np.column_stack([xy, np.full(len(xy), z)])))
+
+
+def _grown(rect: np.ndarray, by: float) -> np.ndarray:
+    """A footprint rectangle (4, 2) grown by ``by`` metres along its own sides."""
+    c = rect.mean(axis=0)
+    out = rect.copy()
+    for k in range(4):
+        a, b = rect[k] - rect[k - 1], rect[(k + 1) % 4] - rect[k]
+        out[k] = (
+            rect[k]
+            - by * (a / max(np.linalg.norm(a), 1e-9))
+            + by * (b / max(np.linalg.norm(b), 1e-9))
+        )
+    return np.where(np.isfinite(out), out, c)
 
 
 def draw_sampling_progress(view: CloudView, result: Any, done: int, state: int) -> None:

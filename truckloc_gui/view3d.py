@@ -31,6 +31,8 @@ OVERLAY_STYLE: dict[str, tuple[str, float]] = {
     "side_line": ("#ff5ad1", 2.0),
     "rear_line": ("#ff9f1c", 2.0),
     "picks": ("#ffffff", 2.0),
+    "obstacles": ("#ff3b30", 3.0),
+    "keep_out": ("#ff9500", 1.5),
 }
 
 
@@ -229,6 +231,25 @@ class CloudView(ViewPicking, QWidget):
         self.plotter.add_mesh(
             line,
             color=color or style_color,
+            line_width=width,
+            name=name,
+            pickable=False,
+            reset_camera=False,
+            render=False,
+        )
+        self._overlays.add(name)
+        self.request_render()
+
+    def set_polylines(self, name: str, polylines: list[np.ndarray]) -> None:
+        """Many closed polylines (obstacle footprints) as one named actor."""
+        if not polylines:
+            self.remove(name)
+            return
+        mesh = pv.MultiBlock([pv.lines_from_points(np.vstack([p, p[:1]])) for p in polylines])
+        style_color, width = OVERLAY_STYLE.get(name, ("#ffffff", 2.0))
+        self.plotter.add_mesh(
+            mesh.combine(),
+            color=style_color,
             line_width=width,
             name=name,
             pickable=False,

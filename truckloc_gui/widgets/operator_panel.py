@@ -126,7 +126,10 @@ class OperatorPanel(QWidget):
         self.arm_progress = QProgressBar()
         self.arm_progress.setFormat(self.tr("%v of %m points"))
         af.addWidget(self.arm_progress)
-        self.points_table = _table(["#", "x (m)", "y (m)", "z (m)", self.tr("Status")], 0)
+        self.points_table = _table(
+            ["#", "x (m)", "y (m)", "z (m)", self.tr("Status"), self.tr("Surface (m)"),
+             self.tr("Depth limit (m)")], 0,
+        )  # fmt: skip
         af.addWidget(self.points_table)
         root.addWidget(arm, 1)
         self.show_verdict(None)
@@ -199,8 +202,15 @@ class OperatorPanel(QWidget):
             for i, c in enumerate(np.asarray(result.corners)):
                 _set_row(self.corners_table, i, [f"c{i + 1}", *(f"{v:.3f}" for v in c)])
 
-    def show_plan(self, points: np.ndarray | None, done: int, current_state: int = 0) -> None:
-        """Each sampling point with its status: done, being sampled, waiting."""
+    def show_plan(
+        self,
+        points: np.ndarray | None,
+        done: int,
+        current_state: int = 0,
+        heights: np.ndarray | None = None,
+    ) -> None:
+        """Each sampling point with its status (done, being sampled, waiting) and, when the
+        plan has them, the grain surface and the depth limit under it (K, 2), site frame."""
         pts = np.empty((0, 3)) if points is None else np.asarray(points)
         self.points_table.setRowCount(len(pts))
         self.arm_progress.setRange(0, max(len(pts), 1))
@@ -213,7 +223,8 @@ class OperatorPanel(QWidget):
                 status = self.tr("moving") if current_state == 1 else self.tr("sampling")
             else:
                 status = self.tr("waiting")
-            _set_row(self.points_table, i, [str(i + 1), *(f"{v:.3f}" for v in p), status])
+            depth = ["", ""] if heights is None else [f"{v:.3f}" for v in heights[i]]
+            _set_row(self.points_table, i, [str(i + 1), *(f"{v:.3f}" for v in p), status, *depth])
 
 
 def _table(headers: list[str], rows: int) -> QTableWidget:

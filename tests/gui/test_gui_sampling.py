@@ -1,0 +1,30 @@
+"""The plan's third dimension in the window: the sampling table gives each point's grain surface
+and depth limit, and what stands on the load is drawn with its keep-out in the 3-D view."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from core.locate import locate
+from hardware.sim import make_scene, simulate_scan
+
+
+def test_obstacles_and_heights_are_shown(window, qtbot):  # type: ignore[no-untyped-def]
+    sim = simulate_scan(make_scene("random", 9105, hard=("tarp-bows", "ladder")), density=0.3)
+    window.set_site(sim.site)
+    window.show_cloud(sim.cloud)
+    result = locate(sim.cloud, sim.site)
+    assert result.ok, result.error
+    assert result.obstacles
+    window._on_located(result)
+    assert {"obstacles", "keep_out", "sampling"} <= window.view.overlay_names
+    table = window.operator.points_table
+    n = len(result.sampling)
+    assert table.rowCount() == n
+    headers = [table.horizontalHeaderItem(c).text() for c in range(table.columnCount())]
+    assert headers[5:] == ["Surface (m)", "Depth limit (m)"]
+    surface = [float(table.item(i, 5).text()) for i in range(n)]
+    limit = [float(table.item(i, 6).text()) for i in range(n)]
+    assert np.allclose(surface, result.sampling_surface_arm[:, 2], atol=1e-3)
+    assert np.allclose(limit, result.sampling_depth_limit_arm[:, 2], atol=1e-3)
+    assert all(d < s for s, d in zip(surface, limit, strict=True))
