@@ -38,6 +38,19 @@ def summary(result: Any) -> str:
         for i, (p, s) in enumerate(zip(result.corners, result.corners_site, strict=True), 1):
             lines.append(f"  c{i} scanner {_fmt_point(p)}   site {_fmt_point(s)}")
         lines.append(f"sampling points: {len(result.sampling_points)} (seed {result.seed})")
+        plan = q.get("sampling") or {}
+        if plan:
+            lines.append(
+                f"  pattern {plan['pattern']}, floor {plan['floor_z']:.3f} m "
+                f"({plan['floor_source']}), depth limit {plan['depth_limit_z']:.3f} m, "
+                f"{plan['moved']} moved, {plan['obstacles']} obstacle footprints"
+            )
+        for k, e in enumerate(result.sampling or [], 1):
+            why = f"  moved: {e['moved']}" if e["moved"] else ""
+            lines.append(
+                f"  {k:2d} site ({e['site'][0]:8.3f}, {e['site'][1]:8.3f})  surface "
+                f"{e['surface_z']:.3f} m  depth limit {e['depth_limit_z']:.3f} m{why}"
+            )
     else:
         lines.append(f"NOT LOCALIZED: {result.error}")
     for name in ("side", "rear"):
