@@ -8,6 +8,7 @@ the length with no point (coverage); and the plan's time on top of locate. Run:
 
     .venv/bin/python bench/sampling.py                  # 100 trucks, full density
     .venv/bin/python bench/sampling.py --trucks 30 --density 0.5
+    .venv/bin/python bench/sampling.py --timing --trucks 8   # the plan's time on full scans
 """
 
 from __future__ import annotations
@@ -218,11 +219,49 @@ def print_summary(rows, gaps, plan_times, density: float, seconds: float) -> Non
                   f"{v.max():6.2f}")  # fmt: skip
 
 
+def timing(n: int, density: float, repeats: int = 7) -> int:
+    """The plan alone on full scans: each truck's ROI points planned ``repeats`` times (the
+    machine is shared, so the minimum is the plan's own cost and the median what it met)."""
+    from core.roi import crop_roi, roi_frame
+
+    best: list[float] = []
+    typical: list[float] = []
+    for i in range(n):
+        seed = SEED_BASE + 500 + i
+        scene = make_scene("random", seed, hard=MIXES[i % 4])
+        sim = simulate_scan(scene, density=density, seed=seed)
+        result = locate(sim.cloud, sim.site)
+        if not result.ok:
+            print(f"{i:3d} refused: {result.error}")
+            continue
+        frame = roi_frame(result.levelling.to_site(sim.site.roi.corners)[:, :2])
+        roi = crop_roi(sim.cloud, result.levelling, frame, sim.site.roi.min_height, 6.0).xyz
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            plan_sampling(roi, result.corners_site, sim.site.sampling)
+            times.append(time.perf_counter() - t0)
+        best.append(min(times))
+        typical.append(float(np.median(times)))
+        print(f"{i:3d} scan {len(sim.cloud):,} points, ROI {len(roi):,}: plan min "
+              f"{1000 * min(times):.1f} ms, median {1000 * np.median(times):.1f} ms, locate total "
+              f"{1000 * result.timings['total']:.0f} ms")  # fmt: skip
+    if best:
+        b, m = 1000 * np.array(best), 1000 * np.median(typical)
+        print(f"\nplan on {len(best)} full scans (density {density}): min {b.min():.1f} / "
+              f"median of minima {np.median(b):.1f} / worst minimum {b.max():.1f} ms; "
+              f"median of medians {m:.1f} ms")  # fmt: skip
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trucks", type=int, default=100)
     parser.add_argument("--density", type=float, default=1.0)
+    parser.add_argument("--timing", action="store_true", help="time the plan alone on N scans")
     args = parser.parse_args(argv)
+    if args.timing:
+        return timing(args.trucks, args.density)
     return run(args.trucks, args.density)
 
 
