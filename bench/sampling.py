@@ -107,8 +107,8 @@ def footprint_surface(scene, lev, xy: np.ndarray, z: np.ndarray, cfg) -> np.ndar
     a = np.linspace(0, 2 * np.pi, 12, endpoint=False)
     ring = np.r_[[[0.0, 0.0]], 0.5 * cfg.probe_radius * np.c_[np.cos(a), np.sin(a)],
                  cfg.probe_radius * np.c_[np.cos(a), np.sin(a)]]  # fmt: skip
-    tops = [true_surface(scene, lev, xy + d, z) for d in ring]
-    return np.nanmean(np.array(tops), axis=0)
+    tops = np.array([true_surface(scene, lev, xy + d, z) for d in ring])
+    return np.nanmean(tops, axis=0), np.nanmax(tops, axis=0) - np.nanmin(tops, axis=0)
 
 
 def largest_gap(points: np.ndarray, corners: np.ndarray) -> float:
@@ -152,7 +152,10 @@ def run(n: int, density: float) -> int:
             row["depth_over"] = depth - (sim.truth.floor_height + cfg.floor_clearance)
             truth = true_surface(scene, result.levelling, pts, surf)
             row["surf_err"] = surf - truth
-            row["surf_err_fp"] = surf - footprint_surface(scene, result.levelling, pts, surf, cfg)
+            fp, step = footprint_surface(scene, result.levelling, pts, surf, cfg)
+            row["surf_err_fp"] = surf - fp
+            row["on_step"] = step > 0.03  # the footprint straddles a box heap's vertical edge
+            row["surf_err_flat"] = np.where(row["on_step"], np.nan, surf - truth)
             row["plan_time"] = result.timings.get("sampling", np.nan)
             plan_times.append(row["plan_time"])
             from core.roi import crop_roi, roi_frame
@@ -193,13 +196,19 @@ def print_summary(rows, gaps, plan_times, density: float, seconds: float) -> Non
         print(f"depth limits below true floor + clearance: {sum(r['shallow'] for r in ok)}; "
               f"depth limit above it by min {100 * over.min():.1f} / median "
               f"{100 * np.median(over):.1f} / max {100 * over.max():.1f} cm")  # fmt: skip
-        for name, key in (("at the point", "surf_err"), ("over the footprint", "surf_err_fp")):
+        steps = sum(int(r["on_step"].sum()) for r in ok)
+        print(f"points whose footprint straddles a step of the load's surface: {steps}")
+        for name, key in (
+            ("at the point", "surf_err"),
+            ("over the footprint", "surf_err_fp"),
+            ("at the point, off steps", "surf_err_flat"),
+        ):
             e = np.concatenate([r[key] for r in ok])
             finite = e[np.isfinite(e)]
+            within = np.mean(np.abs(finite) <= 0.03)
             print(f"surface height error vs truth {name}: |max| {100 * np.abs(finite).max():.1f} "
-                  f"cm, mean {100 * finite.mean():+.1f} cm, within 3 cm "
-                  f"{np.mean(np.abs(finite) <= 0.03):.1%} ({len(e) - len(finite)} points with no "
-                  "load under them)")  # fmt: skip
+                  f"cm, mean {100 * finite.mean():+.1f} cm, within 3 cm {within:.1%} "
+                  f"({len(e) - len(finite)} left out)")  # fmt: skip
         t = np.array(plan_times)
         print(f"plan time (locate's sampling stage): median {1000 * np.median(t):.1f} ms, max "
               f"{1000 * t.max():.1f} ms")  # fmt: skip
