@@ -19,7 +19,7 @@ from core.sampling_surface import (
     CompartmentFrame,
     clearance_map,
     inside_grid,
-    panel_lower_edge,
+    panel_edges,
     surface_at,
     used_points,
 )
@@ -27,6 +27,8 @@ from core.sampling_surface import (
 MIN_SURFACE_POINTS = 3  # grain points under the probe for its surface to count as seen
 FLOOR_CUT_ABOVE_EDGE = 0.05  # m: points lower than the panel's lower edge + this are not inside
 MIN_DEPTH = 0.05  # m of grain between the surface and the depth limit worth a probe
+MAX_ABOVE_RIM = 0.3  # m: a "surface" higher above the panel top is a bar or a bow seen alone
+# (its grain in a panel's shadow), not grain: the point moves
 
 TOO_SMALL = register(
     "too_small",  # the id locate gave it before the plan moved here
@@ -125,7 +127,7 @@ def plan_sampling(
     pts = used_points(np.asarray(xyz_site))
     info: dict[str, Any] = {"pattern": cfg.pattern, "count": int(count), "points_used": len(pts)}
     pts_lw = frame.to_lw(pts[:, :2])
-    floor, source = _floor(pts[:, 2], pts_lw, frame, cfg)
+    floor, source, rim = _floor(pts[:, 2], pts_lw, frame, cfg)
     if floor is None:
         return Reason(NO_FLOOR, {})
     # what the scan shows under the floor came in below the panels' lower edge
@@ -137,6 +139,7 @@ def plan_sampling(
             return Reason(PERSON, {"height": height})
     depth = floor + cfg.floor_clearance
     info.update(floor_z=round(floor, 4), floor_source=source, depth_limit_z=round(depth, 4))
+    info["panel_top"] = None if rim is None else round(rim, 4)
     keep_out = cfg.probe_radius + cfg.obstacle_clearance
     info["keep_out"] = round(keep_out, 4)
     lw = frame.to_lw(cand_xy.reshape(-1, 2)).reshape(cand_xy.shape)
@@ -147,6 +150,8 @@ def plan_sampling(
     else:
         surface, n = surface_at(grid, lw, cfg.probe_radius)
         seen = n >= MIN_SURFACE_POINTS
+        if rim is not None:
+            seen &= surface <= rim + MAX_ABOVE_RIM
         i, j = grid.cell_of(lw)
         # cell centres stand for both places: the obstacle and the probe may each sit up to half
         # a cell's diagonal from them
@@ -190,13 +195,15 @@ def plan_sampling(
 
 def _floor(
     z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame, cfg: SamplingConfig
-) -> tuple[float | None, str]:
+) -> tuple[float | None, str, float | None]:
+    """The floor's top, where it came from, and the panel's top (None when not seen)."""
+    edges = panel_edges(z, lw, frame)
+    rim = None if edges is None else edges[1]
     if cfg.floor_height is not None:
-        return float(cfg.floor_height), "site"
-    edge = panel_lower_edge(z, lw, frame)
-    if edge is None:
-        return None, "none"
-    return edge + cfg.floor_above_edge, "panel edge"
+        return float(cfg.floor_height), "site", rim
+    if edges is None:
+        return None, "none", None
+    return edges[0] + cfg.floor_above_edge, "panel edge", rim
 
 
 def result_fields(plan: SamplingPlan3D, transform: np.ndarray | None) -> dict[str, Any]:

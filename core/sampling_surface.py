@@ -14,8 +14,8 @@ CELL = 0.05  # m, grid cell along the length and the width
 INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
 MAX_POINTS_USED = 600_000  # points of the ROI used, a stride of them when there are more
 SLOPE_RADIUS = 1.0  # m: how far the slope filter looks for grain beside a cell
-SLOPE = 0.7  # the steepest grain surface kept as surface (35 deg, past the angle of repose)
-STEP0 = 0.08  # m: a bump smaller than this is surface (scan noise)
+SLOPE = 0.6  # the steepest grain surface kept as surface (31 deg, past grain's angle of repose)
+STEP0 = 0.06  # m: a bump smaller than this is surface (scan noise)
 SURFACE_BAND = 0.15  # m above the lower envelope that is still grain (noise, a rough surface)
 SURFACE_TRIM = 0.07  # m either side of the grain's mean level: its points (about 3 sigma of noise)
 OBSTACLE_HEIGHT = 0.12  # m above the grain surface: a point higher stands on it
@@ -215,9 +215,17 @@ def clearance_map(grid: InsideGrid) -> np.ndarray:
 
 
 def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> float | None:
-    """Height of the scanned side panel's lower edge: per EDGE_BIN along its middle 80 %, a low
-    quantile of the heights of the points on its outer face; their median (a wheel or a shadow
-    spoils a few bins, not the answer). None when too few bins see the face."""
+    """Height of the scanned side panel's lower edge (see panel_edges)."""
+    edges = panel_edges(z, lw, frame)
+    return None if edges is None else edges[0]
+
+
+def panel_edges(
+    z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame
+) -> tuple[float, float] | None:
+    """Heights of the scanned side panel's lower and upper edges: per EDGE_BIN along its middle
+    80 %, a low and a high quantile of the heights of the points on its outer face; their medians
+    (a wheel or a shadow spoils a few bins, not the answer). None when too few bins see it."""
     on = (
         (lw[:, 1] >= EDGE_BAND[0])
         & (lw[:, 1] <= EDGE_BAND[1])
@@ -237,5 +245,6 @@ def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> 
     full = counts >= 10
     if np.count_nonzero(full) < 3:
         return None
-    pick = starts[full] + (EDGE_QUANTILE * counts[full]).astype(np.int64)
-    return float(np.median(z[pick]))
+    low = starts[full] + (EDGE_QUANTILE * counts[full]).astype(np.int64)
+    high = starts[full] + ((1.0 - EDGE_QUANTILE) * counts[full]).astype(np.int64)
+    return float(np.median(z[low])), float(np.median(z[high]))

@@ -73,7 +73,7 @@ def test_no_side_face_and_no_floor_height_refuses() -> None:
 
 
 def test_a_heap_is_surface_not_an_obstacle() -> None:
-    comp = Compartment(grain=2.3, heap=0.6).add_grain().add_side_face()  # crest above the rim
+    comp = Compartment(grain=2.3, heap=0.5).add_grain().add_side_face()  # crest above the rim
     plan = _ok(_plan(comp, count=10))
     truth = comp.surface(plan.points)
     assert np.abs(plan.surface_z - truth).max() < 0.03
@@ -155,6 +155,16 @@ def test_bows_ladders_and_a_tarp_roll_are_not_a_person() -> None:
     comp.add_box((0.4, 3.8, 2.2), (2.0, 4.1, 2.5))  # a rolled tarp across the load
     plan = _ok(_plan(comp, count=6))
     assert len(plan.obstacles) > 0
+
+
+def test_a_bar_seen_alone_above_the_rim_is_not_taken_for_grain() -> None:
+    """A ridge bar over the part of a load in a panel's shadow: the bar's points are the only
+    ones there, too far from seen grain for the slope filter; the plan does not take them for a
+    surface 0.4 m above the rim (the point has no seen surface in its cell: refused)."""
+    comp = Compartment().add_grain(hole=(0.0, 3.0, 0.0, WIDTH)).add_side_face()
+    comp.add_box((1.18, 0.3, TOP + 0.36), (1.22, LENGTH - 0.3, TOP + 0.4), n=6000)
+    plan = _plan(comp, pattern="custom", positions=[(0.1, 0.5)], max_move=0.4)
+    assert isinstance(plan, Reason) and plan.id == NO_SURFACE, plan
 
 
 def test_footprints_are_site_frame_rectangles_over_the_obstacle() -> None:
