@@ -20,6 +20,7 @@ from core.errors import InputError
 from hardware.mount import LidarMount
 from hardware.sim.lidar import LidarModel
 from hardware.sim.loads import Load, check_load, draw_load
+from hardware.sim.obstacles import OBSTACLE_CASES
 from hardware.sim.parking import Parking, ParkingChoice, draw_parking, park_truck, rectangle_around
 from hardware.sim.raycast import SceneObject
 from hardware.sim.truck_model import person_boxes, truck_parts
@@ -137,8 +138,9 @@ def check_choices(
     if rear is not None and rear not in REARS:
         raise InputError(f"unknown rear {rear!r} (choose near or far)")
     for case in hard:
-        if case not in HARD_CASES:
-            raise InputError(f"unknown hard case {case!r} (choose from: {', '.join(HARD_CASES)})")
+        if case not in HARD_CASES + OBSTACLE_CASES:
+            names = ", ".join(HARD_CASES + OBSTACLE_CASES)
+            raise InputError(f"unknown hard case {case!r} (choose from: {names})")
 
 
 def make_scene(
