@@ -257,21 +257,26 @@ def fit_rear(
     along the lane) holds few points, and the side panel's dense first stretch inside the band
     can win the fit with a line along the side; then the rear is looked for again on the points
     away from the side panel (``rear_side_clearance``) near the panel top (``rear_top_depth``),
-    and the fit nearer a right angle kept.
+    and the fit nearer a right angle kept. A square fit with a straight face at the panel top
+    outside it (the rim, where the bumper and the grain's edge won) gives way to that face.
     """
     u = side.line.direction * np.sign(float(side.line.direction @ rear_out) or 1)
     v = side.line.normal
     v_side = float(side.line.point @ v)
     row_range = (v_side - m.max_width - 0.2, v_side + 0.2)
     first = _fit_rear_on(ab, z, u, v, row_range, m, rng)
-    if first is not None and _off_square(side, first) <= m.max_corner_angle_error:
-        return first
     # its upper part only (the top rim seen from above, the face under it): the grain's edge
     # and the bumper lie inside and under the rear in the same band
     on_side = np.abs(side.line.residuals(side.band_ab)) <= m.ransac_tolerance
     top = float(np.percentile(side.band_z[on_side], 98)) if on_side.any() else np.inf
     away = np.abs(side.line.residuals(ab)) > m.rear_side_clearance
     away &= (z > top - m.rear_top_depth) & (z < top + 0.1)
+    if first is not None and _off_square(side, first) <= m.max_corner_angle_error:
+        outer = _outer_face(ab[away], z[away], first, u, m, rng)
+        if outer is not None and _off_square(side, outer) <= m.max_corner_angle_error:
+            outer.info["outer_face_beyond"] = True
+            return outer
+        return first
     again = _fit_rear_on(ab[away], z[away], u, v, row_range, m, rng)
     if again is None:
         return first
@@ -279,6 +284,35 @@ def fit_rear(
         again.info["refit_away_from_side"] = True
         return again
     return first
+
+
+def _outer_face(
+    ab: np.ndarray,
+    z: np.ndarray,
+    fit: PanelFit,
+    outward: np.ndarray,
+    m: MethodConfig,
+    rng: np.random.Generator,
+) -> PanelFit | None:
+    """A straight face at the panel's top outside the line found (the nearest-point principle:
+    the panel is the outermost face), or None: a rear seen edge-on shows its rim as a sparse line
+    while the bumper under it and the grain's edge inside it win the fit with more points. It
+    must hold ``min_line_inliers`` over at least half the narrowest compartment's width (a
+    person standing behind the truck is no panel)."""
+    res = fit.line.residuals(ab)
+    out = (res > 2 * m.ransac_tolerance) & (res < m.line_band + 0.1)
+    if np.count_nonzero(out) < m.min_line_inliers:
+        return None
+    shift = float(np.median(res[out]))
+    ref = LineModel(fit.line.point + shift * fit.line.normal, fit.line.direction)
+    face = fit_panel(ab[out], z[out], ref, outward, m, rng)
+    if face is None or face.fit.n_inliers < m.min_line_inliers:
+        return None
+    on = np.abs(face.line.residuals(face.band_ab)) <= m.ransac_tolerance
+    t = face.line.along(face.band_ab[on])
+    if t.size == 0 or float(np.ptp(t)) < m.min_width / 2:
+        return None
+    return face
 
 
 def _fit_rear_on(

@@ -336,6 +336,17 @@ def _refine(
     c2 = rear.line.at(rear.end, origin=new_c1)
     rim = rim_width(side, new_c1, scanner, m)
     side.info["thickness_rim"] = None if rim is None else round(rim, 4)
+    toward_rear = -side.line.direction  # the walk turned it from c1 to the front
+    inside_near = not rear_inside and float((scanner[:2] - new_c1) @ toward_rear) < 0.0
+    rear.info["seen_from_inside"] = bool(inside_near) if not rear_inside else None
+    if inside_near and rim is not None:
+        # rear near, but the truck's rear stopped past the scanner: the rear panel is seen from
+        # inside, its line on the inner face; c1 and c2 move out to the outer face by the rim's
+        # thickness (c3 stays where it is)
+        new_c1 = new_c1 + rim * toward_rear
+        c2 = c2 + rim * toward_rear
+        side.end += rim
+        rear.info["thickness"] = round(rim, 4)
     if rear_inside:
         # the rear panel was seen from inside: c1 and c2 sit on its inner face and on the far
         # side's inner face; both move out by the panel thickness (the rim's, else the step the
@@ -347,7 +358,6 @@ def _refine(
         rear.info["seen_from_inside"] = bool(
             float((scanner[:2] - new_c1) @ side.line.direction) > 0.0
         )
-        toward_rear = -side.line.direction  # the walk turned it from c1 to the front
         new_c1 = new_c1 + thickness * toward_rear
         c2 = c2 + thickness * toward_rear
         # the far side's face is read square to the side line, and c2 placed square to it: the
@@ -380,8 +390,10 @@ def _refine(
                 c3 = side.line.at(side.end, origin=new_c1)
             else:  # two readings of one end that disagree: neither is taken
                 side.info["front_face_conflict"] = round(face + rim - side.end, 4)
-    if not rear_inside and rim is not None and rear.info.get("refit_away_from_side"):
-        # the rear seen edge-on holds few points and its line's direction is the least certain:
+    edge_on = rear.info.get("refit_away_from_side") or inside_near
+    if not rear_inside and rim is not None and edge_on:
+        # a rear seen edge-on or from inside holds few points and its line's direction is the
+        # least certain:
         # the far side's inner face (long and dense) plus the thickness, square to the side
         # line, places c2
         along_rear = (c2 - new_c1) / max(float(np.linalg.norm(c2 - new_c1)), 1e-9)
