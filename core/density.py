@@ -12,11 +12,13 @@ CELL_DEG = 1.0  # deg, side of a direction cell
 def returns_per_square_degree(
     xyz: np.ndarray, scanner: np.ndarray, max_points: int = 100_000
 ) -> float:
-    """The median, over the direction cells that hold returns, of returns per square degree.
+    """The median over the returns of their direction cell's returns per square degree.
 
     Each return's direction from the scanner (azimuth, elevation) falls in a cell of
-    ``CELL_DEG``; a cell's solid angle shrinks by cos(elevation). Dark or absent surfaces leave
-    cells empty, not thin, so the median over the cells seen measures the sampling itself."""
+    ``CELL_DEG``; a cell's solid angle shrinks by cos(elevation). Weighted by the returns, the
+    median is the sampling on the surfaces the scan is made of: dark or absent surfaces leave
+    cells empty or thin, and airborne dust spreads single returns over many cells, without
+    moving it (a median over the cells fell to a thirtieth in dust)."""
     step = max(1, xyz.shape[0] // max_points)
     d = xyz[::step] - scanner
     if d.shape[0] < 100:
@@ -30,4 +32,6 @@ def returns_per_square_degree(
     cells = np.flatnonzero(counts)
     el_c = el.min() + (cells % ne + 0.5) * CELL_DEG
     per_deg2 = counts[cells] * step / (CELL_DEG**2 * np.maximum(np.cos(np.radians(el_c)), 0.05))
-    return float(np.median(per_deg2))
+    order = np.argsort(per_deg2)
+    weight = np.cumsum(counts[cells][order])
+    return float(per_deg2[order][int(np.searchsorted(weight, weight[-1] / 2.0))])

@@ -238,6 +238,11 @@ def test_the_sampling_density_is_physical_and_refuses_a_sparse_scan() -> None:
     assert far == pytest.approx(near, rel=0.05)  # angular: the range does not change it
     thin = returns_per_square_degree(_angular_scan(0.4, 4.0), origin)
     assert thin == pytest.approx(near / 4, rel=0.1)
+    # airborne dust: single returns spread over many more directions than the wall fills
+    rng = np.random.default_rng(3)
+    dust = rng.uniform([1.0, -8.0, -6.0], [3.0, 8.0, 3.0], (6000, 3))
+    dusty = returns_per_square_degree(np.vstack([_angular_scan(0.2, 4.0), dust]), origin)
+    assert dusty == pytest.approx(near, rel=0.15)
     m = MethodConfig(min_returns_per_deg2=15.0)
     row, why = sampling_density(near, m)
     assert why is None and row["fired"] is False and row["threshold"] == 15.0
