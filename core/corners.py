@@ -269,15 +269,20 @@ def fit_rear(
     # and the bumper lie inside and under the rear in the same band
     on_side = np.abs(side.line.residuals(side.band_ab)) <= m.ransac_tolerance
     top = float(np.percentile(side.band_z[on_side], 98)) if on_side.any() else np.inf
-    away = np.abs(side.line.residuals(ab)) > m.rear_side_clearance
-    away &= (z > top - m.rear_top_depth) & (z < top + 0.1)
+
+    def upper_away(pts: np.ndarray, h: np.ndarray) -> np.ndarray:
+        away = np.abs(side.line.residuals(pts)) > m.rear_side_clearance
+        return away & (h > top - m.rear_top_depth) & (h < top + 0.1)
+
     if first is not None and _off_square(side, first) <= m.max_corner_angle_error:
-        outer = _outer_face(ab[away], z[away], first, u, m, rng)
+        keep = upper_away(first.band_ab, first.band_z)
+        outer = _outer_face(first.band_ab[keep], first.band_z[keep], first, u, m, rng)
         if outer is not None and _off_square(side, outer) <= m.max_corner_angle_error:
             outer.info["outer_face_beyond"] = True
             return outer
         return first
-    again = _fit_rear_on(ab[away], z[away], u, v, row_range, m, rng)
+    keep = upper_away(ab, z)
+    again = _fit_rear_on(ab[keep], z[keep], u, v, row_range, m, rng)
     if again is None:
         return first
     if first is None or _off_square(side, again) < _off_square(side, first):
@@ -300,7 +305,7 @@ def _outer_face(
     must hold ``min_line_inliers`` over at least half the narrowest compartment's width (a
     person standing behind the truck is no panel)."""
     res = fit.line.residuals(ab)
-    out = (res > 2 * m.ransac_tolerance) & (res < m.line_band + 0.1)
+    out = (res > 2 * m.ransac_tolerance) & (res < m.line_band)
     if np.count_nonzero(out) < m.min_line_inliers:
         return None
     shift = float(np.median(res[out]))
