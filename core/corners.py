@@ -33,6 +33,7 @@ __all__ = [
     "reference_line",
     "refit_on_ends",
     "walk_panel",
+    "walk_rear_rim",
 ]
 
 GRID = 0.05  # m, occupancy grid cell for the reference lines
@@ -337,3 +338,41 @@ def _off_square(side: PanelFit, rear: PanelFit) -> float:
     """Degrees the two panel lines are off a right angle."""
     cos = abs(float(side.line.direction @ rear.line.direction))
     return 90.0 - float(np.degrees(np.arccos(min(cos, 1.0))))
+
+
+def walk_rear_rim(
+    rear: PanelFit,
+    side: PanelFit,
+    c1: np.ndarray,
+    ab: np.ndarray,
+    z: np.ndarray,
+    scanner: np.ndarray,
+    limit: float,
+    m: MethodConfig,
+) -> None:
+    """Walk the rear again on its upper part away from the side panel, when the first walk ended
+    narrower than any compartment: a rear seen edge-on is a sparse rim, and the side panel's end
+    and the bumper under the rear make its first cells so dense that the rim after them reads as
+    the end. When the second walk goes farther, the rear is the rim from then on."""
+    top = side.height if np.isfinite(side.height) else float(np.percentile(side.band_z, 98))
+    keep = np.abs(side.line.residuals(rear.band_ab)) > m.rear_side_clearance
+    keep &= (rear.band_z > top - m.rear_top_depth) & (rear.band_z < top + 0.1)
+    if np.count_nonzero(keep) < m.min_line_inliers:
+        return
+    rim = PanelFit(
+        line=rear.line,
+        fit=rear.fit,
+        n_band=rear.n_band,
+        band_ab=rear.band_ab[keep],
+        band_z=rear.band_z[keep],
+        info=dict(rear.info),
+    )
+    walk_panel(rim, c1, ab, z, scanner, limit, m)
+    if rim.end > rear.end:
+        first = rear.end
+        names = ("line", "end", "stop", "density_step", "coverage", "height", "bridged")
+        for name in (*names, "band_ab", "band_z"):  # the walks after it read the rim too
+            setattr(rear, name, getattr(rim, name))
+        rear.info = rim.info
+        rear.info["rim_walk"] = True
+        rear.info["first_walk_end"] = round(first, 4)

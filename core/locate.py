@@ -21,6 +21,7 @@ from core.corners import (
     reference_line,
     refit_on_ends,
     walk_panel,
+    walk_rear_rim,
 )
 from core.density import returns_per_square_degree
 from core.errors import InputError
@@ -167,6 +168,8 @@ def locate(
         limits = (2 * frame.half_length + 1.0, 2 * frame.half_width + 1.0)
         walk_panel(side, c1, ab, z, scanner, limits[0], m)
         walk_panel(rear, c1, ab, z, scanner, limits[1], m)
+        if rear.end < m.min_width:
+            walk_rear_rim(rear, side, c1, ab, z, scanner, limits[1], m)
         c1, c2, c3 = _refine(
             side, rear, c1, ab, z, scanner, limits, m, ransac_rng, rear_inside=layout.rear == "far"
         )
