@@ -4,6 +4,7 @@ per-mark residuals, site save with a backup, settings, opening a recorded scan."
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from guihelpers import click_world, ground_and_box
 
 from core.cloud import Cloud
@@ -159,3 +160,31 @@ def test_station_save_keeps_a_backup(window, tmp_path):  # type: ignore[no-untyp
     assert load_station(path).arm.baud == 9600
     assert (tmp_path / "station.toml.bak").read_text() == first
     assert window.station_path == path
+
+
+def test_sampling_pattern_and_the_probes_room_in_settings(window, tmp_path):  # type: ignore[no-untyped-def]
+    w = _prepare(window)
+    w.records.sign_in_with("Tess", "2468")
+    s = w.technician.settings
+    s.load()
+    s.pattern.setCurrentIndex(s.pattern.findData("grid"))
+    s.rows.setValue(4)
+    s.columns.setValue(2)
+    s.probe_radius.setValue(0.06)
+    s.obstacle_clearance.setValue(0.2)
+    s.floor_clearance.setValue(0.15)
+    s.apply_button.click()
+    got = w.site.sampling
+    assert (got.pattern, got.rows, got.columns) == ("grid", 4, 2)
+    assert (got.probe_radius, got.obstacle_clearance, got.floor_clearance) == (0.06, 0.2, 0.15)
+    path = tmp_path / "site.toml"
+    w.save_site(path)
+    assert load_site(path).sampling == got  # what the window saves the site file reads back
+    s.probe_radius.setValue(0.5)  # wider than the margin: the site file would refuse it
+    with pytest.raises(ValueError, match="less than the margin"):
+        s.edited_site()
+    s.probe_radius.setValue(0.05)
+    s.rows.setValue(8)
+    s.columns.setValue(5)
+    with pytest.raises(ValueError, match="at most 32"):
+        s.edited_site()

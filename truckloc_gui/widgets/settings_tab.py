@@ -14,6 +14,7 @@ from PySide6.QtWidgets import (
     QDoubleSpinBox,
     QFormLayout,
     QGroupBox,
+    QHBoxLayout,
     QLineEdit,
     QPushButton,
     QScrollArea,
@@ -66,6 +67,20 @@ class SettingsTab(QWidget):
         sf.addRow(self.tr("Margin from the walls (m):"), self.margin)
         sf.addRow(self.tr("Number of points:"), self.count)
         sf.addRow(self.tr("Seed:"), self.seed)
+        self.pattern = QComboBox()
+        for name in ("random", "stratified", "five-point", "grid", "custom"):
+            self.pattern.addItem(self.tr(name), name)
+        self.rows, self.columns = QSpinBox(), QSpinBox()
+        self.rows.setRange(1, 32)
+        self.columns.setRange(1, 32)
+        self.probe_radius = _dspin(0.01, 1.0, 0.01, 3)
+        self.obstacle_clearance = _dspin(0.0, 2.0, 0.05, 2)
+        self.floor_clearance = _dspin(0.0, 2.0, 0.05, 2)
+        sf.addRow(self.tr("Pattern:"), self.pattern)
+        sf.addRow(self.tr("Grid rows x columns:"), _pair(self.rows, self.columns))
+        sf.addRow(self.tr("Probe radius (m):"), self.probe_radius)
+        sf.addRow(self.tr("Clearance from obstacles (m):"), self.obstacle_clearance)
+        sf.addRow(self.tr("Clearance above the floor (m):"), self.floor_clearance)
         lay.addWidget(sampling_box)
 
         method_box = QGroupBox(self.tr("Method parameters"))
@@ -153,6 +168,13 @@ class SettingsTab(QWidget):
         self.margin.setValue(site.sampling.margin)
         self.count.setValue(site.sampling.count)
         self.seed.setText("" if site.sampling.seed is None else str(site.sampling.seed))
+        s = site.sampling
+        self.pattern.setCurrentIndex(max(0, self.pattern.findData(s.pattern)))
+        self.rows.setValue(s.rows or 1)
+        self.columns.setValue(s.columns or 1)
+        self.probe_radius.setValue(s.probe_radius)
+        self.obstacle_clearance.setValue(s.obstacle_clearance)
+        self.floor_clearance.setValue(s.floor_clearance)
         for name, w in self.method_fields.items():
             value = getattr(site.method, name)
             if isinstance(w, QCheckBox):
@@ -174,6 +196,7 @@ class SettingsTab(QWidget):
         if text and not text.isdigit():
             raise ValueError(self.tr("The seed must be a whole number or empty."))
         site.sampling.seed = int(text) if text else None
+        self._edit_pattern(site.sampling)
         for name, w in self.method_fields.items():
             if isinstance(w, QCheckBox):
                 value: Any = w.isChecked()
@@ -184,9 +207,40 @@ class SettingsTab(QWidget):
             setattr(site.method, name, value)
         return site
 
+    def _edit_pattern(self, s: Any) -> None:
+        """The pattern and the probe's room from the form; ValueError for what the site file
+        would refuse (so a saved site always loads again)."""
+        s.pattern = self.pattern.currentData()
+        s.rows = int(self.rows.value()) if s.pattern == "grid" else None
+        s.columns = int(self.columns.value()) if s.pattern == "grid" else None
+        if s.pattern == "grid" and s.rows * s.columns > 32:
+            raise ValueError(self.tr("A grid takes at most 32 points (rows x columns)."))
+        if s.pattern == "custom" and not s.positions:
+            raise ValueError(self.tr("A custom pattern's positions are set in the site file."))
+        if s.pattern != "custom":
+            s.positions = None
+        if s.count_by_length and s.pattern not in ("random", "stratified"):
+            raise ValueError(
+                self.tr("The site's count-by-length table applies to random and stratified only.")
+            )
+        s.probe_radius = float(self.probe_radius.value())
+        if s.probe_radius >= s.margin:
+            raise ValueError(self.tr("The probe radius must be less than the margin."))
+        s.obstacle_clearance = float(self.obstacle_clearance.value())
+        s.floor_clearance = float(self.floor_clearance.value())
+
     @Slot()
     def apply(self) -> None:
         self.applied.emit(self.edited_site())
+
+
+def _pair(a: QWidget, b: QWidget) -> QWidget:
+    w = QWidget()
+    row = QHBoxLayout(w)
+    row.setContentsMargins(0, 0, 0, 0)
+    row.addWidget(a)
+    row.addWidget(b)
+    return w
 
 
 def _dspin(lo: float, hi: float, step: float, decimals: int) -> QDoubleSpinBox:
