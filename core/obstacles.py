@@ -11,7 +11,7 @@ from core.sampling_surface import CELL, INSET, InsideGrid
 PERSON_BINS = (0.4, 1.0)  # m above the grain: a person's body fills this span
 PERSON_BIN = 0.1  # m
 PERSON_WINDOW = 0.5  # m square: a person's footprint fits in it
-PERSON_MIN_CELLS = 8  # occupied cells per height bin in the window (a ladder's rails are 4-6)
+PERSON_EXTENT = 0.25  # m: a body's patch across at one height (seen edge-on, 0.28 m)
 PERSON_MIN_BINS = 4  # of the bins in PERSON_BINS, that many so filled
 
 
@@ -45,8 +45,10 @@ def footprints(grid: InsideGrid) -> list[np.ndarray]:
 def person_sized(grid: InsideGrid) -> float | None:
     """Height above the grain of a person-sized shape in the compartment, or None.
 
-    A person fills the span PERSON_BINS above the grain across a body's width in one window;
-    a tarp bow, a ridge bar, a ladder's rail or a post fills one height or one cell.
+    A person's body is a solid at every height of PERSON_BINS: in four of those 10 cm bins a
+    connected patch of obstacle cells at least PERSON_EXTENT across, all within one window. A
+    tarp bow or a ridge bar is such a patch at one or two heights, a ladder's rungs at two or
+    three, its rails, a post or a bow's legs are never that wide.
     """
     h = grid.obstacle_h
     if h.size == 0:
@@ -58,15 +60,31 @@ def person_sized(grid: InsideGrid) -> float | None:
         return None
     i, j = grid.cell_of(grid.obstacle_lw[use])
     nl, nw = grid.shape
-    occ = np.zeros((nbins, nl, nw), dtype=np.float32)
-    occ[hb[use], i, j] = 1.0
+    occ = np.zeros((nbins, nl, nw), dtype=bool)
+    occ[hb[use], i, j] = True
     w = max(1, round(PERSON_WINDOW / CELL))
-    filled = ndimage.uniform_filter(occ, size=(1, w, w), mode="constant") * (w * w)
-    bins_full = (filled >= PERSON_MIN_CELLS - 0.5).sum(axis=0)
-    where = bins_full >= PERSON_MIN_BINS
+    wide_bins = np.zeros((nl, nw), dtype=np.int32)
+    for b in range(nbins):  # height bins, not scan points
+        wide = _wide_patches(occ[b])
+        if wide.any():
+            wide_bins += ndimage.maximum_filter(wide, size=w, mode="constant")
+    where = wide_bins >= PERSON_MIN_BINS
     if not where.any():
         return None
     near = ndimage.binary_dilation(where, iterations=w)
     ci, cj = grid.cell_of(grid.obstacle_lw)
     mine = near[ci, cj]
     return float(h[mine].max()) if mine.any() else float(h.max())
+
+
+def _wide_patches(occupied: np.ndarray) -> np.ndarray:
+    """The cells of the 8-connected patches at least PERSON_EXTENT across."""
+    labels, n = ndimage.label(occupied, structure=np.ones((3, 3), dtype=bool))
+    if n == 0:
+        return np.zeros(occupied.shape, dtype=bool)
+    keep = np.zeros(n + 1, dtype=bool)
+    for k, box in enumerate(ndimage.find_objects(labels), start=1):
+        if box is not None:
+            span = max(box[0].stop - box[0].start, box[1].stop - box[1].start) * CELL
+            keep[k] = span >= PERSON_EXTENT
+    return keep[labels]
