@@ -7,6 +7,11 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+from core.site_reader import check_keys as _check_keys
+from core.site_reader import choice as _choice
+from core.site_reader import integer as _integer
+from core.site_reader import number as _number
+
 PATTERNS = ("random", "stratified", "five-point", "grid", "custom")
 NEW_SITE_PATTERN = "stratified"  # written into new sites; a file without `pattern` means random
 MAX_POINTS = 32  # the arm's plan size
@@ -80,8 +85,6 @@ STEP_TABLE = "sampling.count_by_length"
 
 def parse_sampling(r: Any, data: dict[str, Any]) -> SamplingConfig:
     """``[sampling]`` as a SamplingConfig; SiteError (via the reader ``r``) naming key and line."""
-    from core.site import _check_keys, _choice, _integer, _number
-
     _check_keys(r, TABLE, data, KEYS)
     out = SamplingConfig()
     if "pattern" in data:

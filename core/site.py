@@ -4,9 +4,7 @@ sampling, arm, method settings), read strictly so a typo is named with its line,
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import math
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -16,9 +14,13 @@ import numpy as np
 from core.errors import SiteError
 from core.method_config import MethodConfig
 from core.sampling_config import SamplingConfig, parse_sampling, sampling_table
+from core.site_reader import SiteReader as _Reader
+from core.site_reader import check_keys as _check_keys
+from core.site_reader import choice as _choice
+from core.site_reader import integer as _integer
+from core.site_reader import number as _number
 
 SCHEMA_VERSION = 1
-_HEADER = re.compile(r"^\[\[?\s*([A-Za-z_\"'][^\]]*)\]\]?\s*(#.*)?$")
 
 
 @dataclass
@@ -69,59 +71,11 @@ class Site:
 # ---------------------------------------------------------------- reading
 
 
-class _Reader:
-    """Validates one parsed TOML document and knows where each key sits in the text."""
-
-    def __init__(self, text: str, path: str) -> None:
-        self.lines = text.splitlines()
-        self.path = path
-
-    def line_of(self, table: str | None, key: str | None) -> int | None:
-        current: str | None = None
-        for number, raw in enumerate(self.lines, start=1):
-            line = raw.strip()
-            header = _HEADER.match(line)
-            if header:
-                current = header.group(1).strip().strip("\"'")
-                if (key is None and current == table) or (table is None and current == key):
-                    return number
-                continue
-            if key is not None and current == table:
-                name = line.split("=", 1)[0].strip().strip("\"'")
-                if "=" in line and name == key:
-                    return number
-        return None
-
-    def fail(self, table: str | None, key: str | None, message: str) -> SiteError:
-        where = f"{table}.{key}" if table and key else (key or f"[{table}]")
-        number = self.line_of(table, key)
-        at = f", line {number}" if number else ""
-        return SiteError(f"{self.path}{at}: {where}: {message}")
-
-
 def _plain(value: Any) -> Any:
     """tomlkit items -> plain Python values."""
     if hasattr(value, "unwrap"):
         return value.unwrap()
     return value
-
-
-def _number(r: _Reader, table: str, key: str, value: Any, *, positive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise r.fail(table, key, f"must be a number, got {type(value).__name__} {value!r}")
-    if not math.isfinite(float(value)):
-        raise r.fail(table, key, "must be a finite number")
-    if positive and value <= 0:
-        raise r.fail(table, key, f"must be greater than 0, got {value}")
-    return float(value)
-
-
-def _integer(r: _Reader, table: str, key: str, value: Any, *, minimum: int | None = None) -> int:
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise r.fail(table, key, f"must be a whole number, got {type(value).__name__} {value!r}")
-    if minimum is not None and value < minimum:
-        raise r.fail(table, key, f"must be at least {minimum}, got {value}")
-    return int(value)
 
 
 def _points(
@@ -147,14 +101,6 @@ def _points(
     if arr.shape[0] < min_rows:
         raise r.fail(table, key, f"must hold at least {min_rows} points, got {arr.shape[0]}")
     return arr
-
-
-def _check_keys(r: _Reader, table: str | None, data: dict[str, Any], allowed: list[str]) -> None:
-    for key in data:
-        if key not in allowed:
-            close = difflib.get_close_matches(key, allowed, n=1)
-            hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(allowed)})"
-            raise r.fail(table, key, f"unknown key{hint}")
 
 
 def _table(r: _Reader, doc: dict[str, Any], name: str, *, required: bool) -> dict[str, Any]:
@@ -208,14 +154,6 @@ def _parse_roi(r: _Reader, data: dict[str, Any]) -> RoiConfig:
         if min_height < 0:
             raise r.fail("roi", "min_height", f"must not be negative, got {min_height}")
     return RoiConfig(corners=corners, min_height=float(min_height))
-
-
-def _choice(r: _Reader, table: str, key: str, value: Any, choices: tuple[str, ...]) -> str:
-    if not isinstance(value, str) or value not in choices:
-        raise r.fail(
-            table, key, f"must be one of {', '.join(repr(c) for c in choices)}, got {value!r}"
-        )
-    return value
 
 
 def _parse_layout(r: _Reader, data: dict[str, Any]) -> LayoutConfig:

@@ -41,22 +41,22 @@
 <context>
     <name>CloudView</name>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="337" />
+        <location filename="../../truckloc_gui/view3d.py" line="358" />
         <source>5 m</source>
         <translation>5 米</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="437" />
+        <location filename="../../truckloc_gui/view3d.py" line="458" />
         <source>intensity</source>
         <translation>反射强度</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="440" />
+        <location filename="../../truckloc_gui/view3d.py" line="461" />
         <source>height (m)</source>
         <translation>高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="442" />
+        <location filename="../../truckloc_gui/view3d.py" line="463" />
         <source>z (m)</source>
         <translation>z (m)</translation>
     </message>
@@ -172,68 +172,68 @@ Correct the file or value and try again.</source>
 <context>
     <name>FilesTab</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="113" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="117" />
         <source>Load site file...</source>
         <translation>加载场地文件…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="114" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="118" />
         <source>Save site file</source>
         <translation>保存场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="115" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="119" />
         <source>Save site file as...</source>
         <translation>场地文件另存为…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="116" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="120" />
         <source>Load station file...</source>
         <translation>加载站点文件…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="117" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="121" />
         <source>Save station file</source>
         <translation>保存站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="118" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="122" />
         <source>Change technician PIN...</source>
         <translation>修改技术员密码…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="119" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="123" />
         <source>Site file:</source>
         <translation>场地文件：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="123" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="127" />
         <source>Station file:</source>
         <translation>站点文件：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="127" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="131" />
         <source>Every save keeps the previous file as &lt;name&gt;.bak.</source>
         <translation>每次保存都会把上一版保留为 &lt;文件名&gt;.bak。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="138" />
-        <location filename="../../truckloc_gui/widgets/technician.py" line="145" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="142" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="149" />
         <source>New PIN</source>
         <translation>新密码</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="139" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="143" />
         <source>New technician PIN (4 or more digits):</source>
         <translation>新的技术员密码（4 位或更多数字）：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="145" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="149" />
         <source>Repeat the new PIN:</source>
         <translation>再次输入新密码：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="151" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="155" />
         <source>PIN not changed: the two entries differ or are not 4+ digits.</source>
         <translation>密码未修改：两次输入不一致或不足 4 位数字。</translation>
     </message>
@@ -368,17 +368,17 @@ Correct the file or value and try again.</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="354" />
+        <location filename="../../truckloc_gui/main_window.py" line="360" />
         <source>Technician mode needs the history's technician accounts, and the history is not open: %s</source>
         <translation>技术员模式需要历史记录中的技术员账户，但历史记录未打开：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="364" />
+        <location filename="../../truckloc_gui/main_window.py" line="370" />
         <source>Not signed in: technician mode stays locked.</source>
         <translation>未登录：技术员模式保持锁定。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="415" />
+        <location filename="../../truckloc_gui/main_window.py" line="421" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
@@ -490,52 +490,52 @@ Correct the file or value and try again.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="286" />
+        <location filename="../../truckloc_gui/main_window.py" line="292" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="291" />
+        <location filename="../../truckloc_gui/main_window.py" line="297" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="298" />
+        <location filename="../../truckloc_gui/main_window.py" line="304" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="305" />
+        <location filename="../../truckloc_gui/main_window.py" line="311" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="306" />
+        <location filename="../../truckloc_gui/main_window.py" line="312" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="313" />
+        <location filename="../../truckloc_gui/main_window.py" line="319" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="316" />
+        <location filename="../../truckloc_gui/main_window.py" line="322" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="319" />
+        <location filename="../../truckloc_gui/main_window.py" line="325" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="331" />
+        <location filename="../../truckloc_gui/main_window.py" line="337" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="415" />
+        <location filename="../../truckloc_gui/main_window.py" line="421" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -669,77 +669,87 @@ Correct the file or value and try again.</source>
     </message>
     <message>
         <location filename="../../truckloc_gui/widgets/operator_panel.py" line="128" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="208" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="218" />
         <source>%v of %m points</source>
         <translation>%v / %m 个点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="130" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="131" />
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="178" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="131" />
+        <source>Surface (m)</source>
+        <translation>粮面 (m)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="132" />
+        <source>Depth limit (m)</source>
+        <translation>深度极限 (m)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="181" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="185" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="188" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="190" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="193" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="212" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="222" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="214" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="224" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="214" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="224" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="216" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="226" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="246" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="257" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="250" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="261" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="251" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="262" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="257" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="268" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="263" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="274" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="269" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="280" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
     </message>
@@ -1040,36 +1050,119 @@ Correct the file or value and try again.</source>
     </message>
 </context>
 <context>
+    <name>StationCheckTab</name>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="45" />
+        <source>Checks each device of the station on its own, then a test scan: the LiDAR, the motor drive (it turns), one scan, and the arm controller (no plan is sent). The window's devices are let go for the check; connect them again afterwards.</source>
+        <translation>逐一检查本站的每台设备，然后做一次试扫描：激光雷达、电机驱动器（会转动）、一次扫描，以及机械臂控制器（不发送作业计划）。检查期间窗口会释放这些设备，检查后请重新连接。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="52" />
+        <source>Include a test scan (one motor revolution)</source>
+        <translation>包含一次试扫描（电机转一圈）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="56" />
+        <source>Run check</source>
+        <translation>开始检查</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="57" />
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="58" />
+        <source>Save report…</source>
+        <translation>保存报告…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="65" />
+        <source>Not run yet.</source>
+        <translation>尚未运行。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="89" />
+        <source>No station file is loaded: load one first.</source>
+        <translation>未加载站点文件：请先加载。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="95" />
+        <source>A scan or a plan is running: wait until it ends.</source>
+        <translation>正在扫描或执行作业计划：请等待结束。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="101" />
+        <source>Checking…</source>
+        <translation>正在检查…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="142" />
+        <source>%d step(s) FAILED. First: %s %s — %s</source>
+        <translation>%d 个步骤失败。第一个：%s %s — %s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="146" />
+        <source>All steps passed.</source>
+        <translation>所有步骤均通过。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="154" />
+        <source>The check stopped: %s</source>
+        <translation>检查已停止：%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="173" />
+        <source>Saved in %s</source>
+        <translation>已保存到 %s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="178" />
+        <source>Save the station check report</source>
+        <translation>保存站点检查报告</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/station_check.py" line="183" />
+        <source>Could not save the report: %s</source>
+        <translation>无法保存报告：%s</translation>
+    </message>
+</context>
+<context>
     <name>TechnicianPanel</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="42" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="43" />
         <source>Click the four corners of the parking rectangle in order around it. Drag a numbered corner to move it; Cancel keeps the old ROI.</source>
         <translation>按顺序点击停车矩形的四个角点。拖动带编号的角点可移动它；“取消”保留原 ROI。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="53" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="55" />
         <source>Ground</source>
         <translation>地面</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="54" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="56" />
         <source>ROI</source>
         <translation>ROI</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="55" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="57" />
         <source>Settings</source>
         <translation>设置</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="56" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="58" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/technician.py" line="57" />
+        <location filename="../../truckloc_gui/widgets/technician.py" line="59" />
         <source>Files</source>
         <translation>文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/technician.py" line="60" />
+        <source>Station check</source>
+        <translation>站点检查</translation>
     </message>
 </context>
 <context>
@@ -1454,4 +1547,4 @@ Correct the file or value and try again.</source>
         <translation>取自窗口中刚定位的车辆</translation>
     </message>
 </context>
-<context><name>HistoryModel</name><message><source>Run</source><translation>作业</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Length (m)</source><translation>长度 (m)</translation></message><message><source>Width (m)</source><translation>宽度 (m)</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Scan</source><translation>扫描</translation></message></context><context><name>Reasons</name><message><source>Too few points on the {panel} panel ({inliers}, need {need}) to trust its line.</source><translation>{panel}板上的点太少（{inliers} 个，至少需要 {need} 个），无法可靠拟合其直线。</translation></message><message><source>The {panel} panel is not one straight face: only {percent:.0f}% of its points fit a line.</source><translation>{panel}板不是一个平直的面：只有 {percent:.0f}% 的点落在一条直线上。</translation></message><message><source>The {panel} panel is not straight enough (line RMS {rms_cm:.1f} cm, limit {limit_cm:.1f} cm).</source><translation>{panel}板不够平直（直线均方根 {rms_cm:.1f} cm，上限 {limit_cm:.1f} cm）。</translation></message><message><source>The {panel} panel runs to the edge of the parking rectangle; its far end is not seen.</source><translation>{panel}板一直延伸到停车区域边缘，看不到它的远端。</translation></message><message><source>Only {percent:.0f}% of the {panel} panel is visible; something hides it.</source><translation>{panel}板只有 {percent:.0f}% 可见，有物体遮挡。</translation></message><message><source>The {panel} panel bulges by {bulge_cm:.0f} cm; the truck is deformed.</source><translation>{panel}板鼓出 {bulge_cm:.0f} cm，车厢已变形。</translation></message><message><source>The side and rear panels meet at {angle:.1f} deg, not at a right angle; the panels were not found reliably.</source><translation>侧板与后板的夹角为 {angle:.1f} 度，不是直角；未能可靠找到车厢板。</translation></message><message><source>The measured compartment length {length:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢长度 {length:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The measured compartment width {width:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢宽度 {width:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The compartment reaches outside the parking rectangle; the truck is not parked in it.</source><translation>车厢超出了停车区域，车辆没有停在区域内。</translation></message><message><source>The {panel} panel goes on past the end found {end:.2f} m from the rear corner ({percent:.0f}% of its points continue there); its end is not certain.</source><translation>{panel}板在距后角 {end:.2f} m 处找到的端点之后仍在延续（{percent:.0f}% 的点继续延伸），其端点不确定。</translation></message><message><source>The side panel's end found by the walk ({walk:.2f} m from the rear) and the front panel's inner face ({face:.2f} m with the panel thickness) disagree by {apart_cm:.0f} cm (tolerance {tol_cm:.0f} cm); the compartment's end is not certain.</source><translation>沿侧板找到的端点（距后部 {walk:.2f} m）与前板内侧面（计入板厚为 {face:.2f} m）相差 {apart_cm:.0f} cm（容差 {tol_cm:.0f} cm），车厢端点不确定。</translation></message><message><source>A wall at panel height crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道与车厢板同高的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall facing the scanner crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道面向扫描仪的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>Rays from the scanner passed through the {wall} panel found, {at:.2f} m from its corner ({percent:.0f}% of the rays that reached it there, limit {limit:.0f}%): no panel stands there; the compartment is not where it was found.</source><translation>扫描仪的光线在距角点 {at:.2f} m 处穿过了找到的{wall}板（到达该处的光线中 {percent:.0f}% 穿过，上限 {limit:.0f}%）：那里没有车厢板，车厢不在找到的位置。</translation></message><message><source>The rear panel should be seen from inside (rear far) but the scanner stands behind it; the layout does not match this truck.</source><translation>后板应从车厢内侧看到（后部在远端），但扫描仪位于其后方；布局设置与此车不符。</translation></message><message><source>The side panel runs on {step_cm:.1f} cm behind the rear panel's line, more than its thickness ({rim_cm:.1f} cm at its top rim); the rear corners are not certain.</source><translation>侧板越过后板直线 {step_cm:.1f} cm，超过板厚（顶沿处 {rim_cm:.1f} cm），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured (one of its two estimates found no points); the rear corners are not certain.</source><translation>后板只能从内侧看到，无法测量其厚度（两种估计之一没有找到点），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).</source><translation>后板只能从内侧看到，其厚度测量结果不一致（{rough_cm:.1f} cm 与 {edge_cm:.1f} cm，容差 {tol_cm:.0f} cm）。</translation></message><message><source>The scan is too sparse to judge: {found:.0f} returns per square degree over the parking rectangle, the method is validated from {need:.0f}; check the scan's duration and the scanner's settings.</source><translation>扫描点太稀疏，无法判断：停车区域内每平方度只有 {found:.0f} 个回波，本方法在 {need:.0f} 个及以上才经过验证；请检查扫描时长和扫描仪设置。</translation></message><message><source>The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; the rear corners are not certain.</source><translation>测得的板厚 {thickness_cm:.1f} cm 超出 {lo_cm:.0f}..{hi_cm:.0f} cm 范围，后角不确定。</translation></message><message><source>No side panel was found in the parking rectangle.</source><translation>在停车区域内没有找到侧板。</translation></message><message><source>No rear panel was found in the parking rectangle.</source><translation>在停车区域内没有找到后板。</translation></message><message><source>The side and rear panel lines are parallel; the panels were not found.</source><translation>侧板与后板的直线平行，未能找到车厢板。</translation></message><message><source>The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of {margin} m.</source><translation>车厢（{length:.2f} x {width:.2f} m）太小，无法留出 {margin} m 的扦样边距。</translation></message><message><source>{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}（Linux 伪终端不接受奇偶校验，请用校验位 N）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}（{detail}）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it</source><translation>{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口</translation></message><message><source>{device}: no valid answer within {timeout:g} s on {port}</source><translation>{device}：在 {port} 上 {timeout:g} 秒内没有有效应答</translation></message><message><source>no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address</source><translation>UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址</translation></message></context><context><name>Figures</name><message><source>side</source><translation>侧</translation></message><message><source>rear</source><translation>后</translation></message><message><source>front</source><translation>前</translation></message><message><source>arm controller</source><translation>机械臂控制器</translation></message><message><source>motor drive</source><translation>电机驱动器</translation></message><message><source>simulated arm</source><translation>模拟机械臂</translation></message></context></TS>
+<context><name>HistoryModel</name><message><source>Run</source><translation>作业</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Length (m)</source><translation>长度 (m)</translation></message><message><source>Width (m)</source><translation>宽度 (m)</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Scan</source><translation>扫描</translation></message></context><context><name>Reasons</name><message><source>Too few points on the {panel} panel ({inliers}, need {need}) to trust its line.</source><translation>{panel}板上的点太少（{inliers} 个，至少需要 {need} 个），无法可靠拟合其直线。</translation></message><message><source>The {panel} panel is not one straight face: only {percent:.0f}% of its points fit a line.</source><translation>{panel}板不是一个平直的面：只有 {percent:.0f}% 的点落在一条直线上。</translation></message><message><source>The {panel} panel is not straight enough (line RMS {rms_cm:.1f} cm, limit {limit_cm:.1f} cm).</source><translation>{panel}板不够平直（直线均方根 {rms_cm:.1f} cm，上限 {limit_cm:.1f} cm）。</translation></message><message><source>The {panel} panel runs to the edge of the parking rectangle; its far end is not seen.</source><translation>{panel}板一直延伸到停车区域边缘，看不到它的远端。</translation></message><message><source>Only {percent:.0f}% of the {panel} panel is visible; something hides it.</source><translation>{panel}板只有 {percent:.0f}% 可见，有物体遮挡。</translation></message><message><source>The {panel} panel bulges by {bulge_cm:.0f} cm; the truck is deformed.</source><translation>{panel}板鼓出 {bulge_cm:.0f} cm，车厢已变形。</translation></message><message><source>The side and rear panels meet at {angle:.1f} deg, not at a right angle; the panels were not found reliably.</source><translation>侧板与后板的夹角为 {angle:.1f} 度，不是直角；未能可靠找到车厢板。</translation></message><message><source>The measured compartment length {length:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢长度 {length:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The measured compartment width {width:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢宽度 {width:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The compartment reaches outside the parking rectangle; the truck is not parked in it.</source><translation>车厢超出了停车区域，车辆没有停在区域内。</translation></message><message><source>The {panel} panel goes on past the end found {end:.2f} m from the rear corner ({percent:.0f}% of its points continue there); its end is not certain.</source><translation>{panel}板在距后角 {end:.2f} m 处找到的端点之后仍在延续（{percent:.0f}% 的点继续延伸），其端点不确定。</translation></message><message><source>The side panel's end found by the walk ({walk:.2f} m from the rear) and the front panel's inner face ({face:.2f} m with the panel thickness) disagree by {apart_cm:.0f} cm (tolerance {tol_cm:.0f} cm); the compartment's end is not certain.</source><translation>沿侧板找到的端点（距后部 {walk:.2f} m）与前板内侧面（计入板厚为 {face:.2f} m）相差 {apart_cm:.0f} cm（容差 {tol_cm:.0f} cm），车厢端点不确定。</translation></message><message><source>A wall at panel height crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道与车厢板同高的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall facing the scanner crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道面向扫描仪的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>Rays from the scanner passed through the {wall} panel found, {at:.2f} m from its corner ({percent:.0f}% of the rays that reached it there, limit {limit:.0f}%): no panel stands there; the compartment is not where it was found.</source><translation>扫描仪的光线在距角点 {at:.2f} m 处穿过了找到的{wall}板（到达该处的光线中 {percent:.0f}% 穿过，上限 {limit:.0f}%）：那里没有车厢板，车厢不在找到的位置。</translation></message><message><source>The rear panel should be seen from inside (rear far) but the scanner stands behind it; the layout does not match this truck.</source><translation>后板应从车厢内侧看到（后部在远端），但扫描仪位于其后方；布局设置与此车不符。</translation></message><message><source>The side panel runs on {step_cm:.1f} cm behind the rear panel's line, more than its thickness ({rim_cm:.1f} cm at its top rim); the rear corners are not certain.</source><translation>侧板越过后板直线 {step_cm:.1f} cm，超过板厚（顶沿处 {rim_cm:.1f} cm），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured (one of its two estimates found no points); the rear corners are not certain.</source><translation>后板只能从内侧看到，无法测量其厚度（两种估计之一没有找到点），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).</source><translation>后板只能从内侧看到，其厚度测量结果不一致（{rough_cm:.1f} cm 与 {edge_cm:.1f} cm，容差 {tol_cm:.0f} cm）。</translation></message><message><source>The scan is too sparse to judge: {found:.0f} returns per square degree over the parking rectangle, the method is validated from {need:.0f}; check the scan's duration and the scanner's settings.</source><translation>扫描点太稀疏，无法判断：停车区域内每平方度只有 {found:.0f} 个回波，本方法在 {need:.0f} 个及以上才经过验证；请检查扫描时长和扫描仪设置。</translation></message><message><source>The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; the rear corners are not certain.</source><translation>测得的板厚 {thickness_cm:.1f} cm 超出 {lo_cm:.0f}..{hi_cm:.0f} cm 范围，后角不确定。</translation></message><message><source>The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of {margin} m.</source><translation>车厢（{length:.2f} x {width:.2f} m）太小，无法留出 {margin} m 的扦样边距。</translation></message><message><source>Someone may be on the load: a person-sized shape stands {height:.1f} m above the grain inside the compartment; nothing is sampled until it is clear.</source><translation>货物上可能有人：车厢内有一个人形物体高出粮面 {height:.1f} m；在其离开之前不进行扦样。</translation></message><message><source>The floor's height is not known: the scanned side panel's lower edge was not seen; set [sampling] floor_height in the site file.</source><translation>车厢底板高度未知：没有看到所扫描侧板的下沿；请在场地文件中设置 [sampling] floor_height。</translation></message><message><source>Sampling point {point} ({pattern}) cannot be placed {clearance:.2f} m clear of what stands above the grain anywhere in its cell; the plan is refused.</source><translation>扦样点 {point}（{pattern}）在其单元内的任何位置都无法与粮面上方的物体保持 {clearance:.2f} m 的距离；作业计划被拒绝。</translation></message><message><source>The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置都没有看到粮面；作业计划被拒绝。</translation></message><message><source>There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point {point} ({pattern}) anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置，底板安全距离以上的粮层都不超过 {depth:.2f} m；作业计划被拒绝。</translation></message><message><source>No side panel was found in the parking rectangle.</source><translation>在停车区域内没有找到侧板。</translation></message><message><source>No rear panel was found in the parking rectangle.</source><translation>在停车区域内没有找到后板。</translation></message><message><source>The side and rear panel lines are parallel; the panels were not found.</source><translation>侧板与后板的直线平行，未能找到车厢板。</translation></message><message><source>{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}（Linux 伪终端不接受奇偶校验，请用校验位 N）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}（{detail}）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it</source><translation>{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口</translation></message><message><source>{device}: no valid answer within {timeout:g} s on {port}</source><translation>{device}：在 {port} 上 {timeout:g} 秒内没有有效应答</translation></message><message><source>no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address</source><translation>UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址</translation></message></context><context><name>Figures</name><message><source>side</source><translation>侧</translation></message><message><source>rear</source><translation>后</translation></message><message><source>front</source><translation>前</translation></message><message><source>arm controller</source><translation>机械臂控制器</translation></message><message><source>motor drive</source><translation>电机驱动器</translation></message><message><source>simulated arm</source><translation>模拟机械臂</translation></message></context></TS>

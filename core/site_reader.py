@@ -1,0 +1,78 @@
+"""Reading a site file's values: where each key sits in the text, and checks of numbers,
+whole numbers, choices and unknown keys that name the key and its line (shared by the site's
+tables and the sampling table)."""
+
+from __future__ import annotations
+
+import difflib
+import math
+import re
+from typing import Any
+
+from core.errors import SiteError
+
+HEADER = re.compile(r"^\[\[?\s*([A-Za-z_\"'][^\]]*)\]\]?\s*(#.*)?$")
+
+
+class SiteReader:
+    """Validates one parsed TOML document and knows where each key sits in the text."""
+
+    def __init__(self, text: str, path: str) -> None:
+        self.lines = text.splitlines()
+        self.path = path
+
+    def line_of(self, table: str | None, key: str | None) -> int | None:
+        current: str | None = None
+        for number, raw in enumerate(self.lines, start=1):
+            line = raw.strip()
+            header = HEADER.match(line)
+            if header:
+                current = header.group(1).strip().strip("\"'")
+                if (key is None and current == table) or (table is None and current == key):
+                    return number
+                continue
+            if key is not None and current == table:
+                name = line.split("=", 1)[0].strip().strip("\"'")
+                if "=" in line and name == key:
+                    return number
+        return None
+
+    def fail(self, table: str | None, key: str | None, message: str) -> SiteError:
+        where = f"{table}.{key}" if table and key else (key or f"[{table}]")
+        number = self.line_of(table, key)
+        at = f", line {number}" if number else ""
+        return SiteError(f"{self.path}{at}: {where}: {message}")
+
+
+def number(r: SiteReader, table: str, key: str, value: Any, *, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise r.fail(table, key, f"must be a number, got {type(value).__name__} {value!r}")
+    if not math.isfinite(float(value)):
+        raise r.fail(table, key, "must be a finite number")
+    if positive and value <= 0:
+        raise r.fail(table, key, f"must be greater than 0, got {value}")
+    return float(value)
+
+
+def integer(r: SiteReader, table: str, key: str, value: Any, *, minimum: int | None = None) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise r.fail(table, key, f"must be a whole number, got {type(value).__name__} {value!r}")
+    if minimum is not None and value < minimum:
+        raise r.fail(table, key, f"must be at least {minimum}, got {value}")
+    return int(value)
+
+
+def check_keys(r: SiteReader, table: str | None, data: dict[str, Any], allowed: list[str]) -> None:
+    for key in data:
+        if key not in allowed:
+            close = difflib.get_close_matches(key, allowed, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(allowed)})"
+            raise r.fail(table, key, f"unknown key{hint}")
+
+
+def choice(r: SiteReader, table: str, key: str, value: Any, choices: tuple[str, ...]) -> str:
+    if not isinstance(value, str) or value not in choices:
+        raise r.fail(
+            table, key, f"must be one of {', '.join(repr(c) for c in choices)}, got {value!r}"
+        )
+    return value
