@@ -164,7 +164,7 @@ def test_sent_truck_is_recorded_opened_again_and_reported(window, qtbot, seeded,
     assert job is not None
     qtbot.waitUntil(lambda: job.isFinished(), timeout=60_000)
     pdf = PdfReader(str(out))
-    text = pdf.pages[0].extract_text()
+    text = "\n".join(page.extract_text() for page in pdf.pages)  # quality may run onto page 2
     assert f"Run {run.id}" in text and "sampled" in text
     assert len(pdf.pages[0].images) >= 1 or "/XObject" in str(pdf.pages[0]["/Resources"])
 
