@@ -31,12 +31,13 @@ from core.inside import (
     facing_wall_before_end,
     far_side_offset,
     front_face_position,
+    straight_across,
 )
 from core.lines import intersect
 from core.reasons import Reason, register
 from core.result import LocateResult, write_result_json
 from core.roi import crop_roi, derive_layout, roi_frame
-from core.sampling import draw_sampling_points
+from core.sampling_plan import plan_sampling, result_fields
 from core.site import Site
 from core.thickness import rim_width
 
@@ -46,11 +47,6 @@ R_NO_SIDE = register("side_not_found", "No side panel was found in the parking r
 R_NO_REAR = register("rear_not_found", "No rear panel was found in the parking rectangle.")
 R_PARALLEL = register(
     "lines_parallel", "The side and rear panel lines are parallel; the panels were not found."
-)
-R_TOO_SMALL = register(
-    "too_small",
-    "The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of "
-    "{margin} m.",
 )
 
 
@@ -185,13 +181,25 @@ def locate(
             side.info.get("rim_height", side.height),
             m,
         )
+    top = side.info.get("rim_height", side.height)
+    bands = {
+        "cross_wall": (top - m.wall_band, top + m.wall_band),
+        "facing_wall": (top - m.far_face_depth, top - 0.03),
+    }
+    for key, at in (("cross_wall", wall), ("facing_wall", facing)):
+        if at is not None:
+            straight = straight_across(ab, z, c1, c2, c3, at, *bands[key], m)
+            quality[f"{key}_straight"] = round(straight, 3)
+            if straight < m.wall_straight_fraction:
+                # not straight and square across the width: the front of a heap of grain
+                wall = None if key == "cross_wall" else wall
+                facing = None if key == "facing_wall" else facing
     quality["interior"] = {
         "cross_wall": None if wall is None else round(wall, 3),
         "facing_wall": None if facing is None else round(facing, 3),
     }
     c4 = c2 + c3 - c1
     local = np.array([c1, c2, c3, c4])
-    top = side.info.get("rim_height", side.height)
     carve = rays_through_walls(ab, z, scanner, local, top, side.info.get("z_cut", top - 0.5), m)
     quality["free_space"] = [vars(w) for w in carve]
     corners_site = frame.to_site(local)
@@ -233,19 +241,10 @@ def locate(
     if reason is not None:
         return refuse(reason)
     with clock.stage("sampling"):
-        plan = draw_sampling_points(
-            corners_site[0],
-            corners_site[1],
-            corners_site[2],
-            margin=site.sampling.margin,
-            count=site.sampling.count,
-            seed=site.sampling.seed,
-            rng=rng,
-        )
-    if plan is None:
-        return refuse(
-            Reason(R_TOO_SMALL, {"length": length, "width": width, "margin": site.sampling.margin})
-        )
+        plan = plan_sampling(pts.xyz, corners_site, site.sampling, rng=rng)
+    if isinstance(plan, Reason):
+        return refuse(plan)
+    quality["sampling"] = plan.info
     overlay.update(safe_zone=plan.safe_zone, sampling=plan.points)
     corners_scanner = lev.to_scanner(np.column_stack([corners_site, np.zeros(4)]))
     ground_pts = np.column_stack([plan.points, np.zeros(len(plan.points))])
@@ -269,6 +268,7 @@ def locate(
         timings=clock.timings,
         levelling=lev,
         overlay=overlay,
+        **result_fields(plan, site.arm.transform),
     )
 
 

@@ -29,6 +29,9 @@ CHOICES: dict[tuple[str, str], tuple[str, ...]] = {
     ("arm", "parity"): PARITIES,
     ("sim", "side"): ("", "left", "right"),
     ("sim", "rear"): ("", "near", "far"),
+    ("sim", "load"): ("", "flat", "heaps", "part", "empty", "above-rim"),  # LOAD_KINDS
+    ("sim", "dark"): ("", "yes", "no"),
+    ("sim", "parking"): ("drivers", "legacy"),
 }
 # whole-number keys with a range: a Modbus unit id answers only in 1..247 (0 is broadcast), and
 # no serial adapter runs past 12 Mbaud

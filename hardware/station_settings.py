@@ -141,6 +141,9 @@ class SimSettings:
     hard: list[str] = field(default_factory=list)
     seconds_per_point: float = 3.0  # simulated arm: time per sampling point
     mount_error: SimMountError = field(default_factory=SimMountError)
+    load: str = ""  # "" drawn from the seed, or one of hardware.sim.loads.LOAD_KINDS
+    dark: str = ""  # "" drawn, "yes" dark panel spans, "no" none
+    parking: str = "drivers"  # "drivers" (drawn as drivers park) or "legacy"
 
 
 @dataclass

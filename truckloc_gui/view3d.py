@@ -31,6 +31,8 @@ OVERLAY_STYLE: dict[str, tuple[str, float]] = {
     "side_line": ("#ff5ad1", 2.0),
     "rear_line": ("#ff9f1c", 2.0),
     "picks": ("#ffffff", 2.0),
+    "obstacles": ("#ff3b30", 3.0),
+    "keep_out": ("#ff9500", 1.5),
 }
 
 
@@ -238,6 +240,25 @@ class CloudView(ViewPicking, QWidget):
         self._overlays.add(name)
         self.request_render()
 
+    def set_polylines(self, name: str, polylines: list[np.ndarray]) -> None:
+        """Many closed polylines (obstacle footprints) as one named actor."""
+        if not polylines:
+            self.remove(name)
+            return
+        mesh = pv.MultiBlock([pv.lines_from_points(np.vstack([p, p[:1]])) for p in polylines])
+        style_color, width = OVERLAY_STYLE.get(name, ("#ffffff", 2.0))
+        self.plotter.add_mesh(
+            mesh.combine(),
+            color=style_color,
+            line_width=width,
+            name=name,
+            pickable=False,
+            reset_camera=False,
+            render=False,
+        )
+        self._overlays.add(name)
+        self.request_render()
+
     def set_markers(
         self,
         name: str,
@@ -402,6 +423,16 @@ class CloudView(ViewPicking, QWidget):
         interval = 2.0 * frame_s / LIVE_FRAME_SHARE * 1000.0
         ms = int(min(max(interval, LIVE_RENDER_INTERVAL_MS), LIVE_RENDER_MAX_MS))
         self._render_timer.setInterval(ms)
+
+    def retranslate(self) -> None:
+        """The 3-D labels (colour bar, ruler) drawn again in the language just installed."""
+        if self.home is not None:
+            self._draw_scale()
+        if self._cloud_xyz is not None:
+            for title in list(self.plotter.scalar_bars.keys()):
+                self.plotter.remove_scalar_bar(title, render=False)
+            self._draw_cloud()
+        self.request_render()
 
     def screenshot(self, path: str) -> None:
         self.render_now()

@@ -48,6 +48,7 @@ class SimScanner:
 
     def connect(self) -> None:
         from hardware.sim import make_scene
+        from hardware.sim.parking import ParkingChoice
 
         sim = self.station.sim
         self._scene = make_scene(
@@ -58,6 +59,9 @@ class SimScanner:
             hard=tuple(sim.hard),
             mount=sensor_mount(self.station),
             assumed_mount=assembly_mount(self.station),
+            load=sim.load or None,
+            dark={"yes": True, "no": False}.get(sim.dark),
+            parking=ParkingChoice(sim.parking),
         )
         self._state = DeviceState.CONNECTED
 
