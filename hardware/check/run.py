@@ -9,7 +9,7 @@ from collections.abc import Callable
 from hardware.check.report import FAIL, CheckReport, CheckStep, skipped
 from hardware.station_settings import Station
 
-SCAN_NAMES = ("coverage", "largest gap", "mount roll (ground)", "mount pitch (ground)")
+SCAN_NAMES = ("coverage", "largest gap", "mount roll (ground)", "mount (two halves)")
 
 
 def run_check(

@@ -3,7 +3,8 @@ each half of the LiDAR's spin sees once per motor turn: a roll error tilts the t
 ground apart (one up, one down with distance), so the roll that lays them on one plane is read.
 
 A flat ground does not show the mount's pitch, yaw or offset (to first order they move the
-ground along itself); ``truckloc calibrate-mount`` reads those from the lane's walls."""
+ground along itself); a quick mount fit on the whole turn (the two halves laid on each other,
+as ``truckloc calibrate-mount`` does) reads the pitch and offset from the walls."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from core.errors import TruckLocError
+from core.mount_fit import MountFitConfig
 from hardware.assembly import assemble_scan
 from hardware.check.report import CheckStep, failed, passed, skipped
 from hardware.mount import LidarMount, lidar_to_scanner
@@ -23,7 +25,11 @@ from hardware.station_settings import Station
 
 DEV = "scan"
 ROLL_LIMIT_DEG = 0.1
+HALVES = "mount (two halves)"
+HALVES_ANGLE_DEG = 0.05  # 1.3 cm at 15 m; the quick fit itself is good to about 0.01
+HALVES_OFFSET_MM = 5.0
 MAX_GROUND_POINTS = 40_000
+QUICK_FIT = MountFitConfig(max_points=200_000, fine_rematches=0)  # a few seconds
 
 
 def lidar_points(s: ScanSlice) -> tuple[np.ndarray, np.ndarray] | None:
@@ -147,11 +153,53 @@ def mount_roll_step(slices: list[ScanSlice], station: Station) -> CheckStep:
     return passed(DEV, "mount roll (ground)", figure, roll_error_deg=deg)
 
 
+def mount_halves_step(slices: list[ScanSlice], station: Station) -> CheckStep:
+    """The mount the two halves of the LiDAR's spin show against the one the scan was assembled
+    with: a quick mount fit (core.mount_fit, coarse pass only), so the pitch and offset, which a
+    flat ground hides, are checked too; the halves' separation before and after."""
+    from core.mount_fit import MountPose, fit_mount
+
+    parts = [lidar_points(s) for s in slices]
+    if not parts or any(p is None for p in parts):
+        return skipped(DEV, HALVES, "this scanner gives no LiDAR-frame points")
+    lidar = np.concatenate([p[0] for p in parts if p is not None])
+    angles = np.concatenate([p[1] for p in parts if p is not None])
+    mount, label = station.mount.to_mount(), "[mount]"
+    if slices and "mount" in slices[0].info and station.mount == type(station.mount)():
+        mount, label = slices[0].info["mount"], "the simulator's mount"  # [mount] left at default
+    pose = MountPose(mount.roll, mount.pitch, mount.yaw, mount.offset, mount.nominal)
+    try:
+        fit = fit_mount(lidar, angles, start=pose, config=QUICK_FIT)
+    except TruckLocError as err:
+        return failed(DEV, HALVES, str(err), "clear the lane around the scanner and scan again")
+    d_roll = math.degrees(fit.pose.roll - pose.roll)
+    d_pitch = math.degrees(fit.pose.pitch - pose.pitch)
+    d_xy = 1000.0 * np.subtract(fit.pose.offset[:2], pose.offset[:2])
+    figure = (
+        f"halves {100 * fit.median_before:.2f} cm apart under {label}, "
+        f"{100 * fit.median_after:.2f} cm with the mount they show: roll {d_roll:+.3f}, "
+        f"pitch {d_pitch:+.3f} degrees, offset x {d_xy[0]:+.1f}, y {d_xy[1]:+.1f} mm from {label}"
+    )
+    values = {"roll_error_deg": d_roll, "pitch_error_deg": d_pitch,
+              "offset_error_mm": [float(d_xy[0]), float(d_xy[1])],
+              "halves_median_before_m": fit.median_before}  # fmt: skip
+    if max(abs(d_roll), abs(d_pitch)) > HALVES_ANGLE_DEG or np.abs(d_xy).max() > HALVES_OFFSET_MM:
+        return failed(
+            DEV,
+            HALVES,
+            figure,
+            f"more than {HALVES_ANGLE_DEG:g} degrees or {HALVES_OFFSET_MM:g} mm off: run "
+            "truckloc calibrate-mount on a recording of the lane (truckloc scan keeps one)",
+            **values,
+        )
+    return passed(DEV, HALVES, figure, **values)
+
+
 def check_scan(station: Station, stop: threading.Event | None = None) -> list[CheckStep]:
     """One scan through the station's own scanner, then its coverage, gap and mount roll."""
     from hardware.factory import open_scanner
 
-    names = ("coverage", "largest gap", "mount roll (ground)", "mount pitch (ground)")
+    names = ("coverage", "largest gap", "mount roll (ground)", HALVES)
     st = station
     if station.lidar.source == "sim":  # nobody needs to wait for a simulated motor
         st = dataclasses.replace(station, sim=dataclasses.replace(station.sim, realtime=0.0))
@@ -202,12 +250,5 @@ def check_scan(station: Station, stop: threading.Event | None = None) -> list[Ch
         else passed(DEV, "largest gap", figure, max_gap_deg=gap)
     )
     steps.append(mount_roll_step(slices, station))
-    steps.append(
-        skipped(
-            DEV,
-            "mount pitch (ground)",
-            "a flat ground does not show the pitch; "
-            "truckloc calibrate-mount reads it from the lane's walls",
-        )
-    )
+    steps.append(mount_halves_step(slices, station))
     return steps

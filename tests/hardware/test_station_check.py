@@ -17,7 +17,7 @@ from hardware.check.arm import check_arm
 from hardware.check.drive import check_drive
 from hardware.check.lidar import check_lidar
 from hardware.check.report import FAIL, PASS, SKIP, CheckStep
-from hardware.check.scan import mount_roll_step
+from hardware.check.scan import mount_halves_step, mount_roll_step
 from hardware.check.simsensor import free_udp_port
 from hardware.lidar.simsensor import send_packets
 from hardware.ptycable import PtyCable
@@ -47,7 +47,7 @@ def test_the_simulated_station_passes_every_step(tmp_path: Path, capsys) -> None
     doc = json.loads((tmp_path / "report" / "station-check.json").read_text())
     steps = {(s["device"], s["name"]): s["outcome"] for s in doc["steps"]}
     assert doc["ok"] is True and len(steps) == 17
-    assert [k for k, v in steps.items() if v != PASS] == [("scan", "mount pitch (ground)")]
+    assert [k for k, v in steps.items() if v != PASS] == []
     assert {d for d, _ in steps} == {"lidar", "drive", "scan", "arm"}
     assert "ALL STEPS PASSED" in (tmp_path / "report" / "station-check.txt").read_text()
     assert (tmp_path / "report" / "station-check.pdf").read_bytes()[:5] == b"%PDF-"
@@ -169,3 +169,28 @@ def test_a_wrong_mount_roll_is_read_from_the_ground() -> None:
     st.mount = dataclasses.replace(st.mount, roll_deg=math.degrees(true.roll))
     step = mount_roll_step(slices, st)
     assert step.outcome == PASS and abs(step.values["roll_error_deg"]) < 0.02
+
+
+def test_a_wrong_mount_pitch_and_offset_show_in_the_two_halves() -> None:
+    """What a flat ground hides (pitch, offset across the axis) the halves' quick fit shows."""
+    from hardware.sim.sim_scanner import SimScanner
+
+    st = _sim_station()
+    scanner = SimScanner(st)
+    scanner.connect()
+    slices = list(scanner.scan_slices(threading.Event()))
+    true = slices[0].info["mount"]
+    right = MountSettings(
+        offset=list(true.offset), roll_deg=math.degrees(true.roll),
+        pitch_deg=math.degrees(true.pitch), yaw_deg=math.degrees(true.yaw),
+    )  # fmt: skip
+    st.mount = dataclasses.replace(right, pitch_deg=right.pitch_deg + 0.3)
+    step = mount_halves_step(slices, st)
+    assert step.outcome == FAIL and "calibrate-mount" in step.advice
+    assert step.values["pitch_error_deg"] == pytest.approx(-0.3, abs=0.03)
+    st.mount = dataclasses.replace(right, offset=[true.offset[0] + 0.02, *true.offset[1:]])
+    step = mount_halves_step(slices, st)
+    assert step.outcome == FAIL and step.values["offset_error_mm"][0] == pytest.approx(-20, abs=3)
+    st.mount = right
+    step = mount_halves_step(slices, st)
+    assert step.outcome == PASS, step.figure
