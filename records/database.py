@@ -25,6 +25,7 @@ from sqlalchemy.exc import (
 
 from core.errors import InputError
 from records import schema
+from records.migrate import migrate
 from records.pins import (
     Actor,
     PermissionDeniedError,
@@ -130,6 +131,7 @@ class HistoryDatabase:
             try:
                 schema.metadata.create_all(self.engine)
                 self._check_schema_version()
+                migrate(self.engine)
                 return
             except (IntegrityError, ProgrammingError, OperationalError) as err:
                 race = isinstance(err, IntegrityError) or "already exists" in str(err)

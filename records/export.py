@@ -32,6 +32,7 @@ CSV_COLUMNS = (
     "sampling_points_arm",
     "site_hash",
     "scan_path",
+    "truck_id",
 )
 
 
@@ -59,6 +60,7 @@ def export_csv(db: HistoryDatabase, run_ids: Iterable[int], path: str | os.PathL
                 _arr(r.sampling_points_arm),
                 r.site_hash,
                 r.scan_path or "",
+                r.truck_id or "",
             ]
         )
     dst = Path(path)

@@ -29,6 +29,7 @@ from records.runs import (
     to_json_text,
 )
 from records.scans import keep_scan_file, prune_scans
+from records.truck_id import normalize_truck_id
 
 _OPS = {">=": operator.ge, "<": operator.lt, "<=": operator.le, "==": operator.eq}
 
@@ -69,12 +70,14 @@ def record_run(
     arm_points: Sequence[ArmPointReport] = (),
     plan_id: int | None = None,
     arm_state: int | None = None,
+    truck_id: str | None = None,
 ) -> int:
     """Record one run (a LocateResult or its JSON dict) and return its id; all or nothing.
 
     ``decision`` is the operator's: sent, refused or aborted ("failed" when the truck could not
     be localized). With ``keep_scan`` the scan file is kept in the history's scan folder and old
-    kept scans are pruned by the retention setting.
+    kept scans are pruned by the retention setting. ``truck_id`` is the truck's registration
+    or ticket number (normalized by records.truck_id; None when not typed).
     """
     if decision not in DECISIONS:
         raise InputError(f"decision must be one of {', '.join(DECISIONS)}, not {decision!r}")
@@ -83,6 +86,7 @@ def record_run(
     for p in arm_points:
         if p.status not in ARM_STATUSES:
             raise InputError(f"arm point status must be one of {', '.join(ARM_STATUSES)}")
+    truck = normalize_truck_id(truck_id)
     data, overlay, levelling, seed = _result_parts(result)
     if not data.get("ok") and decision == "sent":
         raise InputError("a run whose truck was not localized cannot have been sent to the arm")
@@ -113,6 +117,7 @@ def record_run(
         "levelling_json": to_json_text(levelling),
         "decision": decision,
         "operator": operator.strip(),
+        "truck_id": truck,
         "plan_id": plan_id,
         "arm_state": arm_state,
         "arm_points_expected": len(arm_points),
@@ -170,6 +175,9 @@ def _where(f: RunFilter | None) -> list[Any]:
     ]
     if f.decisions is not None:
         clauses.append(c.decision.in_(list(f.decisions)))
+    truck = normalize_truck_id(f.truck_id)
+    if truck is not None:
+        clauses.append(c.truck_id == truck)
     return clauses
 
 
@@ -185,6 +193,7 @@ SUMMARY_COLUMNS = (
     "seed",
     "scan_path",
     "scan_pruned",
+    "truck_id",
 )
 
 
@@ -221,6 +230,7 @@ def list_runs(
             width=r.width,
             seed=None if r.seed is None else int(r.seed),
             scan_kept=bool(r.scan_path) and not r.scan_pruned,
+            truck_id=r.truck_id,
         )
         for r in rows
     ]
@@ -282,6 +292,7 @@ def get_run(db: HistoryDatabase, run_id: int) -> RunRecord:
             )
             for p in points
         ],
+        truck_id=row.truck_id,
     )
 
 
@@ -315,6 +326,7 @@ def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reas
                             "started_at": r.started_at.isoformat(),
                             "station": r.station,
                             "operator": r.operator,
+                            "truck_id": r.truck_id,
                             "decision": r.decision,
                             "length": r.length,
                             "width": r.width,

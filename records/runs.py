@@ -72,6 +72,7 @@ class RunSummary:
     width: float | None
     seed: int | None
     scan_kept: bool
+    truck_id: str | None = None
 
 
 @dataclass(frozen=True)
@@ -104,6 +105,7 @@ class RunRecord:
     plan_id: int | None
     arm_state: int | None
     arm_points: list[ArmPointReport] = field(default_factory=list)
+    truck_id: str | None = None  # the truck's registration or ticket number, as typed
 
     @property
     def quality(self) -> dict[str, Any]:
@@ -112,7 +114,8 @@ class RunRecord:
 
 @dataclass(frozen=True)
 class RunFilter:
-    """Which runs to show: by date, dimensions, outcome and station; None means any."""
+    """Which runs to show: by date, dimensions, outcome, station and truck; None means any.
+    ``truck_id`` matches the stored id exactly once normalized (records.truck_id)."""
 
     since: datetime | None = None
     until: datetime | None = None
@@ -123,6 +126,7 @@ class RunFilter:
     decisions: tuple[str, ...] | None = None
     ok: bool | None = None
     station: str | None = None
+    truck_id: str | None = None
 
 
 def to_json_text(value: Any) -> str | None:

@@ -21,6 +21,8 @@ from sqlalchemy import (
     TypeDecorator,
 )
 
+# Bumped only for a change older truckloc cannot live with; a column added later (an
+# "addition", records/migrate.py) leaves it as it is, so older lanes on a shared history go on.
 SCHEMA_VERSION = 1
 
 
@@ -78,6 +80,7 @@ runs = Table(
     Column("levelling_json", Text),  # {"rotation": 3x3, "translation": 3}: p_site = R p + t
     Column("decision", String(16), nullable=False),  # sent | refused | aborted | failed
     Column("operator", String(200), nullable=False),
+    Column("truck_id", String(64)),  # registration or ticket number (records.truck_id), or null
     Column("plan_id", Integer),
     Column("arm_state", Integer),  # final contract STATE, when sent
     Column("arm_points_expected", Integer, nullable=False),
@@ -85,6 +88,7 @@ runs = Table(
     Index("ix_runs_length", "length"),
     Index("ix_runs_width", "width"),
     Index("ix_runs_decision", "decision"),
+    Index("ix_runs_truck_id", "truck_id"),
 )
 
 arm_points = Table(

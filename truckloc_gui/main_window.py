@@ -166,9 +166,21 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
         if self.flow.message:
             self.operator.status_line.setText(self.flow.message)
 
+    def _take_truck_id(self) -> bool:
+        """Keep the typed truck id for this truck; a bad one stops the step with its message."""
+        try:
+            self.flow.truck_id = self.operator.truck_id()
+        except InputError as err:
+            self.reporter.report(err)
+            self.operator.truck_id_edit.setFocus()
+            return False
+        return True
+
     @Slot()
     def start_scan(self) -> None:
         self.flow.require("scan")
+        if not self._take_truck_id():
+            return
         if self.scan_ctl.scanner is None:
             self.reporter.report(
                 InputError(self.tr("No scanner is configured; load a station file."))
@@ -230,6 +242,8 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
             self.reporter.report(
                 InputError(self.tr("No site file is loaded; a technician must load one."))
             )
+            return
+        if not self._take_truck_id():
             return
         self.view.clear_overlays()
         draw_site(self.view, self.site)
@@ -324,6 +338,7 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
         self.operator.show_verdict(None)
         self.operator.show_plan(None, 0)
         self.operator.show_scan_progress(0.0, 0.0, 0)
+        self.operator.clear_truck_id()
         self.flow.next_truck()
         self.flow.go(Step.READY, self.tr("Waiting for a truck."))
 

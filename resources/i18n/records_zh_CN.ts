@@ -3,254 +3,265 @@
 <context>
     <name>HistoryWidget</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="171" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="175" />
         <source>From</source>
         <translation>从</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="172" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="176" />
         <source>To</source>
         <translation>到</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="181" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="185" />
         <source>any outcome</source>
         <translation>任意结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="184" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="189" />
+        <source>truck id</source>
+        <translation>车牌号/票号</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="192" />
         <source>Filter</source>
         <translation>筛选</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="185" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="193" />
         <source>Export selected to CSV…</source>
         <translation>导出所选为 CSV…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="186" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="194" />
         <source>Open run</source>
         <translation>打开作业</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="207" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="215" />
         <source>Length</source>
         <translation>长度</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="211" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="219" />
         <source>Width</source>
         <translation>宽度</translation>
     </message>
     <message numerus="yes">
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="267" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="284" />
         <source>%n run(s)</source>
         <translation><numerusform>%n 次作业</numerusform></translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="277" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="294" />
         <source>Select the runs to export first.</source>
         <translation>请先选择要导出的作业。</translation>
     </message>
     <message numerus="yes">
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="284" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="301" />
         <source>%n run(s) exported to </source>
         <translation><numerusform>已导出 %n 次作业到 </numerusform></translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="289" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="306" />
         <source>Export runs</source>
         <translation>导出作业</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="289" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="306" />
         <source>CSV files (*.csv)</source>
         <translation>CSV 文件 (*.csv)</translation>
     </message>
 <message><source>sent</source><translation>已发送</translation></message><message><source>refused</source><translation>已拒绝</translation></message><message><source>aborted</source><translation>已中止</translation></message><message><source>failed</source><translation>未定位</translation></message></context>
 <context>
-    <name>RecordsUi</name>
+    <name>PastRuns</name>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="92" />
-        <location filename="../../truckloc_gui/records_view/ui.py" line="149" />
-        <source>History</source>
-        <translation>历史记录</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="115" />
-        <source>Report (PDF)...</source>
-        <translation>报告 (PDF)…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="116" />
-        <source>Verify with this run...</source>
-        <translation>用此记录校验…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="133" />
-        <source>Verification</source>
-        <translation>校验</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="151" />
-        <source>Report of the selected run (PDF)...</source>
-        <translation>所选记录的报告 (PDF)…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="153" />
-        <location filename="../../truckloc_gui/records_view/ui.py" line="175" />
-        <source>Verify against a reference truck...</source>
-        <translation>用参考车辆校验…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="156" />
-        <source>Operator name...</source>
-        <translation>操作员姓名…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="158" />
-        <source>&amp;Records</source>
-        <translation>记录(&amp;R)</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="174" />
-        <source>Sign in for the audit trail...</source>
-        <translation>登录（用于审计记录）…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="178" />
-        <source>Site saves and verifications are recorded with the signed-in technician's name. Leaving technician mode signs out.</source>
-        <translation>保存场地文件和校验时会记录已登录技术员的姓名。退出技术员模式即注销。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="186" />
-        <source>Records</source>
-        <translation>记录</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="231" />
-        <source>History unavailable: %s</source>
-        <translation>历史记录不可用：%s</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="290" />
-        <source>Run %d recorded in the history.</source>
-        <translation>第 %d 次作业已记入历史。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="309" />
-        <source>Signed in: %s</source>
-        <translation>已登录：%s</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="311" />
-        <source>Not signed in: saving the site asks for your name and PIN.</source>
-        <translation>未登录：保存场地文件时会要求输入姓名和 PIN。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="340" />
-        <source>Sign in as a technician first (Records tab of technician mode).</source>
-        <translation>请先以技术员身份登录（技术员模式的“记录”页）。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="362" />
-        <source>The site was not saved: no history to audit it.</source>
-        <translation>场地文件未保存：没有可写入审计记录的历史库。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="368" />
-        <source>Site not saved: a technician must sign in with a name and PIN.</source>
-        <translation>场地文件未保存：技术员须用姓名和 PIN 登录。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="380" />
-        <source>Site saved to %s by %s; %d change(s) audited (previous kept as .bak)</source>
-        <translation>场地文件已保存到 %s（技术员 %s）；已审计 %d 项更改（旧文件保留为 .bak）</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="415" />
-        <source>PASS</source>
-        <translation>合格</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="415" />
-        <source>FAIL</source>
-        <translation>不合格</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="417" />
-        <source>Verification recorded: %s, deviation %.1f cm.</source>
-        <translation>校验已记录：%s，偏差 %.1f cm。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="437" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="42" />
         <source>Finish the current truck first (send it, or press Next truck).</source>
         <translation>请先完成当前车辆（发送给机械臂，或按“下一辆车”）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="470" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="75" />
         <source>Run %d: PASS, %s</source>
         <translation>第 %d 次作业：合格，%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="470" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="75" />
         <source>Run %d: REFUSED, %s</source>
         <translation>第 %d 次作业：拒绝，%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="478" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="83" />
         <source>Run %d of %s (%s) shown; Locate runs it again.</source>
         <translation>已显示第 %d 次作业（%s，%s）；按“定位”可重新定位。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="484" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="89" />
         <source>Run %d of %s (%s) shown without its scan (pruned).</source>
         <translation>已显示第 %d 次作业（%s，%s），其扫描文件已按保留期删除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="493" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="98" />
         <source>sent</source>
         <translation>已发送</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="494" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="99" />
         <source>refused</source>
         <translation>已拒绝</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="495" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="100" />
         <source>aborted</source>
         <translation>已中止</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="496" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="101" />
         <source>failed</source>
         <translation>未定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="513" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="118" />
         <source>Select a run in the history first.</source>
         <translation>请先在历史记录中选择一次作业。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="516" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="121" />
         <source>Save the run's report</source>
         <translation>保存作业报告</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="535" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="151" />
         <source>Report saved to %s</source>
         <translation>报告已保存到 %s</translation>
     </message>
+</context>
+<context>
+    <name>RecordsUi</name>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="541" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="83" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="140" />
+        <source>History</source>
+        <translation>历史记录</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="106" />
+        <source>Report (PDF)...</source>
+        <translation>报告 (PDF)…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="107" />
+        <source>Verify with this run...</source>
+        <translation>用此记录校验…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="124" />
+        <source>Verification</source>
+        <translation>校验</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="142" />
+        <source>Report of the selected run (PDF)...</source>
+        <translation>所选记录的报告 (PDF)…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="144" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="166" />
+        <source>Verify against a reference truck...</source>
+        <translation>用参考车辆校验…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="147" />
+        <source>Operator name...</source>
+        <translation>操作员姓名…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="149" />
+        <source>&amp;Records</source>
+        <translation>记录(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="165" />
+        <source>Sign in for the audit trail...</source>
+        <translation>登录（用于审计记录）…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="169" />
+        <source>Site saves and verifications are recorded with the signed-in technician's name. Leaving technician mode signs out.</source>
+        <translation>保存场地文件和校验时会记录已登录技术员的姓名。退出技术员模式即注销。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="177" />
+        <source>Records</source>
+        <translation>记录</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="222" />
+        <source>History unavailable: %s</source>
+        <translation>历史记录不可用：%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="281" />
+        <source>Run %d recorded in the history.</source>
+        <translation>第 %d 次作业已记入历史。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="300" />
+        <source>Signed in: %s</source>
+        <translation>已登录：%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="302" />
+        <source>Not signed in: saving the site asks for your name and PIN.</source>
+        <translation>未登录：保存场地文件时会要求输入姓名和 PIN。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/ui.py" line="313" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/ui.py" line="542" />
+        <location filename="../../truckloc_gui/records_view/ui.py" line="314" />
         <source>Name recorded with each run:</source>
         <translation>每次作业记录的姓名：</translation>
+    </message>
+</context>
+<context>
+    <name>TechnicianRecords</name>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="42" />
+        <source>Sign in as a technician first (Records tab of technician mode).</source>
+        <translation>请先以技术员身份登录（技术员模式的“记录”页）。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="64" />
+        <source>The site was not saved: no history to audit it.</source>
+        <translation>场地文件未保存：没有可写入审计记录的历史库。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="70" />
+        <source>Site not saved: a technician must sign in with a name and PIN.</source>
+        <translation>场地文件未保存：技术员须用姓名和 PIN 登录。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="82" />
+        <source>Site saved to %s by %s; %d change(s) audited (previous kept as .bak)</source>
+        <translation>场地文件已保存到 %s（技术员 %s）；已审计 %d 项更改（旧文件保留为 .bak）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="117" />
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="117" />
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="119" />
+        <source>Verification recorded: %s, deviation %.1f cm.</source>
+        <translation>校验已记录：%s，偏差 %.1f cm。</translation>
     </message>
 </context>
 <context>
@@ -485,4 +496,4 @@
         <translation>不合格</translation>
     </message>
 </context>
-<context><name>HistoryModel</name><message><source>Run</source><translation>作业</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Length (m)</source><translation>长度 (m)</translation></message><message><source>Width (m)</source><translation>宽度 (m)</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Scan</source><translation>扫描</translation></message></context></TS>
+<context><name>HistoryModel</name><message><source>Run</source><translation>作业</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Length (m)</source><translation>长度 (m)</translation></message><message><source>Width (m)</source><translation>宽度 (m)</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Scan</source><translation>扫描</translation></message></context></TS>

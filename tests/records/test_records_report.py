@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from datetime import UTC, datetime
+from datetime import UTC, datetime, timedelta
 from pathlib import Path
 
 import numpy as np
 import pytest
 from pypdf import PdfReader
-from recordsdata import make_result
+from recordsdata import T0, make_result
 
 from core.cloud import make_cloud
 from core.errors import InputError
@@ -16,6 +16,7 @@ from core.pcd import save_pcd
 from records import ArmPointReport, get_run, load_run_scan, record_run
 from records.database import HistoryDatabase
 from records.report import height_image, render_report
+from records.report_text import all_texts, sampling_table, verification_at, verification_text
 
 
 def _truck_scan(path: Path, length: float, width: float) -> None:
@@ -42,50 +43,174 @@ def _text(pdf: Path) -> str:
     return "\n".join(page.extract_text() for page in PdfReader(pdf).pages)
 
 
-def test_report_has_picture_dimensions_and_quality(
-    sqlite_db: HistoryDatabase, tmp_path: Path
-) -> None:
-    scan = tmp_path / "scan.pcd"
-    _truck_scan(scan, 12.96, 2.55)
+CHECKS = [
+    {"name": "sampling_density", "figure": 55.0, "threshold": 40.0, "fired": False},
+    {"name": "side_line_rms", "figure": 0.0178, "threshold": 0.05, "fired": False},
+    {"name": "rear_coverage", "figure": 0.31, "threshold": 0.5, "fired": True},
+    {"name": "side_end_at_roi", "figure": None, "threshold": None, "fired": False},
+    {"name": "a_new_check", "figure": 2.5, "threshold": 3.0, "fired": False},
+]
+
+
+def _sent_run(db: HistoryDatabase, scan: Path | None, *, depth: bool, **kw: object) -> int:
+    """A sent run with the checks table, and (``depth``) the result's ``sampling`` list; the
+    arm sampled every point but the last, which faulted."""
     result = make_result(12.96, 2.55, seed=42)
+    result["quality"] = {"checks": CHECKS, "inliers": 5321}
+    if depth:
+        result["sampling"] = [
+            {"site": p, "surface_z": 2.1 + 0.1 * k, "depth_limit_z": 1.25, "cell": k, "moved": None}
+            for k, p in enumerate(result["overlay"]["sampling"].tolist())
+        ]
+    n = len(result["sampling_points_arm"])
     arm = [
-        ArmPointReport(k=k, xyz=tuple(p), status="sampled")
+        ArmPointReport(
+            k=k, xyz=tuple(p), status="fault" if k == n - 1 else "sampled", fault=7 * (k == n - 1)
+        )
         for k, p in enumerate(result["sampling_points_arm"])
     ]
-    run_id = record_run(
-        sqlite_db,
-        result,
-        station="lane-2",
-        site_text="x",
-        decision="sent",
-        operator="Ann",
-        scan_path=scan,
-        arm_points=arm,
-        started_at=datetime.now(UTC),
-    )
+    args = dict(station="lane-2", site_text="x", decision="sent", operator="Ann", arm_points=arm)
+    args.update({"started_at": T0, **kw})
+    return record_run(db, result, scan_path=scan, **args)  # type: ignore[arg-type]
+
+
+def test_report_reads_as_the_depot_record(sqlite_db: HistoryDatabase, tmp_path: Path) -> None:
+    scan = tmp_path / "scan.pcd"
+    _truck_scan(scan, 12.96, 2.55)
+    now = datetime.now(UTC)  # a kept scan younger than the retention
+    run_id = _sent_run(sqlite_db, scan, depth=True, truck_id="lu b 12345", started_at=now)
     record = get_run(sqlite_db, run_id)
     cloud = load_run_scan(record)
     assert cloud is not None and len(cloud) == 28000  # the past run's cloud can be shown again
-    out = render_report(record, tmp_path / "run.pdf")
+    state = verification_at(sqlite_db, now)
+    out = render_report(record, tmp_path / "run.pdf", verification=state)
     reader = PdfReader(out)
     assert len(reader.pages) == 1
     assert len(reader.pages[0].images) >= 1  # the top-down height picture
     text = _text(out)
     for needle in (
+        "Grain truck sampling record",
+        "Run 1",
+        "Station",
+        "lane-2",
+        "Time (UTC)",
+        f"{now:%Y-%m-%d %H:%M:%S}",
+        "Operator",
+        "Ann",
+        "Truck id",
+        "LU B 12345",
+        "PASS",
         "Length 12.96 m",
         "Width 2.55 m",
-        "Seed 42",
-        "lane-2",
-        "Ann",
-        "side_line_rms",
-        "inliers: 5321",
-        "sampled",
-        "Decision sent",
+        "Top view",
         "compartment outline",
         "safe zone",
+        "surface (m)",
+        "depth limit (m)",
+        "2.10 1.25 sampled",  # point 1: surface, depth limit, the arm's word
+        "fault 7",  # the last point
+        "NOT VERIFIED",
+        "Quality checks",
+        "scanner returns per square degree 55 ≥ 40 ok",
+        "side panel: line RMS (m) 0.0178 ≤ 0.05 ok",
+        "rear panel: covered share of its length 0.31 ≥ 0.5 did not pass",
+        "a_new_check 2.5 ≤ 3 ok",  # a check this report has no words for: its name
+        "Inspector",
+        "Page 1 of 1",
     ):
         assert needle in text, needle
+    assert "side panel: walk ends" not in text  # a check with nothing to show is left out
+    assert "inliers" not in text  # no raw key=value dump of quality any more
     assert not list(tmp_path.glob(".*.part"))
+
+
+def test_sampling_columns_only_when_the_result_has_them(
+    sqlite_db: HistoryDatabase, tmp_path: Path
+) -> None:
+    record = get_run(sqlite_db, _sent_run(sqlite_db, None, depth=False))
+    text = _text(render_report(record, tmp_path / "a.pdf"))
+    assert "Sampling points" in text and "sampled" in text and "fault 7" in text
+    assert "surface (m)" not in text and "depth limit" not in text
+    assert "Truck id" in text and "not given" in text
+    assert "not known:" in text  # no verification state was given
+    header, rows = sampling_table(record, lambda s: s)
+    assert header == ["#", "x (m)", "y (m)", "Arm"] and len(rows) == 5
+    np.testing.assert_allclose(
+        [[float(r[1]), float(r[2])] for r in rows], record.overlay["sampling"], atol=0.006
+    )
+
+
+def test_the_report_in_chinese(sqlite_db: HistoryDatabase, tmp_path: Path) -> None:
+    from truckloc_gui.report_i18n import report_translator
+
+    zh = report_translator("zh_CN")
+    run_id = _sent_run(sqlite_db, None, depth=True, truck_id="京A12345", operator="李明")
+    out = render_report(get_run(sqlite_db, run_id), tmp_path / "zh.pdf", translate=zh)
+    text = _text(out)
+    for needle in (
+        "粮食车辆扦样记录",
+        "第 1 次作业",
+        "站点",
+        "操作员",
+        "李明",
+        "车牌号/票号",
+        "京A12345",
+        "合格",
+        "长度 12.96 m",
+        "宽度 2.55 m",
+        "俯视图",
+        "粮面 (m)",
+        "深度极限 (m)",
+        "已扦样",
+        "故障 7",
+        "站点校验",
+        "未知",
+        "质量检查",
+        "侧板：直线均方根 (m) 0.0178 ≤ 0.05 通过",
+        "未通过",
+        "检验员",
+        "第 1 页，共 1 页",
+    ):
+        assert needle in text, needle
+    assert "Grain truck" not in text and "Quality checks" not in text
+
+
+def test_every_report_text_has_its_chinese() -> None:
+    from truckloc_gui.report_i18n import ZH_CN, report_translator
+
+    zh = report_translator("zh_CN")
+    texts = all_texts()
+    assert set(texts) <= set(ZH_CN)
+    assert [t for t in texts if zh(t) != ZH_CN[t]] == []  # the shipped .qm holds them all
+    assert report_translator("en")("Station") == "Station"
+
+
+def test_verification_state_at_the_runs_time(db: HistoryDatabase, technician: object) -> None:
+    from records import record_verification
+
+    assert verification_at(db, T0).last is None
+    record_verification(
+        db, technician, reference="REF-1", tape_length=12.0, tape_width=2.5,
+        measured_length=12.012, measured_width=2.5, at=T0 - timedelta(days=10),
+    )  # fmt: skip
+    record_verification(
+        db,
+        technician,
+        reference="REF-2",
+        tape_length=12.0,
+        tape_width=2.5,
+        measured_length=12.5,
+        measured_width=2.5,
+        at=T0 - timedelta(days=5),
+    )  # fmt: skip  (a failed one: the passing one before it still counts)
+    state = verification_at(db, T0)
+    assert state.current and state.last is not None and state.last.reference == "REF-1"
+    text, good = verification_text(state, lambda s: s)
+    assert good and "REF-1" in text and "deviation 1.2 cm" in text and "Tech One" in text
+    late = verification_at(db, T0 + timedelta(days=200))
+    text, good = verification_text(late, lambda s: s)
+    assert not late.current and not good and text.startswith("OVERDUE")
+    assert verification_at(db, T0 - timedelta(days=20)).last is None  # none before it yet
 
 
 def test_report_without_scan_and_for_a_failed_run(
@@ -104,9 +229,14 @@ def test_report_without_scan_and_for_a_failed_run(
     )
     assert load_run_scan(get_run(sqlite_db, ok)) is None
     out = render_report(get_run(sqlite_db, ok), tmp_path / "a.pdf")
-    assert "outline only" in _text(out) and len(PdfReader(out).pages[0].images) == 0
+    text = _text(out)
+    assert "outline only" in text and len(PdfReader(out).pages[0].images) == 0
+    assert "not sent" in text and "refused" in text
+    assert "Quality figures" in text  # an older result: its plain figures
     out2 = render_report(get_run(sqlite_db, failed), tmp_path / "b.pdf")
-    assert "Not localized: no rear panel found" in _text(out2)
+    text2 = _text(out2)
+    assert "REFUSED: no rear panel found" in text2 and "failed" in text2
+    assert "no sampling points: the truck was not located" in text2
     with pytest.raises(InputError, match=r"\.pdf"):
         render_report(get_run(sqlite_db, ok), tmp_path / "a.png")
 
@@ -118,14 +248,24 @@ def test_height_image_keeps_the_highest_point_per_cell() -> None:
     np.testing.assert_allclose(img, [[1.5, 0.2]])
 
 
-def test_long_quality_wraps_onto_a_second_page(sqlite_db: HistoryDatabase, tmp_path: Path) -> None:
-    result = make_result()
-    result["quality"] = {f"figure_{i:02d}": {"rms": 0.01 * i, "note": "x" * 150} for i in range(40)}
+def test_a_long_plan_and_table_go_on_to_a_second_page(
+    sqlite_db: HistoryDatabase, tmp_path: Path
+) -> None:
+    result = make_result(count=32)
+    result["quality"] = {
+        "checks": [
+            {"name": f"check_{i:02d}", "figure": 0.01 * i, "threshold": 1.0, "fired": False}
+            for i in range(40)
+        ]
+    }
     run_id = record_run(
-        sqlite_db, result, station="l", site_text="x", decision="sent", operator="Bo"
+        sqlite_db, result, station="l", site_text="x", decision="refused", operator="Bo"
     )
     out = render_report(get_run(sqlite_db, run_id), tmp_path / "long.pdf")
     reader = PdfReader(out)
     assert len(reader.pages) == 2
     text = _text(out)
-    assert "figure_00" in text and "figure_39" in text
+    assert "check_00" in text and "check_39" in text and "(continued)" in text
+    assert "Page 2 of 2" in text
+    rows = [line for line in text.splitlines() if line.endswith("not sent")]
+    assert len(rows) == 32  # every sampling point once

@@ -55,6 +55,7 @@ def _bulk_runs(db: HistoryDatabase, n: int, start: datetime) -> None:
                     "result_json": "{}",
                     "decision": DECS[i % 3],
                     "operator": f"op{i}",
+                    "truck_id": f"TK{i % 7}",
                     "arm_points_expected": 0,
                     "scan_pruned": False,
                 }
@@ -85,13 +86,13 @@ def test_table_pages_lazily_and_shows_newest_first(history: HistoryWidget) -> No
     assert m.data(m.index(N_RUNS, 3)) == "x"  # the oldest, last row
     assert m.data(m.index(N_RUNS - PAGE_SIZE, 0)) is not None
     assert "1001 run" in history.count_label.text()
-    assert m.headerData(5, Qt.Orientation.Horizontal) == ("Length (m)")
+    assert m.headerData(6, Qt.Orientation.Horizontal) == ("Length (m)")
 
 
 def test_filters_by_outcome_dimensions_and_date(history: HistoryWidget) -> None:
     history.outcome.setCurrentIndex(history.outcome.findData("refused"))
     assert history.model.rowCount() == N_RUNS // 3
-    assert {history.model.data(history.model.index(r, 4)) for r in range(20)} == {"refused"}
+    assert {history.model.data(history.model.index(r, 5)) for r in range(20)} == {"refused"}
     history.min_length.setValue(14.5)
     history.apply_filter()
     assert history.model.rowCount() == sum(
@@ -103,6 +104,21 @@ def test_filters_by_outcome_dimensions_and_date(history: HistoryWidget) -> None:
     history.since.setDate(history.since.date().currentDate().addDays(-30))
     history.apply_filter()
     assert history.model.rowCount() == N_RUNS  # the one old run is left out
+
+
+def test_filter_by_truck_id_and_a_bad_one(history: HistoryWidget, qtbot) -> None:
+    history.truck_id.setText(" tk3 ")  # typed loosely: matched as the history stores it
+    qtbot.keyClick(history.truck_id, Qt.Key.Key_Return)
+    m = history.model
+    assert m.rowCount() == sum(1 for i in range(N_RUNS) if i % 7 == 3)
+    assert {m.data(m.index(r, 4)) for r in range(10)} == {"TK3"}
+    assert m.headerData(4, Qt.Orientation.Horizontal) == "Truck id"
+    before = m.rowCount()
+    history.truck_id.setText("TK3;drop")
+    with qtbot.waitSignal(history.status) as status:
+        history.apply_filter()
+    assert "';'" in status.args[0] and "only letters, digits" in status.args[0]
+    assert m.rowCount() == before  # the table keeps what it showed
 
 
 def test_export_selected_and_open_run(history: HistoryWidget, qtbot, tmp_path: Path) -> None:

@@ -23,6 +23,7 @@ from records import (
 )
 from records.database import sim_history_url
 from records.runs import DECISIONS
+from records.truck_id import normalize_truck_id
 
 NAME = "history"
 HELP = "List the recorded runs (newest first), filtered by date, dimensions and outcome."
@@ -86,6 +87,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     for name in ("min-length", "max-length", "min-width", "max-width"):
         parser.add_argument(f"--{name}", type=float, metavar="M", help=f"{name.replace('-', ' ')}")
+    parser.add_argument(
+        "--truck-id", metavar="ID", help="only this truck's runs (registration or ticket number)"
+    )
     parser.add_argument("--limit", type=int, default=50, help="at most this many runs (0: all)")
     parser.add_argument("--json", action="store_true", help="print the runs as JSON")
     parser.add_argument("--csv", type=Path, metavar="FILE", help="also export them to CSV")
@@ -108,6 +112,7 @@ def build_filter(args: argparse.Namespace) -> RunFilter:
         min_width=args.min_width,
         max_width=args.max_width,
         decisions=tuple(args.outcome) if args.outcome else None,
+        truck_id=normalize_truck_id(args.truck_id),
     )
 
 
@@ -144,6 +149,7 @@ def run(args: argparse.Namespace) -> int:
                 "started_at": r.started_at.isoformat(),
                 "station": r.station,
                 "operator": r.operator,
+                "truck_id": r.truck_id,
                 "decision": r.decision,
                 "ok": r.ok,
                 "length": r.length,
@@ -156,7 +162,7 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(rows, indent=1))
     else:
         print(
-            f"{'id':>7}  {'time (UTC)':19}  {'station':12}  {'operator':12}  "
+            f"{'id':>7}  {'time (UTC)':19}  {'station':12}  {'operator':12}  {'truck':12}  "
             f"{'decision':8}  {'length':>7}  {'width':>6}"
         )
         for r in runs:
@@ -164,7 +170,8 @@ def run(args: argparse.Namespace) -> int:
             width = "-" if r.width is None else f"{r.width:.2f}"
             print(
                 f"{r.id:>7}  {r.started_at:%Y-%m-%d %H:%M:%S}  {r.station[:12]:12}  "
-                f"{r.operator[:12]:12}  {r.decision:8}  {length:>7}  {width:>6}"
+                f"{r.operator[:12]:12}  {(r.truck_id or '-')[:12]:12}  {r.decision:8}  "
+                f"{length:>7}  {width:>6}"
             )
         print(f"{len(runs)} of {total} runs")
     if due:

@@ -19,17 +19,54 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--json", type=Path, default=None, metavar="OUT", help="write the result JSON here"
     )
+    add_truck_id_argument(parser)
     parser.add_argument("--quiet", action="store_true", help="print nothing but errors")
+
+
+def add_truck_id_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--truck-id",
+        metavar="ID",
+        help="the truck's registration or the depot's ticket number (kept in the result JSON)",
+    )
+
+
+def checked_truck_id(args: argparse.Namespace) -> str | None:
+    """``--truck-id`` as stored (exit 2 on bad characters or length), before any work."""
+    text = getattr(args, "truck_id", None)
+    if text is None:  # the records package (and SQLAlchemy) only when an id is given
+        return None
+    from records.truck_id import normalize_truck_id
+
+    return normalize_truck_id(text)
+
+
+def write_result(result: Any, path: Path, truck_id: str | None) -> None:
+    """The contract's result JSON (atomically), with ``truck_id`` added when one was given."""
+    import json
+
+    from core.fileio import atomic_write
+
+    data = result.to_json_dict()
+    if truck_id is not None:
+        data["truck_id"] = truck_id
+    text = json.dumps(data, indent=2)
+    try:
+        atomic_write(Path(path), lambda fh: fh.write(text.encode("utf-8") + b"\n"))
+    except OSError as err:
+        from core.errors import InputError
+
+        raise InputError(f"cannot write {path}: {err.strerror or err}") from err
 
 
 def _fmt_point(p: Any) -> str:
     return "(" + ", ".join(f"{v:8.3f}" for v in p) + ")"
 
 
-def summary(result: Any) -> str:
+def summary(result: Any, truck_id: str | None = None) -> str:
     """A few lines for a person: dimensions, corners, quality, time per stage."""
     q = result.quality
-    lines = []
+    lines = [] if truck_id is None else [f"truck {truck_id}"]
     if result.ok:
         lines.append(
             f"compartment {result.length:.3f} m x {result.width:.3f} m "
@@ -66,9 +103,10 @@ def _drop_previous_result(path: Path) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from core.formats import load_cloud
-    from core.locate import locate, write_result_json
+    from core.locate import locate
     from core.site import load_site
 
+    truck_id = checked_truck_id(args)
     if args.json is not None:
         _drop_previous_result(args.json)
     site = load_site(args.site)
@@ -78,14 +116,9 @@ def run(args: argparse.Namespace) -> int:
     result = locate(cloud, site)
     result.timings["load"] = load_time  # the file read is a stage of this command too
     if args.json is not None:
-        try:
-            write_result_json(result, args.json)
-        except OSError as err:
-            from core.errors import InputError
-
-            raise InputError(f"cannot write {args.json}: {err.strerror or err}") from err
+        write_result(result, args.json, truck_id)
     if not args.quiet:
-        print(summary(result))
+        print(summary(result, truck_id))
     if not result.ok:
         print(f"truckloc: not localized: {result.error}", file=sys.stderr)
         return 3

@@ -31,6 +31,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, required=True, help="new output folder")
     parser.add_argument("--site", type=Path, help="site file: also locate and write result.json")
     parser.add_argument("--quiet", action="store_true", help="no progress, only errors")
+    from truckloc_gui.commands.locate import add_truck_id_argument
+
+    add_truck_id_argument(parser)
 
 
 class Progress:
@@ -87,7 +90,9 @@ def run(args: argparse.Namespace) -> int:
     from core.site import load_site
     from hardware.factory import open_scanner
     from hardware.station import load_station
+    from truckloc_gui.commands.locate import checked_truck_id
 
+    truck_id = checked_truck_id(args)
     station = load_station(args.station)
     site = load_site(args.site) if args.site is not None else None
     out: Path = args.out
@@ -98,7 +103,7 @@ def run(args: argparse.Namespace) -> int:
     if hasattr(scanner, "record_parent"):
         scanner.record_parent = work  # type: ignore[attr-defined]
     try:
-        code = _scan_into(scanner, station, site, work, args.quiet)
+        code = _scan_into(scanner, station, site, work, args.quiet, truck_id)
         if out.exists():
             out.rmdir()
         work.rename(out)
@@ -117,7 +122,9 @@ def run(args: argparse.Namespace) -> int:
     return code
 
 
-def _scan_into(scanner: Any, station: Any, site: Any, work: Path, quiet: bool) -> int:
+def _scan_into(
+    scanner: Any, station: Any, site: Any, work: Path, quiet: bool, truck_id: str | None = None
+) -> int:
     from hardware.assembly import assemble_scan, save_scan
     from hardware.recording import keep_recording, scan_metadata
 
@@ -145,13 +152,13 @@ def _scan_into(scanner: Any, station: Any, site: Any, work: Path, quiet: bool) -
         )
     if site is None:
         return 0
-    from core.locate import locate, write_result_json
-    from truckloc_gui.commands.locate import summary
+    from core.locate import locate
+    from truckloc_gui.commands.locate import summary, write_result
 
     result = locate(cloud, site)
-    write_result_json(result, work / "result.json")
+    write_result(result, work / "result.json", truck_id)
     if not quiet:
-        print(summary(result))
+        print(summary(result, truck_id))
     if not result.ok:
         print(f"truckloc: not localized: {result.error}", file=sys.stderr)
         return 3

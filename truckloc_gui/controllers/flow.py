@@ -57,6 +57,7 @@ class OperatorFlow(QObject):
         self.result: Any = None
         self.done_count = 0
         self.message = ""
+        self.truck_id: str | None = None  # typed by the operator before Scan / Locate
 
     def allowed(self, action: str) -> bool:
         if action == "locate" and self.cloud is None:
@@ -97,4 +98,5 @@ class OperatorFlow(QObject):
         self.cloud = None
         self.result = None
         self.done_count = 0
+        self.truck_id = None
         self.go(Step.READY)

@@ -36,6 +36,8 @@ ZH_CN: dict[str, str] = {
     "Save the run's report": "保存作业报告",
     "Report saved to %s": "报告已保存到 %s",
     "Operator": "操作员",
+    "Truck id": "车牌号/票号",
+    "truck id": "车牌号/票号",
     "Name recorded with each run:": "每次作业记录的姓名：",
     "sent": "已发送",
     "refused": "已拒绝",

@@ -11,6 +11,7 @@ from PySide6.QtWidgets import QFileDialog
 from core.errors import TruckLocError
 from records import get_run, load_run_scan
 from records.report import render_report
+from records.report_text import verification_at
 from truckloc_gui.controllers.flow import Step
 from truckloc_gui.controllers.jobs import Job
 from truckloc_gui.overlays import draw_result, draw_site
@@ -123,11 +124,22 @@ class PastRuns:
             self.save_report(run_id, Path(path))
 
     def save_report(self, run_id: int, path: Path) -> Job | None:
-        """Render the run's PDF report in a worker (it reads and draws the kept scan)."""
+        """Render the run's PDF report in the window's language, in a worker (it reads and
+        draws the kept scan)."""
+        from truckloc_gui.report_i18n import report_translator, window_language
+
         db = self.db
         if db is None:
             return None
-        job = Job("run-report", lambda report: render_report(get_run(db, run_id), path))
+        code = window_language()
+
+        def work(report: object) -> Path:
+            record = get_run(db, run_id)
+            state = verification_at(db, record.started_at)
+            translate = report_translator(code)
+            return render_report(record, path, verification=state, translate=translate)
+
+        job = Job("run-report", work)
         job.done.connect(self._on_report_saved)
         job.error.connect(self._on_job_error)
         return self._jobs.start(job)

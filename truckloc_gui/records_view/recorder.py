@@ -35,6 +35,7 @@ class PendingRun:
     progress: list[tuple[datetime, PlanProgress]] = field(default_factory=list)
     sent: bool = False
     abort_pressed: bool = False
+    truck_id: str | None = None
 
 
 @dataclass(frozen=True)
@@ -96,6 +97,7 @@ def write_record(db: HistoryDatabase, run: RunToRecord) -> int:
             arm_points=points,
             plan_id=None if run.outcome is None else run.outcome.plan_id,
             arm_state=None if run.outcome is None else run.outcome.state,
+            truck_id=p.truck_id,
         )
     finally:
         if temp is not None:
@@ -158,6 +160,7 @@ class RunRecorder(QObject):
             site=w.site,
             site_path=w.site_path,
             started_at=datetime.now(UTC),
+            truck_id=getattr(w.flow, "truck_id", None),
         )
         if not result.ok:
             self._settle("failed")

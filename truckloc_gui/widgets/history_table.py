@@ -26,6 +26,7 @@ from PySide6.QtWidgets import (
     QHBoxLayout,
     QHeaderView,
     QLabel,
+    QLineEdit,
     QPushButton,
     QTableView,
     QVBoxLayout,
@@ -37,6 +38,7 @@ from records.database import HistoryDatabase
 from records.export import export_csv
 from records.history import count_runs, list_runs
 from records.runs import DECISIONS, RunFilter, RunSummary
+from records.truck_id import normalize_truck_id
 
 PAGE_SIZE = 200
 PAGES_CACHED = 64
@@ -51,6 +53,7 @@ class HistoryModel(QAbstractTableModel):
         "Time (UTC)",
         "Station",
         "Operator",
+        "Truck id",
         "Decision",
         "Length (m)",
         "Width (m)",
@@ -121,7 +124,7 @@ class HistoryModel(QAbstractTableModel):
         col = index.column()
         if role == Qt.ItemDataRole.DisplayRole:
             return _cell(s, col)
-        if role == Qt.ItemDataRole.TextAlignmentRole and col in (0, 5, 6, 7):
+        if role == Qt.ItemDataRole.TextAlignmentRole and col in (0, 6, 7, 8):
             return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         if role == Qt.ItemDataRole.UserRole:
             return s.id
@@ -141,6 +144,7 @@ def _cell(s: RunSummary, col: int) -> str:
         f"{s.started_at:%Y-%m-%d %H:%M:%S}",
         s.station,
         s.operator,
+        s.truck_id or "",
         s.decision,
         "-" if s.length is None else f"{s.length:.2f}",
         "-" if s.width is None else f"{s.width:.2f}",
@@ -181,6 +185,10 @@ class HistoryWidget(QWidget):
         self.outcome.addItem(self.tr("any outcome"), None)
         for d in DECISIONS:
             self.outcome.addItem(self.tr(d), d)
+        self.truck_id = QLineEdit()
+        self.truck_id.setPlaceholderText(self.tr("truck id"))
+        self.truck_id.setClearButtonEnabled(True)
+        self.truck_id.setMaximumWidth(140)
         self.apply_button = QPushButton(self.tr("Filter"))
         self.export_button = QPushButton(self.tr("Export selected to CSV…"))
         self.open_button = QPushButton(self.tr("Open run"))
@@ -213,6 +221,7 @@ class HistoryWidget(QWidget):
             QLabel("–"),
             self.max_width,
             self.outcome,
+            self.truck_id,
             self.apply_button,
         ):
             filters.addWidget(w)
@@ -229,6 +238,7 @@ class HistoryWidget(QWidget):
 
         self.apply_button.clicked.connect(self.apply_filter)
         self.outcome.currentIndexChanged.connect(self.apply_filter)
+        self.truck_id.returnPressed.connect(self.apply_filter)
         self.export_button.clicked.connect(self._ask_export)
         self.open_button.clicked.connect(self.open_current)
         self.view.doubleClicked.connect(lambda index: self._open_row(index.row()))
@@ -245,6 +255,7 @@ class HistoryWidget(QWidget):
             return None if box.value() == box.minimum() else float(box.value())
 
         outcome = self.outcome.currentData()
+        truck = normalize_truck_id(self.truck_id.text())  # InputError before any query
         return RunFilter(
             since=day(self.since) if self.since_check.isChecked() else None,
             until=day(self.until, 1) if self.until_check.isChecked() else None,
@@ -253,10 +264,16 @@ class HistoryWidget(QWidget):
             min_width=bound(self.min_width),
             max_width=bound(self.max_width),
             decisions=(outcome,) if outcome else None,
+            truck_id=truck,
         )
 
     def apply_filter(self) -> None:
-        self.model.set_filter(self.current_filter())
+        try:
+            flt = self.current_filter()
+            self.model.set_filter(flt)
+        except TruckLocError as err:  # a truck id no run can have: say why, keep the table
+            self.status.emit(str(err))
+            return
         self._update_count()
 
     def refresh(self) -> None:

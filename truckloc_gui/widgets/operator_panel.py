@@ -16,6 +16,7 @@ from PySide6.QtWidgets import (
     QGroupBox,
     QHeaderView,
     QLabel,
+    QLineEdit,
     QProgressBar,
     QPushButton,
     QTableWidget,
@@ -24,6 +25,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from core.errors import InputError
+from records.truck_id import TRUCK_ID_MAX, normalize_truck_id
 from truckloc_gui.controllers.flow import Step
 
 STEP_ORDER = (
@@ -81,6 +84,22 @@ class OperatorPanel(QWidget):
 
         act = QGroupBox(self.tr("Next action"))
         grid = QGridLayout(act)
+        truck = QFormLayout()
+        self.truck_id_edit = QLineEdit()
+        self.truck_id_edit.setObjectName("truck_id")
+        self.truck_id_edit.setPlaceholderText(self.tr("registration or ticket number"))
+        self.truck_id_edit.setMaxLength(4 * TRUCK_ID_MAX)  # longer is said, not cut silently
+        self.truck_id_edit.setClearButtonEnabled(True)
+        self.truck_id_message = QLabel("")
+        self.truck_id_message.setWordWrap(True)
+        self.truck_id_message.setStyleSheet("color:#ff6b6b;")
+        self.truck_id_message.hide()
+        truck.addRow(self.tr("Truck id:"), self.truck_id_edit)
+        truck.addRow(self.truck_id_message)
+        grid.addLayout(truck, 0, 0, 1, 3)
+        self.truck_id_edit.textChanged.connect(self._show_truck_id_problem)
+        self.truck_id_edit.returnPressed.connect(self._truck_id_entered)
+        self._primary: str | None = None
         self.scan_button = QPushButton(self.tr("Scan"))
         self.locate_button = QPushButton(self.tr("Locate"))
         self.send_button = QPushButton(self.tr("Send to arm"))
@@ -89,14 +108,14 @@ class OperatorPanel(QWidget):
         self.abort_button.setStyleSheet(ABORT_STYLE)
         for i, b in enumerate((self.scan_button, self.locate_button, self.send_button)):
             b.setMinimumHeight(40)
-            grid.addWidget(b, 0, i)
+            grid.addWidget(b, 1, i)
         self.next_button.setMinimumHeight(40)
         self.abort_button.setMinimumHeight(40)
-        grid.addWidget(self.next_button, 1, 0, 1, 2)
-        grid.addWidget(self.abort_button, 1, 2)
+        grid.addWidget(self.next_button, 2, 0, 1, 2)
+        grid.addWidget(self.abort_button, 2, 2)
         self.status_line = QLabel(self.tr("Waiting for a truck."))
         self.status_line.setWordWrap(True)
-        grid.addWidget(self.status_line, 2, 0, 1, 3)
+        grid.addWidget(self.status_line, 3, 0, 1, 3)
         root.addWidget(act)
 
         res = QGroupBox(self.tr("Result"))
@@ -131,8 +150,56 @@ class OperatorPanel(QWidget):
         root.addWidget(arm, 1)
         self.show_verdict(None)
 
+    # ---- the truck id ----
+    def truck_id_problem(self) -> str | None:
+        """What is wrong with the typed truck id, in the window's language; None when fine."""
+        text = self.truck_id_edit.text()
+        try:
+            normalize_truck_id(text)
+        except InputError:
+            value = " ".join(text.split())
+            if len(value) > TRUCK_ID_MAX:
+                return self.tr("The truck id is %d characters long; at most %d are allowed.") % (
+                    len(value),
+                    TRUCK_ID_MAX,
+                )
+            return self.tr(
+                "The truck id may hold only letters, digits, spaces and - _ . / · ; "
+                "correct it or clear it."
+            )
+        return None
+
+    def truck_id(self) -> str | None:
+        """The typed truck id as the history keeps it (None when empty); InputError when bad."""
+        problem = self.truck_id_problem()
+        if problem is not None:
+            raise InputError(problem)
+        return normalize_truck_id(self.truck_id_edit.text())
+
+    def clear_truck_id(self) -> None:
+        """Ready for the next truck: empty, and focused so a barcode reader types into it."""
+        self.truck_id_edit.clear()
+        self.truck_id_edit.setFocus()
+
+    def _show_truck_id_problem(self) -> None:
+        problem = self.truck_id_problem()
+        self.truck_id_message.setText(problem or "")
+        self.truck_id_message.setVisible(problem is not None)
+
+    def _truck_id_entered(self) -> None:
+        """Enter (typed, or sent by a barcode reader after the code) moves on to the next
+        action's button; a bad id keeps the focus here with its message."""
+        self._show_truck_id_problem()
+        if self.truck_id_problem() is not None:
+            return
+        buttons = {"scan": self.scan_button, "locate": self.locate_button}
+        button = buttons.get(self._primary or "")
+        if button is not None and button.isEnabled():
+            button.setFocus()
+
     # ---- updates ----
     def show_step(self, step: Step, allowed: set[str], primary: str | None) -> None:
+        self._primary = primary
         buttons = {
             "scan": self.scan_button,
             "locate": self.locate_button,
