@@ -169,6 +169,69 @@ def test_sent_truck_is_recorded_opened_again_and_reported(window, qtbot, seeded,
     assert len(pdf.pages[0].images) >= 1 or "/XObject" in str(pdf.pages[0]["/Resources"])
 
 
+def test_truck_id_typed_before_scan_lands_in_the_history(window, qtbot, qapp, seeded, tmp_path):  # type: ignore[no-untyped-def]
+    """The operator (or a barcode reader: the code, then Enter) types the truck's id; a bad
+    one stops Scan with its message; the run, the History dock and the report keep it."""
+    from pypdf import PdfReader
+    from PySide6.QtWidgets import QApplication
+
+    from truckloc_gui.i18n import install_translators
+
+    w, ui = window, window.records
+    open_station(w, station=_station(tmp_path, seeded[0]))
+    op = w.operator
+    op.truck_id_edit.setFocus()
+    qtbot.keyClicks(op.truck_id_edit, "AB;12")
+    assert op.truck_id_message.isVisible() and "only letters" in op.truck_id_message.text()
+    qtbot.keyClick(op.truck_id_edit, Qt.Key.Key_Return)
+    assert w.focusWidget() is op.truck_id_edit  # a bad id keeps the focus where it is
+    op.scan_button.click()
+    assert w.flow.step == Step.READY and len(w.reporter.history) == 1
+    assert "only letters" in w.reporter.history[0][1]
+    w.reporter.history.clear()
+
+    op.truck_id_edit.clear()
+    qtbot.keyClicks(op.truck_id_edit, "京a 12345")
+    assert op.truck_id_message.isHidden()
+    qtbot.keyClick(op.truck_id_edit, Qt.Key.Key_Return)  # Enter moves on to Scan
+    assert w.focusWidget() is op.scan_button
+    _scan_and_locate(w, qtbot)
+    op.send_button.click()
+    qtbot.waitUntil(lambda: w.flow.step != Step.SENDING, timeout=30_000)
+    assert w.flow.step == Step.DONE, w.reporter.history
+    _wait_recorded(ui, qtbot, 1)
+    run = get_run(ui.db, ui.recorder.last_run_id)
+    assert (run.truck_id, run.decision) == ("京A 12345", "sent")
+    assert ui.history is not None
+    model = ui.history.model
+    assert model.data(model.index(0, 4)) == "京A 12345"
+    ui.history.truck_id.setText("京A 12345")
+    ui.history.apply_filter()
+    assert model.rowCount() == 1
+
+    op.next_button.click()  # the next truck starts with an empty, focused field
+    assert op.truck_id_edit.text() == "" and w.focusWidget() is op.truck_id_edit
+    assert w.flow.truck_id is None
+
+    # the report in the window's language (Chinese here)
+    app = QApplication.instance()
+    saved, font = getattr(app, "_truckloc_translators", None), app.font()
+    app._truckloc_translators = install_translators(app, "zh_CN")
+    try:
+        out = tmp_path / "run.pdf"
+        job = ui.save_report(run.id, out)
+        assert job is not None
+        qtbot.waitUntil(lambda: job.isFinished(), timeout=60_000)
+    finally:
+        for tr in app._truckloc_translators:
+            app.removeTranslator(tr)
+        app._truckloc_translators = saved
+        app.setFont(font)
+    text = PdfReader(str(out)).pages[0].extract_text()
+    assert "粮食车辆扦样记录" in text and "京A 12345" in text and "已扦样" in text
+    assert "lane-7" in text and "未校验" in text  # this station was never verified
+
+
 def test_abort_mid_plan_is_recorded_as_aborted(window, qtbot, seeded, tmp_path):  # type: ignore[no-untyped-def]
     w, ui = window, window.records
     open_station(w, station=_station(tmp_path, seeded[0], seconds_per_point=0.6))
