@@ -191,7 +191,8 @@ def test_truck_id_typed_before_scan_lands_in_the_history(window, qtbot, qapp, se
     w.reporter.history.clear()
 
     op.truck_id_edit.clear()
-    qtbot.keyClicks(op.truck_id_edit, "京a 12345")
+    op.truck_id_edit.insert("京")  # as an input method commits it (QTest types ASCII only)
+    qtbot.keyClicks(op.truck_id_edit, "a 12345")
     assert op.truck_id_message.isHidden()
     qtbot.keyClick(op.truck_id_edit, Qt.Key.Key_Return)  # Enter moves on to Scan
     assert w.focusWidget() is op.scan_button
