@@ -225,6 +225,101 @@
         <source>Name recorded with each run:</source>
         <translation>每次作业记录的姓名：</translation>
     </message>
+<message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="42" />
+        <source>Finish the current truck first (send it, or press Next truck).</source>
+        <translation>请先完成当前车辆（发送给机械臂，或按“下一辆车”）。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="75" />
+        <source>Run %d: PASS, %s</source>
+        <translation>第 %d 次作业：合格，%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="75" />
+        <source>Run %d: REFUSED, %s</source>
+        <translation>第 %d 次作业：拒绝，%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="83" />
+        <source>Run %d of %s (%s) shown; Locate runs it again.</source>
+        <translation>已显示第 %d 次作业（%s，%s）；按“定位”可重新定位。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="89" />
+        <source>Run %d of %s (%s) shown without its scan (pruned).</source>
+        <translation>已显示第 %d 次作业（%s，%s），其扫描文件已按保留期删除。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="98" />
+        <source>sent</source>
+        <translation>已发送</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="99" />
+        <source>refused</source>
+        <translation>已拒绝</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="100" />
+        <source>aborted</source>
+        <translation>已中止</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="101" />
+        <source>failed</source>
+        <translation>未定位</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="118" />
+        <source>Select a run in the history first.</source>
+        <translation>请先在历史记录中选择一次作业。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="121" />
+        <source>Save the run's report</source>
+        <translation>保存作业报告</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="151" />
+        <source>Report saved to %s</source>
+        <translation>报告已保存到 %s</translation>
+    </message>
+<message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="42" />
+        <source>Sign in as a technician first (Records tab of technician mode).</source>
+        <translation>请先以技术员身份登录（技术员模式的“记录”页）。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="64" />
+        <source>The site was not saved: no history to audit it.</source>
+        <translation>场地文件未保存：没有可写入审计记录的历史库。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="70" />
+        <source>Site not saved: a technician must sign in with a name and PIN.</source>
+        <translation>场地文件未保存：技术员须用姓名和 PIN 登录。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="82" />
+        <source>Site saved to %s by %s; %d change(s) audited (previous kept as .bak)</source>
+        <translation>场地文件已保存到 %s（技术员 %s）；已审计 %d 项更改（旧文件保留为 .bak）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="117" />
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="117" />
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/technician.py" line="119" />
+        <source>Verification recorded: %s, deviation %.1f cm.</source>
+        <translation>校验已记录：%s，偏差 %.1f cm。</translation>
+    </message>
 </context>
 <context>
     <name>TechnicianRecords</name>

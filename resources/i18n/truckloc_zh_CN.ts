@@ -3,37 +3,37 @@
 <context>
     <name>ArmTransformTab</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="52" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="89" />
         <source>Click three or more reference marks the arm's probe was jogged to, Apply, then type the arm's coordinates of each mark (metres).</source>
         <translation>在点云中点击三个或更多标定标记（机械臂探头点动到过的位置），点“应用”，再输入每个标记的机械臂坐标（米）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="59" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="96" />
         <source>residual (mm)</source>
         <translation>残差 (mm)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="68" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="105" />
         <source>Fit transform</source>
         <translation>拟合变换</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="69" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="106" />
         <source>Use this transform</source>
         <translation>采用此变换</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="96" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="133" />
         <source>Enter the arm coordinates of each mark, then Fit.</source>
         <translation>输入每个标记的机械臂坐标，然后点“拟合”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="110" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="147" />
         <source>Mark %d has no valid arm coordinates.</source>
         <translation>标记 %d 没有有效的机械臂坐标。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="130" />
+        <location filename="../../truckloc_gui/widgets/arm_transform.py" line="167" />
         <source>RMS %.1f mm; largest residual %.1f mm at mark %d.</source>
         <translation>均方根 %.1f mm；最大残差 %.1f mm，位于标记 %d。</translation>
     </message>
@@ -41,22 +41,22 @@
 <context>
     <name>CloudView</name>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="337" />
+        <location filename="../../truckloc_gui/view3d.py" line="340" />
         <source>5 m</source>
         <translation>5 米</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="427" />
+        <location filename="../../truckloc_gui/view3d.py" line="549" />
         <source>intensity</source>
         <translation>反射强度</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="430" />
+        <location filename="../../truckloc_gui/view3d.py" line="552" />
         <source>height (m)</source>
         <translation>高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="432" />
+        <location filename="../../truckloc_gui/view3d.py" line="554" />
         <source>z (m)</source>
         <translation>z (m)</translation>
     </message>
@@ -283,278 +283,351 @@ Correct the file or value and try again.</source>
     </message>
 </context>
 <context>
-    <name>HistoryWidget</name>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="175" />
-        <source>From</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="176" />
-        <source>To</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="185" />
-        <source>any outcome</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="189" />
-        <source>truck id</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="192" />
-        <source>Filter</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="193" />
-        <source>Export selected to CSV…</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="194" />
-        <source>Open run</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="215" />
-        <source>Length</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="219" />
-        <source>Width</source>
-        <translation type="unfinished" />
-    </message>
-    <message numerus="yes">
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="284" />
-        <source>%n run(s)</source>
-        <translation type="unfinished">
-            <numerusform />
-        </translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="294" />
-        <source>Select the runs to export first.</source>
-        <translation type="unfinished" />
-    </message>
-    <message numerus="yes">
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="301" />
-        <source>%n run(s) exported to </source>
-        <translation type="unfinished">
-            <numerusform />
-        </translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="306" />
-        <source>Export runs</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="306" />
-        <source>CSV files (*.csv)</source>
-        <translation type="unfinished" />
-    </message>
-</context>
-<context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="40" />
+        <location filename="../../truckloc_gui/main_window.py" line="53" />
         <source>truckloc — grain truck sampling station</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="60" />
+        <location filename="../../truckloc_gui/main_window.py" line="73" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="65" />
+        <location filename="../../truckloc_gui/main_window.py" line="78" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="388" />
+        <location filename="../../truckloc_gui/main_window.py" line="111" />
+        <source>Open scan...</source>
+        <translation>打开扫描…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="112" />
+        <source>Save scan...</source>
+        <translation>保存扫描…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="113" />
+        <source>Top view</source>
+        <translation>俯视图</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="114" />
+        <source>Perspective</source>
+        <translation>透视图</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="115" />
+        <source>Fit view</source>
+        <translation>适应视图</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="116" />
+        <source>Technician mode</source>
+        <translation>技术员模式</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="120" />
+        <source>Colour by height</source>
+        <translation>按高度着色</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="123" />
+        <source>Colour by intensity</source>
+        <translation>按强度着色</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="130" />
+        <source>Main</source>
+        <translation>主工具栏</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="147" />
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="151" />
+        <location filename="../../truckloc_gui/main_window.py" line="667" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="151" />
-        <location filename="../../truckloc_gui/main_window.py" line="227" />
+        <location filename="../../truckloc_gui/main_window.py" line="152" />
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="161" />
+        <source>&amp;Technician</source>
+        <translation>技术员(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="163" />
+        <source>&amp;Language</source>
+        <translation>语言(&amp;L)</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="181" />
+        <location filename="../../truckloc_gui/main_window.py" line="209" />
+        <location filename="../../truckloc_gui/main_window.py" line="307" />
+        <location filename="../../truckloc_gui/main_window.py" line="371" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="156" />
+        <location filename="../../truckloc_gui/main_window.py" line="182" />
+        <location filename="../../truckloc_gui/main_window.py" line="312" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="110" />
+        <location filename="../../truckloc_gui/main_window.py" line="183" />
+        <source>no site file</source>
+        <translation>无场地文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="256" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="109" />
-        <location filename="../../truckloc_gui/session.py" line="39" />
+        <location filename="../../truckloc_gui/main_window.py" line="255" />
+        <location filename="../../truckloc_gui/session.py" line="38" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="87" />
+        <location filename="../../truckloc_gui/main_window.py" line="233" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="105" />
+        <location filename="../../truckloc_gui/main_window.py" line="251" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="123" />
+        <location filename="../../truckloc_gui/main_window.py" line="269" />
         <source>site: %s (changed, not saved)</source>
         <translation>场地：%s（已修改，未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="131" />
+        <location filename="../../truckloc_gui/main_window.py" line="277" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="141" />
+        <location filename="../../truckloc_gui/main_window.py" line="287" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="186" />
+        <location filename="../../truckloc_gui/main_window.py" line="297" />
+        <source>disconnected</source>
+        <translation>未连接</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="298" />
+        <source>connected</source>
+        <translation>已连接</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="299" />
+        <source>busy</source>
+        <translation>工作中</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="300" />
+        <source>fault</source>
+        <translation>故障</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="330" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="197" />
+        <location filename="../../truckloc_gui/main_window.py" line="341" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="217" />
+        <location filename="../../truckloc_gui/main_window.py" line="361" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="226" />
+        <location filename="../../truckloc_gui/main_window.py" line="370" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="232" />
+        <location filename="../../truckloc_gui/main_window.py" line="376" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="243" />
+        <location filename="../../truckloc_gui/main_window.py" line="387" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="252" />
+        <location filename="../../truckloc_gui/main_window.py" line="394" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="256" />
+        <location filename="../../truckloc_gui/main_window.py" line="398" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="266" />
+        <location filename="../../truckloc_gui/main_window.py" line="408" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="269" />
+        <location filename="../../truckloc_gui/main_window.py" line="411" />
         <source>Refused: %s Ask the driver to re-park, then scan again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="275" />
+        <location filename="../../truckloc_gui/main_window.py" line="417" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="282" />
+        <location filename="../../truckloc_gui/main_window.py" line="424" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="297" />
+        <location filename="../../truckloc_gui/main_window.py" line="439" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="302" />
+        <location filename="../../truckloc_gui/main_window.py" line="444" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="309" />
+        <location filename="../../truckloc_gui/main_window.py" line="451" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="316" />
+        <location filename="../../truckloc_gui/main_window.py" line="458" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="317" />
+        <location filename="../../truckloc_gui/main_window.py" line="212" />
+        <location filename="../../truckloc_gui/main_window.py" line="459" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="324" />
+        <location filename="../../truckloc_gui/main_window.py" line="466" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="327" />
+        <location filename="../../truckloc_gui/main_window.py" line="469" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="330" />
+        <location filename="../../truckloc_gui/main_window.py" line="472" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="343" />
+        <location filename="../../truckloc_gui/main_window.py" line="484" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="362" />
+        <location filename="../../truckloc_gui/main_window.py" line="490" />
+        <source>Open a recorded scan</source>
+        <translation>打开已记录的扫描</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="499" />
+        <source>Opening %s...</source>
+        <translation>正在打开 %s…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="514" />
+        <source>Opened %s (%s points). Press Locate.</source>
+        <translation>已打开 %s（%s 个点）。请点“定位”。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="527" />
+        <source>Save the scan</source>
+        <translation>保存扫描</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="538" />
+        <source>Scan saved to %s</source>
+        <translation>扫描已保存到 %s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="546" />
+        <source>Load a site file</source>
+        <translation>加载场地文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="562" />
+        <source>Save the site file</source>
+        <translation>保存场地文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="583" />
+        <source>Site saved to %s (previous kept as .bak)</source>
+        <translation>场地文件已保存到 %s（上一版保留为 .bak）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="589" />
+        <source>Load a station file</source>
+        <translation>加载站点文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="607" />
+        <source>Save the station file</source>
+        <translation>保存站点文件</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="621" />
+        <source>Station saved to %s (previous kept as .bak)</source>
+        <translation>站点文件已保存到 %s（上一版保留为 .bak）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="641" />
         <source>Wrong PIN.</source>
         <translation>密码错误。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="369" />
+        <location filename="../../truckloc_gui/main_window.py" line="648" />
         <source>Language</source>
         <translation>语言</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="370" />
+        <location filename="../../truckloc_gui/main_window.py" line="649" />
         <source>The new language is used the next time truckloc starts.</source>
         <translation>新语言将在下次启动 truckloc 时生效。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="388" />
+        <location filename="../../truckloc_gui/main_window.py" line="667" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/session.py" line="51" />
+        <location filename="../../truckloc_gui/session.py" line="50" />
         <source>(from the simulator)</source>
         <translation>（来自模拟器）</translation>
     </message>
@@ -562,222 +635,202 @@ Correct the file or value and try again.</source>
 <context>
     <name>OperatorPanel</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="55" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="52" />
         <source>1 Scan</source>
         <translation>1 扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="56" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="53" />
         <source>2 Locate</source>
         <translation>2 定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="57" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="54" />
         <source>3 Review</source>
         <translation>3 核对</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="58" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="55" />
         <source>4 Sample</source>
         <translation>4 扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="59" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="56" />
         <source>5 Done</source>
         <translation>5 完成</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="69" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="66" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="72" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="69" />
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="73" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="70" />
         <source>State:</source>
         <translation>状态：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="78" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="75" />
         <source>Progress:</source>
         <translation>进度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="81" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="78" />
         <source>Motor angle:</source>
         <translation>电机角度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="82" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="79" />
         <source>Points:</source>
         <translation>点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="82" />
         <source>Next action</source>
         <translation>下一步操作</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="90" />
-        <source>registration or ticket number</source>
-        <translation>车牌号或过磅票号</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="97" />
-        <source>Truck id:</source>
-        <translation>车牌号/票号：</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="103" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="84" />
         <source>Scan</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="104" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
         <source>Locate</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="105" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="86" />
         <source>Send to arm</source>
         <translation>发送到机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="106" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="87" />
         <source>Next truck</source>
         <translation>下一辆车</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="107" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="88" />
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="116" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="97" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="121" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="102" />
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="133" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="114" />
         <source>Length:</source>
         <translation>长度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="134" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="115" />
         <source>Width:</source>
         <translation>宽度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="135" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="116" />
         <source>Quality:</source>
         <translation>质量：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="137" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="118" />
         <source>Corner</source>
         <translation>角点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="141" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="122" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="146" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="274" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="127" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="207" />
         <source>%v of %m points</source>
         <translation>%v / %m 个点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="148" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="129" />
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="162" />
-        <source>The truck id is %d characters long; at most %d are allowed.</source>
-        <translation>车牌号/票号长 %d 个字符；最多允许 %d 个。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="167" />
-        <source>The truck id may hold only letters, digits, spaces and - _ . / · ; correct it or clear it.</source>
-        <translation>车牌号/票号只能包含字母、数字、空格和 - _ . / · ；请改正或清空。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="244" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="177" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="251" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="184" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="256" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="189" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="278" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="211" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="280" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="213" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="280" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="213" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="282" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="215" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="312" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="245" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="316" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="249" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="317" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="250" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="323" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="256" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="329" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="262" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="335" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="268" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
     </message>
-</context>
+<message><location filename="../../truckloc_gui/widgets/operator_panel.py" /><source>Truck id:</source><translation>车牌号/票号：</translation></message><message><location filename="../../truckloc_gui/widgets/operator_panel.py" /><source>registration or ticket number</source><translation>车牌号或过磅票号</translation></message><message><location filename="../../truckloc_gui/widgets/operator_panel.py" /><source>The truck id is %d characters long; at most %d are allowed.</source><translation>车牌号/票号长 %d 个字符；最多允许 %d 个。</translation></message><message><location filename="../../truckloc_gui/widgets/operator_panel.py" /><source>The truck id may hold only letters, digits, spaces and - _ . / · ; correct it or clear it.</source><translation>车牌号/票号只能包含字母、数字、空格和 - _ . / · ；请改正或清空。</translation></message></context>
 <context>
     <name>PickPanel</name>
     <message>
@@ -961,317 +1014,6 @@ Correct the file or value and try again.</source>
         <location filename="../../truckloc_gui/widgets/technician.py" line="159" />
         <source>Technician PIN:</source>
         <translation>技术员密码：</translation>
-    </message>
-</context>
-<context>
-    <name>TechnicianSignInDialog</name>
-    <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="32" />
-        <source>Technician sign-in</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="42" />
-        <source>No technician yet: create the first one.</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="43" />
-        <source>Name</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="44" />
-        <source>PIN</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="46" />
-        <source>PIN again</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/signin.py" line="62" />
-        <source>The two PINs differ.</source>
-        <translation type="unfinished" />
-    </message>
-</context>
-<context>
-    <name>VerificationBanner</name>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="57" />
-        <source>The station has never been verified against a reference truck.</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="59" />
-        <source>Verification due since </source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="61" />
-        <source>: measure a reference truck in technician mode.</source>
-        <translation type="unfinished" />
-    </message>
-</context>
-<context>
-    <name>VerificationDialog</name>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="85" />
-        <source>Verify against a reference truck</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="90" />
-        <source>plate or fleet number</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="102" />
-        <source>Recorded run</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="103" />
-        <source>Scan file</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="109" />
-        <source>Measure</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="114" />
-        <source>Record verification</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="118" />
-        <source>Technician</source>
-        <translation>技术员</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="119" />
-        <source>Reference truck</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="120" />
-        <source>Tape length</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="121" />
-        <source>Tape width</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="122" />
-        <source>Limit</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="125" />
-        <source>Site file</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="127" />
-        <source>Result</source>
-        <translation>结果</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="132" />
-        <source>Cancel</source>
-        <translation>取消</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="152" />
-        <source>that run did not localize the truck</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="173" />
-        <source>PASS</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/verification.py" line="173" />
-        <source>FAIL</source>
-        <translation type="unfinished" />
-    </message>
-</context>
-<context>
-    <name>WindowFiles</name>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="26" />
-        <source>Open a recorded scan</source>
-        <translation>打开已记录的扫描</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="35" />
-        <source>Opening %s...</source>
-        <translation>正在打开 %s…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="50" />
-        <source>Opened %s (%s points). Press Locate.</source>
-        <translation>已打开 %s（%s 个点）。请点“定位”。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="63" />
-        <source>Save the scan</source>
-        <translation>保存扫描</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="74" />
-        <source>Scan saved to %s</source>
-        <translation>扫描已保存到 %s</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="82" />
-        <source>Load a site file</source>
-        <translation>加载场地文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="98" />
-        <source>Save the site file</source>
-        <translation>保存场地文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="119" />
-        <source>Site saved to %s (previous kept as .bak)</source>
-        <translation>场地文件已保存到 %s（上一版保留为 .bak）</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="125" />
-        <source>Load a station file</source>
-        <translation>加载站点文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="143" />
-        <source>Save the station file</source>
-        <translation>保存站点文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_files.py" line="157" />
-        <source>Station saved to %s (previous kept as .bak)</source>
-        <translation>站点文件已保存到 %s（上一版保留为 .bak）</translation>
-    </message>
-</context>
-<context>
-    <name>WindowFrame</name>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="46" />
-        <source>Open scan...</source>
-        <translation>打开扫描…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="47" />
-        <source>Save scan...</source>
-        <translation>保存扫描…</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="48" />
-        <source>Top view</source>
-        <translation>俯视图</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="49" />
-        <source>Perspective</source>
-        <translation>透视图</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="50" />
-        <source>Fit view</source>
-        <translation>适应视图</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="51" />
-        <source>Technician mode</source>
-        <translation>技术员模式</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="55" />
-        <source>Colour by height</source>
-        <translation>按高度着色</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="58" />
-        <source>Colour by intensity</source>
-        <translation>按强度着色</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="65" />
-        <source>Main</source>
-        <translation>主工具栏</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="82" />
-        <source>&amp;File</source>
-        <translation>文件(&amp;F)</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="86" />
-        <source>Quit</source>
-        <translation>退出</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="87" />
-        <source>&amp;View</source>
-        <translation>视图(&amp;V)</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="96" />
-        <source>&amp;Technician</source>
-        <translation>技术员(&amp;T)</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="98" />
-        <source>&amp;Language</source>
-        <translation>语言(&amp;L)</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="116" />
-        <location filename="../../truckloc_gui/window_frame.py" line="144" />
-        <source>Scanner</source>
-        <translation>扫描仪</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="117" />
-        <source>Arm</source>
-        <translation>机械臂</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="118" />
-        <source>no site file</source>
-        <translation>无场地文件</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="147" />
-        <source>Sampling arm</source>
-        <translation>扦样机械臂</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="160" />
-        <source>disconnected</source>
-        <translation>未连接</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="161" />
-        <source>connected</source>
-        <translation>已连接</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="162" />
-        <source>busy</source>
-        <translation>工作中</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/window_frame.py" line="163" />
-        <source>fault</source>
-        <translation>故障</translation>
     </message>
 </context>
 </TS>

@@ -16,7 +16,12 @@ from truckloc_gui.records_view.i18n_zh import ZH_CN
 PACKAGE = Path(__file__).resolve().parent.parent
 TS = I18N_DIR / "records_zh_CN.ts"
 # Qt looks strings up under the object's own class: a subclass needs its base's texts too.
-SUBCLASSES = {"VerificationDialog": ("WindowVerificationDialog",)}
+# RecordsUi's mixins (past_runs, technician) call self.tr() as RecordsUi.
+SUBCLASSES = {
+    "VerificationDialog": ("WindowVerificationDialog",),
+    "PastRuns": ("RecordsUi",),
+    "TechnicianRecords": ("RecordsUi",),
+}
 
 
 def computed_texts() -> dict[str, tuple[str, ...]]:
