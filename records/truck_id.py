@@ -14,6 +14,11 @@ _ALLOWED = re.compile(r"^[\w\- ./·]+$")
 ALLOWED_TEXT = "letters, digits, spaces and - _ . / ·"
 
 
+def disallowed_characters(text: str) -> str:
+    """The characters of ``text`` a truck id may not hold, each once, in order."""
+    return "".join(dict.fromkeys(c for c in text if not _ALLOWED.match(c) and not c.isspace()))
+
+
 def normalize_truck_id(text: str | None) -> str | None:
     """The id as stored: trimmed, inner spaces single, letters upper-case; None when empty.
 
@@ -31,6 +36,6 @@ def normalize_truck_id(text: str | None) -> str | None:
             f"at most {TRUCK_ID_MAX} are allowed"
         )
     if not _ALLOWED.match(value):
-        bad = "".join(dict.fromkeys(c for c in value if not _ALLOWED.match(c)))
+        bad = disallowed_characters(value)
         raise InputError(f"the truck id {value!r} holds {bad!r}: only {ALLOWED_TEXT} are allowed")
     return value

@@ -58,7 +58,7 @@ ZH_CN: dict[str, str] = {
     "Truck id:": "车牌号/票号：",
     "registration or ticket number": "车牌号或过磅票号",
     "The truck id is %d characters long; at most %d are allowed.": "车牌号/票号长 %d 个字符；最多允许 %d 个。",
-    "The truck id may hold only letters, digits, spaces and - _ . / · ; correct it or clear it.": "车牌号/票号只能包含字母、数字、空格和 - _ . / · ；请改正或清空。",
+    "The truck id may not hold %s: only letters, digits, spaces and - _ . / · (correct it or clear it).": "车牌号/票号不能包含 %s：只能包含字母、数字、空格和 - _ . / · （请改正或清空）。",
     "Technician": "技术员",
     "Open scan...": "打开扫描…",
     "Save scan...": "保存扫描…",

@@ -182,7 +182,7 @@ def test_truck_id_typed_before_scan_lands_in_the_history(window, qtbot, qapp, se
     op = w.operator
     op.truck_id_edit.setFocus()
     qtbot.keyClicks(op.truck_id_edit, "AB;12")
-    assert op.truck_id_message.isVisible() and "only letters" in op.truck_id_message.text()
+    assert op.truck_id_message.isVisible() and "';'" in op.truck_id_message.text()
     qtbot.keyClick(op.truck_id_edit, Qt.Key.Key_Return)
     assert w.focusWidget() is op.truck_id_edit  # a bad id keeps the focus where it is
     op.scan_button.click()
@@ -512,3 +512,17 @@ def test_window_records_into_postgresql(window, qtbot, seeded, tmp_path):  # typ
         lambda: w.flow.step == Step.SCANNED and w.flow.cloud is not None, timeout=30_000
     )
     assert str(run.id) in w.operator.status_line.text()
+
+
+def test_truck_id_texts_are_translated(qapp) -> None:  # type: ignore[no-untyped-def]
+    from PySide6.QtCore import QTranslator
+
+    from truckloc_gui.i18n import I18N_DIR
+    from truckloc_gui.i18n_zh import ZH_CN
+
+    t = QTranslator()
+    assert t.load(str(I18N_DIR / "truckloc_zh_CN.qm"))
+    texts = [k for k in ZH_CN if "truck id" in k.lower() or k == "registration or ticket number"]
+    assert len(texts) == 4
+    assert [t.translate("OperatorPanel", k) for k in texts] == [ZH_CN[k] for k in texts]
+    assert t.translate("MainWindow", "Top view") == ZH_CN["Top view"]  # the window's kept

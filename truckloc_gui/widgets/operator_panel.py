@@ -26,7 +26,7 @@ from PySide6.QtWidgets import (
 )
 
 from core.errors import InputError
-from records.truck_id import TRUCK_ID_MAX, normalize_truck_id
+from records.truck_id import TRUCK_ID_MAX, disallowed_characters, normalize_truck_id
 from truckloc_gui.controllers.flow import Step
 
 STEP_ORDER = (
@@ -164,9 +164,9 @@ class OperatorPanel(QWidget):
                     TRUCK_ID_MAX,
                 )
             return self.tr(
-                "The truck id may hold only letters, digits, spaces and - _ . / · ; "
-                "correct it or clear it."
-            )
+                "The truck id may not hold %s: only letters, digits, spaces and - _ . / · "
+                "(correct it or clear it)."
+            ) % repr(disallowed_characters(value))
         return None
 
     def truck_id(self) -> str | None:
