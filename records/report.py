@@ -28,6 +28,7 @@ from records.report_text import (
     VerificationState,
     checks_table,
     decision_text,
+    reason_text,
     sampling_table,
     verification_text,
 )
@@ -226,6 +227,14 @@ def _field(fig: Figure, x: float, y: float, label: str, value: str) -> None:
     fig.text(x, y - 0.0145, value, fontsize=10, color=INK, va="bottom")
 
 
+def _wrap(text: str, room: int) -> list[str]:
+    """Lines of about ``room`` Latin characters (a CJK character takes two)."""
+    wide = sum(1 for c in text if ord(c) >= 0x2E80)
+    if wide > len(text) // 4:
+        room //= 2
+    return textwrap.wrap(text, room) or [""]
+
+
 def _short(text: str, room: int = 44) -> str:
     return text if len(text) <= room else "..." + text[-(room - 3) :]
 
@@ -255,8 +264,8 @@ def _header(fig: Figure, record: RunRecord, t: Translate) -> float:
     if ok:
         verdict = t("PASS: the compartment was located and its points could be sampled")
     else:
-        verdict = t("REFUSED: %s") % (record.error or t("no result"))
-    lines = textwrap.wrap(verdict, 95) or [""]
+        verdict = t("REFUSED: %s") % reason_text(record, t)
+    lines = _wrap(verdict, 95)
     height = 0.012 + 0.015 * len(lines)
     box = Rectangle(
         (LEFT, top - height),
@@ -283,6 +292,8 @@ def _footer(fig: Figure, record: RunRecord, t: Translate, page: int, pages: int)
     left = f"truckloc · {t('Run %d') % record.id} · {record.started_at:%Y-%m-%d}"
     if total is not None:
         left += " · " + t("Processing time %.2f s") % float(total)
+    if record.recording_path:
+        left += " · " + t("raw recording %s (truckloc replay)") % _short(record.recording_path, 60)
     fig.text(LEFT, 0.04, left, fontsize=6.5, color=FAINT)
     fig.text(RIGHT, 0.04, t("Page %d of %d") % (page, pages), fontsize=6.5, color=FAINT, ha="right")
 
@@ -296,7 +307,7 @@ def _signatures(fig: Figure, y: float, t: Translate) -> None:
 def _verification(fig: Figure, x: float, y: float, width: float, state: Any, t: Translate) -> float:
     text, good = verification_text(state, t)
     fig.text(x, y, t("Station verification"), fontsize=10, weight="bold", color=INK, va="top")
-    lines = textwrap.wrap(text, max(20, int(width * 118))) or [""]
+    lines = _wrap(text, max(20, int(width * 118)))
     for i, line in enumerate(lines):
         fig.text(x, y - 0.022 - 0.013 * i, line, fontsize=7.5, color=GOOD if good else BAD)
     return y - 0.03 - 0.013 * len(lines)

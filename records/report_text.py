@@ -69,6 +69,7 @@ LABELS = (
     "did not pass",
     "Quality figures",
     "Processing time %.2f s",
+    "raw recording %s (truckloc replay)",
     "Inspector",
     "Signature",
     "Page %d of %d",
@@ -261,6 +262,17 @@ def checks_table(record: RunRecord, t: Translate) -> tuple[str, list[str], list[
         if isinstance(v, int | float) and not isinstance(v, bool)
     ]
     return t("Quality figures"), header, rows
+
+
+def reason_text(record: RunRecord, t: Translate) -> str:
+    """Why the run was refused: in the reader's language when ``t`` can say the result's
+    registered reason (``t.reason(msg_id, figures, english)``), else the English sentence."""
+    english = record.error or t("no result")
+    say = getattr(t, "reason", None)
+    msg_id = record.result.get("error_id")
+    if say is None or not msg_id:
+        return english
+    return str(say(msg_id, dict(record.result.get("error_args") or {}), english))
 
 
 def decision_text(decision: str, t: Translate) -> str:

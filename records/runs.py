@@ -72,6 +72,7 @@ class RunSummary:
     width: float | None
     seed: int | None
     scan_kept: bool
+    recording_kept: bool = False  # the scan's raw recording is kept beside it
     truck_id: str | None = None
 
 
@@ -105,6 +106,7 @@ class RunRecord:
     plan_id: int | None
     arm_state: int | None
     arm_points: list[ArmPointReport] = field(default_factory=list)
+    recording_path: str | None = None  # the scan's raw recording (a directory), if kept
     truck_id: str | None = None  # the truck's registration or ticket number, as typed
 
     @property

@@ -176,13 +176,41 @@ def test_the_report_in_chinese(sqlite_db: HistoryDatabase, tmp_path: Path) -> No
 
 
 def test_every_report_text_has_its_chinese() -> None:
-    from truckloc_gui.report_i18n import ZH_CN, report_translator
+    from truckloc_gui.i18n_zh import ZH_CN
+    from truckloc_gui.report_i18n import report_translator
 
     zh = report_translator("zh_CN")
     texts = all_texts()
     assert set(texts) <= set(ZH_CN)
     assert [t for t in texts if zh(t) != ZH_CN[t]] == []  # the shipped .qm holds them all
     assert report_translator("en")("Station") == "Station"
+
+
+def test_the_refusal_reason_in_chinese(sqlite_db: HistoryDatabase, tmp_path: Path) -> None:
+    """A refused run's reason is said from its registered id and figures (core.reasons);
+    without a translation the English sentence stands."""
+    import core.checks  # noqa: F401  (registers the reasons)
+    from core.reasons import REASONS
+    from truckloc_gui.report_i18n import report_translator
+
+    failed = make_result(ok=False)
+    failed["error_id"], failed["error_args"] = "too_sparse", {"found": 21.6, "need": 40.0}
+    failed["error"] = REASONS["too_sparse"].format(found=21.6, need=40.0)
+    run = record_run(
+        sqlite_db, failed, station="l", site_text="x", decision="failed", operator="Bo"
+    )
+    zh = _text(render_report(get_run(sqlite_db, run), tmp_path / "zh.pdf",
+                             translate=report_translator("zh_CN")))  # fmt: skip
+    assert "拒绝：扫描点太稀疏" in zh and "22" in zh and "40" in zh
+    en = _text(render_report(get_run(sqlite_db, run), tmp_path / "en.pdf"))
+    assert "REFUSED: The scan is too sparse to judge: 22 returns" in en
+    failed["error_id"] = "no_such_reason"
+    other = record_run(
+        sqlite_db, failed, station="l", site_text="x", decision="failed", operator="Bo"
+    )
+    zh2 = _text(render_report(get_run(sqlite_db, other), tmp_path / "zh2.pdf",
+                              translate=report_translator("zh_CN")))  # fmt: skip
+    assert "拒绝：The scan is too sparse" in zh2
 
 
 def test_verification_state_at_the_runs_time(db: HistoryDatabase, technician: object) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import contextlib
 import queue
+import shutil
 import threading
 import time
 from collections.abc import Callable
@@ -58,6 +59,7 @@ class ScanController(DeviceController):
         self._drain_timer.setInterval(DRAIN_INTERVAL_MS)
         self._drain_timer.timeout.connect(self.drain)
         self.assemble: Callable[[list[ScanSlice], dict[str, Any]], Any] | None = None
+        self._recordings: list[tuple[Any, Any]] = []  # (cloud, raw recording dir) of each scan
 
     @property
     def device(self) -> Scanner | None:
@@ -151,7 +153,25 @@ class ScanController(DeviceController):
             self.stopped.emit()
         else:
             self._set_state(DeviceState.CONNECTED)
+            if end.recording is not None:
+                self._recordings.append((end.cloud, end.recording))
+                while len(self._recordings) > 4:  # long settled: their runs kept them or not
+                    shutil.rmtree(self._recordings.pop(0)[1], ignore_errors=True)
             self.finished.emit(end.cloud)
+
+    def recording_for(self, cloud: Any) -> Any:
+        """The raw recording (a directory, hardware.recording) of the scan that gave ``cloud``,
+        while it has not been kept elsewhere; None for a simulated scan or a file."""
+        for c, path in reversed(self._recordings):
+            if c is cloud:
+                return path if path.is_dir() else None
+        return None
+
+    def _drop_recordings(self) -> None:
+        """Raw recordings nobody kept (the run was not recorded) go with the window."""
+        for _c, path in self._recordings:
+            shutil.rmtree(path, ignore_errors=True)
+        self._recordings = []
 
     @Slot(object)
     def _on_worker_error(self, err: object) -> None:
@@ -162,6 +182,7 @@ class ScanController(DeviceController):
         self._jobs.shutdown()
         self._drain_timer.stop()
         self._scan_job = None
+        self._drop_recordings()
         if self.scanner is not None:
             with contextlib.suppress(Exception):  # a dead link must not stop closing
                 self.scanner.disconnect()
@@ -171,6 +192,7 @@ class ScanController(DeviceController):
 class _End:
     cloud: Any
     error: BaseException | None
+    recording: Any = None  # the scan's raw recording directory (real scanner)
 
 
 def _display(a: np.ndarray) -> np.ndarray:
@@ -212,9 +234,12 @@ def _scan_worker(
             end = _End(None, ScanError("the scanner returned no points; check the LiDAR"))
         else:
             meta = {"scanner": getattr(scanner, "name", "scanner"), "slices": len(slices)}
-            end = _End(assemble(slices, meta), None)
+            end = _End(assemble(slices, meta), None, getattr(scanner, "recording", None))
     except BaseException as err:
         end = _End(None, err)
+        leftover = getattr(scanner, "recording", None)  # a complete scan the checks refused
+        if leftover is not None:
+            shutil.rmtree(leftover, ignore_errors=True)
     while True:
         try:
             q.put(end, timeout=0.1)

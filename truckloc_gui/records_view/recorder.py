@@ -35,6 +35,7 @@ class PendingRun:
     progress: list[tuple[datetime, PlanProgress]] = field(default_factory=list)
     sent: bool = False
     abort_pressed: bool = False
+    recording: Path | None = None  # the scan's raw recording (real scanner), kept with the scan
     truck_id: str | None = None
 
 
@@ -97,6 +98,7 @@ def write_record(db: HistoryDatabase, run: RunToRecord) -> int:
             arm_points=points,
             plan_id=None if run.outcome is None else run.outcome.plan_id,
             arm_state=None if run.outcome is None else run.outcome.state,
+            recording_path=p.recording if scan_path is not None else None,
             truck_id=p.truck_id,
         )
     finally:
@@ -160,6 +162,7 @@ class RunRecorder(QObject):
             site=w.site,
             site_path=w.site_path,
             started_at=datetime.now(UTC),
+            recording=w.scan_ctl.recording_for(w.flow.cloud),
             truck_id=getattr(w.flow, "truck_id", None),
         )
         if not result.ok:

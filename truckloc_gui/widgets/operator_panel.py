@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
 from core.errors import InputError
 from records.truck_id import TRUCK_ID_MAX, disallowed_characters, normalize_truck_id
 from truckloc_gui.controllers.flow import Step
+from truckloc_gui.i18n import refusal_text
 
 STEP_ORDER = (
     (Step.READY, Step.SCANNING),
@@ -253,7 +254,7 @@ class OperatorPanel(QWidget):
                 "background:#2e7d32; color:white; font-size:16pt; font-weight:bold; padding:6px;"
             )
         else:
-            self.verdict.setText(self.tr("REFUSED: %s") % (result.error or ""))
+            self.verdict.setText(self.tr("REFUSED: %s") % refusal_text(result))
             self.verdict.setStyleSheet(
                 "background:#b3261e; color:white; font-size:12pt; font-weight:bold; padding:6px;"
             )
