@@ -175,7 +175,7 @@ def test_truck_id_typed_before_scan_lands_in_the_history(window, qtbot, qapp, se
     from pypdf import PdfReader
     from PySide6.QtWidgets import QApplication
 
-    from truckloc_gui.i18n import install_translators
+    from truckloc_gui.i18n import current_language, install_translators
 
     w, ui = window, window.records
     open_station(w, station=_station(tmp_path, seeded[0]))
@@ -216,18 +216,15 @@ def test_truck_id_typed_before_scan_lands_in_the_history(window, qtbot, qapp, se
 
     # the report in the window's language (Chinese here)
     app = QApplication.instance()
-    saved, font = getattr(app, "_truckloc_translators", None), app.font()
-    app._truckloc_translators = install_translators(app, "zh_CN")
+    before = current_language()
+    install_translators(app, "zh_CN")
     try:
         out = tmp_path / "run.pdf"
         job = ui.save_report(run.id, out)
         assert job is not None
         qtbot.waitUntil(lambda: job.isFinished(), timeout=60_000)
     finally:
-        for tr in app._truckloc_translators:
-            app.removeTranslator(tr)
-        app._truckloc_translators = saved
-        app.setFont(font)
+        install_translators(app, before)
     text = PdfReader(str(out)).pages[0].extract_text()
     assert "粮食车辆扦样记录" in text and "京A 12345" in text and "已扦样" in text
     assert "lane-7" in text and "未校验" in text  # this station was never verified
@@ -529,7 +526,12 @@ def test_truck_id_texts_are_translated(qapp) -> None:  # type: ignore[no-untyped
 
     t = QTranslator()
     assert t.load(str(I18N_DIR / "truckloc_zh_CN.qm"))
-    texts = [k for k in ZH_CN if "truck id" in k.lower() or k == "registration or ticket number"]
-    assert len(texts) == 4
-    assert [t.translate("OperatorPanel", k) for k in texts] == [ZH_CN[k] for k in texts]
-    assert t.translate("MainWindow", "Top view") == ZH_CN["Top view"]  # the window's kept
+    texts = [
+        ("OperatorPanel", k)
+        for k in ZH_CN
+        if k.startswith(("Truck id:", "The truck id")) or k == "registration or ticket number"
+    ]
+    texts += [("HistoryModel", "Truck id"), ("HistoryWidget", "truck id")]
+    assert len(texts) == 6
+    assert [t.translate(c, k) for c, k in texts] == [ZH_CN[k] for _, k in texts]
+    assert t.translate("WindowFrame", "Top view") == ZH_CN["Top view"]  # the window's kept
