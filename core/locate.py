@@ -37,7 +37,7 @@ from core.lines import intersect
 from core.reasons import Reason, register
 from core.result import LocateResult, write_result_json
 from core.roi import crop_roi, derive_layout, roi_frame
-from core.sampling import draw_sampling_points
+from core.sampling_plan import plan_sampling, result_fields
 from core.site import Site
 from core.thickness import rim_width
 
@@ -47,11 +47,6 @@ R_NO_SIDE = register("side_not_found", "No side panel was found in the parking r
 R_NO_REAR = register("rear_not_found", "No rear panel was found in the parking rectangle.")
 R_PARALLEL = register(
     "lines_parallel", "The side and rear panel lines are parallel; the panels were not found."
-)
-R_TOO_SMALL = register(
-    "too_small",
-    "The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of "
-    "{margin} m.",
 )
 
 
@@ -246,19 +241,10 @@ def locate(
     if reason is not None:
         return refuse(reason)
     with clock.stage("sampling"):
-        plan = draw_sampling_points(
-            corners_site[0],
-            corners_site[1],
-            corners_site[2],
-            margin=site.sampling.margin,
-            count=site.sampling.count,
-            seed=site.sampling.seed,
-            rng=rng,
-        )
-    if plan is None:
-        return refuse(
-            Reason(R_TOO_SMALL, {"length": length, "width": width, "margin": site.sampling.margin})
-        )
+        plan = plan_sampling(pts.xyz, corners_site, site.sampling, rng=rng)
+    if isinstance(plan, Reason):
+        return refuse(plan)
+    quality["sampling"] = plan.info
     overlay.update(safe_zone=plan.safe_zone, sampling=plan.points)
     corners_scanner = lev.to_scanner(np.column_stack([corners_site, np.zeros(4)]))
     ground_pts = np.column_stack([plan.points, np.zeros(len(plan.points))])
@@ -282,6 +268,7 @@ def locate(
         timings=clock.timings,
         levelling=lev,
         overlay=overlay,
+        **result_fields(plan, site.arm.transform),
     )
 
 

@@ -222,7 +222,12 @@ def draw_table(fig: Figure, table: Table, x: float, top: float, bottom: float) -
     return drawn
 
 
+FIELD_CHARS = 22  # what a quarter of the page's width holds at 10 pt
+
+
 def _field(fig: Figure, x: float, y: float, label: str, value: str) -> None:
+    if len(value) > FIELD_CHARS:
+        value = value[: FIELD_CHARS - 1] + "…"
     fig.text(x, y, label, fontsize=7, color=FAINT, va="bottom")
     fig.text(x, y - 0.0145, value, fontsize=10, color=INK, va="bottom")
 
@@ -254,7 +259,7 @@ def _header(fig: Figure, record: RunRecord, t: Translate) -> float:
         (t("Decision"), decision_text(record.decision, t)),
         (t("Seed"), seed),
         (t("Site version"), record.site_hash[:12]),
-        (t("Scan file"), _short(Path(scan).name if record.scan_path else scan)),
+        (t("Scan file"), _short(Path(scan).name if record.scan_path else scan, FIELD_CHARS)),
     ]
     for i, (label, value) in enumerate(fields):
         row, col = divmod(i, 4)
