@@ -39,10 +39,16 @@ def registered_messages() -> dict[str, str]:
 
 def computed_texts() -> dict[str, tuple[str, ...]]:
     """Texts the widgets pass to tr() from variables, which lupdate cannot see."""
+    from records.report_text import all_texts
     from records.runs import DECISIONS
+    from truckloc_gui.report_i18n import CONTEXT as REPORT
     from truckloc_gui.widgets.history_table import HistoryModel
 
-    return {"HistoryModel": tuple(HistoryModel.COLUMNS), "HistoryWidget": DECISIONS}
+    return {
+        "HistoryModel": tuple(HistoryModel.COLUMNS),
+        "HistoryWidget": DECISIONS,
+        REPORT: all_texts(),  # the PDF report's, which the records package cannot tr()
+    }
 
 
 def add_messages(root: ET.Element, texts: dict[str, tuple[str, ...]]) -> None:

@@ -36,6 +36,7 @@ class PendingRun:
     sent: bool = False
     abort_pressed: bool = False
     recording: Path | None = None  # the scan's raw recording (real scanner), kept with the scan
+    truck_id: str | None = None
 
 
 @dataclass(frozen=True)
@@ -98,6 +99,7 @@ def write_record(db: HistoryDatabase, run: RunToRecord) -> int:
             plan_id=None if run.outcome is None else run.outcome.plan_id,
             arm_state=None if run.outcome is None else run.outcome.state,
             recording_path=p.recording if scan_path is not None else None,
+            truck_id=p.truck_id,
         )
     finally:
         if temp is not None:
@@ -161,6 +163,7 @@ class RunRecorder(QObject):
             site_path=w.site_path,
             started_at=datetime.now(UTC),
             recording=w.scan_ctl.recording_for(w.flow.cloud),
+            truck_id=getattr(w.flow, "truck_id", None),
         )
         if not result.ok:
             self._settle("failed")
