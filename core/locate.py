@@ -21,6 +21,7 @@ from core.corners import (
     reference_line,
     refit_on_ends,
     walk_panel,
+    walk_rear_rim,
 )
 from core.density import returns_per_square_degree
 from core.errors import InputError
@@ -31,12 +32,13 @@ from core.inside import (
     facing_wall_before_end,
     far_side_offset,
     front_face_position,
+    straight_across,
 )
 from core.lines import intersect
 from core.reasons import Reason, register
 from core.result import LocateResult, write_result_json
 from core.roi import crop_roi, derive_layout, roi_frame
-from core.sampling import draw_sampling_points
+from core.sampling_plan import plan_sampling, result_fields
 from core.site import Site
 from core.thickness import rim_width
 
@@ -46,11 +48,6 @@ R_NO_SIDE = register("side_not_found", "No side panel was found in the parking r
 R_NO_REAR = register("rear_not_found", "No rear panel was found in the parking rectangle.")
 R_PARALLEL = register(
     "lines_parallel", "The side and rear panel lines are parallel; the panels were not found."
-)
-R_TOO_SMALL = register(
-    "too_small",
-    "The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of "
-    "{margin} m.",
 )
 
 
@@ -166,6 +163,8 @@ def locate(
         limits = (2 * frame.half_length + 1.0, 2 * frame.half_width + 1.0)
         walk_panel(side, c1, ab, z, scanner, limits[0], m)
         walk_panel(rear, c1, ab, z, scanner, limits[1], m)
+        if rear.end < m.min_width:
+            walk_rear_rim(rear, side, c1, ab, z, scanner, limits[1], m)
         c1, c2, c3 = _refine(
             side, rear, c1, ab, z, scanner, limits, m, ransac_rng, rear_inside=layout.rear == "far"
         )
@@ -185,13 +184,25 @@ def locate(
             side.info.get("rim_height", side.height),
             m,
         )
+    top = side.info.get("rim_height", side.height)
+    bands = {
+        "cross_wall": (top - m.wall_band, top + m.wall_band),
+        "facing_wall": (top - m.far_face_depth, top - 0.03),
+    }
+    for key, at in (("cross_wall", wall), ("facing_wall", facing)):
+        if at is not None:
+            straight = straight_across(ab, z, c1, c2, c3, at, *bands[key], m)
+            quality[f"{key}_straight"] = round(straight, 3)
+            if straight < m.wall_straight_fraction:
+                # not straight and square across the width: the front of a heap of grain
+                wall = None if key == "cross_wall" else wall
+                facing = None if key == "facing_wall" else facing
     quality["interior"] = {
         "cross_wall": None if wall is None else round(wall, 3),
         "facing_wall": None if facing is None else round(facing, 3),
     }
     c4 = c2 + c3 - c1
     local = np.array([c1, c2, c3, c4])
-    top = side.info.get("rim_height", side.height)
     carve = rays_through_walls(ab, z, scanner, local, top, side.info.get("z_cut", top - 0.5), m)
     quality["free_space"] = [vars(w) for w in carve]
     corners_site = frame.to_site(local)
@@ -233,19 +244,10 @@ def locate(
     if reason is not None:
         return refuse(reason)
     with clock.stage("sampling"):
-        plan = draw_sampling_points(
-            corners_site[0],
-            corners_site[1],
-            corners_site[2],
-            margin=site.sampling.margin,
-            count=site.sampling.count,
-            seed=site.sampling.seed,
-            rng=rng,
-        )
-    if plan is None:
-        return refuse(
-            Reason(R_TOO_SMALL, {"length": length, "width": width, "margin": site.sampling.margin})
-        )
+        plan = plan_sampling(pts.xyz, corners_site, site.sampling, rng=rng)
+    if isinstance(plan, Reason):
+        return refuse(plan)
+    quality["sampling"] = plan.info
     overlay.update(safe_zone=plan.safe_zone, sampling=plan.points)
     corners_scanner = lev.to_scanner(np.column_stack([corners_site, np.zeros(4)]))
     ground_pts = np.column_stack([plan.points, np.zeros(len(plan.points))])
@@ -269,6 +271,7 @@ def locate(
         timings=clock.timings,
         levelling=lev,
         overlay=overlay,
+        **result_fields(plan, site.arm.transform),
     )
 
 
@@ -323,6 +326,17 @@ def _refine(
     c2 = rear.line.at(rear.end, origin=new_c1)
     rim = rim_width(side, new_c1, scanner, m)
     side.info["thickness_rim"] = None if rim is None else round(rim, 4)
+    toward_rear = -side.line.direction  # the walk turned it from c1 to the front
+    inside_near = not rear_inside and float((scanner[:2] - new_c1) @ toward_rear) < 0.0
+    rear.info["seen_from_inside"] = bool(inside_near) if not rear_inside else None
+    if inside_near and rim is not None:
+        # rear near, but the truck's rear stopped past the scanner: the rear panel is seen from
+        # inside, its line on the inner face; c1 and c2 move out to the outer face by the rim's
+        # thickness (c3 stays where it is)
+        new_c1 = new_c1 + rim * toward_rear
+        c2 = c2 + rim * toward_rear
+        side.end += rim
+        rear.info["thickness"] = round(rim, 4)
     if rear_inside:
         # the rear panel was seen from inside: c1 and c2 sit on its inner face and on the far
         # side's inner face; both move out by the panel thickness (the rim's, else the step the
@@ -334,7 +348,6 @@ def _refine(
         rear.info["seen_from_inside"] = bool(
             float((scanner[:2] - new_c1) @ side.line.direction) > 0.0
         )
-        toward_rear = -side.line.direction  # the walk turned it from c1 to the front
         new_c1 = new_c1 + thickness * toward_rear
         c2 = c2 + thickness * toward_rear
         # the far side's face is read square to the side line, and c2 placed square to it: the
@@ -367,8 +380,10 @@ def _refine(
                 c3 = side.line.at(side.end, origin=new_c1)
             else:  # two readings of one end that disagree: neither is taken
                 side.info["front_face_conflict"] = round(face + rim - side.end, 4)
-    if not rear_inside and rim is not None and rear.info.get("refit_away_from_side"):
-        # the rear seen edge-on holds few points and its line's direction is the least certain:
+    edge_on = rear.info.get("refit_away_from_side") or inside_near
+    if not rear_inside and rim is not None and edge_on:
+        # a rear seen edge-on or from inside holds few points and its line's direction is the
+        # least certain:
         # the far side's inner face (long and dense) plus the thickness, square to the side
         # line, places c2
         along_rear = (c2 - new_c1) / max(float(np.linalg.norm(c2 - new_c1)), 1e-9)

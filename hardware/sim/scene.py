@@ -20,6 +20,7 @@ from core.errors import InputError
 from hardware.mount import LidarMount
 from hardware.sim.lidar import LidarModel
 from hardware.sim.loads import Load, check_load, draw_load
+from hardware.sim.obstacles import OBSTACLE_CASES
 from hardware.sim.parking import Parking, ParkingChoice, draw_parking, park_truck, rectangle_around
 from hardware.sim.raycast import SceneObject
 from hardware.sim.truck_model import person_boxes, truck_parts
@@ -76,6 +77,13 @@ class Scene:
     load: Load | None = None
     parked: Parking | None = None  # None: the legacy parking model
     params: dict[str, Any] = field(default_factory=dict)
+    assumed_mount: LidarMount | None = None  # what the scanner's assembly takes; None: ``mount``
+
+    @property
+    def assembly_mount(self) -> LidarMount:
+        """The mount the simulated scanner assembles with (the station's ``[mount]``), which
+        need not be where the simulated LiDAR really sits (``mount``)."""
+        return self.mount if self.assumed_mount is None else self.assumed_mount
 
     @property
     def truck(self) -> SceneObject:
@@ -130,8 +138,9 @@ def check_choices(
     if rear is not None and rear not in REARS:
         raise InputError(f"unknown rear {rear!r} (choose near or far)")
     for case in hard:
-        if case not in HARD_CASES:
-            raise InputError(f"unknown hard case {case!r} (choose from: {', '.join(HARD_CASES)})")
+        if case not in HARD_CASES + OBSTACLE_CASES:
+            names = ", ".join(HARD_CASES + OBSTACLE_CASES)
+            raise InputError(f"unknown hard case {case!r} (choose from: {names})")
 
 
 def make_scene(
@@ -142,12 +151,15 @@ def make_scene(
     rear: str | None = None,
     hard: Sequence[str] = (),
     mount: LidarMount | None = None,
+    assumed_mount: LidarMount | None = None,
     load: str | None = None,
     dark: bool | None = None,
     parking: ParkingChoice | None = None,
 ) -> Scene:
     """Build the station and park a truck in it; every free choice is drawn from ``seed``.
 
+    ``mount`` is where the LiDAR really sits on the motor (default ``SIM_MOUNT``);
+    ``assumed_mount`` is what the scanner's assembly takes it to be (default: ``mount``).
     ``load`` (one of ``hardware.sim.loads.LOAD_KINDS``) and ``dark`` force the load, ``parking``
     fixes some or all of the parking; left None they are drawn (their own random streams, so
     forcing one leaves the station and the rest as drawn). ``load="flat", dark=False,
@@ -267,6 +279,7 @@ def make_scene(
         ground_patch=patch,
         dust=dust,
         params=params,
+        assumed_mount=assumed_mount,
         load=the_load,
         parked=parked,
     )

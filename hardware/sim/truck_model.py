@@ -15,6 +15,7 @@ from dataclasses import replace
 import numpy as np
 
 from hardware.sim.loads import DARK, DarkSpan, Load, grain_parts
+from hardware.sim.obstacles import obstacle_boxes
 from hardware.sim.raycast import Box
 from hardware.sim.solids import Solid
 from hardware.sim.trucks import TruckSpec
@@ -169,6 +170,7 @@ def truck_parts(
         boxes += bows
     if "bulged-side" in hard:
         boxes += bulge_boxes(spec, rng)
+    boxes += obstacle_boxes(spec, hard, rng)
     return tuple(boxes), tuple(solids)
 
 

@@ -1,15 +1,16 @@
-"""Technician mode: PIN, ground fit by clicks (accept), arm transform from clicked marks with
-per-mark residuals, site save with a backup, settings, opening a recorded scan."""
+"""Technician mode (its sign-in: test_gui_signin.py): ground fit by clicks (accept), arm
+transform from clicked marks with per-mark residuals, site save with a backup, settings,
+opening a recorded scan."""
 
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from guihelpers import click_world, ground_and_box
 
 from core.cloud import Cloud
 from core.pcd import save_pcd
 from core.site import GroundConfig, RoiConfig, Site, load_site
-from truckloc_gui import prefs
 from truckloc_gui.controllers.flow import Step
 
 PATCH = np.array([[-3.0, -5.0, -3.0], [-3.0, 8.0, -3.0], [-1.0, 8.0, -3.0]])
@@ -28,24 +29,6 @@ def _prepare(window):  # type: ignore[no-untyped-def]
     window.toggle_technician()
     window.view.view_top()
     return window
-
-
-def test_pin_is_salted_scrypt_and_default_works() -> None:
-    assert prefs.verify_pin(prefs.DEFAULT_PIN)
-    prefs.set_pin("4711")
-    stored = str(prefs.settings().value("technician/pin_hash"))
-    assert "4711" not in stored and "$" in stored
-    assert prefs.verify_pin("4711") and not prefs.verify_pin(prefs.DEFAULT_PIN)
-    assert prefs.hash_pin("4711") != prefs.hash_pin("4711")  # salted
-
-
-def test_wrong_pin_keeps_technician_mode_locked(window, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr("truckloc_gui.main_window.ask_pin", lambda parent: prefs.verify_pin("0000"))
-    window.toggle_technician()
-    assert not window.tech_dock.isVisible() and not window.tech_action.isChecked()
-    monkeypatch.setattr("truckloc_gui.main_window.ask_pin", lambda parent: prefs.verify_pin("1234"))
-    window.toggle_technician()
-    assert window.tech_dock.isVisible()
 
 
 def test_ground_fit_by_clicks_accept(window, qtbot):  # type: ignore[no-untyped-def]
@@ -159,3 +142,31 @@ def test_station_save_keeps_a_backup(window, tmp_path):  # type: ignore[no-untyp
     assert load_station(path).arm.baud == 9600
     assert (tmp_path / "station.toml.bak").read_text() == first
     assert window.station_path == path
+
+
+def test_sampling_pattern_and_the_probes_room_in_settings(window, tmp_path):  # type: ignore[no-untyped-def]
+    w = _prepare(window)
+    w.records.sign_in_with("Tess", "2468")
+    s = w.technician.settings
+    s.load()
+    s.pattern.setCurrentIndex(s.pattern.findData("grid"))
+    s.rows.setValue(4)
+    s.columns.setValue(2)
+    s.probe_radius.setValue(0.06)
+    s.obstacle_clearance.setValue(0.2)
+    s.floor_clearance.setValue(0.15)
+    s.apply_button.click()
+    got = w.site.sampling
+    assert (got.pattern, got.rows, got.columns) == ("grid", 4, 2)
+    assert (got.probe_radius, got.obstacle_clearance, got.floor_clearance) == (0.06, 0.2, 0.15)
+    path = tmp_path / "site.toml"
+    w.save_site(path)
+    assert load_site(path).sampling == got  # what the window saves the site file reads back
+    s.probe_radius.setValue(0.5)  # wider than the margin: the site file would refuse it
+    with pytest.raises(ValueError, match="less than the margin"):
+        s.edited_site()
+    s.probe_radius.setValue(0.05)
+    s.rows.setValue(8)
+    s.columns.setValue(5)
+    with pytest.raises(ValueError, match="at most 32"):
+        s.edited_site()

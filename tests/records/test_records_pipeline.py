@@ -23,7 +23,7 @@ from truckloc_gui.widgets.verification import VerificationDialog
 @pytest.fixture(scope="module")
 def scanned(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     # pinned to the flat load and the old parking: a located run to record, not a load test
-    sim = simulate_scan(make_scene("table1-1", seed=0, **LEGACY), density=0.2, seed=0)
+    sim = simulate_scan(make_scene("table1-1", seed=0, **LEGACY), density=0.3, seed=0)
     return write_outputs(sim, tmp_path_factory.mktemp("sim"))
 
 
