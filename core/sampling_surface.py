@@ -19,7 +19,7 @@ STEP0 = 0.06  # m: a bump smaller than this is surface (scan noise)
 SURFACE_BAND = 0.15  # m above the lower envelope that is still grain (noise, a rough surface)
 SURFACE_TRIM = 0.07  # m either side of the grain's mean level: its points (about 3 sigma of noise)
 OBSTACLE_HEIGHT = 0.12  # m above the grain surface: a point higher stands on it
-OBSTACLE_MIN_POINTS = 3  # points a cell and its 8 neighbours need to hold an obstacle (not dust)
+OBSTACLE_MIN_POINTS = 3  # points a cell and its 24 neighbours need to hold an obstacle (not dust)
 EDGE_BAND = (-0.05, 0.02)  # m off the side panel's outer face (negative: outward) for its edge
 EDGE_BIN = 0.5  # m along the panel
 EDGE_POINTS = 8000  # a stride of the face's points is enough for its edge
@@ -142,7 +142,7 @@ def inside_grid(
     high = above > OBSTACLE_HEIGHT
     counts = np.bincount(idx[high], minlength=n).reshape(nl, nw)
     # a thin bar far from the scanner leaves a point or two per cell, a dust return one alone
-    around = ndimage.uniform_filter(counts.astype(np.float64), size=3, mode="constant") * 9
+    around = ndimage.uniform_filter(counts.astype(np.float64), size=5, mode="constant") * 25
     obstacle = (counts > 0) & (around >= OBSTACLE_MIN_POINTS - 0.5)
     top = np.full(n, -np.inf)
     np.maximum.at(top, idx, z)
