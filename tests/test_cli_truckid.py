@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parents[1]
 @pytest.fixture(scope="module")
 def sim(tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp("sim")
-    argv = ["simulate", "--truck", "table1-1", "--seed", "3", "--density", "0.3", "--out", str(out)]
+    argv = ["simulate", "--truck", "table1-1", "--seed", "1", "--density", "0.5", "--out", str(out)]
     assert main(argv) == 0
     return out
 
@@ -77,7 +77,7 @@ def test_a_bad_truck_id_is_one_line_exit_2(
 
 def test_scan_keeps_the_truck_id(sim: Path, tmp_path: Path) -> None:
     st = Station()
-    st.sim = dataclasses.replace(st.sim, truck="table1-1", seed=3, density=0.3, realtime=0.0)
+    st.sim = dataclasses.replace(st.sim, truck="table1-1", seed=1, density=0.5, realtime=0.0)
     station = tmp_path / "station.toml"
     save_station(st, station)
     out = tmp_path / "out"
