@@ -243,3 +243,19 @@ def test_the_walk_and_the_front_face_disagreeing_is_a_refusal_not_a_choice() -> 
     assert not refused.ok and "disagree" in refused.error, refused.error
     assert refused.quality["side"]["front_face_conflict"] is not None
     assert abs(walk - refused.quality["side"]["length"]) < 0.15
+
+
+def test_a_scan_sparser_than_the_validated_density_is_refused_up_front() -> None:
+    from core.method_config import VALIDATED_RETURNS_PER_DEG2
+
+    scene = sim.make_scene("table1-9", 41, side="left", rear="near")
+    validated = sim.simulate_scan(scene, density=DENSITY, seed=41)
+    validated.site.method.min_returns_per_deg2 = VALIDATED_RETURNS_PER_DEG2
+    assert locate(validated.cloud, validated.site).ok
+    sparse = sim.simulate_scan(scene, density=0.2, seed=41)
+    sparse.site.method.min_returns_per_deg2 = VALIDATED_RETURNS_PER_DEG2
+    result = locate(sparse.cloud, sparse.site)
+    assert not result.ok and result.error_id == "too_sparse"
+    assert result.quality["refused_by"] == "sampling_density"
+    assert result.error_args["found"] < VALIDATED_RETURNS_PER_DEG2 == result.error_args["need"]
+    assert len(result.quality["checks"]) == 1  # refused before any panel was looked for
