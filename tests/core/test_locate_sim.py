@@ -17,11 +17,14 @@ from core.sampling import shrink_parallelogram
 from core.site import load_site, save_site
 
 sim = pytest.importorskip("hardware.sim")
+LEGACY = pytest.importorskip("hardware.sim.scene").LEGACY
 
 DENSITY = 0.3
 
 
 def _scan(truck: str, seed: int, **kw):
+    # pinned to the flat load and the old parking: each scene here was picked for one behaviour
+    kw = {**LEGACY, **kw}
     return sim.simulate_scan(sim.make_scene(truck, seed, **kw), density=DENSITY, seed=seed)
 
 
@@ -224,7 +227,7 @@ def test_a_false_gap_on_a_long_rear_far_truck_is_refused() -> None:
     # the compartment behind it refuse it now (the inside's height, which refused it before, is
     # no longer evidence: grain in heaps changes height; the continuation past an end at a gap
     # the rays passed is not asked)
-    scene = sim.make_scene("table1-1", 71, side="right", rear="far")
+    scene = sim.make_scene("table1-1", 71, side="right", rear="far", **LEGACY)
     scan = sim.simulate_scan(scene, density=1.0, seed=71)
     result = locate(scan.cloud, scan.site)
     assert not result.ok

@@ -35,22 +35,24 @@ def click_world(qtbot, view, point: np.ndarray) -> QPoint:  # type: ignore[no-un
 
 
 @functools.lru_cache(maxsize=4)
-def passing_sim(truck: str = "table1-1", density: float = 0.1):  # type: ignore[no-untyped-def]
-    """The first simulator seed whose low-density scan the method passes, within 0.3 m of the
-    truth (the GUI tests are
-    about the window, not the method's tuning, which moves while the method is worked on)."""
+def passing_sim(truck: str = "table1-1", density: float = 0.3):  # type: ignore[no-untyped-def]
+    """The first simulator seed whose 30 %-density scan (the lowest density the method is
+    validated at) the method passes, within 0.3 m of the truth (the GUI tests are about the
+    window, not the method's tuning, which moves while the method is worked on)."""
     from core.locate import locate
     from hardware.sim import make_scene, simulate_scan
+    from hardware.sim.scene import LEGACY  # the flat load and old parking: a window test
 
     for seed in range(12):
-        sim = simulate_scan(make_scene(truck, seed=seed), density=density, seed=seed)
+        scene = make_scene(truck, seed=seed, **LEGACY)
+        sim = simulate_scan(scene, density=density, seed=seed)
         r = locate(sim.cloud, sim.site)
         if r.ok and abs(r.length - sim.truth.length) < 0.3 and abs(r.width - sim.truth.width) < 0.2:
             return seed, sim
     raise AssertionError(f"the method passes none of 12 {truck} scans at density {density}")
 
 
-def fast_station(seed: int = 0, density: float = 0.1):  # type: ignore[no-untyped-def]
+def fast_station(seed: int = 0, density: float = 0.3):  # type: ignore[no-untyped-def]
     """The default simulated station, sped up for tests: 40x real time, low density, a fast arm."""
     from hardware.station import default_station_path, load_station
 
@@ -58,6 +60,7 @@ def fast_station(seed: int = 0, density: float = 0.1):  # type: ignore[no-untype
     st.sim.realtime = 40.0
     st.sim.density = density
     st.sim.seed = seed
+    st.sim.load, st.sim.dark, st.sim.parking = "flat", "no", "legacy"  # as passing_sim pins
     st.sim.seconds_per_point = 0.1
     st.arm.poll_s = 0.02
     st.arm.heartbeat_s = 0.2

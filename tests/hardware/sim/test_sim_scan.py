@@ -13,7 +13,7 @@ from core.errors import InputError
 from hardware.sim import SimScan, make_scene, simulate_scan, stream_slices
 from hardware.sim.lidar import LASER_RING, RING_ELEVATION_DEG, LidarModel
 from hardware.sim.raycast import cast_rays
-from hardware.sim.scene import Scene
+from hardware.sim.scene import LEGACY, Scene
 
 
 def _truck_frame(sim: SimScan) -> np.ndarray:
@@ -194,7 +194,7 @@ def test_ground_truth_plane_fits_the_ground_points(sim: SimScan) -> None:
 
 
 def test_hard_cases_show_in_the_scan() -> None:
-    scene = make_scene("table1-6", 4, hard=["person", "dust", "tarp-bows"], side="right")
+    scene = make_scene("table1-6", 4, hard=["person", "dust", "tarp-bows"], side="right", **LEGACY)
     sim = simulate_scan(scene, density=0.05)
     g = scene.to_ground(sim.cloud.xyz)
     person = scene.objects[1]
@@ -245,3 +245,23 @@ def test_beam_footprint_blooms_the_panel_top_edge(scene: Scene, quiet_sim: SimSc
         counts.append(int((band & (p[:, 2] > spec.panel_top + 0.004)
                            & (p[:, 2] < spec.panel_top + 0.1)).sum()))  # fmt: skip
     assert counts[0] == 0 and counts[1] > 5
+
+
+def test_rays_follow_the_true_mount_and_points_the_assumed_one(scene: Scene) -> None:
+    """A LiDAR that sits off where the assembly assumes: the LiDAR sees the same returns (its
+    own frame), the cloud differs by exactly the assembly's view of them."""
+    from hardware.mount import LidarMount, lidar_to_scanner
+    from hardware.sim.scan import simulate_lidar_turn
+
+    true = LidarMount(offset=(0.02, -0.01, 0.0), roll=0.008, pitch=-0.01, yaw=0.004)
+    assumed = LidarMount()
+    honest = dataclasses.replace(scene, mount=true)
+    off = dataclasses.replace(scene, mount=true, assumed_mount=assumed)
+    assert off.assembly_mount is assumed and honest.assembly_mount is true
+    q, theta = simulate_lidar_turn(off, density=0.01)
+    a = simulate_scan(honest, density=0.01).cloud.xyz
+    b = simulate_scan(off, density=0.01).cloud.xyz
+    assert len(q) == len(a) == len(b)
+    assert np.allclose(lidar_to_scanner(q, theta, true), a, atol=1e-4)
+    assert np.allclose(lidar_to_scanner(q, theta, assumed), b, atol=1e-4)
+    assert np.abs(a - b).max() > 0.05  # a 0.6 degree error is centimetres at range
