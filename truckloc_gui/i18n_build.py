@@ -43,8 +43,10 @@ def computed_texts() -> dict[str, tuple[str, ...]]:
     from records.runs import DECISIONS
     from truckloc_gui.report_i18n import CONTEXT as REPORT
     from truckloc_gui.widgets.history_table import HistoryModel
+    from truckloc_gui.widgets.settings_tab import METHOD_CONTEXT, method_labels
 
     return {
+        METHOD_CONTEXT: method_labels(),
         "HistoryModel": tuple(HistoryModel.COLUMNS),
         "HistoryWidget": DECISIONS,
         REPORT: all_texts(),  # the PDF report's, which the records package cannot tr()

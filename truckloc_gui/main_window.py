@@ -30,6 +30,8 @@ from truckloc_gui.widgets.technician import TechnicianPanel
 from truckloc_gui.window_files import WindowFiles
 from truckloc_gui.window_frame import WindowFrame
 
+STATUS_AGAIN_MS = 8000  # a status message said again after a switch: as long as a new one
+
 
 class MainWindow(WindowFrame, WindowFiles, QMainWindow):
     """One truck at a time. ``site`` and ``station`` are the loaded calibration files."""
@@ -406,12 +408,16 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
         self.language = new
         retranslate_tree(self, old, new)
         self.flow.message = say_again(self.flow.message, old, new)
+        bar = self.statusBar()
+        if bar.currentMessage():
+            bar.showMessage(say_again(bar.currentMessage(), old, new), STATUS_AGAIN_MS)
         result = self.flow.result
-        if result is not None and not result.ok:  # the reason, said from its id and figures
+        if result is not None:  # the reason and quality line, put together again from figures
             self.operator.show_verdict(result)
-            if self.flow.step == Step.REFUSED:
-                self.flow.message = self._refused_message(result)
-                self.operator.status_line.setText(self.flow.message)
+        self.operator.retranslate_plan()
+        if result is not None and not result.ok and self.flow.step == Step.REFUSED:
+            self.flow.message = self._refused_message(result)
+            self.operator.status_line.setText(self.flow.message)
         self._on_scanner_state(self.scan_ctl.state)  # the lamps are put together from parts
         self._on_arm_state(self.arm_ctl.state)
         self.view.retranslate()

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pyvista as pv
@@ -352,6 +353,7 @@ class CloudView(ViewPicking, QWidget):
             return
         lo = self.home.min(axis=0)  # type: ignore[union-attr]
         a = np.array([lo[0], lo[1] - 1.5, lo[2]])
+        kept = _camera_state(self.plotter.renderer.GetActiveCamera())  # add_ruler resets it
         ruler = self.plotter.add_ruler(
             a,
             a + np.array([5.0, 0.0, 0.0]),
@@ -370,6 +372,7 @@ class CloudView(ViewPicking, QWidget):
         _use_cjk_font(ruler.GetTitleTextProperty(), str(ruler.GetTitle()))
         self.plotter.renderer.RemoveActor(ruler)
         self.plotter.add_actor(ruler, name="scale", reset_camera=False, render=False)
+        _restore_camera(self.plotter.renderer.GetActiveCamera(), kept)
 
     def _home_bounds(self) -> tuple[float, ...] | None:
         if self.home is None or len(self.home) == 0:
@@ -443,6 +446,32 @@ class CloudView(ViewPicking, QWidget):
         self._render_timer.stop()
         self.plotter.removeEventFilter(self)
         self.plotter.close()
+
+
+def _camera_state(cam: object) -> tuple[object, ...]:
+    """What frames the view: position, focal point, up, angle, parallel scale, projection."""
+    c: Any = cam
+    return (
+        c.GetPosition(),
+        c.GetFocalPoint(),
+        c.GetViewUp(),
+        c.GetViewAngle(),
+        c.GetParallelScale(),
+        c.GetParallelProjection(),
+        c.GetClippingRange(),
+    )
+
+
+def _restore_camera(cam: object, state: tuple[object, ...]) -> None:
+    c: Any = cam
+    position, focal, up, angle, scale, parallel, clipping = state
+    c.SetPosition(*position)
+    c.SetFocalPoint(*focal)
+    c.SetViewUp(*up)
+    c.SetViewAngle(angle)
+    c.SetParallelScale(scale)
+    c.SetParallelProjection(parallel)
+    c.SetClippingRange(*clipping)
 
 
 def _robust_clim(values: np.ndarray) -> tuple[float, float]:

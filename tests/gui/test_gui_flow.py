@@ -75,7 +75,7 @@ def test_scan_locate_send_to_last_point(station_window, qtbot, sim):  # type: ig
     sent_mm = np.round(np.asarray(result.sampling_points_arm) * 1000.0).astype(int)
     assert [tuple(p.mm) for p in sampled] == [tuple(r) for r in sent_mm]
     table = w.operator.points_table
-    assert [table.item(i, 4).text() for i in range(n)] == ["sampled"] * n
+    assert [table.item(i, w.operator.STATUS_COLUMN).text() for i in range(n)] == ["sampled"] * n
     w.operator.next_button.click()
     assert w.flow.step == Step.READY and w.flow.cloud is None
     assert w.operator.scan_button.isEnabled()

@@ -22,9 +22,9 @@ def test_obstacles_and_heights_are_shown(window, qtbot):  # type: ignore[no-unty
     n = len(result.sampling)
     assert table.rowCount() == n
     headers = [table.horizontalHeaderItem(c).text() for c in range(table.columnCount())]
-    assert headers[5:] == ["Surface (m)", "Depth limit (m)"]
-    surface = [float(table.item(i, 5).text()) for i in range(n)]
-    limit = [float(table.item(i, 6).text()) for i in range(n)]
+    assert headers[4:] == ["Surface (m)", "Limit (m)"]
+    surface = [float(table.item(i, 4).text()) for i in range(n)]
+    limit = [float(table.item(i, 5).text()) for i in range(n)]
     assert np.allclose(surface, result.sampling_surface_arm[:, 2], atol=1e-3)
     assert np.allclose(limit, result.sampling_depth_limit_arm[:, 2], atol=1e-3)
     assert all(d < s for s, d in zip(surface, limit, strict=True))

@@ -153,7 +153,9 @@ def test_sent_truck_is_recorded_opened_again_and_reported(window, qtbot, seeded,
     assert len(w.flow.cloud) == n_points
     assert {"outline", "safe_zone", "corners", "sampling"} <= w.view.overlay_names
     assert w.operator.verdict.text() == f"Run {run.id}: PASS, sent"
-    assert [w.operator.points_table.item(i, 4).text() for i in range(n)] == ["sampled"] * n
+    assert [w.operator.points_table.item(i, w.operator.STATUS_COLUMN).text() for i in range(n)] == [
+        "sampled"
+    ] * n
     assert str(run.id) in w.operator.status_line.text()
 
     # the per-run report, rendered off the UI thread

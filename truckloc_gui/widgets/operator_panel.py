@@ -45,6 +45,8 @@ ABORT_STYLE = "QPushButton:enabled { background: #b3261e; color: white; font-wei
 class OperatorPanel(QWidget):
     """Buttons are owned here; the main window connects them and calls ``show_step``."""
 
+    STATUS_COLUMN = 3  # of points_table
+
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         root = QVBoxLayout(self)
@@ -147,9 +149,22 @@ class OperatorPanel(QWidget):
         self.arm_progress.setFormat(self.tr("%v of %m points"))
         af.addWidget(self.arm_progress)
         self.points_table = _table(
-            ["#", "x (m)", "y (m)", "z (m)", self.tr("Status"), self.tr("Surface (m)"),
-             self.tr("Depth limit (m)")], 0,
+            ["#", "x (m)", "y (m)", self.tr("Status"), self.tr("Surface (m)"),
+             self.tr("Limit (m)")], 0,
         )  # fmt: skip
+        self.points_table.horizontalHeader().setSectionResizeMode(
+            QHeaderView.ResizeMode.ResizeToContents
+        )
+        self.points_table.horizontalHeader().setStretchLastSection(True)
+        self.points_table.setTextElideMode(Qt.TextElideMode.ElideNone)
+        for col, tip in (
+            (1, self.tr("Where the probe goes in (metres, the arm's frame when it is calibrated)")),
+            (2, self.tr("Where the probe goes in (metres, the arm's frame when it is calibrated)")),
+            (4, self.tr("Height of the grain surface under the point (m)")),
+            (5, self.tr("Depth limit: the lowest height the probe may reach (m)")),
+        ):
+            self.points_table.horizontalHeaderItem(col).setToolTip(tip)
+        self._plan: tuple[Any, ...] = (None, 0, 0, None)
         af.addWidget(self.points_table)
         root.addWidget(arm, 1)
         self.show_verdict(None)
@@ -279,6 +294,7 @@ class OperatorPanel(QWidget):
     ) -> None:
         """Each sampling point with its status (done, being sampled, waiting) and, when the
         plan has them, the grain surface and the depth limit under it (K, 2), site frame."""
+        self._plan = (points, done, current_state, heights)
         pts = np.empty((0, 3)) if points is None else np.asarray(points)
         self.points_table.setRowCount(len(pts))
         self.arm_progress.setRange(0, max(len(pts), 1))
@@ -292,7 +308,17 @@ class OperatorPanel(QWidget):
             else:
                 status = self.tr("waiting")
             depth = ["", ""] if heights is None else [f"{v:.3f}" for v in heights[i]]
-            _set_row(self.points_table, i, [str(i + 1), *(f"{v:.3f}" for v in p), status, *depth])
+            _set_row(
+                self.points_table, i, [str(i + 1), *(f"{v:.3f}" for v in p[:2]), status, *depth]
+            )
+            self.points_table.item(i, 0).setToolTip(
+                self.tr("point %d: x %.3f, y %.3f, z %.3f m (the ground plane under it)")
+                % (i + 1, *p[:3])
+            )
+
+    def retranslate_plan(self) -> None:
+        """The plan's status words and progress again, in the language just installed."""
+        self.show_plan(*self._plan)
 
 
 def _table(headers: list[str], rows: int) -> QTableWidget:

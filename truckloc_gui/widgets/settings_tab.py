@@ -7,7 +7,7 @@ import copy
 import dataclasses
 from typing import Any
 
-from PySide6.QtCore import Signal, Slot
+from PySide6.QtCore import QCoreApplication, Signal, Slot
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -22,6 +22,20 @@ from PySide6.QtWidgets import (
     QVBoxLayout,
     QWidget,
 )
+
+METHOD_CONTEXT = "MethodParameters"  # the catalogue's context of the method parameters' names
+
+
+def method_label(name: str) -> str:
+    """A method parameter's name as the form shows it in English (its key, spaced)."""
+    return name.replace("_", " ")
+
+
+def method_labels() -> tuple[str, ...]:
+    """Every method parameter's label, for the translation catalogue."""
+    from core.site import MethodConfig
+
+    return tuple(method_label(f.name) for f in dataclasses.fields(MethodConfig))
 
 
 class SettingsTab(QWidget):
@@ -124,7 +138,9 @@ class SettingsTab(QWidget):
             else:
                 w = QLineEdit()
             self.method_fields[f.name] = w
-            self.method_form.addRow(f.name.replace("_", " "), w)
+            w.setToolTip(f"[method] {f.name}")  # the site file's key, in every language
+            label = QCoreApplication.translate(METHOD_CONTEXT, method_label(f.name))
+            self.method_form.addRow(label, w)
 
     @Slot()
     def load_ports(self) -> None:
