@@ -55,6 +55,7 @@ class CheckReport:
     started: str = field(default_factory=lambda: datetime.now(UTC).isoformat(timespec="seconds"))
     computer: str = field(default_factory=socket.gethostname)
     steps: list[CheckStep] = field(default_factory=list)
+    technician: str | None = None  # who ran it, when the window knows (signed in)
 
     @property
     def ok(self) -> bool:
@@ -70,6 +71,7 @@ class CheckReport:
             "station": self.station,
             "started": self.started,
             "computer": self.computer,
+            "technician": self.technician,
             "ok": self.ok,
             "steps": [asdict(s) for s in self.steps],
         }
@@ -78,6 +80,7 @@ class CheckReport:
         head = [
             f"truckloc station check: {self.station}",
             f"started {self.started} on {self.computer}",
+            *([f"technician {self.technician}"] if self.technician else []),
             "",
         ]
         tail = [
@@ -118,29 +121,7 @@ def _atomic_write(path: Path, text: str) -> None:
 
 
 def write_pdf(report: CheckReport, path: str | Path) -> Path:
-    """The report as a printable A4 PDF (matplotlib's PdfPages, text pages), atomically."""
-    import matplotlib
+    """The report as a printable A4 commissioning document (report_pdf), atomically."""
+    from hardware.check.report_pdf import render_pdf
 
-    matplotlib.use("Agg", force=False)
-    from matplotlib.backends.backend_pdf import PdfPages
-    from matplotlib.figure import Figure
-
-    out = Path(path)
-    lines = report.to_text().splitlines()
-    per_page = 58
-    tmp = out.with_name(f".{out.name}.part")
-    try:
-        with PdfPages(tmp) as pdf:
-            for start in range(0, max(1, len(lines)), per_page):
-                fig = Figure(figsize=(8.27, 11.69))
-                for k, text in enumerate(lines[start : start + per_page]):
-                    color = "#b00020" if text.startswith("FAIL") else "black"
-                    fig.text(
-                        0.06, 0.95 - k * 0.0155, text, family="monospace", size=7.5, color=color
-                    )
-                pdf.savefig(fig)
-        os.replace(tmp, out)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-    return out
+    return render_pdf(report, path)

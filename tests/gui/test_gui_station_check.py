@@ -24,10 +24,13 @@ def test_station_check_page_runs_the_check_in_a_worker(window, qtbot, tmp_path: 
     outcomes = [tab.steps.item(i).text().split()[0] for i in range(tab.steps.count())]
     assert len(outcomes) == 17 and outcomes.count("PASS") == 17
     assert "All steps passed" in tab.summary.text()
+    window.records.sign_in_with("Li Wei", "4821")  # the document names who ran the check
     paths = tab.save_to(tmp_path / "report")
     assert [p.name for p in paths] == ["station-check.json", "station-check.txt",
                                        "station-check.pdf"]  # fmt: skip
-    assert json.loads(paths[0].read_text())["ok"] is True
+    saved = json.loads(paths[0].read_text())
+    assert saved["ok"] is True and saved["technician"] == "Li Wei"
+    assert "technician Li Wei" in paths[1].read_text()
 
 
 def test_station_check_page_without_a_station_says_so(window) -> None:  # type: ignore[no-untyped-def]

@@ -168,6 +168,9 @@ class StationCheckTab(QWidget):
 
         if self.report is None:
             return []
+        signed_in = getattr(getattr(self.context, "records", None), "technician", None)
+        if signed_in is not None:  # the document names who ran the check
+            self.report.technician = signed_in.name
         js, txt = self.report.save(folder)
         pdf = write_pdf(self.report, Path(folder) / "station-check.pdf")
         self.summary.setText(self.summary.text() + "\n" + self.tr("Saved in %s") % folder)
