@@ -111,6 +111,28 @@ def test_send_against_simulate_prints_each_point(simulator, tmp_path: Path) -> N
 
 
 @needs_socat
+def test_send_prints_the_surface_and_depth_limit(simulator, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    port, _sim = simulator
+    res = _result(
+        tmp_path,
+        sampling_points=[[1.0, 2.0, 0.0]],
+        sampling_points_arm=[[10.0, 20.0, 0.0]],
+        sampling_surface_arm=[[10.0, 20.0, 2.58]],
+        sampling_depth_limit_arm=[[10.0, 20.0, 1.508]],
+    )
+    run = subprocess.run(
+        [*CLI, "arm", "send", str(res), "--port", port, "--parity", "N", "--baud", "115200"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert run.returncode == 0, run.stderr
+    line = "point 1/1 sampled: x=10.000 y=20.000 m, surface 2.580 m, depth limit 1.508 m"
+    assert line in run.stdout.splitlines()
+    assert "z=" not in run.stdout  # the ground-plane z is not printed beside the heights
+
+
+@needs_socat
 def test_bad_results_are_refused_before_anything_is_written(
     simulator, tmp_path: Path, capsys
 ) -> None:  # type: ignore[no-untyped-def]

@@ -163,6 +163,16 @@ def load_plan_with_depths(path: Path) -> tuple[np.ndarray, np.ndarray | None]:
     return points, plan_depths(data, len(points), f"result {path}")
 
 
+def _point_text(points: np.ndarray, depths: np.ndarray | None, k: int) -> str:
+    """Where point ``k`` went in: x, y and, when the result has them, the grain surface and the
+    depth limit under it (arm frame); the ground-plane z only for a result without them."""
+    x, y, z = points[k]
+    if depths is None:
+        return f"x={x:.3f} y={y:.3f} z={z:.3f} m"
+    surface, limit = depths[k]
+    return f"x={x:.3f} y={y:.3f} m, surface {surface:.3f} m, depth limit {limit:.3f} m"
+
+
 def _send(args: argparse.Namespace) -> int:
     from hardware.arm import registers as rm
     from hardware.protocols import PlanOutcome, PlanProgress
@@ -175,8 +185,7 @@ def _send(args: argparse.Namespace) -> int:
 
     def progress(p: PlanProgress) -> None:
         for k in range(printed[0], p.done_count):
-            x, y, z = points[k]
-            print(f"point {k + 1}/{p.count} sampled: x={x:.3f} y={y:.3f} z={z:.3f} m", flush=True)
+            print(f"point {k + 1}/{p.count} sampled: {_point_text(points, depths, k)}", flush=True)
         printed[0] = max(printed[0], p.done_count)
 
     finished = threading.Event()
