@@ -105,12 +105,14 @@ def parse_sampling(r: Any, data: dict[str, Any]) -> SamplingConfig:
             if value < 0:
                 raise r.fail(TABLE, key, f"must not be negative, got {value}")
             setattr(out, key, value)
-    if "probe_radius" in data and out.probe_radius >= out.margin:
+    if out.probe_radius >= out.margin:
+        # the default radius counts too: a margin written alone may leave the probe no room
+        key = "probe_radius" if "probe_radius" in data else "margin"
         raise r.fail(
             TABLE,
-            "probe_radius",
-            f"{out.probe_radius} m leaves no room inside margin = {out.margin} m: "
-            "the probe would touch the panels",
+            key,
+            f"probe_radius = {out.probe_radius} m leaves no room inside margin = {out.margin} m:"
+            " the probe would touch the panels",
         )
     if "count" in data:
         out.count = _count(r, TABLE, "count", data["count"], _integer)

@@ -143,6 +143,7 @@ def test_a_file_without_pattern_keeps_meaning_random() -> None:
         ("rows = 3", 6, "applies only to pattern = 'grid'"),
         ('pattern = "spiral"', 6, "must be one of"),
         ("probe_radius = 0.25", 6, "leaves no room inside margin"),
+        ("margin = 0.02", 6, "probe_radius = 0.05 m leaves no room"),  # the default radius
         ("probe_radius = 0", 6, "greater than 0"),
         ("floor_clearance = -0.1", 6, "must not be negative"),
         ("probe_radius = 0.05\nfloor_clearnce = 0.1", 7, "did you mean 'floor_clearance'"),
