@@ -9,12 +9,13 @@ import os
 import textwrap
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-    from hardware.check.report import CheckReport, CheckStep
+CheckReport = Any  # hardware.check.report's (which imports this module: no import back)
+CheckStep = Any
 
 A4 = (8.27, 11.69)
 LEFT, RIGHT = 0.06, 0.95
