@@ -13,10 +13,12 @@ from core.obstacles import footprints, person_sized
 from core.reasons import Reason, register
 from core.sampling import shrink_parallelogram
 from core.sampling_config import SamplingConfig
+from core.sampling_load import load_extent, loaded_cells, neighbour_candidates, zone_fractions
 from core.sampling_patterns import pattern_layout
 from core.sampling_surface import (
     CELL,
     CompartmentFrame,
+    InsideGrid,
     clearance_map,
     inside_grid,
     panel_edges,
@@ -55,6 +57,11 @@ NO_SURFACE = register(
     "The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its "
     "cell; the plan is refused.",
 )
+EMPTY = register(
+    "sampling.empty",
+    "The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's "
+    "clearance was seen; nothing to sample.",
+)
 SHALLOW = register(
     "sampling.shallow",
     "There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point "
@@ -64,6 +71,7 @@ SHALLOW = register(
 MOVED_SURFACE = "surface not seen"
 MOVED_OBSTACLE = "too close to an obstacle"
 MOVED_SHALLOW = "grain too shallow"
+MOVED_BESIDE = "no grain to take in its cell: moved beside it"
 
 
 @dataclass(frozen=True)
@@ -122,8 +130,6 @@ def plan_sampling(
         used_seed = None
     zone_w, zone_l = float(np.linalg.norm(eu)), float(np.linalg.norm(ev))
     count = cfg.count_for(frame.length)
-    layout = pattern_layout(cfg, zone_l, zone_w, count, rng)
-    cand_xy = origin + layout.candidates[..., 1:2] * eu + layout.candidates[..., 0:1] * ev
     pts = used_points(np.asarray(xyz_site))
     info: dict[str, Any] = {"pattern": cfg.pattern, "count": int(count), "points_used": len(pts)}
     pts_lw = frame.to_lw(pts[:, :2])
@@ -142,25 +148,47 @@ def plan_sampling(
     info["panel_top"] = None if rim is None else round(rim, 4)
     keep_out = cfg.probe_radius + cfg.obstacle_clearance
     info["keep_out"] = round(keep_out, 4)
-    lw = frame.to_lw(cand_xy.reshape(-1, 2)).reshape(cand_xy.shape)
-    if grid is None:
-        surface = np.full(cand_xy.shape[:2], np.nan)
-        seen = np.zeros(cand_xy.shape[:2], dtype=bool)
-        clear = np.ones(cand_xy.shape[:2], dtype=bool)
-    else:
-        surface, n = surface_at(grid, lw, cfg.probe_radius)
-        seen = n >= MIN_SURFACE_POINTS
-        if rim is not None:
-            seen &= surface <= rim + MAX_ABOVE_RIM
-        i, j = grid.cell_of(lw)
-        # cell centres stand for both places: the obstacle and the probe may each sit up to half
-        # a cell's diagonal from them
-        clear = clearance_map(grid)[i, j] - CELL * np.sqrt(2.0) > keep_out
-    deep = seen & (surface - depth >= MIN_DEPTH)
+    extent = None
+    if grid is not None:
+        extent = load_extent(loaded_cells(grid, depth, MIN_DEPTH, rim, MAX_ABOVE_RIM))
+    if extent is None:
+        return Reason(EMPTY, {"depth": MIN_DEPTH})
+    zone_l0, zone_l1 = (float(frame.to_lw(p[None])[0, 0]) for p in (origin, origin + ev))
+    f0, f1 = (0.0, 1.0) if cfg.pattern == "custom" else zone_fractions(extent, zone_l0, zone_l1)
+    info["load_extent"] = [round(extent[0], 3), round(extent[1], 3)]
+    info["pattern_extent"] = [round(zone_l0 + f * (zone_l1 - zone_l0), 3) for f in (f0, f1)]
+    origin_p, ev_p = origin + f0 * ev, (f1 - f0) * ev
+    layout = pattern_layout(cfg, (f1 - f0) * zone_l, zone_w, count, rng)
+
+    def _to_xy(frac: np.ndarray) -> np.ndarray:
+        return origin_p + frac[..., 1:2] * eu + frac[..., 0:1] * ev_p
+
+    cand_xy = _to_xy(layout.candidates)
+    surface, seen, clear, deep = _assess(grid, frame, cand_xy, cfg, rim, depth, keep_out)
     good = seen & clear & deep
     chosen = np.argmax(good, axis=1)
     k_idx = np.arange(count)
-    for k in np.flatnonzero(~good[k_idx, chosen]):
+    points = cand_xy[k_idx, chosen]
+    surface_k = surface[k_idx, chosen]
+    beside = np.zeros(count, dtype=bool)
+    failing = np.flatnonzero(~good[k_idx, chosen])
+    if failing.size and cfg.pattern != "custom":
+        # a cell with no grain it can take: the nearest cell-sized stretch beside it, within
+        # the shrunk outline
+        lo, hi = -f0 / (f1 - f0), (1.0 - f0) / (f1 - f0)
+        near = neighbour_candidates(layout.candidates[failing], layout.cells[failing], lo, hi)
+        n_xy = _to_xy(near)
+        n_surf, n_seen, n_clear, n_deep = _assess(grid, frame, n_xy, cfg, rim, depth, keep_out)
+        n_good = (n_seen & n_clear & n_deep).reshape(failing.size, -1)
+        pick = np.argmax(n_good, axis=1)
+        found = n_good[np.arange(failing.size), pick]
+        flat_xy, flat_surf = n_xy.reshape(failing.size, -1, 2), n_surf.reshape(failing.size, -1)
+        took = failing[found]
+        points[took] = flat_xy[found, pick[found]]
+        surface_k[took] = flat_surf[found, pick[found]]
+        beside[took] = True
+        failing = failing[~found]
+    for k in failing:
         figures = {"point": int(k) + 1, "pattern": cfg.pattern}
         if not clear[k].any():
             return Reason(BLOCKED, {**figures, "clearance": keep_out})
@@ -169,7 +197,9 @@ def plan_sampling(
         return Reason(SHALLOW, {**figures, "depth": MIN_DEPTH})
     moved: list[str | None] = []
     for k, c in enumerate(chosen.tolist()):
-        if c == 0:
+        if beside[k]:
+            moved.append(MOVED_BESIDE)
+        elif c == 0:
             moved.append(None)
         elif not clear[k, 0]:
             moved.append(MOVED_OBSTACLE)
@@ -181,16 +211,44 @@ def plan_sampling(
     info.update(moved=sum(m is not None for m in moved), obstacles=len(obstacles))
     zone = np.array([origin, origin + eu, origin + eu + ev, origin + ev])
     return SamplingPlan3D(
-        points=cand_xy[k_idx, chosen],
+        points=points,
         safe_zone=zone,
         seed=used_seed,
-        surface_z=surface[k_idx, chosen],
+        surface_z=surface_k,
         depth_limit_z=np.full(count, depth),
         cells=k_idx.copy(),
         moved=moved,
         obstacles=obstacles,
         info=info,
     )
+
+
+def _assess(
+    grid: InsideGrid | None,
+    frame: CompartmentFrame,
+    xy: np.ndarray,
+    cfg: SamplingConfig,
+    rim: float | None,
+    depth: float,
+    keep_out: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Per place (..., 2) site frame: the surface height, whether it was seen, whether it is
+    clear of obstacles and whether the grain is deep enough there."""
+    shape = xy.shape[:-1]
+    if grid is None:
+        none = np.zeros(shape, dtype=bool)
+        return np.full(shape, np.nan), none, np.ones(shape, dtype=bool), none
+    lw = frame.to_lw(xy.reshape(-1, 2)).reshape(xy.shape)
+    surface, n = surface_at(grid, lw, cfg.probe_radius)
+    seen = n >= MIN_SURFACE_POINTS
+    if rim is not None:
+        seen &= surface <= rim + MAX_ABOVE_RIM
+    i, j = grid.cell_of(lw)
+    # cell centres stand for both places: the obstacle and the probe may each sit up to half
+    # a cell's diagonal from them
+    clear = clearance_map(grid)[i, j] - CELL * np.sqrt(2.0) > keep_out
+    deep = seen & (surface - depth >= MIN_DEPTH)
+    return surface, seen, clear, deep
 
 
 def _floor(

@@ -23,6 +23,7 @@ from truckloc_gui.errors_ui import ErrorReporter
 from truckloc_gui.i18n import current_language, install_translators, refusal_text
 from truckloc_gui.overlays import draw_result, draw_sampling_progress, draw_site
 from truckloc_gui.records_view import attach_records
+from truckloc_gui.refusal_advice import refused_message
 from truckloc_gui.retranslate import retranslate_tree, say_again
 from truckloc_gui.view3d import CloudView
 from truckloc_gui.widgets.operator_panel import OperatorPanel
@@ -269,9 +270,7 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
         self._on_step(self.flow.step)
 
     def _refused_message(self, result: Any) -> str:
-        return self.tr("Refused: %s Ask the driver to re-park, then scan again.") % refusal_text(
-            result
-        )
+        return refused_message(getattr(result, "error_id", None), refusal_text(result))
 
     @Slot(object)
     def _on_locate_failed(self, err: BaseException) -> None:

@@ -358,189 +358,189 @@ Correct the file or value and try again.</source>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="39" />
+        <location filename="../../truckloc_gui/main_window.py" line="40" />
         <source>truckloc — grain truck sampling station</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="59" />
+        <location filename="../../truckloc_gui/main_window.py" line="60" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="64" />
+        <location filename="../../truckloc_gui/main_window.py" line="65" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="375" />
+        <location filename="../../truckloc_gui/main_window.py" line="374" />
         <source>Technician mode needs the history's technician accounts, and the history is not open: %s</source>
         <translation>技术员模式需要历史记录中的技术员账户，但历史记录未打开：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="385" />
+        <location filename="../../truckloc_gui/main_window.py" line="384" />
         <source>Not signed in: technician mode stays locked.</source>
         <translation>未登录：技术员模式保持锁定。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="436" />
+        <location filename="../../truckloc_gui/main_window.py" line="435" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="151" />
-        <location filename="../../truckloc_gui/main_window.py" line="227" />
+        <location filename="../../truckloc_gui/main_window.py" line="152" />
+        <location filename="../../truckloc_gui/main_window.py" line="228" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="156" />
+        <location filename="../../truckloc_gui/main_window.py" line="157" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="110" />
+        <location filename="../../truckloc_gui/main_window.py" line="111" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="109" />
+        <location filename="../../truckloc_gui/main_window.py" line="110" />
         <location filename="../../truckloc_gui/session.py" line="39" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="87" />
+        <location filename="../../truckloc_gui/main_window.py" line="88" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="105" />
+        <location filename="../../truckloc_gui/main_window.py" line="106" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="123" />
+        <location filename="../../truckloc_gui/main_window.py" line="124" />
         <source>site: %s (changed, not saved)</source>
         <translation>场地：%s（已修改，未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="131" />
+        <location filename="../../truckloc_gui/main_window.py" line="132" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="141" />
+        <location filename="../../truckloc_gui/main_window.py" line="142" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="186" />
+        <location filename="../../truckloc_gui/main_window.py" line="187" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="197" />
+        <location filename="../../truckloc_gui/main_window.py" line="198" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="217" />
+        <location filename="../../truckloc_gui/main_window.py" line="218" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="226" />
+        <location filename="../../truckloc_gui/main_window.py" line="227" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="232" />
+        <location filename="../../truckloc_gui/main_window.py" line="233" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="243" />
+        <location filename="../../truckloc_gui/main_window.py" line="244" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="252" />
+        <location filename="../../truckloc_gui/main_window.py" line="253" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="256" />
+        <location filename="../../truckloc_gui/main_window.py" line="257" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="266" />
+        <location filename="../../truckloc_gui/main_window.py" line="267" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="272" />
+        <location filename="../../truckloc_gui/refusal_advice.py" line="47" />
         <source>Refused: %s Ask the driver to re-park, then scan again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="278" />
+        <location filename="../../truckloc_gui/main_window.py" line="277" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="285" />
+        <location filename="../../truckloc_gui/main_window.py" line="284" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="306" />
+        <location filename="../../truckloc_gui/main_window.py" line="305" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="311" />
+        <location filename="../../truckloc_gui/main_window.py" line="310" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="318" />
+        <location filename="../../truckloc_gui/main_window.py" line="317" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="325" />
+        <location filename="../../truckloc_gui/main_window.py" line="324" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="326" />
+        <location filename="../../truckloc_gui/main_window.py" line="325" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="333" />
+        <location filename="../../truckloc_gui/main_window.py" line="332" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="336" />
+        <location filename="../../truckloc_gui/main_window.py" line="335" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="339" />
+        <location filename="../../truckloc_gui/main_window.py" line="338" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="352" />
+        <location filename="../../truckloc_gui/main_window.py" line="351" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="436" />
+        <location filename="../../truckloc_gui/main_window.py" line="435" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -958,6 +958,34 @@ Correct the file or value and try again.</source>
         <location filename="../../truckloc_gui/records_view/ui.py" line="315" />
         <source>Name recorded with each run:</source>
         <translation>每次作业记录的姓名：</translation>
+    </message>
+</context>
+<context>
+    <name>RefusalAdvice</name>
+    <message>
+        <location filename="../../truckloc_gui/refusal_advice.py" line="25" />
+        <source>Refused: %s The load, not the parking, is the cause: sample this truck by hand.</source>
+        <translation>拒绝：%s 原因在于装载情况而非停车位置：请人工扦样。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/refusal_advice.py" line="30" />
+        <source>Refused: %s Clear what lies on the load (tarp, bows, ladder) or sample by hand.</source>
+        <translation>拒绝：%s 请清除货物上的物体（篷布、篷杆、梯子）或人工扦样。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/refusal_advice.py" line="35" />
+        <source>Refused: %s Nothing to sample: let the truck go, or sample by hand.</source>
+        <translation>拒绝：%s 无需扦样：请放行车辆，或人工扦样。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/refusal_advice.py" line="39" />
+        <source>Refused: %s Make sure no one is on the load, then scan again.</source>
+        <translation>拒绝：%s 请确认货物上无人，然后再次扫描。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/refusal_advice.py" line="43" />
+        <source>Refused: %s A technician must set the floor height in the site file.</source>
+        <translation>拒绝：%s 需由技术员在场地文件中设置车厢底板高度。</translation>
     </message>
 </context>
 <context>
@@ -1617,4 +1645,4 @@ Correct the file or value and try again.</source>
         <translation>取自窗口中刚定位的车辆</translation>
     </message>
 </context>
-<context><name>HistoryModel</name><message><source>Run</source><translation>作业</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Length (m)</source><translation>长度 (m)</translation></message><message><source>Width (m)</source><translation>宽度 (m)</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Scan</source><translation>扫描</translation></message></context><context><name>Report</name><message><source>Grain truck sampling record</source><translation>粮食车辆扦样记录</translation></message><message><source>Run %d</source><translation>第 %d 次作业</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Site version</source><translation>场地文件版本</translation></message><message><source>Scan file</source><translation>扫描文件</translation></message><message><source>pruned</source><translation>已按保留期删除</translation></message><message><source>not kept</source><translation>未保留</translation></message><message><source>not given</source><translation>未填写</translation></message><message><source>PASS: the compartment was located and its points could be sampled</source><translation>合格：已定位车厢，可以在扦样点扦样</translation></message><message><source>REFUSED: %s</source><translation>拒绝：%s</translation></message><message><source>no result</source><translation>无结果</translation></message><message><source>Length</source><translation>长度</translation></message><message><source>Width</source><translation>宽度</translation></message><message><source>Top view</source><translation>俯视图</translation></message><message><source>site x (m)</source><translation>场地 x (m)</translation></message><message><source>site y (m)</source><translation>场地 y (m)</translation></message><message><source>height above ground (m)</source><translation>离地高度 (m)</translation></message><message><source>parking rectangle</source><translation>停车区</translation></message><message><source>compartment outline</source><translation>车厢轮廓</translation></message><message><source>safe zone</source><translation>安全区</translation></message><message><source>sampling points</source><translation>扦样点</translation></message><message><source>no scan file kept for this run: outline only</source><translation>此次作业未保留扫描文件：仅显示轮廓</translation></message><message><source>Sampling points</source><translation>扦样点</translation></message><message><source>x (m)</source><translation>x (m)</translation></message><message><source>y (m)</source><translation>y (m)</translation></message><message><source>surface (m)</source><translation>粮面 (m)</translation></message><message><source>depth limit (m)</source><translation>深度极限 (m)</translation></message><message><source>Arm</source><translation>机械臂</translation></message><message><source>no sampling points: the truck was not located</source><translation>无扦样点：未能定位车辆</translation></message><message><source>Station verification</source><translation>站点校验</translation></message><message><source>verified %s by %s against %s: deviation %.1f cm (limit %.1f cm); valid until %s</source><translation>%s 由 %s 用 %s 校验：偏差 %.1f cm（限值 %.1f cm）；有效期至 %s</translation></message><message><source>OVERDUE: the last passing verification (%s) expired on %s</source><translation>已过期：最近一次合格校验（%s）已于 %s 到期</translation></message><message><source>NOT VERIFIED: no passing verification before this run</source><translation>未校验：此次作业之前没有合格的校验</translation></message><message><source>not known: the report was made without the station's history</source><translation>未知：生成报告时没有站点历史记录</translation></message><message><source>Quality checks</source><translation>质量检查</translation></message><message><source>Check</source><translation>检查项</translation></message><message><source>Figure</source><translation>数值</translation></message><message><source>Limit</source><translation>限值</translation></message><message><source>Result</source><translation>结果</translation></message><message><source>ok</source><translation>通过</translation></message><message><source>did not pass</source><translation>未通过</translation></message><message><source>Quality figures</source><translation>质量数值</translation></message><message><source>Processing time %.2f s</source><translation>处理时间 %.2f 秒</translation></message><message><source>raw recording %s (truckloc replay)</source><translation>原始记录 %s（用 truckloc replay 回放）</translation></message><message><source>Inspector</source><translation>检验员</translation></message><message><source>Signature</source><translation>签名</translation></message><message><source>Page %d of %d</source><translation>第 %d 页，共 %d 页</translation></message><message><source>(continued)</source><translation>（续）</translation></message><message><source>sent</source><translation>已发送</translation></message><message><source>refused</source><translation>已拒绝</translation></message><message><source>aborted</source><translation>已中止</translation></message><message><source>failed</source><translation>未定位</translation></message><message><source>sampled</source><translation>已扦样</translation></message><message><source>not sampled</source><translation>未扦样</translation></message><message><source>fault %d</source><translation>故障 %d</translation></message><message><source>not sent</source><translation>未发送</translation></message><message><source>scanner returns per square degree</source><translation>扫描仪每平方度回波数</translation></message><message><source>side panel: points on its line</source><translation>侧板：直线上的点数</translation></message><message><source>side panel: share of points on its line</source><translation>侧板：直线上点的比例</translation></message><message><source>side panel: line RMS (m)</source><translation>侧板：直线均方根 (m)</translation></message><message><source>side panel: walk ends at the parking edge</source><translation>侧板：追踪止于停车区边缘</translation></message><message><source>side panel: covered share of its length</source><translation>侧板：长度覆盖比例</translation></message><message><source>side panel: bulge (m)</source><translation>侧板：鼓出 (m)</translation></message><message><source>rear panel: points on its line</source><translation>后板：直线上的点数</translation></message><message><source>rear panel: share of points on its line</source><translation>后板：直线上点的比例</translation></message><message><source>rear panel: line RMS (m)</source><translation>后板：直线均方根 (m)</translation></message><message><source>rear panel: walk ends at the parking edge</source><translation>后板：追踪止于停车区边缘</translation></message><message><source>rear panel: covered share of its length</source><translation>后板：长度覆盖比例</translation></message><message><source>rear panel: bulge (m)</source><translation>后板：鼓出 (m)</translation></message><message><source>corner off a right angle (degrees)</source><translation>角点偏离直角（度）</translation></message><message><source>length (m)</source><translation>长度 (m)</translation></message><message><source>width (m)</source><translation>宽度 (m)</translation></message><message><source>corners outside the parking rectangle (m)</source><translation>角点超出停车区 (m)</translation></message><message><source>side panel: points past its end</source><translation>侧板：端部之外的点</translation></message><message><source>rear panel: points past its end</source><translation>后板：端部之外的点</translation></message><message><source>front panel against the side's end (m)</source><translation>前板与侧板端部之差 (m)</translation></message><message><source>wall across the inside (m from the rear)</source><translation>车厢内横墙（距后板 m）</translation></message><message><source>wall facing the scanner inside (m from the rear)</source><translation>车厢内朝向扫描仪的墙（距后板 m）</translation></message><message><source>rear panel thickness (m)</source><translation>后板厚度 (m)</translation></message><message><source>rays through a located panel</source><translation>穿过已定位车板的射线</translation></message></context><context><name>Reasons</name><message><source>Too few points on the {panel} panel ({inliers}, need {need}) to trust its line.</source><translation>{panel}板上的点太少（{inliers} 个，至少需要 {need} 个），无法可靠拟合其直线。</translation></message><message><source>The {panel} panel is not one straight face: only {percent:.0f}% of its points fit a line.</source><translation>{panel}板不是一个平直的面：只有 {percent:.0f}% 的点落在一条直线上。</translation></message><message><source>The {panel} panel is not straight enough (line RMS {rms_cm:.1f} cm, limit {limit_cm:.1f} cm).</source><translation>{panel}板不够平直（直线均方根 {rms_cm:.1f} cm，上限 {limit_cm:.1f} cm）。</translation></message><message><source>The {panel} panel runs to the edge of the parking rectangle; its far end is not seen.</source><translation>{panel}板一直延伸到停车区域边缘，看不到它的远端。</translation></message><message><source>Only {percent:.0f}% of the {panel} panel is visible; something hides it.</source><translation>{panel}板只有 {percent:.0f}% 可见，有物体遮挡。</translation></message><message><source>The {panel} panel bulges by {bulge_cm:.0f} cm; the truck is deformed.</source><translation>{panel}板鼓出 {bulge_cm:.0f} cm，车厢已变形。</translation></message><message><source>The side and rear panels meet at {angle:.1f} deg, not at a right angle; the panels were not found reliably.</source><translation>侧板与后板的夹角为 {angle:.1f} 度，不是直角；未能可靠找到车厢板。</translation></message><message><source>The measured compartment length {length:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢长度 {length:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The measured compartment width {width:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢宽度 {width:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The compartment reaches outside the parking rectangle; the truck is not parked in it.</source><translation>车厢超出了停车区域，车辆没有停在区域内。</translation></message><message><source>The {panel} panel goes on past the end found {end:.2f} m from the rear corner ({percent:.0f}% of its points continue there); its end is not certain.</source><translation>{panel}板在距后角 {end:.2f} m 处找到的端点之后仍在延续（{percent:.0f}% 的点继续延伸），其端点不确定。</translation></message><message><source>The side panel's end found by the walk ({walk:.2f} m from the rear) and the front panel's inner face ({face:.2f} m with the panel thickness) disagree by {apart_cm:.0f} cm (tolerance {tol_cm:.0f} cm); the compartment's end is not certain.</source><translation>沿侧板找到的端点（距后部 {walk:.2f} m）与前板内侧面（计入板厚为 {face:.2f} m）相差 {apart_cm:.0f} cm（容差 {tol_cm:.0f} cm），车厢端点不确定。</translation></message><message><source>A wall at panel height crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道与车厢板同高的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall facing the scanner crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道面向扫描仪的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>Rays from the scanner passed through the {wall} panel found, {at:.2f} m from its corner ({percent:.0f}% of the rays that reached it there, limit {limit:.0f}%): no panel stands there; the compartment is not where it was found.</source><translation>扫描仪的光线在距角点 {at:.2f} m 处穿过了找到的{wall}板（到达该处的光线中 {percent:.0f}% 穿过，上限 {limit:.0f}%）：那里没有车厢板，车厢不在找到的位置。</translation></message><message><source>The rear panel should be seen from inside (rear far) but the scanner stands behind it; the layout does not match this truck.</source><translation>后板应从车厢内侧看到（后部在远端），但扫描仪位于其后方；布局设置与此车不符。</translation></message><message><source>The side panel runs on {step_cm:.1f} cm behind the rear panel's line, more than its thickness ({rim_cm:.1f} cm at its top rim); the rear corners are not certain.</source><translation>侧板越过后板直线 {step_cm:.1f} cm，超过板厚（顶沿处 {rim_cm:.1f} cm），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured (one of its two estimates found no points); the rear corners are not certain.</source><translation>后板只能从内侧看到，无法测量其厚度（两种估计之一没有找到点），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).</source><translation>后板只能从内侧看到，其厚度测量结果不一致（{rough_cm:.1f} cm 与 {edge_cm:.1f} cm，容差 {tol_cm:.0f} cm）。</translation></message><message><source>The scan is too sparse to judge: {found:.0f} returns per square degree over the parking rectangle, the method is validated from {need:.0f}; check the scan's duration and the scanner's settings.</source><translation>扫描点太稀疏，无法判断：停车区域内每平方度只有 {found:.0f} 个回波，本方法在 {need:.0f} 个及以上才经过验证；请检查扫描时长和扫描仪设置。</translation></message><message><source>The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; the rear corners are not certain.</source><translation>测得的板厚 {thickness_cm:.1f} cm 超出 {lo_cm:.0f}..{hi_cm:.0f} cm 范围，后角不确定。</translation></message><message><source>The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of {margin} m.</source><translation>车厢（{length:.2f} x {width:.2f} m）太小，无法留出 {margin} m 的扦样边距。</translation></message><message><source>Someone may be on the load: a person-sized shape stands {height:.1f} m above the grain inside the compartment; nothing is sampled until it is clear.</source><translation>货物上可能有人：车厢内有一个人形物体高出粮面 {height:.1f} m；在其离开之前不进行扦样。</translation></message><message><source>The floor's height is not known: the scanned side panel's lower edge was not seen; set [sampling] floor_height in the site file.</source><translation>车厢底板高度未知：没有看到所扫描侧板的下沿；请在场地文件中设置 [sampling] floor_height。</translation></message><message><source>Sampling point {point} ({pattern}) cannot be placed {clearance:.2f} m clear of what stands above the grain anywhere in its cell; the plan is refused.</source><translation>扦样点 {point}（{pattern}）在其单元内的任何位置都无法与粮面上方的物体保持 {clearance:.2f} m 的距离；作业计划被拒绝。</translation></message><message><source>The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置都没有看到粮面；作业计划被拒绝。</translation></message><message><source>There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point {point} ({pattern}) anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置，底板安全距离以上的粮层都不超过 {depth:.2f} m；作业计划被拒绝。</translation></message><message><source>No side panel was found in the parking rectangle.</source><translation>在停车区域内没有找到侧板。</translation></message><message><source>No rear panel was found in the parking rectangle.</source><translation>在停车区域内没有找到后板。</translation></message><message><source>The side and rear panel lines are parallel; the panels were not found.</source><translation>侧板与后板的直线平行，未能找到车厢板。</translation></message><message><source>{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}（Linux 伪终端不接受奇偶校验，请用校验位 N）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}（{detail}）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it</source><translation>{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口</translation></message><message><source>{device}: no valid answer within {timeout:g} s on {port}</source><translation>{device}：在 {port} 上 {timeout:g} 秒内没有有效应答</translation></message><message><source>no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address</source><translation>UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址</translation></message></context><context><name>Figures</name><message><source>side</source><translation>侧</translation></message><message><source>rear</source><translation>后</translation></message><message><source>front</source><translation>前</translation></message><message><source>arm controller</source><translation>机械臂控制器</translation></message><message><source>motor drive</source><translation>电机驱动器</translation></message><message><source>simulated arm</source><translation>模拟机械臂</translation></message></context></TS>
+<context><name>HistoryModel</name><message><source>Run</source><translation>作业</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Length (m)</source><translation>长度 (m)</translation></message><message><source>Width (m)</source><translation>宽度 (m)</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Scan</source><translation>扫描</translation></message></context><context><name>Report</name><message><source>Grain truck sampling record</source><translation>粮食车辆扦样记录</translation></message><message><source>Run %d</source><translation>第 %d 次作业</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Site version</source><translation>场地文件版本</translation></message><message><source>Scan file</source><translation>扫描文件</translation></message><message><source>pruned</source><translation>已按保留期删除</translation></message><message><source>not kept</source><translation>未保留</translation></message><message><source>not given</source><translation>未填写</translation></message><message><source>PASS: the compartment was located and its points could be sampled</source><translation>合格：已定位车厢，可以在扦样点扦样</translation></message><message><source>REFUSED: %s</source><translation>拒绝：%s</translation></message><message><source>no result</source><translation>无结果</translation></message><message><source>Length</source><translation>长度</translation></message><message><source>Width</source><translation>宽度</translation></message><message><source>Top view</source><translation>俯视图</translation></message><message><source>site x (m)</source><translation>场地 x (m)</translation></message><message><source>site y (m)</source><translation>场地 y (m)</translation></message><message><source>height above ground (m)</source><translation>离地高度 (m)</translation></message><message><source>parking rectangle</source><translation>停车区</translation></message><message><source>compartment outline</source><translation>车厢轮廓</translation></message><message><source>safe zone</source><translation>安全区</translation></message><message><source>sampling points</source><translation>扦样点</translation></message><message><source>no scan file kept for this run: outline only</source><translation>此次作业未保留扫描文件：仅显示轮廓</translation></message><message><source>Sampling points</source><translation>扦样点</translation></message><message><source>x (m)</source><translation>x (m)</translation></message><message><source>y (m)</source><translation>y (m)</translation></message><message><source>surface (m)</source><translation>粮面 (m)</translation></message><message><source>depth limit (m)</source><translation>深度极限 (m)</translation></message><message><source>Arm</source><translation>机械臂</translation></message><message><source>no sampling points: the truck was not located</source><translation>无扦样点：未能定位车辆</translation></message><message><source>Station verification</source><translation>站点校验</translation></message><message><source>verified %s by %s against %s: deviation %.1f cm (limit %.1f cm); valid until %s</source><translation>%s 由 %s 用 %s 校验：偏差 %.1f cm（限值 %.1f cm）；有效期至 %s</translation></message><message><source>OVERDUE: the last passing verification (%s) expired on %s</source><translation>已过期：最近一次合格校验（%s）已于 %s 到期</translation></message><message><source>NOT VERIFIED: no passing verification before this run</source><translation>未校验：此次作业之前没有合格的校验</translation></message><message><source>not known: the report was made without the station's history</source><translation>未知：生成报告时没有站点历史记录</translation></message><message><source>Quality checks</source><translation>质量检查</translation></message><message><source>Check</source><translation>检查项</translation></message><message><source>Figure</source><translation>数值</translation></message><message><source>Limit</source><translation>限值</translation></message><message><source>Result</source><translation>结果</translation></message><message><source>ok</source><translation>通过</translation></message><message><source>did not pass</source><translation>未通过</translation></message><message><source>Quality figures</source><translation>质量数值</translation></message><message><source>Processing time %.2f s</source><translation>处理时间 %.2f 秒</translation></message><message><source>raw recording %s (truckloc replay)</source><translation>原始记录 %s（用 truckloc replay 回放）</translation></message><message><source>Inspector</source><translation>检验员</translation></message><message><source>Signature</source><translation>签名</translation></message><message><source>Page %d of %d</source><translation>第 %d 页，共 %d 页</translation></message><message><source>(continued)</source><translation>（续）</translation></message><message><source>sent</source><translation>已发送</translation></message><message><source>refused</source><translation>已拒绝</translation></message><message><source>aborted</source><translation>已中止</translation></message><message><source>failed</source><translation>未定位</translation></message><message><source>sampled</source><translation>已扦样</translation></message><message><source>not sampled</source><translation>未扦样</translation></message><message><source>fault %d</source><translation>故障 %d</translation></message><message><source>not sent</source><translation>未发送</translation></message><message><source>scanner returns per square degree</source><translation>扫描仪每平方度回波数</translation></message><message><source>side panel: points on its line</source><translation>侧板：直线上的点数</translation></message><message><source>side panel: share of points on its line</source><translation>侧板：直线上点的比例</translation></message><message><source>side panel: line RMS (m)</source><translation>侧板：直线均方根 (m)</translation></message><message><source>side panel: walk ends at the parking edge</source><translation>侧板：追踪止于停车区边缘</translation></message><message><source>side panel: covered share of its length</source><translation>侧板：长度覆盖比例</translation></message><message><source>side panel: bulge (m)</source><translation>侧板：鼓出 (m)</translation></message><message><source>rear panel: points on its line</source><translation>后板：直线上的点数</translation></message><message><source>rear panel: share of points on its line</source><translation>后板：直线上点的比例</translation></message><message><source>rear panel: line RMS (m)</source><translation>后板：直线均方根 (m)</translation></message><message><source>rear panel: walk ends at the parking edge</source><translation>后板：追踪止于停车区边缘</translation></message><message><source>rear panel: covered share of its length</source><translation>后板：长度覆盖比例</translation></message><message><source>rear panel: bulge (m)</source><translation>后板：鼓出 (m)</translation></message><message><source>corner off a right angle (degrees)</source><translation>角点偏离直角（度）</translation></message><message><source>length (m)</source><translation>长度 (m)</translation></message><message><source>width (m)</source><translation>宽度 (m)</translation></message><message><source>corners outside the parking rectangle (m)</source><translation>角点超出停车区 (m)</translation></message><message><source>side panel: points past its end</source><translation>侧板：端部之外的点</translation></message><message><source>rear panel: points past its end</source><translation>后板：端部之外的点</translation></message><message><source>front panel against the side's end (m)</source><translation>前板与侧板端部之差 (m)</translation></message><message><source>wall across the inside (m from the rear)</source><translation>车厢内横墙（距后板 m）</translation></message><message><source>wall facing the scanner inside (m from the rear)</source><translation>车厢内朝向扫描仪的墙（距后板 m）</translation></message><message><source>rear panel thickness (m)</source><translation>后板厚度 (m)</translation></message><message><source>rays through a located panel</source><translation>穿过已定位车板的射线</translation></message></context><context><name>Reasons</name><message><source>Too few points on the {panel} panel ({inliers}, need {need}) to trust its line.</source><translation>{panel}板上的点太少（{inliers} 个，至少需要 {need} 个），无法可靠拟合其直线。</translation></message><message><source>The {panel} panel is not one straight face: only {percent:.0f}% of its points fit a line.</source><translation>{panel}板不是一个平直的面：只有 {percent:.0f}% 的点落在一条直线上。</translation></message><message><source>The {panel} panel is not straight enough (line RMS {rms_cm:.1f} cm, limit {limit_cm:.1f} cm).</source><translation>{panel}板不够平直（直线均方根 {rms_cm:.1f} cm，上限 {limit_cm:.1f} cm）。</translation></message><message><source>The {panel} panel runs to the edge of the parking rectangle; its far end is not seen.</source><translation>{panel}板一直延伸到停车区域边缘，看不到它的远端。</translation></message><message><source>Only {percent:.0f}% of the {panel} panel is visible; something hides it.</source><translation>{panel}板只有 {percent:.0f}% 可见，有物体遮挡。</translation></message><message><source>The {panel} panel bulges by {bulge_cm:.0f} cm; the truck is deformed.</source><translation>{panel}板鼓出 {bulge_cm:.0f} cm，车厢已变形。</translation></message><message><source>The side and rear panels meet at {angle:.1f} deg, not at a right angle; the panels were not found reliably.</source><translation>侧板与后板的夹角为 {angle:.1f} 度，不是直角；未能可靠找到车厢板。</translation></message><message><source>The measured compartment length {length:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢长度 {length:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The measured compartment width {width:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢宽度 {width:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The compartment reaches outside the parking rectangle; the truck is not parked in it.</source><translation>车厢超出了停车区域，车辆没有停在区域内。</translation></message><message><source>The {panel} panel goes on past the end found {end:.2f} m from the rear corner ({percent:.0f}% of its points continue there); its end is not certain.</source><translation>{panel}板在距后角 {end:.2f} m 处找到的端点之后仍在延续（{percent:.0f}% 的点继续延伸），其端点不确定。</translation></message><message><source>The side panel's end found by the walk ({walk:.2f} m from the rear) and the front panel's inner face ({face:.2f} m with the panel thickness) disagree by {apart_cm:.0f} cm (tolerance {tol_cm:.0f} cm); the compartment's end is not certain.</source><translation>沿侧板找到的端点（距后部 {walk:.2f} m）与前板内侧面（计入板厚为 {face:.2f} m）相差 {apart_cm:.0f} cm（容差 {tol_cm:.0f} cm），车厢端点不确定。</translation></message><message><source>A wall at panel height crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道与车厢板同高的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall facing the scanner crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道面向扫描仪的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>Rays from the scanner passed through the {wall} panel found, {at:.2f} m from its corner ({percent:.0f}% of the rays that reached it there, limit {limit:.0f}%): no panel stands there; the compartment is not where it was found.</source><translation>扫描仪的光线在距角点 {at:.2f} m 处穿过了找到的{wall}板（到达该处的光线中 {percent:.0f}% 穿过，上限 {limit:.0f}%）：那里没有车厢板，车厢不在找到的位置。</translation></message><message><source>The rear panel should be seen from inside (rear far) but the scanner stands behind it; the layout does not match this truck.</source><translation>后板应从车厢内侧看到（后部在远端），但扫描仪位于其后方；布局设置与此车不符。</translation></message><message><source>The side panel runs on {step_cm:.1f} cm behind the rear panel's line, more than its thickness ({rim_cm:.1f} cm at its top rim); the rear corners are not certain.</source><translation>侧板越过后板直线 {step_cm:.1f} cm，超过板厚（顶沿处 {rim_cm:.1f} cm），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured (one of its two estimates found no points); the rear corners are not certain.</source><translation>后板只能从内侧看到，无法测量其厚度（两种估计之一没有找到点），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).</source><translation>后板只能从内侧看到，其厚度测量结果不一致（{rough_cm:.1f} cm 与 {edge_cm:.1f} cm，容差 {tol_cm:.0f} cm）。</translation></message><message><source>The scan is too sparse to judge: {found:.0f} returns per square degree over the parking rectangle, the method is validated from {need:.0f}; check the scan's duration and the scanner's settings.</source><translation>扫描点太稀疏，无法判断：停车区域内每平方度只有 {found:.0f} 个回波，本方法在 {need:.0f} 个及以上才经过验证；请检查扫描时长和扫描仪设置。</translation></message><message><source>The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; the rear corners are not certain.</source><translation>测得的板厚 {thickness_cm:.1f} cm 超出 {lo_cm:.0f}..{hi_cm:.0f} cm 范围，后角不确定。</translation></message><message><source>The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of {margin} m.</source><translation>车厢（{length:.2f} x {width:.2f} m）太小，无法留出 {margin} m 的扦样边距。</translation></message><message><source>Someone may be on the load: a person-sized shape stands {height:.1f} m above the grain inside the compartment; nothing is sampled until it is clear.</source><translation>货物上可能有人：车厢内有一个人形物体高出粮面 {height:.1f} m；在其离开之前不进行扦样。</translation></message><message><source>The floor's height is not known: the scanned side panel's lower edge was not seen; set [sampling] floor_height in the site file.</source><translation>车厢底板高度未知：没有看到所扫描侧板的下沿；请在场地文件中设置 [sampling] floor_height。</translation></message><message><source>Sampling point {point} ({pattern}) cannot be placed {clearance:.2f} m clear of what stands above the grain anywhere in its cell; the plan is refused.</source><translation>扦样点 {point}（{pattern}）在其单元内的任何位置都无法与粮面上方的物体保持 {clearance:.2f} m 的距离；作业计划被拒绝。</translation></message><message><source>The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置都没有看到粮面；作业计划被拒绝。</translation></message><message><source>The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's clearance was seen; nothing to sample.</source><translation>车厢看起来是空的：没有看到底板安全距离以上超过 {depth:.2f} m 的粮层；无需扦样。</translation></message><message><source>There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point {point} ({pattern}) anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置，底板安全距离以上的粮层都不超过 {depth:.2f} m；作业计划被拒绝。</translation></message><message><source>No side panel was found in the parking rectangle.</source><translation>在停车区域内没有找到侧板。</translation></message><message><source>No rear panel was found in the parking rectangle.</source><translation>在停车区域内没有找到后板。</translation></message><message><source>The side and rear panel lines are parallel; the panels were not found.</source><translation>侧板与后板的直线平行，未能找到车厢板。</translation></message><message><source>{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}（Linux 伪终端不接受奇偶校验，请用校验位 N）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}（{detail}）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it</source><translation>{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口</translation></message><message><source>{device}: no valid answer within {timeout:g} s on {port}</source><translation>{device}：在 {port} 上 {timeout:g} 秒内没有有效应答</translation></message><message><source>no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address</source><translation>UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址</translation></message></context><context><name>Figures</name><message><source>side</source><translation>侧</translation></message><message><source>rear</source><translation>后</translation></message><message><source>front</source><translation>前</translation></message><message><source>arm controller</source><translation>机械臂控制器</translation></message><message><source>motor drive</source><translation>电机驱动器</translation></message><message><source>simulated arm</source><translation>模拟机械臂</translation></message></context></TS>

@@ -13,6 +13,8 @@ from core.reasons import REASONS, Reason
 from core.sampling_config import SamplingConfig
 from core.sampling_plan import (
     BLOCKED,
+    EMPTY,
+    MOVED_BESIDE,
     MOVED_OBSTACLE,
     MOVED_SURFACE,
     NO_FLOOR,
@@ -114,16 +116,30 @@ def test_a_point_near_an_obstacle_moves_within_its_cell_and_says_why() -> None:
     assert np.hypot(*(_lw(plan.points)[1] - [at, w])) > 0.1 + 0.15
 
 
-def test_unseen_surface_moves_the_point_and_a_blind_cell_refuses() -> None:
+def test_unseen_surface_moves_the_point_and_a_blind_stretch_refuses() -> None:
     first = _ok(_plan(Compartment().add_grain().add_side_face(), count=3))
     at, w = _lw(first.points)[0]
     hole = (at - 0.3, at + 0.3, w - 0.3, w + 0.3)
     plan = _ok(_plan(Compartment().add_grain(hole=hole).add_side_face(), count=3))
     assert plan.moved[0] == MOVED_SURFACE
-    blind = (0.0, LENGTH / 3 + 0.2, 0.0, WIDTH)  # the whole first cell unseen
-    plan = _plan(Compartment().add_grain(hole=blind).add_side_face(), count=3)
-    assert isinstance(plan, Reason) and plan.id == NO_SURFACE
-    assert "point 1" in plan.text
+    # a blind stretch inside the load longer than a cell and the two beside it: refused
+    blind = (0.8, 5.2, 0.0, WIDTH)
+    plan = _plan(Compartment().add_grain(hole=blind).add_side_face(), count=40)
+    assert isinstance(plan, Reason) and plan.id == NO_SURFACE, plan
+
+
+def test_a_cell_with_no_grain_seen_moves_beside_it_before_refusing() -> None:
+    """Grain unseen over a cell's whole stretch in the middle of the load (a panel's shadow):
+    the point moves first within its cell, then to the nearest stretch of seen grain beside."""
+    cell = (LENGTH - 0.4) / 5
+    blind = (0.2 + 2 * cell - 0.15, 0.2 + 3 * cell + 0.15, 0.0, WIDTH)  # the third cell
+    plan = _ok(_plan(Compartment().add_grain(hole=blind).add_side_face(), count=5))
+    assert plan.moved[2] == MOVED_BESIDE
+    assert [m for k, m in enumerate(plan.moved) if k != 2] == [None] * 4
+    l_new = _lw(plan.points)[2, 0]
+    assert not blind[0] <= l_new <= blind[1]
+    assert blind[0] - cell <= l_new <= blind[1] + cell
+    assert np.abs(plan.surface_z - 2.2).max() < 0.01
 
 
 def test_a_pattern_that_cannot_be_placed_is_refused_with_the_reason() -> None:
@@ -194,5 +210,5 @@ def test_result_fields_in_the_arm_frame() -> None:
 
 
 def test_every_refusal_is_a_registered_sentence() -> None:
-    for reason_id in (BLOCKED, NO_SURFACE, NO_FLOOR, PERSON):
+    for reason_id in (BLOCKED, NO_SURFACE, NO_FLOOR, PERSON, EMPTY):
         assert reason_id in REASONS
