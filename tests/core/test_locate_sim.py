@@ -263,3 +263,21 @@ def test_a_scan_sparser_than_the_validated_density_is_refused_up_front() -> None
     assert result.quality["refused_by"] == "sampling_density"
     assert result.error_args["found"] < VALIDATED_RETURNS_PER_DEG2 == result.error_args["need"]
     assert len(result.quality["checks"]) == 1  # refused before any panel was looked for
+
+
+def test_the_default_station_truck_part_load_gets_a_plan() -> None:
+    """The simulated station's own truck (table1-1, seed 0, its load drawn: a part load with dark
+    panel spans) was refused when the pattern's cells lay over the bare floor too; its plan now
+    lies on the grain, each point deep enough above its depth limit."""
+    scene = sim.make_scene("table1-1", 0)
+    assert scene.load is not None and scene.load.kind == "part"
+    scan = sim.simulate_scan(scene, density=0.5, seed=0)
+    result = locate(scan.cloud, scan.site)
+    assert result.ok, result.error
+    info = result.quality["sampling"]
+    l0, l1 = info["load_extent"]
+    assert l1 - l0 < result.length - 2.0  # the bare floor at one end is left out
+    depth = np.array([e["depth_limit_z"] for e in result.sampling])
+    surface = np.array([e["surface_z"] for e in result.sampling])
+    assert np.all(surface - depth >= 0.05)
+    assert np.all(depth >= scan.truth.floor_height + scan.site.sampling.floor_clearance - 1e-3)
