@@ -3,9 +3,12 @@ size and clearances, read strictly so a depot's typo is named with its line, nev
 
 from __future__ import annotations
 
+import difflib
 import math
 from dataclasses import dataclass, field
 from typing import Any
+
+from core.errors import SiteError
 
 PATTERNS = ("random", "stratified", "five-point", "grid", "custom")
 NEW_SITE_PATTERN = "stratified"  # written into new sites; a file without `pattern` means random
@@ -80,8 +83,6 @@ STEP_TABLE = "sampling.count_by_length"
 
 def parse_sampling(r: Any, data: dict[str, Any]) -> SamplingConfig:
     """``[sampling]`` as a SamplingConfig; SiteError (via the reader ``r``) naming key and line."""
-    from core.site import _check_keys, _choice, _integer, _number
-
     _check_keys(r, TABLE, data, KEYS)
     out = SamplingConfig()
     if "pattern" in data:
@@ -122,6 +123,41 @@ def parse_sampling(r: Any, data: dict[str, Any]) -> SamplingConfig:
             raise _StepReader(r, 0).fail_key(None, "applies only to random and stratified")
         out.count_by_length = _parse_steps(r, data["count_by_length"], _integer, _number)
     return out
+
+
+# the site reader's checks, on its ``fail`` (core.site imports this module, not the other way)
+def _check_keys(r: Any, table: str | None, data: dict[str, Any], allowed: list[str]) -> None:
+    for key in data:
+        if key not in allowed:
+            close = difflib.get_close_matches(key, allowed, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(allowed)})"
+            raise r.fail(table, key, f"unknown key{hint}")
+
+
+def _number(r: Any, table: str, key: str, value: Any, *, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise r.fail(table, key, f"must be a number, got {type(value).__name__} {value!r}")
+    if not math.isfinite(float(value)):
+        raise r.fail(table, key, "must be a finite number")
+    if positive and value <= 0:
+        raise r.fail(table, key, f"must be greater than 0, got {value}")
+    return float(value)
+
+
+def _integer(r: Any, table: str, key: str, value: Any, *, minimum: int | None = None) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise r.fail(table, key, f"must be a whole number, got {type(value).__name__} {value!r}")
+    if minimum is not None and value < minimum:
+        raise r.fail(table, key, f"must be at least {minimum}, got {value}")
+    return int(value)
+
+
+def _choice(r: Any, table: str, key: str, value: Any, choices: tuple[str, ...]) -> str:
+    if not isinstance(value, str) or value not in choices:
+        raise r.fail(
+            table, key, f"must be one of {', '.join(repr(c) for c in choices)}, got {value!r}"
+        )
+    return value
 
 
 def _count(r: Any, table: str, key: str, value: Any, integer: Any) -> int:
@@ -199,8 +235,6 @@ class _StepReader:
     def fail_key(self, key: str | None, message: str) -> Any:
         number = self._line(key)
         at = f", line {number}" if number else ""
-        from core.errors import SiteError
-
         return SiteError(
             f"{self.r.path}{at}: {STEP_TABLE}[{self.n + 1}]{'.' + key if key else ''}: {message}"
         )
