@@ -82,6 +82,12 @@ def summary(result: Any, truck_id: str | None = None) -> str:
                 f"({plan['floor_source']}), depth limit {plan['depth_limit_z']:.3f} m, "
                 f"{plan['moved']} moved, {plan['obstacles']} obstacle footprints"
             )
+            if plan.get("pattern_extent"):
+                (l0, l1), (p0, p1) = plan["load_extent"], plan["pattern_extent"]
+                lines.append(
+                    f"  grain seen {l0:.2f}..{l1:.2f} m from the rear; pattern over "
+                    f"{p0:.2f}..{p1:.2f} m"
+                )
         for k, e in enumerate(result.sampling or [], 1):
             why = f"  moved: {e['moved']}" if e["moved"] else ""
             lines.append(
