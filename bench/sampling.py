@@ -86,7 +86,8 @@ def _polygon_distance(p: np.ndarray, poly: np.ndarray) -> np.ndarray:
 
 
 def true_surface(scene, lev, xy: np.ndarray, z_guess: np.ndarray) -> np.ndarray:
-    """The load's top under each site-frame point, from the truck's load boxes."""
+    """The load's top under each site-frame point, from the truck's load boxes and the drawn
+    load's grain (the floor where there is none: a point over bare floor shows as an error)."""
     scanner = lev.to_scanner(np.column_stack([xy, z_guess]))
     local = scene.truck.to_object(scene.to_ground(scanner))
     top = np.full(len(xy), np.nan)
@@ -98,6 +99,10 @@ def true_surface(scene, lev, xy: np.ndarray, z_guess: np.ndarray) -> np.ndarray:
             & (local[:, 1] >= box.lo[1]) & (local[:, 1] <= box.hi[1])
         )  # fmt: skip
         top = np.where(inside, np.fmax(top, box.hi[2]), top)
+    if getattr(scene, "load", None) is not None:  # heaps and part loads are solids, not boxes
+        from hardware.sim.loads import grain_height
+
+        top = np.fmax(top, grain_height(scene.spec, scene.load, local[:, 0], local[:, 1]))
     return top
 
 
