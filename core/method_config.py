@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+VALIDATED_RETURNS_PER_DEG2 = 48.0  # a tenth under the sparsest 30 % scan the bench validates on
+
 
 @dataclass
 class MethodConfig:
@@ -61,8 +63,9 @@ class MethodConfig:
     carve_min_rays: float = 8.0  # subsampled rays through a window before its fraction counts
     max_carve_fraction: float = 0.5  # rays through a wall per ray that reached it there
     # refusal thresholds (ok = false beyond them)
-    min_returns_per_deg2: float = 40.0  # the scan's sampling (core/density.py): the bench at 30 %
-    # density reads 50-60 with the simulated VLP-16, full density 185-210; sparser is refused
+    min_returns_per_deg2: float = VALIDATED_RETURNS_PER_DEG2  # the scan's sampling
+    # (core/density.py); sparser is refused up front. The bench at 30 % density reads 53-76 with
+    # the simulated VLP-16 (20 %: 41-45, 10 %: ~20, full: 175-210)
     max_line_rms: float = 0.05  # m
     min_line_inliers: int = 50
     min_inlier_fraction: float = 0.15
@@ -90,6 +93,9 @@ class MethodConfig:
     wall_min_points: int = 30  # points a 10 cm slice needs to be a cross wall
     wall_contrast: float = 4.0  # times the slices around it
     wall_span: float = 0.8  # fraction of the inside's width it must cross
+    wall_window: float = 0.3  # m either side of a wall found where its straightness is read
+    wall_straightness: float = 0.05  # m: a 20 cm strip's densest bin this near the wall is on it
+    wall_straight_fraction: float = 0.6  # of the inside's strips a wall must cross straight
     roi_tolerance: float = 0.3  # m a corner may lie outside the ROI
     min_length: float = 2.0  # m
     max_length: float = 20.0  # m

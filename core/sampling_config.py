@@ -3,12 +3,15 @@ size and clearances, read strictly so a depot's typo is named with its line, nev
 
 from __future__ import annotations
 
-import difflib
 import math
 from dataclasses import dataclass, field
 from typing import Any
 
 from core.errors import SiteError
+from core.site_reader import check_keys as _check_keys
+from core.site_reader import choice as _choice
+from core.site_reader import integer as _integer
+from core.site_reader import number as _number
 
 PATTERNS = ("random", "stratified", "five-point", "grid", "custom")
 NEW_SITE_PATTERN = "stratified"  # written into new sites; a file without `pattern` means random
@@ -103,12 +106,14 @@ def parse_sampling(r: Any, data: dict[str, Any]) -> SamplingConfig:
             if value < 0:
                 raise r.fail(TABLE, key, f"must not be negative, got {value}")
             setattr(out, key, value)
-    if "probe_radius" in data and out.probe_radius >= out.margin:
+    if out.probe_radius >= out.margin:
+        # the default radius counts too: a margin written alone may leave the probe no room
+        key = "probe_radius" if "probe_radius" in data else "margin"
         raise r.fail(
             TABLE,
-            "probe_radius",
-            f"{out.probe_radius} m leaves no room inside margin = {out.margin} m: "
-            "the probe would touch the panels",
+            key,
+            f"probe_radius = {out.probe_radius} m leaves no room inside margin = {out.margin} m:"
+            " the probe would touch the panels",
         )
     if "count" in data:
         out.count = _count(r, TABLE, "count", data["count"], _integer)
@@ -123,41 +128,6 @@ def parse_sampling(r: Any, data: dict[str, Any]) -> SamplingConfig:
             raise _StepReader(r, 0).fail_key(None, "applies only to random and stratified")
         out.count_by_length = _parse_steps(r, data["count_by_length"], _integer, _number)
     return out
-
-
-# the site reader's checks, on its ``fail`` (core.site imports this module, not the other way)
-def _check_keys(r: Any, table: str | None, data: dict[str, Any], allowed: list[str]) -> None:
-    for key in data:
-        if key not in allowed:
-            close = difflib.get_close_matches(key, allowed, n=1)
-            hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(allowed)})"
-            raise r.fail(table, key, f"unknown key{hint}")
-
-
-def _number(r: Any, table: str, key: str, value: Any, *, positive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise r.fail(table, key, f"must be a number, got {type(value).__name__} {value!r}")
-    if not math.isfinite(float(value)):
-        raise r.fail(table, key, "must be a finite number")
-    if positive and value <= 0:
-        raise r.fail(table, key, f"must be greater than 0, got {value}")
-    return float(value)
-
-
-def _integer(r: Any, table: str, key: str, value: Any, *, minimum: int | None = None) -> int:
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise r.fail(table, key, f"must be a whole number, got {type(value).__name__} {value!r}")
-    if minimum is not None and value < minimum:
-        raise r.fail(table, key, f"must be at least {minimum}, got {value}")
-    return int(value)
-
-
-def _choice(r: Any, table: str, key: str, value: Any, choices: tuple[str, ...]) -> str:
-    if not isinstance(value, str) or value not in choices:
-        raise r.fail(
-            table, key, f"must be one of {', '.join(repr(c) for c in choices)}, got {value!r}"
-        )
-    return value
 
 
 def _count(r: Any, table: str, key: str, value: Any, integer: Any) -> int:

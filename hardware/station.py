@@ -29,6 +29,9 @@ CHOICES: dict[tuple[str, str], tuple[str, ...]] = {
     ("arm", "parity"): PARITIES,
     ("sim", "side"): ("", "left", "right"),
     ("sim", "rear"): ("", "near", "far"),
+    ("sim", "load"): ("", "flat", "heaps", "part", "empty", "above-rim"),  # LOAD_KINDS
+    ("sim", "dark"): ("", "yes", "no"),
+    ("sim", "parking"): ("drivers", "legacy"),
 }
 # whole-number keys with a range: a Modbus unit id answers only in 1..247 (0 is broadcast), and
 # no serial adapter runs past 12 Mbaud
@@ -197,8 +200,9 @@ def _merge(doc: Any, values: dict[str, Any]) -> None:
             doc[key] = value
 
 
-def save_station(station: Station, path: str | Path) -> None:
-    """Write the station file atomically; an existing file keeps its comments and layout."""
+def save_station(station: Station, path: str | Path, tables: tuple[str, ...] = ()) -> None:
+    """Write the station file atomically; an existing file keeps its comments and layout.
+    With ``tables`` only those tables are written (the rest of the file left as it is)."""
     p = Path(path)
     doc = tomlkit.document()
     if p.exists():
@@ -206,7 +210,10 @@ def save_station(station: Station, path: str | Path) -> None:
             doc = tomlkit.parse(p.read_text(encoding="utf-8"))
         except Exception as err:  # tomlkit raises its own parse errors
             raise SiteError(f"station file {p} is not valid TOML: {err}") from err
-    _merge(doc, station_to_dict(station))
+    values = station_to_dict(station)
+    if tables:
+        values = {name: values[name] for name in tables}
+    _merge(doc, values)
     p.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", dir=p.parent)
     try:

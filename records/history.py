@@ -28,7 +28,14 @@ from records.runs import (
     array_or_none,
     to_json_text,
 )
-from records.scans import keep_scan_file, prune_scans
+from records.scans import (
+    keep_recording_dir,
+    keep_scan_file,
+    prune_scans,
+    recording_of,
+    remove_kept_scan,
+)
+from records.truck_id import normalize_truck_id
 
 _OPS = {">=": operator.ge, "<": operator.lt, "<=": operator.le, "==": operator.eq}
 
@@ -69,12 +76,16 @@ def record_run(
     arm_points: Sequence[ArmPointReport] = (),
     plan_id: int | None = None,
     arm_state: int | None = None,
+    recording_path: str | os.PathLike[str] | None = None,
+    truck_id: str | None = None,
 ) -> int:
     """Record one run (a LocateResult or its JSON dict) and return its id; all or nothing.
 
     ``decision`` is the operator's: sent, refused or aborted ("failed" when the truck could not
     be localized). With ``keep_scan`` the scan file is kept in the history's scan folder and old
-    kept scans are pruned by the retention setting.
+    kept scans are pruned by the retention setting. ``recording_path``, the scan's raw
+    recording (a directory), is kept beside the kept scan and pruned with it. ``truck_id`` is
+    the truck's registration or ticket number (records.truck_id normalizes it; None: not typed).
     """
     if decision not in DECISIONS:
         raise InputError(f"decision must be one of {', '.join(DECISIONS)}, not {decision!r}")
@@ -83,6 +94,7 @@ def record_run(
     for p in arm_points:
         if p.status not in ARM_STATUSES:
             raise InputError(f"arm point status must be one of {', '.join(ARM_STATUSES)}")
+    truck = normalize_truck_id(truck_id)
     data, overlay, levelling, seed = _result_parts(result)
     if not data.get("ok") and decision == "sent":
         raise InputError("a run whose truck was not localized cannot have been sent to the arm")
@@ -113,6 +125,7 @@ def record_run(
         "levelling_json": to_json_text(levelling),
         "decision": decision,
         "operator": operator.strip(),
+        "truck_id": truck,
         "plan_id": plan_id,
         "arm_state": arm_state,
         "arm_points_expected": len(arm_points),
@@ -143,8 +156,18 @@ def record_run(
             kept.unlink(missing_ok=True)
         raise
     if kept is not None:
+        if recording_path:
+            keep_recording_dir(recording_path, kept)
         prune_scans(db, now=now)
     return run_id
+
+
+def _recording_path(row: Any) -> str | None:
+    """The run's kept raw recording (beside its kept scan), None if none or pruned."""
+    if not row.scan_path or row.scan_pruned:
+        return None
+    rec = recording_of(row.scan_path)
+    return str(rec) if rec.is_dir() else None
 
 
 def _float_or_none(v: Any) -> float | None:
@@ -170,6 +193,9 @@ def _where(f: RunFilter | None) -> list[Any]:
     ]
     if f.decisions is not None:
         clauses.append(c.decision.in_(list(f.decisions)))
+    truck = normalize_truck_id(f.truck_id)
+    if truck is not None:
+        clauses.append(c.truck_id == truck)
     return clauses
 
 
@@ -185,6 +211,7 @@ SUMMARY_COLUMNS = (
     "seed",
     "scan_path",
     "scan_pruned",
+    "truck_id",
 )
 
 
@@ -221,6 +248,10 @@ def list_runs(
             width=r.width,
             seed=None if r.seed is None else int(r.seed),
             scan_kept=bool(r.scan_path) and not r.scan_pruned,
+            recording_kept=bool(r.scan_path)
+            and not r.scan_pruned
+            and recording_of(r.scan_path).is_dir(),
+            truck_id=r.truck_id,
         )
         for r in rows
     ]
@@ -270,6 +301,7 @@ def get_run(db: HistoryDatabase, run_id: int) -> RunRecord:
         site_path=row.site_path,
         scan_path=None if row.scan_pruned else row.scan_path,
         scan_pruned=row.scan_pruned,
+        recording_path=_recording_path(row),
         plan_id=row.plan_id,
         arm_state=row.arm_state,
         arm_points=[
@@ -282,6 +314,7 @@ def get_run(db: HistoryDatabase, run_id: int) -> RunRecord:
             )
             for p in points
         ],
+        truck_id=row.truck_id,
     )
 
 
@@ -315,6 +348,7 @@ def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reas
                             "started_at": r.started_at.isoformat(),
                             "station": r.station,
                             "operator": r.operator,
+                            "truck_id": r.truck_id,
                             "decision": r.decision,
                             "length": r.length,
                             "width": r.width,
@@ -326,7 +360,7 @@ def delete_runs(db: HistoryDatabase, actor: Any, run_ids: Iterable[int], *, reas
             )
     for r in records:
         if r.scan_path and Path(r.scan_path).resolve().parent == db.scan_dir.resolve():
-            Path(r.scan_path).unlink(missing_ok=True)
+            remove_kept_scan(Path(r.scan_path))
     return len(records)
 
 

@@ -17,11 +17,14 @@ from core.sampling import shrink_parallelogram
 from core.site import load_site, save_site
 
 sim = pytest.importorskip("hardware.sim")
+LEGACY = pytest.importorskip("hardware.sim.scene").LEGACY
 
 DENSITY = 0.3
 
 
 def _scan(truck: str, seed: int, **kw):
+    # pinned to the flat load and the old parking: each scene here was picked for one behaviour
+    kw = {**LEGACY, **kw}
     return sim.simulate_scan(sim.make_scene(truck, seed, **kw), density=DENSITY, seed=seed)
 
 
@@ -220,14 +223,17 @@ def test_arm_transform_maps_the_sampling_points() -> None:
 
 def test_a_false_gap_on_a_long_rear_far_truck_is_refused() -> None:
     # full density: a scan-line stripe 3.1 m from the rear passed the gap test and the truck
-    # came out 3 m long (9.8 m off, ok: true); the inside, level to 12.3 m, and the panel
-    # going on past the stripe each refuse it now (the continuation check speaks first)
-    scene = sim.make_scene("table1-1", 71, side="right", rear="far")
+    # came out 3 m long (9.8 m off, ok: true). The rays that crossed the claimed front panel to
+    # the compartment behind it refuse it now (the inside's height, which refused it before, is
+    # no longer evidence: grain in heaps changes height; the continuation past an end at a gap
+    # the rays passed is not asked)
+    scene = sim.make_scene("table1-1", 71, side="right", rear="far", **LEGACY)
     scan = sim.simulate_scan(scene, density=1.0, seed=71)
     result = locate(scan.cloud, scan.site)
     assert not result.ok
-    assert "goes on past the end" in result.error or "stays level" in result.error
     assert result.quality["side"]["stop"] == "gap"
+    assert result.quality["refused_by"] == "rays_through_walls", result.error
+    assert result.error_id == "rays_through_wall" and result.error_args["wall"] == "front"
 
 
 def test_the_walk_and_the_front_face_disagreeing_is_a_refusal_not_a_choice() -> None:
@@ -240,3 +246,20 @@ def test_the_walk_and_the_front_face_disagreeing_is_a_refusal_not_a_choice() -> 
     assert not refused.ok and "disagree" in refused.error, refused.error
     assert refused.quality["side"]["front_face_conflict"] is not None
     assert abs(walk - refused.quality["side"]["length"]) < 0.15
+
+
+def test_a_scan_sparser_than_the_validated_density_is_refused_up_front() -> None:
+    from core.method_config import VALIDATED_RETURNS_PER_DEG2, MethodConfig
+
+    assert MethodConfig().min_returns_per_deg2 == VALIDATED_RETURNS_PER_DEG2
+    scene = sim.make_scene("table1-9", 41, side="left", rear="near")
+    validated = sim.simulate_scan(scene, density=DENSITY, seed=41)
+    validated.site.method.min_returns_per_deg2 = VALIDATED_RETURNS_PER_DEG2
+    assert locate(validated.cloud, validated.site).ok
+    sparse = sim.simulate_scan(scene, density=0.2, seed=41)
+    sparse.site.method.min_returns_per_deg2 = VALIDATED_RETURNS_PER_DEG2
+    result = locate(sparse.cloud, sparse.site)
+    assert not result.ok and result.error_id == "too_sparse"
+    assert result.quality["refused_by"] == "sampling_density"
+    assert result.error_args["found"] < VALIDATED_RETURNS_PER_DEG2 == result.error_args["need"]
+    assert len(result.quality["checks"]) == 1  # refused before any panel was looked for
