@@ -251,7 +251,7 @@ def test_the_walk_and_the_front_face_disagreeing_is_a_refusal_not_a_choice() -> 
 def test_a_scan_sparser_than_the_validated_density_is_refused_up_front() -> None:
     from core.method_config import VALIDATED_RETURNS_PER_DEG2
 
-    scene = sim.make_scene("table1-9", 41, side="left", rear="near")
+    scene = sim.make_scene("table1-9", 41, side="left", rear="near", **LEGACY)
     validated = sim.simulate_scan(scene, density=DENSITY, seed=41)
     validated.site.method.min_returns_per_deg2 = VALIDATED_RETURNS_PER_DEG2
     assert locate(validated.cloud, validated.site).ok
