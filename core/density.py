@@ -10,7 +10,7 @@ CELL_DEG = 1.0  # deg, side of a direction cell
 
 
 def returns_per_square_degree(
-    xyz: np.ndarray, scanner: np.ndarray, max_points: int = 100_000
+    xyz: np.ndarray, scanner: np.ndarray, max_points: int = 50_000
 ) -> float:
     """The median over the returns of their direction cell's returns per square degree.
 
