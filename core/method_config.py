@@ -63,11 +63,9 @@ class MethodConfig:
     carve_min_rays: float = 8.0  # subsampled rays through a window before its fraction counts
     max_carve_fraction: float = 0.5  # rays through a wall per ray that reached it there
     # refusal thresholds (ok = false beyond them)
-    min_returns_per_deg2: float = 15.0  # the scan's sampling (core/density.py); sparser is
-    # refused up front. The bench at 30 % density reads 53-76 with the simulated VLP-16 (20 %:
-    # 41-45, 10 %: ~20, full: 175-210): VALIDATED_RETURNS_PER_DEG2 below is where the method is
-    # validated; the default stays under the 10 % scans the window's and the records' tests and
-    # the station's fast simulated mode run on, until those move to 30 %
+    min_returns_per_deg2: float = VALIDATED_RETURNS_PER_DEG2  # the scan's sampling
+    # (core/density.py), sparser is refused up front: the bench at 30 % density reads 53-76 with
+    # the simulated VLP-16 (20 %: 41-45, 10 %: ~20, full: 175-210)
     max_line_rms: float = 0.05  # m
     min_line_inliers: int = 50
     min_inlier_fraction: float = 0.15
