@@ -13,7 +13,13 @@ from core.obstacles import footprints, person_sized
 from core.reasons import Reason, register
 from core.sampling import shrink_parallelogram
 from core.sampling_config import SamplingConfig
-from core.sampling_load import load_extent, loaded_cells, neighbour_candidates, zone_fractions
+from core.sampling_load import (
+    NEIGHBOUR_SHIFTS,
+    load_extent,
+    loaded_cells,
+    neighbour_candidates,
+    zone_fractions,
+)
 from core.sampling_patterns import pattern_layout
 from core.sampling_surface import (
     CELL,
@@ -171,6 +177,7 @@ def plan_sampling(
     points = cand_xy[k_idx, chosen]
     surface_k = surface[k_idx, chosen]
     beside = np.zeros(count, dtype=bool)
+    placed = np.zeros(count, dtype=bool)
     failing = np.flatnonzero(~good[k_idx, chosen])
     if failing.size and cfg.pattern != "custom":
         # a cell with no grain it can take: the nearest cell-sized stretch beside it, within
@@ -188,6 +195,23 @@ def plan_sampling(
         surface_k[took] = flat_surf[found, pick[found]]
         beside[took] = True
         failing = failing[~found]
+        # then the seen grain's own cells in that stretch, nearest first (a sparse scan's few
+        # seen cells beside a shadow are missed by the random places)
+        w0, w1 = (float(frame.to_lw(p[None])[0, 1]) for p in (origin, origin + eu))
+        for k in failing.tolist():
+            c0, c1 = (zone_l0 + (f0 + (f1 - f0) * layout.cells[k, i]) * (zone_l1 - zone_l0)
+                      for i in (0, 1))  # fmt: skip
+            reach = max(NEIGHBOUR_SHIFTS) * (c1 - c0)
+            place = _beside_cell(grid, frame, (c0, c1), reach, (zone_l0, zone_l1), (w0, w1))
+            if place is None:
+                continue
+            p_surf, p_seen, p_clear, p_deep = _assess(grid, frame, place, cfg, rim, depth, keep_out)
+            ok = np.flatnonzero(p_seen & p_clear & p_deep)
+            if ok.size:
+                points[k], surface_k[k], placed[k] = place[ok[0]], p_surf[ok[0]], True
+                l_new = float(frame.to_lw(place[ok[0]][None])[0, 0])
+                beside[k] = not c0 <= l_new <= c1  # else it moved within its own cell
+        failing = failing[~placed[failing]]
     for k in failing:
         figures = {"point": int(k) + 1, "pattern": cfg.pattern}
         if not clear[k].any():
@@ -199,7 +223,7 @@ def plan_sampling(
     for k, c in enumerate(chosen.tolist()):
         if beside[k]:
             moved.append(MOVED_BESIDE)
-        elif c == 0:
+        elif c == 0 and not placed[k]:
             moved.append(None)
         elif not clear[k, 0]:
             moved.append(MOVED_OBSTACLE)
@@ -249,6 +273,34 @@ def _assess(
     clear = clearance_map(grid)[i, j] - CELL * np.sqrt(2.0) > keep_out
     deep = seen & (surface - depth >= MIN_DEPTH)
     return surface, seen, clear, deep
+
+
+def _beside_cell(
+    grid: InsideGrid | None,
+    frame: CompartmentFrame,
+    cell: tuple[float, float],
+    reach: float,
+    zone_l: tuple[float, float],
+    zone_w: tuple[float, float],
+) -> np.ndarray | None:
+    """Site-frame centres (P, 2) of the grid cells with grain seen, within ``reach`` m along
+    the length of the cell's stretch ``cell`` (l0, l1 m) and inside the zone, nearest first."""
+    if grid is None:
+        return None
+    lw = grid.centres().reshape(-1, 2)
+    seen = (grid.surf_n > 0).reshape(-1)
+    gap = np.maximum(np.maximum(cell[0] - lw[:, 0], lw[:, 0] - cell[1]), 0.0)
+    inside = (
+        seen
+        & (gap <= reach)
+        & (lw[:, 0] >= zone_l[0]) & (lw[:, 0] <= zone_l[1])
+        & (lw[:, 1] >= zone_w[0]) & (lw[:, 1] <= zone_w[1])
+    )  # fmt: skip
+    idx = np.flatnonzero(inside)
+    if idx.size == 0:
+        return None
+    idx = idx[np.argsort(gap[idx], kind="stable")]
+    return frame.to_xy(lw[idx])
 
 
 def _floor(
