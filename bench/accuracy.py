@@ -4,7 +4,8 @@ elsewhere (--external). Every simulated truck has its load (heaps, part, empty, 
 flat; dark panels) and its parking (near end 3 m short of the scanner to 0.5 m past it, askew,
 nearer or farther from the pillar) drawn from its seed, so every number includes them.
 
-Prints per group: right (ok and every corner within 5 cm), refused, wrong (ok but a corner
+Prints per group: right (ok and every corner within 5 cm), refused (and of those, how many had
+their corners right before a later check or the sampling refused), wrong (ok but a corner
 further), max and mean corner error, max length/width error, sampling points outside the true
 outline shrunk by (margin - 5 cm); then the same by load kind and by where the truck stopped,
 and a table of refusals by check and group. Numbers only, no pass/fail. Run:
@@ -139,6 +140,12 @@ def _score(row: dict, result, truth_corners: np.ndarray, truth_length: float,
     row["checks"] = [(c.get("name"), bool(c.get("fired"))) for c in quality.get("checks", []) or []]
     if not result.ok:
         row["refused_by"] = refusal_key(quality, result.error)
+        found = result.overlay.get("corners") if result.overlay else None
+        if found is not None and result.levelling is not None:
+            # refused after the corners were found (a later check, the sampling): were they right?
+            truth_site = result.levelling.to_site(truth_corners)[:, :2]
+            err = np.linalg.norm(np.asarray(found)[:, :2] - truth_site, axis=1)
+            row["refused_corner_err"] = err
         return
     truth_site = result.levelling.to_site(truth_corners)[:, :2]
     row["corner_err"] = np.linalg.norm(result.corners_site - truth_site, axis=1)

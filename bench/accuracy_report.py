@@ -18,6 +18,8 @@ def summarise(label: str, rows: list[dict], tolerance: float) -> str:
     right = [r for r in ok if r["corner_err"].max() <= tolerance]
     wrong = len(ok) - len(right)
     n = len(rows)
+    late = [r for r in rows if not r["ok"] and r.get("refused_corner_err") is not None]
+    late_right = sum(r["refused_corner_err"].max() <= tolerance for r in late)
     if ok:
         errs = np.concatenate([r["corner_err"] for r in ok])
         text = (
@@ -30,7 +32,8 @@ def summarise(label: str, rows: list[dict], tolerance: float) -> str:
         text = "no result"
     return (
         f"{label:22s} n={n:3d} right {len(right):3d} ({100 * len(right) / n:3.0f}%) "
-        f"refused {n - len(ok):3d} ({100 * (n - len(ok)) / n:3.0f}%) wrong {wrong:2d} | {text}"
+        f"refused {n - len(ok):3d} ({100 * (n - len(ok)) / n:3.0f}%; "
+        f"corners right {late_right:2d}) wrong {wrong:2d} | {text}"
     )
 
 
