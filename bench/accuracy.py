@@ -29,8 +29,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
+from accuracy_report import print_report  # the sibling module: bench/ is run as scripts
 
-from bench.accuracy_report import print_report
 from core.formats import load_cloud
 from core.locate import locate
 from core.sampling import shrink_parallelogram
