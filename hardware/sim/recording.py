@@ -6,11 +6,20 @@ live scanner's own path."""
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 
-from hardware.lidar.simsensor import returns_to_packets
+from hardware.lidar.packets import (
+    LASERS,
+    SEQUENCE_S,
+    SEQUENCES_PER_PACKET,
+    encode_vlp16,
+    sequences_from_returns,
+)
+from hardware.lidar.simsensor import returns_to_packets, sequence_of
+from hardware.mount import LidarMount
 from hardware.recording import RecordingWriter, keep_recording
 from hardware.sim.scan import _check_density, _returns_between
 from hardware.sim.scene import Scene
@@ -69,3 +78,42 @@ def write_sim_recording(
         writer.discard()
         raise
     return keep_recording(done, Path(parent) / name)
+
+
+CHUNK_PACKETS = 100  # packets simulated together when streamed (0.13 s of the LiDAR's spin)
+OVERRUN_S = 0.5  # the motor turns on a little past the full turn, as a real drive does
+
+
+def streamed_packets(
+    scene: Scene, *, density: float = 1.0, seed: int | None = None
+) -> Iterator[tuple[float, bytes]]:
+    """The turn's packets (host stamp, payload) a chunk at a time, so a simulated scan that is
+    recorded still delivers its first slice at once; every packet of the turn and of
+    ``OVERRUN_S`` after it (the slicing cuts the turn at 360 degrees), empty ones too."""
+    density = _check_density(density)
+    seed = scene.seed if seed is None else int(seed)
+    lidar = scene.lidar
+    step = CHUNK_PACKETS * SEQUENCES_PER_PACKET
+    end = lidar.n_sequences + int(OVERRUN_S / lidar.sequence_s)
+    for seq0 in range(0, end, step):
+        seq1 = min(seq0 + step, end)
+        n = -(-(seq1 - seq0) // SEQUENCES_PER_PACKET) * SEQUENCES_PER_PACKET
+        r = _returns_between(scene, seq0, seq1, density, seed)
+        firing = sequence_of(r.time, r.laser) * LASERS + r.laser.astype(np.int64)
+        dist, refl = sequences_from_returns(firing, r.range, np.rint(r.intensity), seq0, n)
+        seq_t = (seq0 + np.arange(n)) * SEQUENCE_S
+        az_deg = np.degrees(lidar.azimuth0 + 2.0 * math.pi * lidar.spin_hz * seq_t)
+        packet_t = seq_t[::SEQUENCES_PER_PACKET]
+        stamps = np.rint(packet_t * 1e6).astype(np.int64)
+        for t, data in zip(packet_t, encode_vlp16(az_deg, dist, refl, stamps), strict=True):
+            yield HOST_T0 + float(t), data
+
+
+def mount_settings(mount: LidarMount) -> MountSettings:
+    """A LidarMount as the [mount] table's numbers (degrees)."""
+    return MountSettings(
+        offset=[float(v) for v in mount.offset],
+        roll_deg=math.degrees(mount.roll),
+        pitch_deg=math.degrees(mount.pitch),
+        yaw_deg=math.degrees(mount.yaw),
+    )

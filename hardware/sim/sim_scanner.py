@@ -7,6 +7,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Iterator
+from pathlib import Path
 
 from hardware.mount import LidarMount
 from hardware.protocols import DeviceState
@@ -41,6 +42,9 @@ class SimScanner:
         self.name = f"simulated VLP-16 ({sim.truck}, seed {sim.seed})"
         self._state = DeviceState.DISCONNECTED
         self._scene = None
+        self.record = False  # go the live path: packets + encoder readings, kept as a recording
+        self.record_parent: Path | None = None  # where recordings are made (None: temp dir)
+        self.recording: Path | None = None  # the last complete recorded scan's recording
 
     @property
     def state(self) -> DeviceState:
@@ -74,24 +78,74 @@ class SimScanner:
         return self._scene
 
     def scan_slices(self, stop: threading.Event) -> Iterator[ScanSlice]:
-        from hardware.sim import stream_slices
-
+        """The scan's slices; with ``record`` they come from the simulated packets and encoder
+        readings through the live scanner's path, and after a complete scan its raw recording is
+        in ``self.recording`` (as RotatingScanner)."""
         if self._scene is None:
             self.connect()
-        sim = self.station.sim
-        factor = sim.realtime
         self._state = DeviceState.BUSY
+        self.recording = None
         start = time.monotonic()
         try:
-            for s in stream_slices(self._scene, density=sim.density, seed=sim.seed):
+            source = self._recorded_slices(stop) if self.record else self._sim_slices()
+            for s in source:
                 if stop.is_set():
                     return
-                if factor > 0:
-                    # a slice is delivered once its last return has been "measured"
-                    due = start + (s.t + (s.time.max() - s.t if len(s) else 0.0)) / factor
-                    wait = due - time.monotonic()
-                    if wait > 0 and stop.wait(wait):
-                        return
+                if not self._wait_for(s, start, stop):
+                    return
                 yield s
         finally:
             self._state = DeviceState.CONNECTED
+
+    def _wait_for(self, s: ScanSlice, start: float, stop: threading.Event) -> bool:
+        """Hold a slice until its last return has been "measured" (False: stopped meanwhile)."""
+        factor = self.station.sim.realtime
+        if factor <= 0 or not len(s):
+            return True
+        wait = start + float(s.time.max()) / factor - time.monotonic()
+        return not (wait > 0 and stop.wait(wait))
+
+    def _sim_slices(self) -> Iterator[ScanSlice]:
+        from hardware.sim import stream_slices
+
+        sim = self.station.sim
+        return stream_slices(self._scene, density=sim.density, seed=sim.seed)
+
+    def _recorded_slices(self, stop: threading.Event) -> Iterator[ScanSlice]:
+        from hardware.recording import RecordingWriter
+        from hardware.sim.recording import (
+            HOST_T0,
+            mount_settings,
+            simulated_readings,
+            streamed_packets,
+        )
+        from hardware.slicing import AssemblySettings, RecordedReadings, SliceMaker
+
+        sim = self.station.sim
+        settings = AssemblySettings.from_station(self.station)
+        readings = simulated_readings(self._scene, settings, HOST_T0)
+        mount = mount_settings(assembly_mount(self.station))
+        maker = SliceMaker(settings, mount.to_mount(), RecordedReadings(readings), HOST_T0)
+        writer = RecordingWriter(self.record_parent)
+        complete = False
+
+        def packets() -> Iterator[tuple[float, bytes]]:
+            for stamp, data in streamed_packets(self._scene, density=sim.density, seed=sim.seed):
+                writer.packet(stamp, data)
+                yield stamp, data
+
+        try:
+            yield from maker.slices(packets())
+            complete = not stop.is_set()
+        finally:
+            if complete:
+                self.recording = writer.finish(
+                    readings,
+                    settings,
+                    mount,
+                    ready=HOST_T0,
+                    lost_packets=maker.counter.lost,
+                    scanner=self.name,
+                )
+            else:
+                writer.discard()

@@ -47,7 +47,7 @@ def test_scan_of_the_simulated_station_with_locate(tmp_path: Path, capsys) -> No
                  "--site", str(tmp_path / "sim" / "site.toml")])  # fmt: skip
     printed = capsys.readouterr().out
     assert "360.0 degrees" in printed and "lost packets" in printed
-    assert sorted(p.name for p in out.iterdir()) == ["result.json", "scan.pcd"]
+    assert sorted(p.name for p in out.iterdir()) == ["recording", "result.json", "scan.pcd"]
     result = json.loads((out / "result.json").read_text())
     # the command's part: the result written and the exit code following it (whether the
     # method passes this sparse scan is the method's business, and its tuning moves)

@@ -21,7 +21,8 @@ from core.errors import DeviceError, InputError
 NAME = "scan"
 HELP = (
     "Run one scan from the station's scanner (simulated, live LiDAR + drive, or a pcap) and write "
-    "DIR/scan.pcd, DIR/recording/ (the raw packets and encoder readings, real devices) and, with "
+    "DIR/scan.pcd, DIR/recording/ (the raw packets and encoder readings, for truckloc replay and "
+    "calibrate-mount; the simulated scanner writes one too) and, with "
     "--site, DIR/result.json (exit 3 if not localized, 4 on a device failure)."
 )
 
@@ -102,6 +103,7 @@ def run(args: argparse.Namespace) -> int:
     scanner = open_scanner(station)
     if hasattr(scanner, "record_parent"):
         scanner.record_parent = work  # type: ignore[attr-defined]
+        scanner.record = True  # type: ignore[attr-defined]
     try:
         code = _scan_into(scanner, station, site, work, args.quiet, truck_id)
         if out.exists():
