@@ -54,9 +54,6 @@ def run_flow(out_dir: Path, *, headless: bool, make_app: Callable[[], Any]) -> i
 
     path = default_station_path()
     station = load_station(path)
-    # the demo shows the flat load and the older parking until the method passes heaped loads
-    # (hardware.sim.scene.LEGACY); the station file's own [sim] load and parking are drawn
-    station.sim.load, station.sim.dark, station.sim.parking = "flat", "no", "legacy"
     if headless:
         # nobody is watching: scan as fast as the simulator goes, and a brisk simulated arm
         station.sim.realtime = 0.0

@@ -82,7 +82,6 @@ def run_headless_pipeline(out: Path, *, truck: str, seed: int, density: float) -
     """Simulate one truck, write scan, site and truth, locate it and compare with the truth."""
     from core.locate import locate, write_result_json
     from hardware.sim import make_scene, simulate_scan, write_outputs
-    from hardware.sim.scene import LEGACY
 
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -90,7 +89,7 @@ def run_headless_pipeline(out: Path, *, truck: str, seed: int, density: float) -
         raise InputError(f"cannot create the output folder {out}: {err.strerror}") from err
 
     t0 = time.perf_counter()
-    scene = make_scene(truck, seed=seed, **LEGACY)  # as the window's demo flow (demo.py)
+    scene = make_scene(truck, seed=seed)  # its load and parking drawn, as at the station
     sim = simulate_scan(scene, density=density, seed=seed)
     t_sim = time.perf_counter() - t0
     paths = write_outputs(sim, out)
