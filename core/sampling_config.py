@@ -7,6 +7,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+from core.errors import SiteError
 from core.site_reader import check_keys as _check_keys
 from core.site_reader import choice as _choice
 from core.site_reader import integer as _integer
@@ -204,8 +205,6 @@ class _StepReader:
     def fail_key(self, key: str | None, message: str) -> Any:
         number = self._line(key)
         at = f", line {number}" if number else ""
-        from core.errors import SiteError
-
         return SiteError(
             f"{self.r.path}{at}: {STEP_TABLE}[{self.n + 1}]{'.' + key if key else ''}: {message}"
         )
