@@ -70,6 +70,9 @@ class MethodConfig:
     min_line_inliers: int = 50
     min_inlier_fraction: float = 0.15
     min_coverage: float = 0.5  # occupied fraction of a panel's length
+    coverage_points: float = 4.0  # a coverage bin holds this many of the panel's points on
+    # average (at least 2 cm): a sparse panel (a rim seen edge-on, a dark face) is not hidden
+    coverage_max_bin: float = 0.15  # m: the longest coverage bin; a longer hole is hidden
     max_corner_angle_error: float = 3.0  # deg from a right angle between side and rear
     rear_side_clearance: float = 0.2  # m from the side line: a rear fit along the side is looked
     # for again on the points farther from it (a rear seen edge-on or from inside)

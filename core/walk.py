@@ -205,9 +205,7 @@ def walk_panel(
     before = rho[ec - 1] if ec > 0 else rho[ec]
     after = rho[ec + 1 : ec + 1 + look]
     panel.density_step = float(after.mean() / before) if after.size and before > 0 else 0.0
-    wide = np.bincount((t[t < end] / FINE).astype(np.int64), minlength=nf)[:nf]
-    used = wide[: max(1, int(np.ceil(end / FINE)))] > 0
-    panel.coverage = float(used.mean()) if used.size else 0.0
+    panel.coverage = coverage(t[t < end], end, m)
     panel.info.update(
         {
             "rho": rho,
@@ -220,6 +218,18 @@ def walk_panel(
             "dark_spans": dark,
         }
     )
+
+
+def coverage(t: np.ndarray, end: float, m: MethodConfig) -> float:
+    """The occupied fraction of [0, end] in bins sized to the panel's own point spacing: only
+    a hole longer than the spacing explains (a stretch hidden from the scanner) is empty."""
+    if end <= 0 or t.size == 0:
+        return 0.0
+    spacing = m.coverage_points * end / t.size
+    width = float(np.clip(spacing, FINE, max(m.coverage_max_bin, FINE)))
+    n = max(1, int(np.ceil(end / width)))
+    occupied = np.bincount(np.minimum((t / width).astype(np.int64), n - 1), minlength=n) > 0
+    return float(occupied.mean())
 
 
 def far_end_position(

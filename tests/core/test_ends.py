@@ -164,3 +164,21 @@ def test_a_dark_span_the_rays_did_not_pass_does_not_end_the_panel() -> None:
     pts, scanner = _dark_span_scene(through=True)
     opened = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
     assert opened.end < 3.2 and not opened.info["dark_spans"]
+
+
+def test_coverage_reads_a_sparse_rim_as_seen_and_a_hidden_stretch_as_hidden() -> None:
+    from core.walk import coverage
+
+    m = MethodConfig()
+    rng = np.random.default_rng(5)
+    # a rim seen edge-on at 30 % density: ~80 returns over 2.3 m, none hidden
+    sparse = np.sort(rng.uniform(0.0, 2.3, 80))
+    assert coverage(sparse, 2.3, m) >= 0.8
+    # the same rim with 1.4 m of it hidden from the scanner: refused as before
+    hidden = sparse[(sparse < 0.4) | (sparse > 1.8)]
+    assert coverage(hidden, 2.3, m) < m.min_coverage
+    assert coverage(hidden, 2.3, m) < coverage(sparse, 2.3, m) - 0.3
+    # a dense panel with a 1.5 m stretch hidden behind a person: 2 cm bins, read as hidden
+    dense = rng.uniform(0.0, 2.3, 5000)
+    dense = dense[(dense < 0.4) | (dense > 1.9)]
+    assert coverage(dense, 2.3, m) < m.min_coverage
