@@ -246,6 +246,7 @@ def locate(
     with clock.stage("sampling"):
         plan = plan_sampling(pts.xyz, corners_site, site.sampling, rng=rng)
     if isinstance(plan, Reason):
+        quality["refused_by"] = "sampling"
         return refuse(plan)
     quality["sampling"] = plan.info
     overlay.update(safe_zone=plan.safe_zone, sampling=plan.points)

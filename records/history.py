@@ -26,6 +26,8 @@ from records.runs import (
     RunRecord,
     RunSummary,
     array_or_none,
+    decision_of,
+    stored_decisions,
     to_json_text,
 )
 from records.scans import (
@@ -81,12 +83,14 @@ def record_run(
 ) -> int:
     """Record one run (a LocateResult or its JSON dict) and return its id; all or nothing.
 
-    ``decision`` is the operator's: sent, refused or aborted ("failed" when the truck could not
-    be localized). With ``keep_scan`` the scan file is kept in the history's scan folder and old
+    ``decision`` is sent, refused (by the operator, or by the method's checks when the truck
+    could not be localized) or aborted; the old spelling "failed" is filed as "refused". With
+    ``keep_scan`` the scan file is kept in the history's scan folder and old
     kept scans are pruned by the retention setting. ``recording_path``, the scan's raw
     recording (a directory), is kept beside the kept scan and pruned with it. ``truck_id`` is
     the truck's registration or ticket number (records.truck_id normalizes it; None: not typed).
     """
+    decision = decision_of(decision)
     if decision not in DECISIONS:
         raise InputError(f"decision must be one of {', '.join(DECISIONS)}, not {decision!r}")
     if not operator.strip():
@@ -192,7 +196,7 @@ def _where(f: RunFilter | None) -> list[Any]:
         col.operate(_OPS[op], value) for value, col, op in bounds if value is not None
     ]
     if f.decisions is not None:
-        clauses.append(c.decision.in_(list(f.decisions)))
+        clauses.append(c.decision.in_(stored_decisions(f.decisions)))
     truck = normalize_truck_id(f.truck_id)
     if truck is not None:
         clauses.append(c.truck_id == truck)
@@ -242,7 +246,7 @@ def list_runs(
             started_at=r.started_at,
             station=r.station,
             operator=r.operator,
-            decision=r.decision,
+            decision=decision_of(r.decision),
             ok=r.ok,
             length=r.length,
             width=r.width,
@@ -283,7 +287,7 @@ def get_run(db: HistoryDatabase, run_id: int) -> RunRecord:
         recorded_at=row.recorded_at,
         station=row.station,
         operator=row.operator,
-        decision=row.decision,
+        decision=decision_of(row.decision),
         ok=row.ok,
         error=row.error,
         length=row.length,

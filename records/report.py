@@ -240,6 +240,33 @@ def _wrap(text: str, room: int) -> list[str]:
     return textwrap.wrap(text, room) or [""]
 
 
+def fit_lines(text: str, width_in: float, fontsize: float, weight: str = "normal") -> list[str]:
+    """Lines of ``text`` each at most ``width_in`` inches wide in the report's font, measured
+    (a guess by characters cut bold Latin text at the page edge)."""
+    import re
+
+    from matplotlib.font_manager import FontProperties
+    from matplotlib.textpath import TextToPath
+
+    prop = FontProperties(size=fontsize, weight=weight)
+    measure = TextToPath()
+
+    def wide(s: str) -> bool:
+        return measure.get_text_width_height_descent(s, prop, ismath=False)[0] > width_in * 72
+
+    lines: list[str] = []
+    line = ""
+    for token in re.findall(r"[\u2e80-\uffff]|[^\s\u2e80-\uffff]+\s*|\s+", text):
+        if line and wide((line + token).rstrip()):
+            lines.append(line.rstrip())
+            line = token.lstrip()
+        else:
+            line += token
+    if line.strip() or not lines:
+        lines.append(line.rstrip())
+    return lines
+
+
 def _short(text: str, room: int = 44) -> str:
     return text if len(text) <= room else "..." + text[-(room - 3) :]
 
@@ -270,7 +297,7 @@ def _header(fig: Figure, record: RunRecord, t: Translate) -> float:
         verdict = t("PASS: the compartment was located and its points could be sampled")
     else:
         verdict = t("REFUSED: %s") % reason_text(record, t)
-    lines = _wrap(verdict, 95)
+    lines = fit_lines(verdict, (RIGHT - LEFT - 0.024) * A4[0], 10, "bold")
     height = 0.012 + 0.015 * len(lines)
     box = Rectangle(
         (LEFT, top - height),

@@ -4,7 +4,7 @@ and the station's verification state at the run's time."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from datetime import datetime, timedelta
 from typing import Any
@@ -233,6 +233,22 @@ def _fig(v: Any) -> str:
     return f"{v:.4g}" if abs(v) < 1000 else f"{v:.0f}"
 
 
+def refusing_checks(record: RunRecord) -> list[dict[str, Any]]:
+    """``quality["checks"]`` with the check that refused the truck marked as not passed: the
+    one ``quality["refused_by"]`` names (added as a row when the table does not hold it)."""
+    quality = record.quality
+    raw = quality.get("checks")
+    checks = [dict(c) for c in raw if isinstance(c, Mapping)] if isinstance(raw, list) else []
+    by = quality.get("refused_by")
+    if record.ok or not by or any(c.get("fired") for c in checks):
+        return checks
+    for c in checks:
+        if c.get("name") == by:
+            c["fired"] = True
+            return checks
+    return [*checks, {"name": str(by), "figure": None, "threshold": None, "fired": True}]
+
+
 def checks_table(record: RunRecord, t: Translate) -> tuple[str, list[str], list[list[str]]]:
     """Title, header and rows of the quality figures against their limits.
 
@@ -240,8 +256,8 @@ def checks_table(record: RunRecord, t: Translate) -> tuple[str, list[str], list[
     older result, its plain top-level figures.
     """
     quality = record.quality
-    checks = quality.get("checks")
-    if isinstance(checks, list) and checks:
+    checks = refusing_checks(record)
+    if checks:
         header = [t("Check"), t("Figure"), t("Limit"), t("Result")]
         rows = []
         for c in checks:
@@ -249,6 +265,8 @@ def checks_table(record: RunRecord, t: Translate) -> tuple[str, list[str], list[
             if c.get("figure") is None and c.get("threshold") is None and not c.get("fired"):
                 continue  # a check with nothing to show (its evidence was absent)
             label = t(CHECK_LABELS[name]) if name in CHECK_LABELS else name
+            if name == "sampling":  # the sampling plan refused the truck
+                label = t("sampling points")
             limit = _fig(c.get("threshold"))
             if c.get("threshold") is not None:
                 limit = ("≥ " if name in AT_LEAST else "≤ ") + limit
@@ -276,4 +294,4 @@ def reason_text(record: RunRecord, t: Translate) -> str:
 
 
 def decision_text(decision: str, t: Translate) -> str:
-    return t(decision) if decision in ("sent", "refused", "aborted", "failed") else decision
+    return t(decision) if decision in ("sent", "refused", "aborted") else decision

@@ -11,7 +11,23 @@ from typing import Any
 
 import numpy as np
 
-DECISIONS = ("sent", "refused", "aborted", "failed")
+DECISIONS = ("sent", "refused", "aborted")
+# Older histories filed a truck the method refused as "failed"; it reads as "refused" (the
+# window's and the report's word), and a filter on "refused" finds those rows too.
+LEGACY_DECISIONS = {"failed": "refused"}
+
+
+def decision_of(stored: str) -> str:
+    """The decision a stored row means today."""
+    return LEGACY_DECISIONS.get(stored, stored)
+
+
+def stored_decisions(decisions: Sequence[str]) -> list[str]:
+    """The stored spellings that mean ``decisions`` (old rows included)."""
+    wanted = {decision_of(d) for d in decisions}
+    return sorted(wanted | {old for old, new in LEGACY_DECISIONS.items() if new in wanted})
+
+
 ARM_STATUSES = ("sampled", "not_sampled", "aborted", "fault")
 
 

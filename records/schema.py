@@ -78,7 +78,7 @@ runs = Table(
     Column("result_json", Text, nullable=False),
     Column("overlay_json", Text),
     Column("levelling_json", Text),  # {"rotation": 3x3, "translation": 3}: p_site = R p + t
-    Column("decision", String(16), nullable=False),  # sent | refused | aborted | failed
+    Column("decision", String(16), nullable=False),  # sent | refused | aborted (old: failed)
     Column("operator", String(200), nullable=False),
     Column("truck_id", String(64)),  # registration or ticket number (records.truck_id), or null
     Column("plan_id", Integer),

@@ -58,7 +58,7 @@ def test_a_recorded_run_keeps_the_recording(qtbot, tmp_path: Path) -> None:  # t
             pending = PendingRun(result=result, cloud=cloud, site=site, site_path=None,
                                  started_at=datetime.now(UTC), recording=recording)  # fmt: skip
             loc = HistoryLocation(url=db.url, scan_dir=None, keep_scans=True, station="lane")
-            decision = "refused" if result.ok else "failed"
+            decision = "refused"  # by the operator, or by the checks
             run_id = write_record(db, RunToRecord(pending, decision, "Ann", loc, None))
             record = get_run(db, run_id)
             db.close()

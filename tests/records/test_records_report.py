@@ -263,7 +263,7 @@ def test_report_without_scan_and_for_a_failed_run(
     assert "Quality figures" in text  # an older result: its plain figures
     out2 = render_report(get_run(sqlite_db, failed), tmp_path / "b.pdf")
     text2 = _text(out2)
-    assert "REFUSED: no rear panel found" in text2 and "failed" in text2
+    assert "REFUSED: no rear panel found" in text2 and "refused" in text2
     assert "no sampling points: the truck was not located" in text2
     with pytest.raises(InputError, match=r"\.pdf"):
         render_report(get_run(sqlite_db, ok), tmp_path / "a.png")

@@ -371,7 +371,7 @@ def test_truck_the_method_refuses_is_recorded_as_failed(window, qtbot, seeded, t
     assert w.flow.step == Step.REFUSED
     _wait_recorded(ui, qtbot, 1)
     run = get_run(ui.db, ui.recorder.last_run_id)
-    assert (run.decision, run.ok, run.error) == ("failed", False, w.flow.result.error)
+    assert (run.decision, run.ok, run.error) == ("refused", False, w.flow.result.error)
     assert run.scan_path and Path(run.scan_path).parent == tmp_path / "default" / "scans"
     from core.formats import load_cloud
 
@@ -508,7 +508,7 @@ def test_window_records_into_postgresql(window, qtbot, seeded, tmp_path):  # typ
     w.operator.next_button.click()
     _wait_recorded(ui, qtbot, 1)
     run = get_run(ui.db, ui.recorder.last_run_id)
-    assert run.decision in ("refused", "failed") and run.station == "lane-7"
+    assert run.decision == "refused" and run.station == "lane-7"
     assert Path(run.scan_path).parent == tmp_path / "pg-scans"
     assert ui.history.model.rowCount() == 1
     ui.open_run(run.id)

@@ -1,5 +1,6 @@
 """Follows the window's operator flow and records each located truck once its fate is known:
-sent (with the arm's report point by point), aborted, refused by the operator, or failed.
+sent (with the arm's report point by point), aborted, or refused (by the operator or by the
+method's checks).
 Writing the scan and the record happens in a worker; the UI thread only gathers references."""
 
 from __future__ import annotations
@@ -165,8 +166,8 @@ class RunRecorder(QObject):
             recording=w.scan_ctl.recording_for(w.flow.cloud),
             truck_id=getattr(w.flow, "truck_id", None),
         )
-        if not result.ok:
-            self._settle("failed")
+        if not result.ok:  # refused by the method's checks: filed as the window says it
+            self._settle("refused")
 
     @Slot(object)
     def _on_step(self, step: Step) -> None:
@@ -210,8 +211,6 @@ class RunRecorder(QObject):
         db, location = self._database()
         if db is None or location is None:
             return
-        if not p.result.ok and decision == "refused":
-            decision = "failed"
         run = RunToRecord(p, decision, self._operator(), location, outcome)
         if wait:
             try:
