@@ -11,7 +11,9 @@ from typing import Any
 
 import numpy as np
 
-DECISIONS = ("sent", "refused", "aborted")
+# "located": a command-line run (truckloc scan, locate --record) whose result was written and
+# not sent by that command.
+DECISIONS = ("sent", "refused", "aborted", "located")
 # Older histories filed a truck the method refused as "failed"; it reads as "refused" (the
 # window's and the report's word), and a filter on "refused" finds those rows too.
 LEGACY_DECISIONS = {"failed": "refused"}

@@ -31,6 +31,12 @@ from truckloc_gui.cli import main
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.fixture(autouse=True)
+def _own_history(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A station scan with --site is recorded: into this test's history, not the user's."""
+    monkeypatch.setenv("TRUCKLOC_DB", str(tmp_path / "history.sqlite3"))
+
+
 def _station_file(path: Path, station: Station) -> Path:
     save_station(station, path)
     return path

@@ -21,6 +21,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     add_truck_id_argument(parser)
     parser.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    parser.add_argument(
+        "--record",
+        action="store_true",
+        help="also record the run in the history (a re-run of a recorded scan is not, by default)",
+    )
+    from truckloc_gui.commands.history import add_db_argument
+
+    add_db_argument(parser)
 
 
 def add_truck_id_argument(parser: argparse.ArgumentParser) -> None:
@@ -57,6 +65,41 @@ def write_result(result: Any, path: Path, truck_id: str | None) -> None:
         from core.errors import InputError
 
         raise InputError(f"cannot write {path}: {err.strerror or err}") from err
+
+
+def record_cli_run(
+    result: Any,
+    cloud: Any,
+    site: Any,
+    site_path: Path,
+    location: Any,
+    truck_id: str | None,
+    recording: Path | None = None,
+) -> int:
+    """File the run as the window does (records.run_writer): "located" when the truck passed
+    (this command sends nothing), "refused" when the method refused it; returns the run id."""
+    import getpass
+    from datetime import UTC, datetime
+
+    from records import HistoryDatabase
+    from records.run_writer import PendingRun, RunToRecord, write_record
+
+    try:
+        operator = getpass.getuser() or "operator"
+    except (OSError, KeyError):
+        operator = "operator"
+    pending = PendingRun(
+        result=result,
+        cloud=cloud,
+        site=site,
+        site_path=site_path,
+        started_at=datetime.now(UTC),
+        recording=recording,
+        truck_id=truck_id,
+    )
+    decision = "located" if result.ok else "refused"
+    with HistoryDatabase(location.url, scan_dir=location.scan_dir) as db:
+        return write_record(db, RunToRecord(pending, decision, operator, location, None))
 
 
 def _fmt_point(p: Any) -> str:
@@ -114,6 +157,14 @@ def _drop_previous_result(path: Path) -> None:
         raise InputError(f"cannot replace {path}: {err.strerror or err}") from err
 
 
+def _history_location(args: argparse.Namespace) -> Any:
+    from records.database import resolve_url, sim_history_url
+    from records.location import HistoryLocation
+
+    url = sim_history_url() if args.sim else args.db
+    return HistoryLocation(url=resolve_url(url), scan_dir=None, keep_scans=True, station="locate")
+
+
 def run(args: argparse.Namespace) -> int:
     from core.formats import load_cloud
     from core.locate import locate
@@ -132,6 +183,10 @@ def run(args: argparse.Namespace) -> int:
         write_result(result, args.json, truck_id)
     if not args.quiet:
         print(summary(result, truck_id))
+    if args.record:
+        run_id = record_cli_run(result, cloud, site, args.site, _history_location(args), truck_id)
+        if not args.quiet:
+            print(f"recorded as run {run_id} (truckloc history{' --sim' if args.sim else ''})")
     if not result.ok:
         print(f"truckloc: not localized: {result.error}", file=sys.stderr)
         return 3

@@ -18,6 +18,11 @@ from typing import Any
 
 from core.errors import DeviceError, InputError
 
+
+class SiteMismatchError(InputError):
+    """The site does not fit the scan just made: the scan is kept, the site can be fixed."""
+
+
 NAME = "scan"
 HELP = (
     "Run one scan from the station's scanner (simulated, live LiDAR + drive, or a pcap) and write "
@@ -103,10 +108,15 @@ def run(args: argparse.Namespace) -> int:
     if hasattr(scanner, "record_parent"):
         scanner.record_parent = work  # type: ignore[attr-defined]
     try:
-        code = _scan_into(scanner, station, site, work, args.quiet, truck_id)
-        if out.exists():
-            out.rmdir()
-        work.rename(out)
+        try:
+            code, result, cloud = _scan_into(scanner, station, site, work, args.quiet, truck_id)
+        except SiteMismatchError as err:
+            _move_into_place(work, out)
+            raise InputError(
+                f"{err}; the scan was kept at {out / 'scan.pcd'}: fix the site file and locate "
+                f"it again with truckloc locate {out / 'scan.pcd'} --site {args.site}"
+            ) from err
+        _move_into_place(work, out)
     except DeviceError as err:
         kept = _keep_refused_recording(scanner, work, out)
         if kept is not None:
@@ -119,12 +129,42 @@ def run(args: argparse.Namespace) -> int:
             shutil.rmtree(work, ignore_errors=True)
     if not args.quiet:
         print(f"wrote {out}")
+    if result is not None:
+        _record(result, cloud, site, args, station, out, truck_id)
     return code
+
+
+def _record(
+    result: Any, cloud: Any, site: Any, args: argparse.Namespace, station: Any, out: Path,
+    truck_id: str | None,
+) -> None:  # fmt: skip
+    """A station scan is a run of the station: into its history, as the window records it."""
+    from records.location import history_location
+    from truckloc_gui.commands.locate import record_cli_run
+
+    location = history_location(station, args.station)
+    recording = out / "recording"
+    run_id = record_cli_run(
+        result, cloud, site, args.site, location, truck_id,
+        recording if recording.is_dir() else None,
+    )  # fmt: skip
+    if not args.quiet:
+        from records.database import resolve_url, sim_history_url
+
+        sim = " --sim" if location.url == resolve_url(sim_history_url()) else ""
+        print(f"recorded as run {run_id} of station {location.station} (truckloc history{sim})")
+
+
+def _move_into_place(work: Path, out: Path) -> None:
+    if out.exists():
+        out.rmdir()
+    work.rename(out)
 
 
 def _scan_into(
     scanner: Any, station: Any, site: Any, work: Path, quiet: bool, truck_id: str | None = None
-) -> int:
+) -> tuple[int, Any, Any]:
+    """Scan into ``work``; with a site also locate: (exit code, result or None, cloud)."""
     from hardware.assembly import assemble_scan, save_scan
     from hardware.recording import keep_recording, scan_metadata
 
@@ -151,18 +191,21 @@ def _scan_into(
             f"{cov['max_gap_deg']:.2f} degrees, {cov['lost_packets']} lost packets"
         )
     if site is None:
-        return 0
+        return 0, None, cloud
     from core.locate import locate
     from truckloc_gui.commands.locate import summary, write_result
 
-    result = locate(cloud, site)
+    try:
+        result = locate(cloud, site)
+    except InputError as err:  # the site's ground patch or rectangle misses this scan
+        raise SiteMismatchError(str(err)) from err
     write_result(result, work / "result.json", truck_id)
     if not quiet:
         print(summary(result, truck_id))
     if not result.ok:
         print(f"truckloc: not localized: {result.error}", file=sys.stderr)
-        return 3
-    return 0
+        return 3, result, cloud
+    return 0, result, cloud
 
 
 def _keep_refused_recording(scanner: Any, work: Path, out: Path) -> Path | None:

@@ -29,7 +29,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--truck", default="table1-1", metavar="NAME", help=f"truck preset: {trucks}"
     )
     parser.add_argument("--seed", type=int, default=0, help="seed of the scene and the scan")
-    parser.add_argument("--out", type=Path, required=True, metavar="DIR", help="output folder")
+    parser.add_argument(
+        "--out", type=Path, required=True, metavar="DIR", help="output folder (new or empty)"
+    )
+    parser.add_argument(
+        "--force",
+        action="store_true",
+        help="write into a folder that holds files (its old result.json is removed)",
+    )
     parser.add_argument(
         "--density",
         type=float,
@@ -84,6 +91,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--seed must be 0 or more, got {args.seed}")
     parking = ParkingChoice(args.parking, args.stop, args.askew, args.side_gap)
     check_choices(args.truck, args.side, args.rear, args.hard, args.load, parking)
+    _check_out(args.out, args.force)
     out = prepare_out_dir(args.out)
 
     t0 = time.perf_counter()
@@ -120,6 +128,27 @@ def run(args: argparse.Namespace) -> int:
     for label, path in paths.items():
         print(f"wrote {label:<5} {path}")
     return 0
+
+
+# What an earlier run may have left beside the scan that would describe another truck.
+STALE_NAMES = ("result.json",)
+
+
+def _check_out(out: Path, force: bool) -> None:
+    """Like ``truckloc scan``: an existing folder with files is refused unless ``--force``; with
+    it, a result of the old scan is removed so it cannot sit beside the new one."""
+    if not out.is_dir() or not any(out.iterdir()):
+        return
+    if not force:
+        raise InputError(
+            f"--out {out} already exists and is not an empty folder; name a new one "
+            "(or --force to write into it)"
+        )
+    for name in STALE_NAMES:
+        try:
+            (out / name).unlink(missing_ok=True)
+        except OSError as err:
+            raise InputError(f"cannot remove the old {out / name}: {err.strerror or err}") from err
 
 
 def describe_load(scene: Scene) -> str:
