@@ -5,6 +5,7 @@ rays the scanner cast, never the shape of the load."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -145,7 +146,7 @@ R_INCONSISTENT = register(
 )
 R_SPARSE = register(
     "too_sparse",
-    "The scan is too sparse to judge: {found:.0f} returns per square degree over the parking "
+    "The scan is too sparse to judge: {found:.1f} returns per square degree over the parking "
     "rectangle, the method is validated from {need:.0f}; check the scan's duration and the "
     "scanner's settings.",
 )
@@ -398,7 +399,9 @@ def sampling_density(found: float, m: MethodConfig) -> tuple[dict[str, Any], Rea
     degree of its view over the parking rectangle, core/density.py) against the sparsest the
     bench validates the method at (``min_returns_per_deg2``)."""
     need = m.min_returns_per_deg2
-    why = Reason(R_SPARSE, {"found": found, "need": need}) if found < need else None
+    # said to one decimal, rounded down: 39.96 must not read as "40.0 ..., validated from 40"
+    shown = math.floor(found * 10) / 10
+    why = Reason(R_SPARSE, {"found": shown, "need": need}) if found < need else None
     row = {
         "name": SPARSE_CHECK,
         "evidence": "returns per square degree of the scanner's view over the parking rectangle",

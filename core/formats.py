@@ -25,6 +25,10 @@ def load_cloud(path: str | Path) -> Cloud:
         ".npy": read_npy,
         ".npz": read_npz,
     }
+    if path.is_dir():
+        inside = path / "scan.pcd"
+        hint = f"; did you mean {inside}?" if inside.is_file() else ""
+        raise ScanError(f"{path} is a folder, not a scan file{hint}")
     reader = readers.get(path.suffix.lower())
     if reader is None:
         raise ScanError(

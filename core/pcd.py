@@ -106,8 +106,35 @@ def _parse_pcd_header(raw: bytes) -> _PcdHeader:
     )
 
 
+_PCD_KEYWORD = re.compile(
+    rb"(VERSION|FIELDS|SIZE|TYPE|COUNT|WIDTH|HEIGHT|VIEWPOINT|POINTS|DATA)\b", re.IGNORECASE
+)
+
+
+def check_looks_like_pcd(path: Path, start: bytes) -> None:
+    """A renamed README or an empty file is not a PCD with a cut header: say what it is. A PCD
+    header's first line that is not a comment is one of its keywords."""
+    text = start.removeprefix(b"\xef\xbb\xbf")
+    if not text.strip():
+        raise ScanError(f"{path} is not a PCD file (it is empty)")
+    lines = text.split(b"\n")
+    for line in lines[:-1] if len(lines) > 1 else lines:  # the last may be cut at 512 bytes
+        line = line.strip()
+        if not line or line.startswith(b"#"):
+            continue
+        if _PCD_KEYWORD.match(line):
+            return
+        break
+    else:
+        return  # only comments so far: the header parser judges the rest
+    first = text.strip().split(b"\n", 1)[0][:40].decode("utf-8", "replace").strip()
+    raise ScanError(f"{path} is not a PCD file (it starts with {first!r})")
+
+
 def read_pcd(path: Path) -> Cloud:
     with open(path, "rb") as fh:
+        check_looks_like_pcd(path, fh.read(512))
+        fh.seek(0)
         header = _parse_pcd_header(_read_pcd_head(fh))
         if header.data == "binary":
             check_records_fit(path, header.data_offset, header.points, header.dtype.itemsize, "PCD")

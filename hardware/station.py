@@ -87,7 +87,9 @@ class _Reader:
         for key, value in data.items():
             if key not in fields:
                 known = ", ".join(sorted(fields))
-                raise self.fail(table, key, f"unknown key (known: {known})")
+                raise self.fail(
+                    table, key, f"unknown key{did_you_mean(key, fields)} (known: {known})"
+                )
             current = getattr(obj, key)
             if dataclasses.is_dataclass(current):
                 if not isinstance(value, dict):
@@ -172,13 +174,45 @@ def load_station(path: str | Path) -> Station:
             line = _line_of(text, name, None)
             at = f", line {line}" if line else ""
             raise SiteError(
-                f"station file {p}{at}: unknown table or key {name!r} "
+                f"station file {p}{at}: unknown table or key {name!r}{did_you_mean(name, tables)} "
                 f"(known: {', '.join(sorted(tables))})"
             )
         if not isinstance(value, dict):
             raise reader.fail(name, None, "must be a table")
         reader.fill(getattr(station, name), name, value)
+    if isinstance(data.get("sim"), dict):
+        _check_sim(reader, station.sim, data["sim"])
     return station
+
+
+def did_you_mean(word: str, known: Any) -> str:
+    """``; did you mean 'seed'?`` for a near miss, else nothing."""
+    import difflib
+
+    close = difflib.get_close_matches(word, sorted(known), n=2, cutoff=0.6)
+    return f"; did you mean {' or '.join(map(repr, close))}?" if close else ""
+
+
+def _check_sim(reader: _Reader, sim: Any, written: dict[str, Any]) -> None:
+    """[sim] names the simulator's trucks and hard cases: a typo is found here, with its line,
+    not when the first scan starts."""
+    from hardware.sim import TRUCK_PRESETS
+    from hardware.sim.obstacles import OBSTACLE_CASES
+    from hardware.sim.scene import HARD_CASES
+
+    trucks = [*TRUCK_PRESETS, "random"]
+    if "truck" in written and sim.truck not in trucks:
+        raise reader.fail(
+            "sim", "truck", f"unknown truck {sim.truck!r}{did_you_mean(sim.truck, trucks)} "
+            f"(choose one of: {', '.join(trucks)})",
+        )  # fmt: skip
+    cases = HARD_CASES + OBSTACLE_CASES
+    for case in sim.hard if "hard" in written else []:
+        if case not in cases:
+            raise reader.fail(
+                "sim", "hard", f"unknown hard case {case!r}{did_you_mean(case, cases)} "
+                f"(choose from: {', '.join(cases)})",
+            )  # fmt: skip
 
 
 def station_to_dict(station: Station) -> dict[str, Any]:

@@ -78,6 +78,7 @@ LABELS = (
     "refused",
     "aborted",
     "failed",
+    "located",
     "sampled",
     "not sampled",
     "fault %d",
@@ -294,4 +295,4 @@ def reason_text(record: RunRecord, t: Translate) -> str:
 
 
 def decision_text(decision: str, t: Translate) -> str:
-    return t(decision) if decision in ("sent", "refused", "aborted") else decision
+    return t(decision) if decision in ("sent", "refused", "aborted", "located") else decision

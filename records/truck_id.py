@@ -4,6 +4,7 @@ types it: checked once here so the window, the command line and the history agre
 from __future__ import annotations
 
 import re
+import unicodedata
 
 from core.errors import InputError
 
@@ -20,14 +21,16 @@ def disallowed_characters(text: str) -> str:
 
 
 def normalize_truck_id(text: str | None) -> str | None:
-    """The id as stored: trimmed, inner spaces single, letters upper-case; None when empty.
+    """The id as stored: NFKC-normalized (full-width letters and digits made plain), trimmed,
+    inner spaces single, letters upper-case; None when empty.
 
     Raises InputError (one line) for characters outside ``ALLOWED_TEXT`` or more than
     ``TRUCK_ID_MAX`` characters.
     """
     if text is None:
         return None
-    value = " ".join(str(text).split()).upper()
+    # NFKC: a full-width ＡＢ１２３ typed on a Chinese keyboard is the same truck as AB123
+    value = " ".join(unicodedata.normalize("NFKC", str(text)).split()).upper()
     if not value:
         return None
     if len(value) > TRUCK_ID_MAX:

@@ -127,7 +127,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             # numpy's overflow/invalid-value notes on absurd input are not for the user: the
             # command's own checks say what is wrong, in one line
             warnings.simplefilter("ignore", RuntimeWarning)
-            return int(args._run(args))
+            code = int(args._run(args))
+            sys.stdout.flush()  # a closed pipe is found here, not at exit
+            return code
+    except BrokenPipeError:  # `truckloc history | head`: the reader has all it wanted
+        _quiet_stdout()
+        return EXIT_OK
     except TruckLocError as err:
         print(f"truckloc: {err}", file=sys.stderr)
         return err.exit_code
@@ -150,6 +155,17 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return EXIT_INTERNAL
+
+
+def _quiet_stdout() -> None:
+    """Point stdout at /dev/null so Python's flush at exit does not report the closed pipe."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 def _write_crash_report(err: BaseException) -> str:

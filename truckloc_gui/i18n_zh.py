@@ -273,6 +273,7 @@ ZH_CN: dict[str, str] = {
     "refused": "已拒绝",
     "aborted": "已中止",
     "failed": "未定位",
+    "located": "已定位（未发送）",
     "from the truck located in the window": "取自窗口中刚定位的车辆",
     # the records' widgets (history table, verification, sign-in)
     "Run": "作业",
@@ -410,7 +411,7 @@ ZH_CN_REASONS: dict[str, str] = {
     "The rear panel is seen only from inside and its thickness could not be measured (one of its two estimates found no points); the rear corners are not certain.": "后板只能从内侧看到，无法测量其厚度（两种估计之一没有找到点），后角不确定。",
     "The rear panel is seen only from inside and its thickness could not be measured consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).": "后板只能从内侧看到，其厚度测量结果不一致（{rough_cm:.1f} cm 与 {edge_cm:.1f} cm，容差 {tol_cm:.0f} cm）。",
     "The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; the rear corners are not certain.": "测得的板厚 {thickness_cm:.1f} cm 超出 {lo_cm:.0f}..{hi_cm:.0f} cm 范围，后角不确定。",
-    "The scan is too sparse to judge: {found:.0f} returns per square degree over the parking rectangle, the method is validated from {need:.0f}; check the scan's duration and the scanner's settings.": "扫描点太稀疏，无法判断：停车区域内每平方度只有 {found:.0f} 个回波，本方法在 {need:.0f} 个及以上才经过验证；请检查扫描时长和扫描仪设置。",
+    "The scan is too sparse to judge: {found:.1f} returns per square degree over the parking rectangle, the method is validated from {need:.0f}; check the scan's duration and the scanner's settings.": "扫描点太稀疏，无法判断：停车区域内每平方度只有 {found:.1f} 个回波，本方法在 {need:.0f} 个及以上才经过验证；请检查扫描时长和扫描仪设置。",
     "No side panel was found in the parking rectangle.": "在停车区域内没有找到侧板。",
     "No rear panel was found in the parking rectangle.": "在停车区域内没有找到后板。",
     "The side and rear panel lines are parallel; the panels were not found.": "侧板与后板的直线平行，未能找到车厢板。",

@@ -72,6 +72,11 @@ def plan_points(result: Mapping[str, Any], name: str = "the result") -> np.ndarr
     true, the result is of this schema, holds 1..32 finite points inside its four corners, and its
     arm points are its scanner points moved rigidly; scanner-frame points are never sent, since
     the arm would take them for its own frame."""
+    if "ok" not in result:
+        raise InputError(
+            f'{name} is not a truckloc result file (it has no "ok" key; truckloc locate --json '
+            "or truckloc scan --site writes one); nothing was sent to the arm"
+        )
     if result.get("ok") is not True:
         why = result.get("error") or "no reason given"
         raise InputError(f"{name} is not ok ({why}); nothing was sent to the arm")

@@ -4,6 +4,8 @@ no check may read, and outlines the rays the scanner cast refute."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -248,7 +250,7 @@ def test_the_sampling_density_is_physical_and_refuses_a_sparse_scan() -> None:
     assert why is None and row["fired"] is False and row["threshold"] == 15.0
     row, why = sampling_density(thin, m)
     assert why is not None and why.id == "too_sparse" and row["fired"]
-    assert f"{thin:.0f} returns per square degree" in why.text
+    assert f"{math.floor(thin * 10) / 10:.1f} returns per square degree" in why.text
     assert "validated from 15" in why.text
 
 

@@ -201,9 +201,9 @@ def test_the_refusal_reason_in_chinese(sqlite_db: HistoryDatabase, tmp_path: Pat
     )
     zh = _text(render_report(get_run(sqlite_db, run), tmp_path / "zh.pdf",
                              translate=report_translator("zh_CN")))  # fmt: skip
-    assert "拒绝：扫描点太稀疏" in zh and "22" in zh and "40" in zh
+    assert "拒绝：扫描点太稀疏" in zh and "21.6" in zh and "40" in zh
     en = _text(render_report(get_run(sqlite_db, run), tmp_path / "en.pdf"))
-    assert "REFUSED: The scan is too sparse to judge: 22 returns" in en
+    assert "REFUSED: The scan is too sparse to judge: 21.6 returns" in en
     failed["error_id"] = "no_such_reason"
     other = record_run(
         sqlite_db, failed, station="l", site_text="x", decision="failed", operator="Bo"

@@ -41,8 +41,21 @@ def run(args: argparse.Namespace) -> int:
     if history is None:
         raise InputError(f"no run {args.run_id}: {no_runs_note(args)}")
     with history as db:
-        record = get_run(db, args.run_id)
+        try:
+            record = get_run(db, args.run_id)
+        except InputError as err:
+            raise InputError(f"{err}; {_where_runs_are(args)}") from err
         state = verification_at(db, record.started_at)
     out = render_report(record, args.out, verification=state, translate=translate)
     print(f"report of run {record.id} written to {out}")
     return 0
+
+
+def _where_runs_are(args: argparse.Namespace) -> str:
+    """The next step after an unknown run id: list the runs, or look in the simulator's."""
+    if getattr(args, "sim", False):
+        return "truckloc history --sim lists its runs"
+    hint = "truckloc history lists its runs"
+    if getattr(args, "db", None) is None:
+        hint += " (the simulated station's runs, from truckloc demo: --sim)"
+    return hint
