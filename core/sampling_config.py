@@ -7,6 +7,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+from core.errors import SiteError
 from core.site_reader import check_keys as _check_keys
 from core.site_reader import choice as _choice
 from core.site_reader import integer as _integer
@@ -105,12 +106,14 @@ def parse_sampling(r: Any, data: dict[str, Any]) -> SamplingConfig:
             if value < 0:
                 raise r.fail(TABLE, key, f"must not be negative, got {value}")
             setattr(out, key, value)
-    if "probe_radius" in data and out.probe_radius >= out.margin:
+    if out.probe_radius >= out.margin:
+        # the default radius counts too: a margin written alone may leave the probe no room
+        key = "probe_radius" if "probe_radius" in data else "margin"
         raise r.fail(
             TABLE,
-            "probe_radius",
-            f"{out.probe_radius} m leaves no room inside margin = {out.margin} m: "
-            "the probe would touch the panels",
+            key,
+            f"probe_radius = {out.probe_radius} m leaves no room inside margin = {out.margin} m:"
+            " the probe would touch the panels",
         )
     if "count" in data:
         out.count = _count(r, TABLE, "count", data["count"], _integer)
@@ -202,8 +205,6 @@ class _StepReader:
     def fail_key(self, key: str | None, message: str) -> Any:
         number = self._line(key)
         at = f", line {number}" if number else ""
-        from core.errors import SiteError
-
         return SiteError(
             f"{self.r.path}{at}: {STEP_TABLE}[{self.n + 1}]{'.' + key if key else ''}: {message}"
         )
