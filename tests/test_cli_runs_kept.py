@@ -81,6 +81,9 @@ def test_a_station_scan_is_recorded_and_a_rerun_only_when_asked(
     assert rec.returncode in (0, 3), rec.stderr
     assert "recorded as run 2" in rec.stdout
     assert [r.truck_id for r in _runs(history)] == ["CD-9", "AB-123"]
+    stray = cli("locate", str(out / "scan.pcd"), "--site", str(sim / "site.toml"), "--sim")
+    one_line(stray, (2,))
+    assert "add --record" in stray.stderr and len(_runs(history)) == 2
     listed = cli("history", "--truck-id", "AB-123")
     assert "AB-123" in listed.stdout and "1 of 1 runs" in listed.stdout
 

@@ -24,8 +24,11 @@ from records import (
 from records.database import sim_history_url
 from records.runs import DECISIONS
 from records.truck_id import normalize_truck_id
+from truckloc_gui.commands.dbargs import add_db_argument
 
 NAME = "history"
+__all__ = ["add_arguments", "add_db_argument", "no_runs_note", "open_history", "run"]
+
 HELP = "List the recorded runs (newest first), filtered by date, dimensions and outcome."
 
 
@@ -36,21 +39,6 @@ def parse_date(text: str) -> datetime:
     except ValueError as err:
         raise InputError(f"not a date: {text!r} (use YYYY-MM-DD or YYYY-MM-DDTHH:MM)") from err
     return (value if value.tzinfo else value.astimezone()).astimezone(UTC)
-
-
-def add_db_argument(parser: argparse.ArgumentParser) -> None:
-    where = parser.add_mutually_exclusive_group()
-    where.add_argument(
-        "--db",
-        metavar="URL",
-        help="history database: a file path or URL (postgresql://...); "
-        "default $TRUCKLOC_DB or the platform data directory",
-    )
-    where.add_argument(
-        "--sim",
-        action="store_true",
-        help="the simulated station's history (where truckloc demo records its runs)",
-    )
 
 
 def open_history(args: argparse.Namespace) -> HistoryDatabase | None:

@@ -26,7 +26,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="also record the run in the history (a re-run of a recorded scan is not, by default)",
     )
-    from truckloc_gui.commands.history import add_db_argument
+    from truckloc_gui.commands.dbargs import add_db_argument
 
     add_db_argument(parser)
 
@@ -171,6 +171,10 @@ def run(args: argparse.Namespace) -> int:
     from core.site import load_site
 
     truck_id = checked_truck_id(args)
+    if (args.db is not None or args.sim) and not args.record:
+        from core.errors import InputError
+
+        raise InputError("--db and --sim name the history --record writes to; add --record")
     if args.json is not None:
         _drop_previous_result(args.json)
     site = load_site(args.site)
