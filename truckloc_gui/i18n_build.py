@@ -17,7 +17,7 @@ from truckloc_gui.i18n import FIGURE_CONTEXT, I18N_DIR, REASON_CONTEXT
 from truckloc_gui.i18n_zh import ZH_CN, ZH_CN_FIGURES, ZH_CN_REASONS
 
 PACKAGE = Path(__file__).resolve().parent
-SKIP = {"cli.py", "i18n_zh.py", "i18n_build.py"}
+SKIP = {"cli.py", "i18n_zh.py", "i18n_zh_reasons.py", "i18n_build.py"}
 LANGUAGES = {"zh_CN": (ZH_CN, ZH_CN_REASONS, ZH_CN_FIGURES)}
 
 

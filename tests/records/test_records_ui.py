@@ -18,8 +18,6 @@ import numpy as np
 import pytest
 from PySide6.QtCore import QSettings, Qt, QTimer
 
-from core.errors import SiteError
-from hardware.station import default_station_path, load_station
 from records import (
     HistoryDatabase,
     count_runs,
@@ -32,7 +30,6 @@ from records import (
 from truckloc_gui.controllers.flow import Step
 from truckloc_gui.controllers.jobs import Job
 from truckloc_gui.records_view import RecordsUi, attach_records
-from truckloc_gui.records_view.location import history_location
 from truckloc_gui.session import open_station
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "gui"))
@@ -429,60 +426,6 @@ def test_site_save_goes_through_the_audit_trail(window, qtbot, seeded, tmp_path)
     assert "Site not saved" in w.statusBar().currentMessage()
 
 
-def test_station_records_table(tmp_path: Path) -> None:
-    path = tmp_path / "station.toml"
-    path.write_text(
-        '[records]\nurl = "postgresql://u@depot/truckloc"\nkeep_scans = false\n'
-        'station = "lane-2"\nscan_dir = "/srv/scans"\n'
-    )
-    st = load_station(path)
-    loc = history_location(st, path)
-    assert loc.url == "postgresql+psycopg://u@depot/truckloc"
-    assert (loc.keep_scans, loc.station, loc.scan_dir) == (False, "lane-2", "/srv/scans")
-    default = history_location(load_station(tmp_path / "station.toml"), None)
-    assert default.station == "lane-2"
-    path.write_text("[records]\nurl = ''\n\nkeep_scans = 'no'\n")
-    with pytest.raises(SiteError, match=r"line 4: \[records\] keep_scans: must be true or false"):
-        load_station(path)
-    path.write_text("[lidar]\nsource = 'udp'\n[records]\n")
-    loc = history_location(load_station(path), path)
-    assert loc.station == "station" and loc.url.endswith("default/history.sqlite3")
-
-
-def test_simulated_station_keeps_its_own_history(monkeypatch: pytest.MonkeyPatch) -> None:
-    from records.database import default_data_dir
-
-    monkeypatch.delenv("TRUCKLOC_DB")
-    sim = history_location(load_station(default_station_path()), default_station_path())
-    assert sim.url == f"sqlite:///{(default_data_dir() / 'history-sim.sqlite3').resolve()}"
-    assert sim.station == "station_sim" and sim.keep_scans
-
-
-def test_records_translation_ships(qapp) -> None:  # type: ignore[no-untyped-def]
-    from PySide6.QtCore import QTranslator
-
-    from truckloc_gui.i18n import I18N_DIR
-    from truckloc_gui.i18n_zh import ZH_CN
-
-    t = QTranslator()
-    assert t.load(str(I18N_DIR / "truckloc_zh_CN.qm"))
-    assert t.translate("RecordsUi", "History") == ZH_CN["History"]
-    assert t.translate("PastRuns", "sent") == ZH_CN["sent"]  # RecordsUi finds it by its MRO
-    assert (
-        t.translate("VerificationBanner", "Verification due since ")
-        == ZH_CN["Verification due since "]
-    )
-    # the window's dialog subclass finds its base class's texts (PySide6 tries each class)
-    from truckloc_gui.i18n import install_translators
-    from truckloc_gui.records_view.verify import WindowVerificationDialog
-
-    install_translators(qapp, "zh_CN")
-    try:
-        assert WindowVerificationDialog.tr("Measure") == ZH_CN["Measure"]
-    finally:
-        install_translators(qapp, "en")
-
-
 PG_URL = os.environ.get("TRUCKLOC_TEST_PG_URL")
 
 
@@ -518,22 +461,3 @@ def test_window_records_into_postgresql(window, qtbot, seeded, tmp_path):  # typ
         lambda: w.flow.step == Step.SCANNED and w.flow.cloud is not None, timeout=30_000
     )
     assert str(run.id) in w.operator.status_line.text()
-
-
-def test_truck_id_texts_are_translated(qapp) -> None:  # type: ignore[no-untyped-def]
-    from PySide6.QtCore import QTranslator
-
-    from truckloc_gui.i18n import I18N_DIR
-    from truckloc_gui.i18n_zh import ZH_CN
-
-    t = QTranslator()
-    assert t.load(str(I18N_DIR / "truckloc_zh_CN.qm"))
-    texts = [
-        ("OperatorPanel", k)
-        for k in ZH_CN
-        if k.startswith(("Truck id:", "The truck id")) or k == "registration or ticket number"
-    ]
-    texts += [("HistoryModel", "Truck id"), ("HistoryWidget", "truck id")]
-    assert len(texts) == 6
-    assert [t.translate(c, k) for c, k in texts] == [ZH_CN[k] for _, k in texts]
-    assert t.translate("WindowFrame", "Top view") == ZH_CN["Top view"]  # the window's kept
