@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from typing import Any
 
 import numpy as np
 import pyvista as pv
@@ -16,6 +15,13 @@ from pyvistaqt import QtInteractor
 from truckloc_gui.display import LiveCloud, stride_decimate
 from truckloc_gui.live_actor import LiveChunkActor
 from truckloc_gui.view_picking import ViewPicking
+from truckloc_gui.view_style import (
+    bar_args,
+    camera_state,
+    restore_camera,
+    robust_clim,
+    use_cjk_font,
+)
 
 DISPLAY_BUDGET = 400_000  # points drawn for a finished scan (llvmpipe: ~0.2 s per million)
 LIVE_BUDGET = 40_000  # points drawn while a scan streams in, so a frame stays short
@@ -144,12 +150,12 @@ class CloudView(ViewPicking, QWidget):
             style="points",
             name="cloud",
             show_scalar_bar=True,
-            scalar_bar_args=_bar_args(self.color_mode, self._plane is not None),
+            scalar_bar_args=bar_args(self.color_mode, self._plane is not None),
             reset_camera=False,
             render=False,
         )
-        bar = self.plotter.scalar_bars[_bar_args(self.color_mode, self._plane is not None)["title"]]
-        _use_cjk_font(bar.GetTitleTextProperty(), str(bar.GetTitle()))
+        bar = self.plotter.scalar_bars[bar_args(self.color_mode, self._plane is not None)["title"]]
+        use_cjk_font(bar.GetTitleTextProperty(), str(bar.GetTitle()))
         self.request_render()
 
     # ---- live cloud while scanning ----
@@ -353,7 +359,7 @@ class CloudView(ViewPicking, QWidget):
             return
         lo = self.home.min(axis=0)  # type: ignore[union-attr]
         a = np.array([lo[0], lo[1] - 1.5, lo[2]])
-        kept = _camera_state(self.plotter.renderer.GetActiveCamera())  # add_ruler resets it
+        kept = camera_state(self.plotter.renderer.GetActiveCamera())  # add_ruler resets it
         ruler = self.plotter.add_ruler(
             a,
             a + np.array([5.0, 0.0, 0.0]),
@@ -369,10 +375,10 @@ class CloudView(ViewPicking, QWidget):
             prop.SetColor(0.88, 0.88, 0.88)
             prop.ItalicOff()
             prop.ShadowOff()
-        _use_cjk_font(ruler.GetTitleTextProperty(), str(ruler.GetTitle()))
+        use_cjk_font(ruler.GetTitleTextProperty(), str(ruler.GetTitle()))
         self.plotter.renderer.RemoveActor(ruler)
         self.plotter.add_actor(ruler, name="scale", reset_camera=False, render=False)
-        _restore_camera(self.plotter.renderer.GetActiveCamera(), kept)
+        restore_camera(self.plotter.renderer.GetActiveCamera(), kept)
 
     def _home_bounds(self) -> tuple[float, ...] | None:
         if self.home is None or len(self.home) == 0:
@@ -384,7 +390,7 @@ class CloudView(ViewPicking, QWidget):
         return (lo[0], hi[0], lo[1], hi[1], lo[2], hi[2])
 
     def _color_range(self, s: np.ndarray, xyz: np.ndarray) -> tuple[float, float]:
-        lo, hi = _robust_clim(s[self._in_home(xyz)])
+        lo, hi = robust_clim(s[self._in_home(xyz)])
         if self.color_mode == "height" and self._plane is not None:
             return (-0.2, max(hi, 1.0))
         return (lo, hi)
@@ -446,79 +452,3 @@ class CloudView(ViewPicking, QWidget):
         self._render_timer.stop()
         self.plotter.removeEventFilter(self)
         self.plotter.close()
-
-
-def _camera_state(cam: object) -> tuple[object, ...]:
-    """What frames the view: position, focal point, up, angle, parallel scale, projection."""
-    c: Any = cam
-    return (
-        c.GetPosition(),
-        c.GetFocalPoint(),
-        c.GetViewUp(),
-        c.GetViewAngle(),
-        c.GetParallelScale(),
-        c.GetParallelProjection(),
-        c.GetClippingRange(),
-    )
-
-
-def _restore_camera(cam: object, state: tuple[object, ...]) -> None:
-    c: Any = cam
-    position, focal, up, angle, scale, parallel, clipping = state
-    c.SetPosition(*position)
-    c.SetFocalPoint(*focal)
-    c.SetViewUp(*up)
-    c.SetViewAngle(angle)
-    c.SetParallelScale(scale)
-    c.SetParallelProjection(parallel)
-    c.SetClippingRange(*clipping)
-
-
-def _robust_clim(values: np.ndarray) -> tuple[float, float]:
-    if len(values) == 0:
-        return (0.0, 1.0)
-    sample = values[:: max(1, len(values) // 50_000)]
-    lo, hi = np.percentile(sample, [1.0, 99.0])
-    return (float(lo), float(hi if hi > lo else lo + 1.0))
-
-
-def _bar_args(mode: str, levelled: bool) -> dict[str, object]:
-    if mode == "intensity":
-        title = QCoreApplication.translate("CloudView", "intensity")
-    else:
-        title = (
-            QCoreApplication.translate("CloudView", "height (m)")
-            if levelled
-            else QCoreApplication.translate("CloudView", "z (m)")
-        )
-    return {
-        "title": title,
-        "vertical": True,
-        "position_x": 0.9,
-        "position_y": 0.25,
-        "height": 0.5,
-        "width": 0.05,
-        "color": "#d0d0d0",
-        "fmt": "%.1f",
-    }
-
-
-VTK_FONT_FILE = 4  # vtkTextProperty: take the glyphs from SetFontFile
-CJK_FONT_FILES = (
-    "/usr/share/fonts/truetype/wqy/wqy-microhei.ttc",
-    "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc",
-    "/usr/share/fonts/truetype/arphic/uming.ttc",
-)
-
-
-def _use_cjk_font(prop: object, text: str) -> None:
-    """VTK's built-in fonts have no Chinese glyphs: point a translated label at a CJK font file."""
-    if text.isascii():
-        return
-    import os
-
-    for path in CJK_FONT_FILES:
-        if os.path.exists(path):
-            prop.SetFontFamily(VTK_FONT_FILE)  # type: ignore[attr-defined]
-            prop.SetFontFile(path)  # type: ignore[attr-defined]
-            return

@@ -41,22 +41,22 @@
 <context>
     <name>CloudView</name>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="360" />
+        <location filename="../../truckloc_gui/view3d.py" line="366" />
         <source>5 m</source>
         <translation>5 米</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="487" />
+        <location filename="../../truckloc_gui/view_style.py" line="48" />
         <source>intensity</source>
         <translation>反射强度</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="490" />
+        <location filename="../../truckloc_gui/view_style.py" line="51" />
         <source>height (m)</source>
         <translation>高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="492" />
+        <location filename="../../truckloc_gui/view_style.py" line="53" />
         <source>z (m)</source>
         <translation>z (m)</translation>
     </message>
