@@ -265,11 +265,10 @@ def fit_rear(
     v = side.line.normal
     v_side = float(side.line.point @ v)
     row_range = (v_side - m.max_width - 0.2, v_side + 0.2)
+    top = _face_top(side, m)
     first = _fit_rear_on(ab, z, u, v, row_range, m, rng)
     # its upper part only (the top rim seen from above, the face under it): the grain's edge
     # and the bumper lie inside and under the rear in the same band
-    on_side = np.abs(side.line.residuals(side.band_ab)) <= m.ransac_tolerance
-    top = float(np.percentile(side.band_z[on_side], 98)) if on_side.any() else np.inf
 
     def upper_away(pts: np.ndarray, h: np.ndarray) -> np.ndarray:
         away = np.abs(side.line.residuals(pts)) > m.rear_side_clearance
@@ -290,6 +289,24 @@ def fit_rear(
         again.info["refit_away_from_side"] = True
         return again
     return first
+
+
+def _face_top(side: PanelFit, m: MethodConfig, step: float = 0.05) -> float:
+    """The side panel's top: where its face, dense from the bottom up, ends. Grain heaped above
+    the rim touches the panel's line too, but in a thin fringe of returns, not a face."""
+    on = np.abs(side.line.residuals(side.band_ab)) <= m.ransac_tolerance
+    h = side.band_z[on]
+    if h.size == 0:
+        return np.inf
+    top = float(np.percentile(h, 98))
+    counts, edges = np.histogram(h, bins=max(1, int(np.ceil((h.max() - h.min()) / step))))
+    thin = counts < m.face_top_fraction * np.percentile(counts, 75)  # the face's returns
+    peak = int(np.argmax(counts))
+    ends = np.flatnonzero(thin[peak:])
+    if ends.size == 0:
+        return top
+    below = h[h <= edges[peak + ends[0]]]
+    return min(top, float(np.percentile(below, 98))) if below.size else top
 
 
 def _outer_face(

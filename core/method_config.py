@@ -74,6 +74,8 @@ class MethodConfig:
     rear_side_clearance: float = 0.2  # m from the side line: a rear fit along the side is looked
     # for again on the points farther from it (a rear seen edge-on or from inside)
     rear_top_depth: float = 0.3  # m under the side panel's top where the rear is looked for again
+    face_top_fraction: float = 0.4  # of the side face's returns per 5 cm of height (upper
+    # quartile): a thinner fringe above the face is grain heaped over the rim, not the panel
     max_bulge: float = 0.3  # m
     thickness_agreement: float = 0.03  # m: rear far, the two panel-thickness estimates must agree
     min_thickness: float = 0.02  # m: rear far, a measured panel thickness below this is refused
