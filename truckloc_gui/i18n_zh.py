@@ -450,6 +450,7 @@ ZH_CN: dict[str, str] = {
     "max bulge": "最大鼓出",
     "thickness agreement": "厚度一致度",
     "min thickness": "最小厚度",
+    "face top fraction": "面板顶部面密度比例",
     "max thickness": "最大厚度",
     "rim stretch": "边沿伸展",
     "rim layer": "边沿层厚",

@@ -146,10 +146,13 @@ def _record(
 
     location = history_location(station, args.station)
     recording = out / "recording"
-    run_id = record_cli_run(
-        result, cloud, site, args.site, location, truck_id,
-        recording if recording.is_dir() else None,
-    )  # fmt: skip
+    # the history keeps its own copy (it moves what it is given); DIR/recording stays for replay
+    with tempfile.TemporaryDirectory(prefix=f".{out.name}.rec-", dir=out.parent) as tmp:
+        copy = None
+        if recording.is_dir():
+            copy = Path(tmp) / "recording"
+            shutil.copytree(recording, copy)
+        run_id = record_cli_run(result, cloud, site, args.site, location, truck_id, copy)
     if not args.quiet:
         from records.database import resolve_url, sim_history_url
 
