@@ -46,3 +46,12 @@ def window(qtbot, qapp):  # type: ignore[no-untyped-def]
     assert extra == [], f"threads outlived the test: {extra}"
     w.deleteLater()
     qapp.processEvents()
+
+
+@pytest.fixture
+def english_after(qapp) -> Iterator[None]:  # type: ignore[no-untyped-def]
+    """The application is shared by every test: leave it in English."""
+    yield
+    from truckloc_gui.i18n import install_translators
+
+    install_translators(qapp, "en")

@@ -86,3 +86,13 @@ def dropping_scanner(station, after: int):  # type: ignore[no-untyped-def]
                 yield s
 
     return DroppingScanner(station)
+
+
+def switch_language(window, qtbot, code: str) -> None:  # type: ignore[no-untyped-def]
+    """Pick ``code`` from the window's Language menu and wait until it is in force."""
+    from truckloc_gui.i18n import current_language
+
+    action = next(a for a in window.language_actions if a.data() == code)
+    action.trigger()
+    qtbot.waitUntil(lambda: window.language == code, timeout=5000)
+    assert current_language() == code

@@ -5,44 +5,27 @@ a device error the same, and back to English."""
 from __future__ import annotations
 
 import copy
-from collections.abc import Iterator
 
-import pytest
-from guihelpers import ARTIFACTS
+from guihelpers import ARTIFACTS, switch_language
 
 from core.errors import DeviceTimeout
 from core.reasons import REASONS
 from truckloc_gui.controllers.flow import Step
-from truckloc_gui.i18n import current_language, install_translators
 from truckloc_gui.i18n_zh import ZH_CN, ZH_CN_FIGURES, ZH_CN_REASONS
-
-
-@pytest.fixture
-def english_after(qapp) -> Iterator[None]:  # type: ignore[no-untyped-def]
-    """The application is shared by every test: leave it in English."""
-    yield
-    install_translators(qapp, "en")
-
-
-def _switch(window, qtbot, code: str) -> None:  # type: ignore[no-untyped-def]
-    action = next(a for a in window.language_actions if a.data() == code)
-    action.trigger()
-    qtbot.waitUntil(lambda: window.language == code, timeout=5000)
-    assert current_language() == code
 
 
 def test_language_switches_live_from_the_menu(window, qtbot, english_after):  # type: ignore[no-untyped-def]
     w = window
     assert w.operator.scan_button.text() == "Scan"
     history_title = w.records.dock.windowTitle()
-    _switch(w, qtbot, "zh_CN")
+    switch_language(w, qtbot, "zh_CN")
     assert w.operator.scan_button.text() == ZH_CN["Scan"]
     assert w.operator.send_button.text() == ZH_CN["Send to arm"]
     assert w.tech_action.text() == ZH_CN["Technician mode"]
     assert w.records.dock.windowTitle() == ZH_CN[history_title]
     assert w.operator.verdict.text() == ZH_CN["No result yet"]
     assert [a.isChecked() for a in w.language_actions] == [False, True]
-    _switch(w, qtbot, "en")
+    switch_language(w, qtbot, "en")
     assert w.operator.scan_button.text() == "Scan"
     assert w.tech_action.text() == "Technician mode"
     assert w.records.dock.windowTitle() == history_title
@@ -67,7 +50,7 @@ def test_refusal_shown_in_chinese_json_keeps_english(window, qtbot, english_afte
         for k, v in result.error_args.items()
     }
     chinese = ZH_CN_REASONS[REASONS[result.error_id]].format(**said)
-    _switch(w, qtbot, "zh_CN")
+    switch_language(w, qtbot, "zh_CN")
     w.flow.go(Step.LOCATING)
     w.locate_ctl.result.emit(result)
     assert w.flow.step == Step.REFUSED
@@ -77,7 +60,7 @@ def test_refusal_shown_in_chinese_json_keeps_english(window, qtbot, english_afte
     w.view.render_now()
     ARTIFACTS.mkdir(exist_ok=True)
     assert w.grab().save(str(ARTIFACTS / "gui_refused_zh.png"))
-    _switch(w, qtbot, "en")  # the reason is said again in English, not left in Chinese
+    switch_language(w, qtbot, "en")  # the reason is said again in English, not left in Chinese
     assert english in w.operator.verdict.text()
     assert english in w.operator.status_line.text()
 
@@ -90,9 +73,9 @@ def test_device_error_said_in_chinese(window, qtbot, english_after):  # type: ig
         "device_no_answer", device="arm controller", timeout=0.5, port="/dev/ttyUSB0"
     )
     assert str(err) == "arm controller: no valid answer within 0.5 s on /dev/ttyUSB0"
-    _switch(window, qtbot, "zh_CN")
+    switch_language(window, qtbot, "zh_CN")
     title, message = user_message(err)
     assert title == ZH_CN["Device not answering"]
     assert "机械臂控制器：在 /dev/ttyUSB0 上 0.5 秒内没有有效应答" in message
-    _switch(window, qtbot, "en")
+    switch_language(window, qtbot, "en")
     assert "arm controller: no valid answer within 0.5 s" in user_message(err)[1]

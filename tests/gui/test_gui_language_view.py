@@ -7,33 +7,19 @@ from __future__ import annotations
 
 import copy
 import re
-from collections.abc import Iterator
 
 import numpy as np
 import pytest
-from guihelpers import ARTIFACTS, passing_sim
+from guihelpers import ARTIFACTS, passing_sim, switch_language
 from PySide6.QtWidgets import QApplication, QFormLayout, QLabel
 
 from core.reasons import REASONS
 from truckloc_gui.controllers.flow import Step
-from truckloc_gui.i18n import current_language, install_translators, translate_message
+from truckloc_gui.i18n import translate_message
 from truckloc_gui.i18n_zh import ZH_CN, ZH_CN_REASONS
 
 # words a Chinese operator reads as they are: units, abbreviations, names of things
 KEPT_WORDS = {"ROI", "RANSAC", "mm", "m", "x", "y", "z", "RMS"}
-
-
-@pytest.fixture
-def english_after(qapp) -> Iterator[None]:  # type: ignore[no-untyped-def]
-    yield
-    install_translators(qapp, "en")
-
-
-def _switch(window, qtbot, code: str) -> None:  # type: ignore[no-untyped-def]
-    action = next(a for a in window.language_actions if a.data() == code)
-    action.trigger()
-    qtbot.waitUntil(lambda: window.language == code, timeout=5000)
-    assert current_language() == code
 
 
 def _located(window, qtbot):  # type: ignore[no-untyped-def]
@@ -71,13 +57,13 @@ def _english_words(text: str) -> list[str]:
 def test_language_switch_keeps_the_camera(window, qtbot, english_after):  # type: ignore[no-untyped-def]
     _located(window, qtbot)
     before = _camera(window)
-    _switch(window, qtbot, "zh_CN")
+    switch_language(window, qtbot, "zh_CN")
     window.view.render_now()
     assert np.allclose(_camera(window), before), "the language switch moved the 3-D camera"
     assert "scale" in window.view.plotter.actors  # the ruler was drawn again, in Chinese
     ARTIFACTS.mkdir(exist_ok=True)
     assert window.grab().save(str(ARTIFACTS / "gui_located_zh.png"))
-    _switch(window, qtbot, "en")
+    switch_language(window, qtbot, "en")
     window.view.render_now()
     assert np.allclose(_camera(window), before)
 
@@ -85,15 +71,15 @@ def test_language_switch_keeps_the_camera(window, qtbot, english_after):  # type
 def test_status_bar_said_again(window, qtbot, english_after):  # type: ignore[no-untyped-def]
     english = "Not signed in: technician mode stays locked."
     window.statusBar().showMessage(window.tr(english), 5000)
-    _switch(window, qtbot, "zh_CN")
+    switch_language(window, qtbot, "zh_CN")
     assert window.statusBar().currentMessage() == ZH_CN[english]
-    _switch(window, qtbot, "en")
+    switch_language(window, qtbot, "en")
     assert window.statusBar().currentMessage() == english
 
 
 def test_no_english_left_in_chinese(window, qtbot, english_after):  # type: ignore[no-untyped-def]
     _located(window, qtbot)
-    _switch(window, qtbot, "zh_CN")
+    switch_language(window, qtbot, "zh_CN")
     op = window.operator
     settings = window.technician.settings
     form: QFormLayout = settings.method_form
@@ -114,7 +100,7 @@ def test_no_english_left_in_chinese(window, qtbot, english_after):  # type: igno
     left = {k: v for k, v in shown.items() if _english_words(v)}
     assert left == {}, f"still in English in zh_CN: {left}"
     assert op.arm_progress.text() == "0 / 5 个点"
-    _switch(window, qtbot, "en")
+    switch_language(window, qtbot, "en")
     assert op.arm_progress.text() == "0 of 5 points"
     assert op.points_table.item(0, op.STATUS_COLUMN).text() == "waiting"
     assert "side line RMS" in op.quality_label.text()
@@ -125,7 +111,7 @@ def test_pattern_in_a_refusal_said_in_chinese(window, qtbot, english_after):  # 
 
     template = REASONS["sampling.no_surface"]
     english = template.format(point=5, pattern="stratified")
-    _switch(window, qtbot, "zh_CN")
+    switch_language(window, qtbot, "zh_CN")
     said = translate_message("sampling.no_surface", {"point": 5, "pattern": "stratified"}, english)
     assert said == ZH_CN_REASONS[template].format(point=5, pattern="分层随机")
     assert not _english_words(said)
@@ -135,7 +121,7 @@ def test_pattern_in_a_refusal_said_in_chinese(window, qtbot, english_after):  # 
 def test_sampling_table_shown_whole(window, qtbot, english_after, code):  # type: ignore[no-untyped-def]
     _located(window, qtbot)
     if code != "en":
-        _switch(window, qtbot, code)
+        switch_language(window, qtbot, code)
     QApplication.processEvents()
     table = window.operator.points_table
     header = table.horizontalHeader()
