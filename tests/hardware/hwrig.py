@@ -50,9 +50,9 @@ def cable() -> Iterator[PtyCable]:
         yield c
 
 
-@pytest.fixture
-def arm_rig(cable: PtyCable) -> Iterator[ArmRig]:
-    ctl = SimController(cable.b_path, baudrate=115200, settings=ControllerSettings(**vars(FAST)))
+def rig_on(cable: PtyCable, settings: ControllerSettings) -> Iterator[ArmRig]:
+    """A simulated controller with ``settings`` on one end of the cable, the link on the other."""
+    ctl = SimController(cable.b_path, baudrate=115200, settings=settings)
     ctl.start()
     link = make_link(cable.a_path)
     try:
@@ -60,6 +60,11 @@ def arm_rig(cable: PtyCable) -> Iterator[ArmRig]:
     finally:
         link.disconnect()
         ctl.stop()
+
+
+@pytest.fixture
+def arm_rig(cable: PtyCable) -> Iterator[ArmRig]:
+    yield from rig_on(cable, ControllerSettings(**vars(FAST)))
 
 
 def shared_data_dir() -> Path:

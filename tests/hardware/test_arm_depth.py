@@ -9,7 +9,7 @@ from collections.abc import Iterator
 
 import numpy as np
 import pytest
-from hwrig import FAST, ArmRig, make_link
+from hwrig import FAST, ArmRig, make_link, rig_on
 
 from core.errors import InputError
 from hardware.arm import registers as rm
@@ -51,15 +51,7 @@ def _truck() -> TruckGeometry:
 
 @pytest.fixture
 def truck_rig(cable: PtyCable) -> Iterator[ArmRig]:
-    settings = dataclasses.replace(ControllerSettings(**vars(FAST)), truck=_truck())
-    ctl = SimController(cable.b_path, baudrate=115200, settings=settings)
-    ctl.start()
-    link = make_link(cable.a_path)
-    try:
-        yield ArmRig(cable, ctl, link)
-    finally:
-        link.disconnect()
-        ctl.stop()
+    yield from rig_on(cable, dataclasses.replace(ControllerSettings(**vars(FAST)), truck=_truck()))
 
 
 def test_depth_words_roundtrip_and_bad_heights() -> None:
