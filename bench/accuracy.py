@@ -4,11 +4,12 @@ elsewhere (--external). Every simulated truck has its load (heaps, part, empty, 
 flat; dark panels) and its parking (near end 3 m short of the scanner to 0.5 m past it, askew,
 nearer or farther from the pillar) drawn from its seed, so every number includes them.
 
-Prints per group: right (ok and every corner within 5 cm), refused (and of those, how many had
-their corners right before a later check or the sampling refused), wrong (ok but a corner
-further), max and mean corner error, max length/width error, sampling points outside the true
-outline shrunk by (margin - 5 cm); then the same by load kind and by where the truck stopped,
-and a table of refusals by check and group. Numbers only, no pass/fail. Run:
+Prints per group: right (ok and every corner within 5 cm; an empty compartment refused as
+empty with its corners within 5 cm is right too, and counted as "empty"), refused (and of
+those, how many had their corners right before a later check or the sampling refused), wrong
+(ok but a corner further), max and mean corner error, max length/width error, sampling points
+outside the true outline shrunk by (margin - 5 cm); then the same by load kind and by where the
+truck stopped, and a table of refusals by check and group. Numbers only, no pass/fail. Run:
 
     .venv/bin/python bench/accuracy.py                 # full density (slow: ~5 M points a scan)
     .venv/bin/python bench/accuracy.py --density 0.3 --jobs 2
@@ -146,6 +147,13 @@ def _score(row: dict, result, truth_corners: np.ndarray, truth_length: float,
             truth_site = result.levelling.to_site(truth_corners)[:, :2]
             err = np.linalg.norm(np.asarray(found)[:, :2] - truth_site, axis=1)
             row["refused_corner_err"] = err
+        # an empty compartment found empty with its corners right is the answer wanted
+        row["found_empty"] = (
+            row.get("load") == "empty"
+            and result.error_id == "sampling.empty"
+            and "refused_corner_err" in row
+            and float(row["refused_corner_err"].max()) <= TOLERANCE
+        )
         return
     truth_site = result.levelling.to_site(truth_corners)[:, :2]
     row["corner_err"] = np.linalg.norm(result.corners_site - truth_site, axis=1)
@@ -218,6 +226,9 @@ def describe(row: dict) -> str:
     stop = "" if row["stop"] is None else f"stop {row['stop']:+.2f}"
     load = row["load"] + ("+dark" if row["dark"] and "dark" not in row["load"] else "")
     what = f"{c.group:12s} {c.truck:9s} seed {c.seed:5d} {row['layout']:10s} {load:16s} {stop:10s}"
+    if row.get("found_empty"):
+        e = np.round(100 * row["refused_corner_err"], 1)
+        return f"{what} EMPTY (right: nothing to sample) corners cm {e}"
     if not row["ok"]:
         return f"{what} REFUSED [{row['refused_by']}] {row['error']}"
     e = np.round(100 * row["corner_err"], 1)

@@ -18,7 +18,10 @@ def summarise(label: str, rows: list[dict], tolerance: float) -> str:
     right = [r for r in ok if r["corner_err"].max() <= tolerance]
     wrong = len(ok) - len(right)
     n = len(rows)
-    late = [r for r in rows if not r["ok"] and r.get("refused_corner_err") is not None]
+    empty = sum(bool(r.get("found_empty")) for r in rows)
+    refused = n - len(ok) - empty
+    late = [r for r in rows if not r["ok"] and not r.get("found_empty")
+            and r.get("refused_corner_err") is not None]  # fmt: skip
     late_right = sum(r["refused_corner_err"].max() <= tolerance for r in late)
     if ok:
         errs = np.concatenate([r["corner_err"] for r in ok])
@@ -30,9 +33,10 @@ def summarise(label: str, rows: list[dict], tolerance: float) -> str:
         )
     else:
         text = "no result"
+    good = len(right) + empty
     return (
-        f"{label:22s} n={n:3d} right {len(right):3d} ({100 * len(right) / n:3.0f}%) "
-        f"refused {n - len(ok):3d} ({100 * (n - len(ok)) / n:3.0f}%; "
+        f"{label:22s} n={n:3d} right {good:3d} ({100 * good / n:3.0f}%; empty {empty:d}) "
+        f"refused {refused:3d} ({100 * refused / n:3.0f}%; "
         f"corners right {late_right:2d}) wrong {wrong:2d} | {text}"
     )
 
@@ -79,8 +83,11 @@ def print_report(rows: dict[str, list[dict]], tolerance: float) -> None:
             if these:
                 print(summarise(f"  {label}", these, tolerance))
     print()
-    for line in _refusal_table(rows, "refusals by check", lambda r: [] if r["ok"] else
-                               [r["refused_by"]]):  # fmt: skip
+
+    def refusing(r: dict) -> list[str]:
+        return [] if r["ok"] or r.get("found_empty") else [r["refused_by"]]
+
+    for line in _refusal_table(rows, "refusals by check", refusing):
         print(line)
     if any(r["checks"] for rs in rows.values() for r in rs):
         print()
