@@ -23,6 +23,7 @@ from core.reasons import register
 T = TypeVar("T")
 MAX_READ = 120
 MAX_WRITE = 120
+ILLEGAL_DATA_ADDRESS = 2  # Modbus exception code: the device holds no such register
 
 # the device errors an operator meets most, as registered messages (translated in the window)
 _OPEN_HINT = "; check the cable and the port name ('truckloc ports' lists them)"
@@ -41,6 +42,18 @@ M_PORT_HELD = register(
 M_NO_ANSWER = register(
     "device_no_answer", "{device}: no valid answer within {timeout:g} s on {port}"
 )
+
+
+class RefusedRequestError(ProtocolError):
+    """The device answered a request with a Modbus exception; ``code`` says which."""
+
+    code: int = 0
+
+
+def _refused(text: str, reply: object) -> RefusedRequestError:
+    err = RefusedRequestError(text)
+    err.code = int(getattr(reply, "exception_code", 0) or 0)
+    return err
 
 
 @dataclass
@@ -160,8 +173,9 @@ class ModbusLine:
     def _read_once(self, client: ModbusSerialClient, address: int, count: int) -> list[int]:
         rr = client.read_holding_registers(address, count=count, device_id=self.settings.unit)
         if rr.isError():
-            raise ProtocolError(
-                f"{self.name}: refused to read registers {address}..{address + count - 1} ({rr})"
+            raise _refused(
+                f"{self.name}: refused to read registers {address}..{address + count - 1} ({rr})",
+                rr,
             )
         regs = list(rr.registers)
         if len(regs) != count:  # RTU has no transaction ids: a late answer to an earlier request
@@ -175,7 +189,7 @@ class ModbusLine:
     def _write_once(self, client: ModbusSerialClient, address: int, values: list[int]) -> None:
         rr = client.write_registers(address, values, device_id=self.settings.unit)
         if rr.isError():
-            raise ProtocolError(f"{self.name}: refused to write registers from {address} ({rr})")
+            raise _refused(f"{self.name}: refused to write registers from {address} ({rr})", rr)
         echo = tuple(getattr(rr, k, None) for k in ("function_code", "address", "count"))
         if echo != (16, address, len(values)):  # RTU has no transaction ids: not this write's
             self.errors += 1

@@ -15,6 +15,7 @@ import tomlkit
 
 from core.errors import SiteError
 from hardware.station_settings import (
+    DEPTH_BLOCK_MODES,
     LIDAR_MODELS,
     LIDAR_SOURCES,
     PARITIES,
@@ -27,6 +28,7 @@ CHOICES: dict[tuple[str, str], tuple[str, ...]] = {
     ("lidar", "model"): LIDAR_MODELS,
     ("motor", "parity"): PARITIES,
     ("arm", "parity"): PARITIES,
+    ("arm", "depth_block"): DEPTH_BLOCK_MODES,
     ("sim", "side"): ("", "left", "right"),
     ("sim", "rear"): ("", "near", "far"),
     ("sim", "load"): ("", "flat", "heaps", "part", "empty", "above-rim"),  # LOAD_KINDS

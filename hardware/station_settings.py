@@ -11,6 +11,7 @@ from hardware.mount import LidarMount
 
 SCHEMA_VERSION = 1
 PARITIES = ("N", "E", "O")
+DEPTH_BLOCK_MODES = ("auto", "required", "off")  # hardware.arm.depth_block AUTO, REQUIRED, OFF
 LIDAR_SOURCES = ("sim", "udp", "pcap")
 LIDAR_MODELS = (
     "VLP16",
@@ -126,6 +127,9 @@ class ArmStationSettings:
     ack_timeout: float = 5.0
     plan_timeout: float = 900.0
     link_lost_timeout: float = 30.0
+    # "auto": probe whether the controller holds the DEPTH block and send plans without it when
+    # it does not; "required": refuse to send then; "off": never write it
+    depth_block: str = "auto"
 
 
 @dataclass
@@ -140,6 +144,7 @@ class SimSettings:
     rear: str = ""  # "" | "near" | "far"
     hard: list[str] = field(default_factory=list)
     seconds_per_point: float = 3.0  # simulated arm: time per sampling point
+    arm_depth_block: bool = True  # False: the simulated controller's older map, ending at 300
     mount_error: SimMountError = field(default_factory=SimMountError)
     load: str = ""  # "" drawn from the seed, or one of hardware.sim.loads.LOAD_KINDS
     dark: str = ""  # "" drawn, "yes" dark panel spans, "no" none

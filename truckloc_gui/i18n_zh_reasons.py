@@ -44,6 +44,10 @@ ZH_CN_REASONS: dict[str, str] = {
     "{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it": "{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口",
     "{device}: no valid answer within {timeout:g} s on {port}": "{device}：在 {port} 上 {timeout:g} 秒内没有有效应答",
     "no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address": "UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址",
+    # the arm's DEPTH block (hardware.arm.depth_block)
+    "arm controller does not take the DEPTH block (registers 300..303 answer 'illegal data address'): depth limits are not sent; the controller's own depth logic applies": "机械臂控制器不接收 DEPTH 块（寄存器 300..303 应答“非法数据地址”）：不发送深度限值；由控制器自身的深度逻辑控制",
+    'arm controller does not take the DEPTH block (registers 300..303 answer \'illegal data address\') and [arm] depth_block is "required": nothing was sent; load the controller program with the DEPTH block (docs/contract.md) or set depth_block = "auto"': '机械臂控制器不接收 DEPTH 块（寄存器 300..303 应答“非法数据地址”），而 [arm] depth_block 为 "required"：未发送任何内容；请为控制器装入含 DEPTH 块的程序（docs/contract.md），或设置 depth_block = "auto"',
+    'depth limits are not sent ([arm] depth_block = "off"); the controller\'s own depth logic applies': '不发送深度限值（[arm] depth_block = "off"）；由控制器自身的深度逻辑控制',
 }
 
 # Words a message quotes as figures (a panel's name, a device's name), said in Chinese too.

@@ -14,7 +14,7 @@ from PySide6.QtWidgets import QApplication, QMainWindow, QMessageBox
 from core.errors import InputError
 from hardware.protocols import DeviceState
 from truckloc_gui import prefs
-from truckloc_gui.controllers.arm import ArmController
+from truckloc_gui.controllers.arm import ArmController, depth_note
 from truckloc_gui.controllers.flow import OperatorFlow, Step
 from truckloc_gui.controllers.jobs import JobOwner
 from truckloc_gui.controllers.locate import LocateController
@@ -302,15 +302,18 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
             heights=_plan_heights(self.flow.result),
         )
         draw_sampling_progress(self.view, self.flow.result, outcome.done_count, outcome.state)
+        note = depth_note(outcome)
         if outcome.done:
             self.flow.go(
-                Step.DONE, self.tr("All %d points sampled. Press Next truck.") % outcome.count
+                Step.DONE,
+                self.tr("All %d points sampled. Press Next truck.") % outcome.count + note,
             )
         elif outcome.state == 4:
             self.flow.go(
                 Step.STOPPED,
                 self.tr("Sampling aborted after %d of %d points.")
-                % (outcome.done_count, outcome.count),
+                % (outcome.done_count, outcome.count)
+                + note,
             )
         else:
             self.flow.go(
@@ -318,7 +321,8 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
                 self.tr(
                     "The arm reported fault %d after %d of %d points; clear it on the arm's panel."
                 )
-                % (outcome.fault, outcome.done_count, outcome.count),
+                % (outcome.fault, outcome.done_count, outcome.count)
+                + note,
             )
 
     @Slot(object)

@@ -34,19 +34,23 @@ def arm_settings(arm: ArmStationSettings) -> ArmSettings:
         ack_timeout=arm.ack_timeout,
         plan_timeout=arm.plan_timeout,
         link_lost_timeout=arm.link_lost_timeout,
+        depth_block=arm.depth_block,
     )
 
 
 class SimulatedArm(ArmLink):
     """The real ArmLink talking to a simulated controller over a pty pair it owns."""
 
-    def __init__(self, settings: ArmSettings, seconds_per_point: float = 3.0) -> None:
+    def __init__(
+        self, settings: ArmSettings, seconds_per_point: float = 3.0, depth_block: bool = True
+    ) -> None:
         from hardware.ptycable import PtyCable
 
         self.cable = PtyCable()
         line = dataclasses.replace(settings.line, port=self.cable.a_path, parity="N")
         super().__init__(dataclasses.replace(settings, line=line), name="simulated arm")
         self.seconds_per_point = seconds_per_point
+        self.controller_depth_block = depth_block
         self.controller: SimController | None = None
 
     def connect(self) -> None:
@@ -61,7 +65,10 @@ class SimulatedArm(ArmLink):
                 baudrate=line.baudrate,
                 parity="N",
                 unit=line.unit,
-                settings=ControllerSettings(seconds_per_point=self.seconds_per_point),
+                settings=ControllerSettings(
+                    seconds_per_point=self.seconds_per_point,
+                    depth_block=self.controller_depth_block,
+                ),
             ).start()
         super().connect()
 
@@ -77,5 +84,9 @@ def arm_from_settings(arm: ArmStationSettings, sim: SimSettings | None = None) -
     """The Arm for the station's [arm] table (not yet connected)."""
     settings = arm_settings(arm)
     if arm.port == "sim":
-        return SimulatedArm(settings, seconds_per_point=sim.seconds_per_point if sim else 3.0)
+        return SimulatedArm(
+            settings,
+            seconds_per_point=sim.seconds_per_point if sim else 3.0,
+            depth_block=sim.arm_depth_block if sim else True,
+        )
     return ArmLink(settings)

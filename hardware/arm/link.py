@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from core.errors import DeviceDisconnected, DeviceError, DeviceTimeout, InputError, ProtocolError
+from hardware.arm import depth_block as db
 from hardware.arm import registers as rm
 from hardware.modbus_line import LineSettings, ModbusLine
 from hardware.protocols import DeviceState, PlanOutcome, PlanProgress
@@ -29,6 +30,7 @@ class ArmSettings:
     plan_timeout: float = 900.0  # s for a whole plan
     link_lost_timeout: float = 30.0  # s to wait for the line to come back mid-plan
     verify_attempts: int = 3  # write + read-back rounds before a mismatch is reported
+    depth_block: str = db.AUTO  # "auto" probe the controller, "required", "off" never write it
     names: dict[str, str] = field(default_factory=dict)
 
 
@@ -54,6 +56,8 @@ class ArmLink:
         self._hb_value = 0
         self.heartbeat_errors = 0
         self._abort_requested = threading.Event()
+        self._depth_held: bool | None = None  # probed once per connection
+        self.depth_status = ""  # what the last plan did with its depths (depth_block.SENT, ...)
 
     @property
     def state(self) -> DeviceState:
@@ -73,7 +77,14 @@ class ArmLink:
                 f"arm controller speaks protocol {regs[0]}, truckloc needs {rm.PROTOCOL_VERSION}"
             )
         self._state = DeviceState.CONNECTED
+        self._depth_held = None
         self._start_heartbeat()
+
+    def holds_depth_block(self) -> bool:
+        """Whether the controller holds the DEPTH block; asked once per connection."""
+        if self._depth_held is None:
+            self._depth_held = db.probe_depth_block(self.line)
+        return self._depth_held
 
     def disconnect(self) -> None:
         self._hb_stop.set()
@@ -156,12 +167,15 @@ class ArmLink:
         mm = self._check_points(points_arm)
         depth_mm = self._check_depths(depths_arm, mm.shape[0])
         self._abort_requested.clear()
+        self.depth_status = ""
         plan_id = self._prepare(mm, depth_mm)
         try:
             self._start_once(plan_id, mm)
             outcome = self._follow(plan_id, mm, on_progress, stop)
         finally:
             self._state = DeviceState.CONNECTED if self.line.connected else DeviceState.DISCONNECTED
+        outcome.info["depth_block"] = self.depth_status
+        outcome.info["depth_note"] = db.note_text(self.depth_status)
         if outcome.state == rm.STATE_FAULT:
             self._state = DeviceState.FAULT
         return outcome
@@ -184,9 +198,12 @@ class ArmLink:
                         f"arm controller is not ready ({status_names(status)}); {what}"
                     )
                 plan_id = rm.next_plan_id(status["ACK_PLAN"])
+                mode = self.settings.depth_block
+                held = self.holds_depth_block() if db.needs_probe(mode, depth_mm) else None
+                sent, self.depth_status = db.depths_to_send(mode, held, depth_mm)
                 self._state = DeviceState.BUSY
                 written = True
-                self._write_verified(plan_id, mm, depth_mm)
+                self._write_verified(plan_id, mm, sent)
                 self._beat_now()
                 return plan_id
             except (DeviceTimeout, DeviceDisconnected) as err:

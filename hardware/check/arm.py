@@ -1,17 +1,19 @@
 """The arm controller on its own: PROTOCOL, STATE and FAULT read, a heartbeat written and read
-back. No plan is written or started."""
+back, and whether it holds the DEPTH block. No plan is written or started."""
 
 from __future__ import annotations
 
 import contextlib
 
 from core.errors import DeviceError, ProtocolError
+from hardware.arm import depth_block as db
 from hardware.arm import registers as rm
+from hardware.arm.link import ArmLink
 from hardware.check.report import CheckStep, failed, passed, skipped
 from hardware.station_settings import Station
 
 DEV = "arm"
-NAMES = ("protocol", "state and fault", "heartbeat")
+NAMES = ("protocol", "state and fault", "heartbeat", "depth block")
 
 
 def check_arm(station: Station) -> list[CheckStep]:
@@ -88,9 +90,28 @@ def check_arm(station: Station) -> list[CheckStep]:
             )
         else:
             steps.append(passed(DEV, "heartbeat", figure))
+        steps.append(_depth_step(link, a.depth_block))
         return steps
     except DeviceError as err:
         return [failed(DEV, "state and fault", str(err), "check the line and try again")]
     finally:
         with contextlib.suppress(Exception):
             link.disconnect()
+
+
+def _depth_step(link: ArmLink, mode: str) -> CheckStep:
+    """Whether plans carry their depth limits: the DEPTH block probed as a plan would."""
+    span = f"registers {rm.DEPTH}..{rm.DEPTH + rm.DEPTH_WORDS - 1}"
+    if mode == db.OFF:
+        return skipped(DEV, "depth block", db.note_text(db.SENT_OFF))
+    if link.holds_depth_block():
+        return passed(DEV, "depth block", f"{span} answer: depth limits are sent with each plan")
+    if mode == db.REQUIRED:
+        return failed(
+            DEV,
+            "depth block",
+            f"{span} answer 'illegal data address' and [arm] depth_block is \"required\"",
+            "load the controller program with the DEPTH block (docs/contract.md), or set "
+            '[arm] depth_block = "auto" to send plans without depth limits',
+        )
+    return passed(DEV, "depth block", db.note_text(db.NOT_HELD))

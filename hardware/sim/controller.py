@@ -34,6 +34,12 @@ class ControllerSettings:
     boot_seconds: float = 0.5  # s of silence after a restart
     fault_hold_seconds: float | None = None  # a fault clears itself after this (None: stays)
     truck: TruckGeometry | None = None  # when set, every probe is checked against it first
+    depth_block: bool = True  # False: an older map that ends before 300 (exception 2 past it)
+
+    @property
+    def register_span(self) -> int:
+        """Holding registers it answers, 0..span-1; a request past them is an illegal address."""
+        return rm.REGISTER_SPAN if self.depth_block else rm.DEPTH
 
 
 @dataclass
@@ -184,11 +190,13 @@ class ControllerModel:
             return
         words = regs[rm.POINTS : rm.POINTS + rm.POINT_WORDS * count]
         mm = [tuple(int(v) for v in row) for row in rm.words_to_mm(words)]
-        block = regs[rm.DEPTH : rm.DEPTH + rm.DEPTH_WORDS * count]
-        depths: list[tuple[int, int] | None] = [
-            None if (s == 0 and d == 0) else (int(s), int(d))  # all zero: a plan without them
-            for s, d in rm.words_to_depths(block)
-        ]
+        depths: list[tuple[int, int] | None] = [None] * count
+        if self.settings.depth_block:
+            block = regs[rm.DEPTH : rm.DEPTH + rm.DEPTH_WORDS * count]
+            depths = [
+                None if (s == 0 and d == 0) else (int(s), int(d))  # all zero: a plan without them
+                for s, d in rm.words_to_depths(block)
+            ]
         self._plan = _Plan(plan_id=plan_id, mm=mm, started=now, depths=depths)  # type: ignore[arg-type]
         self.starts.append(plan_id)
         regs[rm.ACK_PLAN] = plan_id
@@ -276,7 +284,7 @@ class SimController:
         )
 
     def _device(self) -> SimDevice:
-        return model_device(self.model, self.unit, rm.REGISTER_SPAN)
+        return model_device(self.model, self.unit, self.model.settings.register_span)
 
     def _trace(self, sending: bool, data: bytes) -> bytes:
         return data if self.model.answering() else b""

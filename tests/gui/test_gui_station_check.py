@@ -22,7 +22,7 @@ def test_station_check_page_runs_the_check_in_a_worker(window, qtbot, tmp_path: 
     assert tab.running and not tab.run_button.isEnabled()  # the window is not waiting on it
     qtbot.waitUntil(lambda: tab.report is not None, timeout=120_000)
     outcomes = [tab.steps.item(i).text().split()[0] for i in range(tab.steps.count())]
-    assert len(outcomes) == 17 and outcomes.count("PASS") == 17
+    assert len(outcomes) == 18 and outcomes.count("PASS") == 18
     assert "All steps passed" in tab.summary.text()
     window.records.sign_in_with("Li Wei", "4821")  # the document names who ran the check
     paths = tab.save_to(tmp_path / "report")

@@ -46,7 +46,7 @@ def test_the_simulated_station_passes_every_step(tmp_path: Path, capsys) -> None
     assert code == 0, printed
     doc = json.loads((tmp_path / "report" / "station-check.json").read_text())
     steps = {(s["device"], s["name"]): s["outcome"] for s in doc["steps"]}
-    assert doc["ok"] is True and len(steps) == 17
+    assert doc["ok"] is True and len(steps) == 18
     assert [k for k, v in steps.items() if v != PASS] == []
     assert {d for d, _ in steps} == {"lidar", "drive", "scan", "arm"}
     assert "ALL STEPS PASSED" in (tmp_path / "report" / "station-check.txt").read_text()
@@ -148,7 +148,7 @@ def test_a_silent_arm_fails_at_protocol(cable: PtyCable) -> None:
         ctl.stop()
     assert steps[0].name == "protocol" and steps[0].outcome == FAIL
     assert "no answer" in steps[0].figure and "[arm] port" in steps[0].advice
-    assert [s.outcome for s in steps[1:]] == [SKIP, SKIP]
+    assert [s.outcome for s in steps[1:]] == [SKIP, SKIP, SKIP]
     assert ctl.model.starts == []  # nothing was started
 
 

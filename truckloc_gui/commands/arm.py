@@ -73,6 +73,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="the site file with --truth (default: site.toml beside the truth file)",
     )
     p.add_argument(
+        "--without-depth-block",
+        action="store_true",
+        help="an older controller whose register map ends before 300: the DEPTH block's "
+        "registers answer 'illegal data address'",
+    )
+    p.add_argument(
         "--fault-hold",
         type=float,
         default=10.0,
@@ -175,6 +181,7 @@ def _point_text(points: np.ndarray, depths: np.ndarray | None, k: int) -> str:
 
 def _send(args: argparse.Namespace) -> int:
     from hardware.arm import registers as rm
+    from hardware.arm.depth_block import SENT, note_text
     from hardware.protocols import PlanOutcome, PlanProgress
 
     points, depths = load_plan_with_depths(args.result)
@@ -183,9 +190,15 @@ def _send(args: argparse.Namespace) -> int:
     result: dict[str, Any] = {}
     printed = [0]
 
+    said: list[np.ndarray | None] = []
+
     def progress(p: PlanProgress) -> None:
+        if not said:  # the plan has started: say once whether its depth limits went with it
+            said.append(depths if link.depth_status == SENT else None)
+            if note_text(link.depth_status):
+                print(note_text(link.depth_status), flush=True)
         for k in range(printed[0], p.done_count):
-            print(f"point {k + 1}/{p.count} sampled: {_point_text(points, depths, k)}", flush=True)
+            print(f"point {k + 1}/{p.count} sampled: {_point_text(points, said[0], k)}", flush=True)
         printed[0] = max(printed[0], p.done_count)
 
     finished = threading.Event()
@@ -252,7 +265,10 @@ def _simulate(args: argparse.Namespace) -> int:
     elif args.site is not None:
         raise InputError("--site goes with --truth (the simulated truck to check probes against)")
     settings = ControllerSettings(
-        seconds_per_point=args.seconds_per_point, fault_hold_seconds=args.fault_hold, truck=truck
+        seconds_per_point=args.seconds_per_point,
+        fault_hold_seconds=args.fault_hold,
+        truck=truck,
+        depth_block=not args.without_depth_block,
     )
     ctl = SimController(port, baudrate=arm.baud, parity=parity, unit=arm.unit, settings=settings)
     # a service manager's SIGTERM stops it as Ctrl-C does, so the pty folder goes too
@@ -285,9 +301,10 @@ def _serve(ctl: Any, arm: Any, parity: str, seconds: float, cable: Any, port: st
     from hardware.arm import registers as rm
 
     where = cable.a_path if cable is not None else f"the other end of {port}"
+    older = "" if ctl.model.settings.depth_block else ", older map without the DEPTH block"
     print(
         f"simulated arm controller, unit {arm.unit}, {arm.baud} baud, parity {parity}, "
-        f"{seconds:g} s per point",
+        f"{seconds:g} s per point{older}",
         flush=True,
     )
     print(f"connect truckloc to: {where}", flush=True)

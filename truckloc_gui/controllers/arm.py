@@ -11,9 +11,20 @@ import numpy as np
 from PySide6.QtCore import QObject, Signal, Slot
 
 from core.errors import DeviceDisconnected, DeviceError, InputError
+from hardware.arm.depth_block import NOTES
 from hardware.protocols import Arm, DeviceState, PlanOutcome, PlanProgress
 from truckloc_gui.controllers.device import DeviceController
 from truckloc_gui.controllers.jobs import Job
+from truckloc_gui.i18n import translate_message
+
+
+def depth_note(outcome: PlanOutcome) -> str:
+    """' ' and what became of the plan's depth limits when a person must know (sent without
+    them: an older controller, or [arm] depth_block = "off"), in the UI's language; else ''."""
+    msg = NOTES.get(str(outcome.info.get("depth_block", "")))
+    if msg is None:
+        return ""
+    return " " + translate_message(msg, {}, str(outcome.info.get("depth_note", "")))
 
 
 class RefusedPlanError(InputError):
