@@ -15,6 +15,7 @@ import numpy as np
 from core.cloud import Cloud, make_cloud
 from core.errors import DeviceError
 from core.pcd import save_pcd
+from hardware.motor.messages import M_ENCODER_TOO_FEW
 from hardware.scanslice import ScanSlice
 
 TWO_PI = 2.0 * math.pi
@@ -90,7 +91,7 @@ class EncoderTrack:
     def angle_at(self, times: np.ndarray) -> np.ndarray:
         """Motor angle (rad, not wrapped) at each time, linear between the readings' best times."""
         if len(self.t) < 2:
-            raise DeviceError("the motor encoder gave fewer than two readings")
+            raise DeviceError.of(M_ENCODER_TOO_FEW)
         c = np.asarray(self.counts, dtype=np.float64)
         return np.interp(times, self.times(), c) * (TWO_PI / self.counts_per_rev)
 

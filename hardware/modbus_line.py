@@ -42,6 +42,23 @@ M_PORT_HELD = register(
 M_NO_ANSWER = register(
     "device_no_answer", "{device}: no valid answer within {timeout:g} s on {port}"
 )
+M_REFUSED_READ = register(
+    "device_refused_read", "{device}: refused to read registers {first}..{last} ({reply})"
+)
+M_REFUSED_WRITE = register(
+    "device_refused_write", "{device}: refused to write registers from {address} ({reply})"
+)
+_LATE = "a late answer to an earlier request"
+M_LATE_READ = register(
+    "device_late_read", "{device}: answered {got} registers, asked for {count} (" + _LATE + ")"
+)
+M_LATE_WRITE = register(
+    "device_late_write",
+    "{device}: the answer to writing {count} registers at {address} was not its echo "
+    "(function {function}, address {echo_address}, count {echo_count}): " + _LATE,
+)
+M_LINK_LOST = register("device_link_lost", "{device}: link to {port} lost ({detail})")
+M_MODBUS = register("device_modbus_error", "{device}: {detail}")
 
 
 class RefusedRequestError(ProtocolError):
@@ -50,8 +67,8 @@ class RefusedRequestError(ProtocolError):
     code: int = 0
 
 
-def _refused(text: str, reply: object) -> RefusedRequestError:
-    err = RefusedRequestError(text)
+def _refused(msg_id: str, reply: object, **figures: object) -> RefusedRequestError:
+    err = RefusedRequestError.of(msg_id, reply=str(reply), **figures)
     err.code = int(getattr(reply, "exception_code", 0) or 0)
     return err
 
@@ -174,29 +191,29 @@ class ModbusLine:
         rr = client.read_holding_registers(address, count=count, device_id=self.settings.unit)
         if rr.isError():
             raise _refused(
-                f"{self.name}: refused to read registers {address}..{address + count - 1} ({rr})",
-                rr,
+                M_REFUSED_READ, rr, device=self.name, first=address, last=address + count - 1
             )
         regs = list(rr.registers)
         if len(regs) != count:  # RTU has no transaction ids: a late answer to an earlier request
             self.errors += 1
-            raise DeviceTimeout(
-                f"{self.name}: answered {len(regs)} registers, asked for {count} (a late answer "
-                "to an earlier request)"
-            )
+            raise DeviceTimeout.of(M_LATE_READ, device=self.name, got=len(regs), count=count)
         return regs
 
     def _write_once(self, client: ModbusSerialClient, address: int, values: list[int]) -> None:
         rr = client.write_registers(address, values, device_id=self.settings.unit)
         if rr.isError():
-            raise _refused(f"{self.name}: refused to write registers from {address} ({rr})", rr)
+            raise _refused(M_REFUSED_WRITE, rr, device=self.name, address=address)
         echo = tuple(getattr(rr, k, None) for k in ("function_code", "address", "count"))
         if echo != (16, address, len(values)):  # RTU has no transaction ids: not this write's
             self.errors += 1
-            raise DeviceTimeout(
-                f"{self.name}: the answer to writing {len(values)} registers at {address} was "
-                f"not its echo (function {echo[0]}, address {echo[1]}, count {echo[2]}): a late "
-                "answer to an earlier request"
+            raise DeviceTimeout.of(
+                M_LATE_WRITE,
+                device=self.name,
+                count=len(values),
+                address=address,
+                function=echo[0],
+                echo_address=echo[1],
+                echo_count=echo[2],
             )
 
     def _once(self, op: Callable[[ModbusSerialClient], T]) -> T:
@@ -219,12 +236,12 @@ class ModbusLine:
             except (ConnectionException, serial.SerialException, OSError) as err:
                 self.errors += 1
                 self.close()
-                raise DeviceDisconnected(
-                    f"{self.name}: link to {self.settings.port} lost ({err})"
+                raise DeviceDisconnected.of(
+                    M_LINK_LOST, device=self.name, port=self.settings.port, detail=str(err)
                 ) from err
             except ModbusException as err:
                 self.errors += 1
-                raise ProtocolError(f"{self.name}: {err}") from err
+                raise ProtocolError.of(M_MODBUS, device=self.name, detail=str(err)) from err
 
     def _retry(self, op: Callable[[ModbusSerialClient], T]) -> T:
         delay = self.settings.backoff

@@ -17,6 +17,7 @@ from hardware.assembly import EncoderTrack
 from hardware.lidar.pcap import paced, read_pcap_packets
 from hardware.lidar.receiver import PacketCounter, UdpReceiver
 from hardware.motor.drive import ModbusDrive
+from hardware.motor.messages import M_FAULT, M_SPINUP
 from hardware.protocols import DeviceState
 from hardware.recording import RecordingWriter
 from hardware.scanslice import ScanSlice
@@ -111,7 +112,7 @@ class RotatingScanner:
             track.add(status.stamp, status.counts, status.spread)
             live.append((status.t_start, status.t_end, status.counts))
             if status.fault:
-                raise DeviceError("motor drive reports a fault; check the drive and its display")
+                raise DeviceError.of(M_FAULT)
             measured = track.rpm_between(status.stamp - window, status.stamp)
             if (
                 status.at_speed
@@ -121,10 +122,7 @@ class RotatingScanner:
                 return status.t_end
             time.sleep(m.poll_s)
         rpm = track.rpm_between(track.last_time - window, track.last_time)
-        raise DeviceError(
-            f"motor did not reach {m.speed_rpm:g} rpm within {m.spinup_timeout:g} s "
-            f"(measured {rpm:.3f} rpm)"
-        )
+        raise DeviceError.of(M_SPINUP, rpm=m.speed_rpm, timeout=m.spinup_timeout, measured=rpm)
 
     def _poll(self, drive: ModbusDrive, live: LiveReadings, halt: threading.Event) -> None:
         while not halt.is_set():

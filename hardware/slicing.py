@@ -16,6 +16,7 @@ from core.errors import DeviceError
 from hardware.assembly import TWO_PI, EncoderTrack, reading_stamp
 from hardware.lidar.decode import PacketDecoder, Revolution
 from hardware.lidar.receiver import PacketCounter
+from hardware.motor.messages import M_ENCODER_STOPPED, M_ENCODER_UNREADABLE
 from hardware.mount import LidarMount, lidar_to_scanner
 from hardware.scanslice import ScanSlice
 from hardware.station_settings import Station
@@ -119,13 +120,13 @@ class LiveReadings:
         while True:
             if self.errors:
                 err = self.errors[0]
-                raise DeviceError(f"motor encoder could not be read: {err}") from err
+                raise DeviceError.of(M_ENCODER_UNREADABLE, err=err) from err
             with self.lock:
                 n = readings_needed(self.readings, end, settle_s)
             if n is not None:
                 return n
             if time.monotonic() > deadline:
-                raise DeviceError("motor encoder readings stopped arriving")
+                raise DeviceError.of(M_ENCODER_STOPPED)
             time.sleep(0.005)
 
     def take(self, lo: int, hi: int) -> list[Reading]:
@@ -143,7 +144,7 @@ class RecordedReadings:
         n = readings_needed(self.readings, end, settle_s)
         if n is None:
             if not self.readings or self.readings[-1][1] < end:
-                raise DeviceError("motor encoder readings stopped arriving")
+                raise DeviceError.of(M_ENCODER_STOPPED)
             n = len(self.readings)
         return n
 

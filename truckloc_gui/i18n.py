@@ -81,14 +81,21 @@ def translate_message(msg_id: str | None, figures: dict[str, Any], english: str)
     translated = QCoreApplication.translate(REASON_CONTEXT, template)
     if translated == template:
         return english
-    said = {
-        k: QCoreApplication.translate(FIGURE_CONTEXT, v) if isinstance(v, str) else v
-        for k, v in figures.items()
-    }
+    said = {k: _said_figure(v) for k, v in figures.items()}
     try:
         return translated.format(**said)
     except (KeyError, IndexError, ValueError):
         return english
+
+
+def _said_figure(value: Any) -> Any:
+    """A figure in the UI's language: a word from the figures' table, or an error quoted in a
+    message (a lost link's own cause) said in turn."""
+    if isinstance(value, str):
+        return QCoreApplication.translate(FIGURE_CONTEXT, value)
+    if isinstance(value, BaseException):
+        return error_text(value)
+    return value
 
 
 def refusal_text(result: Any) -> str:

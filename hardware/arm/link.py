@@ -14,6 +14,7 @@ import numpy as np
 
 from core.errors import DeviceDisconnected, DeviceError, DeviceTimeout, InputError, ProtocolError
 from hardware.arm import depth_block as db
+from hardware.arm import messages as msg
 from hardware.arm import registers as rm
 from hardware.modbus_line import LineSettings, ModbusLine
 from hardware.protocols import DeviceState, PlanOutcome, PlanProgress
@@ -34,13 +35,21 @@ class ArmSettings:
     names: dict[str, str] = field(default_factory=dict)
 
 
+def status_figures(regs: dict[str, int]) -> dict[str, object]:
+    """The registers a status line quotes, by the names its message gives them."""
+    return {
+        "state": rm.STATE_NAMES.get(regs["STATE"], f"unknown({regs['STATE']})"),
+        "fault": regs["FAULT"],
+        "done": regs["DONE_COUNT"],
+        "ack": regs["ACK_PLAN"],
+        "plan": regs["PLAN_ID"],
+        "count": regs["COUNT"],
+    }
+
+
 def status_names(regs: dict[str, int]) -> str:
     """One line for a person: state name, fault, done count, plan ids."""
-    state = rm.STATE_NAMES.get(regs["STATE"], f"unknown({regs['STATE']})")
-    return (
-        f"state {state}, fault {regs['FAULT']}, done {regs['DONE_COUNT']}, "
-        f"ack plan {regs['ACK_PLAN']}, plan {regs['PLAN_ID']} ({regs['COUNT']} points)"
-    )
+    return msg.STATUS.format(**status_figures(regs))
 
 
 class ArmLink:
@@ -73,9 +82,7 @@ class ArmLink:
             raise
         if regs[0] != rm.PROTOCOL_VERSION:
             self.line.close()
-            raise ProtocolError(
-                f"arm controller speaks protocol {regs[0]}, truckloc needs {rm.PROTOCOL_VERSION}"
-            )
+            raise ProtocolError.of(msg.M_PROTOCOL, got=regs[0], need=rm.PROTOCOL_VERSION)
         self._state = DeviceState.CONNECTED
         self._depth_held = None
         self._start_heartbeat()
@@ -193,9 +200,9 @@ class ArmLink:
                 self._state = DeviceState.CONNECTED
                 status = self._wait_ready()
                 if status["STATE"] != rm.STATE_READY:
-                    what = "it was not started" if written else "nothing was sent"
-                    raise DeviceError(
-                        f"arm controller is not ready ({status_names(status)}); {what}"
+                    raise DeviceError.of(
+                        msg.M_NOT_READY_WRITTEN if written else msg.M_NOT_READY,
+                        **status_figures(status),
                     )
                 plan_id = rm.next_plan_id(status["ACK_PLAN"])
                 mode = self.settings.depth_block
@@ -212,14 +219,10 @@ class ArmLink:
                 lost_since = lost_since or time.monotonic()
                 lost = time.monotonic() - lost_since
                 if lost > self.settings.link_lost_timeout:
-                    what = (
-                        "the plan's points may have been written in part, but it was not started"
-                        if written
-                        else "nothing was written"
-                    )
-                    raise type(err)(
-                        f"lost the arm link before the plan was started, for {lost:.1f} s "
-                        f"({err}); {what}"
+                    raise type(err).of(
+                        msg.M_LOST_BEFORE_WRITTEN if written else msg.M_LOST_BEFORE_NOTHING,
+                        lost=lost,
+                        err=err,
                     ) from err
                 time.sleep(self.settings.poll_s)
             except BaseException:
@@ -273,10 +276,7 @@ class ArmLink:
             self.line.write(rm.PLAN_ID, [plan_id, count])
             if self._matches(plan_id, mm) and self._depths_match(depth_mm):
                 return
-        raise ProtocolError(
-            f"arm controller does not hold the plan as written after "
-            f"{self.settings.verify_attempts} attempts; plan {plan_id} was not started"
-        )
+        raise ProtocolError.of(msg.M_VERIFY, attempts=self.settings.verify_attempts, plan=plan_id)
 
     def _matches(self, plan_id: int, mm: np.ndarray) -> bool:
         back = self.line.read(rm.PLAN_ID, 2)
@@ -317,40 +317,30 @@ class ArmLink:
                 self._give_up_start(plan_id, regs)
             assert regs is not None
             if regs[rm.STATE] != rm.STATE_READY:
-                raise DeviceError(
-                    f"arm controller refused plan {plan_id} "
-                    f"(state {rm.STATE_NAMES.get(regs[rm.STATE], regs[rm.STATE])}, "
-                    f"fault {regs[rm.FAULT]}); it was not started"
+                raise DeviceError.of(
+                    msg.M_REFUSED,
+                    plan=plan_id,
+                    state=rm.STATE_NAMES.get(regs[rm.STATE], regs[rm.STATE]),
+                    fault=regs[rm.FAULT],
                 )
             if not self._matches(plan_id, mm):
-                raise ProtocolError(
-                    f"arm controller lost plan {plan_id} before starting it "
-                    "(restarted?); it was not started, send it again"
-                )
+                raise ProtocolError.of(msg.M_LOST_PLAN, plan=plan_id)
             if issued >= self.settings.verify_attempts:
-                raise DeviceError(f"arm controller did not take plan {plan_id}; it was not started")
+                raise DeviceError.of(msg.M_NOT_TAKEN, plan=plan_id)
 
     def _give_up_start(self, plan_id: int, regs: list[int] | None) -> None:
         """No acknowledgement in time: say what is known, and withdraw a start still pending."""
-        wait = f"{self.settings.ack_timeout:g} s"
+        wait = self.settings.ack_timeout
         if regs is None:
-            raise DeviceTimeout(
-                f"no answer from the arm controller after the start of plan {plan_id} for "
-                f"{wait}: it may have started; check the machine before sending again"
-            )
+            raise DeviceTimeout.of(msg.M_NO_ANSWER_AFTER_START, plan=plan_id, wait=wait)
         if regs[rm.ACK_PLAN] == plan_id:
-            raise DeviceTimeout(
-                f"arm controller took plan {plan_id} but did not clear COMMAND within {wait}; "
-                "check the machine"
-            )
+            raise DeviceTimeout.of(msg.M_COMMAND_NOT_CLEARED, plan=plan_id, wait=wait)
         try:
             self.line.write(rm.COMMAND, [rm.COMMAND_ABORT])
-            withdrawn = "the start request was withdrawn (abort sent)"
+            withdrawn = msg.M_START_WITHDRAWN
         except DeviceError:
-            withdrawn = "the start request could not be withdrawn: check the machine"
-        raise DeviceTimeout(
-            f"arm controller did not take plan {plan_id} within {wait}; {withdrawn}"
-        )
+            withdrawn = msg.M_START_NOT_WITHDRAWN
+        raise DeviceTimeout.of(withdrawn, plan=plan_id, wait=wait)
 
     def _follow(
         self,
@@ -380,24 +370,23 @@ class ArmLink:
                 link_errors += 1
                 lost_since = lost_since or time.monotonic()
                 if time.monotonic() - lost_since > self.settings.link_lost_timeout:
-                    raise DeviceDisconnected(
-                        f"lost the arm link during plan {plan_id} after {done} of {count} points "
-                        f"({err}); the machine may still be running it: check it before "
-                        "sending again"
+                    raise DeviceDisconnected.of(
+                        msg.M_LOST_DURING, plan=plan_id, done=done, count=count, err=err
                     ) from err
                 time.sleep(self.settings.poll_s)
                 continue
             state, fault, done_now, ack = head[1], head[2], head[3], head[4]
             if ack != plan_id:
-                raise DeviceError(
-                    f"arm controller no longer holds plan {plan_id} (acknowledged {ack}, state "
-                    f"{rm.STATE_NAMES.get(state, state)}) after {done} of {count} points: it "
-                    "restarted; the plan was not restarted"
+                raise DeviceError.of(
+                    msg.M_RESTARTED,
+                    plan=plan_id,
+                    ack=ack,
+                    state=rm.STATE_NAMES.get(state, state),
+                    done=done,
+                    count=count,
                 )
             if done_now < done or done_now > count:
-                raise ProtocolError(
-                    f"arm controller reports {done_now} points done after {done} of {count}"
-                )
+                raise ProtocolError.of(msg.M_DONE_COUNT, done_now=done_now, done=done, count=count)
             done = done_now
             if (state, done) != last:
                 last = (state, done)
@@ -416,8 +405,11 @@ class ArmLink:
                 final = rm.STATE_DONE if done == count else rm.STATE_ABORTED
                 return PlanOutcome(plan_id, final, done, count, fault, info)
             if time.monotonic() > deadline:
-                raise DeviceTimeout(
-                    f"plan {plan_id} did not finish within "
-                    f"{self.settings.plan_timeout:g} s ({done} of {count} points)"
+                raise DeviceTimeout.of(
+                    msg.M_PLAN_TIMEOUT,
+                    plan=plan_id,
+                    timeout=self.settings.plan_timeout,
+                    done=done,
+                    count=count,
                 )
             time.sleep(self.settings.poll_s)

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from core.errors import DeviceError
 from hardware.assembly import reading_stamp
 from hardware.modbus_line import LineSettings, ModbusLine
+from hardware.motor.messages import M_SPEED_RANGE
 from hardware.station_settings import MotorSettings
 
 
@@ -74,10 +75,7 @@ class ModbusDrive:
         """Target speed in rpm (signed), written as ``rpm * speed_scale`` register units."""
         units = round(rpm * self.settings.speed_scale)
         if not -32768 <= units <= 32767:
-            raise DeviceError(
-                f"motor speed {rpm} rpm does not fit the drive's speed register "
-                f"(speed_scale {self.settings.speed_scale})"
-            )
+            raise DeviceError.of(M_SPEED_RANGE, rpm=rpm, scale=self.settings.speed_scale)
         self.line.write(self.settings.registers.speed, [units & 0xFFFF])
 
     def read_speed_setting(self) -> float:

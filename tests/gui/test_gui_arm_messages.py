@@ -58,3 +58,52 @@ def test_required_depth_block_is_a_dialog_in_chinese(window, qtbot, seeded, engl
     assert w.arm_ctl.arm.controller.model.starts == []
     _title, message = w.reporter.history[-1]
     assert ZH_CN_REASONS[REASONS[db.M_REQUIRED]] in message
+
+
+def test_arm_link_lost_mid_plan_said_in_chinese(window, qtbot, seeded, english_after):  # type: ignore[no-untyped-def]
+    seed, sim = seeded
+    station = fast_station(seed=seed)
+    station.sim.seconds_per_point = 0.5  # slow enough to pull the cable between two points
+    open_station(window, station=station)
+    window.show_cloud(sim.cloud)
+    window.flow.set_cloud(sim.cloud)
+    window.operator.locate_button.click()
+    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
+    assert window.flow.step == Step.PASSED, window.flow.result.error
+    switch_language(window, qtbot, "zh_CN")
+    window.operator.send_button.click()
+    qtbot.waitUntil(lambda: window.flow.done_count >= 1, timeout=10_000)
+    window.arm_ctl.arm.cable.pull()
+    qtbot.waitUntil(lambda: window.flow.step != Step.SENDING, timeout=20_000)
+    assert window.flow.step == Step.STOPPED
+    _title, message = window.reporter.history[-1]
+    assert "执行计划" in message and "与机械臂的连接中断" in message, message
+    assert "lost the arm link" not in message and "the machine may still be running" not in message
+    assert "机械臂控制器：" in message  # the line's own error, quoted inside, said in Chinese too
+
+
+def test_motor_and_line_errors_said_in_chinese(window, qtbot, english_after):  # type: ignore[no-untyped-def]
+    from core.errors import DeviceDisconnected, DeviceError, DeviceTimeout
+    from hardware.arm import messages as arm_msg
+    from hardware.modbus_line import M_NO_ANSWER
+    from hardware.motor import messages as motor_msg
+
+    spinup = DeviceError.of(motor_msg.M_SPINUP, rpm=1.5, timeout=20.0, measured=0.25)
+    assert str(spinup) == "motor did not reach 1.5 rpm within 20 s (measured 0.250 rpm)"
+    cause = DeviceTimeout.of(M_NO_ANSWER, device="arm controller", timeout=0.5, port="/dev/ttyS1")
+    lost = DeviceDisconnected.of(arm_msg.M_LOST_DURING, plan=7, done=2, count=5, err=cause)
+    english = str(lost)
+    assert english.startswith("lost the arm link during plan 7 after 2 of 5 points (arm contr")
+    refused = DeviceError.of(arm_msg.M_REFUSED, plan=3, state="fault", fault=9)
+    switch_language(window, qtbot, "zh_CN")
+    for err in (spinup, lost, refused):
+        window.reporter.report(err, "device")
+    qtbot.waitUntil(lambda: len(window.reporter.history) >= 3, timeout=5_000)
+    messages = [m for _t, m in window.reporter.history[-3:]]
+    assert "电机未能在 20 秒内达到 1.5 rpm（实测 0.250 rpm）" in messages[0]
+    assert (
+        "执行计划 7 时与机械臂的连接中断，已完成 2 / 5 个点"
+        "（机械臂控制器：在 /dev/ttyS1 上 0.5 秒内没有有效应答）" in messages[1]
+    )
+    assert "机械臂控制器拒绝了计划 3（状态 故障，故障 9）" in messages[2]
+    assert str(lost) == english  # the CLI and the log keep the English

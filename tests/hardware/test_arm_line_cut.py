@@ -51,6 +51,7 @@ def test_a_cut_past_the_bound_says_nothing_was_written(arm_rig: ArmRig) -> None:
     with pytest.raises(DeviceError, match="before the plan was started") as err:
         link.send_plan(_points(3))
     assert "nothing was written" in str(err.value)
+    assert err.value.msg_id == "arm_lost_before_start"
     assert arm_rig.controller.model.starts == []
     cable.plug()
     out = link.send_plan(_points(2))

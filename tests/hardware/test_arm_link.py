@@ -144,8 +144,10 @@ def test_cable_pulled_for_good_is_reported_then_link_comes_back(arm_rig: ArmRig)
     link = arm_rig.link
     link.settings.link_lost_timeout = 0.6
     _later(0.25, arm_rig.cable.pull)
-    with pytest.raises(DeviceDisconnected, match="lost the arm link"):
+    with pytest.raises(DeviceDisconnected, match="lost the arm link") as got:
         link.send_plan(_points(32))
+    assert got.value.msg_id == "arm_lost_during_plan"  # the window says it in its language
+    assert isinstance(got.value.figures["err"], DeviceError)  # its cause, said in turn
     starts = list(arm_rig.controller.model.starts)
     assert len(starts) == 1
     time.sleep(1.2)  # the cable stays out longer than the controller's heartbeat timeout
@@ -168,8 +170,9 @@ def test_heartbeat_stall_stops_the_machine_safely(arm_rig: ArmRig) -> None:
 
 def test_controller_in_fault_refuses_and_nothing_is_written(arm_rig: ArmRig) -> None:
     arm_rig.controller.model.fault(9)
-    with pytest.raises(DeviceError, match=r"not ready.*fault 9"):
+    with pytest.raises(DeviceError, match=r"not ready.*fault 9") as got:
         arm_rig.link.send_plan(_points(3))
+    assert got.value.msg_id == "arm_not_ready" and got.value.figures["state"] == "fault"
     assert arm_rig.link.read_status()["PLAN_ID"] == 0
     arm_rig.controller.model.clear_fault()
     assert arm_rig.link.send_plan(_points(3)).done
@@ -184,8 +187,9 @@ def test_fault_mid_plan_is_the_outcome(arm_rig: ArmRig) -> None:
 
 def test_controller_restart_mid_plan_is_reported_and_not_restarted(arm_rig: ArmRig) -> None:
     _later(0.3, arm_rig.controller.model.restart)
-    with pytest.raises(DeviceError, match="restarted; the plan was not restarted"):
+    with pytest.raises(DeviceError, match="restarted; the plan was not restarted") as got:
         arm_rig.link.send_plan(_points(20))
+    assert got.value.msg_id == "arm_restarted"
     starts = list(arm_rig.controller.model.starts)
     assert len(starts) == 1
     time.sleep(0.3)
@@ -212,8 +216,9 @@ def test_controller_silent_right_after_the_start_is_never_restarted(arm_rig: Arm
 
     model.on_write = on_write  # type: ignore[method-assign]
     arm_rig.link.settings.ack_timeout = 0.8
-    with pytest.raises(DeviceTimeout, match="it may have started; check the machine"):
+    with pytest.raises(DeviceTimeout, match="it may have started; check the machine") as got:
         arm_rig.link.send_plan(_points(4))
+    assert got.value.msg_id == "arm_no_answer_after_start"
     with model.lock:
         model.advance()  # the machine took the start on its own clock
     assert len(model.starts) == 1
@@ -228,8 +233,13 @@ def test_start_that_is_never_taken_is_withdrawn(arm_rig: ArmRig) -> None:
     model = arm_rig.controller.model
     model.settings.accept_delay = 60.0  # the controller never gets round to the command
     arm_rig.link.settings.ack_timeout = 0.5
-    with pytest.raises(DeviceTimeout, match="withdrawn"):
+    with pytest.raises(DeviceTimeout, match="withdrawn") as got:
         arm_rig.link.send_plan(_points(3))
+    assert got.value.msg_id == "arm_start_withdrawn"
+    assert str(got.value) == (
+        "arm controller did not take plan 1 within 0.5 s; the start request was withdrawn "
+        "(abort sent)"
+    )
     model.settings.accept_delay = 0.0
     with model.lock:
         model.advance()

@@ -257,8 +257,9 @@ def test_motor_that_never_reaches_speed_is_refused(cable: PtyCable) -> None:
     rig = _Rig(cable)
     rig.sim.model.speed_factor = 0.7
     rig.station.motor.spinup_timeout = 0.8
-    with pytest.raises(DeviceError, match="did not reach 40 rpm"):
+    with pytest.raises(DeviceError, match="did not reach 40 rpm") as got:
         _scan(rig)
+    assert got.value.msg_id == "motor_spinup_timeout" and got.value.figures["rpm"] == 40
 
 
 def test_lost_packets_and_a_hole_make_the_scan_untrusted(cable: PtyCable) -> None:

@@ -1,0 +1,24 @@
+"""The motor drive's and its encoder's failures an operator meets, as registered messages
+(core.reasons), so the window says them in the operator's language while the CLI keeps the
+English; ``{err}`` is the line's own error, said in turn."""
+
+from __future__ import annotations
+
+from core.reasons import register
+
+M_SPEED_RANGE = register(
+    "motor_speed_range",
+    "motor speed {rpm} rpm does not fit the drive's speed register (speed_scale {scale})",
+)
+M_FAULT = register("motor_fault", "motor drive reports a fault; check the drive and its display")
+M_SPINUP = register(
+    "motor_spinup_timeout",
+    "motor did not reach {rpm:g} rpm within {timeout:g} s (measured {measured:.3f} rpm)",
+)
+M_ENCODER_UNREADABLE = register(
+    "motor_encoder_unreadable", "motor encoder could not be read: {err}"
+)
+M_ENCODER_STOPPED = register("motor_encoder_stopped", "motor encoder readings stopped arriving")
+M_ENCODER_TOO_FEW = register(
+    "motor_encoder_too_few", "the motor encoder gave fewer than two readings"
+)
