@@ -15,7 +15,8 @@ import numpy as np
 from core.cloud import Cloud, make_cloud
 from core.errors import DeviceError
 from core.pcd import save_pcd
-from hardware.motor.messages import M_ENCODER_TOO_FEW
+from core.reasons import Reason
+from hardware.motor.messages import M_ENCODER_TOO_FEW, M_JUMPED, M_NOT_AT_SPEED, M_STALLED
 from hardware.scanslice import ScanSlice
 
 TWO_PI = 2.0 * math.pi
@@ -105,9 +106,9 @@ class EncoderTrack:
         revs = (self.counts[j] - self.counts[i]) / self.counts_per_rev
         return revs / (t[j] - t[i]) * 60.0
 
-    def problems(self) -> list[str]:
+    def problems(self) -> list[Reason]:
         """Stalls, jumps and a wrong speed in the readings so far (new readings only)."""
-        out: list[str] = []
+        out: list[Reason] = []
         n = len(self.t)
         if n < 3:
             return out
@@ -125,23 +126,23 @@ class EncoderTrack:
         bad = np.flatnonzero((dc > limit) | (dc < -self.counts_per_rev / 720.0))
         for k in bad[:3]:
             deg = dc[k] * 360.0 / self.counts_per_rev
-            out.append(f"motor encoder jumped {deg:+.1f} degrees in {dt[k]:.2f} s")
+            out.append(Reason(M_JUMPED, {"deg": float(deg), "dt": float(dt[k])}))
         window = t >= t[-1] - self.stall_seconds
         if t[-1] - t[0] >= self.stall_seconds and np.count_nonzero(window) >= 2:
             moved = c[window][-1] - c[window][0]
             if moved < 0.1 * rate * (t[window][-1] - t[window][0]):
                 out.append(
-                    f"motor encoder stalled (moved {moved:.0f} counts in {self.stall_seconds:g} s)"
+                    Reason(M_STALLED, {"moved": float(moved), "seconds": self.stall_seconds})
                 )
         self.checked = n
         return out
 
-    def speed_problem(self, t0: float, t1: float) -> str | None:
+    def speed_problem(self, t0: float, t1: float) -> Reason | None:
         rpm = self.rpm_between(t0, t1)
         if math.isfinite(rpm) and abs(rpm - self.expected_rpm) > self.speed_tolerance * abs(
             self.expected_rpm
         ):
-            return f"motor not at speed: {rpm:.3f} rpm measured, {self.expected_rpm:g} rpm set"
+            return Reason(M_NOT_AT_SPEED, {"rpm": rpm, "expected": self.expected_rpm})
         return None
 
 

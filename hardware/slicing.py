@@ -13,10 +13,16 @@ from typing import Any, Protocol
 import numpy as np
 
 from core.errors import DeviceError
+from core.reasons import Reason
 from hardware.assembly import TWO_PI, EncoderTrack, reading_stamp
 from hardware.lidar.decode import PacketDecoder, Revolution
 from hardware.lidar.receiver import PacketCounter
-from hardware.motor.messages import M_ENCODER_STOPPED, M_ENCODER_UNREADABLE
+from hardware.motor.messages import (
+    M_ENCODER_STOPPED,
+    M_ENCODER_UNREADABLE,
+    M_SCAN_STOPPED,
+    Problems,
+)
 from hardware.mount import LidarMount, lidar_to_scanner
 from hardware.scanslice import ScanSlice
 from hardware.station_settings import Station
@@ -220,7 +226,7 @@ class SliceMaker:
             turned = angles - a0
             keep = turned < TWO_PI if has_motor else np.ones(len(turned), dtype=bool)
             xyz = lidar_to_scanner(rev.xyz[keep], angles[keep], self.mount)
-            problems: list[str] = []
+            problems: list[Reason] = []
             if has_motor:
                 problems = track.problems()
                 t_end = float(rev.time.max())
@@ -236,7 +242,7 @@ class SliceMaker:
             info: dict[str, Any] = {
                 "packets": counter.received - seen,
                 "lost_packets": counter.lost - lost,
-                "problems": problems,
+                "problems": [str(p) for p in problems],
             }
             if not has_motor:
                 info["revolutions_wanted"] = s.revolutions
@@ -256,7 +262,7 @@ class SliceMaker:
             )
             seen, lost = counter.received, counter.lost
             if problems:
-                raise DeviceError("scan stopped: " + "; ".join(problems))
+                raise DeviceError.of(M_SCAN_STOPPED, problems=Problems(problems))
             index += 1
             if (has_motor and progress >= 1.0) or (not has_motor and index >= s.revolutions):
                 return

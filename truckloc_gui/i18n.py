@@ -12,7 +12,7 @@ from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 from PySide6.QtGui import QFont, QFontDatabase
 from PySide6.QtWidgets import QApplication
 
-from core.reasons import REASONS
+from core.reasons import REASONS, Reason
 
 I18N_DIR = Path(__file__).resolve().parent.parent / "resources" / "i18n"
 LANGUAGES = {"en": "English", "zh_CN": "简体中文"}
@@ -89,13 +89,23 @@ def translate_message(msg_id: str | None, figures: dict[str, Any], english: str)
 
 
 def _said_figure(value: Any) -> Any:
-    """A figure in the UI's language: a word from the figures' table, or an error quoted in a
-    message (a lost link's own cause) said in turn."""
+    """A figure in the UI's language: a word from the figures' table, an error or a reason
+    quoted in a message (a lost link's own cause) said in turn, several of them one by one."""
     if isinstance(value, str):
         return QCoreApplication.translate(FIGURE_CONTEXT, value)
     if isinstance(value, BaseException):
         return error_text(value)
+    if isinstance(value, Reason):
+        return translate_message(value.id, value.figures, value.text)
+    if isinstance(value, tuple | list) and value and all(_quoted(v) for v in value):
+        return QCoreApplication.translate(FIGURE_CONTEXT, "; ").join(
+            str(_said_figure(v)) for v in value
+        )
     return value
+
+
+def _quoted(value: Any) -> bool:
+    return isinstance(value, BaseException | Reason)
 
 
 def refusal_text(result: Any) -> str:

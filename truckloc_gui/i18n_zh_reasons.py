@@ -79,6 +79,10 @@ ZH_CN_REASONS: dict[str, str] = {
     "motor encoder could not be read: {err}": "无法读取电机编码器：{err}",
     "motor encoder readings stopped arriving": "电机编码器读数中断",
     "the motor encoder gave fewer than two readings": "电机编码器的读数少于两个",
+    "motor encoder jumped {deg:+.1f} degrees in {dt:.2f} s": "电机编码器在 {dt:.2f} 秒内跳变 {deg:+.1f} 度",
+    "motor encoder stalled (moved {moved:.0f} counts in {seconds:g} s)": "电机编码器停滞（{seconds:g} 秒内只移动了 {moved:.0f} 个计数）",
+    "motor not at speed: {rpm:.3f} rpm measured, {expected:g} rpm set": "电机转速不对：实测 {rpm:.3f} rpm，设定 {expected:g} rpm",
+    "scan stopped: {problems}": "扫描已停止：{problems}",
 }
 
 # Words a message quotes as figures (a panel's name, a device's name), said in Chinese too.
@@ -94,6 +98,7 @@ ZH_CN_FIGURES: dict[str, str] = {
     "five-point": "五点法",
     "grid": "网格",
     "custom": "自定义",
+    "; ": "；",  # between several problems quoted in one message
     # the arm controller's states (hardware.arm.registers.STATE_NAMES)
     "ready": "就绪",
     "moving": "移动中",

@@ -107,3 +107,28 @@ def test_motor_and_line_errors_said_in_chinese(window, qtbot, english_after):  #
     )
     assert "机械臂控制器拒绝了计划 3（状态 故障，故障 9）" in messages[2]
     assert str(lost) == english  # the CLI and the log keep the English
+
+
+def test_scan_stopped_by_the_encoder_said_in_chinese(window, qtbot, english_after):  # type: ignore[no-untyped-def]
+    from core.errors import DeviceError
+    from core.reasons import Reason
+    from hardware.motor import messages as motor_msg
+
+    problems = motor_msg.Problems(
+        [
+            Reason(motor_msg.M_STALLED, {"moved": 3.0, "seconds": 1.5}),
+            Reason(motor_msg.M_NOT_AT_SPEED, {"rpm": 0.5, "expected": 1.5}),
+        ]
+    )
+    err = DeviceError.of(motor_msg.M_SCAN_STOPPED, problems=problems)
+    assert str(err) == (
+        "scan stopped: motor encoder stalled (moved 3 counts in 1.5 s); "
+        "motor not at speed: 0.500 rpm measured, 1.5 rpm set"
+    )
+    switch_language(window, qtbot, "zh_CN")
+    window.reporter.report(err, "device")
+    _title, message = window.reporter.history[-1]
+    assert (
+        "扫描已停止：电机编码器停滞（1.5 秒内只移动了 3 个计数）；"
+        "电机转速不对：实测 0.500 rpm，设定 1.5 rpm" in message
+    ), message

@@ -80,11 +80,11 @@ def test_encoder_track_interpolates_and_finds_jumps_and_stalls() -> None:
     assert track.problems() == []
     assert track.rpm_between(0.0, 1.0) == pytest.approx(10.0)
     track.add(1.1, 660 + 400)
-    assert any("jumped +46.0 degrees" in p for p in track.problems())
+    assert any("jumped +46.0 degrees" in str(p) for p in track.problems())
     for k in range(12, 20):
         track.add(k * 0.1, 1060)
-    assert any("stalled" in p for p in track.problems())
-    assert "not at speed" in (track.speed_problem(1.2, 1.9) or "")
+    assert any("stalled" in str(p) for p in track.problems())
+    assert "not at speed" in str(track.speed_problem(1.2, 1.9) or "")
 
 
 def _sim_packets(seconds: float) -> tuple[list[bytes], np.ndarray, np.ndarray]:
@@ -249,8 +249,10 @@ def test_encoder_jump_mid_scan_is_refused(cable: PtyCable) -> None:
 
 def test_encoder_stall_mid_scan_is_refused(cable: PtyCable) -> None:
     rig = _Rig(cable)
-    with pytest.raises(DeviceError, match="stalled"):
+    with pytest.raises(DeviceError, match=r"scan stopped: .*stalled") as got:
         _scan(rig, fault=lambda: rig.sim.model.stall(True))
+    assert got.value.msg_id == "scan_stopped"  # each problem a reason the window says in turn
+    assert "motor_encoder_stalled" in [p.id for p in got.value.figures["problems"]]
 
 
 def test_motor_that_never_reaches_speed_is_refused(cable: PtyCable) -> None:
