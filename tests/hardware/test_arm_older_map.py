@@ -250,3 +250,15 @@ def test_simulated_station_with_the_older_map(tmp_path: Path) -> None:
         assert link.holds_depth_block() is False
     finally:
         link.disconnect()
+
+
+def test_arm_status_says_whether_the_block_is_held(cable: PtyCable, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    station = _cli_station(tmp_path, cable.a_path, "auto")
+    with older_rig_on(cable, _older()):
+        assert main(["arm", "status", "--station", str(station)]) == 0
+    assert "  DEPTH       not held (registers 300..303 answer 'illegal data address')" in (
+        capsys.readouterr().out.splitlines()
+    )
+    with older_rig_on(cable, ControllerSettings(**vars(FAST))):
+        assert main(["arm", "status", "--station", str(station)]) == 0
+    assert "  DEPTH       held" in capsys.readouterr().out.splitlines()

@@ -142,11 +142,14 @@ def _status(args: argparse.Namespace) -> int:
     link = _open_link(args)
     try:
         regs = link.read_status()
+        held = link.holds_depth_block()
     finally:
         link.disconnect()
     print(f"arm controller on {_where(link)}: {status_names(regs)}")
     for name, value in regs.items():
         print(f"  {name:<11} {value}")
+    depth = "held" if held else "not held (registers 300..303 answer 'illegal data address')"
+    print(f"  {'DEPTH':<11} {depth}")
     return 0
 
 
