@@ -14,6 +14,7 @@ from hardware.arm import registers as rm
 from hardware.modbus_line import ILLEGAL_DATA_ADDRESS, ModbusLine, RefusedRequestError
 
 log = logging.getLogger("truckloc.arm")
+log.addHandler(logging.NullHandler())  # a program that keeps a log configures it (the window)
 
 AUTO, REQUIRED, OFF = "auto", "required", "off"
 

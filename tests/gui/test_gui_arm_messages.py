@@ -35,7 +35,10 @@ def _older_station_window(window, qtbot, seeded, mode: str):  # type: ignore[no-
     return window
 
 
-def test_older_controller_plan_done_and_said_in_chinese(window, qtbot, seeded, english_after):  # type: ignore[no-untyped-def]
+def test_older_controller_plan_done_and_said_in_chinese(
+    window, qtbot, seeded, english_after, caplog
+):  # type: ignore[no-untyped-def]
+    caplog.set_level("WARNING", logger="truckloc_gui")
     w = _older_station_window(window, qtbot, seeded, "auto")
     switch_language(w, qtbot, "zh_CN")
     w.operator.send_button.click()
@@ -47,6 +50,8 @@ def test_older_controller_plan_done_and_said_in_chinese(window, qtbot, seeded, e
     chinese = ZH_CN_REASONS[REASONS[db.M_NOT_HELD]]
     assert chinese in w.operator.status_line.text()
     assert "DEPTH block" not in w.operator.status_line.text()
+    logged = [r.getMessage() for r in caplog.records if r.name == "truckloc_gui"]
+    assert any("depth limits are not sent" in m for m in logged), logged  # the log keeps English
 
 
 def test_required_depth_block_is_a_dialog_in_chinese(window, qtbot, seeded, english_after):  # type: ignore[no-untyped-def]

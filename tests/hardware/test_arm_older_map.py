@@ -220,8 +220,10 @@ def test_arm_send_says_the_depth_limits_were_not_sent(
     with older_rig_on(cable, _older()):
         station = _cli_station(tmp_path, cable.a_path, "auto")
         code = main(["arm", "send", str(_depth_result(tmp_path)), "--station", str(station)])
-    out = capsys.readouterr().out
+    printed = capsys.readouterr()
+    out = printed.out
     assert code == 0, out
+    assert printed.err == ""  # said once, on stdout: not an error
     lines = out.splitlines()
     assert any(line.startswith(NOTE) for line in lines), out
     assert "point 1/2 sampled: x=1.000 y=1.000 z=0.000 m" in lines  # no depth limit went in

@@ -4,6 +4,7 @@ abort at any time; a plan is sent only from a passed result (checked here, not j
 from __future__ import annotations
 
 import contextlib
+import logging
 import threading
 from typing import Any
 
@@ -16,6 +17,8 @@ from hardware.protocols import Arm, DeviceState, PlanOutcome, PlanProgress
 from truckloc_gui.controllers.device import DeviceController
 from truckloc_gui.controllers.jobs import Job
 from truckloc_gui.i18n import translate_message
+
+log = logging.getLogger("truckloc_gui")
 
 
 def depth_note(outcome: PlanOutcome) -> str:
@@ -110,6 +113,8 @@ class ArmController(DeviceController):
         self._plan_job = None
         self._stop = None
         if isinstance(outcome, PlanOutcome):
+            if outcome.info.get("depth_note"):  # the log file keeps it, in English
+                log.warning("plan %d: %s", outcome.plan_id, outcome.info["depth_note"])
             self._set_state(DeviceState.FAULT if outcome.state == 5 else DeviceState.CONNECTED)
             self.finished.emit(outcome)
 
