@@ -264,3 +264,27 @@ def test_arm_status_says_whether_the_block_is_held(cable: PtyCable, tmp_path: Pa
     with older_rig_on(cable, ControllerSettings(**vars(FAST))):
         assert main(["arm", "status", "--station", str(station)]) == 0
     assert "  DEPTH       held" in capsys.readouterr().out.splitlines()
+
+
+def test_arm_simulate_without_the_depth_block(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    """`truckloc arm simulate --without-depth-block` plays the older controller on its own pty."""
+    import signal
+    import subprocess
+    import sys
+
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "truckloc_gui.cli", "arm", "simulate", "--without-depth-block",
+         "--baud", "115200"],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+    )  # fmt: skip
+    try:
+        assert proc.stdout is not None
+        head = proc.stdout.readline()
+        assert "older map without the DEPTH block" in head, head
+        port = proc.stdout.readline().split("connect truckloc to: ")[1].strip()
+        station = _cli_station(tmp_path, port, "auto")
+        assert main(["arm", "status", "--station", str(station)]) == 0
+        assert "  DEPTH       not held" in capsys.readouterr().out
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(10)
