@@ -30,11 +30,12 @@ from truckloc_gui.widgets.operator_panel import OperatorPanel
 from truckloc_gui.widgets.technician import TechnicianPanel
 from truckloc_gui.window_files import WindowFiles
 from truckloc_gui.window_frame import WindowFrame
+from truckloc_gui.window_preview import WindowPreview
 
 STATUS_AGAIN_MS = 8000  # a status message said again after a switch: as long as a new one
 
 
-class MainWindow(WindowFrame, WindowFiles, QMainWindow):
+class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
     """One truck at a time. ``site`` and ``station`` are the loaded calibration files."""
 
     def __init__(self, *, dialogs: bool = True) -> None:
@@ -73,6 +74,7 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
         self._build_actions()
         self._build_status_bar()
         self._wire()
+        self._build_preview()
         self._on_step(self.flow.step)
         self.language = current_language()
         self.records = attach_records(self)
@@ -120,12 +122,6 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
             self.view.reset_camera()  # show the parking area even before the first scan
 
     @Slot(object)
-    def _on_site_edited(self, site: Any) -> None:
-        """A technician's change: in use at once, saved only when they save the site."""
-        self.set_site(site)
-        self.site_status.setText(self.tr("site: %s (changed, not saved)") % self._site_label)
-
-    @Slot(object)
     def _on_station_edited(self, station: Any) -> None:
         """New serial ports: reopen the devices on them (the site stays as it is)."""
         from truckloc_gui.session import open_station
@@ -163,6 +159,8 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
     @Slot(object)
     def _on_step(self, step: Step) -> None:
         allowed = {a for a in ("scan", "locate", "send", "next", "abort") if self.flow.allowed(a)}
+        if self.previewing:
+            allowed.discard("send")  # what the table shows is a preview, not the plan
         self.operator.show_step(step, allowed, self.flow.primary())
         self.open_action.setEnabled(self.flow.allowed("open"))
         self.save_action.setEnabled(self.flow.allowed("save"))
@@ -357,7 +355,9 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
     def toggle_technician(self) -> None:
         if self.tech_dock.isVisible():
             self.technician.cancel_picking()
+            self.technician.settings.load()  # what was not applied is dropped
             self.tech_dock.hide()
+            self.refresh_preview()
             self.tech_action.setChecked(False)
             return
         if self.unlock_technician():
@@ -428,6 +428,7 @@ class MainWindow(WindowFrame, WindowFiles, QMainWindow):
         """Stop every worker, timer and VTK object this window owns."""
         self.scan_ctl.shutdown()
         self.locate_ctl.shutdown()
+        self.preview_ctl.shutdown()
         self.arm_ctl.shutdown()
         self.technician.shutdown()
         self._jobs.shutdown()

@@ -105,3 +105,36 @@ def draw_sampling_progress(view: CloudView, result: Any, done: int, state: int) 
     view.set_markers(
         "sampling", pts, color=colors, labels=[str(i + 1) for i in range(len(pts))], size=16.0
     )
+
+
+PREVIEW_COLOR = "#e040fb"  # the technician's preview: never the colours of a plan to send
+PREVIEW_LAYERS = ("preview_zone", "preview_points", "preview_obstacles", "preview_keep_out")
+PLAN_LAYERS = ("safe_zone", "sampling", "obstacles", "keep_out")
+
+
+def draw_preview(view: CloudView, outcome: Any) -> None:
+    """A preview in place of the result's plan: its shrunk outline, its points numbered P1..
+    and its keep-outs, in the preview's colour (nothing at all for a refused preview)."""
+    for name in (*PLAN_LAYERS, *PREVIEW_LAYERS):
+        view.remove(name)
+    plan, result = outcome.plan, outcome.result
+    if plan is None:
+        return
+    view.set_polyline("preview_zone", lift(result, plan.safe_zone))
+    pts = lift(result, plan.points)
+    labels = [f"P{i + 1}" for i in range(len(pts))]
+    view.set_markers("preview_points", pts, color=PREVIEW_COLOR, labels=labels, size=16.0)
+    if plan.obstacles:
+        z = float(np.median(plan.surface_z))
+        grow = float(plan.info.get("keep_out", 0.0))
+        view.set_polylines("preview_obstacles", [lift_at(result, p, z) for p in plan.obstacles])
+        keep = [lift_at(result, _grown(p, grow), z) for p in plan.obstacles]
+        view.set_polylines("preview_keep_out", keep)
+
+
+def end_preview_drawing(view: CloudView, result: Any) -> None:
+    """The preview's layers gone and the result's own plan drawn again."""
+    for name in PREVIEW_LAYERS:
+        view.remove(name)
+    if result is not None:
+        draw_result(view, result)

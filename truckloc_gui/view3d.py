@@ -40,6 +40,9 @@ OVERLAY_STYLE: dict[str, tuple[str, float]] = {
     "picks": ("#ffffff", 2.0),
     "obstacles": ("#ff3b30", 3.0),
     "keep_out": ("#ff9500", 1.5),
+    "preview_zone": ("#e040fb", 2.5),  # the technician's preview (overlays.PREVIEW_COLOR)
+    "preview_obstacles": ("#ff3b30", 3.0),
+    "preview_keep_out": ("#e040fb", 1.5),
 }
 
 

@@ -41,7 +41,7 @@
 <context>
     <name>CloudView</name>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="366" />
+        <location filename="../../truckloc_gui/view3d.py" line="369" />
         <source>5 m</source>
         <translation>5 米</translation>
     </message>
@@ -358,17 +358,17 @@ Correct the file or value and try again.</source>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="42" />
+        <location filename="../../truckloc_gui/main_window.py" line="43" />
         <source>truckloc — grain truck sampling station</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="62" />
+        <location filename="../../truckloc_gui/main_window.py" line="63" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="67" />
+        <location filename="../../truckloc_gui/main_window.py" line="68" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
@@ -383,99 +383,94 @@ Correct the file or value and try again.</source>
         <translation>未登录：技术员模式保持锁定。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="441" />
+        <location filename="../../truckloc_gui/main_window.py" line="442" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="154" />
-        <location filename="../../truckloc_gui/main_window.py" line="230" />
+        <location filename="../../truckloc_gui/main_window.py" line="150" />
+        <location filename="../../truckloc_gui/main_window.py" line="228" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="159" />
+        <location filename="../../truckloc_gui/main_window.py" line="155" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="113" />
+        <location filename="../../truckloc_gui/main_window.py" line="115" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="112" />
+        <location filename="../../truckloc_gui/main_window.py" line="114" />
         <location filename="../../truckloc_gui/session.py" line="39" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="90" />
+        <location filename="../../truckloc_gui/main_window.py" line="92" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="108" />
+        <location filename="../../truckloc_gui/main_window.py" line="110" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="126" />
-        <source>site: %s (changed, not saved)</source>
-        <translation>场地：%s（已修改，未保存）</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="134" />
+        <location filename="../../truckloc_gui/main_window.py" line="130" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="144" />
+        <location filename="../../truckloc_gui/main_window.py" line="140" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="189" />
+        <location filename="../../truckloc_gui/main_window.py" line="187" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="200" />
+        <location filename="../../truckloc_gui/main_window.py" line="198" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="220" />
+        <location filename="../../truckloc_gui/main_window.py" line="218" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="229" />
+        <location filename="../../truckloc_gui/main_window.py" line="227" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="235" />
+        <location filename="../../truckloc_gui/main_window.py" line="233" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="246" />
+        <location filename="../../truckloc_gui/main_window.py" line="244" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="255" />
+        <location filename="../../truckloc_gui/main_window.py" line="253" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="259" />
+        <location filename="../../truckloc_gui/main_window.py" line="257" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="269" />
+        <location filename="../../truckloc_gui/main_window.py" line="267" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
@@ -485,62 +480,62 @@ Correct the file or value and try again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="279" />
+        <location filename="../../truckloc_gui/main_window.py" line="277" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="286" />
+        <location filename="../../truckloc_gui/main_window.py" line="284" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="307" />
+        <location filename="../../truckloc_gui/main_window.py" line="305" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="312" />
+        <location filename="../../truckloc_gui/main_window.py" line="310" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="319" />
+        <location filename="../../truckloc_gui/main_window.py" line="317" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="326" />
+        <location filename="../../truckloc_gui/main_window.py" line="324" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="327" />
+        <location filename="../../truckloc_gui/main_window.py" line="325" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="334" />
+        <location filename="../../truckloc_gui/main_window.py" line="332" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="337" />
+        <location filename="../../truckloc_gui/main_window.py" line="335" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="340" />
+        <location filename="../../truckloc_gui/main_window.py" line="338" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="353" />
+        <location filename="../../truckloc_gui/main_window.py" line="351" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="441" />
+        <location filename="../../truckloc_gui/main_window.py" line="442" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -553,249 +548,264 @@ Correct the file or value and try again.</source>
 <context>
     <name>OperatorPanel</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="58" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="59" />
         <source>1 Scan</source>
         <translation>1 扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="59" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="60" />
         <source>2 Locate</source>
         <translation>2 定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="60" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="61" />
         <source>3 Review</source>
         <translation>3 核对</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="61" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="62" />
         <source>4 Sample</source>
         <translation>4 扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="62" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="63" />
         <source>5 Done</source>
         <translation>5 完成</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="72" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="73" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="75" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="76" />
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="76" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="77" />
         <source>State:</source>
         <translation>状态：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="81" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="82" />
         <source>Progress:</source>
         <translation>进度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="84" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
         <source>Motor angle:</source>
         <translation>电机角度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="86" />
         <source>Points:</source>
         <translation>点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="88" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="89" />
         <source>Next action</source>
         <translation>下一步操作</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="93" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="94" />
         <source>registration or ticket number</source>
         <translation>车牌号或过磅票号</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="100" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="101" />
         <source>Truck id:</source>
         <translation>车牌号/票号：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="106" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="107" />
         <source>Scan</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="107" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="108" />
         <source>Locate</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="108" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="109" />
         <source>Send to arm</source>
         <translation>发送到机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="109" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="110" />
         <source>Next truck</source>
         <translation>下一辆车</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="110" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="111" />
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="119" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="120" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="124" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="125" />
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="136" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="137" />
         <source>Length:</source>
         <translation>长度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="137" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="138" />
         <source>Width:</source>
         <translation>宽度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="138" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="139" />
         <source>Quality:</source>
         <translation>质量：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="140" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="141" />
         <source>Corner</source>
         <translation>角点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="144" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="145" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="149" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="301" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="150" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="311" />
         <source>%v of %m points</source>
         <translation>%v / %m 个点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="152" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="153" />
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="152" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="153" />
         <source>Surface (m)</source>
         <translation>粮面 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="153" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="154" />
         <source>Limit (m)</source>
         <translation>深度极限 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="161" />
         <location filename="../../truckloc_gui/widgets/operator_panel.py" line="162" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="163" />
         <source>Where the probe goes in (metres, the arm's frame when it is calibrated)</source>
         <translation>探头插入的位置（米；已标定时为机械臂坐标系）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="163" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="164" />
         <source>Height of the grain surface under the point (m)</source>
         <translation>该点下方粮面的高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="164" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="165" />
         <source>Depth limit: the lowest height the probe may reach (m)</source>
         <translation>深度极限：探头可到达的最低高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="181" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="189" />
         <source>The truck id is %d characters long; at most %d are allowed.</source>
         <translation>车牌号/票号长 %d 个字符；最多允许 %d 个。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="186" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="194" />
         <source>The truck id may not hold %s: only letters, digits, spaces and - _ . / · (correct it or clear it).</source>
         <translation>车牌号/票号不能包含 %s：只能包含字母、数字、空格和 - _ . / · （请改正或清空）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="263" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="271" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="270" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="278" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="275" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="283" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="305" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="315" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="307" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="317" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="307" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="317" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="309" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="319" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="315" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="325" />
         <source>point %d: x %.3f, y %.3f, z %.3f m (the ground plane under it)</source>
         <translation>第 %d 点：x %.3f，y %.3f，z %.3f m（其下方的地平面）</translation>
     </message>
     <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="347" />
+        <source>PREVIEW, not sent to the arm: %s</source>
+        <translation>预览，不会发送给机械臂：%s</translation>
+    </message>
+    <message>
         <location filename="../../truckloc_gui/widgets/operator_panel.py" line="350" />
+        <source>PREVIEW of the settings being edited: not sent to the arm</source>
+        <translation>正在编辑的设置的预览：不会发送给机械臂</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="363" />
+        <source>preview</source>
+        <translation>预览</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="401" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="354" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="405" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="355" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="406" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="361" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="412" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="367" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="418" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="373" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="424" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
     </message>
@@ -1010,162 +1020,225 @@ Correct the file or value and try again.</source>
     </message>
 </context>
 <context>
-    <name>SettingsTab</name>
+    <name>SamplingForm</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="58" />
-        <source>Layout</source>
-        <translation>布局</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="61" />
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="65" />
-        <source>automatic</source>
-        <translation>自动</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="62" />
-        <source>left</source>
-        <translation>左侧</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="63" />
-        <source>right</source>
-        <translation>右侧</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="66" />
-        <source>near</source>
-        <translation>近端</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="67" />
-        <source>far</source>
-        <translation>远端</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="68" />
-        <source>Side facing the scanner:</source>
-        <translation>朝向扫描仪的一侧：</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="69" />
-        <source>Rear panel:</source>
-        <translation>后板位置：</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="71" />
-        <source>ROI minimum height (m):</source>
-        <translation>ROI 最低高度 (m)：</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="74" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="42" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="80" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="50" />
         <source>random each truck</source>
         <translation>每辆车随机</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="81" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="55" />
+        <source>up to m: count; ...  e.g. 8: 5; 14: 7</source>
+        <translation>长度上限 m: 点数; ...  例如 8: 5; 14: 7</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="60" />
+        <source>length width; ...  e.g. 0.25 0.5; 0.75 0.5</source>
+        <translation>长度 宽度; ...  例如 0.25 0.5; 0.75 0.5</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="65" />
         <source>Margin from the walls (m):</source>
         <translation>距厢壁边距 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="82" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="66" />
         <source>Number of points:</source>
         <translation>扦样点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="83" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="67" />
         <source>Seed:</source>
         <translation>随机种子：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="93" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="68" />
         <source>Pattern:</source>
         <translation>布点方式：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="94" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="69" />
+        <source>Count by length:</source>
+        <translation>按长度定点数：</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="70" />
         <source>Grid rows x columns:</source>
         <translation>网格行 x 列：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="95" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="71" />
+        <source>Custom positions (fractions):</source>
+        <translation>自定义位置（比例）：</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="72" />
         <source>Probe radius (m):</source>
         <translation>扦样器半径 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="96" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="73" />
         <source>Clearance from obstacles (m):</source>
         <translation>与障碍物的间距 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="97" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="75" />
         <source>Clearance above the floor (m):</source>
         <translation>距车厢底板的余量 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="100" />
-        <source>Method parameters</source>
-        <translation>算法参数</translation>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="87" />
+        <source>[[sampling.count_by_length]] rows: up_to metres and its count, in order</source>
+        <translation>[[sampling.count_by_length]] 各行：长度上限 up_to（米）及其点数，按长度递增</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="104" />
-        <source>Serial ports (station file)</source>
-        <translation>串口（站点文件）</translation>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="91" />
+        <source>Fractions 0..1 of the length (from the rear) and the width (from the scanned side)</source>
+        <translation>长度（从后板起）和宽度（从扫描侧起）的比例，取 0..1</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="108" />
-        <source>Refresh the list of ports</source>
-        <translation>刷新端口列表</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="109" />
-        <source>Sampling arm:</source>
-        <translation>扦样机械臂：</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="110" />
-        <source>Scanner motor:</source>
-        <translation>扫描仪电机：</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="112" />
-        <source>Apply ports and reconnect</source>
-        <translation>应用端口并重新连接</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="117" />
-        <source>Apply settings</source>
-        <translation>应用设置</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="213" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="151" />
         <source>The seed must be a whole number or empty.</source>
         <translation>随机种子必须是整数或留空。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="233" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="157" />
         <source>A grid takes at most 32 points (rows x columns).</source>
         <translation>网格最多 32 个点（行 x 列）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="235" />
-        <source>A custom pattern's positions are set in the site file.</source>
-        <translation>自定义布点的位置须在站点文件中设置。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="240" />
-        <source>The site's count-by-length table applies to random and stratified only.</source>
-        <translation>站点文件中按长度定点数的表只适用于随机和分层随机。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="244" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="163" />
         <source>The probe radius must be less than the margin.</source>
         <translation>扦样器半径必须小于边距。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="175" />
+        <source>A custom pattern needs positions: length and width fractions, e.g. 0.5 0.5.</source>
+        <translation>自定义布点需要位置：长度和宽度的比例，例如 0.5 0.5。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="179" />
+        <source>At most 32 custom positions.</source>
+        <translation>自定义位置最多 32 个。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="187" />
+        <source>Position %d must be two numbers (length width), got '%s'.</source>
+        <translation>位置 %d 必须是两个数（长度 宽度），现为“%s”。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="193" />
+        <source>Position %d: fractions must lie within 0..1, got %s %s.</source>
+        <translation>位置 %d：比例必须在 0..1 之间，现为 %s %s。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="210" />
+        <source>Row %d must read 'up to metres: count', got '%s'.</source>
+        <translation>第 %d 行应写成“长度上限米数: 点数”，现为“%s”。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="216" />
+        <source>Row %d: the length must be above 0 and the count 1 to 32.</source>
+        <translation>第 %d 行：长度必须大于 0，点数为 1 到 32。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="221" />
+        <source>Row %d: the lengths must go up (%s m follows %s m).</source>
+        <translation>第 %d 行：长度必须递增（%s 米排在 %s 米之后）。</translation>
+    </message>
+</context>
+<context>
+    <name>SettingsTab</name>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="64" />
+        <source>Layout</source>
+        <translation>布局</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="67" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="71" />
+        <source>automatic</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="68" />
+        <source>left</source>
+        <translation>左侧</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="69" />
+        <source>right</source>
+        <translation>右侧</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="72" />
+        <source>near</source>
+        <translation>近端</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="73" />
+        <source>far</source>
+        <translation>远端</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="74" />
+        <source>Side facing the scanner:</source>
+        <translation>朝向扫描仪的一侧：</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="75" />
+        <source>Rear panel:</source>
+        <translation>后板位置：</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="77" />
+        <source>ROI minimum height (m):</source>
+        <translation>ROI 最低高度 (m)：</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="110" />
+        <source>Cancel changes</source>
+        <translation>取消更改</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="92" />
+        <source>Method parameters</source>
+        <translation>算法参数</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="96" />
+        <source>Serial ports (station file)</source>
+        <translation>串口（站点文件）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="100" />
+        <source>Refresh the list of ports</source>
+        <translation>刷新端口列表</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="101" />
+        <source>Sampling arm:</source>
+        <translation>扦样机械臂：</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="102" />
+        <source>Scanner motor:</source>
+        <translation>扫描仪电机：</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="104" />
+        <source>Apply ports and reconnect</source>
+        <translation>应用端口并重新连接</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="109" />
+        <source>Apply settings</source>
+        <translation>应用设置</translation>
     </message>
 </context>
 <context>
@@ -1303,11 +1376,13 @@ Correct the file or value and try again.</source>
     </message>
     <message>
         <location filename="../../truckloc_gui/records_view/technician.py" line="84" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="119" />
         <source>The site was not saved: no history to audit it.</source>
         <translation>场地文件未保存：没有可写入审计记录的历史库。</translation>
     </message>
     <message>
         <location filename="../../truckloc_gui/records_view/technician.py" line="90" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="125" />
         <source>Site not saved: a technician must sign in with a name and PIN.</source>
         <translation>场地文件未保存：技术员须用姓名和 PIN 登录。</translation>
     </message>
@@ -1317,32 +1392,32 @@ Correct the file or value and try again.</source>
         <translation>场地文件已保存到 %s（技术员 %s）；已审计 %d 项更改（旧文件保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="137" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="170" />
         <source>PASS</source>
         <translation>合格</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="137" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="170" />
         <source>FAIL</source>
         <translation>不合格</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="139" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="172" />
         <source>Verification recorded: %s, deviation %.1f cm.</source>
         <translation>校验已记录：%s，偏差 %.1f cm。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="156" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="189" />
         <source>Technician mode now opens with your own name and PIN from the history; the window's old PIN no longer works.</source>
         <translation>技术员模式现在使用您在历史记录中的姓名和 PIN 进入；窗口原来的 PIN 已失效。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="163" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="196" />
         <source>Technician mode now opens with a technician account of the history; the old window PIN (1234) no longer works. Create the first account here.</source>
         <translation>技术员模式现在使用历史记录中的技术员账户进入；窗口原来的 PIN（1234）已失效。请在此创建第一个账户。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/technician.py" line="171" />
+        <location filename="../../truckloc_gui/records_view/technician.py" line="204" />
         <source>The window's technician PIN is now the PIN of the account '%s': sign in with that name and your old PIN, then give each technician an account of their own.</source>
         <translation>窗口原来的技术员 PIN 现在是账户“%s”的 PIN：请用该名称和原来的 PIN 登录，然后为每位技术员建立各自的账户。</translation>
     </message>
@@ -1656,6 +1731,54 @@ Correct the file or value and try again.</source>
         <location filename="../../truckloc_gui/window_frame.py" line="165" />
         <source>fault</source>
         <translation>故障</translation>
+    </message>
+</context>
+<context>
+    <name>WindowPreview</name>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="45" />
+        <source>Locate a truck to preview these settings on it before you apply them.</source>
+        <translation>请先定位一辆车，在应用这些设置前在其上预览。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="53" />
+        <source>No preview: correct the setting marked in red.</source>
+        <translation>无预览：请更正红字标出的设置。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="59" />
+        <source>Planning the preview on the last truck...</source>
+        <translation>正在最近一辆车上计算预览……</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="78" />
+        <source>Preview: these settings give no plan: %s</source>
+        <translation>预览：这些设置得不到扦样方案：%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="83" />
+        <source>Preview: %d point(s) on the last truck. Apply keeps these settings.</source>
+        <translation>预览：最近一辆车上 %d 个点。点“应用”即保留这些设置。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="91" />
+        <source>No preview: %s</source>
+        <translation>无预览：%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="125" />
+        <source>Sampling settings written to %s. Locate again to plan this truck with them.</source>
+        <translation>扦样设置已写入 %s。请重新定位，用新设置为这辆车布点。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="128" />
+        <source>Sampling settings written to %s.</source>
+        <translation>扦样设置已写入 %s。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="132" />
+        <source>site: %s (changed, not saved)</source>
+        <translation>场地：%s（已修改，未保存）</translation>
     </message>
 </context>
 <context>

@@ -92,12 +92,18 @@ def test_site_save_keeps_a_backup(window, tmp_path):  # type: ignore[no-untyped-
     w.save_site(path)
     first = path.read_text()
     w.technician.settings.count.setValue(9)
-    w.technician.settings.apply_button.click()
+    w.technician.settings.apply_button.click()  # a changed [sampling] is written at Apply
     assert w.site.sampling.count == 9
-    w.save_site(path)
     assert load_site(path).sampling.count == 9
     assert (tmp_path / "site.toml.bak").read_text() == first
     assert load_site(tmp_path / "site.toml.bak").sampling.count == 5
+    applied = path.read_text()
+    w.technician.settings.min_height.setValue(0.3)
+    w.technician.settings.apply_button.click()  # the rest waits for a save
+    assert path.read_text() == applied
+    w.save_site(path)
+    assert load_site(path).roi.min_height == 0.3
+    assert (tmp_path / "site.toml.bak").read_text() == applied
     assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
 
 

@@ -104,6 +104,39 @@ class TechnicianRecords:
             8000,
         )
 
+    def save_site_sampling(self, path: Path, sampling: Any) -> list[Any] | None:
+        """Only the site file's [sampling] replaced by ``sampling`` (every other table as the
+        file has it, comments kept), audited under the technician's name; None when not saved
+        (the reason is said)."""
+        import copy
+
+        from core.site import load_site
+
+        w = self.window
+        db, _ = self.database()
+        if db is None:
+            w.reporter.report(
+                InputError(self.tr("The site was not saved: no history to audit it."))
+            )
+            return None
+        tech = self.sign_in()
+        if tech is None:
+            w.statusBar().showMessage(
+                self.tr("Site not saved: a technician must sign in with a name and PIN."), 8000
+            )
+            return None
+        try:
+            on_disk = load_site(path)
+            on_disk.sampling = copy.deepcopy(sampling)
+            changes: list[Any] = []
+            save_with_backup(
+                path, lambda p: changes.extend(save_site_audited(db, tech, on_disk, p))
+            )
+        except (OSError, TruckLocError) as err:
+            w.reporter.report(err)
+            return None
+        return changes
+
     def open_verification(self, *, from_history: bool = False) -> WindowVerificationDialog | None:
         """The verification dialog, filled from the located truck (unless ``from_history``) or
         the run selected in the history."""

@@ -39,6 +39,7 @@ STEP_ORDER = (
 )
 
 PRIMARY_STYLE = "QPushButton { background: #1f6feb; color: white; font-weight: bold; }"
+PREVIEW_STYLE = "background:#6a1b9a; color:white; font-weight:bold; padding:4px;"
 ABORT_STYLE = "QPushButton:enabled { background: #b3261e; color: white; font-weight: bold; }"
 
 
@@ -165,6 +166,13 @@ class OperatorPanel(QWidget):
         ):
             self.points_table.horizontalHeaderItem(col).setToolTip(tip)
         self._plan: tuple[Any, ...] = (None, 0, 0, None)
+        self._preview: tuple[Any, ...] | None = None
+        self.preview_banner = QLabel("")
+        self.preview_banner.setObjectName("preview_banner")
+        self.preview_banner.setWordWrap(True)
+        self.preview_banner.setStyleSheet(PREVIEW_STYLE)
+        self.preview_banner.hide()
+        af.addWidget(self.preview_banner)
         af.addWidget(self.points_table)
         root.addWidget(arm, 1)
         self.show_verdict(None)
@@ -295,6 +303,8 @@ class OperatorPanel(QWidget):
         """Each sampling point with its status (done, being sampled, waiting) and, when the
         plan has them, the grain surface and the depth limit under it (K, 2), site frame."""
         self._plan = (points, done, current_state, heights)
+        if self._preview is not None:
+            return  # shown again when the preview ends
         pts = np.empty((0, 3)) if points is None else np.asarray(points)
         self.points_table.setRowCount(len(pts))
         self.arm_progress.setRange(0, max(len(pts), 1))
@@ -318,6 +328,47 @@ class OperatorPanel(QWidget):
 
     def retranslate_plan(self) -> None:
         """The plan's status words and progress again, in the language just installed."""
+        if self._preview is not None:
+            self.show_preview(*self._preview)
+        else:
+            self.show_plan(*self._plan)
+
+    @property
+    def previewing(self) -> bool:
+        return self._preview is not None
+
+    def show_preview(
+        self, points: np.ndarray | None, heights: np.ndarray | None, reason: str | None
+    ) -> None:
+        """A technician's preview in the table, under a banner saying it is one: never the
+        plan the arm gets (that one comes back with ``end_preview``)."""
+        self._preview = (points, heights, reason)
+        if reason is not None:
+            self.preview_banner.setText(self.tr("PREVIEW, not sent to the arm: %s") % reason)
+        else:
+            self.preview_banner.setText(
+                self.tr("PREVIEW of the settings being edited: not sent to the arm")
+            )
+        self.preview_banner.show()
+        pts = np.empty((0, 3)) if points is None else np.asarray(points)
+        self.points_table.setRowCount(len(pts))
+        self.arm_progress.setRange(0, max(len(pts), 1))
+        self.arm_progress.setFormat("")
+        self.arm_progress.setValue(0)
+        for i, p in enumerate(pts):
+            depth = ["", ""] if heights is None else [f"{v:.3f}" for v in heights[i]]
+            _set_row(
+                self.points_table,
+                i,
+                [f"P{i + 1}", *(f"{v:.3f}" for v in p[:2]), self.tr("preview"), *depth],
+            )
+
+    def end_preview(self) -> None:
+        """The plan of the located truck back in the table."""
+        if self._preview is None:
+            return
+        self._preview = None
+        self.preview_banner.hide()
         self.show_plan(*self._plan)
 
 

@@ -1,5 +1,6 @@
-"""Site settings a technician may change: layout, sampling margin and count, the ROI's minimum
-height and every method parameter (the form is built from core's MethodConfig dataclass)."""
+"""Site settings a technician may change: layout, the sampling pattern and the probe's room
+(previewed on the last scan), the ROI's minimum height and every method parameter (the form is
+built from core's MethodConfig dataclass)."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ from PySide6.QtWidgets import (
     QFormLayout,
     QGroupBox,
     QHBoxLayout,
+    QLabel,
     QLineEdit,
     QPushButton,
     QScrollArea,
@@ -22,6 +24,8 @@ from PySide6.QtWidgets import (
     QVBoxLayout,
     QWidget,
 )
+
+from truckloc_gui.widgets.sampling_form import SamplingForm, SettingError
 
 METHOD_CONTEXT = "MethodParameters"  # the catalogue's context of the method parameters' names
 
@@ -42,6 +46,8 @@ class SettingsTab(QWidget):
     """``applied`` carries a new Site (a copy of the context's, with the form's values)."""
 
     applied = Signal(object)
+    cancelled = Signal()
+    sampling_changed = Signal()  # a person edited a [sampling] field
     station_applied = Signal(object)  # a Station with new ports
 
     def __init__(self, context: Any, parent: QWidget | None = None) -> None:
@@ -71,31 +77,17 @@ class SettingsTab(QWidget):
         lf.addRow(self.tr("ROI minimum height (m):"), self.min_height)
         lay.addWidget(layout_box)
 
-        sampling_box = QGroupBox(self.tr("Sampling"))
-        sf = QFormLayout(sampling_box)
-        self.margin = _dspin(0.0, 2.0, 0.05, 2)
-        self.count = QSpinBox()
-        self.count.setRange(1, 32)
-        self.seed = QLineEdit()
-        self.seed.setPlaceholderText(self.tr("random each truck"))
-        sf.addRow(self.tr("Margin from the walls (m):"), self.margin)
-        sf.addRow(self.tr("Number of points:"), self.count)
-        sf.addRow(self.tr("Seed:"), self.seed)
-        self.pattern = QComboBox()
-        for name in ("random", "stratified", "five-point", "grid", "custom"):
-            self.pattern.addItem(self.tr(name), name)
-        self.rows, self.columns = QSpinBox(), QSpinBox()
-        self.rows.setRange(1, 32)
-        self.columns.setRange(1, 32)
-        self.probe_radius = _dspin(0.01, 1.0, 0.01, 3)
-        self.obstacle_clearance = _dspin(0.0, 2.0, 0.05, 2)
-        self.floor_clearance = _dspin(0.0, 2.0, 0.05, 2)
-        sf.addRow(self.tr("Pattern:"), self.pattern)
-        sf.addRow(self.tr("Grid rows x columns:"), _pair(self.rows, self.columns))
-        sf.addRow(self.tr("Probe radius (m):"), self.probe_radius)
-        sf.addRow(self.tr("Clearance from obstacles (m):"), self.obstacle_clearance)
-        sf.addRow(self.tr("Clearance above the floor (m):"), self.floor_clearance)
-        lay.addWidget(sampling_box)
+        self.sampling = SamplingForm()
+        f = self.sampling
+        self.margin, self.count, self.seed, self.pattern = f.margin, f.count, f.seed, f.pattern
+        self.rows, self.columns, self.positions = f.rows, f.columns, f.positions
+        self.count_table, self.probe_radius = f.count_table, f.probe_radius
+        self.obstacle_clearance, self.floor_clearance = f.obstacle_clearance, f.floor_clearance
+        self.preview_note = QLabel("")
+        self.preview_note.setWordWrap(True)
+        self.preview_note.setObjectName("preview_note")
+        f.form.addRow(self.preview_note)
+        lay.addWidget(f)
 
         method_box = QGroupBox(self.tr("Method parameters"))
         self.method_form = QFormLayout(method_box)
@@ -115,8 +107,14 @@ class SettingsTab(QWidget):
         lay.addStretch(1)
 
         self.apply_button = QPushButton(self.tr("Apply settings"))
-        outer.addWidget(self.apply_button)
+        self.cancel_button = QPushButton(self.tr("Cancel changes"))
+        buttons = QHBoxLayout()
+        buttons.addWidget(self.apply_button, 2)
+        buttons.addWidget(self.cancel_button, 1)
+        outer.addLayout(buttons)
         self.apply_button.clicked.connect(self.apply)
+        self.cancel_button.clicked.connect(self.cancel)
+        self.sampling.changed.connect(self._on_sampling_changed)
         self.refresh_ports_button.clicked.connect(self.load_ports)
         self.apply_ports_button.clicked.connect(self.apply_ports)
         self._build_method_form()
@@ -181,16 +179,7 @@ class SettingsTab(QWidget):
         self.side.setCurrentIndex(max(0, self.side.findData(site.layout.side)))
         self.rear.setCurrentIndex(max(0, self.rear.findData(site.layout.rear)))
         self.min_height.setValue(site.roi.min_height)
-        self.margin.setValue(site.sampling.margin)
-        self.count.setValue(site.sampling.count)
-        self.seed.setText("" if site.sampling.seed is None else str(site.sampling.seed))
-        s = site.sampling
-        self.pattern.setCurrentIndex(max(0, self.pattern.findData(s.pattern)))
-        self.rows.setValue(s.rows or 1)
-        self.columns.setValue(s.columns or 1)
-        self.probe_radius.setValue(s.probe_radius)
-        self.obstacle_clearance.setValue(s.obstacle_clearance)
-        self.floor_clearance.setValue(s.floor_clearance)
+        self.sampling.load(site.sampling)
         for name, w in self.method_fields.items():
             value = getattr(site.method, name)
             if isinstance(w, QCheckBox):
@@ -206,13 +195,7 @@ class SettingsTab(QWidget):
         site.layout.side = self.side.currentData()
         site.layout.rear = self.rear.currentData()
         site.roi.min_height = float(self.min_height.value())
-        site.sampling.margin = float(self.margin.value())
-        site.sampling.count = int(self.count.value())
-        text = self.seed.text().strip()
-        if text and not text.isdigit():
-            raise ValueError(self.tr("The seed must be a whole number or empty."))
-        site.sampling.seed = int(text) if text else None
-        self._edit_pattern(site.sampling)
+        site.sampling = self.sampling.edited(site.sampling)
         for name, w in self.method_fields.items():
             if isinstance(w, QCheckBox):
                 value: Any = w.isChecked()
@@ -223,40 +206,48 @@ class SettingsTab(QWidget):
             setattr(site.method, name, value)
         return site
 
-    def _edit_pattern(self, s: Any) -> None:
-        """The pattern and the probe's room from the form; ValueError for what the site file
-        would refuse (so a saved site always loads again)."""
-        s.pattern = self.pattern.currentData()
-        s.rows = int(self.rows.value()) if s.pattern == "grid" else None
-        s.columns = int(self.columns.value()) if s.pattern == "grid" else None
-        if s.pattern == "grid" and s.rows * s.columns > 32:
-            raise ValueError(self.tr("A grid takes at most 32 points (rows x columns)."))
-        if s.pattern == "custom" and not s.positions:
-            raise ValueError(self.tr("A custom pattern's positions are set in the site file."))
-        if s.pattern != "custom":
-            s.positions = None
-        if s.count_by_length and s.pattern not in ("random", "stratified"):
-            raise ValueError(
-                self.tr("The site's count-by-length table applies to random and stratified only.")
-            )
-        s.probe_radius = float(self.probe_radius.value())
-        if s.probe_radius >= s.margin:
-            raise ValueError(self.tr("The probe radius must be less than the margin."))
-        s.obstacle_clearance = float(self.obstacle_clearance.value())
-        s.floor_clearance = float(self.floor_clearance.value())
+    def edited_sampling(self) -> Any:
+        """The form's [sampling] on the site's, its problem shown on its row (None when the
+        form is not valid, or there is no site)."""
+        if self.context.site is None:
+            return None
+        try:
+            cfg = self.sampling.edited(self.context.site.sampling)
+        except SettingError as problem:
+            self.sampling.show_problem(problem)
+            return None
+        self.sampling.show_problem(None)
+        return cfg
+
+    def sampling_dirty(self) -> bool:
+        """The form's [sampling] differs from the site's in use (or is not valid)."""
+        if self.context.site is None:
+            return False
+        try:
+            return self.sampling.edited(self.context.site.sampling) != self.context.site.sampling
+        except SettingError:
+            return True
+
+    @Slot()
+    def _on_sampling_changed(self) -> None:
+        self.edited_sampling()
+        self.sampling_changed.emit()
 
     @Slot()
     def apply(self) -> None:
-        self.applied.emit(self.edited_site())
+        """The form's values in use; a setting the site file would refuse stays on its row."""
+        try:
+            site = self.edited_site()
+        except SettingError as problem:
+            self.sampling.show_problem(problem)
+            return
+        self.applied.emit(site)
 
-
-def _pair(a: QWidget, b: QWidget) -> QWidget:
-    w = QWidget()
-    row = QHBoxLayout(w)
-    row.setContentsMargins(0, 0, 0, 0)
-    row.addWidget(a)
-    row.addWidget(b)
-    return w
+    @Slot()
+    def cancel(self) -> None:
+        """Every field back to the site in use; the preview ends."""
+        self.load()
+        self.cancelled.emit()
 
 
 def _dspin(lo: float, hi: float, step: float, decimals: int) -> QDoubleSpinBox:
