@@ -504,4 +504,5 @@ ZH_CN: dict[str, str] = {
     "No preview: %s": "无预览：%s",
     "Sampling settings written to %s. Locate again to plan this truck with them.": "扦样设置已写入 %s。请重新定位，用新设置为这辆车布点。",
     "Sampling settings written to %s.": "扦样设置已写入 %s。",
+    "%s m (refused)": "%s 米（已拒绝）",
 }

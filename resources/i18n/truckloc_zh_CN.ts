@@ -548,264 +548,269 @@ Correct the file or value and try again.</source>
 <context>
     <name>OperatorPanel</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="59" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="60" />
         <source>1 Scan</source>
         <translation>1 扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="60" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="61" />
         <source>2 Locate</source>
         <translation>2 定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="61" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="62" />
         <source>3 Review</source>
         <translation>3 核对</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="62" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="63" />
         <source>4 Sample</source>
         <translation>4 扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="63" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="64" />
         <source>5 Done</source>
         <translation>5 完成</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="73" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="74" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="76" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="77" />
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="77" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="78" />
         <source>State:</source>
         <translation>状态：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="82" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="83" />
         <source>Progress:</source>
         <translation>进度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="86" />
         <source>Motor angle:</source>
         <translation>电机角度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="86" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="87" />
         <source>Points:</source>
         <translation>点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="89" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="90" />
         <source>Next action</source>
         <translation>下一步操作</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="94" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="95" />
         <source>registration or ticket number</source>
         <translation>车牌号或过磅票号</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="101" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="102" />
         <source>Truck id:</source>
         <translation>车牌号/票号：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="107" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="108" />
         <source>Scan</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="108" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="109" />
         <source>Locate</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="109" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="110" />
         <source>Send to arm</source>
         <translation>发送到机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="110" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="111" />
         <source>Next truck</source>
         <translation>下一辆车</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="111" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="112" />
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="120" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="121" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="125" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="126" />
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="137" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="138" />
         <source>Length:</source>
         <translation>长度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="138" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="139" />
         <source>Width:</source>
         <translation>宽度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="139" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="140" />
         <source>Quality:</source>
         <translation>质量：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="141" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="142" />
         <source>Corner</source>
         <translation>角点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="145" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="146" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="150" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="311" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="151" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="320" />
         <source>%v of %m points</source>
         <translation>%v / %m 个点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="153" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="154" />
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="153" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="154" />
         <source>Surface (m)</source>
         <translation>粮面 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="154" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="155" />
         <source>Limit (m)</source>
         <translation>深度极限 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="162" />
         <location filename="../../truckloc_gui/widgets/operator_panel.py" line="163" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="164" />
         <source>Where the probe goes in (metres, the arm's frame when it is calibrated)</source>
         <translation>探头插入的位置（米；已标定时为机械臂坐标系）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="164" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="165" />
         <source>Height of the grain surface under the point (m)</source>
         <translation>该点下方粮面的高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="165" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="166" />
         <source>Depth limit: the lowest height the probe may reach (m)</source>
         <translation>深度极限：探头可到达的最低高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="189" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="190" />
         <source>The truck id is %d characters long; at most %d are allowed.</source>
         <translation>车牌号/票号长 %d 个字符；最多允许 %d 个。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="194" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="195" />
         <source>The truck id may not hold %s: only letters, digits, spaces and - _ . / · (correct it or clear it).</source>
         <translation>车牌号/票号不能包含 %s：只能包含字母、数字、空格和 - _ . / · （请改正或清空）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="271" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="272" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="278" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="280" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="283" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="285" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="315" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="299" />
+        <source>%s m (refused)</source>
+        <translation>%s 米（已拒绝）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="324" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="317" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="326" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="317" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="326" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="319" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="328" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="325" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="334" />
         <source>point %d: x %.3f, y %.3f, z %.3f m (the ground plane under it)</source>
         <translation>第 %d 点：x %.3f，y %.3f，z %.3f m（其下方的地平面）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="347" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="356" />
         <source>PREVIEW, not sent to the arm: %s</source>
         <translation>预览，不会发送给机械臂：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="350" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="359" />
         <source>PREVIEW of the settings being edited: not sent to the arm</source>
         <translation>正在编辑的设置的预览：不会发送给机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="363" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="372" />
         <source>preview</source>
         <translation>预览</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="401" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="424" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="405" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="428" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="406" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="429" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="412" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="435" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="418" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="441" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="424" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="447" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
     </message>

@@ -52,8 +52,8 @@ def plan_preview(site: Any, result: Any, xyz_site: np.ndarray) -> PreviewOutcome
     from core.sampling_plan import plan_sampling
 
     cfg = copy.deepcopy(site.sampling)
-    if cfg.seed is None:
-        cfg.seed = result.seed
+    if cfg.seed is None:  # a refused truck recorded none: any fixed one keeps it still
+        cfg.seed = result.seed if result.seed is not None else 0
     plan = plan_sampling(xyz_site, outline_of(result), cfg)
     if hasattr(plan, "points"):
         return PreviewOutcome(result=result, plan=plan)

@@ -40,6 +40,7 @@ STEP_ORDER = (
 
 PRIMARY_STYLE = "QPushButton { background: #1f6feb; color: white; font-weight: bold; }"
 PREVIEW_STYLE = "background:#6a1b9a; color:white; font-weight:bold; padding:4px;"
+REFUSED_FIGURE_STYLE = "color:#ff8a80;"
 ABORT_STYLE = "QPushButton:enabled { background: #b3261e; color: white; font-weight: bold; }"
 
 
@@ -272,6 +273,7 @@ class OperatorPanel(QWidget):
             self.verdict.setStyleSheet("background:#3a3f47; color:#d0d0d0; padding:6px;")
             for lab in (self.length_label, self.width_label, self.quality_label):
                 lab.setText("-")
+                lab.setStyleSheet("")
             self.corners_table.clearContents()
             return
         if result.ok:
@@ -284,13 +286,20 @@ class OperatorPanel(QWidget):
             self.verdict.setStyleSheet(
                 "background:#b3261e; color:white; font-size:12pt; font-weight:bold; padding:6px;"
             )
-        self.length_label.setText("-" if result.length is None else f"{result.length:.2f} m")
-        self.width_label.setText("-" if result.width is None else f"{result.width:.2f} m")
         self.quality_label.setText(_quality_text(result.quality))
         self.quality_label.setToolTip(quality_tooltip(result.quality))
         self.corners_table.clearContents()
-        if result.corners is not None:
-            for i, c in enumerate(np.asarray(result.corners)):
+        corners, length, width = measured_outline(result)
+        for lab, value in ((self.length_label, length), (self.width_label, width)):
+            if value is None:
+                lab.setText("-")
+            elif result.ok:
+                lab.setText(f"{value:.2f} m")
+            else:  # what the refused outline measures: drawn, but not a result
+                lab.setText(self.tr("%s m (refused)") % f"{value:.2f}")
+            lab.setStyleSheet("" if result.ok else REFUSED_FIGURE_STYLE)
+        if corners is not None:
+            for i, c in enumerate(corners):
                 _set_row(self.corners_table, i, [f"c{i + 1}", *(f"{v:.3f}" for v in c)])
 
     def show_plan(
@@ -370,6 +379,20 @@ class OperatorPanel(QWidget):
         self._preview = None
         self.preview_banner.hide()
         self.show_plan(*self._plan)
+
+
+def measured_outline(result: Any) -> tuple[np.ndarray | None, float | None, float | None]:
+    """The corners (4, 3) scanner frame, length and width (m) of the outline the result draws:
+    a passed result's, or the one a refused result found before a check refused it."""
+    if result.corners is not None:
+        return np.asarray(result.corners), result.length, result.width
+    c = (getattr(result, "overlay", None) or {}).get("corners")
+    if c is None or len(c) != 4:
+        return None, None, None
+    c = np.asarray(c, dtype=np.float64)[:, :2]
+    ground = np.column_stack([c, np.zeros(4)])
+    corners = np.asarray(result.levelling.to_scanner(ground))
+    return corners, float(np.linalg.norm(c[2] - c[0])), float(np.linalg.norm(c[1] - c[0]))
 
 
 def _table(headers: list[str], rows: int) -> QTableWidget:
