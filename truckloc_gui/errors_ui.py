@@ -7,6 +7,7 @@ import logging
 import sys
 import threading
 import traceback
+from collections.abc import Callable
 from pathlib import Path
 from types import TracebackType
 
@@ -24,6 +25,15 @@ from core.errors import (
 from truckloc_gui.i18n import error_text
 
 log = logging.getLogger("truckloc_gui")
+
+
+class TypedValueError(InputError):
+    """A value a person typed into a field (not a file): ``say`` says what is wrong and
+    ``advice`` what to type instead, each in the language of the moment it is shown."""
+
+    def __init__(self, say: Callable[[], str], advice: Callable[[], str], title: str) -> None:
+        super().__init__(say())
+        self.say, self.advice, self.title = say, advice, title
 
 
 def user_message(err: BaseException, device: str | None = None) -> tuple[str, str]:
@@ -56,6 +66,8 @@ def user_message(err: BaseException, device: str | None = None) -> tuple[str, st
         return QCoreApplication.translate("Errors", "Device fault"), QCoreApplication.translate(
             "Errors", "%s: %s\n\nClear the fault on the device, then press Connect and try again."
         ) % (dev, what)
+    if isinstance(err, TypedValueError):
+        return QCoreApplication.translate("Errors", err.title), f"{err.say()}\n\n{err.advice()}"
     if isinstance(err, InputError):
         return QCoreApplication.translate(
             "Errors", "Cannot use this input"
@@ -110,6 +122,7 @@ class ErrorReporter(QObject):
         self._parent = parent
         self.dialogs = dialogs
         self.history: list[tuple[str, str]] = []
+        self.boxes: list[tuple[QMessageBox, BaseException, str | None]] = []  # still open
         self._post.connect(self._show)
         self._old_hooks: tuple[object, object] | None = None
 
@@ -127,7 +140,22 @@ class ErrorReporter(QObject):
             box = QMessageBox(QMessageBox.Icon.Warning, title, message, parent=self._parent)
             box.setModal(False)
             box.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+            entry = (box, err, device if isinstance(device, str) else None)
+            self.boxes.append(entry)
+            box.finished.connect(lambda _code, e=entry: self._closed(e))
             box.show()
+
+    def _closed(self, entry: tuple[QMessageBox, BaseException, str | None]) -> None:
+        if entry in self.boxes:
+            self.boxes.remove(entry)
+
+    def retranslate(self, device_name: Callable[[str], str] = lambda d: d) -> None:
+        """Every message still open said again, from its error, in the language just
+        installed (``device_name`` says a device's name in it)."""
+        for box, err, device in self.boxes:
+            title, message = user_message(err, None if device is None else device_name(device))
+            box.setWindowTitle(title)
+            box.setText(message)
 
     def install(self) -> None:
         """Route uncaught exceptions of the GUI thread and of other threads here."""

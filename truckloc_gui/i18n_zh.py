@@ -505,4 +505,10 @@ ZH_CN: dict[str, str] = {
     "Sampling settings written to %s. Locate again to plan this truck with them.": "扦样设置已写入 %s。请重新定位，用新设置为这辆车布点。",
     "Sampling settings written to %s.": "扦样设置已写入 %s。",
     "%s m (refused)": "%s 米（已拒绝）",
+    "kept": "已保留",
+    "any": "不限",
+    "Truck id not accepted": "车牌号/票号不可用",
+    "Type the truck's registration or the ticket number again: letters, digits, spaces and - _ . / · only, at most %d characters; or clear the field to go on without it.": "请重新输入车牌号或票号：只能用字母、数字、空格和 - _ . / ·，最多 %d 个字符；或清空此栏不填继续。",
+    "%s was not opened. Open another scan, or press Scan.": "%s 未能打开。请打开另一个扫描文件，或按“扫描”。",
+    "%s was not opened; the scan shown before is still here.": "%s 未能打开；之前显示的扫描仍在。",
 }

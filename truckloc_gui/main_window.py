@@ -420,6 +420,7 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
         self._on_scanner_state(self.scan_ctl.state)  # the lamps are put together from parts
         self._on_arm_state(self.arm_ctl.state)
         self.view.retranslate()
+        self.reporter.retranslate(lambda device: say_again(device, old, new))
         for a in self.language_actions:
             a.setChecked(a.data() == new)
 

@@ -33,10 +33,24 @@ class WindowFiles:
         from core.formats import load_cloud
 
         self.operator.status_line.setText(self.tr("Opening %s...") % path.name)
+        self._opening = path.name
         job = Job("open-scan", lambda report: load_cloud(path))
         job.done.connect(self._on_scan_opened)
-        job.error.connect(self._on_file_error)
+        job.error.connect(self._on_open_failed)
         self._jobs.start(job)
+
+    @Slot(object)
+    def _on_open_failed(self, err: BaseException) -> None:
+        """The status line says the scan was not opened (not "Opening..." for ever), and what
+        the window still holds."""
+        name = getattr(self, "_opening", "")
+        if self.flow.cloud is None:
+            said = self.tr("%s was not opened. Open another scan, or press Scan.") % name
+        else:
+            said = self.tr("%s was not opened; the scan shown before is still here.") % name
+        self.flow.message = said
+        self.operator.status_line.setText(said)
+        self.reporter.report(err)
 
     @Slot(object)
     def _on_scan_opened(self, cloud: Any) -> None:

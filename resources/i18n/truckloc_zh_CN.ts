@@ -64,17 +64,17 @@
 <context>
     <name>Errors</name>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="32" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="42" />
         <source>The device</source>
         <translation>该设备</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="34" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="44" />
         <source>Device disconnected</source>
         <translation>设备已断开</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="36" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="46" />
         <source>%s: %s
 
 Check its cable and power, then press Connect and try again.</source>
@@ -83,12 +83,12 @@ Check its cable and power, then press Connect and try again.</source>
 请检查电缆和电源，然后点“连接”并重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="40" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="50" />
         <source>Device not answering</source>
         <translation>设备无应答</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="42" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="52" />
         <source>%s: %s
 
 Check that it is switched on and that the port settings in the station file are right, then try again.</source>
@@ -97,12 +97,12 @@ Check that it is switched on and that the port settings in the station file are 
 请确认设备已开机、站点文件中的端口设置正确，然后重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="48" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="58" />
         <source>Device answered wrongly</source>
         <translation>设备应答错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="50" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="60" />
         <source>%s: %s
 
 Check the port, baud rate and unit id in the station file; if it persists, call the maintenance technician.</source>
@@ -111,12 +111,12 @@ Check the port, baud rate and unit id in the station file; if it persists, call 
 请检查站点文件中的端口、波特率和从站地址；如仍出现，请联系维护技术员。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="56" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="66" />
         <source>Device fault</source>
         <translation>设备故障</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="56" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="66" />
         <source>%s: %s
 
 Clear the fault on the device, then press Connect and try again.</source>
@@ -125,12 +125,12 @@ Clear the fault on the device, then press Connect and try again.</source>
 请在设备上清除故障，然后点“连接”并重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="60" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="75" />
         <source>Cannot use this input</source>
         <translation>无法使用此输入</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="62" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="77" />
         <source>%s
 
 Correct the file or value and try again.</source>
@@ -139,34 +139,39 @@ Correct the file or value and try again.</source>
 请修正文件或数值后重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="66" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="81" />
         <source>Cannot continue</source>
         <translation>无法继续</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="68" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="83" />
         <source>Out of memory</source>
         <translation>内存不足</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="68" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="83" />
         <source>Not enough memory; open a scan with fewer points.</source>
         <translation>内存不足；请打开点数更少的扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="73" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="88" />
         <source>File or device error</source>
         <translation>文件或设备错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="76" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="91" />
         <source>Unexpected error</source>
         <translation>意外错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="76" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="91" />
         <source>Something went wrong inside truckloc (%s: %s). The details are in the log file %s. Press Next truck to start over; if it happens again, call the maintenance technician.</source>
         <translation>truckloc 内部出错（%s：%s）。详细信息见日志文件 %s。请点“下一辆车”重新开始；如再次出现，请联系维护技术员。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="42" />
+        <source>Truck id not accepted</source>
+        <translation>车牌号/票号不可用</translation>
     </message>
 </context>
 <context>
@@ -283,74 +288,87 @@ Correct the file or value and try again.</source>
     </message>
 </context>
 <context>
+    <name>HistoryModel</name>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="153" />
+        <source>kept</source>
+        <translation>已保留</translation>
+    </message>
+<message><source>Run</source><translation>作业</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Length (m)</source><translation>长度 (m)</translation></message><message><source>Width (m)</source><translation>宽度 (m)</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Scan</source><translation>扫描</translation></message></context>
+<context>
     <name>HistoryWidget</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="175" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="163" />
+        <source>any</source>
+        <translation>不限</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="176" />
         <source>From</source>
         <translation>从</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="176" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="177" />
         <source>To</source>
         <translation>到</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="185" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="186" />
         <source>any outcome</source>
         <translation>任意结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="189" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="190" />
         <source>truck id</source>
         <translation>车牌号/票号</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="192" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="193" />
         <source>Filter</source>
         <translation>筛选</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="193" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="194" />
         <source>Export selected to CSV…</source>
         <translation>导出所选为 CSV…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="194" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="195" />
         <source>Open run</source>
         <translation>打开作业</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="215" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="216" />
         <source>Length</source>
         <translation>长度</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="219" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="220" />
         <source>Width</source>
         <translation>宽度</translation>
     </message>
     <message numerus="yes">
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="284" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="285" />
         <source>%n run(s)</source>
         <translation><numerusform>%n 次作业</numerusform></translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="294" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="295" />
         <source>Select the runs to export first.</source>
         <translation>请先选择要导出的作业。</translation>
     </message>
     <message numerus="yes">
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="301" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="302" />
         <source>%n run(s) exported to </source>
         <translation><numerusform>已导出 %n 次作业到 </numerusform></translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="306" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="307" />
         <source>Export runs</source>
         <translation>导出作业</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/history_table.py" line="306" />
+        <location filename="../../truckloc_gui/widgets/history_table.py" line="307" />
         <source>CSV files (*.csv)</source>
         <translation>CSV 文件 (*.csv)</translation>
     </message>
@@ -383,7 +401,7 @@ Correct the file or value and try again.</source>
         <translation>未登录：技术员模式保持锁定。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="442" />
+        <location filename="../../truckloc_gui/main_window.py" line="443" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
@@ -535,7 +553,7 @@ Correct the file or value and try again.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="442" />
+        <location filename="../../truckloc_gui/main_window.py" line="443" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -548,269 +566,274 @@ Correct the file or value and try again.</source>
 <context>
     <name>OperatorPanel</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="60" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="62" />
         <source>1 Scan</source>
         <translation>1 扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="61" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="63" />
         <source>2 Locate</source>
         <translation>2 定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="62" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="64" />
         <source>3 Review</source>
         <translation>3 核对</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="63" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="65" />
         <source>4 Sample</source>
         <translation>4 扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="64" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="66" />
         <source>5 Done</source>
         <translation>5 完成</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="74" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="76" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="77" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="79" />
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="78" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="80" />
         <source>State:</source>
         <translation>状态：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="83" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
         <source>Progress:</source>
         <translation>进度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="86" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="88" />
         <source>Motor angle:</source>
         <translation>电机角度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="87" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="89" />
         <source>Points:</source>
         <translation>点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="90" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="92" />
         <source>Next action</source>
         <translation>下一步操作</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="95" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="97" />
         <source>registration or ticket number</source>
         <translation>车牌号或过磅票号</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="102" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="104" />
         <source>Truck id:</source>
         <translation>车牌号/票号：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="108" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="110" />
         <source>Scan</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="109" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="111" />
         <source>Locate</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="110" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="112" />
         <source>Send to arm</source>
         <translation>发送到机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="111" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="113" />
         <source>Next truck</source>
         <translation>下一辆车</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="112" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="114" />
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="121" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="123" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="126" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="128" />
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="138" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="140" />
         <source>Length:</source>
         <translation>长度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="139" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="141" />
         <source>Width:</source>
         <translation>宽度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="140" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="142" />
         <source>Quality:</source>
         <translation>质量：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="142" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="144" />
         <source>Corner</source>
         <translation>角点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="146" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="148" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="151" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="320" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="153" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="334" />
         <source>%v of %m points</source>
         <translation>%v / %m 个点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="154" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="156" />
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="154" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="156" />
         <source>Surface (m)</source>
         <translation>粮面 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="155" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="157" />
         <source>Limit (m)</source>
         <translation>深度极限 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="163" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="164" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="165" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="166" />
         <source>Where the probe goes in (metres, the arm's frame when it is calibrated)</source>
         <translation>探头插入的位置（米；已标定时为机械臂坐标系）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="165" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="167" />
         <source>Height of the grain surface under the point (m)</source>
         <translation>该点下方粮面的高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="166" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="168" />
         <source>Depth limit: the lowest height the probe may reach (m)</source>
         <translation>深度极限：探头可到达的最低高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="190" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="193" />
         <source>The truck id is %d characters long; at most %d are allowed.</source>
         <translation>车牌号/票号长 %d 个字符；最多允许 %d 个。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="195" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="198" />
         <source>The truck id may not hold %s: only letters, digits, spaces and - _ . / · (correct it or clear it).</source>
         <translation>车牌号/票号不能包含 %s：只能包含字母、数字、空格和 - _ . / · （请改正或清空）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="272" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="217" />
+        <source>Type the truck's registration or the ticket number again: letters, digits, spaces and - _ . / · only, at most %d characters; or clear the field to go on without it.</source>
+        <translation>请重新输入车牌号或票号：只能用字母、数字、空格和 - _ . / ·，最多 %d 个字符；或清空此栏不填继续。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="286" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="280" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="294" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="285" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="299" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="299" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="313" />
         <source>%s m (refused)</source>
         <translation>%s 米（已拒绝）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="324" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="338" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="326" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="340" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="326" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="340" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="328" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="342" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="334" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="348" />
         <source>point %d: x %.3f, y %.3f, z %.3f m (the ground plane under it)</source>
         <translation>第 %d 点：x %.3f，y %.3f，z %.3f m（其下方的地平面）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="356" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="370" />
         <source>PREVIEW, not sent to the arm: %s</source>
         <translation>预览，不会发送给机械臂：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="359" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="373" />
         <source>PREVIEW of the settings being edited: not sent to the arm</source>
         <translation>正在编辑的设置的预览：不会发送给机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="372" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="386" />
         <source>preview</source>
         <translation>预览</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="424" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="438" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="428" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="442" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="429" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="443" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="435" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="449" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="441" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="455" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="447" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="461" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
     </message>
@@ -859,21 +882,26 @@ Correct the file or value and try again.</source>
     </message>
     <message>
         <location filename="../../truckloc_gui/records_view/past_runs.py" line="101" />
+        <source>located</source>
+        <translation>已定位（未发送）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="102" />
         <source>failed</source>
         <translation>未定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/past_runs.py" line="118" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="119" />
         <source>Select a run in the history first.</source>
         <translation>请先在历史记录中选择一次作业。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/past_runs.py" line="121" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="122" />
         <source>Save the run's report</source>
         <translation>保存作业报告</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/records_view/past_runs.py" line="151" />
+        <location filename="../../truckloc_gui/records_view/past_runs.py" line="152" />
         <source>Report saved to %s</source>
         <translation>报告已保存到 %s</translation>
     </message>
@@ -1579,47 +1607,57 @@ Correct the file or value and try again.</source>
         <translation>正在打开 %s…</translation>
     </message>
     <message>
+        <location filename="../../truckloc_gui/window_files.py" line="48" />
+        <source>%s was not opened. Open another scan, or press Scan.</source>
+        <translation>%s 未能打开。请打开另一个扫描文件，或按“扫描”。</translation>
+    </message>
+    <message>
         <location filename="../../truckloc_gui/window_files.py" line="50" />
+        <source>%s was not opened; the scan shown before is still here.</source>
+        <translation>%s 未能打开；之前显示的扫描仍在。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="64" />
         <source>Opened %s (%s points). Press Locate.</source>
         <translation>已打开 %s（%s 个点）。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="63" />
+        <location filename="../../truckloc_gui/window_files.py" line="77" />
         <source>Save the scan</source>
         <translation>保存扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="74" />
+        <location filename="../../truckloc_gui/window_files.py" line="88" />
         <source>Scan saved to %s</source>
         <translation>扫描已保存到 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="82" />
+        <location filename="../../truckloc_gui/window_files.py" line="96" />
         <source>Load a site file</source>
         <translation>加载场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="98" />
+        <location filename="../../truckloc_gui/window_files.py" line="112" />
         <source>Save the site file</source>
         <translation>保存场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="119" />
+        <location filename="../../truckloc_gui/window_files.py" line="133" />
         <source>Site saved to %s (previous kept as .bak)</source>
         <translation>场地文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="125" />
+        <location filename="../../truckloc_gui/window_files.py" line="139" />
         <source>Load a station file</source>
         <translation>加载站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="143" />
+        <location filename="../../truckloc_gui/window_files.py" line="157" />
         <source>Save the station file</source>
         <translation>保存站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="157" />
+        <location filename="../../truckloc_gui/window_files.py" line="171" />
         <source>Station saved to %s (previous kept as .bak)</source>
         <translation>站点文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
@@ -1794,4 +1832,4 @@ Correct the file or value and try again.</source>
         <translation>取自窗口中刚定位的车辆</translation>
     </message>
 </context>
-<context><name>MethodParameters</name><message><source>max height</source><translation>最大高度</translation></message><message><source>grid min points</source><translation>栅格最少点数</translation></message><message><source>line band</source><translation>直线带宽</translation></message><message><source>ransac iterations</source><translation>RANSAC 迭代次数</translation></message><message><source>ransac seed</source><translation>RANSAC 随机种子</translation></message><message><source>ransac tolerance</source><translation>RANSAC 容差</translation></message><message><source>ransac sample</source><translation>RANSAC 采样点数</translation></message><message><source>end tolerance</source><translation>端部容差</translation></message><message><source>end fraction</source><translation>端部比例</translation></message><message><source>end reach</source><translation>端部延伸</translation></message><message><source>end reference</source><translation>端部参考长度</translation></message><message><source>face min depth</source><translation>端面最小深度</translation></message><message><source>face window</source><translation>端面窗口</translation></message><message><source>face min points</source><translation>端面最少点数</translation></message><message><source>end stretch</source><translation>端部伸展</translation></message><message><source>cell</source><translation>栅格尺寸</translation></message><message><source>density drop</source><translation>密度下降比</translation></message><message><source>lookahead</source><translation>前视格数</translation></message><message><source>walk band</source><translation>行走带宽</translation></message><message><source>height step</source><translation>高度台阶</translation></message><message><source>min gap</source><translation>最小间隙</translation></message><message><source>gap points</source><translation>间隙点数</translation></message><message><source>hole fraction</source><translation>空洞比例</translation></message><message><source>gap through</source><translation>贯通间隙</translation></message><message><source>interior margin</source><translation>内部边距</translation></message><message><source>interior step</source><translation>内部步长</translation></message><message><source>interior min points</source><translation>内部最少点数</translation></message><message><source>interior after</source><translation>内部后距</translation></message><message><source>interior before</source><translation>内部前距</translation></message><message><source>gap interior after</source><translation>间隙内部后距</translation></message><message><source>far face depth</source><translation>远端面深度</translation></message><message><source>front face window</source><translation>前端面窗口</translation></message><message><source>front face agreement</source><translation>前端面一致度</translation></message><message><source>carve top margin</source><translation>切除顶部边距</translation></message><message><source>carve clearance</source><translation>切除间隙</translation></message><message><source>carve depth</source><translation>切除深度</translation></message><message><source>carve window</source><translation>切除窗口</translation></message><message><source>carve min rays</source><translation>切除最少射线数</translation></message><message><source>max carve fraction</source><translation>最大切除比例</translation></message><message><source>min returns per deg2</source><translation>每平方度最少回波数</translation></message><message><source>max line rms</source><translation>最大直线均方根</translation></message><message><source>min line inliers</source><translation>直线最少内点数</translation></message><message><source>min inlier fraction</source><translation>最小内点比例</translation></message><message><source>min coverage</source><translation>最小覆盖率</translation></message><message><source>coverage points</source><translation>覆盖分格平均点数</translation></message><message><source>coverage max bin</source><translation>覆盖分格最大宽度</translation></message><message><source>max corner angle error</source><translation>最大角点夹角误差</translation></message><message><source>rear side clearance</source><translation>后板侧向间隙</translation></message><message><source>rear top depth</source><translation>后板顶部深度</translation></message><message><source>face top fraction</source><translation>面板顶部面密度比例</translation></message><message><source>max bulge</source><translation>最大鼓出</translation></message><message><source>thickness agreement</source><translation>厚度一致度</translation></message><message><source>min thickness</source><translation>最小厚度</translation></message><message><source>max thickness</source><translation>最大厚度</translation></message><message><source>rim stretch</source><translation>边沿伸展</translation></message><message><source>rim layer</source><translation>边沿层厚</translation></message><message><source>rim min points</source><translation>边沿最少点数</translation></message><message><source>rim passes</source><translation>边沿遍数</translation></message><message><source>rim settle</source><translation>边沿收敛量</translation></message><message><source>max continuation</source><translation>最大延续</translation></message><message><source>continuation min points</source><translation>延续最少点数</translation></message><message><source>continuation window</source><translation>延续窗口</translation></message><message><source>continuation band</source><translation>延续带宽</translation></message><message><source>continuation depth</source><translation>延续深度</translation></message><message><source>wall clearance</source><translation>墙体间隙</translation></message><message><source>wall band</source><translation>墙体带宽</translation></message><message><source>wall min points</source><translation>墙体最少点数</translation></message><message><source>wall contrast</source><translation>墙体对比度</translation></message><message><source>wall span</source><translation>墙体跨度</translation></message><message><source>wall window</source><translation>墙体窗口</translation></message><message><source>wall straightness</source><translation>墙体平直度</translation></message><message><source>wall straight fraction</source><translation>墙体平直比例</translation></message><message><source>roi tolerance</source><translation>ROI 容差</translation></message><message><source>min length</source><translation>最小长度</translation></message><message><source>max length</source><translation>最大长度</translation></message><message><source>min width</source><translation>最小宽度</translation></message><message><source>max width</source><translation>最大宽度</translation></message><message><source>ground band</source><translation>地面带宽</translation></message><message><source>ground smoothing</source><translation>地面平滑</translation></message></context><context><name>HistoryModel</name><message><source>Run</source><translation>作业</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Length (m)</source><translation>长度 (m)</translation></message><message><source>Width (m)</source><translation>宽度 (m)</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Scan</source><translation>扫描</translation></message></context><context><name>Report</name><message><source>Grain truck sampling record</source><translation>粮食车辆扦样记录</translation></message><message><source>Run %d</source><translation>第 %d 次作业</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Site version</source><translation>场地文件版本</translation></message><message><source>Scan file</source><translation>扫描文件</translation></message><message><source>pruned</source><translation>已按保留期删除</translation></message><message><source>not kept</source><translation>未保留</translation></message><message><source>not given</source><translation>未填写</translation></message><message><source>PASS: the compartment was located and its points could be sampled</source><translation>合格：已定位车厢，可以在扦样点扦样</translation></message><message><source>REFUSED: %s</source><translation>拒绝：%s</translation></message><message><source>no result</source><translation>无结果</translation></message><message><source>Length</source><translation>长度</translation></message><message><source>Width</source><translation>宽度</translation></message><message><source>Top view</source><translation>俯视图</translation></message><message><source>site x (m)</source><translation>场地 x (m)</translation></message><message><source>site y (m)</source><translation>场地 y (m)</translation></message><message><source>height above ground (m)</source><translation>离地高度 (m)</translation></message><message><source>parking rectangle</source><translation>停车区</translation></message><message><source>compartment outline</source><translation>车厢轮廓</translation></message><message><source>safe zone</source><translation>安全区</translation></message><message><source>sampling points</source><translation>扦样点</translation></message><message><source>no scan file kept for this run: outline only</source><translation>此次作业未保留扫描文件：仅显示轮廓</translation></message><message><source>Sampling points</source><translation>扦样点</translation></message><message><source>x (m)</source><translation>x (m)</translation></message><message><source>y (m)</source><translation>y (m)</translation></message><message><source>surface (m)</source><translation>粮面 (m)</translation></message><message><source>depth limit (m)</source><translation>深度极限 (m)</translation></message><message><source>Arm</source><translation>机械臂</translation></message><message><source>no sampling points: the truck was not located</source><translation>无扦样点：未能定位车辆</translation></message><message><source>Station verification</source><translation>站点校验</translation></message><message><source>verified %s by %s against %s: deviation %.1f cm (limit %.1f cm); valid until %s</source><translation>%s 由 %s 用 %s 校验：偏差 %.1f cm（限值 %.1f cm）；有效期至 %s</translation></message><message><source>OVERDUE: the last passing verification (%s) expired on %s</source><translation>已过期：最近一次合格校验（%s）已于 %s 到期</translation></message><message><source>NOT VERIFIED: no passing verification before this run</source><translation>未校验：此次作业之前没有合格的校验</translation></message><message><source>not known: the report was made without the station's history</source><translation>未知：生成报告时没有站点历史记录</translation></message><message><source>Quality checks</source><translation>质量检查</translation></message><message><source>Check</source><translation>检查项</translation></message><message><source>Figure</source><translation>数值</translation></message><message><source>Limit</source><translation>限值</translation></message><message><source>Result</source><translation>结果</translation></message><message><source>ok</source><translation>通过</translation></message><message><source>did not pass</source><translation>未通过</translation></message><message><source>Quality figures</source><translation>质量数值</translation></message><message><source>Processing time %.2f s</source><translation>处理时间 %.2f 秒</translation></message><message><source>raw recording %s (truckloc replay)</source><translation>原始记录 %s（用 truckloc replay 回放）</translation></message><message><source>Inspector</source><translation>检验员</translation></message><message><source>Signature</source><translation>签名</translation></message><message><source>Page %d of %d</source><translation>第 %d 页，共 %d 页</translation></message><message><source>(continued)</source><translation>（续）</translation></message><message><source>sent</source><translation>已发送</translation></message><message><source>refused</source><translation>已拒绝</translation></message><message><source>aborted</source><translation>已中止</translation></message><message><source>failed</source><translation>未定位</translation></message><message><source>located</source><translation>已定位（未发送）</translation></message><message><source>sampled</source><translation>已扦样</translation></message><message><source>not sampled</source><translation>未扦样</translation></message><message><source>fault %d</source><translation>故障 %d</translation></message><message><source>not sent</source><translation>未发送</translation></message><message><source>scanner returns per square degree</source><translation>扫描仪每平方度回波数</translation></message><message><source>side panel: points on its line</source><translation>侧板：直线上的点数</translation></message><message><source>side panel: share of points on its line</source><translation>侧板：直线上点的比例</translation></message><message><source>side panel: line RMS (m)</source><translation>侧板：直线均方根 (m)</translation></message><message><source>side panel: walk ends at the parking edge</source><translation>侧板：追踪止于停车区边缘</translation></message><message><source>side panel: covered share of its length</source><translation>侧板：长度覆盖比例</translation></message><message><source>side panel: bulge (m)</source><translation>侧板：鼓出 (m)</translation></message><message><source>rear panel: points on its line</source><translation>后板：直线上的点数</translation></message><message><source>rear panel: share of points on its line</source><translation>后板：直线上点的比例</translation></message><message><source>rear panel: line RMS (m)</source><translation>后板：直线均方根 (m)</translation></message><message><source>rear panel: walk ends at the parking edge</source><translation>后板：追踪止于停车区边缘</translation></message><message><source>rear panel: covered share of its length</source><translation>后板：长度覆盖比例</translation></message><message><source>rear panel: bulge (m)</source><translation>后板：鼓出 (m)</translation></message><message><source>corner off a right angle (degrees)</source><translation>角点偏离直角（度）</translation></message><message><source>length (m)</source><translation>长度 (m)</translation></message><message><source>width (m)</source><translation>宽度 (m)</translation></message><message><source>corners outside the parking rectangle (m)</source><translation>角点超出停车区 (m)</translation></message><message><source>side panel: points past its end</source><translation>侧板：端部之外的点</translation></message><message><source>rear panel: points past its end</source><translation>后板：端部之外的点</translation></message><message><source>front panel against the side's end (m)</source><translation>前板与侧板端部之差 (m)</translation></message><message><source>wall across the inside (m from the rear)</source><translation>车厢内横墙（距后板 m）</translation></message><message><source>wall facing the scanner inside (m from the rear)</source><translation>车厢内朝向扫描仪的墙（距后板 m）</translation></message><message><source>rear panel thickness (m)</source><translation>后板厚度 (m)</translation></message><message><source>rays through a located panel</source><translation>穿过已定位车板的射线</translation></message></context><context><name>Reasons</name><message><source>Too few points on the {panel} panel ({inliers}, need {need}) to trust its line.</source><translation>{panel}板上的点太少（{inliers} 个，至少需要 {need} 个），无法可靠拟合其直线。</translation></message><message><source>The {panel} panel is not one straight face: only {percent:.0f}% of its points fit a line.</source><translation>{panel}板不是一个平直的面：只有 {percent:.0f}% 的点落在一条直线上。</translation></message><message><source>The {panel} panel is not straight enough (line RMS {rms_cm:.1f} cm, limit {limit_cm:.1f} cm).</source><translation>{panel}板不够平直（直线均方根 {rms_cm:.1f} cm，上限 {limit_cm:.1f} cm）。</translation></message><message><source>The {panel} panel runs to the edge of the parking rectangle; its far end is not seen.</source><translation>{panel}板一直延伸到停车区域边缘，看不到它的远端。</translation></message><message><source>Only {percent:.0f}% of the {panel} panel is visible; something hides it.</source><translation>{panel}板只有 {percent:.0f}% 可见，有物体遮挡。</translation></message><message><source>The {panel} panel bulges by {bulge_cm:.0f} cm; the truck is deformed.</source><translation>{panel}板鼓出 {bulge_cm:.0f} cm，车厢已变形。</translation></message><message><source>The side and rear panels meet at {angle:.1f} deg, not at a right angle; the panels were not found reliably.</source><translation>侧板与后板的夹角为 {angle:.1f} 度，不是直角；未能可靠找到车厢板。</translation></message><message><source>The measured compartment length {length:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢长度 {length:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The measured compartment width {width:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢宽度 {width:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The compartment reaches outside the parking rectangle; the truck is not parked in it.</source><translation>车厢超出了停车区域，车辆没有停在区域内。</translation></message><message><source>The {panel} panel goes on past the end found {end:.2f} m from the rear corner ({percent:.0f}% of its points continue there); its end is not certain.</source><translation>{panel}板在距后角 {end:.2f} m 处找到的端点之后仍在延续（{percent:.0f}% 的点继续延伸），其端点不确定。</translation></message><message><source>The side panel's end found by the walk ({walk:.2f} m from the rear) and the front panel's inner face ({face:.2f} m with the panel thickness) disagree by {apart_cm:.0f} cm (tolerance {tol_cm:.0f} cm); the compartment's end is not certain.</source><translation>沿侧板找到的端点（距后部 {walk:.2f} m）与前板内侧面（计入板厚为 {face:.2f} m）相差 {apart_cm:.0f} cm（容差 {tol_cm:.0f} cm），车厢端点不确定。</translation></message><message><source>A wall at panel height crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道与车厢板同高的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall facing the scanner crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道面向扫描仪的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>Rays from the scanner passed through the {wall} panel found, {at:.2f} m from its corner ({percent:.0f}% of the rays that reached it there, limit {limit:.0f}%): no panel stands there; the compartment is not where it was found.</source><translation>扫描仪的光线在距角点 {at:.2f} m 处穿过了找到的{wall}板（到达该处的光线中 {percent:.0f}% 穿过，上限 {limit:.0f}%）：那里没有车厢板，车厢不在找到的位置。</translation></message><message><source>The rear panel should be seen from inside (rear far) but the scanner stands behind it; the layout does not match this truck.</source><translation>后板应从车厢内侧看到（后部在远端），但扫描仪位于其后方；布局设置与此车不符。</translation></message><message><source>The side panel runs on {step_cm:.1f} cm behind the rear panel's line, more than its thickness ({rim_cm:.1f} cm at its top rim); the rear corners are not certain.</source><translation>侧板越过后板直线 {step_cm:.1f} cm，超过板厚（顶沿处 {rim_cm:.1f} cm），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured (one of its two estimates found no points); the rear corners are not certain.</source><translation>后板只能从内侧看到，无法测量其厚度（两种估计之一没有找到点），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).</source><translation>后板只能从内侧看到，其厚度测量结果不一致（{rough_cm:.1f} cm 与 {edge_cm:.1f} cm，容差 {tol_cm:.0f} cm）。</translation></message><message><source>The scan is too sparse to judge: {found:.1f} returns per square degree over the parking rectangle, the method is validated from {need:.0f}; check the scan's duration and the scanner's settings.</source><translation>扫描点太稀疏，无法判断：停车区域内每平方度只有 {found:.1f} 个回波，本方法在 {need:.0f} 个及以上才经过验证；请检查扫描时长和扫描仪设置。</translation></message><message><source>The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; the rear corners are not certain.</source><translation>测得的板厚 {thickness_cm:.1f} cm 超出 {lo_cm:.0f}..{hi_cm:.0f} cm 范围，后角不确定。</translation></message><message><source>The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of {margin} m.</source><translation>车厢（{length:.2f} x {width:.2f} m）太小，无法留出 {margin} m 的扦样边距。</translation></message><message><source>Someone may be on the load: a person-sized shape stands {height:.1f} m above the grain inside the compartment; nothing is sampled until it is clear.</source><translation>货物上可能有人：车厢内有一个人形物体高出粮面 {height:.1f} m；在其离开之前不进行扦样。</translation></message><message><source>The floor's height is not known: the scanned side panel's lower edge was not seen; set [sampling] floor_height in the site file.</source><translation>车厢底板高度未知：没有看到所扫描侧板的下沿；请在场地文件中设置 [sampling] floor_height。</translation></message><message><source>Sampling point {point} ({pattern}) cannot be placed {clearance:.2f} m clear of what stands above the grain anywhere in its cell; the plan is refused.</source><translation>扦样点 {point}（{pattern}）在其单元内的任何位置都无法与粮面上方的物体保持 {clearance:.2f} m 的距离；作业计划被拒绝。</translation></message><message><source>The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置都没有看到粮面；作业计划被拒绝。</translation></message><message><source>The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's clearance was seen; nothing to sample.</source><translation>车厢看起来是空的：没有看到底板安全距离以上超过 {depth:.2f} m 的粮层；无需扦样。</translation></message><message><source>There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point {point} ({pattern}) anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置，底板安全距离以上的粮层都不超过 {depth:.2f} m；作业计划被拒绝。</translation></message><message><source>No side panel was found in the parking rectangle.</source><translation>在停车区域内没有找到侧板。</translation></message><message><source>No rear panel was found in the parking rectangle.</source><translation>在停车区域内没有找到后板。</translation></message><message><source>The side and rear panel lines are parallel; the panels were not found.</source><translation>侧板与后板的直线平行，未能找到车厢板。</translation></message><message><source>{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}（Linux 伪终端不接受奇偶校验，请用校验位 N）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}（{detail}）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it</source><translation>{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口</translation></message><message><source>{device}: no valid answer within {timeout:g} s on {port}</source><translation>{device}：在 {port} 上 {timeout:g} 秒内没有有效应答</translation></message><message><source>no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address</source><translation>UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址</translation></message></context><context><name>Figures</name><message><source>side</source><translation>侧</translation></message><message><source>rear</source><translation>后</translation></message><message><source>front</source><translation>前</translation></message><message><source>arm controller</source><translation>机械臂控制器</translation></message><message><source>motor drive</source><translation>电机驱动器</translation></message><message><source>simulated arm</source><translation>模拟机械臂</translation></message><message><source>random</source><translation>随机</translation></message><message><source>stratified</source><translation>分层随机</translation></message><message><source>five-point</source><translation>五点法</translation></message><message><source>grid</source><translation>网格</translation></message><message><source>custom</source><translation>自定义</translation></message></context></TS>
+<context><name>MethodParameters</name><message><source>max height</source><translation>最大高度</translation></message><message><source>grid min points</source><translation>栅格最少点数</translation></message><message><source>line band</source><translation>直线带宽</translation></message><message><source>ransac iterations</source><translation>RANSAC 迭代次数</translation></message><message><source>ransac seed</source><translation>RANSAC 随机种子</translation></message><message><source>ransac tolerance</source><translation>RANSAC 容差</translation></message><message><source>ransac sample</source><translation>RANSAC 采样点数</translation></message><message><source>end tolerance</source><translation>端部容差</translation></message><message><source>end fraction</source><translation>端部比例</translation></message><message><source>end reach</source><translation>端部延伸</translation></message><message><source>end reference</source><translation>端部参考长度</translation></message><message><source>face min depth</source><translation>端面最小深度</translation></message><message><source>face window</source><translation>端面窗口</translation></message><message><source>face min points</source><translation>端面最少点数</translation></message><message><source>end stretch</source><translation>端部伸展</translation></message><message><source>cell</source><translation>栅格尺寸</translation></message><message><source>density drop</source><translation>密度下降比</translation></message><message><source>lookahead</source><translation>前视格数</translation></message><message><source>walk band</source><translation>行走带宽</translation></message><message><source>height step</source><translation>高度台阶</translation></message><message><source>min gap</source><translation>最小间隙</translation></message><message><source>gap points</source><translation>间隙点数</translation></message><message><source>hole fraction</source><translation>空洞比例</translation></message><message><source>gap through</source><translation>贯通间隙</translation></message><message><source>interior margin</source><translation>内部边距</translation></message><message><source>interior step</source><translation>内部步长</translation></message><message><source>interior min points</source><translation>内部最少点数</translation></message><message><source>interior after</source><translation>内部后距</translation></message><message><source>interior before</source><translation>内部前距</translation></message><message><source>gap interior after</source><translation>间隙内部后距</translation></message><message><source>far face depth</source><translation>远端面深度</translation></message><message><source>front face window</source><translation>前端面窗口</translation></message><message><source>front face agreement</source><translation>前端面一致度</translation></message><message><source>carve top margin</source><translation>切除顶部边距</translation></message><message><source>carve clearance</source><translation>切除间隙</translation></message><message><source>carve depth</source><translation>切除深度</translation></message><message><source>carve window</source><translation>切除窗口</translation></message><message><source>carve min rays</source><translation>切除最少射线数</translation></message><message><source>max carve fraction</source><translation>最大切除比例</translation></message><message><source>min returns per deg2</source><translation>每平方度最少回波数</translation></message><message><source>max line rms</source><translation>最大直线均方根</translation></message><message><source>min line inliers</source><translation>直线最少内点数</translation></message><message><source>min inlier fraction</source><translation>最小内点比例</translation></message><message><source>min coverage</source><translation>最小覆盖率</translation></message><message><source>coverage points</source><translation>覆盖分格平均点数</translation></message><message><source>coverage max bin</source><translation>覆盖分格最大宽度</translation></message><message><source>max corner angle error</source><translation>最大角点夹角误差</translation></message><message><source>rear side clearance</source><translation>后板侧向间隙</translation></message><message><source>rear top depth</source><translation>后板顶部深度</translation></message><message><source>face top fraction</source><translation>面板顶部面密度比例</translation></message><message><source>max bulge</source><translation>最大鼓出</translation></message><message><source>thickness agreement</source><translation>厚度一致度</translation></message><message><source>min thickness</source><translation>最小厚度</translation></message><message><source>max thickness</source><translation>最大厚度</translation></message><message><source>rim stretch</source><translation>边沿伸展</translation></message><message><source>rim layer</source><translation>边沿层厚</translation></message><message><source>rim min points</source><translation>边沿最少点数</translation></message><message><source>rim passes</source><translation>边沿遍数</translation></message><message><source>rim settle</source><translation>边沿收敛量</translation></message><message><source>max continuation</source><translation>最大延续</translation></message><message><source>continuation min points</source><translation>延续最少点数</translation></message><message><source>continuation window</source><translation>延续窗口</translation></message><message><source>continuation band</source><translation>延续带宽</translation></message><message><source>continuation depth</source><translation>延续深度</translation></message><message><source>wall clearance</source><translation>墙体间隙</translation></message><message><source>wall band</source><translation>墙体带宽</translation></message><message><source>wall min points</source><translation>墙体最少点数</translation></message><message><source>wall contrast</source><translation>墙体对比度</translation></message><message><source>wall span</source><translation>墙体跨度</translation></message><message><source>wall window</source><translation>墙体窗口</translation></message><message><source>wall straightness</source><translation>墙体平直度</translation></message><message><source>wall straight fraction</source><translation>墙体平直比例</translation></message><message><source>roi tolerance</source><translation>ROI 容差</translation></message><message><source>min length</source><translation>最小长度</translation></message><message><source>max length</source><translation>最大长度</translation></message><message><source>min width</source><translation>最小宽度</translation></message><message><source>max width</source><translation>最大宽度</translation></message><message><source>ground band</source><translation>地面带宽</translation></message><message><source>ground smoothing</source><translation>地面平滑</translation></message></context><context><name>Report</name><message><source>Grain truck sampling record</source><translation>粮食车辆扦样记录</translation></message><message><source>Run %d</source><translation>第 %d 次作业</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Site version</source><translation>场地文件版本</translation></message><message><source>Scan file</source><translation>扫描文件</translation></message><message><source>pruned</source><translation>已按保留期删除</translation></message><message><source>not kept</source><translation>未保留</translation></message><message><source>not given</source><translation>未填写</translation></message><message><source>PASS: the compartment was located and its points could be sampled</source><translation>合格：已定位车厢，可以在扦样点扦样</translation></message><message><source>REFUSED: %s</source><translation>拒绝：%s</translation></message><message><source>no result</source><translation>无结果</translation></message><message><source>Length</source><translation>长度</translation></message><message><source>Width</source><translation>宽度</translation></message><message><source>Top view</source><translation>俯视图</translation></message><message><source>site x (m)</source><translation>场地 x (m)</translation></message><message><source>site y (m)</source><translation>场地 y (m)</translation></message><message><source>height above ground (m)</source><translation>离地高度 (m)</translation></message><message><source>parking rectangle</source><translation>停车区</translation></message><message><source>compartment outline</source><translation>车厢轮廓</translation></message><message><source>safe zone</source><translation>安全区</translation></message><message><source>sampling points</source><translation>扦样点</translation></message><message><source>no scan file kept for this run: outline only</source><translation>此次作业未保留扫描文件：仅显示轮廓</translation></message><message><source>Sampling points</source><translation>扦样点</translation></message><message><source>x (m)</source><translation>x (m)</translation></message><message><source>y (m)</source><translation>y (m)</translation></message><message><source>surface (m)</source><translation>粮面 (m)</translation></message><message><source>depth limit (m)</source><translation>深度极限 (m)</translation></message><message><source>Arm</source><translation>机械臂</translation></message><message><source>no sampling points: the truck was not located</source><translation>无扦样点：未能定位车辆</translation></message><message><source>Station verification</source><translation>站点校验</translation></message><message><source>verified %s by %s against %s: deviation %.1f cm (limit %.1f cm); valid until %s</source><translation>%s 由 %s 用 %s 校验：偏差 %.1f cm（限值 %.1f cm）；有效期至 %s</translation></message><message><source>OVERDUE: the last passing verification (%s) expired on %s</source><translation>已过期：最近一次合格校验（%s）已于 %s 到期</translation></message><message><source>NOT VERIFIED: no passing verification before this run</source><translation>未校验：此次作业之前没有合格的校验</translation></message><message><source>not known: the report was made without the station's history</source><translation>未知：生成报告时没有站点历史记录</translation></message><message><source>Quality checks</source><translation>质量检查</translation></message><message><source>Check</source><translation>检查项</translation></message><message><source>Figure</source><translation>数值</translation></message><message><source>Limit</source><translation>限值</translation></message><message><source>Result</source><translation>结果</translation></message><message><source>ok</source><translation>通过</translation></message><message><source>did not pass</source><translation>未通过</translation></message><message><source>Quality figures</source><translation>质量数值</translation></message><message><source>Processing time %.2f s</source><translation>处理时间 %.2f 秒</translation></message><message><source>raw recording %s (truckloc replay)</source><translation>原始记录 %s（用 truckloc replay 回放）</translation></message><message><source>Inspector</source><translation>检验员</translation></message><message><source>Signature</source><translation>签名</translation></message><message><source>Page %d of %d</source><translation>第 %d 页，共 %d 页</translation></message><message><source>(continued)</source><translation>（续）</translation></message><message><source>sent</source><translation>已发送</translation></message><message><source>refused</source><translation>已拒绝</translation></message><message><source>aborted</source><translation>已中止</translation></message><message><source>failed</source><translation>未定位</translation></message><message><source>located</source><translation>已定位（未发送）</translation></message><message><source>sampled</source><translation>已扦样</translation></message><message><source>not sampled</source><translation>未扦样</translation></message><message><source>fault %d</source><translation>故障 %d</translation></message><message><source>not sent</source><translation>未发送</translation></message><message><source>scanner returns per square degree</source><translation>扫描仪每平方度回波数</translation></message><message><source>side panel: points on its line</source><translation>侧板：直线上的点数</translation></message><message><source>side panel: share of points on its line</source><translation>侧板：直线上点的比例</translation></message><message><source>side panel: line RMS (m)</source><translation>侧板：直线均方根 (m)</translation></message><message><source>side panel: walk ends at the parking edge</source><translation>侧板：追踪止于停车区边缘</translation></message><message><source>side panel: covered share of its length</source><translation>侧板：长度覆盖比例</translation></message><message><source>side panel: bulge (m)</source><translation>侧板：鼓出 (m)</translation></message><message><source>rear panel: points on its line</source><translation>后板：直线上的点数</translation></message><message><source>rear panel: share of points on its line</source><translation>后板：直线上点的比例</translation></message><message><source>rear panel: line RMS (m)</source><translation>后板：直线均方根 (m)</translation></message><message><source>rear panel: walk ends at the parking edge</source><translation>后板：追踪止于停车区边缘</translation></message><message><source>rear panel: covered share of its length</source><translation>后板：长度覆盖比例</translation></message><message><source>rear panel: bulge (m)</source><translation>后板：鼓出 (m)</translation></message><message><source>corner off a right angle (degrees)</source><translation>角点偏离直角（度）</translation></message><message><source>length (m)</source><translation>长度 (m)</translation></message><message><source>width (m)</source><translation>宽度 (m)</translation></message><message><source>corners outside the parking rectangle (m)</source><translation>角点超出停车区 (m)</translation></message><message><source>side panel: points past its end</source><translation>侧板：端部之外的点</translation></message><message><source>rear panel: points past its end</source><translation>后板：端部之外的点</translation></message><message><source>front panel against the side's end (m)</source><translation>前板与侧板端部之差 (m)</translation></message><message><source>wall across the inside (m from the rear)</source><translation>车厢内横墙（距后板 m）</translation></message><message><source>wall facing the scanner inside (m from the rear)</source><translation>车厢内朝向扫描仪的墙（距后板 m）</translation></message><message><source>rear panel thickness (m)</source><translation>后板厚度 (m)</translation></message><message><source>rays through a located panel</source><translation>穿过已定位车板的射线</translation></message></context><context><name>Reasons</name><message><source>Too few points on the {panel} panel ({inliers}, need {need}) to trust its line.</source><translation>{panel}板上的点太少（{inliers} 个，至少需要 {need} 个），无法可靠拟合其直线。</translation></message><message><source>The {panel} panel is not one straight face: only {percent:.0f}% of its points fit a line.</source><translation>{panel}板不是一个平直的面：只有 {percent:.0f}% 的点落在一条直线上。</translation></message><message><source>The {panel} panel is not straight enough (line RMS {rms_cm:.1f} cm, limit {limit_cm:.1f} cm).</source><translation>{panel}板不够平直（直线均方根 {rms_cm:.1f} cm，上限 {limit_cm:.1f} cm）。</translation></message><message><source>The {panel} panel runs to the edge of the parking rectangle; its far end is not seen.</source><translation>{panel}板一直延伸到停车区域边缘，看不到它的远端。</translation></message><message><source>Only {percent:.0f}% of the {panel} panel is visible; something hides it.</source><translation>{panel}板只有 {percent:.0f}% 可见，有物体遮挡。</translation></message><message><source>The {panel} panel bulges by {bulge_cm:.0f} cm; the truck is deformed.</source><translation>{panel}板鼓出 {bulge_cm:.0f} cm，车厢已变形。</translation></message><message><source>The side and rear panels meet at {angle:.1f} deg, not at a right angle; the panels were not found reliably.</source><translation>侧板与后板的夹角为 {angle:.1f} 度，不是直角；未能可靠找到车厢板。</translation></message><message><source>The measured compartment length {length:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢长度 {length:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The measured compartment width {width:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢宽度 {width:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The compartment reaches outside the parking rectangle; the truck is not parked in it.</source><translation>车厢超出了停车区域，车辆没有停在区域内。</translation></message><message><source>The {panel} panel goes on past the end found {end:.2f} m from the rear corner ({percent:.0f}% of its points continue there); its end is not certain.</source><translation>{panel}板在距后角 {end:.2f} m 处找到的端点之后仍在延续（{percent:.0f}% 的点继续延伸），其端点不确定。</translation></message><message><source>The side panel's end found by the walk ({walk:.2f} m from the rear) and the front panel's inner face ({face:.2f} m with the panel thickness) disagree by {apart_cm:.0f} cm (tolerance {tol_cm:.0f} cm); the compartment's end is not certain.</source><translation>沿侧板找到的端点（距后部 {walk:.2f} m）与前板内侧面（计入板厚为 {face:.2f} m）相差 {apart_cm:.0f} cm（容差 {tol_cm:.0f} cm），车厢端点不确定。</translation></message><message><source>A wall at panel height crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道与车厢板同高的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall facing the scanner crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道面向扫描仪的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>Rays from the scanner passed through the {wall} panel found, {at:.2f} m from its corner ({percent:.0f}% of the rays that reached it there, limit {limit:.0f}%): no panel stands there; the compartment is not where it was found.</source><translation>扫描仪的光线在距角点 {at:.2f} m 处穿过了找到的{wall}板（到达该处的光线中 {percent:.0f}% 穿过，上限 {limit:.0f}%）：那里没有车厢板，车厢不在找到的位置。</translation></message><message><source>The rear panel should be seen from inside (rear far) but the scanner stands behind it; the layout does not match this truck.</source><translation>后板应从车厢内侧看到（后部在远端），但扫描仪位于其后方；布局设置与此车不符。</translation></message><message><source>The side panel runs on {step_cm:.1f} cm behind the rear panel's line, more than its thickness ({rim_cm:.1f} cm at its top rim); the rear corners are not certain.</source><translation>侧板越过后板直线 {step_cm:.1f} cm，超过板厚（顶沿处 {rim_cm:.1f} cm），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured (one of its two estimates found no points); the rear corners are not certain.</source><translation>后板只能从内侧看到，无法测量其厚度（两种估计之一没有找到点），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).</source><translation>后板只能从内侧看到，其厚度测量结果不一致（{rough_cm:.1f} cm 与 {edge_cm:.1f} cm，容差 {tol_cm:.0f} cm）。</translation></message><message><source>The scan is too sparse to judge: {found:.1f} returns per square degree over the parking rectangle, the method is validated from {need:.0f}; check the scan's duration and the scanner's settings.</source><translation>扫描点太稀疏，无法判断：停车区域内每平方度只有 {found:.1f} 个回波，本方法在 {need:.0f} 个及以上才经过验证；请检查扫描时长和扫描仪设置。</translation></message><message><source>The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; the rear corners are not certain.</source><translation>测得的板厚 {thickness_cm:.1f} cm 超出 {lo_cm:.0f}..{hi_cm:.0f} cm 范围，后角不确定。</translation></message><message><source>The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of {margin} m.</source><translation>车厢（{length:.2f} x {width:.2f} m）太小，无法留出 {margin} m 的扦样边距。</translation></message><message><source>Someone may be on the load: a person-sized shape stands {height:.1f} m above the grain inside the compartment; nothing is sampled until it is clear.</source><translation>货物上可能有人：车厢内有一个人形物体高出粮面 {height:.1f} m；在其离开之前不进行扦样。</translation></message><message><source>The floor's height is not known: the scanned side panel's lower edge was not seen; set [sampling] floor_height in the site file.</source><translation>车厢底板高度未知：没有看到所扫描侧板的下沿；请在场地文件中设置 [sampling] floor_height。</translation></message><message><source>Sampling point {point} ({pattern}) cannot be placed {clearance:.2f} m clear of what stands above the grain anywhere in its cell; the plan is refused.</source><translation>扦样点 {point}（{pattern}）在其单元内的任何位置都无法与粮面上方的物体保持 {clearance:.2f} m 的距离；作业计划被拒绝。</translation></message><message><source>The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置都没有看到粮面；作业计划被拒绝。</translation></message><message><source>The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's clearance was seen; nothing to sample.</source><translation>车厢看起来是空的：没有看到底板安全距离以上超过 {depth:.2f} m 的粮层；无需扦样。</translation></message><message><source>There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point {point} ({pattern}) anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置，底板安全距离以上的粮层都不超过 {depth:.2f} m；作业计划被拒绝。</translation></message><message><source>No side panel was found in the parking rectangle.</source><translation>在停车区域内没有找到侧板。</translation></message><message><source>No rear panel was found in the parking rectangle.</source><translation>在停车区域内没有找到后板。</translation></message><message><source>The side and rear panel lines are parallel; the panels were not found.</source><translation>侧板与后板的直线平行，未能找到车厢板。</translation></message><message><source>{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}（Linux 伪终端不接受奇偶校验，请用校验位 N）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}（{detail}）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it</source><translation>{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口</translation></message><message><source>{device}: no valid answer within {timeout:g} s on {port}</source><translation>{device}：在 {port} 上 {timeout:g} 秒内没有有效应答</translation></message><message><source>no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address</source><translation>UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址</translation></message></context><context><name>Figures</name><message><source>side</source><translation>侧</translation></message><message><source>rear</source><translation>后</translation></message><message><source>front</source><translation>前</translation></message><message><source>arm controller</source><translation>机械臂控制器</translation></message><message><source>motor drive</source><translation>电机驱动器</translation></message><message><source>simulated arm</source><translation>模拟机械臂</translation></message><message><source>random</source><translation>随机</translation></message><message><source>stratified</source><translation>分层随机</translation></message><message><source>five-point</source><translation>五点法</translation></message><message><source>grid</source><translation>网格</translation></message><message><source>custom</source><translation>自定义</translation></message></context></TS>

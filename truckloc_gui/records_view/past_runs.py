@@ -98,6 +98,7 @@ class PastRuns:
             "sent": self.tr("sent"),
             "refused": self.tr("refused"),
             "aborted": self.tr("aborted"),
+            "located": self.tr("located"),  # located, then the next truck: never sent
             "failed": self.tr("failed"),
         }
         return names.get(decision, decision)

@@ -10,6 +10,7 @@ from typing import Any
 
 from PySide6.QtCore import (
     QAbstractTableModel,
+    QCoreApplication,
     QDate,
     QModelIndex,
     QPersistentModelIndex,
@@ -145,11 +146,11 @@ def _cell(s: RunSummary, col: int) -> str:
         s.station,
         s.operator,
         s.truck_id or "",
-        s.decision,
+        QCoreApplication.translate("HistoryWidget", s.decision),  # as the outcome filter says it
         "-" if s.length is None else f"{s.length:.2f}",
         "-" if s.width is None else f"{s.width:.2f}",
         "" if s.seed is None else str(s.seed),
-        "kept" if s.scan_kept else "-",
+        QCoreApplication.translate("HistoryModel", "kept") if s.scan_kept else "-",
     )
     return values[col]
 
@@ -159,7 +160,7 @@ def _spin(maximum: float, step: float = 0.1) -> QDoubleSpinBox:
     box.setRange(0.0, maximum)
     box.setDecimals(2)
     box.setSingleStep(step)
-    box.setSpecialValueText("any")
+    box.setSpecialValueText(QCoreApplication.translate("HistoryWidget", "any"))
     return box
 
 

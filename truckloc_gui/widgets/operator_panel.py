@@ -8,7 +8,7 @@ import math
 from typing import Any
 
 import numpy as np
-from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QFormLayout,
@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
 from core.errors import InputError
 from records.truck_id import TRUCK_ID_MAX, disallowed_characters, normalize_truck_id
 from truckloc_gui.controllers.flow import Step
+from truckloc_gui.errors_ui import TypedValueError
 from truckloc_gui.i18n import refusal_text
 
 STEP_ORDER = (
@@ -38,6 +39,7 @@ STEP_ORDER = (
     (Step.DONE,),
 )
 
+TRUCK_ID_TITLE = QT_TRANSLATE_NOOP("Errors", "Truck id not accepted")
 PRIMARY_STYLE = "QPushButton { background: #1f6feb; color: white; font-weight: bold; }"
 PREVIEW_STYLE = "background:#6a1b9a; color:white; font-weight:bold; padding:4px;"
 REFUSED_FIGURE_STYLE = "color:#ff8a80;"
@@ -179,9 +181,10 @@ class OperatorPanel(QWidget):
         self.show_verdict(None)
 
     # ---- the truck id ----
-    def truck_id_problem(self) -> str | None:
-        """What is wrong with the typed truck id, in the window's language; None when fine."""
-        text = self.truck_id_edit.text()
+    def truck_id_problem(self, text: str | None = None) -> str | None:
+        """What is wrong with the typed truck id (or ``text``), in the window's language; None
+        when fine."""
+        text = self.truck_id_edit.text() if text is None else text
         try:
             normalize_truck_id(text)
         except InputError:
@@ -198,11 +201,25 @@ class OperatorPanel(QWidget):
         return None
 
     def truck_id(self) -> str | None:
-        """The typed truck id as the history keeps it (None when empty); InputError when bad."""
-        problem = self.truck_id_problem()
-        if problem is not None:
-            raise InputError(problem)
-        return normalize_truck_id(self.truck_id_edit.text())
+        """The typed truck id as the history keeps it (None when empty); a TypedValueError
+        that says what to type when it is bad."""
+        text = self.truck_id_edit.text()
+        if self.truck_id_problem(text) is not None:
+            raise TypedValueError(
+                lambda: self.truck_id_problem(text) or "",
+                self.truck_id_advice,
+                TRUCK_ID_TITLE,
+            )
+        return normalize_truck_id(text)
+
+    def truck_id_advice(self) -> str:
+        return (
+            self.tr(
+                "Type the truck's registration or the ticket number again: letters, digits, spaces "
+                "and - _ . / · only, at most %d characters; or clear the field to go on without it."
+            )
+            % TRUCK_ID_MAX
+        )
 
     def clear_truck_id(self) -> None:
         """Ready for the next truck: empty, and focused so a barcode reader types into it."""
