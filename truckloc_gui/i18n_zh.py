@@ -479,8 +479,8 @@ ZH_CN: dict[str, str] = {
     "max width": "最大宽度",
     "ground band": "地面带宽",
     "ground smoothing": "地面平滑",
-    "up to m: count; ...  e.g. 8: 5; 14: 7": "长度上限 m: 点数; ...  例如 8: 5; 14: 7",
-    "length width; ...  e.g. 0.25 0.5; 0.75 0.5": "长度 宽度; ...  例如 0.25 0.5; 0.75 0.5",
+    "e.g. 8: 5; 14: 7": "例如 8: 5; 14: 7",
+    "e.g. 0.25 0.5; 0.75 0.5": "例如 0.25 0.5; 0.75 0.5",
     "Count by length:": "按长度定点数：",
     "Custom positions (fractions):": "自定义位置（比例）：",
     "[[sampling.count_by_length]] rows: up_to metres and its count, in order": "[[sampling.count_by_length]] 各行：长度上限 up_to（米）及其点数，按长度递增",
@@ -511,4 +511,6 @@ ZH_CN: dict[str, str] = {
     "Type the truck's registration or the ticket number again: letters, digits, spaces and - _ . / · only, at most %d characters; or clear the field to go on without it.": "请重新输入车牌号或票号：只能用字母、数字、空格和 - _ . / ·，最多 %d 个字符；或清空此栏不填继续。",
     "%s was not opened. Open another scan, or press Scan.": "%s 未能打开。请打开另一个扫描文件，或按“扫描”。",
     "%s was not opened; the scan shown before is still here.": "%s 未能打开；之前显示的扫描仍在。",
+    "a sampling setting is not valid (technician mode).": "有一项扦样设置无效（技术员模式）。",
+    "A preview of new sampling settings is shown: Apply or Cancel them in technician mode to see this truck's plan and send it.": "当前显示的是新扦样设置的预览：请在技术员模式中应用或取消这些设置，才能看到并发送这辆车的扦样方案。",
 }

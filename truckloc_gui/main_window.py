@@ -164,7 +164,9 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
         self.operator.show_step(step, allowed, self.flow.primary())
         self.open_action.setEnabled(self.flow.allowed("open"))
         self.save_action.setEnabled(self.flow.allowed("save"))
-        if self.flow.message:
+        if self.previewing:
+            self.operator.status_line.setText(self.preview_status())
+        elif self.flow.message:
             self.operator.status_line.setText(self.flow.message)
 
     def _take_truck_id(self) -> bool:

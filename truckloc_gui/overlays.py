@@ -40,12 +40,15 @@ def draw_result(view: CloudView, result: Any) -> None:
             view.set_polyline(name, lift(result, overlay[name]), closed=not name.endswith("_line"))
         else:
             view.remove(name)
-    if result.corners is not None:
+    corners = result.corners
+    if corners is None and len(overlay.get("corners", ())) == 4:  # a refused truck's outline
+        corners = lift(result, overlay["corners"])
+    if corners is not None:
         view.set_markers(
             "corners",
-            np.asarray(result.corners),
+            np.asarray(corners),
             color=CORNER_COLOR,
-            labels=[f"c{i + 1}" for i in range(len(result.corners))],
+            labels=[f"c{i + 1}" for i in range(len(corners))],
         )
     else:
         view.remove("corners")

@@ -10,7 +10,7 @@ import numpy as np
 from PySide6.QtCore import Slot
 
 from truckloc_gui.controllers.flow import Step
-from truckloc_gui.controllers.preview import PreviewController, outline_of
+from truckloc_gui.controllers.preview import PreviewController, PreviewOutcome, outline_of
 from truckloc_gui.i18n import translate_message
 from truckloc_gui.overlays import draw_preview, end_preview_drawing, lift
 
@@ -48,9 +48,13 @@ class WindowPreview:
             return
         self._set_previewing(True)
         cfg = s.edited_sampling()
-        if cfg is None:
+        if cfg is None:  # the last preview is not left standing for settings it is not of
             self.preview_ctl.cancel()
             s.preview_note.setText(self.tr("No preview: correct the setting marked in red."))
+            draw_preview(self.view, PreviewOutcome(result=result))
+            self.operator.show_preview(
+                None, None, self.tr("a sampling setting is not valid (technician mode).")
+            )
             return
         import copy
 
@@ -63,6 +67,15 @@ class WindowPreview:
         if on != self.previewing:
             self.previewing = on
             self._on_step(self.flow.step)  # Send follows
+            if not on:
+                self.operator.status_line.setText(self.flow.message)
+
+    def preview_status(self) -> str:
+        """The status line while a preview shows instead of the truck's plan."""
+        return self.tr(
+            "A preview of new sampling settings is shown: Apply or Cancel them in technician "
+            "mode to see this truck's plan and send it."
+        )
 
     @Slot(object)
     def _on_preview(self, outcome: Any) -> None:

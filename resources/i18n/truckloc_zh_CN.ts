@@ -125,12 +125,12 @@ Clear the fault on the device, then press Connect and try again.</source>
 请在设备上清除故障，然后点“连接”并重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="75" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="72" />
         <source>Cannot use this input</source>
         <translation>无法使用此输入</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="77" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="74" />
         <source>%s
 
 Correct the file or value and try again.</source>
@@ -139,32 +139,32 @@ Correct the file or value and try again.</source>
 请修正文件或数值后重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="81" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="78" />
         <source>Cannot continue</source>
         <translation>无法继续</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="83" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="80" />
         <source>Out of memory</source>
         <translation>内存不足</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="83" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="80" />
         <source>Not enough memory; open a scan with fewer points.</source>
         <translation>内存不足；请打开点数更少的扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="88" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="85" />
         <source>File or device error</source>
         <translation>文件或设备错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="91" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="88" />
         <source>Unexpected error</source>
         <translation>意外错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="91" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="88" />
         <source>Something went wrong inside truckloc (%s: %s). The details are in the log file %s. Press Next truck to start over; if it happens again, call the maintenance technician.</source>
         <translation>truckloc 内部出错（%s：%s）。详细信息见日志文件 %s。请点“下一辆车”重新开始；如再次出现，请联系维护技术员。</translation>
     </message>
@@ -391,23 +391,23 @@ Correct the file or value and try again.</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="376" />
+        <location filename="../../truckloc_gui/main_window.py" line="378" />
         <source>Technician mode needs the history's technician accounts, and the history is not open: %s</source>
         <translation>技术员模式需要历史记录中的技术员账户，但历史记录未打开：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="386" />
+        <location filename="../../truckloc_gui/main_window.py" line="388" />
         <source>Not signed in: technician mode stays locked.</source>
         <translation>未登录：技术员模式保持锁定。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="443" />
+        <location filename="../../truckloc_gui/main_window.py" line="445" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
         <location filename="../../truckloc_gui/main_window.py" line="150" />
-        <location filename="../../truckloc_gui/main_window.py" line="228" />
+        <location filename="../../truckloc_gui/main_window.py" line="230" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
@@ -448,47 +448,47 @@ Correct the file or value and try again.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="187" />
+        <location filename="../../truckloc_gui/main_window.py" line="189" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="198" />
+        <location filename="../../truckloc_gui/main_window.py" line="200" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="218" />
+        <location filename="../../truckloc_gui/main_window.py" line="220" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="227" />
+        <location filename="../../truckloc_gui/main_window.py" line="229" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="233" />
+        <location filename="../../truckloc_gui/main_window.py" line="235" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="244" />
+        <location filename="../../truckloc_gui/main_window.py" line="246" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="253" />
+        <location filename="../../truckloc_gui/main_window.py" line="255" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="257" />
+        <location filename="../../truckloc_gui/main_window.py" line="259" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="267" />
+        <location filename="../../truckloc_gui/main_window.py" line="269" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
@@ -498,62 +498,62 @@ Correct the file or value and try again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="277" />
+        <location filename="../../truckloc_gui/main_window.py" line="279" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="284" />
+        <location filename="../../truckloc_gui/main_window.py" line="286" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="305" />
+        <location filename="../../truckloc_gui/main_window.py" line="307" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="310" />
+        <location filename="../../truckloc_gui/main_window.py" line="312" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="317" />
+        <location filename="../../truckloc_gui/main_window.py" line="319" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="324" />
+        <location filename="../../truckloc_gui/main_window.py" line="326" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="325" />
+        <location filename="../../truckloc_gui/main_window.py" line="327" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="332" />
+        <location filename="../../truckloc_gui/main_window.py" line="334" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="335" />
+        <location filename="../../truckloc_gui/main_window.py" line="337" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="338" />
+        <location filename="../../truckloc_gui/main_window.py" line="340" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="351" />
+        <location filename="../../truckloc_gui/main_window.py" line="353" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="443" />
+        <location filename="../../truckloc_gui/main_window.py" line="445" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -697,7 +697,7 @@ Correct the file or value and try again.</source>
     </message>
     <message>
         <location filename="../../truckloc_gui/widgets/operator_panel.py" line="153" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="334" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="337" />
         <source>%v of %m points</source>
         <translation>%v / %m 个点</translation>
     </message>
@@ -743,97 +743,97 @@ Correct the file or value and try again.</source>
         <translation>车牌号/票号不能包含 %s：只能包含字母、数字、空格和 - _ . / · （请改正或清空）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="217" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="218" />
         <source>Type the truck's registration or the ticket number again: letters, digits, spaces and - _ . / · only, at most %d characters; or clear the field to go on without it.</source>
         <translation>请重新输入车牌号或票号：只能用字母、数字、空格和 - _ . / ·，最多 %d 个字符；或清空此栏不填继续。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="286" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="289" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="294" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="297" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="299" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="302" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="313" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="316" />
         <source>%s m (refused)</source>
         <translation>%s 米（已拒绝）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="338" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="341" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="340" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="343" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="340" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="343" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="342" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="345" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="348" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="351" />
         <source>point %d: x %.3f, y %.3f, z %.3f m (the ground plane under it)</source>
         <translation>第 %d 点：x %.3f，y %.3f，z %.3f m（其下方的地平面）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="370" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="373" />
         <source>PREVIEW, not sent to the arm: %s</source>
         <translation>预览，不会发送给机械臂：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="373" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="376" />
         <source>PREVIEW of the settings being edited: not sent to the arm</source>
         <translation>正在编辑的设置的预览：不会发送给机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="386" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="389" />
         <source>preview</source>
         <translation>预览</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="438" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="441" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="442" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="445" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="443" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="446" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="449" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="452" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="455" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="458" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="461" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="464" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
     </message>
@@ -1055,132 +1055,132 @@ Correct the file or value and try again.</source>
 <context>
     <name>SamplingForm</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="42" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="44" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="50" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="52" />
         <source>random each truck</source>
         <translation>每辆车随机</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="55" />
-        <source>up to m: count; ...  e.g. 8: 5; 14: 7</source>
-        <translation>长度上限 m: 点数; ...  例如 8: 5; 14: 7</translation>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="57" />
+        <source>e.g. 8: 5; 14: 7</source>
+        <translation>例如 8: 5; 14: 7</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="60" />
-        <source>length width; ...  e.g. 0.25 0.5; 0.75 0.5</source>
-        <translation>长度 宽度; ...  例如 0.25 0.5; 0.75 0.5</translation>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="62" />
+        <source>e.g. 0.25 0.5; 0.75 0.5</source>
+        <translation>例如 0.25 0.5; 0.75 0.5</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="65" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="67" />
         <source>Margin from the walls (m):</source>
         <translation>距厢壁边距 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="66" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="68" />
         <source>Number of points:</source>
         <translation>扦样点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="67" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="69" />
         <source>Seed:</source>
         <translation>随机种子：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="68" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="70" />
         <source>Pattern:</source>
         <translation>布点方式：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="69" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="71" />
         <source>Count by length:</source>
         <translation>按长度定点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="70" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="72" />
         <source>Grid rows x columns:</source>
         <translation>网格行 x 列：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="71" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="73" />
         <source>Custom positions (fractions):</source>
         <translation>自定义位置（比例）：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="72" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="74" />
         <source>Probe radius (m):</source>
         <translation>扦样器半径 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="73" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="75" />
         <source>Clearance from obstacles (m):</source>
         <translation>与障碍物的间距 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="75" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="77" />
         <source>Clearance above the floor (m):</source>
         <translation>距车厢底板的余量 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="87" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="89" />
         <source>[[sampling.count_by_length]] rows: up_to metres and its count, in order</source>
         <translation>[[sampling.count_by_length]] 各行：长度上限 up_to（米）及其点数，按长度递增</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="91" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="93" />
         <source>Fractions 0..1 of the length (from the rear) and the width (from the scanned side)</source>
         <translation>长度（从后板起）和宽度（从扫描侧起）的比例，取 0..1</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="151" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="153" />
         <source>The seed must be a whole number or empty.</source>
         <translation>随机种子必须是整数或留空。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="157" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="159" />
         <source>A grid takes at most 32 points (rows x columns).</source>
         <translation>网格最多 32 个点（行 x 列）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="163" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="165" />
         <source>The probe radius must be less than the margin.</source>
         <translation>扦样器半径必须小于边距。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="175" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="177" />
         <source>A custom pattern needs positions: length and width fractions, e.g. 0.5 0.5.</source>
         <translation>自定义布点需要位置：长度和宽度的比例，例如 0.5 0.5。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="179" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="181" />
         <source>At most 32 custom positions.</source>
         <translation>自定义位置最多 32 个。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="187" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="189" />
         <source>Position %d must be two numbers (length width), got '%s'.</source>
         <translation>位置 %d 必须是两个数（长度 宽度），现为“%s”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="193" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="195" />
         <source>Position %d: fractions must lie within 0..1, got %s %s.</source>
         <translation>位置 %d：比例必须在 0..1 之间，现为 %s %s。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="210" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="212" />
         <source>Row %d must read 'up to metres: count', got '%s'.</source>
         <translation>第 %d 行应写成“长度上限米数: 点数”，现为“%s”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="216" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="218" />
         <source>Row %d: the length must be above 0 and the count 1 to 32.</source>
         <translation>第 %d 行：长度必须大于 0，点数为 1 到 32。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="221" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="223" />
         <source>Row %d: the lengths must go up (%s m follows %s m).</source>
         <translation>第 %d 行：长度必须递增（%s 米排在 %s 米之后）。</translation>
     </message>
@@ -1789,37 +1789,47 @@ Correct the file or value and try again.</source>
         <translation>无预览：请更正红字标出的设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="59" />
+        <location filename="../../truckloc_gui/window_preview.py" line="56" />
+        <source>a sampling setting is not valid (technician mode).</source>
+        <translation>有一项扦样设置无效（技术员模式）。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="63" />
         <source>Planning the preview on the last truck...</source>
         <translation>正在最近一辆车上计算预览……</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="78" />
+        <location filename="../../truckloc_gui/window_preview.py" line="76" />
+        <source>A preview of new sampling settings is shown: Apply or Cancel them in technician mode to see this truck's plan and send it.</source>
+        <translation>当前显示的是新扦样设置的预览：请在技术员模式中应用或取消这些设置，才能看到并发送这辆车的扦样方案。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="91" />
         <source>Preview: these settings give no plan: %s</source>
         <translation>预览：这些设置得不到扦样方案：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="83" />
+        <location filename="../../truckloc_gui/window_preview.py" line="96" />
         <source>Preview: %d point(s) on the last truck. Apply keeps these settings.</source>
         <translation>预览：最近一辆车上 %d 个点。点“应用”即保留这些设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="91" />
+        <location filename="../../truckloc_gui/window_preview.py" line="104" />
         <source>No preview: %s</source>
         <translation>无预览：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="125" />
+        <location filename="../../truckloc_gui/window_preview.py" line="138" />
         <source>Sampling settings written to %s. Locate again to plan this truck with them.</source>
         <translation>扦样设置已写入 %s。请重新定位，用新设置为这辆车布点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="128" />
+        <location filename="../../truckloc_gui/window_preview.py" line="141" />
         <source>Sampling settings written to %s.</source>
         <translation>扦样设置已写入 %s。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="132" />
+        <location filename="../../truckloc_gui/window_preview.py" line="145" />
         <source>site: %s (changed, not saved)</source>
         <translation>场地：%s（已修改，未保存）</translation>
     </message>

@@ -66,6 +66,7 @@ def test_the_preview_follows_the_count_and_is_never_sendable(located, qtbot):  #
     assert _column(op.points_table, 0) == [f"P{i}" for i in range(1, 9)]
     assert set(_column(op.points_table, 3)) == {"preview"}
     assert not op.send_button.isEnabled()  # a preview is never sent
+    assert "Apply or Cancel" in op.status_line.text()
     assert {"preview_points", "preview_zone"} <= w.view.overlay_names
     assert "sampling" not in w.view.overlay_names
     assert w.flow.result is result and len(result.sampling_points) == 5
@@ -77,6 +78,7 @@ def test_the_preview_follows_the_count_and_is_never_sendable(located, qtbot):  #
     assert s.count.value() == 5 and not op.previewing and not op.preview_banner.isVisible()
     assert _column(op.points_table, 1) == real
     assert op.send_button.isEnabled()
+    assert op.status_line.text() == "Review the result, then press Send to arm."
     assert "sampling" in w.view.overlay_names and "preview_points" not in w.view.overlay_names
     assert path.read_text() == before
     assert w.reporter.history == []
@@ -93,6 +95,8 @@ def test_a_bad_fraction_is_said_on_its_row_not_in_a_dialog(located, qtbot):  # t
     assert problem.text() == "Position 2: fractions must lie within 0..1, got 0.2 1.4."
     assert not w.operator.send_button.isEnabled()
     assert "correct the setting" in s.preview_note.text()
+    assert w.operator.points_table.rowCount() == 0  # no stale preview for a bad setting
+    assert "preview_points" not in w.view.overlay_names
     s.positions.setText("0.5 0.5; 0.2 0.8")
     assert not problem.isVisible()
     _wait_preview(qtbot, w, 2)
@@ -124,3 +128,18 @@ def test_apply_writes_the_sampling_table_keeping_the_comments(located, qtbot):  
     assert not w.operator.previewing and w.operator.send_button.isEnabled()
     assert w.operator.points_table.rowCount() == len(result.sampling_points)
     assert "changed, not saved" not in w.site_status.text()
+
+
+def test_pattern_names_are_said_in_the_language_the_form_opens_in(window, qtbot, english_after):  # type: ignore[no-untyped-def]
+    from guihelpers import switch_language
+
+    from truckloc_gui.i18n_zh import ZH_CN_FIGURES
+    from truckloc_gui.widgets.sampling_form import SamplingForm
+
+    switch_language(window, qtbot, "zh_CN")
+    form = SamplingForm()
+    names = [form.pattern.itemText(i) for i in range(form.pattern.count())]
+    assert names == [
+        ZH_CN_FIGURES[n] for n in ("random", "stratified", "five-point", "grid", "custom")
+    ]
+    form.deleteLater()

@@ -25,7 +25,7 @@ def test_a_refused_outline_shows_its_measures_marked_refused(window, qtbot):  # 
     w.flow.go(Step.LOCATING)
     w.locate_ctl.result.emit(result)
     assert w.flow.step == Step.REFUSED
-    assert "outline" in w.view.overlay_names
+    assert {"outline", "corners"} <= w.view.overlay_names  # c1..c4 as the table names them
     op = w.operator
     c = np.asarray(result.overlay["corners"])
     length, width = np.linalg.norm(c[2] - c[0]), np.linalg.norm(c[1] - c[0])

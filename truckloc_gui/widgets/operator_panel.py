@@ -40,7 +40,7 @@ STEP_ORDER = (
 )
 
 TRUCK_ID_TITLE = QT_TRANSLATE_NOOP("Errors", "Truck id not accepted")
-PRIMARY_STYLE = "QPushButton { background: #1f6feb; color: white; font-weight: bold; }"
+PRIMARY_STYLE = "QPushButton:enabled { background: #1f6feb; color: white; font-weight: bold; }"
 PREVIEW_STYLE = "background:#6a1b9a; color:white; font-weight:bold; padding:4px;"
 REFUSED_FIGURE_STYLE = "color:#ff8a80;"
 ABORT_STYLE = "QPushButton:enabled { background: #b3261e; color: white; font-weight: bold; }"

@@ -8,7 +8,7 @@ import copy
 import math
 from typing import Any
 
-from PySide6.QtCore import Signal
+from PySide6.QtCore import QCoreApplication, Signal
 from PySide6.QtWidgets import (
     QComboBox,
     QDoubleSpinBox,
@@ -20,6 +20,8 @@ from PySide6.QtWidgets import (
     QSpinBox,
     QWidget,
 )
+
+from truckloc_gui.i18n import FIGURE_CONTEXT
 
 MAX_POINTS = 32  # the arm's plan size (core.sampling_config.MAX_POINTS)
 PROBLEM_STYLE = "color:#ff6b6b;"
@@ -50,14 +52,14 @@ class SamplingForm(QGroupBox):
         self.seed.setPlaceholderText(self.tr("random each truck"))
         self.pattern = QComboBox()
         for name in ("random", "stratified", "five-point", "grid", "custom"):
-            self.pattern.addItem(self.tr(name), name)
+            self.pattern.addItem(QCoreApplication.translate(FIGURE_CONTEXT, name), name)
         self.count_table = QLineEdit()
-        self.count_table.setPlaceholderText(self.tr("up to m: count; ...  e.g. 8: 5; 14: 7"))
+        self.count_table.setPlaceholderText(self.tr("e.g. 8: 5; 14: 7"))
         self.rows, self.columns = QSpinBox(), QSpinBox()
         self.rows.setRange(1, MAX_POINTS)
         self.columns.setRange(1, MAX_POINTS)
         self.positions = QLineEdit()
-        self.positions.setPlaceholderText(self.tr("length width; ...  e.g. 0.25 0.5; 0.75 0.5"))
+        self.positions.setPlaceholderText(self.tr("e.g. 0.25 0.5; 0.75 0.5"))
         self.probe_radius = _dspin(0.01, 1.0, 0.01, 3)
         self.obstacle_clearance = _dspin(0.0, 2.0, 0.05, 2)
         self.floor_clearance = _dspin(0.0, 2.0, 0.05, 2)
