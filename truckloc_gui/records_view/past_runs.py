@@ -15,7 +15,7 @@ from records.report_text import verification_at
 from truckloc_gui.controllers.flow import Step
 from truckloc_gui.controllers.jobs import Job
 from truckloc_gui.overlays import draw_result, draw_site
-from truckloc_gui.records_view.recorded import recorded_result, sampled_count
+from truckloc_gui.records_view.recorded import recorded_plan, recorded_result, sampled_count
 
 # While a truck is being scanned, located, reviewed or sampled, a past run cannot replace it.
 BUSY_STEPS = (Step.SCANNING, Step.LOCATING, Step.PASSED, Step.SENDING)
@@ -75,8 +75,8 @@ class PastRuns:
             (self.tr("Run %d: PASS, %s") if shown.ok else self.tr("Run %d: REFUSED, %s"))
             % (record.id, self.decision_text(record.decision))
         )
-        points = shown.sampling_points_arm if shown.sampling_points_arm is not None else None
-        w.operator.show_plan(points, sampled_count(record))
+        points, heights = recorded_plan(record)
+        w.operator.show_plan(points, sampled_count(record), heights=heights)
         self.shown_run = record
         when = f"{record.started_at:%Y-%m-%d %H:%M}"
         if cloud is not None:

@@ -52,6 +52,29 @@ def recorded_result(record: RunRecord) -> RecordedResult:
     )
 
 
+def recorded_plan(record: RunRecord) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """The run's sampling points (K, 3) as the live table showed them (the arm's frame when
+    it was calibrated, else the scanner's) and their surface and depth limit (K, 2) beside
+    them, from the recorded result (None where the run kept none)."""
+    result = record.result or {}
+    if record.sampling_points_arm is not None:
+        points = np.asarray(record.sampling_points_arm, dtype=np.float64)
+        surface, limit = (
+            result.get(k) for k in ("sampling_surface_arm", "sampling_depth_limit_arm")
+        )
+        if surface is None or limit is None:
+            return points, None  # a run of before the heights: no site heights beside arm x, y
+        z = np.column_stack([np.asarray(surface)[:, 2], np.asarray(limit)[:, 2]])
+        return points, z if len(z) == len(points) else None
+    if record.sampling_points is None:
+        return None, None
+    points = np.asarray(record.sampling_points, dtype=np.float64)
+    entries = result.get("sampling") or []
+    if len(entries) != len(points):
+        return points, None
+    return points, np.array([[e["surface_z"], e["depth_limit_z"]] for e in entries], dtype=float)
+
+
 def sampled_count(record: RunRecord) -> int:
     """How many of the plan's points the arm reported sampled."""
     return sum(1 for p in record.arm_points if p.status == "sampled")
