@@ -305,6 +305,7 @@ class OperatorPanel(QWidget):
             )
         self.quality_label.setText(_quality_text(result.quality))
         self.quality_label.setToolTip(quality_tooltip(result.quality))
+        self.fit_wrapped()
         self.corners_table.clearContents()
         corners, length, width = measured_outline(result)
         for lab, value in ((self.length_label, length), (self.width_label, width)):
@@ -318,6 +319,18 @@ class OperatorPanel(QWidget):
         if corners is not None:
             for i, c in enumerate(corners):
                 _set_row(self.corners_table, i, [f"c{i + 1}", *(f"{v:.3f}" for v in c)])
+
+    def fit_wrapped(self) -> None:
+        """Room for every line of the wrapped verdict and quality: a layout sizes a wrapping
+        label for one width, so a long refusal squeezed the corners table under it."""
+        for lab, least in ((self.verdict, 48), (self.quality_label, 0)):
+            lab.ensurePolished()
+            width = lab.width() if lab.isVisible() else lab.sizeHint().width()
+            lab.setMinimumHeight(max(least, lab.heightForWidth(max(width, 1))))
+
+    def resizeEvent(self, event: Any) -> None:
+        super().resizeEvent(event)
+        self.fit_wrapped()
 
     def show_plan(
         self,
