@@ -13,9 +13,16 @@ from typing import Any, Protocol
 import numpy as np
 
 from core.errors import DeviceError
+from core.reasons import Reason
 from hardware.assembly import TWO_PI, EncoderTrack, reading_stamp
 from hardware.lidar.decode import PacketDecoder, Revolution
 from hardware.lidar.receiver import PacketCounter
+from hardware.motor.messages import (
+    M_ENCODER_STOPPED,
+    M_ENCODER_UNREADABLE,
+    M_SCAN_STOPPED,
+    Problems,
+)
 from hardware.mount import LidarMount, lidar_to_scanner
 from hardware.scanslice import ScanSlice
 from hardware.station_settings import Station
@@ -119,13 +126,13 @@ class LiveReadings:
         while True:
             if self.errors:
                 err = self.errors[0]
-                raise DeviceError(f"motor encoder could not be read: {err}") from err
+                raise DeviceError.of(M_ENCODER_UNREADABLE, err=err) from err
             with self.lock:
                 n = readings_needed(self.readings, end, settle_s)
             if n is not None:
                 return n
             if time.monotonic() > deadline:
-                raise DeviceError("motor encoder readings stopped arriving")
+                raise DeviceError.of(M_ENCODER_STOPPED)
             time.sleep(0.005)
 
     def take(self, lo: int, hi: int) -> list[Reading]:
@@ -143,7 +150,7 @@ class RecordedReadings:
         n = readings_needed(self.readings, end, settle_s)
         if n is None:
             if not self.readings or self.readings[-1][1] < end:
-                raise DeviceError("motor encoder readings stopped arriving")
+                raise DeviceError.of(M_ENCODER_STOPPED)
             n = len(self.readings)
         return n
 
@@ -219,7 +226,7 @@ class SliceMaker:
             turned = angles - a0
             keep = turned < TWO_PI if has_motor else np.ones(len(turned), dtype=bool)
             xyz = lidar_to_scanner(rev.xyz[keep], angles[keep], self.mount)
-            problems: list[str] = []
+            problems: list[Reason] = []
             if has_motor:
                 problems = track.problems()
                 t_end = float(rev.time.max())
@@ -235,7 +242,7 @@ class SliceMaker:
             info: dict[str, Any] = {
                 "packets": counter.received - seen,
                 "lost_packets": counter.lost - lost,
-                "problems": problems,
+                "problems": [str(p) for p in problems],
             }
             if not has_motor:
                 info["revolutions_wanted"] = s.revolutions
@@ -255,7 +262,7 @@ class SliceMaker:
             )
             seen, lost = counter.received, counter.lost
             if problems:
-                raise DeviceError("scan stopped: " + "; ".join(problems))
+                raise DeviceError.of(M_SCAN_STOPPED, problems=Problems(problems))
             index += 1
             if (has_motor and progress >= 1.0) or (not has_motor and index >= s.revolutions):
                 return
