@@ -1,11 +1,13 @@
 """Speed and memory of ``truckloc locate`` on a full 40 s simulated scan (about 5 million points).
 
 Prints wall time of the whole process (start included), time per stage, and peak memory against
-the scan's size in memory. Targets: < 0.6 s in all, < 0.2 s for the method after loading, peak
+the scan's size in memory, for each scene in ``--load``: ``legacy`` (the flat load and old parking,
+the scene of the earlier timings) and the drawn loads (``heaps`` etc., parked as drivers park).
+Targets: <= 0.44 s in all with a calibrated ground, < 0.2 s for the method after loading, peak
 memory < 3x the scan. Run:
 
-    .venv/bin/python bench/speed.py            # makes the scan once into --cache
-    .venv/bin/python bench/speed.py --runs 5
+    .venv/bin/python bench/speed.py            # makes the scans once into --cache
+    .venv/bin/python bench/speed.py --runs 5 --load legacy heaps
 """
 
 from __future__ import annotations
@@ -20,15 +22,17 @@ from pathlib import Path
 
 import numpy as np
 
+from hardware.sim.loads import LOAD_KINDS
+
 CACHE = Path(tempfile.gettempdir()) / "truckloc-bench-speed"
 
 
-def make_scan(cache: Path, truck: str, seed: int) -> dict[str, Path]:
+def make_scan(cache: Path, truck: str, seed: int, load: str) -> dict[str, Path]:
     """Simulate the full scan once and keep it (scan.pcd, site.toml, truth.json)."""
     from hardware.sim import make_scene, simulate_scan, write_outputs
     from hardware.sim.scene import LEGACY
 
-    marker = cache / f"{truck}-{seed}"
+    marker = cache / (f"{truck}-{seed}" if load == "legacy" else f"{truck}-{seed}-{load}")
     if (marker / "scan.pcd").exists():
         return {
             k: marker / f"{k}.{e}"
@@ -36,8 +40,9 @@ def make_scan(cache: Path, truck: str, seed: int) -> dict[str, Path]:
         }
     marker.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    # the flat load and old parking: the same scene as the cached scans and the earlier timings
-    sim = simulate_scan(make_scene(truck, seed, **LEGACY), density=1.0, seed=seed)
+    # legacy: the flat load and old parking, the same scene as the earlier timings
+    scene_args = LEGACY if load == "legacy" else {"load": load, "dark": False}
+    sim = simulate_scan(make_scene(truck, seed, **scene_args), density=1.0, seed=seed)
     print(f"simulated {len(sim.cloud):,} points in {time.perf_counter() - t0:.1f} s")
     return write_outputs(sim, marker)
 
@@ -89,7 +94,7 @@ def report(label: str, scan: Path, site: Path, runs: int, nbytes: int) -> None:
     )
     print(
         f"wall time (process start to exit): best {min(walls):.3f} s, "
-        f"median {float(np.median(walls)):.3f} s over {len(walls)} runs  [target < 0.6 s]"
+        f"median {float(np.median(walls)):.3f} s over {len(walls)} runs  [target <= 0.44 s]"
     )
     for name in stages[0]:
         vals = [s.get(name, 0.0) for s in stages]
@@ -114,8 +119,22 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--truck", default="table1-1")
     parser.add_argument("--seed", type=int, default=9001)
     parser.add_argument("--cache", type=Path, default=CACHE)
+    parser.add_argument(
+        "--load",
+        nargs="+",
+        default=["legacy", "heaps"],
+        choices=["legacy", *LOAD_KINDS],
+        help="scenes to time: legacy (flat load, old parking) and/or a drawn load kind",
+    )
     args = parser.parse_args(argv)
-    files = make_scan(args.cache, args.truck, args.seed)
+    for load in args.load:
+        print(f"\n=== scene: {args.truck} seed {args.seed}, load {load} ===")
+        time_scene(make_scan(args.cache, args.truck, args.seed, load), args.runs)
+    return 0
+
+
+def time_scene(files: dict[str, Path], runs: int) -> None:
+    """Both reports for one scene: the ground fitted on the scan, then a calibrated ground."""
 
     from core.formats import load_cloud
 
@@ -127,10 +146,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     del cloud
 
-    report(
-        "site as picked: ground fitted on the scan", files["scan"], files["site"], args.runs, nbytes
-    )
-    calibrated = args.cache / "calibrated-site.toml"
+    report("site as picked: ground fitted on the scan", files["scan"], files["site"], runs, nbytes)
+    calibrated = files["scan"].parent / "calibrated-site.toml"
     calibrated.write_text(files["site"].read_text())
     subprocess.run(
         [
@@ -149,10 +166,9 @@ def main(argv: list[str] | None = None) -> int:
         "after calibrate-ground: normal and offset in the site",
         files["scan"],
         calibrated,
-        args.runs,
+        runs,
         nbytes,
     )
-    return 0
 
 
 if __name__ == "__main__":

@@ -4,8 +4,8 @@ site-frame polygons (for the result and the window), and whether one of them is 
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
+from core.grid_ops import dilate_cross, max_filter, patch_spans
 from core.sampling_surface import CELL, INSET, InsideGrid
 
 PERSON_BINS = (0.4, 1.0)  # m above the grain: a person's body fills this span
@@ -67,11 +67,11 @@ def person_sized(grid: InsideGrid) -> float | None:
     for b in range(nbins):  # height bins, not scan points
         wide = _wide_patches(occ[b])
         if wide.any():
-            wide_bins += ndimage.maximum_filter(wide, size=w, mode="constant")
+            wide_bins += max_filter(wide, w)
     where = wide_bins >= PERSON_MIN_BINS
     if not where.any():
         return None
-    near = ndimage.binary_dilation(where, iterations=w)
+    near = dilate_cross(where, w)
     ci, cj = grid.cell_of(grid.obstacle_lw)
     mine = near[ci, cj]
     return float(h[mine].max()) if mine.any() else float(h.max())
@@ -79,12 +79,4 @@ def person_sized(grid: InsideGrid) -> float | None:
 
 def _wide_patches(occupied: np.ndarray) -> np.ndarray:
     """The cells of the 8-connected patches at least PERSON_EXTENT across."""
-    labels, n = ndimage.label(occupied, structure=np.ones((3, 3), dtype=bool))
-    if n == 0:
-        return np.zeros(occupied.shape, dtype=bool)
-    keep = np.zeros(n + 1, dtype=bool)
-    for k, box in enumerate(ndimage.find_objects(labels), start=1):
-        if box is not None:
-            span = max(box[0].stop - box[0].start, box[1].stop - box[1].start) * CELL
-            keep[k] = span >= PERSON_EXTENT
-    return keep[labels]
+    return occupied & (patch_spans(occupied) * CELL >= PERSON_EXTENT)

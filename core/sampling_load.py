@@ -6,8 +6,8 @@ holds no grain it can take."""
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
+from core.grid_ops import open_runs
 from core.sampling_surface import CELL, INSET, InsideGrid
 
 ROW_FRACTION = 0.05  # of a row's cells across the width with grain seen deep enough: load
@@ -32,7 +32,7 @@ def load_extent(loaded: np.ndarray) -> tuple[float, float] | None:
     enough (specks shorter than MIN_RUN left out); None when there is none (empty)."""
     rows = loaded.mean(axis=1) >= ROW_FRACTION
     run = max(1, round(MIN_RUN / CELL))
-    rows = ndimage.binary_opening(rows, structure=np.ones(run, dtype=bool))
+    rows = open_runs(rows, run)
     idx = np.flatnonzero(rows)
     if idx.size == 0:
         return None

@@ -8,7 +8,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
+
+from core.grid_ops import box_sum, distance_to, min_filter_weighted, nearest_valid
 
 CELL = 0.05  # m, grid cell along the length and the width
 INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
@@ -142,7 +143,7 @@ def inside_grid(
     high = above > OBSTACLE_HEIGHT
     counts = np.bincount(idx[high], minlength=n).reshape(nl, nw)
     # a thin bar far from the scanner leaves a point or two per cell, a dust return one alone
-    around = ndimage.uniform_filter(counts.astype(np.float64), size=5, mode="constant") * 25
+    around = box_sum(counts, 5)
     obstacle = (counts > 0) & (around >= OBSTACLE_MIN_POINTS - 0.5)
     top = np.full(n, -np.inf)
     np.maximum.at(top, idx, z)
@@ -162,7 +163,7 @@ def inside_grid(
 def _fill_nearest(values: np.ndarray, valid: np.ndarray) -> np.ndarray:
     if valid.all() or not valid.any():
         return values.copy()
-    _, (ii, jj) = ndimage.distance_transform_edt(~valid, return_indices=True)
+    ii, jj = nearest_valid(valid)
     return values[ii, jj]
 
 
@@ -178,9 +179,7 @@ def _slope_ground(low: np.ndarray, seen: np.ndarray) -> np.ndarray:
     off = np.arange(-k, k + 1) * (2 * CELL)
     dist = np.hypot(*np.meshgrid(off, off, indexing="ij"))
     footprint = dist <= SLOPE_RADIUS
-    envelope = ndimage.grey_erosion(
-        coarse, footprint=footprint, structure=-SLOPE * dist, mode="nearest"
-    )
+    envelope = min_filter_weighted(coarse, footprint, -SLOPE * dist)
     allowed = np.repeat(np.repeat(envelope, 2, axis=0), 2, axis=1)[:nl, :nw] + STEP0 + CELL * SLOPE
     kept = seen & (low <= allowed)
     if not kept.any():
@@ -211,7 +210,7 @@ def clearance_map(grid: InsideGrid) -> np.ndarray:
     """Per cell, metres from its centre to the nearest obstacle cell's centre (inf: none)."""
     if not grid.obstacle.any():
         return np.full(grid.shape, np.inf)
-    return ndimage.distance_transform_edt(~grid.obstacle) * CELL
+    return distance_to(grid.obstacle) * CELL
 
 
 def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> float | None:

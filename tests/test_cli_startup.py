@@ -49,3 +49,29 @@ def test_top_level_help_lists_every_command(capsys) -> None:  # type: ignore[no-
     out = capsys.readouterr().out
     for name in ("scan", "replay", "station", *COMMANDS):
         assert name in out
+
+
+LOCATE_HEAVY = {*HEAVY - {"numpy"}, "scipy", "serial", "laspy", "pyvista", "reportlab", "psycopg"}
+
+
+def test_locate_of_a_pcd_imports_only_what_it_uses(tmp_path: Path) -> None:
+    """The whole locate path (sampling included) runs on numpy alone: scipy.ndimage's import
+    was 0.2 s of every run."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    cli = [sys.executable, "-m", "truckloc_gui.cli", "simulate", "--truck", "table1-8"]
+    args = ["--seed", "5", "--density", "0.4", "--out", str(tmp_path)]
+    subprocess.run([*cli, *args], env=env, capture_output=True, check=True)
+    out = tmp_path / "r.json"
+    argv = ["locate", str(tmp_path / "scan.pcd"), "--site", str(tmp_path / "site.toml")]
+    proc = subprocess.run(
+        [sys.executable, "-c", PROBE, *argv, "--json", str(out), "--quiet"],
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    result = json.loads(out.read_text())
+    assert result["ok"] and result["sampling_points"], "the sampling path did not run"
+    modules = json.loads(proc.stdout.splitlines()[-1])
+    loaded = [m for m in modules if m.split(".")[0] in LOCATE_HEAVY]
+    assert loaded == [], f"truckloc locate imported {loaded[:5]}"

@@ -1,0 +1,153 @@
+"""The few image operations the inside grid needs, in numpy: importing scipy.ndimage took about
+0.2 s of every ``truckloc locate``, longer than the method. Each gives what the scipy.ndimage
+call it replaces gives (tests/core/test_grid_ops.py compares them), ties broken the same way."""
+
+from __future__ import annotations
+
+import numpy as np
+
+_CHUNK = 1 << 21  # elements of the (rows, nw, nw) distance block made at once
+
+
+def box_sum(values: np.ndarray, size: int) -> np.ndarray:
+    """Sum over the size x size window centred on each cell (zero outside), exact for integers:
+    ``uniform_filter(values, size, mode="constant") * size**2`` without its rounding."""
+    lo = size // 2
+    nl, nw = values.shape
+    pad = np.zeros((nl + size, nw + size), dtype=values.dtype)
+    pad[lo + 1 : lo + 1 + nl, lo + 1 : lo + 1 + nw] = values
+    c = pad.cumsum(axis=0).cumsum(axis=1)
+    return c[size:, size:] - c[:-size, size:] - c[size:, :-size] + c[:-size, :-size]
+
+
+def max_filter(mask: np.ndarray, size: int) -> np.ndarray:
+    """``maximum_filter(mask, size=size, mode="constant")`` of a boolean grid: True where a True
+    cell lies in the size x size window (rows and columns ``i - size // 2`` to
+    ``i - size // 2 + size - 1``)."""
+    out = mask
+    for axis in (0, 1):
+        n = out.shape[axis]
+        c = np.concatenate(
+            [np.zeros_like(out.take([0], axis=axis), dtype=np.int64), out.cumsum(axis=axis)],
+            axis=axis,
+        )
+        start = np.clip(np.arange(n) - size // 2, 0, n)
+        stop = np.clip(np.arange(n) - size // 2 + size, 0, n)
+        out = (c.take(stop, axis=axis) - c.take(start, axis=axis)) > 0
+    return out
+
+
+def dilate_cross(mask: np.ndarray, iterations: int) -> np.ndarray:
+    """``binary_dilation(mask, iterations=iterations)`` with the default cross: every cell within
+    ``iterations`` steps up, down, left or right of a True cell."""
+    out = mask.copy()
+    for _ in range(iterations):
+        grown = out.copy()
+        grown[1:] |= out[:-1]
+        grown[:-1] |= out[1:]
+        grown[:, 1:] |= out[:, :-1]
+        grown[:, :-1] |= out[:, 1:]
+        if np.array_equal(grown, out):
+            break
+        out = grown
+    return out
+
+
+def open_runs(mask: np.ndarray, run: int) -> np.ndarray:
+    """``binary_opening(mask, structure=np.ones(run))`` of a 1-D mask: its runs of True that are
+    at least ``run`` long, the shorter ones dropped."""
+    edges = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    starts, stops = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)
+    keep = (stops - starts) >= run
+    out = np.zeros(mask.shape, dtype=bool)
+    delta = np.zeros(mask.shape[0] + 1, dtype=np.int64)
+    np.add.at(delta, starts[keep], 1)
+    np.add.at(delta, stops[keep], -1)
+    out[:] = np.cumsum(delta[:-1]) > 0
+    return out
+
+
+def patch_spans(mask: np.ndarray) -> np.ndarray:
+    """Per cell of an 8-connected patch of True cells, the patch's larger bounding-box side in
+    cells (``label`` with a 3 x 3 structure and ``find_objects``); 0 outside the patches."""
+    nl, nw = mask.shape
+    cells = np.flatnonzero(mask)
+    if cells.size == 0:
+        return np.zeros(mask.shape, dtype=np.int64)
+    big = nl * nw
+    label = np.full((nl + 2, nw + 2), big, dtype=np.int64)
+    inner = label[1:-1, 1:-1]
+    inner[mask] = cells
+    while True:  # each patch takes its smallest cell index; jumps make it take few rounds
+        low = inner.copy()
+        for di in (-1, 0, 1):
+            for dj in (-1, 0, 1):
+                np.minimum(low, label[1 + di : nl + 1 + di, 1 + dj : nw + 1 + dj], out=low)
+        low[~mask] = big
+        flat = low[mask]
+        flat = low.reshape(-1)[flat]
+        low[mask] = flat
+        if np.array_equal(low, inner):
+            break
+        inner[...] = low
+    roots = inner[mask]
+    i, j = np.divmod(cells, nw)
+    lo_i, hi_i = np.full(big, nl), np.full(big, -1)
+    lo_j, hi_j = np.full(big, nw), np.full(big, -1)
+    np.minimum.at(lo_i, roots, i)
+    np.maximum.at(hi_i, roots, i)
+    np.minimum.at(lo_j, roots, j)
+    np.maximum.at(hi_j, roots, j)
+    span = np.maximum(hi_i - lo_i, hi_j - lo_j) + 1
+    out = np.zeros(mask.shape, dtype=np.int64)
+    out[mask] = span[roots]
+    return out
+
+
+def min_filter_weighted(
+    values: np.ndarray, footprint: np.ndarray, structure: np.ndarray
+) -> np.ndarray:
+    """``grey_erosion(values, footprint=footprint, structure=structure, mode="nearest")``: per
+    cell the least of ``values - structure`` over the footprint centred on it, edges extended."""
+    ki, kj = footprint.shape[0] // 2, footprint.shape[1] // 2
+    nl, nw = values.shape
+    pad = np.pad(values, ((ki, footprint.shape[0] - 1 - ki), (kj, footprint.shape[1] - 1 - kj)),
+                 mode="edge")  # fmt: skip
+    out = np.full(values.shape, np.inf, dtype=np.float64)
+    for a, b in zip(*np.nonzero(footprint), strict=True):
+        np.minimum(out, pad[a : a + nl, b : b + nw] - structure[a, b], out=out)
+    return out
+
+
+def nearest_valid(valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Row and column of the nearest valid cell to each cell (Euclidean, in cells), as
+    ``distance_transform_edt(~valid, return_indices=True)`` gives them: of equally near cells
+    the one in the lowest column, and in it the lowest row. Needs a valid cell."""
+    nl, nw = valid.shape
+    rows = np.arange(nl)[:, None]
+    before = np.maximum.accumulate(np.where(valid, rows, -1), axis=0)
+    after = np.minimum.accumulate(np.where(valid, rows, nl)[::-1], axis=0)[::-1]
+    use_before = (before >= 0) & ((after >= nl) | (rows - before <= after - rows))
+    col_row = np.where(use_before, before, after)  # nearest valid row in each column
+    col_ok = col_row < nl
+    best_j = np.empty((nl, nw), dtype=np.int64)
+    j = np.arange(nw)
+    dj2 = (j[:, None] - j[None, :]) ** 2  # (j, j')
+    step = max(1, _CHUNK // max(nw * nw, 1))
+    for r0 in range(0, nl, step):
+        r = slice(r0, min(nl, r0 + step))
+        di2 = (col_row[r] - rows[r]) ** 2  # (rows, j')
+        d2 = np.where(col_ok[r][:, None, :], di2[:, None, :] + dj2[None], np.iinfo(np.int64).max)
+        best_j[r] = np.argmin(d2, axis=2)
+    ii = np.take_along_axis(col_row, best_j, axis=1)
+    return ii, best_j
+
+
+def distance_to(features: np.ndarray) -> np.ndarray:
+    """Per cell, the Euclidean distance in cells to the nearest True cell of ``features``
+    (``distance_transform_edt(~features)``). Needs a True cell."""
+    ii, jj = nearest_valid(features)
+    nl, nw = features.shape
+    di = (ii - np.arange(nl)[:, None]).astype(np.float64)
+    dj = (jj - np.arange(nw)[None, :]).astype(np.float64)
+    return np.sqrt(di * di + dj * dj)

@@ -1,0 +1,93 @@
+"""core.grid_ops gives what the scipy.ndimage calls it replaces give, on random grids of the
+inside grid's sizes and sparser and denser ones (ties in the nearest cell included)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy import ndimage
+
+from core import grid_ops
+
+SHAPES = [(1, 1), (1, 7), (9, 1), (13, 6), (40, 17), (254, 46)]
+FILLS = [0.01, 0.1, 0.5, 0.9]
+
+
+def _grids(seed: int):  # type: ignore[no-untyped-def]
+    rng = np.random.default_rng(seed)
+    for shape in SHAPES:
+        for fill in FILLS:
+            yield rng.random(shape) < fill, rng
+
+
+@pytest.mark.parametrize("size", [1, 2, 5])
+def test_box_sum_is_the_uniform_filter_times_its_area(size: int) -> None:
+    for mask, rng in _grids(1):
+        counts = mask * rng.integers(0, 9, mask.shape)
+        want = ndimage.uniform_filter(counts.astype(np.float64), size=size, mode="constant")
+        got = grid_ops.box_sum(counts, size)
+        assert got.dtype == counts.dtype
+        np.testing.assert_allclose(got, want * size * size, atol=1e-9)
+
+
+@pytest.mark.parametrize("size", [1, 2, 3, 10])
+def test_max_filter_is_the_maximum_filter(size: int) -> None:
+    for mask, _ in _grids(2):
+        want = ndimage.maximum_filter(mask, size=size, mode="constant")
+        np.testing.assert_array_equal(grid_ops.max_filter(mask, size), want)
+
+
+@pytest.mark.parametrize("iterations", [1, 3, 10])
+def test_dilate_cross_is_the_binary_dilation(iterations: int) -> None:
+    for mask, _ in _grids(3):
+        want = ndimage.binary_dilation(mask, iterations=iterations)
+        np.testing.assert_array_equal(grid_ops.dilate_cross(mask, iterations), want)
+
+
+@pytest.mark.parametrize("run", [1, 2, 4, 5])
+def test_open_runs_is_the_binary_opening(run: int) -> None:
+    rng = np.random.default_rng(4)
+    for n in (1, 3, 20, 300):
+        for fill in (0.2, 0.6, 0.9, 1.0):
+            mask = rng.random(n) < fill
+            want = ndimage.binary_opening(mask, structure=np.ones(run, dtype=bool))
+            np.testing.assert_array_equal(grid_ops.open_runs(mask, run), want)
+
+
+def test_patch_spans_are_the_labelled_patches_boxes() -> None:
+    for mask, _ in _grids(5):
+        labels, n = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
+        want = np.zeros(n + 1, dtype=np.int64)
+        for k, box in enumerate(ndimage.find_objects(labels), start=1):
+            want[k] = max(box[0].stop - box[0].start, box[1].stop - box[1].start)
+        np.testing.assert_array_equal(grid_ops.patch_spans(mask), want[labels])
+
+
+def test_min_filter_weighted_is_the_grey_erosion() -> None:
+    k = 3
+    off = np.arange(-k, k + 1) * 0.1
+    dist = np.hypot(*np.meshgrid(off, off, indexing="ij"))
+    footprint = dist <= 0.3
+    for mask, rng in _grids(6):
+        values = np.where(mask, np.inf, rng.normal(0.0, 1.0, mask.shape))
+        want = ndimage.grey_erosion(
+            values, footprint=footprint, structure=-0.6 * dist, mode="nearest"
+        )
+        got = grid_ops.min_filter_weighted(values, footprint, -0.6 * dist)
+        np.testing.assert_array_equal(got, want)
+
+
+def test_nearest_valid_and_distance_are_the_distance_transforms() -> None:
+    rng = np.random.default_rng(7)
+    grids = [mask for mask, _ in _grids(7)]
+    regular = np.zeros((30, 12), dtype=bool)
+    regular[::4, ::3] = True  # many cells equally near two or four valid ones
+    grids += [regular, np.eye(20, 9, dtype=bool), rng.random((254, 46)) < 0.002]
+    for valid in grids:
+        if not valid.any():
+            continue
+        dist, (ii, jj) = ndimage.distance_transform_edt(~valid, return_indices=True)
+        got_i, got_j = grid_ops.nearest_valid(valid)
+        np.testing.assert_array_equal(got_i, ii)
+        np.testing.assert_array_equal(got_j, jj)
+        np.testing.assert_array_equal(grid_ops.distance_to(valid), dist)
