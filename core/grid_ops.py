@@ -130,17 +130,20 @@ def nearest_valid(valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     use_before = (before >= 0) & ((after >= nl) | (rows - before <= after - rows))
     col_row = np.where(use_before, before, after)  # nearest valid row in each column
     col_ok = col_row < nl
-    best_j = np.empty((nl, nw), dtype=np.int64)
+    ii, jj = np.broadcast_to(rows, (nl, nw)).copy(), np.broadcast_to(np.arange(nw), (nl, nw)).copy()
+    fi, fj = np.nonzero(~valid)  # a valid cell is its own nearest
     j = np.arange(nw)
     dj2 = (j[:, None] - j[None, :]) ** 2  # (j, j')
-    step = max(1, _CHUNK // max(nw * nw, 1))
-    for r0 in range(0, nl, step):
-        r = slice(r0, min(nl, r0 + step))
-        di2 = (col_row[r] - rows[r]) ** 2  # (rows, j')
-        d2 = np.where(col_ok[r][:, None, :], di2[:, None, :] + dj2[None], np.iinfo(np.int64).max)
-        best_j[r] = np.argmin(d2, axis=2)
-    ii = np.take_along_axis(col_row, best_j, axis=1)
-    return ii, best_j
+    far = np.iinfo(np.int64).max
+    step = max(1, _CHUNK // max(nw, 1))
+    for k0 in range(0, fi.size, step):
+        ci, cj = fi[k0 : k0 + step], fj[k0 : k0 + step]
+        di = col_row[ci] - ci[:, None]  # (cells, j')
+        d2 = np.where(col_ok[ci], di * di + dj2[cj], far)
+        best = np.argmin(d2, axis=1)  # the first of equals: the lowest column
+        jj[ci, cj] = best
+        ii[ci, cj] = col_row[ci, best]
+    return ii, jj
 
 
 def distance_to(features: np.ndarray) -> np.ndarray:

@@ -4,7 +4,6 @@ tables and the sampling table)."""
 
 from __future__ import annotations
 
-import difflib
 import math
 import re
 from typing import Any
@@ -65,6 +64,8 @@ def integer(r: SiteReader, table: str, key: str, value: Any, *, minimum: int | N
 def check_keys(r: SiteReader, table: str | None, data: dict[str, Any], allowed: list[str]) -> None:
     for key in data:
         if key not in allowed:
+            import difflib  # only for a misspelt key: not a cost of every start
+
             close = difflib.get_close_matches(key, allowed, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(allowed)})"
             raise r.fail(table, key, f"unknown key{hint}")
