@@ -52,12 +52,13 @@ _WRAPPER = (
     "t0 = time.perf_counter()\n"
     "p = subprocess.run(sys.argv[1:], capture_output=True, text=True)\n"
     "wall = time.perf_counter() - t0\n"
-    "print(p.returncode, wall, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)\n"
+    "u = resource.getrusage(resource.RUSAGE_CHILDREN)\n"
+    "print(p.returncode, wall, u.ru_maxrss, u.ru_utime + u.ru_stime)\n"
     "sys.stderr.write(p.stderr)\n"
 )
 
 
-def run_cli(scan: Path, site: Path, out: Path) -> tuple[float, int, int, dict]:
+def run_cli(scan: Path, site: Path, out: Path) -> tuple[float, float, int, int, dict]:
     """One ``truckloc locate`` process, started from a small wrapper so its peak memory is its
     own (a child forked from this big process would count our pages until it execs)."""
     cmd = [
@@ -73,19 +74,20 @@ def run_cli(scan: Path, site: Path, out: Path) -> tuple[float, int, int, dict]:
         "--quiet",
     ]
     proc = subprocess.run([sys.executable, "-c", _WRAPPER, *cmd], capture_output=True, text=True)
-    code, wall, peak_kb = proc.stdout.split()
+    code, wall, peak_kb, cpu = proc.stdout.split()
     if int(code) not in (0, 3):
         raise SystemExit(f"truckloc locate failed: {proc.stderr.strip()}")
-    return float(wall), int(code), int(peak_kb), json.loads(out.read_text())
+    return float(wall), float(cpu), int(code), int(peak_kb), json.loads(out.read_text())
 
 
 def report(label: str, scan: Path, site: Path, runs: int, nbytes: int) -> None:
-    walls, stages, peaks = [], [], []
+    walls, cpus, stages, peaks = [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "r.json"
         for _ in range(runs):
-            wall, code, peak_kb, result = run_cli(scan, site, out)
+            wall, cpu, code, peak_kb, result = run_cli(scan, site, out)
             walls.append(wall)
+            cpus.append(cpu)
             stages.append(result["timings"])
             peaks.append(peak_kb)
     print(
@@ -95,6 +97,11 @@ def report(label: str, scan: Path, site: Path, runs: int, nbytes: int) -> None:
     print(
         f"wall time (process start to exit): best {min(walls):.3f} s, "
         f"median {float(np.median(walls)):.3f} s over {len(walls)} runs  [target <= 0.44 s]"
+    )
+    # on a shared machine the wall time counts the others' work too; the CPU time does not
+    print(
+        f"CPU time of the process (user + sys): best {min(cpus):.3f} s, "
+        f"median {float(np.median(cpus)):.3f} s"
     )
     for name in stages[0]:
         vals = [s.get(name, 0.0) for s in stages]
@@ -127,6 +134,8 @@ def main(argv: list[str] | None = None) -> int:
         help="scenes to time: legacy (flat load, old parking) and/or a drawn load kind",
     )
     args = parser.parse_args(argv)
+    if sys.flags.dont_write_bytecode:
+        print("PYTHONDONTWRITEBYTECODE is set: every run compiles truckloc's modules again")
     for load in args.load:
         print(f"\n=== scene: {args.truck} seed {args.seed}, load {load} ===")
         time_scene(make_scan(args.cache, args.truck, args.seed, load), args.runs)

@@ -129,21 +129,26 @@ def nearest_valid(valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     after = np.minimum.accumulate(np.where(valid, rows, nl)[::-1], axis=0)[::-1]
     use_before = (before >= 0) & ((after >= nl) | (rows - before <= after - rows))
     col_row = np.where(use_before, before, after)  # nearest valid row in each column
-    col_ok = col_row < nl
-    ii, jj = np.broadcast_to(rows, (nl, nw)).copy(), np.broadcast_to(np.arange(nw), (nl, nw)).copy()
-    fi, fj = np.nonzero(~valid)  # a valid cell is its own nearest
+    di = (col_row - rows).astype(np.int64)
+    di2 = np.where(col_row < nl, di * di, np.int64(1) << 40)  # (row, j'); far: no valid cell
     j = np.arange(nw)
     dj2 = (j[:, None] - j[None, :]) ** 2  # (j, j')
-    far = np.iinfo(np.int64).max
-    step = max(1, _CHUNK // max(nw, 1))
-    for k0 in range(0, fi.size, step):
-        ci, cj = fi[k0 : k0 + step], fj[k0 : k0 + step]
-        di = col_row[ci] - ci[:, None]  # (cells, j')
-        d2 = np.where(col_ok[ci], di * di + dj2[cj], far)
-        best = np.argmin(d2, axis=1)  # the first of equals: the lowest column
-        jj[ci, cj] = best
-        ii[ci, cj] = col_row[ci, best]
-    return ii, jj
+    fi, fj = np.nonzero(~valid)
+    if 4 * fi.size < valid.size:  # mostly valid: only the cells to fill, a valid one is its own
+        ii, jj = np.broadcast_to(rows, (nl, nw)).copy(), np.broadcast_to(j, (nl, nw)).copy()
+        step = max(1, _CHUNK // max(nw, 1))
+        for k0 in range(0, fi.size, step):
+            ci, cj = fi[k0 : k0 + step], fj[k0 : k0 + step]
+            best = np.argmin(di2[ci] + dj2[cj], axis=1)  # the first of equals: lowest column
+            jj[ci, cj] = best
+            ii[ci, cj] = col_row[ci, best]
+        return ii, jj
+    jj = np.empty((nl, nw), dtype=np.int64)
+    step = max(1, _CHUNK // max(nw * nw, 1))
+    for r0 in range(0, nl, step):
+        r = slice(r0, min(nl, r0 + step))
+        jj[r] = np.argmin(di2[r][:, None, :] + dj2[None], axis=2)
+    return np.take_along_axis(col_row, jj, axis=1), jj
 
 
 def distance_to(features: np.ndarray) -> np.ndarray:

@@ -110,13 +110,18 @@ def ransac_line(
     cov = np.einsum("nki,nkj->nij", d, d)
     _, vecs = np.linalg.eigh(cov)
     normals = vecs[:, :, 0]  # smallest eigenvalue: the line's normal
-    dist = np.abs(
-        (score_pts[None, :, 0] - centroids[:, None, 0]) * normals[:, None, 0]
-        + (score_pts[None, :, 1] - centroids[:, None, 1]) * normals[:, None, 1]
-    )
+    # |(x - cx) nx + (y - cy) ny| per candidate and point, in place: the (iterations, points)
+    # temporaries were three times the arithmetic's cost
+    dist = score_pts[None, :, 0] - centroids[:, None, 0]
+    dist *= normals[:, None, 0]
+    dy = score_pts[None, :, 1] - centroids[:, None, 1]
+    dy *= normals[:, None, 1]
+    dist += dy
+    np.abs(dist, out=dist)
     within = dist <= tolerance
-    counts = within.sum(axis=1)
-    spread = np.where(within, dist, 0.0).sum(axis=1)
+    counts = np.count_nonzero(within, axis=1)
+    dist *= within
+    spread = dist.sum(axis=1)
     best = int(np.lexsort((spread, -counts))[0])
     model = LineModel(
         point=centroids[best], direction=np.array([normals[best, 1], -normals[best, 0]])
