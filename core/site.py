@@ -71,6 +71,28 @@ class Site:
 # ---------------------------------------------------------------- reading
 
 
+def _parsed_toml(text: str, path: str) -> dict[str, Any]:
+    """The file's values: read by the standard library's parser (importing tomlkit and its
+    first parse were 10-20 ms of every ``truckloc locate``); text it refuses goes to tomlkit,
+    which accepted and refused, and worded its errors, as the site reader always has."""
+    import tomllib
+
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError:
+        pass
+    import tomlkit
+    from tomlkit.exceptions import ParseError
+
+    try:
+        doc = tomlkit.parse(text)
+    except ParseError as err:
+        raise SiteError(f"{path}, line {err.line}: not valid TOML ({err})") from err
+    except Exception as err:  # tomlkit raises a few other types on odd input
+        raise SiteError(f"{path}: not valid TOML ({err})") from err
+    return _plain(doc)
+
+
 def _plain(value: Any) -> Any:
     """tomlkit items -> plain Python values."""
     if hasattr(value, "unwrap"):
@@ -213,16 +235,7 @@ def _check_method_range(r: _Reader, key: str, value: float, default: float) -> N
 
 def parse_site(text: str, path: str = "<site>") -> Site:
     """Parse site TOML text; raise SiteError naming the key and its line on any problem."""
-    import tomlkit
-    from tomlkit.exceptions import ParseError
-
-    try:
-        doc = tomlkit.parse(text)
-    except ParseError as err:
-        raise SiteError(f"{path}, line {err.line}: not valid TOML ({err})") from err
-    except Exception as err:  # tomlkit raises a few other types on odd input
-        raise SiteError(f"{path}: not valid TOML ({err})") from err
-    data = _plain(doc)
+    data = _parsed_toml(text, path)
     r = _Reader(text, path)
     _check_keys(
         r, None, data, ["schema_version", "ground", "roi", "layout", "sampling", "arm", "method"]
