@@ -8,11 +8,14 @@ from scipy import ndimage
 
 from core.sampling_surface import CELL, INSET, InsideGrid
 
-PERSON_BINS = (0.4, 1.0)  # m above the grain: a person's body fills this span
-PERSON_BIN = 0.1  # m
+PERSON_BIN = 0.1  # m of height
+PERSON_SPAN = 6  # bins: a body is a solid over 0.6 m of height or more, whatever it stands on
+PERSON_FILLED = 5  # of PERSON_SPAN consecutive bins, that many hold a wide patch (a sparse scan
+# misses one; a ladder's rungs every 0.3 m fill at most four, a bow or a bar one or two)
 PERSON_WINDOW = 0.5  # m square: a person's footprint fits in it
 PERSON_EXTENT = 0.25  # m: a body's patch across at one height (seen edge-on, 0.28 m)
-PERSON_MIN_BINS = 4  # of the bins in PERSON_BINS, that many so filled
+WALL_BAND = 0.20  # m in from the outline: the panels' inner faces (up to 7 cm thick) and the
+# outline's error; a person (0.3-0.7 m across) standing inside reaches out of it
 
 
 def footprints(grid: InsideGrid) -> list[np.ndarray]:
@@ -45,35 +48,44 @@ def footprints(grid: InsideGrid) -> list[np.ndarray]:
 def person_sized(grid: InsideGrid) -> float | None:
     """Height above the grain of a person-sized shape in the compartment, or None.
 
-    A person's body is a solid at every height of PERSON_BINS: in four of those 10 cm bins a
-    connected patch of obstacle cells at least PERSON_EXTENT across, all within one window. A
-    tarp bow or a ridge bar is such a patch at one or two heights, a ladder's rungs at two or
-    three, its rails, a post or a bow's legs are never that wide.
+    A person is a steep-sided solid: at every height over PERSON_SPAN 10 cm bins (5 of 6 when
+    the scan is sparse) a connected patch of obstacle points at least PERSON_EXTENT across, all
+    within one PERSON_WINDOW. The bins are heights in the site frame, not above the grain, so a
+    bow, a bar or a ladder's rung over uneven grain stays at its one height; a heap's face is
+    grain (never an obstacle); the panels' inner faces in WALL_BAND are left out.
     """
-    h = grid.obstacle_h
-    if h.size == 0:
+    h, z, lw = grid.obstacle_h, grid.obstacle_z, grid.obstacle_lw
+    frame = grid.frame
+    inside = (
+        (lw[:, 0] >= WALL_BAND) & (lw[:, 0] <= frame.length - WALL_BAND)
+        & (lw[:, 1] >= WALL_BAND) & (lw[:, 1] <= frame.width - WALL_BAND)
+    )  # fmt: skip
+    if np.count_nonzero(inside) == 0:
         return None
-    nbins = round((PERSON_BINS[1] - PERSON_BINS[0]) / PERSON_BIN)
-    hb = np.floor((h - PERSON_BINS[0]) / PERSON_BIN).astype(np.int64)
-    use = (hb >= 0) & (hb < nbins)
-    if not use.any():
+    zb = np.floor(z[inside] / PERSON_BIN).astype(np.int64)
+    zb -= zb.min()
+    nbins = int(zb.max()) + 1
+    if nbins < PERSON_FILLED:
         return None
-    i, j = grid.cell_of(grid.obstacle_lw[use])
+    i, j = grid.cell_of(lw[inside])
     nl, nw = grid.shape
     occ = np.zeros((nbins, nl, nw), dtype=bool)
-    occ[hb[use], i, j] = True
+    occ[zb, i, j] = True
     w = max(1, round(PERSON_WINDOW / CELL))
-    wide_bins = np.zeros((nl, nw), dtype=np.int32)
+    near = np.zeros((nbins, nl, nw), dtype=bool)
     for b in range(nbins):  # height bins, not scan points
         wide = _wide_patches(occ[b])
         if wide.any():
-            wide_bins += ndimage.maximum_filter(wide, size=w, mode="constant")
-    where = wide_bins >= PERSON_MIN_BINS
+            near[b] = ndimage.maximum_filter(wide, size=w, mode="constant")
+    filled = ndimage.uniform_filter1d(
+        near.astype(np.float32), size=PERSON_SPAN, axis=0, mode="constant"
+    )
+    where = (filled * PERSON_SPAN >= PERSON_FILLED - 0.5).any(axis=0)
     if not where.any():
         return None
-    near = ndimage.binary_dilation(where, iterations=w)
-    ci, cj = grid.cell_of(grid.obstacle_lw)
-    mine = near[ci, cj]
+    body = ndimage.binary_dilation(where, iterations=w)
+    ci, cj = grid.cell_of(lw)
+    mine = body[ci, cj]
     return float(h[mine].max()) if mine.any() else float(h.max())
 
 

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy import ndimage
+from scipy.spatial import cKDTree
 
 CELL = 0.05  # m, grid cell along the length and the width
 INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
@@ -19,7 +20,8 @@ STEP0 = 0.06  # m: a bump smaller than this is surface (scan noise)
 SURFACE_BAND = 0.15  # m above the lower envelope that is still grain (noise, a rough surface)
 SURFACE_TRIM = 0.07  # m either side of the grain's mean level: its points (about 3 sigma of noise)
 OBSTACLE_HEIGHT = 0.12  # m above the grain surface: a point higher stands on it
-OBSTACLE_MIN_POINTS = 3  # points a cell and its 24 neighbours need to hold an obstacle (not dust)
+OBSTACLE_LINK = 0.10  # m: a solid's returns lie this close to others of its own (3-D)
+OBSTACLE_MIN_POINTS = 4  # others within OBSTACLE_LINK a point needs to be a solid, not dust
 EDGE_BAND = (-0.05, 0.02)  # m off the side panel's outer face (negative: outward) for its edge
 EDGE_BIN = 0.5  # m along the panel
 EDGE_POINTS = 8000  # a stride of the face's points is enough for its edge
@@ -79,6 +81,7 @@ class InsideGrid:
     top: np.ndarray
     obstacle_lw: np.ndarray  # (P, 2) the obstacle points, l, w metres
     obstacle_h: np.ndarray  # (P,) their height above the grain surface
+    obstacle_z: np.ndarray  # (P,) their height in the site frame
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -127,7 +130,8 @@ def inside_grid(
     if not seen.any():
         empty = np.zeros((nl, nw))
         return InsideGrid(frame, empty, empty, empty, empty.astype(bool),
-                          np.full((nl, nw), -np.inf), np.zeros((0, 2)), np.zeros(0))  # fmt: skip
+                          np.full((nl, nw), -np.inf), np.zeros((0, 2)), np.zeros(0),
+                          np.zeros(0))  # fmt: skip
     ground = _slope_ground(np.where(seen, zmin.reshape(nl, nw), 0.0), seen)
     # the surface's own level (the envelope is the noise's low side), then only the points near
     # that level: a post's foot or a sack's edge just above the band does not lift it
@@ -139,14 +143,11 @@ def inside_grid(
         level = np.where(surf_n > 0, surf_sum / np.maximum(surf_n, 1), level)
         level = _fill_nearest(level, surf_n > 0)
     above = z - level.reshape(-1)[idx]
-    high = above > OBSTACLE_HEIGHT
-    counts = np.bincount(idx[high], minlength=n).reshape(nl, nw)
-    # a thin bar far from the scanner leaves a point or two per cell, a dust return one alone
-    around = ndimage.uniform_filter(counts.astype(np.float64), size=5, mode="constant") * 25
-    obstacle = (counts > 0) & (around >= OBSTACLE_MIN_POINTS - 0.5)
+    high = np.flatnonzero(above > OBSTACLE_HEIGHT)
+    solid = high[_linked(np.column_stack([lw[high], z[high]]))]
+    obstacle = np.bincount(idx[solid], minlength=n).reshape(nl, nw) > 0
     top = np.full(n, -np.inf)
     np.maximum.at(top, idx, z)
-    in_obstacle = high & obstacle.reshape(-1)[idx]
     return InsideGrid(
         frame=frame,
         ground=level,
@@ -154,9 +155,21 @@ def inside_grid(
         surf_n=surf_n,
         obstacle=obstacle,
         top=top.reshape(nl, nw),
-        obstacle_lw=lw[in_obstacle].astype(np.float64),
-        obstacle_h=above[in_obstacle],
+        obstacle_lw=lw[solid].astype(np.float64),
+        obstacle_h=above[solid],
+        obstacle_z=z[solid],
     )
+
+
+def _linked(p: np.ndarray) -> np.ndarray:
+    """Which of the points (P, 3) have OBSTACLE_MIN_POINTS others within OBSTACLE_LINK: a
+    solid's returns lie close together along its surface, airborne dust's apart in the air
+    (seen from above they pile up; in three dimensions they do not)."""
+    if len(p) <= OBSTACLE_MIN_POINTS:
+        return np.zeros(len(p), dtype=bool)
+    tree = cKDTree(p)
+    n = tree.query_ball_point(p, OBSTACLE_LINK, return_length=True)
+    return n > OBSTACLE_MIN_POINTS  # the count includes the point itself
 
 
 def _fill_nearest(values: np.ndarray, valid: np.ndarray) -> np.ndarray:
