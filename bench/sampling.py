@@ -6,7 +6,7 @@ limits below the true floor + floor_clearance (target 0); the surface height err
 (target within 3 cm); people on the load refused (target all); per pattern the largest stretch of
 the length with no point (coverage); and the plan's time on top of locate. Run:
 
-    .venv/bin/python bench/sampling.py                  # 100 trucks, full density
+    .venv/bin/python bench/sampling.py --jobs 2         # 100 trucks, full density
     .venv/bin/python bench/sampling.py --trucks 30 --density 0.5
     .venv/bin/python bench/sampling.py --timing --trucks 8   # the plan's time on full scans
 """
@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
 import numpy as np
@@ -124,68 +125,105 @@ def largest_gap(points: np.ndarray, corners: np.ndarray) -> float:
     return float(np.diff(edges).max())
 
 
-def run(n: int, density: float) -> int:
-    rows = []
-    gaps: dict[str, list[float]] = {k: [] for k in PATTERNS}
-    plan_times: list[float] = []
-    t_start = time.perf_counter()
-    for i in range(n):
-        hard = MIXES[i % len(MIXES)]
-        seed = SEED_BASE + i
-        scene = make_scene("random", seed, hard=hard)
-        sim = simulate_scan(scene, density=density, seed=seed)
-        site = sim.site
-        result = locate(sim.cloud, site)
-        row = {"hard": hard, "ok": result.ok, "error": result.error, "n_points": len(sim.cloud)}
-        on_load = "person-on-load" in hard
-        row["person"] = on_load
-        row["person_refused"] = (not result.ok) and "someone may be on the load" in (
-            result.error or ""
-        ).lower()
-        if result.ok:
-            cfg = site.sampling
-            pts = np.array([e["site"] for e in result.sampling])
-            surf = np.array([e["surface_z"] for e in result.sampling])
-            depth = np.array([e["depth_limit_z"] for e in result.sampling])
-            solids = list(sim.truth.solids)
-            dist = footprint_distance(pts, solids, result.levelling)
-            row["near"] = int(np.count_nonzero(dist <= cfg.probe_radius + cfg.obstacle_clearance))
-            row["min_dist"] = float(dist.min())
-            row["shallow"] = int(
-                np.count_nonzero(depth < sim.truth.floor_height + cfg.floor_clearance - 1e-3)
-            )
-            row["depth_over"] = depth - (sim.truth.floor_height + cfg.floor_clearance)
-            truth = true_surface(scene, result.levelling, pts, surf)
-            row["surf_err"] = surf - truth
-            fp, step = footprint_surface(scene, result.levelling, pts, surf, cfg)
-            row["surf_err_fp"] = surf - fp
-            row["on_step"] = step > 0.03  # the footprint straddles a box heap's vertical edge
-            row["surf_err_flat"] = np.where(row["on_step"], np.nan, surf - truth)
-            row["plan_time"] = result.timings.get("sampling", np.nan)
-            plan_times.append(row["plan_time"])
-            from core.roi import crop_roi, roi_frame
+def run_one(i: int, density: float) -> dict:
+    """One truck: simulate, locate, score the plan against the truth, and lay every pattern
+    over the same scan for the coverage table."""
+    from core.roi import crop_roi, roi_frame
 
-            frame = roi_frame(result.levelling.to_site(site.roi.corners)[:, :2])
-            roi = crop_roi(sim.cloud, result.levelling, frame, site.roi.min_height, 6.0).xyz
-            for name, pcfg in PATTERNS.items():
-                p = plan_sampling(roi, result.corners_site, replace(pcfg, seed=seed))
-                if not isinstance(p, Reason):
-                    gaps[name].append(largest_gap(p.points, result.corners_site))
-        rows.append(row)
-        print(_line(i, row), flush=True)
+    hard = MIXES[i % len(MIXES)]
+    seed = SEED_BASE + i
+    scene = make_scene("random", seed, hard=hard)
+    sim = simulate_scan(scene, density=density, seed=seed)
+    site = sim.site
+    result = locate(sim.cloud, site)
+    row: dict = {"i": i, "hard": hard, "ok": result.ok, "error": result.error}
+    row["n_points"] = len(sim.cloud)
+    row["load"] = scene.load.kind if scene.load else "flat"
+    on_load = "person-on-load" in hard
+    row["person"] = on_load
+    row["person_refused"] = (not result.ok) and "someone may be on the load" in (
+        result.error or ""
+    ).lower()
+    row["gaps"] = {}
+    if not result.ok:
+        return row
+    cfg = site.sampling
+    pts = np.array([e["site"] for e in result.sampling])
+    surf = np.array([e["surface_z"] for e in result.sampling])
+    depth = np.array([e["depth_limit_z"] for e in result.sampling])
+    solids = list(sim.truth.solids)
+    dist = footprint_distance(pts, solids, result.levelling)
+    row["near"] = int(np.count_nonzero(dist <= cfg.probe_radius + cfg.obstacle_clearance))
+    row["min_dist"] = float(dist.min())
+    row["shallow"] = int(
+        np.count_nonzero(depth < sim.truth.floor_height + cfg.floor_clearance - 1e-3)
+    )
+    row["depth_over"] = depth - (sim.truth.floor_height + cfg.floor_clearance)
+    truth = true_surface(scene, result.levelling, pts, surf)
+    row["surf_err"] = surf - truth
+    fp, step = footprint_surface(scene, result.levelling, pts, surf, cfg)
+    row["surf_err_fp"] = surf - fp
+    row["on_step"] = step > 0.03  # the footprint straddles a box heap's vertical edge
+    row["surf_err_flat"] = np.where(row["on_step"], np.nan, surf - truth)
+    row["plan_time"] = result.timings.get("sampling", np.nan)
+    frame = roi_frame(result.levelling.to_site(site.roi.corners)[:, :2])
+    roi = crop_roi(sim.cloud, result.levelling, frame, site.roi.min_height, 6.0).xyz
+    row["plan_cpu"] = plan_cpu(roi, result.corners_site, cfg)
+    for name, pcfg in PATTERNS.items():
+        p = plan_sampling(roi, result.corners_site, replace(pcfg, seed=seed))
+        if not isinstance(p, Reason):
+            row["gaps"][name] = largest_gap(p.points, result.corners_site)
+    return row
+
+
+def plan_cpu(roi: np.ndarray, corners: np.ndarray, cfg: SamplingConfig, repeats: int = 3) -> float:
+    """Seconds of CPU the plan takes on the ROI's points, the least of ``repeats`` (the machine
+    is shared: CPU time is the plan's own cost, wall time what it met)."""
+    times = []
+    for _ in range(repeats):
+        t0 = time.process_time()
+        plan_sampling(roi, corners, cfg)
+        times.append(time.process_time() - t0)
+    return min(times)
+
+
+def run(n: int, density: float, jobs: int = 1) -> int:
+    rows = []
+    t_start = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=jobs) if jobs > 1 else _Serial() as pool:
+        for row in pool.map(run_one, range(n), [density] * n):
+            rows.append(row)
+            print(_line(row["i"], row), flush=True)
+    gaps: dict[str, list[float]] = {k: [r["gaps"][k] for r in rows if k in r["gaps"]]
+                                    for k in PATTERNS}  # fmt: skip
+    plan_times = [r["plan_time"] for r in rows if r["ok"]]
     print_summary(rows, gaps, plan_times, density, time.perf_counter() - t_start)
     return 0
+
+
+class _Serial:
+    """Stands in for a process pool with one job (same map, no processes)."""
+
+    def __enter__(self) -> _Serial:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        return None
+
+    def map(self, fn, *iterables):  # type: ignore[no-untyped-def]
+        return map(fn, *iterables)
 
 
 def _line(i: int, row: dict) -> str:
     hard = "+".join(row["hard"]) or "plain"
     if not row["ok"]:
-        return f"{i:3d} {hard:32s} refused: {row['error']}"
+        return f"{i:3d} {hard:32s} refused  {row['load']:9s} {row['error']}"
     err = np.abs(row["surf_err"])
     return (
-        f"{i:3d} {hard:32s} ok  near {row['near']}  min dist {row['min_dist']:.2f} m  "
-        f"surface err max {100 * np.nanmax(err):.1f} cm (footprint "
-        f"{100 * np.nanmax(np.abs(row['surf_err_fp'])):.1f})  plan {1000 * row['plan_time']:.0f} ms"
+        f"{i:3d} {hard:32s} ok  {row['load']:9s} near {row['near']}  min dist "
+        f"{row['min_dist']:.2f} m  surface err max {100 * np.nanmax(err):.1f} cm (footprint "
+        f"{100 * np.nanmax(np.abs(row['surf_err_fp'])):.1f})  plan {1000 * row['plan_time']:.0f} "
+        f"ms wall, {1000 * row['plan_cpu']:.0f} ms CPU on {row['n_points']:,} points"
     )
 
 
@@ -215,8 +253,17 @@ def print_summary(rows, gaps, plan_times, density: float, seconds: float) -> Non
                   f"cm, mean {100 * finite.mean():+.1f} cm, within 3 cm {within:.1%} "
                   f"({len(e) - len(finite)} left out)")  # fmt: skip
         t = np.array(plan_times)
-        print(f"plan time (locate's sampling stage): median {1000 * np.median(t):.1f} ms, max "
-              f"{1000 * t.max():.1f} ms")  # fmt: skip
+        print(f"plan time (locate's sampling stage, wall): median {1000 * np.median(t):.1f} ms, "
+              f"max {1000 * t.max():.1f} ms")  # fmt: skip
+        c = np.array([r["plan_cpu"] for r in ok])
+        print(f"plan CPU time (least of 3): median {1000 * np.median(c):.1f} ms, max "
+              f"{1000 * c.max():.1f} ms")  # fmt: skip
+        bad = [(r["i"], float(np.nanmax(np.abs(r["surf_err"])))) for r in ok
+               if np.nanmax(np.abs(r["surf_err"])) > 0.03]  # fmt: skip
+        print(
+            f"trucks with a point's surface more than 3 cm off: {len(bad)} "
+            + " ".join(f"#{i} {100 * e:.1f} cm" for i, e in bad)
+        )
     people = [r for r in rows if r["person"]]
     print(f"people on the load refused: {sum(not r['ok'] for r in people)} of {len(people)} "
           f"({sum(r['person_refused'] for r in people)} with 'someone may be on the load', the "
@@ -239,6 +286,7 @@ def timing(n: int, density: float, repeats: int = 7) -> int:
     from core.roi import crop_roi, roi_frame
 
     best: list[float] = []
+    best_cpu: list[float] = []
     typical: list[float] = []
     for i in range(n):
         seed = SEED_BASE + 500 + i
@@ -250,21 +298,26 @@ def timing(n: int, density: float, repeats: int = 7) -> int:
             continue
         frame = roi_frame(result.levelling.to_site(sim.site.roi.corners)[:, :2])
         roi = crop_roi(sim.cloud, result.levelling, frame, sim.site.roi.min_height, 6.0).xyz
-        times = []
+        times, cpu = [], []
         for _ in range(repeats):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             plan_sampling(roi, result.corners_site, sim.site.sampling)
             times.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
         best.append(min(times))
+        best_cpu.append(min(cpu))
         typical.append(float(np.median(times)))
         print(f"{i:3d} scan {len(sim.cloud):,} points, ROI {len(roi):,}: plan min "
-              f"{1000 * min(times):.1f} ms, median {1000 * np.median(times):.1f} ms, locate total "
+              f"{1000 * min(times):.1f} ms, median {1000 * np.median(times):.1f} ms, CPU min "
+              f"{1000 * min(cpu):.1f} ms, locate total "
               f"{1000 * result.timings['total']:.0f} ms")  # fmt: skip
     if best:
         b, m = 1000 * np.array(best), 1000 * np.median(typical)
         print(f"\nplan on {len(best)} full scans (density {density}): min {b.min():.1f} / "
               f"median of minima {np.median(b):.1f} / worst minimum {b.max():.1f} ms; "
               f"median of medians {m:.1f} ms")  # fmt: skip
+        c = 1000 * np.array(best_cpu)
+        print(f"plan CPU: median of minima {np.median(c):.1f} / worst {c.max():.1f} ms")
     return 0
 
 
@@ -272,11 +325,12 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trucks", type=int, default=100)
     parser.add_argument("--density", type=float, default=1.0)
+    parser.add_argument("--jobs", type=int, default=1, help="trucks run in parallel")
     parser.add_argument("--timing", action="store_true", help="time the plan alone on N scans")
     args = parser.parse_args(argv)
     if args.timing:
         return timing(args.trucks, args.density)
-    return run(args.trucks, args.density)
+    return run(args.trucks, args.density, max(1, args.jobs))
 
 
 if __name__ == "__main__":

@@ -24,23 +24,21 @@ def footprints(grid: InsideGrid) -> list[np.ndarray]:
     occ = grid.obstacle
     if not occ.any():
         return []
-    rects: list[tuple[int, int, int, int]] = []  # i0, i1 (exclusive), j0, j1
-    open_runs: dict[tuple[int, int], int] = {}
-    padded = np.zeros((occ.shape[0] + 1, occ.shape[1] + 2), dtype=np.int8)
-    padded[:-1, 1:-1] = occ
-    for i in range(padded.shape[0]):  # rows of the grid, not scan points
-        d = np.diff(padded[i])
-        runs = set(
-            zip(np.flatnonzero(d == 1).tolist(), np.flatnonzero(d == -1).tolist(), strict=True)
-        )
-        for span in list(open_runs):
-            if span not in runs:
-                rects.append((open_runs.pop(span), i, *span))
-        for span in runs:
-            open_runs.setdefault(span, i)
-    r = np.array(rects, dtype=np.float64)
-    l0, l1 = INSET + r[:, 0] * CELL, INSET + r[:, 1] * CELL
-    w0, w1 = INSET + r[:, 2] * CELL, INSET + r[:, 3] * CELL
+    padded = np.zeros((occ.shape[0], occ.shape[1] + 2), dtype=np.int8)
+    padded[:, 1:-1] = occ
+    d = np.diff(padded, axis=1)
+    row, j0 = np.nonzero(d == 1)
+    _, j1 = np.nonzero(d == -1)  # row-major order: the n-th end closes the n-th start
+    order = np.lexsort((row, j1, j0))
+    row, j0, j1 = row[order], j0[order], j1[order]
+    first = np.ones(len(row), dtype=bool)
+    first[1:] = (j0[1:] != j0[:-1]) | (j1[1:] != j1[:-1]) | (row[1:] != row[:-1] + 1)
+    group = np.cumsum(first) - 1
+    i0 = row[first]
+    i1 = np.zeros(len(i0), dtype=np.int64)
+    np.maximum.at(i1, group, row + 1)
+    l0, l1 = INSET + i0 * CELL, INSET + i1 * CELL
+    w0, w1 = INSET + j0[first] * CELL, INSET + j1[first] * CELL
     lw = np.stack([np.column_stack(p) for p in ((l0, w0), (l1, w0), (l1, w1), (l0, w1))], axis=1)
     return list(grid.frame.to_xy(lw))
 

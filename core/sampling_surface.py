@@ -9,7 +9,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy import ndimage
-from scipy.spatial import cKDTree
 
 CELL = 0.05  # m, grid cell along the length and the width
 INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
@@ -20,8 +19,8 @@ STEP0 = 0.06  # m: a bump smaller than this is surface (scan noise)
 SURFACE_BAND = 0.15  # m above the lower envelope that is still grain (noise, a rough surface)
 SURFACE_TRIM = 0.07  # m either side of the grain's mean level: its points (about 3 sigma of noise)
 OBSTACLE_HEIGHT = 0.12  # m above the grain surface: a point higher stands on it
-OBSTACLE_LINK = 0.10  # m: a solid's returns lie this close to others of its own (3-D)
-OBSTACLE_MIN_POINTS = 4  # others within OBSTACLE_LINK a point needs to be a solid, not dust
+
+OBSTACLE_MIN_POINTS = 4  # others in the 15 cm block around a point of a solid (not dust)
 EDGE_BAND = (-0.05, 0.02)  # m off the side panel's outer face (negative: outward) for its edge
 EDGE_BIN = 0.5  # m along the panel
 EDGE_POINTS = 8000  # a stride of the face's points is enough for its edge
@@ -70,7 +69,8 @@ class InsideGrid:
 
     ``ground`` (nl, nw) the grain surface's lower envelope (every cell, filled); ``surf_sum`` and
     ``surf_n`` the grain points' heights summed and counted per cell; ``obstacle`` the cells
-    something stands in; ``top`` the highest point per cell (-inf where none).
+    something stands in; ``clearance`` metres from each cell's centre to the nearest obstacle
+    cell's centre (inf: none).
     """
 
     frame: CompartmentFrame
@@ -78,7 +78,7 @@ class InsideGrid:
     surf_sum: np.ndarray
     surf_n: np.ndarray
     obstacle: np.ndarray
-    top: np.ndarray
+    clearance: np.ndarray
     obstacle_lw: np.ndarray  # (P, 2) the obstacle points, l, w metres
     obstacle_h: np.ndarray  # (P,) their height above the grain surface
     obstacle_z: np.ndarray  # (P,) their height in the site frame
@@ -117,12 +117,14 @@ def inside_grid(
     nw = int((frame.width - 2 * INSET) // CELL)
     if nl < 1 or nw < 1:
         return None
-    i = np.floor((lw[:, 0] - INSET) / CELL)
-    j = np.floor((lw[:, 1] - INSET) / CELL)
-    keep = (i >= 0) & (i < nl) & (j >= 0) & (j < nw) & (xyz[:, 2] > z_min)
-    idx = (i[keep] * nw + j[keep]).astype(np.int64)
-    z = xyz[keep, 2].astype(np.float64)
-    lw = lw[keep]
+    a, w = lw[:, 0], lw[:, 1]
+    keep = (a >= INSET) & (a < INSET + nl * CELL) & (w >= INSET) & (w < INSET + nw * CELL)
+    keep &= xyz[:, 2] > z_min
+    k = np.flatnonzero(keep)
+    i = ((lw[k, 0] - INSET) / CELL).astype(np.int64).clip(0, nl - 1)  # truncation: all >= 0
+    j = ((lw[k, 1] - INSET) / CELL).astype(np.int64).clip(0, nw - 1)
+    idx = i * nw + j
+    z = xyz[k, 2].astype(np.float64)
     n = nl * nw
     zmin = np.full(n, np.inf)
     np.minimum.at(zmin, idx, z)
@@ -130,7 +132,7 @@ def inside_grid(
     if not seen.any():
         empty = np.zeros((nl, nw))
         return InsideGrid(frame, empty, empty, empty, empty.astype(bool),
-                          np.full((nl, nw), -np.inf), np.zeros((0, 2)), np.zeros(0),
+                          np.full((nl, nw), np.inf), np.zeros((0, 2)), np.zeros(0),
                           np.zeros(0))  # fmt: skip
     ground = _slope_ground(np.where(seen, zmin.reshape(nl, nw), 0.0), seen)
     # the surface's own level (the envelope is the noise's low side), then only the points near
@@ -144,32 +146,43 @@ def inside_grid(
         level = _fill_nearest(level, surf_n > 0)
     above = z - level.reshape(-1)[idx]
     high = np.flatnonzero(above > OBSTACLE_HEIGHT)
-    solid = high[_linked(np.column_stack([lw[high], z[high]]))]
+    high_lw = lw[k[high]]
+    linked = _linked(np.column_stack([high_lw, z[high]]))
+    solid = high[linked]
     obstacle = np.bincount(idx[solid], minlength=n).reshape(nl, nw) > 0
-    top = np.full(n, -np.inf)
-    np.maximum.at(top, idx, z)
     return InsideGrid(
         frame=frame,
         ground=level,
         surf_sum=surf_sum,
         surf_n=surf_n,
         obstacle=obstacle,
-        top=top.reshape(nl, nw),
-        obstacle_lw=lw[solid].astype(np.float64),
+        clearance=_clearance(obstacle),
+        obstacle_lw=high_lw[linked].astype(np.float64),
         obstacle_h=above[solid],
         obstacle_z=z[solid],
     )
 
 
 def _linked(p: np.ndarray) -> np.ndarray:
-    """Which of the points (P, 3) have OBSTACLE_MIN_POINTS others within OBSTACLE_LINK: a
-    solid's returns lie close together along its surface, airborne dust's apart in the air
-    (seen from above they pile up; in three dimensions they do not)."""
+    """Which of the points (P, 3) have OBSTACLE_MIN_POINTS others in the 3 x 3 x 3 block of
+    CELL voxels around their own: a solid's returns lie close together along its surface,
+    airborne dust's apart in the air (seen from above they pile up; in three dimensions they
+    do not)."""
     if len(p) <= OBSTACLE_MIN_POINTS:
         return np.zeros(len(p), dtype=bool)
-    tree = cKDTree(p)
-    n = tree.query_ball_point(p, OBSTACLE_LINK, return_length=True)
-    return n > OBSTACLE_MIN_POINTS  # the count includes the point itself
+    v = np.floor(p / CELL).astype(np.int64)
+    v -= v.min(axis=0) - 1
+    span = v.max(axis=0) + 2
+    key = (v[:, 0] * span[1] + v[:, 1]) * span[2] + v[:, 2]
+    uniq, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+    total = np.zeros(len(uniq), dtype=np.int64)
+    for di in (-1, 0, 1):  # the 27 voxels of the block, not scan points
+        for dj in (-1, 0, 1):
+            for dk in (-1, 0, 1):
+                other = uniq + (di * span[1] + dj) * span[2] + dk
+                at = np.minimum(np.searchsorted(uniq, other), len(uniq) - 1)
+                total += np.where(uniq[at] == other, counts[at], 0)
+    return total[inverse] > OBSTACLE_MIN_POINTS  # the count includes the point itself
 
 
 def _fill_nearest(values: np.ndarray, valid: np.ndarray) -> np.ndarray:
@@ -222,9 +235,13 @@ def surface_at(grid: InsideGrid, lw: np.ndarray, radius: float) -> tuple[np.ndar
 
 def clearance_map(grid: InsideGrid) -> np.ndarray:
     """Per cell, metres from its centre to the nearest obstacle cell's centre (inf: none)."""
-    if not grid.obstacle.any():
-        return np.full(grid.shape, np.inf)
-    return ndimage.distance_transform_edt(~grid.obstacle) * CELL
+    return grid.clearance
+
+
+def _clearance(obstacle: np.ndarray) -> np.ndarray:
+    if not obstacle.any():
+        return np.full(obstacle.shape, np.inf)
+    return ndimage.distance_transform_edt(~obstacle) * CELL
 
 
 def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> float | None:
