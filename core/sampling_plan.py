@@ -33,6 +33,8 @@ from core.sampling_surface import (
 )
 
 MIN_SURFACE_POINTS = 3  # grain points under the probe for its surface to count as seen
+MAX_OFF_CENTRE = 0.025  # m: their centroid this near the place, so they lie around it, not to
+# one side (on a 30 deg face the mean of one side's points is 1.4 cm off the height there)
 FLOOR_CUT_ABOVE_EDGE = 0.05  # m: points lower than the panel's lower edge + this are not inside
 MIN_DEPTH = 0.05  # m of grain between the surface and the depth limit worth a probe
 MAX_ABOVE_RIM = 0.3  # m: a "surface" higher above the panel top is a bar or a bow seen alone
@@ -263,8 +265,8 @@ def _assess(
         none = np.zeros(shape, dtype=bool)
         return np.full(shape, np.nan), none, np.ones(shape, dtype=bool), none
     lw = frame.to_lw(xy.reshape(-1, 2)).reshape(xy.shape)
-    surface, n = surface_at(grid, lw, cfg.probe_radius)
-    seen = n >= MIN_SURFACE_POINTS
+    surface, n, off_centre = surface_at(grid, lw, cfg.probe_radius)
+    seen = (n >= MIN_SURFACE_POINTS) & (off_centre <= MAX_OFF_CENTRE)
     if rim is not None:
         seen &= surface <= rim + MAX_ABOVE_RIM
     i, j = grid.cell_of(lw)

@@ -77,6 +77,7 @@ class InsideGrid:
     ground: np.ndarray
     surf_sum: np.ndarray
     surf_n: np.ndarray
+    surf_lw: np.ndarray  # (nl, nw, 2) the grain points' l and w summed per cell
     obstacle: np.ndarray
     clearance: np.ndarray
     obstacle_lw: np.ndarray  # (P, 2) the obstacle points, l, w metres
@@ -131,7 +132,7 @@ def inside_grid(
     seen = np.isfinite(zmin).reshape(nl, nw)
     if not seen.any():
         empty = np.zeros((nl, nw))
-        return InsideGrid(frame, empty, empty, empty, empty.astype(bool),
+        return InsideGrid(frame, empty, empty, empty, np.zeros((nl, nw, 2)), empty.astype(bool),
                           np.full((nl, nw), np.inf), np.zeros((0, 2)), np.zeros(0),
                           np.zeros(0))  # fmt: skip
     ground = _slope_ground(np.where(seen, zmin.reshape(nl, nw), 0.0), seen)
@@ -144,6 +145,10 @@ def inside_grid(
         surf_n = np.bincount(idx[near], minlength=n).reshape(nl, nw).astype(np.float64)
         level = np.where(surf_n > 0, surf_sum / np.maximum(surf_n, 1), level)
         level = _fill_nearest(level, surf_n > 0)
+    grain_lw = lw[k[near]].astype(np.float64)
+    surf_lw = np.stack(
+        [np.bincount(idx[near], weights=grain_lw[:, c], minlength=n) for c in (0, 1)], axis=-1
+    ).reshape(nl, nw, 2)
     above = z - level.reshape(-1)[idx]
     high = np.flatnonzero(above > OBSTACLE_HEIGHT)
     high_lw = lw[k[high]]
@@ -155,6 +160,7 @@ def inside_grid(
         ground=level,
         surf_sum=surf_sum,
         surf_n=surf_n,
+        surf_lw=surf_lw,
         obstacle=obstacle,
         clearance=_clearance(obstacle),
         obstacle_lw=high_lw[linked].astype(np.float64),
@@ -214,23 +220,34 @@ def _slope_ground(low: np.ndarray, seen: np.ndarray) -> np.ndarray:
     return _fill_nearest(low, kept)
 
 
-def surface_at(grid: InsideGrid, lw: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
-    """Grain surface height (mean of the grain points within ``radius`` of each place) and the
-    number of those points; places (..., 2) l, w metres. Vectorised over places."""
-    k = int(np.ceil(radius / CELL))
+def surface_at(
+    grid: InsideGrid, lw: np.ndarray, radius: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Grain surface height under each place (..., 2) l, w metres: the mean of the grain points
+    in the cells whose centres lie within ``radius`` of it (the probe's footprint; the place's
+    own cell when the radius is smaller than a cell), their number, and how far their centroid
+    lies from the place (m: grain seen on one side only, a slope's or a panel's edge read as
+    the surface under it). Vectorised over places."""
+    k = int(np.ceil(radius / CELL)) + 1
     off = np.arange(-k, k + 1)
-    di, dj = np.meshgrid(off, off, indexing="ij")
-    disk = (np.hypot(di, dj) * CELL) <= max(radius, CELL)
-    di, dj = di[disk], dj[disk]
+    di, dj = (a.reshape(-1) for a in np.meshgrid(off, off, indexing="ij"))
     i, j = grid.cell_of(lw)
     nl, nw = grid.shape
     ii = i[..., None] + di
     jj = j[..., None] + dj
-    ok = (ii >= 0) & (ii < nl) & (jj >= 0) & (jj < nw)
+    centre_l = INSET + (ii + 0.5) * CELL
+    centre_w = INSET + (jj + 0.5) * CELL
+    dist = np.hypot(centre_l - lw[..., :1], centre_w - lw[..., 1:2])
+    own = (di == 0) & (dj == 0)
+    ok = ((dist <= radius) | own) & (ii >= 0) & (ii < nl) & (jj >= 0) & (jj < nw)
     ii, jj = np.clip(ii, 0, nl - 1), np.clip(jj, 0, nw - 1)
     s = np.where(ok, grid.surf_sum[ii, jj], 0.0).sum(axis=-1)
     n = np.where(ok, grid.surf_n[ii, jj], 0.0).sum(axis=-1)
-    return np.where(n > 0, s / np.maximum(n, 1), np.nan), n
+    sl = np.where(ok, grid.surf_lw[ii, jj, 0], 0.0).sum(axis=-1)
+    sw = np.where(ok, grid.surf_lw[ii, jj, 1], 0.0).sum(axis=-1)
+    m = np.maximum(n, 1)
+    off_centre = np.where(n > 0, np.hypot(sl / m - lw[..., 0], sw / m - lw[..., 1]), np.inf)
+    return np.where(n > 0, s / m, np.nan), n, off_centre
 
 
 def clearance_map(grid: InsideGrid) -> np.ndarray:

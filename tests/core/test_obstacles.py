@@ -136,3 +136,15 @@ def test_a_person_in_dust_beside_a_ladder_refuses() -> None:
     for z in np.arange(2.2, TOP + 0.4, 0.3):
         comp.add_box((WIDTH - 0.17, 3.0, z), (WIDTH - 0.09, 3.45, z + 0.03), n=400)
     _refused_person(_plan(comp.add_person(1.6, 3.2)))
+
+
+@pytest.mark.parametrize("inside", [0.04, 0.07, 0.1])
+def test_the_surface_is_read_under_the_probe_not_beside_it(inside: float) -> None:
+    """A heap's face with a patch in shadow: a place just inside the shadow has grain seen only
+    on its uphill side; read from there its surface would be 3-5 cm high; it moves instead."""
+    comp = Compartment(grain=1.8, cones=[(3.0, 1.2, 0.8)])
+    comp.add_grain(hole=(3.3, 4.0, 0.0, WIDTH)).add_side_face()
+    at = 3.3 + inside
+    plan = _ok(_plan(comp, pattern="custom", positions=[((at - 0.2) / (LENGTH - 0.4), 0.5)]))
+    assert plan.moved[0] is not None
+    assert np.abs(plan.surface_z - comp.surface(plan.points)).max() < 0.015
