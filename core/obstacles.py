@@ -70,11 +70,7 @@ def person_sized(grid: InsideGrid) -> float | None:
     occ = np.zeros((nbins, nl, nw), dtype=bool)
     occ[zb, i, j] = True
     w = max(1, round(PERSON_WINDOW / CELL))
-    near = np.zeros((nbins, nl, nw), dtype=bool)
-    for b in range(nbins):  # height bins, not scan points
-        wide = _wide_patches(occ[b])
-        if wide.any():
-            near[b] = ndimage.maximum_filter(wide, size=w, mode="constant")
+    near = ndimage.maximum_filter(_wide_patches(occ), size=(1, w, w), mode="constant")
     filled = ndimage.uniform_filter1d(
         near.astype(np.float32), size=PERSON_SPAN, axis=0, mode="constant"
     )
@@ -88,13 +84,22 @@ def person_sized(grid: InsideGrid) -> float | None:
 
 
 def _wide_patches(occupied: np.ndarray) -> np.ndarray:
-    """The cells of the 8-connected patches at least PERSON_EXTENT across."""
-    labels, n = ndimage.label(occupied, structure=np.ones((3, 3), dtype=bool))
+    """The cells of the patches, 8-connected within each height bin of ``occupied`` (bins, nl,
+    nw), at least PERSON_EXTENT across."""
+    plane = np.zeros((3, 3, 3), dtype=bool)
+    plane[1] = True
+    labels, n = ndimage.label(occupied, structure=plane)
     if n == 0:
         return np.zeros(occupied.shape, dtype=bool)
-    keep = np.zeros(n + 1, dtype=bool)
-    for k, box in enumerate(ndimage.find_objects(labels), start=1):
-        if box is not None:
-            span = max(box[0].stop - box[0].start, box[1].stop - box[1].start) * CELL
-            keep[k] = span >= PERSON_EXTENT
+    _, i, j = np.nonzero(labels)
+    lab = labels[labels > 0]
+    lo_i, lo_j = np.full(n + 1, occupied.shape[1]), np.full(n + 1, occupied.shape[2])
+    hi_i, hi_j = np.full(n + 1, -1), np.full(n + 1, -1)
+    np.minimum.at(lo_i, lab, i)
+    np.minimum.at(lo_j, lab, j)
+    np.maximum.at(hi_i, lab, i)
+    np.maximum.at(hi_j, lab, j)
+    span = np.maximum(hi_i - lo_i, hi_j - lo_j) + 1
+    keep = span * CELL >= PERSON_EXTENT - 1e-9
+    keep[0] = False
     return keep[labels]
