@@ -4,8 +4,8 @@ site-frame polygons (for the result and the window), and whether one of them is 
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
+from core.grid_ops import dilate_cross, max_filter, patch_spans
 from core.sampling_surface import CELL, INSET, InsideGrid
 
 PERSON_BIN = 0.1  # m of height
@@ -70,36 +70,17 @@ def person_sized(grid: InsideGrid) -> float | None:
     occ = np.zeros((nbins, nl, nw), dtype=bool)
     occ[zb, i, j] = True
     w = max(1, round(PERSON_WINDOW / CELL))
-    near = ndimage.maximum_filter(_wide_patches(occ), size=(1, w, w), mode="constant")
-    filled = ndimage.uniform_filter1d(
-        near.astype(np.float32), size=PERSON_SPAN, axis=0, mode="constant"
-    )
-    where = (filled * PERSON_SPAN >= PERSON_FILLED - 0.5).any(axis=0)
+    near = np.zeros((nbins + 2 * PERSON_SPAN, nl, nw), dtype=np.int32)
+    for b in range(nbins):  # height bins, not scan points
+        wide = occ[b] & (patch_spans(occ[b]) * CELL >= PERSON_EXTENT)
+        if wide.any():
+            near[PERSON_SPAN + b] = max_filter(wide, w)
+    run = np.cumsum(near, axis=0)
+    filled = run[PERSON_SPAN:] - run[:-PERSON_SPAN]  # bins holding one in each 6 in a row
+    where = (filled >= PERSON_FILLED).any(axis=0)
     if not where.any():
         return None
-    body = ndimage.binary_dilation(where, iterations=w)
+    body = dilate_cross(where, w)
     ci, cj = grid.cell_of(lw)
     mine = body[ci, cj]
     return float(h[mine].max()) if mine.any() else float(h.max())
-
-
-def _wide_patches(occupied: np.ndarray) -> np.ndarray:
-    """The cells of the patches, 8-connected within each height bin of ``occupied`` (bins, nl,
-    nw), at least PERSON_EXTENT across."""
-    plane = np.zeros((3, 3, 3), dtype=bool)
-    plane[1] = True
-    labels, n = ndimage.label(occupied, structure=plane)
-    if n == 0:
-        return np.zeros(occupied.shape, dtype=bool)
-    _, i, j = np.nonzero(labels)
-    lab = labels[labels > 0]
-    lo_i, lo_j = np.full(n + 1, occupied.shape[1]), np.full(n + 1, occupied.shape[2])
-    hi_i, hi_j = np.full(n + 1, -1), np.full(n + 1, -1)
-    np.minimum.at(lo_i, lab, i)
-    np.minimum.at(lo_j, lab, j)
-    np.maximum.at(hi_i, lab, i)
-    np.maximum.at(hi_j, lab, j)
-    span = np.maximum(hi_i - lo_i, hi_j - lo_j) + 1
-    keep = span * CELL >= PERSON_EXTENT - 1e-9
-    keep[0] = False
-    return keep[labels]

@@ -8,7 +8,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
+
+from core.grid_ops import distance_to, min_filter_weighted, nearest_valid
 
 CELL = 0.05  # m, grid cell along the length and the width
 INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
@@ -194,7 +195,7 @@ def _linked(p: np.ndarray) -> np.ndarray:
 def _fill_nearest(values: np.ndarray, valid: np.ndarray) -> np.ndarray:
     if valid.all() or not valid.any():
         return values.copy()
-    _, (ii, jj) = ndimage.distance_transform_edt(~valid, return_indices=True)
+    ii, jj = nearest_valid(valid)
     return values[ii, jj]
 
 
@@ -210,9 +211,7 @@ def _slope_ground(low: np.ndarray, seen: np.ndarray) -> np.ndarray:
     off = np.arange(-k, k + 1) * (2 * CELL)
     dist = np.hypot(*np.meshgrid(off, off, indexing="ij"))
     footprint = dist <= SLOPE_RADIUS
-    envelope = ndimage.grey_erosion(
-        coarse, footprint=footprint, structure=-SLOPE * dist, mode="nearest"
-    )
+    envelope = min_filter_weighted(coarse, footprint, -SLOPE * dist)
     allowed = np.repeat(np.repeat(envelope, 2, axis=0), 2, axis=1)[:nl, :nw] + STEP0 + CELL * SLOPE
     kept = seen & (low <= allowed)
     if not kept.any():
@@ -258,7 +257,7 @@ def clearance_map(grid: InsideGrid) -> np.ndarray:
 def _clearance(obstacle: np.ndarray) -> np.ndarray:
     if not obstacle.any():
         return np.full(obstacle.shape, np.inf)
-    return ndimage.distance_transform_edt(~obstacle) * CELL
+    return distance_to(obstacle) * CELL
 
 
 def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> float | None:
