@@ -8,11 +8,14 @@ import numpy as np
 from core.grid_ops import dilate_cross, max_filter, patch_spans
 from core.sampling_surface import CELL, INSET, InsideGrid
 
-PERSON_BINS = (0.4, 1.0)  # m above the grain: a person's body fills this span
-PERSON_BIN = 0.1  # m
+PERSON_BIN = 0.1  # m of height
+PERSON_SPAN = 6  # bins: a body is a solid over 0.6 m of height or more, whatever it stands on
+PERSON_FILLED = 5  # of PERSON_SPAN consecutive bins, that many hold a wide patch (a sparse scan
+# misses one; a ladder's rungs every 0.3 m fill at most four, a bow or a bar one or two)
 PERSON_WINDOW = 0.5  # m square: a person's footprint fits in it
 PERSON_EXTENT = 0.25  # m: a body's patch across at one height (seen edge-on, 0.28 m)
-PERSON_MIN_BINS = 4  # of the bins in PERSON_BINS, that many so filled
+WALL_BAND = 0.20  # m in from the outline: the panels' inner faces (up to 7 cm thick) and the
+# outline's error; a person (0.3-0.7 m across) standing inside reaches out of it
 
 
 def footprints(grid: InsideGrid) -> list[np.ndarray]:
@@ -21,23 +24,21 @@ def footprints(grid: InsideGrid) -> list[np.ndarray]:
     occ = grid.obstacle
     if not occ.any():
         return []
-    rects: list[tuple[int, int, int, int]] = []  # i0, i1 (exclusive), j0, j1
-    open_runs: dict[tuple[int, int], int] = {}
-    padded = np.zeros((occ.shape[0] + 1, occ.shape[1] + 2), dtype=np.int8)
-    padded[:-1, 1:-1] = occ
-    for i in range(padded.shape[0]):  # rows of the grid, not scan points
-        d = np.diff(padded[i])
-        runs = set(
-            zip(np.flatnonzero(d == 1).tolist(), np.flatnonzero(d == -1).tolist(), strict=True)
-        )
-        for span in list(open_runs):
-            if span not in runs:
-                rects.append((open_runs.pop(span), i, *span))
-        for span in runs:
-            open_runs.setdefault(span, i)
-    r = np.array(rects, dtype=np.float64)
-    l0, l1 = INSET + r[:, 0] * CELL, INSET + r[:, 1] * CELL
-    w0, w1 = INSET + r[:, 2] * CELL, INSET + r[:, 3] * CELL
+    padded = np.zeros((occ.shape[0], occ.shape[1] + 2), dtype=np.int8)
+    padded[:, 1:-1] = occ
+    d = np.diff(padded, axis=1)
+    row, j0 = np.nonzero(d == 1)
+    _, j1 = np.nonzero(d == -1)  # row-major order: the n-th end closes the n-th start
+    order = np.lexsort((row, j1, j0))
+    row, j0, j1 = row[order], j0[order], j1[order]
+    first = np.ones(len(row), dtype=bool)
+    first[1:] = (j0[1:] != j0[:-1]) | (j1[1:] != j1[:-1]) | (row[1:] != row[:-1] + 1)
+    group = np.cumsum(first) - 1
+    i0 = row[first]
+    i1 = np.zeros(len(i0), dtype=np.int64)
+    np.maximum.at(i1, group, row + 1)
+    l0, l1 = INSET + i0 * CELL, INSET + i1 * CELL
+    w0, w1 = INSET + j0[first] * CELL, INSET + j1[first] * CELL
     lw = np.stack([np.column_stack(p) for p in ((l0, w0), (l1, w0), (l1, w1), (l0, w1))], axis=1)
     return list(grid.frame.to_xy(lw))
 
@@ -45,38 +46,41 @@ def footprints(grid: InsideGrid) -> list[np.ndarray]:
 def person_sized(grid: InsideGrid) -> float | None:
     """Height above the grain of a person-sized shape in the compartment, or None.
 
-    A person's body is a solid at every height of PERSON_BINS: in four of those 10 cm bins a
-    connected patch of obstacle cells at least PERSON_EXTENT across, all within one window. A
-    tarp bow or a ridge bar is such a patch at one or two heights, a ladder's rungs at two or
-    three, its rails, a post or a bow's legs are never that wide.
+    A person is a steep-sided solid: at every height over PERSON_SPAN 10 cm bins (5 of 6 when
+    the scan is sparse) a connected patch of obstacle points at least PERSON_EXTENT across, all
+    within one PERSON_WINDOW. The bins are heights in the site frame, not above the grain, so a
+    bow, a bar or a ladder's rung over uneven grain stays at its one height; a heap's face is
+    grain (never an obstacle); the panels' inner faces in WALL_BAND are left out.
     """
-    h = grid.obstacle_h
-    if h.size == 0:
+    h, z, lw = grid.obstacle_h, grid.obstacle_z, grid.obstacle_lw
+    frame = grid.frame
+    inside = (
+        (lw[:, 0] >= WALL_BAND) & (lw[:, 0] <= frame.length - WALL_BAND)
+        & (lw[:, 1] >= WALL_BAND) & (lw[:, 1] <= frame.width - WALL_BAND)
+    )  # fmt: skip
+    if np.count_nonzero(inside) == 0:
         return None
-    nbins = round((PERSON_BINS[1] - PERSON_BINS[0]) / PERSON_BIN)
-    hb = np.floor((h - PERSON_BINS[0]) / PERSON_BIN).astype(np.int64)
-    use = (hb >= 0) & (hb < nbins)
-    if not use.any():
+    zb = np.floor(z[inside] / PERSON_BIN).astype(np.int64)
+    zb -= zb.min()
+    nbins = int(zb.max()) + 1
+    if nbins < PERSON_FILLED:
         return None
-    i, j = grid.cell_of(grid.obstacle_lw[use])
+    i, j = grid.cell_of(lw[inside])
     nl, nw = grid.shape
     occ = np.zeros((nbins, nl, nw), dtype=bool)
-    occ[hb[use], i, j] = True
+    occ[zb, i, j] = True
     w = max(1, round(PERSON_WINDOW / CELL))
-    wide_bins = np.zeros((nl, nw), dtype=np.int32)
+    near = np.zeros((nbins + 2 * PERSON_SPAN, nl, nw), dtype=np.int32)
     for b in range(nbins):  # height bins, not scan points
-        wide = _wide_patches(occ[b])
+        wide = occ[b] & (patch_spans(occ[b]) * CELL >= PERSON_EXTENT)
         if wide.any():
-            wide_bins += max_filter(wide, w)
-    where = wide_bins >= PERSON_MIN_BINS
+            near[PERSON_SPAN + b] = max_filter(wide, w)
+    run = np.cumsum(near, axis=0)
+    filled = run[PERSON_SPAN:] - run[:-PERSON_SPAN]  # bins holding one in each 6 in a row
+    where = (filled >= PERSON_FILLED).any(axis=0)
     if not where.any():
         return None
-    near = dilate_cross(where, w)
-    ci, cj = grid.cell_of(grid.obstacle_lw)
-    mine = near[ci, cj]
+    body = dilate_cross(where, w)
+    ci, cj = grid.cell_of(lw)
+    mine = body[ci, cj]
     return float(h[mine].max()) if mine.any() else float(h.max())
-
-
-def _wide_patches(occupied: np.ndarray) -> np.ndarray:
-    """The cells of the 8-connected patches at least PERSON_EXTENT across."""
-    return occupied & (patch_spans(occupied) * CELL >= PERSON_EXTENT)

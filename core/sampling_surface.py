@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.grid_ops import box_sum, distance_to, min_filter_weighted, nearest_valid
+from core.grid_ops import distance_to, min_filter_weighted, nearest_valid
 
 CELL = 0.05  # m, grid cell along the length and the width
 INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
@@ -20,7 +20,8 @@ STEP0 = 0.06  # m: a bump smaller than this is surface (scan noise)
 SURFACE_BAND = 0.15  # m above the lower envelope that is still grain (noise, a rough surface)
 SURFACE_TRIM = 0.07  # m either side of the grain's mean level: its points (about 3 sigma of noise)
 OBSTACLE_HEIGHT = 0.12  # m above the grain surface: a point higher stands on it
-OBSTACLE_MIN_POINTS = 3  # points a cell and its 24 neighbours need to hold an obstacle (not dust)
+
+OBSTACLE_MIN_POINTS = 4  # others in the 15 cm block around a point of a solid (not dust)
 EDGE_BAND = (-0.05, 0.02)  # m off the side panel's outer face (negative: outward) for its edge
 EDGE_BIN = 0.5  # m along the panel
 EDGE_POINTS = 8000  # a stride of the face's points is enough for its edge
@@ -69,17 +70,20 @@ class InsideGrid:
 
     ``ground`` (nl, nw) the grain surface's lower envelope (every cell, filled); ``surf_sum`` and
     ``surf_n`` the grain points' heights summed and counted per cell; ``obstacle`` the cells
-    something stands in; ``top`` the highest point per cell (-inf where none).
+    something stands in; ``clearance`` metres from each cell's centre to the nearest obstacle
+    cell's centre (inf: none).
     """
 
     frame: CompartmentFrame
     ground: np.ndarray
     surf_sum: np.ndarray
     surf_n: np.ndarray
+    surf_lw: np.ndarray  # (nl, nw, 2) the grain points' l and w summed per cell
     obstacle: np.ndarray
-    top: np.ndarray
+    clearance: np.ndarray
     obstacle_lw: np.ndarray  # (P, 2) the obstacle points, l, w metres
     obstacle_h: np.ndarray  # (P,) their height above the grain surface
+    obstacle_z: np.ndarray  # (P,) their height in the site frame
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -115,20 +119,23 @@ def inside_grid(
     nw = int((frame.width - 2 * INSET) // CELL)
     if nl < 1 or nw < 1:
         return None
-    i = np.floor((lw[:, 0] - INSET) / CELL)
-    j = np.floor((lw[:, 1] - INSET) / CELL)
-    keep = (i >= 0) & (i < nl) & (j >= 0) & (j < nw) & (xyz[:, 2] > z_min)
-    idx = (i[keep] * nw + j[keep]).astype(np.int64)
-    z = xyz[keep, 2].astype(np.float64)
-    lw = lw[keep]
+    a, w = lw[:, 0], lw[:, 1]
+    keep = (a >= INSET) & (a < INSET + nl * CELL) & (w >= INSET) & (w < INSET + nw * CELL)
+    keep &= xyz[:, 2] > z_min
+    k = np.flatnonzero(keep)
+    i = ((lw[k, 0] - INSET) / CELL).astype(np.int64).clip(0, nl - 1)  # truncation: all >= 0
+    j = ((lw[k, 1] - INSET) / CELL).astype(np.int64).clip(0, nw - 1)
+    idx = i * nw + j
+    z = xyz[k, 2].astype(np.float64)
     n = nl * nw
     zmin = np.full(n, np.inf)
     np.minimum.at(zmin, idx, z)
     seen = np.isfinite(zmin).reshape(nl, nw)
     if not seen.any():
         empty = np.zeros((nl, nw))
-        return InsideGrid(frame, empty, empty, empty, empty.astype(bool),
-                          np.full((nl, nw), -np.inf), np.zeros((0, 2)), np.zeros(0))  # fmt: skip
+        return InsideGrid(frame, empty, empty, empty, np.zeros((nl, nw, 2)), empty.astype(bool),
+                          np.full((nl, nw), np.inf), np.zeros((0, 2)), np.zeros(0),
+                          np.zeros(0))  # fmt: skip
     ground = _slope_ground(np.where(seen, zmin.reshape(nl, nw), 0.0), seen)
     # the surface's own level (the envelope is the noise's low side), then only the points near
     # that level: a post's foot or a sack's edge just above the band does not lift it
@@ -139,25 +146,50 @@ def inside_grid(
         surf_n = np.bincount(idx[near], minlength=n).reshape(nl, nw).astype(np.float64)
         level = np.where(surf_n > 0, surf_sum / np.maximum(surf_n, 1), level)
         level = _fill_nearest(level, surf_n > 0)
+    grain_lw = lw[k[near]].astype(np.float64)
+    surf_lw = np.stack(
+        [np.bincount(idx[near], weights=grain_lw[:, c], minlength=n) for c in (0, 1)], axis=-1
+    ).reshape(nl, nw, 2)
     above = z - level.reshape(-1)[idx]
-    high = above > OBSTACLE_HEIGHT
-    counts = np.bincount(idx[high], minlength=n).reshape(nl, nw)
-    # a thin bar far from the scanner leaves a point or two per cell, a dust return one alone
-    around = box_sum(counts, 5)
-    obstacle = (counts > 0) & (around >= OBSTACLE_MIN_POINTS - 0.5)
-    top = np.full(n, -np.inf)
-    np.maximum.at(top, idx, z)
-    in_obstacle = high & obstacle.reshape(-1)[idx]
+    high = np.flatnonzero(above > OBSTACLE_HEIGHT)
+    high_lw = lw[k[high]]
+    linked = _linked(np.column_stack([high_lw, z[high]]))
+    solid = high[linked]
+    obstacle = np.bincount(idx[solid], minlength=n).reshape(nl, nw) > 0
     return InsideGrid(
         frame=frame,
         ground=level,
         surf_sum=surf_sum,
         surf_n=surf_n,
+        surf_lw=surf_lw,
         obstacle=obstacle,
-        top=top.reshape(nl, nw),
-        obstacle_lw=lw[in_obstacle].astype(np.float64),
-        obstacle_h=above[in_obstacle],
+        clearance=_clearance(obstacle),
+        obstacle_lw=high_lw[linked].astype(np.float64),
+        obstacle_h=above[solid],
+        obstacle_z=z[solid],
     )
+
+
+def _linked(p: np.ndarray) -> np.ndarray:
+    """Which of the points (P, 3) have OBSTACLE_MIN_POINTS others in the 3 x 3 x 3 block of
+    CELL voxels around their own: a solid's returns lie close together along its surface,
+    airborne dust's apart in the air (seen from above they pile up; in three dimensions they
+    do not)."""
+    if len(p) <= OBSTACLE_MIN_POINTS:
+        return np.zeros(len(p), dtype=bool)
+    v = np.floor(p / CELL).astype(np.int64)
+    v -= v.min(axis=0) - 1
+    span = v.max(axis=0) + 2
+    key = (v[:, 0] * span[1] + v[:, 1]) * span[2] + v[:, 2]
+    uniq, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+    total = np.zeros(len(uniq), dtype=np.int64)
+    for di in (-1, 0, 1):  # the 27 voxels of the block, not scan points
+        for dj in (-1, 0, 1):
+            for dk in (-1, 0, 1):
+                other = uniq + (di * span[1] + dj) * span[2] + dk
+                at = np.minimum(np.searchsorted(uniq, other), len(uniq) - 1)
+                total += np.where(uniq[at] == other, counts[at], 0)
+    return total[inverse] > OBSTACLE_MIN_POINTS  # the count includes the point itself
 
 
 def _fill_nearest(values: np.ndarray, valid: np.ndarray) -> np.ndarray:
@@ -187,30 +219,45 @@ def _slope_ground(low: np.ndarray, seen: np.ndarray) -> np.ndarray:
     return _fill_nearest(low, kept)
 
 
-def surface_at(grid: InsideGrid, lw: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
-    """Grain surface height (mean of the grain points within ``radius`` of each place) and the
-    number of those points; places (..., 2) l, w metres. Vectorised over places."""
-    k = int(np.ceil(radius / CELL))
+def surface_at(
+    grid: InsideGrid, lw: np.ndarray, radius: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Grain surface height under each place (..., 2) l, w metres: the mean of the grain points
+    in the cells whose centres lie within ``radius`` of it (the probe's footprint; the place's
+    own cell when the radius is smaller than a cell), their number, and how far their centroid
+    lies from the place (m: grain seen on one side only, a slope's or a panel's edge read as
+    the surface under it). Vectorised over places."""
+    k = int(np.ceil(radius / CELL)) + 1
     off = np.arange(-k, k + 1)
-    di, dj = np.meshgrid(off, off, indexing="ij")
-    disk = (np.hypot(di, dj) * CELL) <= max(radius, CELL)
-    di, dj = di[disk], dj[disk]
+    di, dj = (a.reshape(-1) for a in np.meshgrid(off, off, indexing="ij"))
     i, j = grid.cell_of(lw)
     nl, nw = grid.shape
     ii = i[..., None] + di
     jj = j[..., None] + dj
-    ok = (ii >= 0) & (ii < nl) & (jj >= 0) & (jj < nw)
+    centre_l = INSET + (ii + 0.5) * CELL
+    centre_w = INSET + (jj + 0.5) * CELL
+    dist = np.hypot(centre_l - lw[..., :1], centre_w - lw[..., 1:2])
+    own = (di == 0) & (dj == 0)
+    ok = ((dist <= radius) | own) & (ii >= 0) & (ii < nl) & (jj >= 0) & (jj < nw)
     ii, jj = np.clip(ii, 0, nl - 1), np.clip(jj, 0, nw - 1)
     s = np.where(ok, grid.surf_sum[ii, jj], 0.0).sum(axis=-1)
     n = np.where(ok, grid.surf_n[ii, jj], 0.0).sum(axis=-1)
-    return np.where(n > 0, s / np.maximum(n, 1), np.nan), n
+    sl = np.where(ok, grid.surf_lw[ii, jj, 0], 0.0).sum(axis=-1)
+    sw = np.where(ok, grid.surf_lw[ii, jj, 1], 0.0).sum(axis=-1)
+    m = np.maximum(n, 1)
+    off_centre = np.where(n > 0, np.hypot(sl / m - lw[..., 0], sw / m - lw[..., 1]), np.inf)
+    return np.where(n > 0, s / m, np.nan), n, off_centre
 
 
 def clearance_map(grid: InsideGrid) -> np.ndarray:
     """Per cell, metres from its centre to the nearest obstacle cell's centre (inf: none)."""
-    if not grid.obstacle.any():
-        return np.full(grid.shape, np.inf)
-    return distance_to(grid.obstacle) * CELL
+    return grid.clearance
+
+
+def _clearance(obstacle: np.ndarray) -> np.ndarray:
+    if not obstacle.any():
+        return np.full(obstacle.shape, np.inf)
+    return distance_to(obstacle) * CELL
 
 
 def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> float | None:
