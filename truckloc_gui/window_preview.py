@@ -26,6 +26,7 @@ class WindowPreview:
         s = self.technician.settings
         s.sampling_changed.connect(self.refresh_preview)
         s.cancelled.connect(self.refresh_preview)
+        s.applied.connect(self._on_settings_applied)  # after the panel's site_edited
         self.preview_ctl.planned.connect(self._on_preview)
         self.preview_ctl.failed.connect(self._on_preview_failed)
         self.flow.changed.connect(self._preview_follows_step)
@@ -121,37 +122,36 @@ class WindowPreview:
 
     @Slot(object)
     def _on_site_edited(self, site: Any) -> None:
-        """A technician's change: in use at once; a changed [sampling] is written into the site
-        file too, the rest only when they save the site."""
-        from core.site import site_to_tables
-
-        old = self.site
+        """A technician's change (ground, ROI, arm, settings): in use at once, saved when they
+        save the site."""
         self.set_site(site)
-        written = self.write_sampling(old, site)
-        unsaved = True
-        if written and self.site_path is not None:
-            from core.site import load_site
-
-            unsaved = site_to_tables(load_site(self.site_path)) != site_to_tables(site)
-            said = (
-                self.tr(
-                    "Sampling settings written to %s. Locate again to plan this truck with them."
-                )
-                if self.flow.result is not None
-                else self.tr("Sampling settings written to %s.")
-            )
-            self.statusBar().showMessage(said % self.site_path.name, 8000)
-        if unsaved:
-            self.site_status.setText(self.tr("site: %s (changed, not saved)") % self._site_label)
+        self.site_status.setText(self.tr("site: %s (changed, not saved)") % self._site_label)
         self.refresh_preview()
 
-    def write_sampling(self, old: Any, site: Any) -> bool | None:
-        """After Apply: the site file's [sampling] written when it changed (only that table;
-        comments kept; audited). None when there was nothing to write, False when it failed."""
-        if old is None or old.sampling == site.sampling or self.site_path is None:
-            return None
-        changes = self.records.save_site_sampling(self.site_path, site.sampling)
-        return changes is not None
+    @Slot(object)
+    def _on_settings_applied(self, site: Any) -> None:
+        """Apply in the Settings tab (after ``_on_site_edited`` put the site in use): the site
+        file's [sampling] is written when it differs from the form's, only that table."""
+        from core.site import load_site, site_to_tables
+
+        if self.site_path is None or not self.site_path.is_file():
+            return
+        try:
+            on_disk = load_site(self.site_path)
+        except Exception:  # an unreadable file is for Save site file to replace, said there
+            return
+        if on_disk.sampling == site.sampling:
+            return
+        if self.records.save_site_sampling(self.site_path, site.sampling) is None:
+            return
+        said = (
+            self.tr("Sampling settings written to %s. Locate again to plan this truck with them.")
+            if self.flow.result is not None
+            else self.tr("Sampling settings written to %s.")
+        )
+        self.statusBar().showMessage(said % self.site_path.name, 8000)
+        if site_to_tables(load_site(self.site_path)) == site_to_tables(self.site):
+            self.site_status.setText(self.tr("site: %s") % self._site_label)
 
 
 def _preview_rows(site: Any, outcome: Any) -> tuple[np.ndarray, np.ndarray]:

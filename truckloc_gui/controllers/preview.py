@@ -31,7 +31,7 @@ def outline_of(result: Any) -> np.ndarray | None:
     refused one found before its check refused it; None when no outline was found."""
     if result is None:
         return None
-    corners = result.corners_site
+    corners = getattr(result, "corners_site", None)
     if corners is None:
         corners = (getattr(result, "overlay", None) or {}).get("corners")
     return None if corners is None else np.asarray(corners, dtype=np.float64)[:, :2]
