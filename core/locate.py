@@ -35,6 +35,7 @@ from core.inside import (
     straight_across,
 )
 from core.lines import intersect
+from core.rear_rim import outer_face_from_rim
 from core.reasons import Reason, register
 from core.result import LocateResult, write_result_json
 from core.roi import crop_roi, derive_layout, roi_frame
@@ -330,14 +331,23 @@ def _refine(
     toward_rear = -side.line.direction  # the walk turned it from c1 to the front
     inside_near = not rear_inside and float((scanner[:2] - new_c1) @ toward_rear) < 0.0
     rear.info["seen_from_inside"] = bool(inside_near) if not rear_inside else None
-    if inside_near and rim is not None:
-        # rear near, but the truck's rear stopped past the scanner: the rear panel is seen from
-        # inside, its line on the inner face; c1 and c2 move out to the outer face by the rim's
-        # thickness (c3 stays where it is)
-        new_c1 = new_c1 + rim * toward_rear
-        c2 = c2 + rim * toward_rear
-        side.end += rim
-        rear.info["thickness"] = round(rim, 4)
+    edge_on = bool(rear.info.get("refit_away_from_side")) or inside_near
+    shift = None
+    if not rear_inside and rim is not None and edge_on:
+        # seen edge-on or from inside, the rear's top rim seen from above places its outer face
+        line = rear.line
+        shift = outer_face_from_rim(side, rear, new_c1, c2, ab, z, scanner, rim, m, rng)
+        if rear.line is not line:  # refitted on the rim, through the outer face
+            c2 = rear.line.at(rear.end, origin=new_c1) - shift * toward_rear
+    if shift is None and inside_near and rim is not None:
+        # no rim read: the rear panel is seen from inside, its line taken on the inner face
+        shift = rim
+    if shift is not None:
+        # c1 and c2 move out to the outer face (c3 stays where it is)
+        new_c1 = new_c1 + shift * toward_rear
+        c2 = c2 + shift * toward_rear
+        side.end += shift
+        rear.info["thickness"] = round(rim, 4) if rim is not None else None
     if rear_inside:
         # the rear panel was seen from inside: c1 and c2 sit on its inner face and on the far
         # side's inner face; both move out by the panel thickness (the rim's, else the step the
@@ -381,7 +391,6 @@ def _refine(
                 c3 = side.line.at(side.end, origin=new_c1)
             else:  # two readings of one end that disagree: neither is taken
                 side.info["front_face_conflict"] = round(face + rim - side.end, 4)
-    edge_on = rear.info.get("refit_away_from_side") or inside_near
     if not rear_inside and rim is not None and edge_on:
         # a rear seen edge-on or from inside holds few points and its line's direction is the
         # least certain:

@@ -49,6 +49,9 @@ class PanelFit:
             "front_face_conflict": self.info.get("front_face_conflict"),
             "end_walk": self.info.get("end_walk"),
             "continuation": self.info.get("continuation"),
+            "rim_outer": self.info.get("rim_outer"),
+            "rim_contrast": self.info.get("rim_contrast"),
+            "rim_line": self.info.get("rim_line"),
         }
 
 

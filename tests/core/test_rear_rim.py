@@ -1,0 +1,149 @@
+"""A rear seen edge-on or from inside, on constructed data: its top rim seen from above places
+the outer face wherever the rear line was found (inner face, the rim itself, the grain's edge)
+and whatever the load; a heap at rim height is no rim; a line off square is fitted again on the
+rim. The bench's random seed 7125 came out 5.2 cm long at the rear with ok: the line sat on the
+rim's outer edge and was moved out by the thickness as if it were on the inner face."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from core.lines import LineFit, LineModel
+from core.panel import PanelFit
+from core.rear_rim import off_square, outer_face_from_rim, rear_rim
+from core.site import MethodConfig
+
+TOP = 2.4
+WIDTH = 2.2
+SCANNER = np.array([0.1, 5.3, 5.2])  # just past the rear's inner face, beside the truck
+
+
+def _ray_noise(xyz: np.ndarray, sigma: float, rng: np.random.Generator) -> np.ndarray:
+    ray = xyz - SCANNER
+    ray /= np.linalg.norm(ray, axis=1)[:, None]
+    return xyz + rng.normal(0, sigma, (len(xyz), 1)) * ray
+
+
+def _grain(load: str, n: int, thickness: float, rng: np.random.Generator) -> np.ndarray:
+    a = rng.uniform(thickness, 1.5, n)
+    b = rng.uniform(-WIDTH + thickness, -thickness, n)
+    if load == "flat":
+        h = np.full(n, 1.8)
+    elif load == "heaps":  # a cone whose foot reaches the rear panel
+        h = 2.2 - 0.45 * np.hypot(a - 0.6, b + 1.1)
+    elif load == "above-rim":  # under the rim at the panel, over it 0.4 m inside
+        h = np.minimum(TOP - 0.12 + 0.3 * (a - thickness), TOP + 0.25)
+    else:  # against-rim: heaped against the rear panel's inner face up to its top
+        h = TOP + 0.05 - 0.25 * np.hypot(a - thickness, (b + 1.1) / 3)
+    return np.column_stack([a, b, np.maximum(h, 1.0)])
+
+
+def rear_scene(load: str, thickness: float = 0.06, seed: int = 1, rim: bool = True) -> np.ndarray:
+    """A rear panel across y from 0 to -WIDTH, its outer face on x = 0, the compartment at x > 0,
+    the side panel on y = 0 (the scanner at +y); the rim from above, the inner face's top and
+    the grain, each point with range noise along its ray."""
+    rng = np.random.default_rng(seed)
+    parts = [_grain(load, 12_000, thickness, rng)]
+    if rim:
+        n = 900
+        parts.append(
+            np.column_stack(
+                [
+                    rng.uniform(0, thickness, n),
+                    rng.uniform(-WIDTH, 0, n),
+                    rng.normal(TOP, 0.004, n),
+                ]
+            )
+        )
+        k = 300  # the inner face, to grazing rays
+        parts.append(
+            np.column_stack(
+                [np.full(k, thickness), rng.uniform(-WIDTH, 0, k), rng.uniform(TOP - 0.3, TOP, k)]
+            )
+        )
+    n = 4000  # the side panel's rim and face
+    parts.append(
+        np.column_stack([rng.uniform(0, 3, n), rng.uniform(-thickness, 0, n), np.full(n, TOP)])
+    )
+    parts.append(np.column_stack([rng.uniform(0, 3, n), np.zeros(n), rng.uniform(0.8, TOP, n)]))
+    return _ray_noise(np.vstack(parts), 0.02, rng)
+
+
+def _panel(pts: np.ndarray, line: LineModel, end: float) -> PanelFit:
+    fit = LineFit(model=line, inliers=np.ones(len(pts), bool), n_inliers=len(pts), rms=0.01)
+    panel = PanelFit(line=line, fit=fit, n_band=len(pts), band_ab=pts[:, :2], band_z=pts[:, 2])
+    panel.end, panel.height = end, TOP
+    panel.info["rim_height"] = TOP
+    return panel
+
+
+def _side(pts: np.ndarray) -> PanelFit:
+    return _panel(pts, LineModel(np.zeros(2), np.array([1.0, 0.0])), 10.0)
+
+
+@pytest.mark.parametrize("load", ["flat", "heaps", "above-rim"])
+@pytest.mark.parametrize("line_at", [0.0, 0.03, 0.06, 0.2])  # outer face, rim, inner face, grain
+def test_the_rim_from_above_places_the_outer_face_wherever_the_line_sat(
+    load: str, line_at: float
+) -> None:
+    pts = rear_scene(load)
+    m = MethodConfig()
+    c1 = np.array([line_at, 0.0])
+    found = rear_rim(
+        pts[:, :2], pts[:, 2], _side(pts), c1, np.array([0.0, -1.0]), WIDTH, SCANNER, TOP, 0.06, m
+    )
+    assert found is not None
+    assert found.outer == pytest.approx(line_at, abs=0.01)
+    assert found.seen()
+
+
+@pytest.mark.parametrize("load", ["heaps", "above-rim", "against-rim"])
+def test_grain_at_rim_height_without_a_rim_is_no_rim(load: str) -> None:
+    pts = rear_scene(load, rim=False)  # a dark rear: no returns from its rim
+    m = MethodConfig()
+    c1 = np.array([0.06, 0.0])
+    side = _side(pts)
+    found = rear_rim(
+        pts[:, :2], pts[:, 2], side, c1, np.array([0.0, -1.0]), WIDTH, SCANNER, TOP, 0.06, m
+    )
+    assert found is None or not found.seen()
+    rear = _panel(pts, LineModel(c1, np.array([0.0, -1.0])), WIDTH)
+    c2 = c1 + WIDTH * np.array([0.0, -1.0])
+    ab, z = pts[:, :2], pts[:, 2]
+    shift = outer_face_from_rim(
+        side, rear, c1, c2, ab, z, SCANNER, 0.06, m, np.random.default_rng(0)
+    )
+    assert shift is None  # the line stays where it was found, and moves out by the thickness
+
+
+@pytest.mark.parametrize("load", ["flat", "heaps", "above-rim"])
+def test_a_line_on_the_grain_off_square_gives_way_to_the_rim(load: str) -> None:
+    pts = rear_scene(load)
+    m = MethodConfig()
+    turn = np.radians(4.5)  # the grain's edge at the panel top, 0.2 m inside, 4.5 deg off
+    c1 = np.array([0.2, 0.0])
+    line = LineModel(c1, np.array([np.sin(turn), -np.cos(turn)]))
+    side, rear = _side(pts), _panel(pts, line, WIDTH)
+    c2 = line.at(WIDTH, origin=c1)
+    ab, z = pts[:, :2], pts[:, 2]
+    assert off_square(side.line, rear.line) > m.max_corner_angle_error
+    shift = outer_face_from_rim(
+        side, rear, c1, c2, ab, z, SCANNER, 0.06, m, np.random.default_rng(0)
+    )
+    assert shift is not None
+    assert c1[0] - shift == pytest.approx(0.0, abs=0.01)  # c1 on the outer face
+    assert off_square(side.line, rear.line) < 0.5
+    assert rear.info["rim_line"] < 0.5
+
+
+def test_grain_heaped_against_the_rim_leaves_the_line_where_it_was() -> None:
+    # the rim's strip runs on into grain at its height: no strip to read, the line is not moved
+    pts = rear_scene("against-rim")
+    m = MethodConfig()
+    c1 = np.array([0.06, 0.0])
+    side = _side(pts)
+    found = rear_rim(
+        pts[:, :2], pts[:, 2], side, c1, np.array([0.0, -1.0]), WIDTH, SCANNER, TOP, 0.06, m
+    )
+    assert found is not None and not found.seen()
