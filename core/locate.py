@@ -35,7 +35,7 @@ from core.inside import (
     straight_across,
 )
 from core.lines import intersect
-from core.rear_rim import outer_face_from_rim
+from core.rear_rim import RIM_REACH, outer_face_from_rim, panel_strip_coverage, rim_reach
 from core.reasons import Reason, register
 from core.result import LocateResult, write_result_json
 from core.roi import crop_roi, derive_layout, roi_frame
@@ -400,9 +400,22 @@ def _refine(
         inward = side.line.normal * (np.sign(float(side.line.normal @ along_rear)) or 1.0)
         length = float(np.linalg.norm(c3 - new_c1))
         offset = far_side_offset(ab, z, side, new_c1, inward, length, m)
-        if offset is not None and abs(offset + rim - rear.end) <= m.front_face_agreement:
+        agree = offset is not None and abs(offset + rim - rear.end) <= m.front_face_agreement
+        if offset is not None and not agree and offset + rim > rear.end:
+            # the walk ended short of the far side: its rim seen from above, unbroken up to the
+            # far side's face, says the rear panel runs on to it
+            z_rim = side.info.get("rim_height", side.height)
+            span = (rear.end - m.rear_side_clearance, offset - m.rear_side_clearance)
+            reach = rim_reach(ab, z, side, new_c1, inward, span, scanner, z_rim, rim, m)
+            rear.info["rim_reach"] = round(reach, 3)
+            agree = reach >= RIM_REACH
+        if agree and offset is not None:
             rear.info["far_side_offset"] = round(offset, 4)
             rear.info["end_walk"] = round(rear.end, 4)
             c2 = new_c1 + (offset + rim) * inward
             rear.end = float(np.linalg.norm(c2 - new_c1))
+        rear.info["coverage_face"] = round(rear.coverage, 3)
+        z_rim = side.info.get("rim_height", side.height)
+        strip = panel_strip_coverage(rear, ab, z, new_c1, z_rim, rim, m)
+        rear.coverage = max(rear.coverage, strip)
     return new_c1, c2, c3

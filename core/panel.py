@@ -52,6 +52,7 @@ class PanelFit:
             "rim_outer": self.info.get("rim_outer"),
             "rim_contrast": self.info.get("rim_contrast"),
             "rim_line": self.info.get("rim_line"),
+            "rim_reach": self.info.get("rim_reach"),
         }
 
 

@@ -12,12 +12,15 @@ from core.arrays import rows
 from core.lines import LineModel, intersect, ransac_line
 from core.method_config import MethodConfig
 from core.panel import PanelFit
+from core.walk import coverage
 
 COLUMN_POINTS = 8  # rim points per column across the rear, on average
 MIN_COLUMNS = 4
 MAX_COLUMNS = 20
 RIM_COVERAGE = 0.6  # of the columns across the rear: a rim, not a heap or a person at its height
 RIM_SPREAD = 0.03  # m, interquartile range of the rim's outer edge over the columns: straight
+REACH_BIN = 0.1  # m along the rear: the bins its rim must hold points in to reach the far side
+RIM_REACH = 0.8  # of those bins
 RIM_CONTRAST = 3.0  # its strip's points per point in the same width just inside it: a strip
 
 
@@ -102,6 +105,60 @@ def rear_rim(
         points=on_rim,
         u=u,
     )
+
+
+def rim_reach(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    span: tuple[float, float],
+    scanner: np.ndarray,
+    z_rim: float,
+    thickness: float,
+    m: MethodConfig,
+) -> float:
+    """The fraction of 10 cm bins across the rear over ``span`` (m from c1, square to the side
+    line) where its top rim is seen from above: points at the rim's height carried along their
+    rays to it, within the strip from the outer face (c1) a ``thickness`` in. A rear panel that
+    runs on to the far side shows its rim there, sparse but unbroken, where the walk may have
+    ended on a density step (the rim seen from inside thins out away from the scanner)."""
+    lo, hi = span
+    if hi - lo < REACH_BIN:
+        return 1.0
+    toward_rear = -side.line.direction
+    layer = np.flatnonzero(np.abs(z - z_rim) <= m.rim_layer)
+    pts, zs = np.take(ab, layer, axis=0), np.take(z, layer)
+    below = np.where(np.abs(zs - scanner[2]) > 1e-6, zs - scanner[2], -1e-6)
+    on_rim = scanner[:2] + ((z_rim - scanner[2]) / below)[:, None] * (pts - scanner[:2])
+    u = (on_rim - c1) @ toward_rear
+    s = (on_rim - c1) @ inward
+    strip = (u <= 0.01) & (u >= -thickness - 0.01) & (s >= lo) & (s < hi)
+    n_bins = int((hi - lo) / REACH_BIN)
+    held = np.unique(np.minimum(((s[strip] - lo) / REACH_BIN).astype(np.int64), n_bins - 1))
+    return held.size / n_bins
+
+
+def panel_strip_coverage(
+    rear: PanelFit,
+    ab: np.ndarray,
+    z: np.ndarray,
+    c1: np.ndarray,
+    z_rim: float,
+    thickness: float,
+    m: MethodConfig,
+) -> float:
+    """The occupied fraction of the rear's width in the strip from its outer face (the line
+    through c1) a ``thickness`` in, over its upper part (``rear_top_depth`` under the rim):
+    seen edge-on or from inside, the rear panel shows its top rim from above and its inner
+    face, not its outer face, and a stretch hidden from the scanner is empty there too."""
+    upper = np.flatnonzero((z > z_rim - m.rear_top_depth) & (z < z_rim + 0.05))
+    pts = np.take(ab, upper, axis=0)
+    r = rear.line.residuals(pts) - float(rear.line.residuals(c1[None, :])[0])
+    t = rear.line.along(pts, origin=c1)
+    strip = (r <= 0.02) & (r >= -(thickness + 0.02)) & (t >= 0) & (t < rear.end)
+    return coverage(t[strip], rear.end, m)
 
 
 def rim_line(

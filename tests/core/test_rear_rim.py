@@ -11,7 +11,14 @@ import pytest
 
 from core.lines import LineFit, LineModel
 from core.panel import PanelFit
-from core.rear_rim import off_square, outer_face_from_rim, rear_rim
+from core.rear_rim import (
+    RIM_REACH,
+    off_square,
+    outer_face_from_rim,
+    panel_strip_coverage,
+    rear_rim,
+    rim_reach,
+)
 from core.site import MethodConfig
 
 TOP = 2.4
@@ -147,3 +154,44 @@ def test_grain_heaped_against_the_rim_leaves_the_line_where_it_was() -> None:
         pts[:, :2], pts[:, 2], side, c1, np.array([0.0, -1.0]), WIDTH, SCANNER, TOP, 0.06, m
     )
     assert found is not None and not found.seen()
+
+
+@pytest.mark.parametrize("load", ["flat", "heaps", "above-rim"])
+def test_a_rim_that_runs_on_to_the_far_side_reaches_it_and_one_that_stops_does_not(
+    load: str,
+) -> None:
+    # seed 7145: the rear walk ended 1.66 m across a 2.26 m rear, where its rim seen from
+    # inside thinned out; the rim runs on, sparse, to the far side's face
+    pts = rear_scene(load)
+    far = pts[:, 1] < -1.4
+    thin = np.random.default_rng(5).random(len(pts)) < 0.25
+    pts = pts[~far | thin]  # the rim (and all else) four times sparser past 1.4 m
+    m = MethodConfig()
+    side = _side(pts)
+    ab, z = pts[:, :2], pts[:, 2]
+    inward = np.array([0.0, -1.0])
+    args = (SCANNER, TOP, 0.06, m)
+    assert rim_reach(ab, z, side, np.zeros(2), inward, (1.46, 2.0), *args) >= RIM_REACH
+    cut = ~((pts[:, 0] < 0.07) & (pts[:, 1] < -1.5) & (np.abs(pts[:, 2] - TOP) < 0.05))
+    ab, z = pts[cut, :2], pts[cut, 2]  # no rim past 1.5 m: the rear ends there
+    assert rim_reach(ab, z, side, np.zeros(2), inward, (1.46, 2.0), *args) < RIM_REACH
+
+
+@pytest.mark.parametrize("load", ["flat", "heaps", "empty"])
+def test_a_rear_seen_from_inside_is_covered_by_its_rim_and_inner_face_unless_hidden(
+    load: str,
+) -> None:
+    # seed 7116 (empty): the rear line on its outer face held 54 points, "38% visible"
+    pts = rear_scene("flat" if load == "empty" else load)
+    if load == "empty":
+        pts = pts[(pts[:, 2] > 2.0) | (pts[:, 0] < 0.1)]
+    m = MethodConfig()
+    line = LineModel(np.zeros(2), np.array([0.0, -1.0]))  # normal +x: out of the truck
+    outer = np.abs(pts[:, 0]) < 0.005
+    rear = _panel(pts[outer], line, WIDTH)  # its band: the few points on the outer face
+    ab, z = pts[:, :2], pts[:, 2]
+    seen = panel_strip_coverage(rear, ab, z, np.zeros(2), TOP, 0.06, m)
+    assert seen > 0.9
+    hidden = ~((pts[:, 1] < -0.6) & (pts[:, 1] > -2.0) & (pts[:, 0] < 0.1))  # 1.4 of 2.2 m
+    part = panel_strip_coverage(rear, ab[hidden], z[hidden], np.zeros(2), TOP, 0.06, m)
+    assert part < m.min_coverage
