@@ -45,6 +45,8 @@ from core.thickness import rim_width
 
 __all__ = ["LocateResult", "locate", "write_result_json"]
 
+EDGE_ON_SLIP = 0.01  # m: the rim's reading of the outer face that a grazing outer face allows
+
 R_NO_SIDE = register("side_not_found", "No side panel was found in the parking rectangle.")
 R_NO_REAR = register("rear_not_found", "No rear panel was found in the parking rectangle.")
 R_PARALLEL = register(
@@ -332,6 +334,13 @@ def _refine(
     inside_near = not rear_inside and float((scanner[:2] - new_c1) @ toward_rear) < 0.0
     rear.info["seen_from_inside"] = bool(inside_near) if not rear_inside else None
     edge_on = bool(rear.info.get("refit_away_from_side")) or inside_near
+    if not rear_inside and not edge_on:
+        # the scanner close behind the rear's plane sees its outer face at grazing rays, and
+        # the outer face's upper points carried to the rim's height land within 1 cm of it
+        top = side.info.get("rim_height", side.height)
+        behind = float((scanner[:2] - new_c1) @ toward_rear)
+        edge_on = behind * m.rim_layer <= EDGE_ON_SLIP * max(scanner[2] - top, 0.0)
+        rear.info["edge_on"] = bool(edge_on)
     shift = None
     if not rear_inside and rim is not None and edge_on:
         # seen edge-on or from inside, the rear's top rim seen from above places its outer face

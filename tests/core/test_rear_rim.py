@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from core.lines import LineFit, LineModel
+from core.locate import locate
 from core.panel import PanelFit
 from core.rear_rim import (
     RIM_REACH,
@@ -195,3 +196,46 @@ def test_a_rear_seen_from_inside_is_covered_by_its_rim_and_inner_face_unless_hid
     hidden = ~((pts[:, 1] < -0.6) & (pts[:, 1] > -2.0) & (pts[:, 0] < 0.1))  # 1.4 of 2.2 m
     part = panel_strip_coverage(rear, ab[hidden], z[hidden], np.zeros(2), TOP, 0.06, m)
     assert part < m.min_coverage
+
+
+def _scan_near(load: str, stop: float, side: str):
+    sim = pytest.importorskip("hardware.sim")
+    from hardware.sim.parking import ParkingChoice
+
+    scene = sim.make_scene(
+        "random",
+        11,
+        side=side,
+        rear="near",
+        load=load,
+        dark=False,
+        parking=ParkingChoice(stop=stop),
+    )
+    scan = sim.simulate_scan(scene, density=0.3, seed=11)
+    result = locate(scan.cloud, scan.site)
+    err = None
+    if result.overlay.get("corners") is not None:
+        truth = result.levelling.to_site(scan.truth.corners)[:, :2]
+        err = np.linalg.norm(result.overlay["corners"] - truth, axis=1)
+    return result, err
+
+
+@pytest.mark.parametrize(
+    ("stop", "side"),
+    [
+        (0.08, "left"),  # was ok with the far rear corner 8.3 cm off: the line 2 deg off
+        (0.08, "right"),  # was refused, the rear line 4 deg off square
+        (-0.1, "left"),  # was refused, the rear walk ended 0.5 m short of the far side
+    ],
+)
+def test_a_rear_stopped_at_the_scanner_is_found_by_its_rim(stop: float, side: str) -> None:
+    result, err = _scan_near("heaps", stop, side)
+    assert result.ok, result.error
+    assert err is not None and err.max() < 0.05, err
+
+
+@pytest.mark.parametrize("load", ["flat", "above-rim", "part"])
+def test_a_rear_stopped_at_the_scanner_is_right_or_refused_whatever_the_load(load: str) -> None:
+    result, err = _scan_near(load, 0.08, "left")
+    if result.ok:
+        assert err is not None and err.max() < 0.05, err
