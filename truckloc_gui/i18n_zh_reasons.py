@@ -44,6 +44,45 @@ ZH_CN_REASONS: dict[str, str] = {
     "{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it": "{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口",
     "{device}: no valid answer within {timeout:g} s on {port}": "{device}：在 {port} 上 {timeout:g} 秒内没有有效应答",
     "no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address": "UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址",
+    # the arm's DEPTH block (hardware.arm.depth_block)
+    "arm controller does not take the DEPTH block (registers 300..303 answer 'illegal data address'): depth limits are not sent; the controller's own depth logic applies": "机械臂控制器不接收 DEPTH 块（寄存器 300..303 应答“非法数据地址”）：不发送深度限值；由控制器自身的深度逻辑控制",
+    'arm controller does not take the DEPTH block (registers 300..303 answer \'illegal data address\') and [arm] depth_block is "required": nothing was sent; load the controller program with the DEPTH block (docs/contract.md) or set depth_block = "auto"': '机械臂控制器不接收 DEPTH 块（寄存器 300..303 应答“非法数据地址”），而 [arm] depth_block 为 "required"：未发送任何内容；请为控制器装入含 DEPTH 块的程序（docs/contract.md），或设置 depth_block = "auto"',
+    'depth limits are not sent ([arm] depth_block = "off"); the controller\'s own depth logic applies': '不发送深度限值（[arm] depth_block = "off"）；由控制器自身的深度逻辑控制',
+    # the arm link and the Modbus line (hardware.arm.messages, hardware.modbus_line)
+    "arm controller speaks protocol {got}, truckloc needs {need}": "机械臂控制器使用协议 {got}，truckloc 需要协议 {need}",
+    "arm controller is not ready (state {state}, fault {fault}, done {done}, ack plan {ack}, plan {plan} ({count} points)); nothing was sent": "机械臂控制器未就绪（状态 {state}，故障 {fault}，已完成 {done}，已确认计划 {ack}，计划 {plan}（{count} 个点））；未发送任何内容",
+    "arm controller is not ready (state {state}, fault {fault}, done {done}, ack plan {ack}, plan {plan} ({count} points)); it was not started": "机械臂控制器未就绪（状态 {state}，故障 {fault}，已完成 {done}，已确认计划 {ack}，计划 {plan}（{count} 个点））；计划未启动",
+    "lost the arm link before the plan was started, for {lost:.1f} s ({err}); nothing was written": "计划启动前与机械臂的连接中断了 {lost:.1f} 秒（{err}）；未写入任何内容",
+    "lost the arm link before the plan was started, for {lost:.1f} s ({err}); the plan's points may have been written in part, but it was not started": "计划启动前与机械臂的连接中断了 {lost:.1f} 秒（{err}）；计划的点可能已部分写入，但计划未启动",
+    "arm controller does not hold the plan as written after {attempts} attempts; plan {plan} was not started": "尝试 {attempts} 次后，机械臂控制器中保存的计划仍与写入的不一致；计划 {plan} 未启动",
+    "arm controller refused plan {plan} (state {state}, fault {fault}); it was not started": "机械臂控制器拒绝了计划 {plan}（状态 {state}，故障 {fault}）；计划未启动",
+    "arm controller lost plan {plan} before starting it (restarted?); it was not started, send it again": "机械臂控制器在启动计划 {plan} 之前丢失了它（是否重启过？）；计划未启动，请重新发送",
+    "arm controller did not take plan {plan}; it was not started": "机械臂控制器没有接受计划 {plan}；计划未启动",
+    "no answer from the arm controller after the start of plan {plan} for {wait:g} s: it may have started; check the machine before sending again": "发出计划 {plan} 的启动命令后，机械臂控制器 {wait:g} 秒内没有应答：计划可能已启动；重新发送前请检查机器",
+    "arm controller took plan {plan} but did not clear COMMAND within {wait:g} s; check the machine": "机械臂控制器已接受计划 {plan}，但 {wait:g} 秒内没有清除 COMMAND；请检查机器",
+    "arm controller did not take plan {plan} within {wait:g} s; the start request was withdrawn (abort sent)": "机械臂控制器 {wait:g} 秒内没有接受计划 {plan}；启动请求已撤回（已发送中止）",
+    "arm controller did not take plan {plan} within {wait:g} s; the start request could not be withdrawn: check the machine": "机械臂控制器 {wait:g} 秒内没有接受计划 {plan}；无法撤回启动请求：请检查机器",
+    "lost the arm link during plan {plan} after {done} of {count} points ({err}); the machine may still be running it: check it before sending again": "执行计划 {plan} 时与机械臂的连接中断，已完成 {done} / {count} 个点（{err}）；机器可能仍在执行：重新发送前请检查",
+    "arm controller no longer holds plan {plan} (acknowledged {ack}, state {state}) after {done} of {count} points: it restarted; the plan was not restarted": "机械臂控制器已不再保存计划 {plan}（已确认 {ack}，状态 {state}），此时已完成 {done} / {count} 个点：控制器已重启；计划没有重新启动",
+    "arm controller reports {done_now} points done after {done} of {count}": "机械臂控制器报告已完成 {done_now} 个点，而此前为 {done} / {count}",
+    "plan {plan} did not finish within {timeout:g} s ({done} of {count} points)": "计划 {plan} 未在 {timeout:g} 秒内完成（已完成 {done} / {count} 个点）",
+    "{device}: refused to read registers {first}..{last} ({reply})": "{device}：拒绝读取寄存器 {first}..{last}（{reply}）",
+    "{device}: refused to write registers from {address} ({reply})": "{device}：拒绝写入从 {address} 开始的寄存器（{reply}）",
+    "{device}: answered {got} registers, asked for {count} (a late answer to an earlier request)": "{device}：应答了 {got} 个寄存器，请求的是 {count} 个（是对先前请求的迟到应答）",
+    "{device}: the answer to writing {count} registers at {address} was not its echo (function {function}, address {echo_address}, count {echo_count}): a late answer to an earlier request": "{device}：写入 {address} 处 {count} 个寄存器的应答不是其回显（功能码 {function}，地址 {echo_address}，数量 {echo_count}）：是对先前请求的迟到应答",
+    "{device}: link to {port} lost ({detail})": "{device}：与 {port} 的连接中断（{detail}）",
+    "{device}: {detail}": "{device}：{detail}",
+    # the motor drive and its encoder (hardware.motor.messages)
+    "motor speed {rpm} rpm does not fit the drive's speed register (speed_scale {scale})": "电机转速 {rpm} rpm 超出驱动器转速寄存器的范围（speed_scale {scale}）",
+    "motor drive reports a fault; check the drive and its display": "电机驱动器报告故障；请检查驱动器及其显示屏",
+    "motor did not reach {rpm:g} rpm within {timeout:g} s (measured {measured:.3f} rpm)": "电机未能在 {timeout:g} 秒内达到 {rpm:g} rpm（实测 {measured:.3f} rpm）",
+    "motor encoder could not be read: {err}": "无法读取电机编码器：{err}",
+    "motor encoder readings stopped arriving": "电机编码器读数中断",
+    "the motor encoder gave fewer than two readings": "电机编码器的读数少于两个",
+    "motor encoder jumped {deg:+.1f} degrees in {dt:.2f} s": "电机编码器在 {dt:.2f} 秒内跳变 {deg:+.1f} 度",
+    "motor encoder stalled (moved {moved:.0f} counts in {seconds:g} s)": "电机编码器停滞（{seconds:g} 秒内只移动了 {moved:.0f} 个计数）",
+    "motor not at speed: {rpm:.3f} rpm measured, {expected:g} rpm set": "电机转速不对：实测 {rpm:.3f} rpm，设定 {expected:g} rpm",
+    "scan stopped: {problems}": "扫描已停止：{problems}",
 }
 
 # Words a message quotes as figures (a panel's name, a device's name), said in Chinese too.
@@ -59,4 +98,12 @@ ZH_CN_FIGURES: dict[str, str] = {
     "five-point": "五点法",
     "grid": "网格",
     "custom": "自定义",
+    "; ": "；",  # between several problems quoted in one message
+    # the arm controller's states (hardware.arm.registers.STATE_NAMES)
+    "ready": "就绪",
+    "moving": "移动中",
+    "sampling": "扦样中",
+    "done": "完成",
+    "aborted": "已中止",
+    "fault": "故障",
 }
