@@ -33,6 +33,7 @@ class Evidence:
     m: MethodConfig
     rear_far: bool
     cross_wall: float | None = None
+    top_step: tuple[float, float] | None = None  # (m from the rear, m the edge is off the top)
     facing_wall: float | None = None
     rays: list[WallRays] = field(default_factory=list)
 
@@ -105,6 +106,12 @@ R_FACE_CONFLICT = register(
     "The side panel's end found by the walk ({walk:.2f} m from the rear) and the front panel's "
     "inner face ({face:.2f} m with the panel thickness) disagree by {apart_cm:.0f} cm "
     "(tolerance {tol_cm:.0f} cm); the compartment's end is not certain.",
+)
+R_TOP_STEP = register(
+    "top_step",
+    "The side panel's top edge changes by {step_cm:.0f} cm {at:.2f} m from the rear and stays "
+    "so up to the end found {before:.2f} m on: the side may run on into a cab or a load close in "
+    "front; the compartment's end is not certain.",
 )
 R_CROSS_WALL = register(
     "cross_wall",
@@ -276,6 +283,14 @@ def front_face_conflict(ev: Evidence) -> Outcome:
     return Outcome(_fig(abs(conflict)), m.front_face_agreement, why)
 
 
+def top_step(ev: Evidence) -> Outcome:
+    if ev.top_step is None:
+        return Outcome(None, ev.m.top_step)
+    at, off = ev.top_step
+    why = Reason(R_TOP_STEP, {"at": at, "before": ev.length - at, "step_cm": 100 * abs(off)})
+    return Outcome(_fig(abs(off)), ev.m.top_step, why)
+
+
 def cross_wall(ev: Evidence) -> Outcome:
     if ev.cross_wall is None:
         return Outcome(None, ev.m.wall_clearance)
@@ -366,6 +381,12 @@ CHECKS: list[Check] = [
         "front_face_conflict",
         "m between the side's walked end and the front panel's inner face plus the thickness",
         front_face_conflict,
+    ),
+    Check(
+        "top_step",
+        "m the side face's top edge stays off the compartment's top from where it steps to the "
+        "end (at least top_step_length, wall_clearance from the rear)",
+        top_step,
     ),
     Check(
         "cross_wall",

@@ -35,6 +35,7 @@ from core.inside import (
     straight_across,
 )
 from core.lines import intersect
+from core.panel_top import top_profile, top_step_at
 from core.reasons import Reason, register
 from core.result import LocateResult, write_result_json
 from core.roi import crop_roi, derive_layout, roi_frame
@@ -173,18 +174,15 @@ def locate(
             panel.info["continuation"] = round(ratio, 3)
             panel.info["continuation_points"] = past
         inward = (c2 - c1) / max(float(np.linalg.norm(c2 - c1)), 1e-9)
-        wall = cross_wall_before_end(ab, z, c1, c2, c3, side.height, m)
+        profile = top_profile(side, c1, side.info.get("z_cut", -np.inf))
+        stepped = top_step_at(profile, side.end, m)
+        # the panel top where it is seen best, else its face's top edge over the rear half: the
+        # walk's top is a high quantile of the face's heights, a tenth of the panel's height low
+        top = side.info.get("rim_height", profile.top if np.isfinite(profile.top) else side.height)
+        wall = cross_wall_before_end(ab, z, c1, c2, c3, top, m)
         facing = facing_wall_before_end(
-            ab,
-            z,
-            side,
-            c1,
-            inward,
-            float(np.linalg.norm(c2 - c1)),
-            side.info.get("rim_height", side.height),
-            m,
+            ab, z, side, c1, inward, float(np.linalg.norm(c2 - c1)), top, m
         )
-    top = side.info.get("rim_height", side.height)
     bands = {
         "cross_wall": (top - m.wall_band, top + m.wall_band),
         "facing_wall": (top - m.far_face_depth, top - 0.03),
@@ -197,13 +195,21 @@ def locate(
                 # not straight and square across the width: the front of a heap of grain
                 wall = None if key == "cross_wall" else wall
                 facing = None if key == "facing_wall" else facing
+    quality["side_top"] = {
+        "top": _fig3(profile.top),
+        "step_at": None if stepped is None else round(stepped[0], 3),
+        "step": None if stepped is None else round(stepped[1], 3),
+    }
     quality["interior"] = {
         "cross_wall": None if wall is None else round(wall, 3),
         "facing_wall": None if facing is None else round(facing, 3),
     }
     c4 = c2 + c3 - c1
     local = np.array([c1, c2, c3, c4])
-    carve = rays_through_walls(ab, z, scanner, local, top, side.info.get("z_cut", top - 0.5), m)
+    walk_top = side.info.get("rim_height", side.height)
+    carve = rays_through_walls(
+        ab, z, scanner, local, walk_top, side.info.get("z_cut", walk_top - 0.5), m
+    )
     quality["free_space"] = [vars(w) for w in carve]
     corners_site = frame.to_site(local)
     overlay.update(
@@ -234,6 +240,7 @@ def locate(
         m=m,
         rear_far=layout.rear == "far",
         cross_wall=wall,
+        top_step=stepped,
         facing_wall=facing,
         rays=carve,
     )
@@ -276,7 +283,12 @@ def locate(
     )
 
 
+def _fig3(v: float) -> float | None:
+    return round(float(v), 3) if np.isfinite(v) else None
+
+
 _THRESHOLDS = (
+    "top_step",
     "max_continuation",
     "front_face_agreement",
     "wall_clearance",

@@ -37,6 +37,9 @@ class MethodConfig:
     walk_band: float = 0.1  # m each side of the panel line counted by the density walk
     # past the paper: 3-D and occlusion evidence
     height_step: float = 0.25  # m: sustained change of the panel's top height ends it (a cab)
+    top_step: float = 0.04  # m: the side face's top edge off the compartment's top by more than
+    # this up to the walk's end is another body's side flush with the panel (a cab, a load)
+    top_step_length: float = 0.9  # m it must stay off the top before the end for that
     min_gap: float = 0.04  # m: shortest hole in a panel that ends it (a cab close behind)
     gap_points: float = 15.0  # a hole must also be long enough to miss this many points
     hole_fraction: float = 0.3  # a hole: fine density below this fraction of the panel's own

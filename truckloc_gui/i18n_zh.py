@@ -465,6 +465,8 @@ ZH_CN: dict[str, str] = {
     "continuation band": "延续带宽",
     "continuation depth": "延续深度",
     "wall clearance": "墙体间隙",
+    "top step": "顶边台阶",
+    "top step length": "顶边台阶长度",
     "wall band": "墙体带宽",
     "wall min points": "墙体最少点数",
     "wall contrast": "墙体对比度",

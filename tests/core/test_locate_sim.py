@@ -77,6 +77,24 @@ def test_hard_cases_are_right_or_refused() -> None:
             assert result.error and result.sampling_points is None
 
 
+@pytest.mark.parametrize("seed", [106, 107])
+def test_a_cab_flush_with_the_side_and_its_roof_off_the_panel_top_is_never_located_wrong(
+    seed: int,
+) -> None:
+    # rear far, a part load: the cab 5-7 cm in front, its side flush with the panel and its roof
+    # 9-10 cm off the panel top; the walk bridged the gap and ran on 1.9-2.5 m along the cab
+    # (located that far off, with ok, before the side's top edge was read)
+    scene = sim.make_scene("random", seed, rear="far", hard=("cab-gap",), load="part")
+    scan = sim.simulate_scan(scene, density=1.0, seed=seed)
+    result = locate(scan.cloud, scan.site)
+    if result.ok:
+        err = np.linalg.norm(result.corners - scan.truth.corners, axis=1)
+        assert err.max() < 0.05, err
+    else:
+        assert result.quality["refused_by"] == "top_step", result.error
+        assert result.sampling_points is None
+
+
 def test_refusal_is_a_value_with_a_reason() -> None:
     scan = _scan("table1-9", 41, side="left", rear="near")
     scan.site.method.max_line_rms = 0.0001
