@@ -253,6 +253,8 @@ def _continuation(name: str) -> Check:
         # an end at a gap the rays passed through is read on those rays: what follows the gap
         # (a cab's side close in front) is another body, not this panel going on
         counted &= p.stop != "gap"
+        # nor at a front panel found across the inside: its side continues as another body's
+        counted &= p.stop != "front_panel"
         why = Reason(R_CONTINUATION, {"panel": name, "end": p.end, "percent": 100 * ratio})
         return Outcome(
             _fig(ratio), m.max_continuation, why if counted and ratio > m.max_continuation else None

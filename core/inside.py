@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from core.corners import PanelFit
+from core.panel_top import dense_top
 from core.site import MethodConfig
 
 
@@ -200,3 +201,48 @@ def straight_across(
         return 1.0  # too few points across to tell: the wall is taken as found
     mode = -half + (np.argmax(grid[seen], axis=1) + 0.5) * 0.02
     return float(np.count_nonzero(np.abs(mode) <= m.wall_straightness)) / np.count_nonzero(seen)
+
+
+def is_front_panel(
+    ab: np.ndarray,
+    z: np.ndarray,
+    c1: np.ndarray,
+    c2: np.ndarray,
+    c3: np.ndarray,
+    at: float,
+    top: float,
+    m: MethodConfig,
+) -> bool:
+    """Whether a wall facing the scanner ``at`` m from c1 is a compartment's front panel: a thin
+    vertical face (``wall_contrast`` times denser within 3 cm of it than 5-15 cm off it, its
+    points spread over 8 cm of height or more, its upper and lower halves at one distance from
+    c1) reaching the panel top (its dense top edge within ``wall_band``) and joining both side
+    panels (points on it 10-20 cm from the far side's outer face, 10-30 cm from the near one's,
+    which shades the strip next to it). A rolled tarp stops short of
+    the side panels, a heap or a grain surface is no vertical face, a leaning board leans."""
+    length, width = float(np.linalg.norm(c3 - c1)), float(np.linalg.norm(c2 - c1))
+    if width < 1.0 or not np.isfinite(top):
+        return False
+    u, w = (c3 - c1) / max(length, 1e-9), (c2 - c1) / width
+    s, q = ab @ u - float(c1 @ u), ab @ w - float(c1 @ w)
+    band = (q > 0.1) & (q < width - 0.1) & (z > top - m.far_face_depth) & (z < top + 0.1)
+    off = np.abs(s - at)
+    near = band & (off < 0.03)
+    around = np.count_nonzero(band & (off > 0.05) & (off < 0.15)) * 0.06 / 0.2
+    if np.count_nonzero(near) < max(4 * m.face_min_points, m.wall_contrast * around):
+        return False
+    zs, ss, qs = z[near], s[near], q[near]
+    if abs(dense_top(zs) - top) > m.wall_band:
+        return False
+    face = zs < top - 0.03
+    lo, mid, hi = np.percentile(zs[face], [10, 50, 90]) if face.any() else (top, top, top)
+    if hi - lo < 0.08:
+        return False
+    upper, lower = ss[face & (zs >= mid)], ss[face & (zs < mid)]
+    if min(upper.size, lower.size) < m.face_min_points:
+        return False
+    if abs(float(np.median(upper)) - float(np.median(lower))) > m.wall_straightness / 5:
+        return False
+    # the near side's inner face shades the strip next to it from the scanner: fewer there
+    far_end = np.count_nonzero(qs > width - 0.2) >= m.face_min_points
+    return far_end and np.count_nonzero(qs < 0.3) >= m.face_min_points // 2

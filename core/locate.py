@@ -32,6 +32,7 @@ from core.inside import (
     facing_wall_before_end,
     far_side_offset,
     front_face_position,
+    is_front_panel,
     straight_across,
 )
 from core.lines import intersect
@@ -195,6 +196,22 @@ def locate(
                 # not straight and square across the width: the front of a heap of grain
                 wall = None if key == "cross_wall" else wall
                 facing = None if key == "facing_wall" else facing
+    rim = side.info.get("thickness_rim")
+    near = facing is not None and rim is not None and layout.rear == "near"
+    if near and is_front_panel(ab, z, c1, c2, c3, facing, top, m):
+        # the front panel's inner face, square across and joining both sides: the
+        # compartment ends at its outer face; the walk ran on along a cab or load flush
+        # with the side close in front of it
+        side.info["end_walk"] = round(side.end, 4)
+        side.info["end_at_front_panel"] = True
+        side.info["front_face"] = round(facing, 4)
+        side.end = facing + rim
+        side.stop = "front_panel"
+        c3 = side.line.at(side.end, origin=c1)
+        facing = None
+        stepped = None if stepped is None or stepped[0] >= side.end else stepped
+        if wall is not None and wall > side.end - m.wall_clearance:
+            wall = None  # the front panel's own top edge
     quality["side_top"] = {
         "top": _fig3(profile.top),
         "step_at": None if stepped is None else round(stepped[0], 3),

@@ -95,6 +95,22 @@ def test_a_cab_flush_with_the_side_and_its_roof_off_the_panel_top_is_never_locat
         assert result.sampling_points is None
 
 
+@pytest.mark.parametrize("seed", [304, 305])
+def test_a_cab_flush_with_the_side_behind_the_front_panel_ends_the_compartment_there(
+    seed: int,
+) -> None:
+    # rear near, heaps: the cab 5 cm in front, its side flush with the panel, its roof within
+    # 4 cm of the panel top; the walk ran on 1.8-2.2 m along it (refused as a cross wall before);
+    # the front panel's inner face, square across and joining the sides, places the end
+    scene = sim.make_scene("random", seed, rear="near", hard=("cab-gap",), load="heaps")
+    scan = sim.simulate_scan(scene, density=1.0, seed=seed)
+    result = locate(scan.cloud, scan.site)
+    assert result.ok, result.error
+    assert result.quality["side"]["stop"] == "front_panel"
+    err = np.linalg.norm(result.corners - scan.truth.corners, axis=1)
+    assert err.max() < 0.05, err
+
+
 def test_refusal_is_a_value_with_a_reason() -> None:
     scan = _scan("table1-9", 41, side="left", rear="near")
     scan.site.method.max_line_rms = 0.0001
