@@ -12,7 +12,8 @@ from core.method_config import MethodConfig
 from core.panel import PanelFit
 
 EDGE_CELL = 0.5  # m along the panel per top-edge reading
-EDGE_BAND = 0.02  # m either side of the outer face line whose points read the top edge
+EDGE_BAND = 0.02  # m either side of the face (its median in a cell) whose points read the edge
+EDGE_REACH = 0.15  # m either side of the side line where the face is looked for in a cell
 EDGE_MIN_POINTS = 60  # a cell's face points needed to read its top edge
 EDGE_BIN = 0.01  # m height bins
 
@@ -39,20 +40,23 @@ def dense_top(z: np.ndarray) -> float:
 
 def top_profile(side: PanelFit, c1: np.ndarray, z_cut: float) -> TopProfile:
     """The outer face's top edge per ``EDGE_CELL`` from c1 to the walk's end, read on the face's
-    points above ``z_cut`` (its upper part: wheels and steps stand below it)."""
+    points above ``z_cut`` (its upper part: wheels and steps stand below it) within
+    ``EDGE_BAND`` of where the face stands in that cell (a bulged panel leaves its line)."""
     t = side.line.along(side.band_ab, origin=c1)
-    r = np.abs(side.line.residuals(side.band_ab))
+    r = side.line.residuals(side.band_ab)
     n = max(1, int(np.ceil(side.end / EDGE_CELL)))
-    keep = (r <= EDGE_BAND) & (t >= 0) & (t < n * EDGE_CELL) & (side.band_z >= z_cut)
+    keep = (np.abs(r) <= EDGE_REACH) & (t >= 0) & (t < n * EDGE_CELL) & (side.band_z >= z_cut)
     k = (t[keep] / EDGE_CELL).astype(np.int64)
-    zk = side.band_z[keep]
     order = np.argsort(k, kind="stable")
-    k, zk = k[order], zk[order]
+    k, zk, rk = k[order], side.band_z[keep][order], r[keep][order]
     counts = np.bincount(k, minlength=n)[:n]
     ends = np.cumsum(counts)
     edges = np.full(n, np.nan)
     for c in np.flatnonzero(counts >= EDGE_MIN_POINTS):  # a loop over cells, not points
-        edges[c] = dense_top(zk[ends[c] - counts[c] : ends[c]])
+        zc, rc = zk[ends[c] - counts[c] : ends[c]], rk[ends[c] - counts[c] : ends[c]]
+        on = np.abs(rc - float(np.median(rc))) <= EDGE_BAND
+        if np.count_nonzero(on) >= EDGE_MIN_POINTS:
+            edges[c] = dense_top(zc[on])
     starts = np.arange(n) * EDGE_CELL
     rear_half = np.isfinite(edges) & (starts + EDGE_CELL <= max(side.end / 2.0, EDGE_CELL))
     pool = edges[rear_half] if rear_half.any() else edges[np.isfinite(edges)]

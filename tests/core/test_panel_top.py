@@ -83,3 +83,19 @@ def test_a_step_near_the_rear_or_in_the_last_cell_is_not_a_body_in_front() -> No
     pts = np.vstack([_face(rng, 0, 8.5, TOP, 40000), _face(rng, 8.5, 9.0, TOP + 0.06, 3000)])
     side = _side(pts, end=9.0)
     assert top_step_at(top_profile(side, np.zeros(2), 1.85), side.end, m) is None
+
+
+def test_a_bulged_panel_keeps_its_top_edge() -> None:
+    rng = np.random.default_rng(17)
+    m = MethodConfig()
+    # a 10 m face bulging out of its line by up to 6 cm at its top over 3..10 m (the walk's
+    # end stretch refit leaves the line on its straight part): only its lower part stays on
+    # the line there, but the face's own top edge is level along it
+    pts = _face(rng, 0, 10.0, TOP, 60000)
+    x, zz = pts[:, 0], pts[:, 2]
+    pts[:, 1] += 0.06 * np.clip((x - 3.0) / 2.0, 0, 1) * (zz - 1.2) / (TOP - 1.2)
+    side = _side(pts, end=10.0)
+    profile = top_profile(side, np.zeros(2), 1.85)
+    assert np.isfinite(profile.edges).all()
+    assert np.abs(profile.edges - TOP).max() < 0.03
+    assert top_step_at(profile, side.end, m) is None
