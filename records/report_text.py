@@ -108,6 +108,7 @@ CHECK_LABELS = {
     "side_continuation": "side panel: points past its end",
     "rear_continuation": "rear panel: points past its end",
     "front_face_conflict": "front panel against the side's end (m)",
+    "top_step": "side panel: top edge off the top up to its end (m)",
     "cross_wall": "wall across the inside (m from the rear)",
     "facing_wall": "wall facing the scanner inside (m from the rear)",
     "rear_thickness": "rear panel thickness (m)",

@@ -392,6 +392,7 @@ ZH_CN: dict[str, str] = {
     "front panel against the side's end (m)": "前板与侧板端部之差 (m)",
     "wall across the inside (m from the rear)": "车厢内横墙（距后板 m）",
     "wall facing the scanner inside (m from the rear)": "车厢内朝向扫描仪的墙（距后板 m）",
+    "side panel: top edge off the top up to its end (m)": "侧板：顶边偏离顶部直到端点（m）",
     "rear panel thickness (m)": "后板厚度 (m)",
     "rays through a located panel": "穿过已定位车板的射线",
     "raw recording %s (truckloc replay)": "原始记录 %s（用 truckloc replay 回放）",
