@@ -4,6 +4,7 @@ abort at any time; a plan is sent only from a passed result (checked here, not j
 from __future__ import annotations
 
 import contextlib
+import logging
 import threading
 from typing import Any
 
@@ -11,9 +12,22 @@ import numpy as np
 from PySide6.QtCore import QObject, Signal, Slot
 
 from core.errors import DeviceDisconnected, DeviceError, InputError
+from hardware.arm.depth_block import NOTES
 from hardware.protocols import Arm, DeviceState, PlanOutcome, PlanProgress
 from truckloc_gui.controllers.device import DeviceController
 from truckloc_gui.controllers.jobs import Job
+from truckloc_gui.i18n import translate_message
+
+log = logging.getLogger("truckloc_gui")
+
+
+def depth_note(outcome: PlanOutcome) -> str:
+    """' ' and what became of the plan's depth limits when a person must know (sent without
+    them: an older controller, or [arm] depth_block = "off"), in the UI's language; else ''."""
+    msg = NOTES.get(str(outcome.info.get("depth_block", "")))
+    if msg is None:
+        return ""
+    return " " + translate_message(msg, {}, str(outcome.info.get("depth_note", "")))
 
 
 class RefusedPlanError(InputError):
@@ -99,6 +113,8 @@ class ArmController(DeviceController):
         self._plan_job = None
         self._stop = None
         if isinstance(outcome, PlanOutcome):
+            if outcome.info.get("depth_note"):  # the log file keeps it, in English
+                log.warning("plan %d: %s", outcome.plan_id, outcome.info["depth_note"])
             self._set_state(DeviceState.FAULT if outcome.state == 5 else DeviceState.CONNECTED)
             self.finished.emit(outcome)
 
