@@ -182,3 +182,90 @@ def test_coverage_reads_a_sparse_rim_as_seen_and_a_hidden_stretch_as_hidden() ->
     dense = rng.uniform(0.0, 2.3, 5000)
     dense = dense[(dense < 0.4) | (dense > 1.9)]
     assert coverage(dense, 2.3, m) < m.min_coverage
+
+
+def _seen_through(
+    rng: np.random.Generator, scanner: np.ndarray, x0: float, x1: float, z0: float, z1: float
+) -> np.ndarray:
+    """Returns behind the panel (inside the compartment) whose rays crossed its plane y = 0
+    between x0 and x1 and between heights z0 and z1."""
+    n = 400000
+    behind = np.column_stack(
+        [rng.uniform(x0 - 3.0, x1 + 3.0, n), rng.uniform(-2.0, -0.3, n), rng.uniform(0.3, 2.2, n)]
+    )
+    lam = scanner[1] / (scanner[1] - behind[:, 1])
+    xc = scanner[0] + lam * (behind[:, 0] - scanner[0])
+    zc = scanner[2] + lam * (behind[:, 2] - scanner[2])
+    return behind[(xc > x0) & (xc < x1) & (zc > z0) & (zc < z1)]
+
+
+def _low_parts(rng: np.random.Generator, x0: float, x1: float, n: int) -> np.ndarray:
+    """Wheels and chassis under the panel, a few centimetres behind its outer face."""
+    x = rng.uniform(x0, x1, n)
+    return np.column_stack([x, rng.normal(-0.02, 0.005, n), rng.uniform(0.3, 0.95, n)])
+
+
+def _dark_top_scene(upper: str) -> tuple[np.ndarray, np.ndarray]:
+    """A 10 m panel on y = 0 (1.0..2.4 m high) with wheels and chassis under it all along; its
+    stretch 1.0..3.4 m returns 3 % of its points (``upper`` = "dark"), or is open above the
+    wheels with nothing behind it to return ("open"), or open with the rays going on to the
+    inside of the compartment ("through")."""
+    rng = np.random.default_rng(31)
+    scanner = np.array([-2.0, 3.5, 5.5])
+    x = rng.uniform(0, 10.0, 60000)
+    span = (x > 1.0) & (x < 3.4)
+    share = 0.03 if upper == "dark" else 0.0
+    keep = ~span | (rng.random(x.size) < share)
+    panel = np.column_stack([x, rng.normal(0, 0.004, x.size), rng.uniform(1.0, 2.4, x.size)])
+    parts = [panel[keep], _low_parts(rng, 0.0, 10.0, 40000)]
+    if upper == "through":
+        parts.append(_seen_through(rng, scanner, 1.0, 3.4, 1.0, 2.4))
+    return np.vstack(parts), scanner
+
+
+def test_a_top_that_drops_over_a_dark_span_does_not_end_the_panel() -> None:
+    # the top quantile over the dark stretch is the wheels' (0.9 m): read as the top height
+    # dropping, it ended the panel 1 m from the rear
+    pts, scanner = _dark_top_scene("dark")
+    ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert ended.end == pytest.approx(10.0, abs=0.05), ended.stop
+    assert ended.info["dark_spans"]
+    # the same stretch open above the wheels, nothing on the panel's plane: the panel ends
+    opened = _walk(*_split(_dark_top_scene("open")), MethodConfig())
+    assert opened.end < 1.2
+    # open, with rays through it to the inside: it ends there too
+    through = _walk(*_split(_dark_top_scene("through")), MethodConfig())
+    assert through.end < 1.2
+
+
+def _split(scene: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    pts, scanner = scene
+    return pts[:, :2], pts[:, 2], scanner
+
+
+def _over_rim_scene(through: bool) -> tuple[np.ndarray, np.ndarray]:
+    """A 9 m panel on y = 0 (1.0..2.0 m high) whose stretch 3.0..4.6 m returns 10 % of its
+    points, a taller cab in line past it (9.3..13 m, up to 2.9 m), and the inside seen over the
+    rim: rays that cross the panel's plane above its top over the dark stretch; with
+    ``through``, the stretch is open and rays also pass under the rim."""
+    rng = np.random.default_rng(32)
+    scanner = np.array([4.0, 4.0, 5.5])
+    x = rng.uniform(0, 9.0, 50000)
+    span = (x > 3.0) & (x < 4.6)
+    keep = ~span | (rng.random(x.size) < (0.0 if through else 0.1))
+    panel = np.column_stack([x, rng.normal(0, 0.004, x.size), rng.uniform(1.0, 2.0, x.size)])
+    cx = rng.uniform(9.3, 13.0, 60000)
+    cab = np.column_stack([cx, rng.normal(0, 0.004, cx.size), rng.uniform(1.0, 2.9, cx.size)])
+    parts = [panel[keep], cab, _seen_through(rng, scanner, 3.0, 4.6, 2.0, 2.8)]
+    if through:
+        parts.append(_seen_through(rng, scanner, 3.0, 4.6, 1.0, 2.0))
+    return np.vstack(parts), scanner
+
+
+def test_rays_over_the_rim_do_not_open_a_dark_span() -> None:
+    # a cab taller than the panel in line with it raised the band the rays through were counted
+    # in above the panel's top: the inside seen over the rim read as rays through the panel
+    ended = _walk(*_split(_over_rim_scene(through=False)), MethodConfig())
+    assert ended.end == pytest.approx(9.0, abs=0.05), (ended.stop, ended.info["holes"])
+    opened = _walk(*_split(_over_rim_scene(through=True)), MethodConfig())
+    assert opened.end < 3.1
