@@ -105,7 +105,7 @@ def walk_panel(
         if nxt.size == 0:
             break
         if np.all(nxt <= drop * rho[i]):
-            back = np.flatnonzero(rho[i + 1 :] > drop * rho[i])
+            back = _comes_back(rho[i + 1 :], top[i + 1 :], drop * rho[i], height, m)
             if back.size:
                 j = i + 1 + int(back[0])
                 if through_all is None:
@@ -427,3 +427,15 @@ def _dark_top(
     cells = np.arange(lo, hi - 1e-9, m.cell)
     seen = all(np.any(upper & (t >= a) & (t < a + m.cell)) for a in cells)
     return seen and _dark_span(through, per_m, lo, hi, m)
+
+
+def _comes_back(
+    rho: np.ndarray, top: np.ndarray, level: float, height: float, m: MethodConfig
+) -> np.ndarray:
+    """The cells past a density drop where the panel comes back: its density over ``level``
+    again, or (the panel farther from the scanner returns fewer points per metre) rising
+    1 / (1 - density_drop) times over the lowest since the drop with the panel's own top height:
+    the same panel after a dark span, where a cab in line stands taller."""
+    low = np.minimum.accumulate(np.concatenate([[np.inf], rho[:-1]]))
+    panel = np.abs(top - height) <= m.height_step
+    return np.flatnonzero((rho > level) | ((rho * (1.0 - m.density_drop) > low) & panel))

@@ -269,3 +269,30 @@ def test_rays_over_the_rim_do_not_open_a_dark_span() -> None:
     assert ended.end == pytest.approx(9.0, abs=0.05), (ended.stop, ended.info["holes"])
     opened = _walk(*_split(_over_rim_scene(through=True)), MethodConfig())
     assert opened.end < 3.1
+
+
+def _fading_scene(through: bool) -> tuple[np.ndarray, np.ndarray]:
+    """A 12 m panel seen from near its rear end, so its returns per metre fall from 60 000 to
+    1 200 along it; its stretch 4.0..7.6 m returns 2 % of them (dark), or is open with rays
+    through to the inside (``through``)."""
+    rng = np.random.default_rng(33)
+    scanner = np.array([-1.0, 3.0, 5.5])
+    x = rng.exponential(3.0, 200000)  # most points near the scanner's end
+    x = x[x < 12.0]
+    span = (x > 4.0) & (x < 7.6)
+    keep = ~span | (rng.random(x.size) < (0.0 if through else 0.02))
+    panel = np.column_stack([x, rng.normal(0, 0.004, x.size), rng.uniform(1.0, 2.5, x.size)])
+    parts = [panel[keep]]
+    if through:
+        parts.append(_seen_through(rng, scanner, 4.0, 7.6, 1.0, 2.5))
+    return np.vstack(parts), scanner
+
+
+def test_a_dark_span_the_panel_comes_back_from_at_a_lower_density_is_bridged() -> None:
+    pts, scanner = _fading_scene(through=False)
+    density = np.histogram(pts[:, 0], bins=[3.4, 4.0, 7.6, 8.2])[0]
+    assert density[2] < 0.4 * density[0]  # past the dark span, under the density drop
+    ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert ended.end == pytest.approx(12.0, abs=0.05), ended.stop
+    opened = _walk(*_split(_fading_scene(through=True)), MethodConfig())
+    assert opened.end < 4.1
