@@ -132,7 +132,8 @@ def walk_panel(
     upper_orth = z_orth >= z_cut
     for i in range(end_cell + 1):
         run = top[i : i + look]
-        if run.size == look and np.all(np.abs(run - height) > m.height_step) and counts[i] > 0:
+        seen = np.all(counts[i : i + look] > 0)  # an empty cell shows no height at all
+        if run.size == look and seen and np.all(np.abs(run - height) > m.height_step):
             if np.all(run < height):
                 # the top dropped: an end lets the rays on over what stands lower, a dark span
                 # of the panel stops them and still returns a few points up to its top

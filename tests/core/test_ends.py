@@ -296,3 +296,25 @@ def test_a_dark_span_the_panel_comes_back_from_at_a_lower_density_is_bridged() -
     assert ended.end == pytest.approx(12.0, abs=0.05), ended.stop
     opened = _walk(*_split(_fading_scene(through=True)), MethodConfig())
     assert opened.end < 4.1
+
+
+def test_empty_cells_of_a_sparse_dark_start_are_no_change_of_the_top_height() -> None:
+    # the panel's first 3 m dark, seen from afar at 30 % density: cells of a handful of points,
+    # some empty; an empty cell read as a top height of nothing made, with one cell's two low
+    # points beside it, a "sustained" change of the top height: the panel ended 0.3 m from the
+    # rear (random 7123 at 30 %: refused as 1.20 m long)
+    rng = np.random.default_rng(34)
+    x = rng.uniform(3.0, 10.0, 20000)
+    dense = np.column_stack([x, rng.normal(0, 0.004, x.size), rng.uniform(0.95, 2.45, x.size)])
+    few = [
+        [(0.40, 2.40), (0.45, 2.44), (0.50, 2.45)],  # cell 0.3-0.6; 0.6-0.9 empty
+        [(1.00, 1.0), (1.10, 1.3)],  # cell 0.9-1.2: two low points
+        [(1.25, 1.2), (1.3, 1.5), (1.35, 1.8), (1.4, 2.0), (1.45, 2.1)],
+    ]
+    for a in np.arange(1.5, 2.99, 0.3):
+        few.append([(a + 0.05 * j, 0.95 + 0.3 * j) for j in range(1, 5)])
+    sparse = np.array([(px, 0.0, pz) for cell in few for px, pz in cell])
+    pts = np.vstack([sparse, dense])
+    scanner = np.array([14.0, 4.0, 4.3])
+    ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert ended.end == pytest.approx(10.0, abs=0.05), ended.stop
