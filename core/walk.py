@@ -203,12 +203,7 @@ def walk_panel(
         # and only those on the scanner's side of the face: the end face lies behind it
         toward = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
         front = (res_on * toward >= 0)[keep]
-        face_t = t[tight & front & upper]
-        if not edge_measurable(face_t, end):
-            # too few points right on the face to measure its density before the end (a sparse
-            # scan, a dark span): the panel's upper part keeps the count all the same
-            face_t = t[upper]
-        end = edge_position(face_t, end, gap_end)
+        end = edge_position(t[tight & front & upper], end, gap_end)
         face = face_position(panel, line, c1, res * toward, z_cut, end, m)
         panel.info["end_count"] = end
         if face is not None:
@@ -330,19 +325,12 @@ def edge_position(
     a = h0 - reach
     b = max(h0 + FINE, (h0 + h1) / 2.0)
     n_ref = np.count_nonzero((t >= a - ref_len) & (t < a))
-    if not edge_measurable(t, h0, reach, ref_len):
+    if n_ref < 10 or a - ref_len < 0:
         inside = t[t <= h0 + 1e-9]
         return float(inside.max()) if inside.size else h0
     rho = n_ref / ref_len
     n_edge = np.count_nonzero((t >= a) & (t < b))
     return float(np.clip(a + n_edge / rho, a, b))
-
-
-def edge_measurable(t: np.ndarray, h0: float, reach: float = 0.15, ref_len: float = 0.3) -> bool:
-    """Whether ``edge_position`` can read the density before an end at h0 from ``t`` (else it
-    falls back to the last point before the end, short wherever the points are sparse)."""
-    a = h0 - reach
-    return a - ref_len >= 0 and np.count_nonzero((t >= a - ref_len) & (t < a)) >= 10
 
 
 def _holes(occ: np.ndarray, step: float) -> list[tuple[float, float]]:

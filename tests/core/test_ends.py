@@ -344,23 +344,3 @@ def test_a_panel_set_in_behind_its_line_is_no_ray_through_it() -> None:
     assert ended.end == pytest.approx(8.0, abs=0.05), (ended.stop, ended.info["holes"])
     opened = _walk(*_split(_inset_scene(dark=False)), MethodConfig())
     assert opened.end < 0.4
-
-
-def test_a_sparse_end_facing_the_scanner_is_not_placed_at_its_last_face_point() -> None:
-    # a sparse panel (a dark span, 30 % density) seen at grazing incidence: right on its face
-    # (within end_tolerance, on the scanner's side) it holds too few points to measure its
-    # density before the end, and the last of them lay 0.1-0.5 m short of the end (random 7117
-    # at 30 %: 0.43 m short, refused by the continuation past it); its upper part keeps the
-    # count
-    errors = []
-    for seed in range(8):
-        rng = np.random.default_rng(40 + seed)
-        x = rng.uniform(0, 5.0, 300)
-        outer = np.column_stack([x, np.zeros(x.size), rng.uniform(1.0, 2.5, x.size)])
-        scanner = np.array([9.0, 3.0, 5.0])
-        pts = _ray_noise(outer, scanner, 0.02, 50 + seed)
-        ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
-        assert ended.info["facing"]
-        errors.append(ended.end - 5.0)
-    # read from its last face point: 1-31 cm short, 16 cm on average
-    assert np.mean(np.abs(errors)) < 0.05 and np.max(np.abs(errors)) < 0.1, errors
