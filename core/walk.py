@@ -365,7 +365,7 @@ def _through_rays(
     ab, z = ab[::step], z[::step]
     res = line.residuals(ab)
     side = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
-    behind = (res * side < -m.carve_depth) & (res * side > -4.0)
+    behind = (res * side < -2 * m.end_tolerance) & (res * side > -4.0)
     zlo, zhi = band
     if not np.any(behind) or not zhi > zlo:
         return np.zeros(nf)

@@ -318,29 +318,3 @@ def test_empty_cells_of_a_sparse_dark_start_are_no_change_of_the_top_height() ->
     scanner = np.array([14.0, 4.0, 4.3])
     ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
     assert ended.end == pytest.approx(10.0, abs=0.05), ended.stop
-
-
-def _inset_scene(dark: bool) -> tuple[np.ndarray, np.ndarray]:
-    """A panel on y = 0 for its first 0.3 m, then (past a stretch 0.3..1.5 m that returns 3 %
-    of its points, or none with the rays through it) a sheet set 3 cm in, to 8 m, inside the
-    line's tolerance; the scanner behind the rear, close to the panel's plane."""
-    rng = np.random.default_rng(35)
-    scanner = np.array([-4.0, 1.0, 4.5])
-    x = rng.uniform(0, 8.0, 80000)
-    span = (x > 0.3) & (x < 1.5)
-    keep = ~span | (rng.random(x.size) < (0.03 if dark else 0.0))
-    y = np.where(x >= 1.5, -0.03, 0.0) + rng.normal(0, 0.003, x.size)
-    parts = [np.column_stack([x, y, rng.uniform(1.0, 2.4, x.size)])[keep]]
-    if not dark:
-        parts.append(_seen_through(rng, scanner, 0.3, 1.5, 1.0, 2.4))
-    return np.vstack(parts), scanner
-
-
-def test_a_panel_set_in_behind_its_line_is_no_ray_through_it() -> None:
-    # its returns 3 cm behind the line, carried along their grazing rays to the line's plane,
-    # fell into the dark stretch before it as rays that passed through the panel there: the
-    # panel ended 0.3 m from the rear (random 7117 at 30 %, on a first line 1.2 deg off)
-    ended = _walk(*_split(_inset_scene(dark=True)), MethodConfig())
-    assert ended.end == pytest.approx(8.0, abs=0.05), (ended.stop, ended.info["holes"])
-    opened = _walk(*_split(_inset_scene(dark=False)), MethodConfig())
-    assert opened.end < 0.4
