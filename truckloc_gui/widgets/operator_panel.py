@@ -8,7 +8,7 @@ import math
 from typing import Any
 
 import numpy as np
-from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QFormLayout,
@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
 from core.errors import InputError
 from records.truck_id import TRUCK_ID_MAX, disallowed_characters, normalize_truck_id
 from truckloc_gui.controllers.flow import Step
+from truckloc_gui.errors_ui import TypedValueError
 from truckloc_gui.i18n import refusal_text
 
 STEP_ORDER = (
@@ -38,7 +39,10 @@ STEP_ORDER = (
     (Step.DONE,),
 )
 
-PRIMARY_STYLE = "QPushButton { background: #1f6feb; color: white; font-weight: bold; }"
+TRUCK_ID_TITLE = QT_TRANSLATE_NOOP("Errors", "Truck id not accepted")
+PRIMARY_STYLE = "QPushButton:enabled { background: #1f6feb; color: white; font-weight: bold; }"
+PREVIEW_STYLE = "background:#6a1b9a; color:white; font-weight:bold; padding:4px;"
+REFUSED_FIGURE_STYLE = "color:#ff8a80;"
 ABORT_STYLE = "QPushButton:enabled { background: #b3261e; color: white; font-weight: bold; }"
 
 
@@ -165,14 +169,22 @@ class OperatorPanel(QWidget):
         ):
             self.points_table.horizontalHeaderItem(col).setToolTip(tip)
         self._plan: tuple[Any, ...] = (None, 0, 0, None)
+        self._preview: tuple[Any, ...] | None = None
+        self.preview_banner = QLabel("")
+        self.preview_banner.setObjectName("preview_banner")
+        self.preview_banner.setWordWrap(True)
+        self.preview_banner.setStyleSheet(PREVIEW_STYLE)
+        self.preview_banner.hide()
+        af.addWidget(self.preview_banner)
         af.addWidget(self.points_table)
         root.addWidget(arm, 1)
         self.show_verdict(None)
 
     # ---- the truck id ----
-    def truck_id_problem(self) -> str | None:
-        """What is wrong with the typed truck id, in the window's language; None when fine."""
-        text = self.truck_id_edit.text()
+    def truck_id_problem(self, text: str | None = None) -> str | None:
+        """What is wrong with the typed truck id (or ``text``), in the window's language; None
+        when fine."""
+        text = self.truck_id_edit.text() if text is None else text
         try:
             normalize_truck_id(text)
         except InputError:
@@ -189,11 +201,25 @@ class OperatorPanel(QWidget):
         return None
 
     def truck_id(self) -> str | None:
-        """The typed truck id as the history keeps it (None when empty); InputError when bad."""
-        problem = self.truck_id_problem()
-        if problem is not None:
-            raise InputError(problem)
-        return normalize_truck_id(self.truck_id_edit.text())
+        """The typed truck id as the history keeps it (None when empty); a TypedValueError
+        that says what to type when it is bad."""
+        text = self.truck_id_edit.text()
+        if self.truck_id_problem(text) is not None:
+            raise TypedValueError(
+                lambda: self.truck_id_problem(text) or "",
+                self.truck_id_advice,
+                TRUCK_ID_TITLE,
+            )
+        return normalize_truck_id(text)
+
+    def truck_id_advice(self) -> str:
+        return (
+            self.tr(
+                "Type the truck's registration or the ticket number again: letters, digits, spaces "
+                "and - _ . / · only, at most %d characters; or clear the field to go on without it."
+            )
+            % TRUCK_ID_MAX
+        )
 
     def clear_truck_id(self) -> None:
         """Ready for the next truck: empty, and focused so a barcode reader types into it."""
@@ -264,6 +290,7 @@ class OperatorPanel(QWidget):
             self.verdict.setStyleSheet("background:#3a3f47; color:#d0d0d0; padding:6px;")
             for lab in (self.length_label, self.width_label, self.quality_label):
                 lab.setText("-")
+                lab.setStyleSheet("")
             self.corners_table.clearContents()
             return
         if result.ok:
@@ -276,14 +303,34 @@ class OperatorPanel(QWidget):
             self.verdict.setStyleSheet(
                 "background:#b3261e; color:white; font-size:12pt; font-weight:bold; padding:6px;"
             )
-        self.length_label.setText("-" if result.length is None else f"{result.length:.2f} m")
-        self.width_label.setText("-" if result.width is None else f"{result.width:.2f} m")
         self.quality_label.setText(_quality_text(result.quality))
         self.quality_label.setToolTip(quality_tooltip(result.quality))
+        self.fit_wrapped()
         self.corners_table.clearContents()
-        if result.corners is not None:
-            for i, c in enumerate(np.asarray(result.corners)):
+        corners, length, width = measured_outline(result)
+        for lab, value in ((self.length_label, length), (self.width_label, width)):
+            if value is None:
+                lab.setText("-")
+            elif result.ok:
+                lab.setText(f"{value:.2f} m")
+            else:  # what the refused outline measures: drawn, but not a result
+                lab.setText(self.tr("%s m (refused)") % f"{value:.2f}")
+            lab.setStyleSheet("" if result.ok else REFUSED_FIGURE_STYLE)
+        if corners is not None:
+            for i, c in enumerate(corners):
                 _set_row(self.corners_table, i, [f"c{i + 1}", *(f"{v:.3f}" for v in c)])
+
+    def fit_wrapped(self) -> None:
+        """Room for every line of the wrapped verdict and quality: a layout sizes a wrapping
+        label for one width, so a long refusal squeezed the corners table under it."""
+        for lab, least in ((self.verdict, 48), (self.quality_label, 0)):
+            lab.ensurePolished()
+            width = lab.width() if lab.isVisible() else lab.sizeHint().width()
+            lab.setMinimumHeight(max(least, lab.heightForWidth(max(width, 1))))
+
+    def resizeEvent(self, event: Any) -> None:
+        super().resizeEvent(event)
+        self.fit_wrapped()
 
     def show_plan(
         self,
@@ -295,6 +342,8 @@ class OperatorPanel(QWidget):
         """Each sampling point with its status (done, being sampled, waiting) and, when the
         plan has them, the grain surface and the depth limit under it (K, 2), site frame."""
         self._plan = (points, done, current_state, heights)
+        if self._preview is not None:
+            return  # shown again when the preview ends
         pts = np.empty((0, 3)) if points is None else np.asarray(points)
         self.points_table.setRowCount(len(pts))
         self.arm_progress.setRange(0, max(len(pts), 1))
@@ -318,7 +367,62 @@ class OperatorPanel(QWidget):
 
     def retranslate_plan(self) -> None:
         """The plan's status words and progress again, in the language just installed."""
+        if self._preview is not None:
+            self.show_preview(*self._preview)
+        else:
+            self.show_plan(*self._plan)
+
+    @property
+    def previewing(self) -> bool:
+        return self._preview is not None
+
+    def show_preview(
+        self, points: np.ndarray | None, heights: np.ndarray | None, reason: str | None
+    ) -> None:
+        """A technician's preview in the table, under a banner saying it is one: never the
+        plan the arm gets (that one comes back with ``end_preview``)."""
+        self._preview = (points, heights, reason)
+        if reason is not None:
+            self.preview_banner.setText(self.tr("PREVIEW, not sent to the arm: %s") % reason)
+        else:
+            self.preview_banner.setText(
+                self.tr("PREVIEW of the settings being edited: not sent to the arm")
+            )
+        self.preview_banner.show()
+        pts = np.empty((0, 3)) if points is None else np.asarray(points)
+        self.points_table.setRowCount(len(pts))
+        self.arm_progress.setRange(0, max(len(pts), 1))
+        self.arm_progress.setFormat("")
+        self.arm_progress.setValue(0)
+        for i, p in enumerate(pts):
+            depth = ["", ""] if heights is None else [f"{v:.3f}" for v in heights[i]]
+            _set_row(
+                self.points_table,
+                i,
+                [f"P{i + 1}", *(f"{v:.3f}" for v in p[:2]), self.tr("preview"), *depth],
+            )
+
+    def end_preview(self) -> None:
+        """The plan of the located truck back in the table."""
+        if self._preview is None:
+            return
+        self._preview = None
+        self.preview_banner.hide()
         self.show_plan(*self._plan)
+
+
+def measured_outline(result: Any) -> tuple[np.ndarray | None, float | None, float | None]:
+    """The corners (4, 3) scanner frame, length and width (m) of the outline the result draws:
+    a passed result's, or the one a refused result found before a check refused it."""
+    if result.corners is not None:
+        return np.asarray(result.corners), result.length, result.width
+    c = (getattr(result, "overlay", None) or {}).get("corners")
+    if c is None or len(c) != 4:
+        return None, None, None
+    c = np.asarray(c, dtype=np.float64)[:, :2]
+    ground = np.column_stack([c, np.zeros(4)])
+    corners = np.asarray(result.levelling.to_scanner(ground))
+    return corners, float(np.linalg.norm(c[2] - c[0])), float(np.linalg.norm(c[1] - c[0]))
 
 
 def _table(headers: list[str], rows: int) -> QTableWidget:
