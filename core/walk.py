@@ -186,11 +186,13 @@ def walk_panel(
         gap_end = h1 if not trailing else h0 + 0.3
         break
     # a height stop without a hole is only known to the cell; a hole to the fine bin
-    slack = cell if end is None and stop == "height" and not seen else FINE
-    if end is None and stop == "height" and seen:
-        # the top height changes within two cells: a hole bridged there (the cab behind it
-        # stops the rays) is where the panel ends, not the cab's last points
-        end, gap_end = seen[0][0], seen[0][1]
+    # the top height changes within two cells: a hole bridged there (the cab behind it stops
+    # the rays) is where the panel ends, not the cab's last points; a hole bridged metres
+    # before (a shadow, a stripe) is not
+    near = [h for h in seen if h[0] >= (end_cell - 1) * cell] if stop == "height" else []
+    slack = cell if end is None and stop == "height" and not near else FINE
+    if end is None and near:
+        end, gap_end = near[0][0], near[0][1]
     if end is None:
         last = np.flatnonzero(occ)
         end = (last[-1] + 1) * FINE if last.size else span
