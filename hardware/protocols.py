@@ -53,6 +53,12 @@ class PlanProgress:
     done_count: int
     count: int
     fault: int = 0
+    link_lost_s: float = 0.0  # > 0: the line has not answered for this long; waited for
+    link_wait_s: float = 0.0  # how long it is waited for before the plan is given up
+
+    @property
+    def link_lost(self) -> bool:
+        return self.link_lost_s > 0.0
 
 
 @dataclass(frozen=True)

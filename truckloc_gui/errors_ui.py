@@ -22,6 +22,7 @@ from core.errors import (
     ProtocolError,
     TruckLocError,
 )
+from hardware.arm.messages import M_LOST_DURING
 from truckloc_gui.i18n import error_text
 
 log = logging.getLogger("truckloc_gui")
@@ -40,6 +41,16 @@ def user_message(err: BaseException, device: str | None = None) -> tuple[str, st
     """(title, message) for a person: what happened, then what to do next."""
     what = error_text(err)
     dev = device or QCoreApplication.translate("Errors", "The device")
+    if isinstance(err, DeviceDisconnected) and err.msg_id == M_LOST_DURING:
+        figures = err.figures or {}
+        return QCoreApplication.translate(
+            "Errors", "Arm link lost during sampling"
+        ), QCoreApplication.translate(
+            "Errors",
+            "Check the machine first: it may still be running the plan (%d of %d points were "
+            "sampled when the link was lost). Then check the arm's cable and power and press "
+            "Connect.\n\nDetails: %s: %s",
+        ) % (int(figures.get("done", 0)), int(figures.get("count", 0)), dev, what)
     if isinstance(err, DeviceDisconnected):
         return QCoreApplication.translate(
             "Errors", "Device disconnected"

@@ -28,6 +28,7 @@ from truckloc_gui.retranslate import retranslate_tree, say_again
 from truckloc_gui.view3d import CloudView
 from truckloc_gui.widgets.operator_panel import OperatorPanel
 from truckloc_gui.widgets.technician import TechnicianPanel
+from truckloc_gui.window_arm import WindowArm
 from truckloc_gui.window_files import WindowFiles
 from truckloc_gui.window_frame import WindowFrame
 from truckloc_gui.window_preview import WindowPreview
@@ -35,7 +36,7 @@ from truckloc_gui.window_preview import WindowPreview
 STATUS_AGAIN_MS = 8000  # a status message said again after a switch: as long as a new one
 
 
-class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
+class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow):
     """One truck at a time. ``site`` and ``station`` are the loaded calibration files."""
 
     def __init__(self, *, dialogs: bool = True) -> None:
@@ -75,6 +76,7 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
         self._build_status_bar()
         self._wire()
         self._build_preview()
+        self._build_arm_watch()
         self._on_step(self.flow.step)
         self.language = current_language()
         self.records = attach_records(self)
@@ -324,11 +326,6 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
                 % (outcome.fault, outcome.done_count, outcome.count)
                 + note,
             )
-
-    @Slot(object)
-    def _on_plan_failed(self, err: BaseException) -> None:
-        self.flow.go(Step.STOPPED, self.tr("Sampling stopped: the arm link failed."))
-        self.reporter.report(err, self.tr("Sampling arm"))
 
     @Slot()
     def abort(self) -> None:

@@ -342,6 +342,20 @@ class ArmLink:
             withdrawn = msg.M_START_NOT_WITHDRAWN
         raise DeviceTimeout.of(withdrawn, plan=plan_id, wait=wait)
 
+    def _lost_progress(
+        self, plan_id: int, state: int, done: int, count: int, lost: float
+    ) -> PlanProgress:
+        """A progress step that says the line is down (the last state it showed) and for how
+        long, so a person waiting sees why nothing moves."""
+        return PlanProgress(
+            plan_id,
+            state,
+            done,
+            count,
+            link_lost_s=max(lost, 1e-3),
+            link_wait_s=self.settings.link_lost_timeout,
+        )
+
     def _follow(
         self,
         plan_id: int,
@@ -353,6 +367,8 @@ class ArmLink:
         deadline = time.monotonic() + self.settings.plan_timeout
         last: tuple[int, int] | None = None
         lost_since: float | None = None
+        said_lost = -1  # whole seconds of loss last reported
+        state_seen = rm.STATE_MOVING
         link_errors = 0
         abort_sent = False
         done = 0
@@ -365,17 +381,23 @@ class ArmLink:
                     pass
             try:
                 head = self.line.read(0, 5)
-                lost_since = None
+                lost_since, said_lost = None, -1
             except (DeviceTimeout, DeviceDisconnected) as err:
                 link_errors += 1
                 lost_since = lost_since or time.monotonic()
-                if time.monotonic() - lost_since > self.settings.link_lost_timeout:
+                lost = time.monotonic() - lost_since
+                if lost > self.settings.link_lost_timeout:
                     raise DeviceDisconnected.of(
                         msg.M_LOST_DURING, plan=plan_id, done=done, count=count, err=err
                     ) from err
+                if on_progress is not None and int(lost) != said_lost:
+                    said_lost = int(lost)
+                    last = None  # say the controller's state again once it answers
+                    on_progress(self._lost_progress(plan_id, state_seen, done, count, lost))
                 time.sleep(self.settings.poll_s)
                 continue
             state, fault, done_now, ack = head[1], head[2], head[3], head[4]
+            state_seen = state
             if ack != plan_id:
                 raise DeviceError.of(
                     msg.M_RESTARTED,

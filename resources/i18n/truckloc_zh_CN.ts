@@ -64,17 +64,31 @@
 <context>
     <name>Errors</name>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="42" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="43" />
         <source>The device</source>
         <translation>该设备</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="44" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="46" />
+        <source>Arm link lost during sampling</source>
+        <translation>扦样中机械臂连接中断</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/errors_ui.py" line="48" />
+        <source>Check the machine first: it may still be running the plan (%d of %d points were sampled when the link was lost). Then check the arm's cable and power and press Connect.
+
+Details: %s: %s</source>
+        <translation>请先检查设备：它可能仍在执行该计划（连接中断时已扦样 %d / %d 个点）。然后检查机械臂的电缆和电源，再点“连接”。
+
+详细信息：%s：%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/errors_ui.py" line="55" />
         <source>Device disconnected</source>
         <translation>设备已断开</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="46" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="57" />
         <source>%s: %s
 
 Check its cable and power, then press Connect and try again.</source>
@@ -83,12 +97,12 @@ Check its cable and power, then press Connect and try again.</source>
 请检查电缆和电源，然后点“连接”并重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="50" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="61" />
         <source>Device not answering</source>
         <translation>设备无应答</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="52" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="63" />
         <source>%s: %s
 
 Check that it is switched on and that the port settings in the station file are right, then try again.</source>
@@ -97,12 +111,12 @@ Check that it is switched on and that the port settings in the station file are 
 请确认设备已开机、站点文件中的端口设置正确，然后重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="58" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="69" />
         <source>Device answered wrongly</source>
         <translation>设备应答错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="60" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="71" />
         <source>%s: %s
 
 Check the port, baud rate and unit id in the station file; if it persists, call the maintenance technician.</source>
@@ -111,12 +125,12 @@ Check the port, baud rate and unit id in the station file; if it persists, call 
 请检查站点文件中的端口、波特率和从站地址；如仍出现，请联系维护技术员。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="66" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="77" />
         <source>Device fault</source>
         <translation>设备故障</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="66" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="77" />
         <source>%s: %s
 
 Clear the fault on the device, then press Connect and try again.</source>
@@ -125,12 +139,12 @@ Clear the fault on the device, then press Connect and try again.</source>
 请在设备上清除故障，然后点“连接”并重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="72" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="83" />
         <source>Cannot use this input</source>
         <translation>无法使用此输入</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="74" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="85" />
         <source>%s
 
 Correct the file or value and try again.</source>
@@ -139,32 +153,32 @@ Correct the file or value and try again.</source>
 请修正文件或数值后重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="78" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="89" />
         <source>Cannot continue</source>
         <translation>无法继续</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="80" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="91" />
         <source>Out of memory</source>
         <translation>内存不足</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="80" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="91" />
         <source>Not enough memory; open a scan with fewer points.</source>
         <translation>内存不足；请打开点数更少的扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="85" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="96" />
         <source>File or device error</source>
         <translation>文件或设备错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="88" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="99" />
         <source>Unexpected error</source>
         <translation>意外错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="88" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="99" />
         <source>Something went wrong inside truckloc (%s: %s). The details are in the log file %s. Press Next truck to start over; if it happens again, call the maintenance technician.</source>
         <translation>truckloc 内部出错（%s：%s）。详细信息见日志文件 %s。请点“下一辆车”重新开始；如再次出现，请联系维护技术员。</translation>
     </message>
@@ -376,119 +390,119 @@ Correct the file or value and try again.</source>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="43" />
+        <location filename="../../truckloc_gui/main_window.py" line="44" />
         <source>truckloc — grain truck sampling station</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="63" />
+        <location filename="../../truckloc_gui/main_window.py" line="64" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="68" />
+        <location filename="../../truckloc_gui/main_window.py" line="69" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="382" />
+        <location filename="../../truckloc_gui/main_window.py" line="379" />
         <source>Technician mode needs the history's technician accounts, and the history is not open: %s</source>
         <translation>技术员模式需要历史记录中的技术员账户，但历史记录未打开：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="392" />
+        <location filename="../../truckloc_gui/main_window.py" line="389" />
         <source>Not signed in: technician mode stays locked.</source>
         <translation>未登录：技术员模式保持锁定。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="449" />
+        <location filename="../../truckloc_gui/main_window.py" line="446" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="150" />
-        <location filename="../../truckloc_gui/main_window.py" line="230" />
+        <location filename="../../truckloc_gui/main_window.py" line="152" />
+        <location filename="../../truckloc_gui/main_window.py" line="232" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="155" />
+        <location filename="../../truckloc_gui/main_window.py" line="157" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="115" />
+        <location filename="../../truckloc_gui/main_window.py" line="117" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="114" />
+        <location filename="../../truckloc_gui/main_window.py" line="116" />
         <location filename="../../truckloc_gui/session.py" line="39" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="92" />
+        <location filename="../../truckloc_gui/main_window.py" line="94" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="110" />
+        <location filename="../../truckloc_gui/main_window.py" line="112" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="130" />
+        <location filename="../../truckloc_gui/main_window.py" line="132" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="140" />
+        <location filename="../../truckloc_gui/main_window.py" line="142" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="189" />
+        <location filename="../../truckloc_gui/main_window.py" line="191" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="200" />
+        <location filename="../../truckloc_gui/main_window.py" line="202" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="220" />
+        <location filename="../../truckloc_gui/main_window.py" line="222" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="229" />
+        <location filename="../../truckloc_gui/main_window.py" line="231" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="235" />
+        <location filename="../../truckloc_gui/main_window.py" line="237" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="246" />
+        <location filename="../../truckloc_gui/main_window.py" line="248" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="255" />
+        <location filename="../../truckloc_gui/main_window.py" line="257" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="259" />
+        <location filename="../../truckloc_gui/main_window.py" line="261" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="269" />
+        <location filename="../../truckloc_gui/main_window.py" line="271" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
@@ -498,62 +512,52 @@ Correct the file or value and try again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="279" />
+        <location filename="../../truckloc_gui/main_window.py" line="281" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="286" />
+        <location filename="../../truckloc_gui/main_window.py" line="288" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="309" />
+        <location filename="../../truckloc_gui/main_window.py" line="311" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="314" />
+        <location filename="../../truckloc_gui/main_window.py" line="316" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="322" />
+        <location filename="../../truckloc_gui/main_window.py" line="324" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="330" />
-        <source>Sampling stopped: the arm link failed.</source>
-        <translation>扦样停止：机械臂通信失败。</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="331" />
-        <source>Sampling arm</source>
-        <translation>扦样机械臂</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="338" />
+        <location filename="../../truckloc_gui/main_window.py" line="335" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="341" />
+        <location filename="../../truckloc_gui/main_window.py" line="338" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="344" />
+        <location filename="../../truckloc_gui/main_window.py" line="341" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="357" />
+        <location filename="../../truckloc_gui/main_window.py" line="354" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="449" />
+        <location filename="../../truckloc_gui/main_window.py" line="446" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -566,274 +570,289 @@ Correct the file or value and try again.</source>
 <context>
     <name>OperatorPanel</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="62" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="63" />
         <source>1 Scan</source>
         <translation>1 扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="63" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="64" />
         <source>2 Locate</source>
         <translation>2 定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="64" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="65" />
         <source>3 Review</source>
         <translation>3 核对</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="65" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="66" />
         <source>4 Sample</source>
         <translation>4 扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="66" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="67" />
         <source>5 Done</source>
         <translation>5 完成</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="76" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="77" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="79" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="80" />
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="80" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="81" />
         <source>State:</source>
         <translation>状态：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="86" />
         <source>Progress:</source>
         <translation>进度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="88" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="89" />
         <source>Motor angle:</source>
         <translation>电机角度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="89" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="90" />
         <source>Points:</source>
         <translation>点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="92" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="93" />
         <source>Next action</source>
         <translation>下一步操作</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="97" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="98" />
         <source>registration or ticket number</source>
         <translation>车牌号或过磅票号</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="104" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="105" />
         <source>Truck id:</source>
         <translation>车牌号/票号：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="110" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="111" />
         <source>Scan</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="111" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="112" />
         <source>Locate</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="112" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="113" />
         <source>Send to arm</source>
         <translation>发送到机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="113" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="114" />
         <source>Next truck</source>
         <translation>下一辆车</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="114" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="115" />
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="123" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="124" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="128" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="129" />
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="140" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="141" />
         <source>Length:</source>
         <translation>长度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="141" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="142" />
         <source>Width:</source>
         <translation>宽度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="142" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="143" />
         <source>Quality:</source>
         <translation>质量：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="144" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="145" />
         <source>Corner</source>
         <translation>角点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="148" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="149" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="153" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="350" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="154" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="362" />
         <source>%v of %m points</source>
         <translation>%v / %m 个点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="156" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="157" />
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="156" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="157" />
         <source>Surface (m)</source>
         <translation>粮面 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="157" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="158" />
         <source>Limit (m)</source>
         <translation>深度极限 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="165" />
         <location filename="../../truckloc_gui/widgets/operator_panel.py" line="166" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="167" />
         <source>Where the probe goes in (metres, the arm's frame when it is calibrated)</source>
         <translation>探头插入的位置（米；已标定时为机械臂坐标系）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="167" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="168" />
         <source>Height of the grain surface under the point (m)</source>
         <translation>该点下方粮面的高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="168" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="169" />
         <source>Depth limit: the lowest height the probe may reach (m)</source>
         <translation>深度极限：探头可到达的最低高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="193" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="194" />
         <source>The truck id is %d characters long; at most %d are allowed.</source>
         <translation>车牌号/票号长 %d 个字符；最多允许 %d 个。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="198" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="199" />
         <source>The truck id may not hold %s: only letters, digits, spaces and - _ . / · (correct it or clear it).</source>
         <translation>车牌号/票号不能包含 %s：只能包含字母、数字、空格和 - _ . / · （请改正或清空）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="218" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="219" />
         <source>Type the truck's registration or the ticket number again: letters, digits, spaces and - _ . / · only, at most %d characters; or clear the field to go on without it.</source>
         <translation>请重新输入车牌号或票号：只能用字母、数字、空格和 - _ . / ·，最多 %d 个字符；或清空此栏不填继续。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="289" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="291" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="297" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="299" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="302" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="304" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="317" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="319" />
         <source>%s m (refused)</source>
         <translation>%s 米（已拒绝）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="354" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="328" />
+        <source>NOT FULLY SAMPLED: the arm link was lost after %d of %d points</source>
+        <translation>未完成扦样：机械臂连接在 %d / %d 个点后中断</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="365" />
+        <source>plan cut after %v of %m points</source>
+        <translation>计划在 %v / %m 个点后中断</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="368" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="356" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="370" />
+        <source>not sampled (link lost)</source>
+        <translation>未扦样（连接中断）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="372" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="356" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="372" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="358" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="374" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="364" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="380" />
         <source>point %d: x %.3f, y %.3f, z %.3f m (the ground plane under it)</source>
         <translation>第 %d 点：x %.3f，y %.3f，z %.3f m（其下方的地平面）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="386" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="402" />
         <source>PREVIEW, not sent to the arm: %s</source>
         <translation>预览，不会发送给机械臂：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="389" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="405" />
         <source>PREVIEW of the settings being edited: not sent to the arm</source>
         <translation>正在编辑的设置的预览：不会发送给机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="402" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="418" />
         <source>preview</source>
         <translation>预览</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="454" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="470" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="458" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="474" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="459" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="475" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="465" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="481" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="471" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="487" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="477" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="493" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
     </message>
@@ -1592,6 +1611,35 @@ Correct the file or value and try again.</source>
         <location filename="../../truckloc_gui/widgets/verification.py" line="173" />
         <source>FAIL</source>
         <translation>不合格</translation>
+    </message>
+</context>
+<context>
+    <name>WindowArm</name>
+    <message>
+        <location filename="../../truckloc_gui/window_arm.py" line="36" />
+        <source>Arm link lost after %d of %d points, for %d s; waiting up to %d s for it. The machine may still be running: keep clear.</source>
+        <translation>已扦样 %d / %d 个点后机械臂连接中断，已 %d 秒；最多等待 %d 秒。设备可能仍在运行：请远离。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_arm.py" line="45" />
+        <source>Sampling stopped: the arm link failed.</source>
+        <translation>扦样停止：机械臂通信失败。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_arm.py" line="46" />
+        <location filename="../../truckloc_gui/window_arm.py" line="61" />
+        <source>Sampling arm</source>
+        <translation>扦样机械臂</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_arm.py" line="55" />
+        <source>Plan cut after %d of %d points: the arm link was lost. Check the machine (it may still be running the plan), then press Connect.</source>
+        <translation>计划在 %d / %d 个点后中断：机械臂连接丢失。请检查设备（它可能仍在执行该计划），然后点“连接”。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_arm.py" line="79" />
+        <source>Arm connected again. %d of the plan's points were sampled: press Locate to send the plan again, or Next truck.</source>
+        <translation>机械臂已重新连接。该计划已扦样 %d 个点：点“定位”可再次发送计划，或点“下一辆车”。</translation>
     </message>
 </context>
 <context>

@@ -367,3 +367,36 @@ def test_ctrl_c_stops_a_simulator_started_from_a_background_job() -> None:
     finally:
         proc.kill()
     assert proc.returncode is not None
+
+
+@needs_socat
+def test_send_says_at_once_when_the_link_is_lost(simulator, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """Finding 13: the arm killed mid-plan; a line on stderr says the link is lost and how long
+    it is waited for, long before the one-line error and exit 4."""
+    port, sim = simulator
+    station = tmp_path / "station.toml"
+    text = (Path(__file__).parents[2] / "resources" / "station_sim.toml").read_text()
+    station.write_text(
+        text.replace("[arm]\n", "[arm]\nlink_lost_timeout = 4.0\ntimeout = 0.2\nretries = 1\n", 1)
+    )
+    res = _result(tmp_path, sampling_points=[[float(k), 0.0, 0.0] for k in range(20)])
+    proc = subprocess.Popen(
+        [*CLI, "arm", "send", str(res), "--port", port, "--parity", "N", "--baud", "115200",
+         "--station", str(station)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    assert proc.stdout is not None and proc.stderr is not None
+    for line in proc.stdout:
+        if line.startswith("point 1/20 sampled"):
+            sim.kill()
+            break
+    killed = time.monotonic()
+    first = proc.stderr.readline()
+    said_after = time.monotonic() - killed
+    rest = proc.stderr.read()
+    proc.wait(30)
+    assert first.startswith("truckloc: arm link lost after "), first
+    assert "of 20 points; waiting up to 4 s for it to come back" in first
+    assert said_after < 3.0, said_after  # said at the loss, not at the give-up
+    assert proc.returncode == 4
+    assert "lost the arm link during plan" in rest and len(rest.strip().splitlines()) == 1

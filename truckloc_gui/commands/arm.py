@@ -10,6 +10,7 @@ import json
 import math
 import os
 import signal
+import sys
 import threading
 import time
 from pathlib import Path
@@ -195,7 +196,22 @@ def _send(args: argparse.Namespace) -> int:
 
     said: list[np.ndarray | None] = []
 
+    lost_said = [False]
+
     def progress(p: PlanProgress) -> None:
+        if p.link_lost:  # once per loss, so a long wait does not look hung
+            if not lost_said[0]:
+                lost_said[0] = True
+                print(
+                    f"truckloc: arm link lost after {p.done_count} of {p.count} points; "
+                    f"waiting up to {p.link_wait_s:g} s for it to come back...",
+                    file=sys.stderr,
+                    flush=True,
+                )
+            return
+        if lost_said[0]:
+            lost_said[0] = False
+            print("truckloc: arm link back; following the plan", file=sys.stderr, flush=True)
         if not said:  # the plan has started: say once whether its depth limits went with it
             said.append(depths if link.depth_status == SENT else None)
             if note_text(link.depth_status):

@@ -38,6 +38,7 @@ class ArmController(DeviceController):
     progress = Signal(object)  # PlanProgress
     finished = Signal(object)  # PlanOutcome
     failed = Signal(object)  # exception while a plan was being sent or followed
+    link_lost = Signal(object)  # PlanProgress with link_lost_s > 0: the line is waited for
 
     kind = "arm"
 
@@ -106,7 +107,7 @@ class ArmController(DeviceController):
     @Slot(object)
     def _on_progress(self, p: object) -> None:
         if isinstance(p, PlanProgress):
-            self.progress.emit(p)
+            (self.link_lost if p.link_lost else self.progress).emit(p)
 
     @Slot(object)
     def _on_done(self, outcome: object) -> None:

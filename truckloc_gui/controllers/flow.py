@@ -57,6 +57,7 @@ class OperatorFlow(QObject):
         self.result: Any = None
         self.done_count = 0
         self.message = ""
+        self.plan_cut = False  # the arm link was lost mid-plan: check the machine, Connect
         self.truck_id: str | None = None  # typed by the operator before Scan / Locate
 
     def allowed(self, action: str) -> bool:
@@ -67,6 +68,8 @@ class OperatorFlow(QObject):
         return action in ACTIONS[self.step]
 
     def primary(self) -> str | None:
+        if self.plan_cut and self.step == Step.STOPPED:
+            return "connect"
         return PRIMARY.get(self.step)
 
     def require(self, action: str) -> None:
@@ -74,6 +77,8 @@ class OperatorFlow(QObject):
             raise RuntimeError(f"'{action}' is not allowed while {self.step.value}")
 
     def go(self, step: Step, message: str = "") -> None:
+        if step != Step.STOPPED:
+            self.plan_cut = False
         self.step = step
         self.message = message
         self.changed.emit(step)
@@ -99,4 +104,5 @@ class OperatorFlow(QObject):
         self.result = None
         self.done_count = 0
         self.truck_id = None
+        self.plan_cut = False
         self.go(Step.READY)

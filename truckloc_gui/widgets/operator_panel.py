@@ -43,6 +43,7 @@ TRUCK_ID_TITLE = QT_TRANSLATE_NOOP("Errors", "Truck id not accepted")
 PRIMARY_STYLE = "QPushButton:enabled { background: #1f6feb; color: white; font-weight: bold; }"
 PREVIEW_STYLE = "background:#6a1b9a; color:white; font-weight:bold; padding:4px;"
 REFUSED_FIGURE_STYLE = "color:#ff8a80;"
+PLAN_CUT = -1  # show_plan state: the link was lost mid-plan, the rest is not sampled
 ABORT_STYLE = "QPushButton:enabled { background: #b3261e; color: white; font-weight: bold; }"
 
 
@@ -256,6 +257,7 @@ class OperatorPanel(QWidget):
             button.setEnabled(action in allowed)
             if action != "abort":
                 button.setStyleSheet(PRIMARY_STYLE if action == primary else "")
+        self.connect_button.setStyleSheet(PRIMARY_STYLE if primary == "connect" else "")
         current = next(i for i, group in enumerate(STEP_ORDER) if step in group or i == 4)
         if step == Step.STOPPED:
             current = -1
@@ -320,6 +322,17 @@ class OperatorPanel(QWidget):
             for i, c in enumerate(corners):
                 _set_row(self.corners_table, i, [f"c{i + 1}", *(f"{v:.3f}" for v in c)])
 
+    def show_plan_cut(self, done: int, count: int) -> None:
+        """The passed banner no longer holds: this truck is not fully sampled."""
+        self.verdict.setText(
+            self.tr("NOT FULLY SAMPLED: the arm link was lost after %d of %d points")
+            % (done, count)
+        )
+        self.verdict.setStyleSheet(
+            "background:#e65100; color:white; font-size:12pt; font-weight:bold; padding:6px;"
+        )
+        self.fit_wrapped()
+
     def fit_wrapped(self) -> None:
         """Room for every line of the wrapped verdict and quality: a layout sizes a wrapping
         label for one width, so a long refusal squeezed the corners table under it."""
@@ -349,9 +362,13 @@ class OperatorPanel(QWidget):
         self.arm_progress.setRange(0, max(len(pts), 1))
         self.arm_progress.setFormat(self.tr("%v of %m points") if len(pts) else "")
         self.arm_progress.setValue(min(done, len(pts)))
+        if current_state == PLAN_CUT and len(pts):
+            self.arm_progress.setFormat(self.tr("plan cut after %v of %m points"))
         for i, p in enumerate(pts):
             if i < done:
                 status = self.tr("sampled")
+            elif current_state == PLAN_CUT:
+                status = self.tr("not sampled (link lost)")
             elif i == done and current_state in (1, 2):
                 status = self.tr("moving") if current_state == 1 else self.tr("sampling")
             else:
