@@ -416,6 +416,8 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
         result = self.flow.result
         if result is not None:  # the reason and quality line, put together again from figures
             self.operator.show_verdict(result)
+        if self.flow.cut_at is not None:
+            self.operator.show_plan_cut(*self.flow.cut_at)
         self.operator.retranslate_plan()
         if result is not None and not result.ok and self.flow.step == Step.REFUSED:
             self.flow.message = self._refused_message(result)

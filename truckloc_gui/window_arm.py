@@ -49,6 +49,7 @@ class WindowArm:
         done, count = int(figures.get("done", 0)), int(figures.get("count", 0))
         self.flow.done_count = done
         self.flow.plan_cut = True
+        self.flow.cut_at = (done, count)
         self.flow.go(
             Step.STOPPED,
             self.tr(

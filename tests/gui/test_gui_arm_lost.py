@@ -9,7 +9,7 @@ import os
 from pathlib import Path
 
 import pytest
-from guihelpers import fast_station, passing_sim
+from guihelpers import fast_station, passing_sim, switch_language
 
 from hardware.protocols import DeviceState
 from truckloc_gui.controllers.flow import Step
@@ -24,7 +24,7 @@ def seeded():  # type: ignore[no-untyped-def]
     return passing_sim()
 
 
-def test_arm_lost_mid_plan_leads_to_the_machine_and_connect(window, qtbot, seeded):  # type: ignore[no-untyped-def]
+def test_arm_lost_mid_plan_leads_to_the_machine_and_connect(window, qtbot, seeded, english_after):  # type: ignore[no-untyped-def]
     seed, sim = seeded
     station = fast_station(seed=seed)
     station.sim.seconds_per_point = 0.5  # slow enough to pull the cable between two points
@@ -64,6 +64,10 @@ def test_arm_lost_mid_plan_leads_to_the_machine_and_connect(window, qtbot, seede
     shots = os.environ.get("TRUCKLOC_SHOTS")
     if shots:
         window.grab().save(str(Path(shots) / "arm_lost_mid_plan.png"))
+    switch_language(window, qtbot, "zh_CN")  # the cut is said again, not the PASS banner
+    assert f"未完成扦样：机械臂连接在 {done} / {count} 个点后中断" == op.verdict.text()
+    assert op.points_table.item(count - 1, STATUS_COLUMN).text() == "未扦样（连接中断）"
+    switch_language(window, qtbot, "en")
     op.connect_button.click()
     qtbot.waitUntil(lambda: window.arm_ctl.state == DeviceState.CONNECTED, timeout=10_000)
     assert "Arm connected again" in status.text() and window.flow.primary() == "next"

@@ -58,6 +58,7 @@ class OperatorFlow(QObject):
         self.done_count = 0
         self.message = ""
         self.plan_cut = False  # the arm link was lost mid-plan: check the machine, Connect
+        self.cut_at: tuple[int, int] | None = None  # (done, count) of the plan cut on this result
         self.truck_id: str | None = None  # typed by the operator before Scan / Locate
 
     def allowed(self, action: str) -> bool:
@@ -86,11 +87,13 @@ class OperatorFlow(QObject):
     def set_cloud(self, cloud: Any) -> None:
         self.cloud = cloud
         self.result = None
+        self.cut_at = None
         self.done_count = 0
         self.go(Step.SCANNED)
 
     def set_result(self, result: Any) -> None:
         self.result = result
+        self.cut_at = None
         self.go(Step.PASSED if getattr(result, "ok", False) else Step.REFUSED)
 
     def check_sendable(self) -> Any:
@@ -105,4 +108,5 @@ class OperatorFlow(QObject):
         self.done_count = 0
         self.truck_id = None
         self.plan_cut = False
+        self.cut_at = None
         self.go(Step.READY)
