@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import os
 import threading
 import time
 from collections.abc import Callable
@@ -57,6 +58,10 @@ M_LATE_WRITE = register(
     "{device}: the answer to writing {count} registers at {address} was not its echo "
     "(function {function}, address {echo_address}, count {echo_count}): " + _LATE,
 )
+M_PORT_MISSING = register(
+    "port_missing",
+    "{device}: cannot open {port}: no such port on this computer (ports here: {ports})",
+)
 M_LINK_LOST = register("device_link_lost", "{device}: link to {port} lost ({detail})")
 M_MODBUS = register("device_modbus_error", "{device}: {detail}")
 
@@ -88,6 +93,27 @@ class LineSettings:
     backoff: float = 0.1  # s before the first retry, doubled each time
 
 
+def machine_ports() -> list[str]:
+    """Serial ports this computer has (pyserial's list), by device name."""
+    from serial.tools import list_ports
+
+    return sorted(p.device for p in list_ports.comports())
+
+
+def missing_port(port: str) -> bool:
+    """A device path (not a COM name or a pyserial URL) that is not on this computer."""
+    return port.startswith("/") and "://" not in port and not os.path.exists(port)
+
+
+def ports_text(limit: int = 8) -> str:
+    """The computer's ports for a message: 'none found', or the first ``limit`` of them."""
+    ports = machine_ports()
+    if not ports:
+        return "none found"
+    more = f", and {len(ports) - limit} more" if len(ports) > limit else ""
+    return ", ".join(ports[:limit]) + more
+
+
 class ModbusLine:
     """A thread-safe Modbus RTU client that reconnects and retries on its own."""
 
@@ -110,6 +136,10 @@ class ModbusLine:
             if self._client is not None:
                 return
             s = self.settings
+            if missing_port(s.port):
+                raise DeviceDisconnected.of(
+                    M_PORT_MISSING, device=self.name, port=s.port, ports=ports_text()
+                )
             try:
                 probe = serial.serial_for_url(
                     s.port,

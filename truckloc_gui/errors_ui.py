@@ -23,6 +23,7 @@ from core.errors import (
     TruckLocError,
 )
 from hardware.arm.messages import M_LOST_DURING
+from hardware.modbus_line import M_PORT_MISSING, machine_ports
 from truckloc_gui.i18n import error_text
 
 log = logging.getLogger("truckloc_gui")
@@ -51,6 +52,15 @@ def user_message(err: BaseException, device: str | None = None) -> tuple[str, st
             "sampled when the link was lost). Then check the arm's cable and power and press "
             "Connect.\n\nDetails: %s: %s",
         ) % (int(figures.get("done", 0)), int(figures.get("count", 0)), dev, what)
+    if isinstance(err, DeviceDisconnected) and err.msg_id == M_PORT_MISSING:
+        return QCoreApplication.translate("Errors", "Serial port not found"), (
+            QCoreApplication.translate(
+                "Errors",
+                "%s: the serial port %s does not exist on this computer.\n\nPorts on this "
+                "computer: %s.\n\n%s",
+            )
+            % (dev, (err.figures or {}).get("port", "?"), _ports_here(), where_ports_are_set())
+        )
     if isinstance(err, DeviceDisconnected):
         return QCoreApplication.translate(
             "Errors", "Device disconnected"
@@ -101,6 +111,20 @@ def user_message(err: BaseException, device: str | None = None) -> tuple[str, st
         "Something went wrong inside truckloc (%s: %s). The details are in the log file %s. "
         "Press Next truck to start over; if it happens again, call the maintenance technician.",
     ) % (type(err).__name__, what, log_path())
+
+
+def where_ports_are_set() -> str:
+    """Where in the window a technician sets a device's serial port."""
+    return QCoreApplication.translate(
+        "Errors",
+        "A technician sets it in Technician mode → Settings → Serial ports (station file), "
+        "then presses Apply ports and reconnect.",
+    )
+
+
+def _ports_here() -> str:
+    ports = machine_ports()
+    return ", ".join(ports) if ports else QCoreApplication.translate("Errors", "none found")
 
 
 def log_path() -> Path:

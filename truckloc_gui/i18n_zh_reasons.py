@@ -38,6 +38,7 @@ ZH_CN_REASONS: dict[str, str] = {
     "There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point {point} ({pattern}) anywhere in its cell; the plan is refused.": "在扦样点 {point}（{pattern}）的单元内任何位置，底板安全距离以上的粮层都不超过 {depth:.2f} m；作业计划被拒绝。",
     "The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's clearance was seen; nothing to sample.": "车厢看起来是空的：没有看到底板安全距离以上超过 {depth:.2f} m 的粮层；无需扦样。",
     # device errors (hardware.modbus_line, hardware.lidar.receiver)
+    "{device}: cannot open {port}: no such port on this computer (ports here: {ports})": "{device}：无法打开 {port}：本机没有此端口（本机端口：{ports}）",
     "{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)": "{device}：无法打开 {port}：{detail}；请检查电缆和端口名称（“truckloc ports”可列出端口）",
     "{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)": "{device}：无法打开 {port}：{detail}（Linux 伪终端不接受奇偶校验，请用校验位 N）；请检查电缆和端口名称（“truckloc ports”可列出端口）",
     "{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)": "{device}：无法打开 {port}（{detail}）；请检查电缆和端口名称（“truckloc ports”可列出端口）",

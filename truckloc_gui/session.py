@@ -39,6 +39,7 @@ def open_station(
         str(path) if path else QCoreApplication.translate("MainWindow", "(unsaved)")
     )
     window.technician.settings.load_ports()
+    say_missing_ports(window, station)
     if keep_site:
         return
     site, site_file = _station_site(station, scanner, site_path)
@@ -70,3 +71,22 @@ def _station_site(station: Any, scanner: Any, site_path: Path | None) -> tuple[A
     if last is not None and last.exists():
         return load_site(last), last
     return None, None
+
+
+def say_missing_ports(window: Any, station: Any) -> None:
+    """A station whose serial port is not on this computer says so when it is opened, not
+    only at Connect."""
+    from hardware.modbus_line import missing_port
+    from truckloc_gui.errors_ui import where_ports_are_set
+
+    ports = [(QCoreApplication.translate("MainWindow", "Sampling arm"), station.arm.port)]
+    if station.lidar.source != "sim":
+        ports.append((QCoreApplication.translate("MainWindow", "Motor drive"), station.motor.port))
+    missing = [
+        QCoreApplication.translate("MainWindow", "%s port %s does not exist on this computer.")
+        % (name, port)
+        for name, port in ports
+        if missing_port(port)
+    ]
+    if missing:
+        window.statusBar().showMessage(" ".join([*missing, where_ports_are_set()]))

@@ -163,7 +163,8 @@ def test_device_errors_are_one_line_exit_4(
     assert main(["arm", "status", "--port", a]) == 4
     assert "use parity N" in capsys.readouterr().err
     assert main(["arm", "status", "--port", str(tmp_path / "ttyNONE"), "--parity", "N"]) == 4
-    assert "cannot open" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "cannot open" in err and "no such port on this computer (ports here: " in err
 
 
 def test_simulate_without_port_makes_its_own_pty(tmp_path: Path) -> None:

@@ -9,7 +9,7 @@ import threading
 from typing import Any
 
 import numpy as np
-from PySide6.QtCore import QObject, Signal, Slot
+from PySide6.QtCore import QObject, QTimer, Signal, Slot
 
 from core.errors import DeviceDisconnected, DeviceError, InputError
 from hardware.arm.depth_block import NOTES
@@ -41,12 +41,17 @@ class ArmController(DeviceController):
     link_lost = Signal(object)  # PlanProgress with link_lost_s > 0: the line is waited for
 
     kind = "arm"
+    idle_poll_ms = 2000  # status registers read this often while connected and idle
 
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self.arm: Arm | None = None
         self._plan_job: Job | None = None
+        self._poll_job: Job | None = None
         self._stop: threading.Event | None = None
+        self._poll_timer = QTimer(self)
+        self._poll_timer.timeout.connect(self._poll_idle)
+        self._poll_timer.start(self.idle_poll_ms)
 
     @property
     def device(self) -> Arm | None:
@@ -59,6 +64,8 @@ class ArmController(DeviceController):
     def set_arm(self, arm: Arm | None) -> None:
         self.arm = arm
         self._set_state(DeviceState.DISCONNECTED)
+        if not self._poll_timer.isActive():  # stopped by shutdown when a station is reopened
+            self._poll_timer.start(self.idle_poll_ms)
 
     def send(self, result: Any) -> None:
         """Send ``result``'s arm-frame sampling points; refuses anything but a passed result."""
@@ -104,6 +111,36 @@ class ArmController(DeviceController):
             arm = self.arm
             self._jobs.start(Job("arm-abort", lambda report: arm.abort()))
 
+    @Slot()
+    def _poll_idle(self) -> None:
+        """A controller gone while nothing runs shows as disconnected within a few seconds,
+        not at the next Send; the read runs in a worker, never on the UI thread."""
+        arm = self.arm
+        if arm is None or self.state != DeviceState.CONNECTED or self.sending:
+            return
+        if self._poll_job is not None or self._jobs.busy:
+            return
+        job = Job("arm-poll", lambda report: arm.read_status())
+        job.done.connect(self._on_poll_done)
+        job.error.connect(self._on_poll_error)
+        self._poll_job = job
+        self._jobs.start(job)
+
+    @Slot(object)
+    def _on_poll_done(self, _regs: object) -> None:
+        self._poll_job = None
+
+    @Slot(object)
+    def _on_poll_error(self, err: object) -> None:
+        self._poll_job = None
+        if (
+            isinstance(err, DeviceError)
+            and not self.sending
+            and self.state == DeviceState.CONNECTED
+        ):
+            log.warning("arm status poll: %s", err)
+            self._set_state(DeviceState.DISCONNECTED)
+
     @Slot(object)
     def _on_progress(self, p: object) -> None:
         if isinstance(p, PlanProgress):
@@ -130,6 +167,7 @@ class ArmController(DeviceController):
         self.failed.emit(err)
 
     def shutdown(self) -> None:
+        self._poll_timer.stop()
         self.abort()
         self._jobs.shutdown()
         self._plan_job = None
