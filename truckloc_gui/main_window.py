@@ -48,6 +48,7 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
         self.station: Any = None
         self.station_path: Path | None = None
         self._site_label = ""
+        self.site_problem = ""  # the one-line reason the last site file could not be used
         self._last_batch: SliceBatch | None = None
         self._jobs = JobOwner()
         self.reporter = ErrorReporter(self, dialogs=dialogs)
@@ -104,6 +105,8 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
 
     def set_site(self, site: Any, path: Path | None = None, *, simulated: bool = False) -> None:
         self.site = site
+        if site is not None:
+            self.site_problem = ""
         if path is not None:
             self.site_path = Path(path)
             prefs.set_last_site(self.site_path)
@@ -122,6 +125,7 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
         draw_site(self.view, site)
         if self.flow.cloud is None and self.view.live_points == 0:
             self.view.reset_camera()  # show the parking area even before the first scan
+        self._on_step(self.flow.step)  # the next action may wait on a site no longer
 
     @Slot(object)
     def _on_station_edited(self, station: Any) -> None:
@@ -163,11 +167,14 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
         allowed = {a for a in ("scan", "locate", "send", "next", "abort") if self.flow.allowed(a)}
         if self.previewing:
             allowed.discard("send")  # what the table shows is a preview, not the plan
-        self.operator.show_step(step, allowed, self.flow.primary())
+        no_site = self.site is None and self.flow.primary() in ("scan", "locate")
+        self.operator.show_step(step, allowed, None if no_site else self.flow.primary())
         self.open_action.setEnabled(self.flow.allowed("open"))
         self.save_action.setEnabled(self.flow.allowed("save"))
         if self.previewing:
             self.operator.status_line.setText(self.preview_status())
+        elif no_site:
+            self.operator.status_line.setText(self.no_site_message())
         elif self.flow.message:
             self.operator.status_line.setText(self.flow.message)
 

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 from PySide6.QtCore import QCoreApplication
 
+from core.errors import InputError
 from truckloc_gui import prefs
 
 
@@ -42,7 +43,11 @@ def open_station(
     say_missing_ports(window, station)
     if keep_site:
         return
-    site, site_file = _station_site(station, scanner, site_path)
+    try:
+        site, site_file = _station_site(station, scanner, site_path)
+    except InputError as err:
+        window.site_unusable(err)
+        raise
     window.scan_ctl.sync_state()
     if site is not None:
         window.set_site(site, site_file, simulated=site_file is None)

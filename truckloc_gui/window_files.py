@@ -104,7 +104,23 @@ class WindowFiles:
         try:
             self.set_site(load_site(path), path)
         except InputError as err:
+            self.site_unusable(err)
             self.reporter.report(err)
+
+    def site_unusable(self, err: BaseException) -> None:
+        """Keep why the site file could not be used for the next action's line, when no site
+        is loaded (a site loaded before stays in use)."""
+        from truckloc_gui.i18n import error_text
+
+        self.site_problem = error_text(err)
+        self._on_step(self.flow.step)
+
+    def no_site_message(self) -> str:
+        """What the operator reads instead of Scan's prompt while no site is usable."""
+        where = self.tr("A technician loads one: Technician mode → Files → Load site file...")
+        if self.site_problem:
+            return self.tr("No usable site file (%s). %s") % (self.site_problem, where)
+        return self.tr("No site file is loaded. %s") % where
 
     @Slot()
     def save_site_as_dialog(self) -> None:

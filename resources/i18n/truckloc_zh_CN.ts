@@ -423,114 +423,114 @@ Correct the file or value and try again.</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="64" />
+        <location filename="../../truckloc_gui/main_window.py" line="65" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="69" />
+        <location filename="../../truckloc_gui/main_window.py" line="70" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="379" />
+        <location filename="../../truckloc_gui/main_window.py" line="386" />
         <source>Technician mode needs the history's technician accounts, and the history is not open: %s</source>
         <translation>技术员模式需要历史记录中的技术员账户，但历史记录未打开：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="389" />
+        <location filename="../../truckloc_gui/main_window.py" line="396" />
         <source>Not signed in: technician mode stays locked.</source>
         <translation>未登录：技术员模式保持锁定。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="448" />
+        <location filename="../../truckloc_gui/main_window.py" line="455" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="152" />
-        <location filename="../../truckloc_gui/main_window.py" line="232" />
+        <location filename="../../truckloc_gui/main_window.py" line="156" />
+        <location filename="../../truckloc_gui/main_window.py" line="239" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="157" />
+        <location filename="../../truckloc_gui/main_window.py" line="161" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="117" />
+        <location filename="../../truckloc_gui/main_window.py" line="120" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="116" />
-        <location filename="../../truckloc_gui/session.py" line="39" />
+        <location filename="../../truckloc_gui/main_window.py" line="119" />
+        <location filename="../../truckloc_gui/session.py" line="40" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="94" />
+        <location filename="../../truckloc_gui/main_window.py" line="95" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="112" />
+        <location filename="../../truckloc_gui/main_window.py" line="115" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="132" />
+        <location filename="../../truckloc_gui/main_window.py" line="136" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="142" />
+        <location filename="../../truckloc_gui/main_window.py" line="146" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="191" />
+        <location filename="../../truckloc_gui/main_window.py" line="198" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="202" />
+        <location filename="../../truckloc_gui/main_window.py" line="209" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="222" />
+        <location filename="../../truckloc_gui/main_window.py" line="229" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="231" />
+        <location filename="../../truckloc_gui/main_window.py" line="238" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="237" />
+        <location filename="../../truckloc_gui/main_window.py" line="244" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="248" />
+        <location filename="../../truckloc_gui/main_window.py" line="255" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="257" />
+        <location filename="../../truckloc_gui/main_window.py" line="264" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="261" />
+        <location filename="../../truckloc_gui/main_window.py" line="268" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="271" />
+        <location filename="../../truckloc_gui/main_window.py" line="278" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
@@ -540,72 +540,72 @@ Correct the file or value and try again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="281" />
+        <location filename="../../truckloc_gui/main_window.py" line="288" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="288" />
+        <location filename="../../truckloc_gui/main_window.py" line="295" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="311" />
+        <location filename="../../truckloc_gui/main_window.py" line="318" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="316" />
+        <location filename="../../truckloc_gui/main_window.py" line="323" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="324" />
+        <location filename="../../truckloc_gui/main_window.py" line="331" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="335" />
+        <location filename="../../truckloc_gui/main_window.py" line="342" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="338" />
+        <location filename="../../truckloc_gui/main_window.py" line="345" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="341" />
+        <location filename="../../truckloc_gui/main_window.py" line="348" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="354" />
+        <location filename="../../truckloc_gui/main_window.py" line="361" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="448" />
+        <location filename="../../truckloc_gui/main_window.py" line="455" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/session.py" line="52" />
+        <location filename="../../truckloc_gui/session.py" line="57" />
         <source>(from the simulator)</source>
         <translation>（来自模拟器）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/session.py" line="82" />
+        <location filename="../../truckloc_gui/session.py" line="87" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/session.py" line="84" />
+        <location filename="../../truckloc_gui/session.py" line="89" />
         <source>Motor drive</source>
         <translation>电机驱动器</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/session.py" line="86" />
+        <location filename="../../truckloc_gui/session.py" line="91" />
         <source>%s port %s does not exist on this computer.</source>
         <translation>%s 的端口 %s 在本机不存在。</translation>
     </message>
@@ -1728,27 +1728,42 @@ Correct the file or value and try again.</source>
         <translation>加载场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="112" />
+        <location filename="../../truckloc_gui/window_files.py" line="120" />
+        <source>A technician loads one: Technician mode → Files → Load site file...</source>
+        <translation>须由技术员加载：技术员模式 → 文件 → 加载场地文件…</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="122" />
+        <source>No usable site file (%s). %s</source>
+        <translation>没有可用的场地文件（%s）。%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="123" />
+        <source>No site file is loaded. %s</source>
+        <translation>未加载场地文件。%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_files.py" line="128" />
         <source>Save the site file</source>
         <translation>保存场地文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="133" />
+        <location filename="../../truckloc_gui/window_files.py" line="149" />
         <source>Site saved to %s (previous kept as .bak)</source>
         <translation>场地文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="139" />
+        <location filename="../../truckloc_gui/window_files.py" line="155" />
         <source>Load a station file</source>
         <translation>加载站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="157" />
+        <location filename="../../truckloc_gui/window_files.py" line="173" />
         <source>Save the station file</source>
         <translation>保存站点文件</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_files.py" line="171" />
+        <location filename="../../truckloc_gui/window_files.py" line="187" />
         <source>Station saved to %s (previous kept as .bak)</source>
         <translation>站点文件已保存到 %s（上一版保留为 .bak）</translation>
     </message>
