@@ -28,6 +28,7 @@ from truckloc_gui.retranslate import retranslate_tree, say_again
 from truckloc_gui.view3d import CloudView
 from truckloc_gui.widgets.operator_panel import OperatorPanel
 from truckloc_gui.widgets.technician import TechnicianPanel
+from truckloc_gui.window_arm import WindowArm
 from truckloc_gui.window_files import WindowFiles
 from truckloc_gui.window_frame import WindowFrame
 from truckloc_gui.window_preview import WindowPreview
@@ -35,7 +36,7 @@ from truckloc_gui.window_preview import WindowPreview
 STATUS_AGAIN_MS = 8000  # a status message said again after a switch: as long as a new one
 
 
-class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
+class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow):
     """One truck at a time. ``site`` and ``station`` are the loaded calibration files."""
 
     def __init__(self, *, dialogs: bool = True) -> None:
@@ -47,6 +48,7 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
         self.station: Any = None
         self.station_path: Path | None = None
         self._site_label = ""
+        self.site_problem = ""  # the one-line reason the last site file could not be used
         self._last_batch: SliceBatch | None = None
         self._jobs = JobOwner()
         self.reporter = ErrorReporter(self, dialogs=dialogs)
@@ -75,6 +77,7 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
         self._build_status_bar()
         self._wire()
         self._build_preview()
+        self._build_arm_watch()
         self._on_step(self.flow.step)
         self.language = current_language()
         self.records = attach_records(self)
@@ -102,6 +105,8 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
 
     def set_site(self, site: Any, path: Path | None = None, *, simulated: bool = False) -> None:
         self.site = site
+        if site is not None:
+            self.site_problem = ""
         if path is not None:
             self.site_path = Path(path)
             prefs.set_last_site(self.site_path)
@@ -120,6 +125,7 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
         draw_site(self.view, site)
         if self.flow.cloud is None and self.view.live_points == 0:
             self.view.reset_camera()  # show the parking area even before the first scan
+        self._on_step(self.flow.step)  # the next action may wait on a site no longer
 
     @Slot(object)
     def _on_station_edited(self, station: Any) -> None:
@@ -161,11 +167,14 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
         allowed = {a for a in ("scan", "locate", "send", "next", "abort") if self.flow.allowed(a)}
         if self.previewing:
             allowed.discard("send")  # what the table shows is a preview, not the plan
-        self.operator.show_step(step, allowed, self.flow.primary())
+        no_site = self.site is None and self.flow.primary() in ("scan", "locate")
+        self.operator.show_step(step, allowed, None if no_site else self.flow.primary())
         self.open_action.setEnabled(self.flow.allowed("open"))
         self.save_action.setEnabled(self.flow.allowed("save"))
         if self.previewing:
             self.operator.status_line.setText(self.preview_status())
+        elif no_site:
+            self.operator.status_line.setText(self.no_site_message())
         elif self.flow.message:
             self.operator.status_line.setText(self.flow.message)
 
@@ -325,11 +334,6 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
                 + note,
             )
 
-    @Slot(object)
-    def _on_plan_failed(self, err: BaseException) -> None:
-        self.flow.go(Step.STOPPED, self.tr("Sampling stopped: the arm link failed."))
-        self.reporter.report(err, self.tr("Sampling arm"))
-
     @Slot()
     def abort(self) -> None:
         step = self.flow.step
@@ -419,6 +423,8 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, QMainWindow):
         result = self.flow.result
         if result is not None:  # the reason and quality line, put together again from figures
             self.operator.show_verdict(result)
+        if self.flow.cut_at is not None:
+            self.operator.show_plan_cut(*self.flow.cut_at)
         self.operator.retranslate_plan()
         if result is not None and not result.ok and self.flow.step == Step.REFUSED:
             self.flow.message = self._refused_message(result)

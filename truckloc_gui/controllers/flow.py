@@ -57,6 +57,8 @@ class OperatorFlow(QObject):
         self.result: Any = None
         self.done_count = 0
         self.message = ""
+        self.plan_cut = False  # the arm link was lost mid-plan: check the machine, Connect
+        self.cut_at: tuple[int, int] | None = None  # (done, count) of the plan cut on this result
         self.truck_id: str | None = None  # typed by the operator before Scan / Locate
 
     def allowed(self, action: str) -> bool:
@@ -67,6 +69,8 @@ class OperatorFlow(QObject):
         return action in ACTIONS[self.step]
 
     def primary(self) -> str | None:
+        if self.plan_cut and self.step == Step.STOPPED:
+            return "connect"
         return PRIMARY.get(self.step)
 
     def require(self, action: str) -> None:
@@ -74,6 +78,8 @@ class OperatorFlow(QObject):
             raise RuntimeError(f"'{action}' is not allowed while {self.step.value}")
 
     def go(self, step: Step, message: str = "") -> None:
+        if step != Step.STOPPED:
+            self.plan_cut = False
         self.step = step
         self.message = message
         self.changed.emit(step)
@@ -81,11 +87,13 @@ class OperatorFlow(QObject):
     def set_cloud(self, cloud: Any) -> None:
         self.cloud = cloud
         self.result = None
+        self.cut_at = None
         self.done_count = 0
         self.go(Step.SCANNED)
 
     def set_result(self, result: Any) -> None:
         self.result = result
+        self.cut_at = None
         self.go(Step.PASSED if getattr(result, "ok", False) else Step.REFUSED)
 
     def check_sendable(self) -> Any:
@@ -99,4 +107,6 @@ class OperatorFlow(QObject):
         self.result = None
         self.done_count = 0
         self.truck_id = None
+        self.plan_cut = False
+        self.cut_at = None
         self.go(Step.READY)
