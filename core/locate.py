@@ -35,6 +35,7 @@ from core.inside import (
     straight_across,
 )
 from core.lines import intersect
+from core.rear_rim import RIM_REACH, outer_face_from_rim, panel_strip_coverage, rim_reach
 from core.reasons import Reason, register
 from core.result import LocateResult, write_result_json
 from core.roi import crop_roi, derive_layout, roi_frame
@@ -43,6 +44,8 @@ from core.site import Site
 from core.thickness import rim_width
 
 __all__ = ["LocateResult", "locate", "write_result_json"]
+
+EDGE_ON_SLIP = 0.01  # m: the rim's reading of the outer face that a grazing outer face allows
 
 R_NO_SIDE = register("side_not_found", "No side panel was found in the parking rectangle.")
 R_NO_REAR = register("rear_not_found", "No rear panel was found in the parking rectangle.")
@@ -330,14 +333,30 @@ def _refine(
     toward_rear = -side.line.direction  # the walk turned it from c1 to the front
     inside_near = not rear_inside and float((scanner[:2] - new_c1) @ toward_rear) < 0.0
     rear.info["seen_from_inside"] = bool(inside_near) if not rear_inside else None
-    if inside_near and rim is not None:
-        # rear near, but the truck's rear stopped past the scanner: the rear panel is seen from
-        # inside, its line on the inner face; c1 and c2 move out to the outer face by the rim's
-        # thickness (c3 stays where it is)
-        new_c1 = new_c1 + rim * toward_rear
-        c2 = c2 + rim * toward_rear
-        side.end += rim
-        rear.info["thickness"] = round(rim, 4)
+    edge_on = bool(rear.info.get("refit_away_from_side")) or inside_near
+    if not rear_inside and not edge_on:
+        # the scanner close behind the rear's plane sees its outer face at grazing rays, and
+        # the outer face's upper points carried to the rim's height land within 1 cm of it
+        top = side.info.get("rim_height", side.height)
+        behind = float((scanner[:2] - new_c1) @ toward_rear)
+        edge_on = behind * m.rim_layer <= EDGE_ON_SLIP * max(scanner[2] - top, 0.0)
+        rear.info["edge_on"] = bool(edge_on)
+    shift = None
+    if not rear_inside and rim is not None and edge_on:
+        # seen edge-on or from inside, the rear's top rim seen from above places its outer face
+        line = rear.line
+        shift = outer_face_from_rim(side, rear, new_c1, c2, ab, z, scanner, rim, m, rng)
+        if rear.line is not line:  # refitted on the rim, through the outer face
+            c2 = rear.line.at(rear.end, origin=new_c1) - shift * toward_rear
+    if shift is None and inside_near and rim is not None:
+        # no rim read: the rear panel is seen from inside, its line taken on the inner face
+        shift = rim
+    if shift is not None:
+        # c1 and c2 move out to the outer face (c3 stays where it is)
+        new_c1 = new_c1 + shift * toward_rear
+        c2 = c2 + shift * toward_rear
+        side.end += shift
+        rear.info["thickness"] = round(rim, 4) if rim is not None else None
     if rear_inside:
         # the rear panel was seen from inside: c1 and c2 sit on its inner face and on the far
         # side's inner face; both move out by the panel thickness (the rim's, else the step the
@@ -381,7 +400,6 @@ def _refine(
                 c3 = side.line.at(side.end, origin=new_c1)
             else:  # two readings of one end that disagree: neither is taken
                 side.info["front_face_conflict"] = round(face + rim - side.end, 4)
-    edge_on = rear.info.get("refit_away_from_side") or inside_near
     if not rear_inside and rim is not None and edge_on:
         # a rear seen edge-on or from inside holds few points and its line's direction is the
         # least certain:
@@ -391,9 +409,22 @@ def _refine(
         inward = side.line.normal * (np.sign(float(side.line.normal @ along_rear)) or 1.0)
         length = float(np.linalg.norm(c3 - new_c1))
         offset = far_side_offset(ab, z, side, new_c1, inward, length, m)
-        if offset is not None and abs(offset + rim - rear.end) <= m.front_face_agreement:
+        agree = offset is not None and abs(offset + rim - rear.end) <= m.front_face_agreement
+        if offset is not None and not agree and offset + rim > rear.end:
+            # the walk ended short of the far side: its rim seen from above, unbroken up to the
+            # far side's face, says the rear panel runs on to it
+            z_rim = side.info.get("rim_height", side.height)
+            span = (rear.end - m.rear_side_clearance, offset - m.rear_side_clearance)
+            reach = rim_reach(ab, z, side, new_c1, inward, span, scanner, z_rim, rim, m)
+            rear.info["rim_reach"] = round(reach, 3)
+            agree = reach >= RIM_REACH
+        if agree and offset is not None:
             rear.info["far_side_offset"] = round(offset, 4)
             rear.info["end_walk"] = round(rear.end, 4)
             c2 = new_c1 + (offset + rim) * inward
             rear.end = float(np.linalg.norm(c2 - new_c1))
+        rear.info["coverage_face"] = round(rear.coverage, 3)
+        z_rim = side.info.get("rim_height", side.height)
+        strip = panel_strip_coverage(rear, ab, z, new_c1, z_rim, rim, m)
+        rear.coverage = max(rear.coverage, strip)
     return new_c1, c2, c3
