@@ -22,6 +22,8 @@ from truckloc_gui.controllers.scan import ScanController, SliceBatch
 from truckloc_gui.errors_ui import ErrorReporter
 from truckloc_gui.i18n import current_language, install_translators, refusal_text
 from truckloc_gui.overlays import draw_result, draw_sampling_progress, draw_site
+from truckloc_gui.plan_rows import plan_heights as _plan_heights
+from truckloc_gui.plan_rows import plan_points as _plan_points
 from truckloc_gui.records_view import attach_records
 from truckloc_gui.refusal_advice import refused_message
 from truckloc_gui.retranslate import retranslate_tree, say_again
@@ -459,28 +461,6 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
                 return
         self.shutdown()
         event.accept()
-
-
-def _plan_points(result: Any) -> np.ndarray | None:
-    if result is None or not result.ok:
-        return None
-    pts = (
-        result.sampling_points_arm
-        if result.sampling_points_arm is not None
-        else result.sampling_points
-    )
-    return None if pts is None else np.asarray(pts)
-
-
-def _plan_heights(result: Any) -> np.ndarray | None:
-    """(K, 2) surface and depth-limit z beside _plan_points: arm frame when those are."""
-    if result is None or not result.ok or not getattr(result, "sampling", None):
-        return None
-    if result.sampling_points_arm is not None and result.sampling_surface_arm is not None:
-        return np.column_stack(
-            [result.sampling_surface_arm[:, 2], result.sampling_depth_limit_arm[:, 2]]
-        )
-    return np.array([[e["surface_z"], e["depth_limit_z"]] for e in result.sampling])
 
 
 def _display_plane(site: Any) -> tuple[np.ndarray | None, float]:

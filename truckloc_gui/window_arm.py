@@ -12,6 +12,7 @@ from core.errors import DeviceDisconnected
 from hardware.arm import messages as arm_msg
 from hardware.protocols import DeviceState, PlanProgress
 from truckloc_gui.controllers.flow import Step
+from truckloc_gui.plan_rows import plan_heights, plan_points
 from truckloc_gui.widgets.operator_panel import PLAN_CUT
 
 
@@ -62,10 +63,9 @@ class WindowArm:
         self.reporter.report(err, self.tr("Sampling arm"))
 
     def _show_plan_cut(self, done: int, count: int) -> None:
-        from truckloc_gui.main_window import _plan_heights, _plan_points
 
         result = self.flow.result
-        self.operator.show_plan(_plan_points(result), done, PLAN_CUT, _plan_heights(result))
+        self.operator.show_plan(plan_points(result), done, PLAN_CUT, plan_heights(result))
         self.operator.show_plan_cut(done, count)
 
     @Slot(object)
