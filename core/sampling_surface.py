@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.grid_ops import distance_to, max_filter, min_filter_weighted, nearest_valid
+from core.grid_ops import distance_to, min_filter_weighted, nearest_valid
 
 CELL = 0.05  # m, grid cell along the length and the width
 INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
@@ -20,7 +20,6 @@ STEP0 = 0.06  # m: a bump smaller than this is surface (scan noise)
 SURFACE_BAND = 0.15  # m above the lower envelope that is still grain (noise, a rough surface)
 SURFACE_TRIM = 0.07  # m either side of the grain's mean level: its points (about 3 sigma of noise)
 OBSTACLE_HEIGHT = 0.12  # m above the grain surface: a point higher stands on it
-SPECK = 3  # cells: an unseen hole narrower than this is a gap between returns, not a shadow
 
 OBSTACLE_MIN_POINTS = 4  # others in the 15 cm block around a point of a solid (not dust)
 EDGE_BAND = (-0.05, 0.02)  # m off the side panel's outer face (negative: outward) for its edge
@@ -72,7 +71,7 @@ class InsideGrid:
     ``ground`` (nl, nw) the grain surface's lower envelope (every cell, filled); ``surf_sum`` and
     ``surf_n`` the grain points' heights summed and counted per cell; ``obstacle`` the cells
     something stands in; ``clearance`` metres from each cell's centre to the nearest obstacle
-    cell's centre (inf: none); ``seen`` the cells any point above the floor fell in.
+    cell's centre (inf: none).
     """
 
     frame: CompartmentFrame
@@ -85,7 +84,6 @@ class InsideGrid:
     obstacle_lw: np.ndarray  # (P, 2) the obstacle points, l, w metres
     obstacle_h: np.ndarray  # (P,) their height above the grain surface
     obstacle_z: np.ndarray  # (P,) their height in the site frame
-    seen: np.ndarray  # (nl, nw) bool
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -137,7 +135,7 @@ def inside_grid(
         empty = np.zeros((nl, nw))
         return InsideGrid(frame, empty, empty, empty, np.zeros((nl, nw, 2)), empty.astype(bool),
                           np.full((nl, nw), np.inf), np.zeros((0, 2)), np.zeros(0),
-                          np.zeros(0), seen)  # fmt: skip
+                          np.zeros(0))  # fmt: skip
     ground = _slope_ground(np.where(seen, zmin.reshape(nl, nw), 0.0), seen)
     # the surface's own level (the envelope is the noise's low side), then only the points near
     # that level: a post's foot or a sack's edge just above the band does not lift it
@@ -169,7 +167,6 @@ def inside_grid(
         obstacle_lw=high_lw[linked].astype(np.float64),
         obstacle_h=above[solid],
         obstacle_z=z[solid],
-        seen=seen,
     )
 
 
@@ -255,17 +252,6 @@ def surface_at(
 def clearance_map(grid: InsideGrid) -> np.ndarray:
     """Per cell, metres from its centre to the nearest obstacle cell's centre (inf: none)."""
     return grid.clearance
-
-
-def seen_around(grid: InsideGrid, keep_out: float) -> np.ndarray:
-    """Per cell, whether the scan saw everything within ``keep_out`` of its centre: a shadow
-    may hide something standing in it, and a roll's top seen as a strip between its own and a
-    panel's shadow is then no place for a probe. Outside the grid (the panels) counts as seen;
-    the cell-centre convention is the clearance's."""
-    shadow = max_filter(~max_filter(grid.seen, SPECK), SPECK)
-    if not shadow.any():
-        return np.ones(grid.shape, dtype=bool)
-    return distance_to(shadow) * CELL - CELL * np.sqrt(2.0) > keep_out
 
 
 def _clearance(obstacle: np.ndarray) -> np.ndarray:

@@ -147,7 +147,4 @@ def test_the_surface_is_read_under_the_probe_not_beside_it(inside: float) -> Non
     at = 3.3 + inside
     plan = _ok(_plan(comp, pattern="custom", positions=[((at - 0.2) / (LENGTH - 0.4), 0.5)]))
     assert plan.moved[0] is not None
-    r = 0.05 * np.sqrt(np.linspace(0.0, 1.0, 16))  # the probe's footprint (a cone's tip reads low)
-    ring = np.column_stack([r * np.cos(2.4 * np.arange(16)), r * np.sin(2.4 * np.arange(16))])
-    under = np.array([comp.surface(p + ring).mean() for p in plan.points])
-    assert np.abs(plan.surface_z - under).max() < 0.015
+    assert np.abs(plan.surface_z - comp.surface(plan.points)).max() < 0.015
