@@ -392,15 +392,6 @@ def _refine(
         # side's outer face runs on behind c1), taken for the rear and the far side alike
         step = rear_extent(side, new_c1, scanner, m)
         thickness = rim if rim is not None else step
-        rough, edge = side.info.get("thickness_rough"), side.info.get("thickness_edge")
-        readings = [r for r in (rough, edge) if r is not None]
-        plausible = [m.min_thickness <= r <= m.max_thickness for r in readings]
-        agree = len(readings) == 2 and abs(readings[0] - readings[1]) <= m.thickness_agreement
-        if rim is not None and agree and all(plausible):
-            # three readings of one panel's thickness: the median outvotes one thrown off (the
-            # rim's strip widened by grain just under it); a step reading under the thinnest
-            # panel is the step's few points coming out short, and is not used
-            thickness = float(np.median([rim, *readings]))
         rear.info["thickness_step"] = round(step, 4)
         rear.info["thickness_rim"] = None if rim is None else round(rim, 4)
         rear.info["seen_from_inside"] = bool(
