@@ -418,119 +418,119 @@ Correct the file or value and try again.</source>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="44" />
+        <location filename="../../truckloc_gui/main_window.py" line="46" />
         <source>truckloc — grain truck sampling station</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="65" />
+        <location filename="../../truckloc_gui/main_window.py" line="67" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="70" />
+        <location filename="../../truckloc_gui/main_window.py" line="72" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="386" />
+        <location filename="../../truckloc_gui/main_window.py" line="388" />
         <source>Technician mode needs the history's technician accounts, and the history is not open: %s</source>
         <translation>技术员模式需要历史记录中的技术员账户，但历史记录未打开：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="396" />
+        <location filename="../../truckloc_gui/main_window.py" line="398" />
         <source>Not signed in: technician mode stays locked.</source>
         <translation>未登录：技术员模式保持锁定。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="455" />
+        <location filename="../../truckloc_gui/main_window.py" line="457" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="156" />
-        <location filename="../../truckloc_gui/main_window.py" line="239" />
+        <location filename="../../truckloc_gui/main_window.py" line="158" />
+        <location filename="../../truckloc_gui/main_window.py" line="241" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="161" />
+        <location filename="../../truckloc_gui/main_window.py" line="163" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="120" />
+        <location filename="../../truckloc_gui/main_window.py" line="122" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="119" />
+        <location filename="../../truckloc_gui/main_window.py" line="121" />
         <location filename="../../truckloc_gui/session.py" line="40" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="95" />
+        <location filename="../../truckloc_gui/main_window.py" line="97" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="115" />
+        <location filename="../../truckloc_gui/main_window.py" line="117" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="136" />
+        <location filename="../../truckloc_gui/main_window.py" line="138" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="146" />
+        <location filename="../../truckloc_gui/main_window.py" line="148" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="198" />
+        <location filename="../../truckloc_gui/main_window.py" line="200" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="209" />
+        <location filename="../../truckloc_gui/main_window.py" line="211" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="229" />
+        <location filename="../../truckloc_gui/main_window.py" line="231" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="238" />
+        <location filename="../../truckloc_gui/main_window.py" line="240" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="244" />
+        <location filename="../../truckloc_gui/main_window.py" line="246" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="255" />
+        <location filename="../../truckloc_gui/main_window.py" line="257" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="264" />
+        <location filename="../../truckloc_gui/main_window.py" line="266" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="268" />
+        <location filename="../../truckloc_gui/main_window.py" line="270" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="278" />
+        <location filename="../../truckloc_gui/main_window.py" line="280" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
@@ -540,52 +540,52 @@ Correct the file or value and try again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="288" />
+        <location filename="../../truckloc_gui/main_window.py" line="290" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="295" />
+        <location filename="../../truckloc_gui/main_window.py" line="297" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="318" />
+        <location filename="../../truckloc_gui/main_window.py" line="320" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="323" />
+        <location filename="../../truckloc_gui/main_window.py" line="325" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="331" />
+        <location filename="../../truckloc_gui/main_window.py" line="333" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="342" />
+        <location filename="../../truckloc_gui/main_window.py" line="344" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="345" />
+        <location filename="../../truckloc_gui/main_window.py" line="347" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="348" />
+        <location filename="../../truckloc_gui/main_window.py" line="350" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="361" />
+        <location filename="../../truckloc_gui/main_window.py" line="363" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="455" />
+        <location filename="../../truckloc_gui/main_window.py" line="457" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -1659,23 +1659,23 @@ Correct the file or value and try again.</source>
 <context>
     <name>WindowArm</name>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="36" />
+        <location filename="../../truckloc_gui/window_arm.py" line="37" />
         <source>Arm link lost after %d of %d points, for %d s; waiting up to %d s for it. The machine may still be running: keep clear.</source>
         <translation>已扦样 %d / %d 个点后机械臂连接中断，已 %d 秒；最多等待 %d 秒。设备可能仍在运行：请远离。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="45" />
+        <location filename="../../truckloc_gui/window_arm.py" line="46" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="46" />
-        <location filename="../../truckloc_gui/window_arm.py" line="62" />
+        <location filename="../../truckloc_gui/window_arm.py" line="47" />
+        <location filename="../../truckloc_gui/window_arm.py" line="63" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="56" />
+        <location filename="../../truckloc_gui/window_arm.py" line="57" />
         <source>Plan cut after %d of %d points: the arm link was lost. Check the machine (it may still be running the plan), then press Connect.</source>
         <translation>计划在 %d / %d 个点后中断：机械臂连接丢失。请检查设备（它可能仍在执行该计划），然后点“连接”。</translation>
     </message>
