@@ -25,12 +25,12 @@ import argparse
 import json
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
-from accuracy_report import print_report  # the sibling module: bench/ is run as scripts
+from accuracy_report import print_report  # the sibling modules: bench/ is run as scripts
+from pools import case_pool
 
 from core.formats import load_cloud
 from core.locate import locate
@@ -280,7 +280,7 @@ def main(argv: list[str] | None = None) -> int:
     rows: dict[str, list[dict]] = {}
     start = time.perf_counter()
     jobs = max(1, args.jobs)
-    with ProcessPoolExecutor(max_workers=jobs) if jobs > 1 else _Serial() as pool:
+    with case_pool(jobs) as pool:
         done = pool.map(run_case, todo, [args.density] * len(todo), [forced] * len(todo))
         for row in done:
             rows.setdefault(row["case"].group, []).append(row)
@@ -290,19 +290,6 @@ def main(argv: list[str] | None = None) -> int:
     print(f"density {args.density}, {scenes} scenes, {time.perf_counter() - start:.0f} s")
     print_report(rows, TOLERANCE)
     return 0
-
-
-class _Serial:
-    """Stands in for a process pool with one job (same map, no processes)."""
-
-    def __enter__(self) -> _Serial:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        return None
-
-    def map(self, fn, *iterables):  # type: ignore[no-untyped-def]
-        return map(fn, *iterables)
 
 
 if __name__ == "__main__":

@@ -16,10 +16,10 @@ from __future__ import annotations
 import argparse
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
 import numpy as np
+from pools import case_pool  # the sibling module: bench/ is run as scripts
 
 from core.locate import locate
 from core.reasons import Reason
@@ -190,7 +190,7 @@ def plan_cpu(roi: np.ndarray, corners: np.ndarray, cfg: SamplingConfig, repeats:
 def run(n: int, density: float, jobs: int = 1) -> int:
     rows = []
     t_start = time.perf_counter()
-    with ProcessPoolExecutor(max_workers=jobs) if jobs > 1 else _Serial() as pool:
+    with case_pool(jobs) as pool:
         for row in pool.map(run_one, range(n), [density] * n):
             rows.append(row)
             print(_line(row["i"], row), flush=True)
@@ -199,19 +199,6 @@ def run(n: int, density: float, jobs: int = 1) -> int:
     plan_times = [r["plan_time"] for r in rows if r["ok"]]
     print_summary(rows, gaps, plan_times, density, time.perf_counter() - t_start)
     return 0
-
-
-class _Serial:
-    """Stands in for a process pool with one job (same map, no processes)."""
-
-    def __enter__(self) -> _Serial:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        return None
-
-    def map(self, fn, *iterables):  # type: ignore[no-untyped-def]
-        return map(fn, *iterables)
 
 
 def _line(i: int, row: dict) -> str:
