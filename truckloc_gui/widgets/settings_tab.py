@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from hardware.modbus_line import machine_ports
 from truckloc_gui.widgets.sampling_form import SamplingForm, SettingError
 
 METHOD_CONTEXT = "MethodParameters"  # the catalogue's context of the method parameters' names
@@ -256,13 +257,6 @@ def _dspin(lo: float, hi: float, step: float, decimals: int) -> QDoubleSpinBox:
     w.setSingleStep(step)
     w.setDecimals(decimals)
     return w
-
-
-def machine_ports() -> list[str]:
-    """Serial ports this machine has (pyserial's list), by device name."""
-    from serial.tools import list_ports
-
-    return sorted(p.device for p in list_ports.comports())
 
 
 def _port_combo() -> QComboBox:
