@@ -96,3 +96,14 @@ def switch_language(window, qtbot, code: str) -> None:  # type: ignore[no-untype
     action.trigger()
     qtbot.waitUntil(lambda: window.language == code, timeout=5000)
     assert current_language() == code
+
+
+def locate_passed(window, qtbot, cloud) -> None:  # type: ignore[no-untyped-def]
+    """Show the cloud, press Locate and wait until the truck has passed its checks."""
+    from truckloc_gui.controllers.flow import Step
+
+    window.show_cloud(cloud)
+    window.flow.set_cloud(cloud)
+    window.operator.locate_button.click()
+    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
+    assert window.flow.step == Step.PASSED, window.flow.result.error

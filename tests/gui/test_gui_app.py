@@ -6,7 +6,7 @@ from __future__ import annotations
 import sys
 import threading
 
-from guihelpers import fast_station, passing_sim
+from guihelpers import fast_station, locate_passed, passing_sim
 
 from core.errors import DeviceTimeout
 from truckloc_gui.controllers.flow import Step
@@ -67,11 +67,7 @@ def test_abort_mid_plan(window, qtbot):  # type: ignore[no-untyped-def]
     station = fast_station(seed=seed)
     station.sim.seconds_per_point = 0.5
     open_station(window, station=station)
-    window.show_cloud(sim.cloud)
-    window.flow.set_cloud(sim.cloud)
-    window.operator.locate_button.click()
-    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
-    assert window.flow.step == Step.PASSED
+    locate_passed(window, qtbot, sim.cloud)
     window.operator.send_button.click()
     qtbot.waitUntil(lambda: window.flow.done_count >= 1, timeout=10_000)
     window.operator.abort_button.click()

@@ -9,7 +9,7 @@ import os
 from pathlib import Path
 
 import pytest
-from guihelpers import fast_station, passing_sim, switch_language
+from guihelpers import fast_station, locate_passed, passing_sim, switch_language
 
 from hardware.protocols import DeviceState
 from truckloc_gui.controllers.flow import Step
@@ -30,11 +30,7 @@ def test_arm_lost_mid_plan_leads_to_the_machine_and_connect(window, qtbot, seede
     station.sim.seconds_per_point = 0.5  # slow enough to pull the cable between two points
     station.arm.link_lost_timeout = 3.0
     open_station(window, station=station)
-    window.show_cloud(sim.cloud)
-    window.flow.set_cloud(sim.cloud)
-    window.operator.locate_button.click()
-    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
-    assert window.flow.step == Step.PASSED, window.flow.result.error
+    locate_passed(window, qtbot, sim.cloud)
     count = len(window.flow.result.sampling_points_arm)
     window.operator.send_button.click()
     qtbot.waitUntil(lambda: window.flow.done_count >= 1, timeout=10_000)

@@ -6,7 +6,7 @@ said in Chinese from their message ids."""
 from __future__ import annotations
 
 import pytest
-from guihelpers import fast_station, passing_sim, switch_language
+from guihelpers import fast_station, locate_passed, passing_sim, switch_language
 
 from core.reasons import REASONS
 from hardware.arm import depth_block as db
@@ -26,11 +26,7 @@ def _older_station_window(window, qtbot, seeded, mode: str):  # type: ignore[no-
     station.sim.arm_depth_block = False  # the simulated controller's older register map
     station.arm.depth_block = mode
     open_station(window, station=station)
-    window.show_cloud(sim.cloud)
-    window.flow.set_cloud(sim.cloud)
-    window.operator.locate_button.click()
-    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
-    assert window.flow.step == Step.PASSED, window.flow.result.error
+    locate_passed(window, qtbot, sim.cloud)
     assert window.flow.result.sampling_surface_arm is not None  # the plan has depth limits
     return window
 
@@ -70,11 +66,7 @@ def test_arm_link_lost_mid_plan_said_in_chinese(window, qtbot, seeded, english_a
     station = fast_station(seed=seed)
     station.sim.seconds_per_point = 0.5  # slow enough to pull the cable between two points
     open_station(window, station=station)
-    window.show_cloud(sim.cloud)
-    window.flow.set_cloud(sim.cloud)
-    window.operator.locate_button.click()
-    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
-    assert window.flow.step == Step.PASSED, window.flow.result.error
+    locate_passed(window, qtbot, sim.cloud)
     switch_language(window, qtbot, "zh_CN")
     window.operator.send_button.click()
     qtbot.waitUntil(lambda: window.flow.done_count >= 1, timeout=10_000)

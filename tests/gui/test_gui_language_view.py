@@ -10,11 +10,10 @@ import re
 
 import numpy as np
 import pytest
-from guihelpers import ARTIFACTS, passing_sim, switch_language
+from guihelpers import ARTIFACTS, locate_passed, passing_sim, switch_language
 from PySide6.QtWidgets import QApplication, QFormLayout, QLabel
 
 from core.reasons import REASONS
-from truckloc_gui.controllers.flow import Step
 from truckloc_gui.i18n import translate_message
 from truckloc_gui.i18n_zh import ZH_CN, ZH_CN_REASONS
 
@@ -28,11 +27,7 @@ def _located(window, qtbot):  # type: ignore[no-untyped-def]
     site.arm.transform = np.eye(4)
     window.resize(1600, 960)
     window.set_site(site)
-    window.show_cloud(sim.cloud)
-    window.flow.set_cloud(sim.cloud)
-    window.operator.locate_button.click()
-    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
-    assert window.flow.step == Step.PASSED, window.flow.result.error
+    locate_passed(window, qtbot, sim.cloud)
     window.view.render_now()
     return window.flow.result
 

@@ -6,10 +6,8 @@ from __future__ import annotations
 import copy
 
 import numpy as np
-from guihelpers import ARTIFACTS, passing_sim
+from guihelpers import ARTIFACTS, locate_passed, passing_sim
 from PySide6.QtGui import QImage
-
-from truckloc_gui.controllers.flow import Step
 
 
 def test_screenshot_after_located_truck(window, qtbot):  # type: ignore[no-untyped-def]
@@ -17,11 +15,7 @@ def test_screenshot_after_located_truck(window, qtbot):  # type: ignore[no-untyp
     site = copy.deepcopy(sim.site)
     site.arm.transform = np.eye(4)
     window.set_site(site)
-    window.show_cloud(sim.cloud)
-    window.flow.set_cloud(sim.cloud)
-    window.operator.locate_button.click()
-    qtbot.waitUntil(lambda: window.flow.step != Step.LOCATING, timeout=60_000)
-    assert window.flow.step == Step.PASSED, window.flow.result.error
+    locate_passed(window, qtbot, sim.cloud)
     window.view.render_now()
     ARTIFACTS.mkdir(exist_ok=True)
     path = ARTIFACTS / "gui_located.png"
