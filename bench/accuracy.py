@@ -15,6 +15,7 @@ truck stopped, and a table of refusals by check and group. Numbers only, no pass
     .venv/bin/python bench/accuracy.py --density 0.3 --jobs 2
     .venv/bin/python bench/accuracy.py --external ../shared/data/external
     .venv/bin/python bench/accuracy.py --group random --load heaps --stop 0.2 -v
+    .venv/bin/python bench/accuracy.py --seed 7120 --seed 7545 --density 0.3 -v
     .venv/bin/python bench/accuracy.py --sensors       # also 20 trucks under 5 other sensor
                                                        # settings (is the method tuned to one?)
 """
@@ -244,6 +245,7 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--density", type=float, default=1.0, help="scan density 0..1")
     parser.add_argument("--random", type=int, default=50, help="number of random trucks")
     parser.add_argument("--group", action="append", help="only these groups")
+    parser.add_argument("--seed", type=int, action="append", help="only these seeds (repeat)")
     parser.add_argument("--jobs", type=int, default=1, help="cases run in parallel")
     parser.add_argument(
         "--external", type=Path, metavar="DIR", help="score the scans in DIR instead"
@@ -277,6 +279,8 @@ def main(argv: list[str] | None = None) -> int:
         todo += external_cases(args.external)
     if args.group:
         todo = [c for c in todo if c.group in args.group]
+    if args.seed:
+        todo = [c for c in todo if c.seed in args.seed]
     rows: dict[str, list[dict]] = {}
     start = time.perf_counter()
     jobs = max(1, args.jobs)
