@@ -9,13 +9,14 @@ from pathlib import Path
 from typing import Any
 
 from core.errors import InputError, ScanError
+from core.reasons import M_SCAN_TRUNCATED
 
 
 def check_records_fit(path: Path, offset: int, count: int, itemsize: int, kind: str) -> None:
     """Refuse a header that promises more records than the file holds, before allocating them."""
     available = max(path.stat().st_size - offset, 0) // max(itemsize, 1)
     if count > available:
-        raise ScanError(f"truncated {kind}: header says {count} points, file holds {available}")
+        raise ScanError.of(M_SCAN_TRUNCATED, kind=kind, count=count, available=available)
 
 
 def _new_file_mode(path: Path) -> int:

@@ -12,6 +12,7 @@ from core.cloud import Cloud, make_cloud, split_columns
 from core.errors import ScanError
 from core.fileio import check_records_fit
 from core.pcd import read_pcd
+from core.reasons import M_SCAN_IN_FILE, M_SCAN_NOT_FOUND
 
 
 def load_cloud(path: str | Path) -> Cloud:
@@ -35,14 +36,16 @@ def load_cloud(path: str | Path) -> Cloud:
             f"{path}: unknown scan format {path.suffix!r} (use .pcd .ply .las .laz .npy or .npz)"
         )
     if not path.exists():
-        raise ScanError(f"{path}: scan file not found")
+        raise ScanError.of(M_SCAN_NOT_FOUND, path=str(path))
     if path.is_dir():
         raise ScanError(f"{path}: is a folder, not a scan file")
     try:
         cloud = reader(path)
     except ScanError as err:
         msg = str(err)
-        raise ScanError(msg if msg.startswith(str(path)) else f"{path}: {msg}") from err
+        if msg.startswith(str(path)):
+            raise ScanError(msg, msg_id=err.msg_id, figures=err.figures) from err
+        raise ScanError.of(M_SCAN_IN_FILE, path=str(path), detail=err) from err
     except MemoryError:
         raise
     except OSError as err:

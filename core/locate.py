@@ -38,7 +38,7 @@ from core.inside import (
 from core.lines import intersect
 from core.panel_top import top_profile, top_step_at
 from core.rear_rim import RIM_REACH, outer_face_from_rim, panel_strip_coverage, rim_reach
-from core.reasons import Reason, register
+from core.reasons import M_ROI_EMPTY, Reason, register
 from core.result import LocateResult, write_result_json
 from core.roi import crop_roi, derive_layout, roi_frame
 from core.sampling_plan import plan_sampling, result_fields
@@ -105,10 +105,7 @@ def locate(
         frame = roi_frame(roi_site[:, :2])
         pts = crop_roi(cloud, lev, frame, site.roi.min_height, m.max_height)
         if pts.xyz.shape[0] == 0:
-            raise InputError(
-                f"the ROI holds no scan points higher than min_height = {site.roi.min_height} m "
-                "above the ground: check [roi] corners and [ground] against this scan"
-            )
+            raise InputError.of(M_ROI_EMPTY, min_height=site.roi.min_height)
         scanner_xy = lev.to_site(np.zeros((1, 3)))[0, :2]
         layout = derive_layout(frame, site.layout, scanner_xy)
         ab = frame.to_local(pts.xyz[:, :2])

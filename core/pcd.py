@@ -14,6 +14,7 @@ import numpy as np
 from core.cloud import Cloud, cast_field, make_cloud, split_columns
 from core.errors import ScanError
 from core.fileio import atomic_write, check_records_fit
+from core.reasons import M_NOT_PCD, M_NOT_PCD_EMPTY, M_SCAN_TRUNCATED
 
 METADATA_TAG = "# truckloc-metadata "
 
@@ -116,7 +117,7 @@ def check_looks_like_pcd(path: Path, start: bytes) -> None:
     header's first line that is not a comment is one of its keywords."""
     text = start.removeprefix(b"\xef\xbb\xbf")
     if not text.strip():
-        raise ScanError(f"{path} is not a PCD file (it is empty)")
+        raise ScanError.of(M_NOT_PCD_EMPTY, path=str(path))
     lines = text.split(b"\n")
     for line in lines[:-1] if len(lines) > 1 else lines:  # the last may be cut at 512 bytes
         line = line.strip()
@@ -128,7 +129,7 @@ def check_looks_like_pcd(path: Path, start: bytes) -> None:
     else:
         return  # only comments so far: the header parser judges the rest
     first = text.strip().split(b"\n", 1)[0][:40].decode("utf-8", "replace").strip()
-    raise ScanError(f"{path} is not a PCD file (it starts with {first!r})")
+    raise ScanError.of(M_NOT_PCD, path=str(path), first=first)
 
 
 def read_pcd(path: Path) -> Cloud:
@@ -142,8 +143,8 @@ def read_pcd(path: Path) -> Cloud:
             fh.seek(header.data_offset)
             data = np.fromfile(fh, dtype=header.dtype, count=header.points)
             if data.shape[0] < header.points:
-                raise ScanError(
-                    f"truncated PCD: header says {header.points} points, file holds {data.shape[0]}"
+                raise ScanError.of(
+                    M_SCAN_TRUNCATED, kind="PCD", count=header.points, available=data.shape[0]
                 )
         elif header.data == "binary_compressed":
             fh.seek(header.data_offset)
@@ -244,8 +245,8 @@ def _read_pcd_ascii(body: bytes, header: _PcdHeader) -> np.ndarray:
     text = body.decode("ascii", errors="replace").split()
     values = np.array(text[: ncols * header.points], dtype=np.float64) if text else np.empty(0)
     if values.size < ncols * header.points:
-        raise ScanError(
-            f"truncated PCD: header says {header.points} points, file holds {values.size // ncols}"
+        raise ScanError.of(
+            M_SCAN_TRUNCATED, kind="PCD", count=header.points, available=values.size // ncols
         )
     table = values.reshape(header.points, ncols)
     out = np.empty(header.points, dtype=header.dtype)

@@ -9,6 +9,16 @@ import re
 from typing import Any
 
 from core.errors import SiteError
+from core.reasons import (
+    M_NOT_A_CHOICE,
+    M_NOT_A_NUMBER,
+    M_NOT_POSITIVE,
+    M_SITE_AT,
+    M_SITE_AT_LINE,
+    M_UNKNOWN_KEY,
+    M_UNKNOWN_KEY_CLOSE,
+    Reason,
+)
 
 HEADER = re.compile(r"^\[\[?\s*([A-Za-z_\"'][^\]]*)\]\]?\s*(#.*)?$")
 
@@ -36,20 +46,29 @@ class SiteReader:
                     return number
         return None
 
-    def fail(self, table: str | None, key: str | None, message: str) -> SiteError:
+    def fail(self, table: str | None, key: str | None, message: str | Reason) -> SiteError:
+        """The error naming the file, line and key; a registered ``Reason`` as the message
+        gives it a message id, so the window can say it in the operator's language."""
         where = f"{table}.{key}" if table and key else (key or f"[{table}]")
         number = self.line_of(table, key)
-        at = f", line {number}" if number else ""
-        return SiteError(f"{self.path}{at}: {where}: {message}")
+        if not isinstance(message, Reason):
+            at = f", line {number}" if number else ""
+            return SiteError(f"{self.path}{at}: {where}: {message}")
+        if number:
+            return SiteError.of(
+                M_SITE_AT_LINE, path=self.path, line=number, where=where, detail=message
+            )
+        return SiteError.of(M_SITE_AT, path=self.path, where=where, detail=message)
 
 
 def number(r: SiteReader, table: str, key: str, value: Any, *, positive: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise r.fail(table, key, f"must be a number, got {type(value).__name__} {value!r}")
+        kind = type(value).__name__
+        raise r.fail(table, key, Reason(M_NOT_A_NUMBER, {"kind": kind, "value": value}))
     if not math.isfinite(float(value)):
         raise r.fail(table, key, "must be a finite number")
     if positive and value <= 0:
-        raise r.fail(table, key, f"must be greater than 0, got {value}")
+        raise r.fail(table, key, Reason(M_NOT_POSITIVE, {"value": value}))
     return float(value)
 
 
@@ -67,13 +86,16 @@ def check_keys(r: SiteReader, table: str | None, data: dict[str, Any], allowed: 
             import difflib  # only for a misspelt key: not a cost of every start
 
             close = difflib.get_close_matches(key, allowed, n=1)
-            hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(allowed)})"
-            raise r.fail(table, key, f"unknown key{hint}")
+            hint = (
+                Reason(M_UNKNOWN_KEY_CLOSE, {"close": close[0]})
+                if close
+                else Reason(M_UNKNOWN_KEY, {"known": ", ".join(allowed)})
+            )
+            raise r.fail(table, key, hint)
 
 
 def choice(r: SiteReader, table: str, key: str, value: Any, choices: tuple[str, ...]) -> str:
     if not isinstance(value, str) or value not in choices:
-        raise r.fail(
-            table, key, f"must be one of {', '.join(repr(c) for c in choices)}, got {value!r}"
-        )
+        said = ", ".join(repr(c) for c in choices)
+        raise r.fail(table, key, Reason(M_NOT_A_CHOICE, {"choices": said, "value": value}))
     return value

@@ -22,6 +22,8 @@ from core.errors import (
     ProtocolError,
     TruckLocError,
 )
+from core.reasons import M_ROI_EMPTY
+from hardware.arm.depth_block import M_REQUIRED as M_DEPTH_REQUIRED
 from hardware.arm.messages import M_LOST_DURING
 from hardware.modbus_line import M_PORT_MISSING, machine_ports
 from truckloc_gui.i18n import error_text
@@ -61,6 +63,18 @@ def user_message(err: BaseException, device: str | None = None) -> tuple[str, st
             )
             % (dev, (err.figures or {}).get("port", "?"), _ports_here(), where_ports_are_set())
         )
+    if isinstance(err, DeviceError) and err.msg_id == M_DEPTH_REQUIRED:
+        return QCoreApplication.translate(
+            "Errors", "Arm controller does not match the station"
+        ), QCoreApplication.translate(
+            "Errors",
+            "Nothing was sent to the arm. This is a setting that does not match, not a fault of "
+            "the arm: the station file requires depth limits for every point ([arm] depth_block "
+            '= "required"), and the arm controller\'s program has no registers for them. A '
+            "technician either loads the controller program with depth limits, or sets "
+            'depth_block = "auto" in the station file (the probe\'s depth is then left to the '
+            "controller).\n\nDetails: %s: %s",
+        ) % (dev, what)
     if isinstance(err, DeviceDisconnected):
         return QCoreApplication.translate(
             "Errors", "Device disconnected"
@@ -87,6 +101,9 @@ def user_message(err: BaseException, device: str | None = None) -> tuple[str, st
         return QCoreApplication.translate("Errors", "Device fault"), QCoreApplication.translate(
             "Errors", "%s: %s\n\nClear the fault on the device, then press Connect and try again."
         ) % (dev, what)
+    if isinstance(err, InputError) and err.msg_id == M_ROI_EMPTY:
+        details = QCoreApplication.translate("Errors", "Details")
+        return roi_misses_scan_title(), f"{roi_misses_scan()}\n\n{details}: {what}"
     if isinstance(err, TypedValueError):
         return QCoreApplication.translate("Errors", err.title), f"{err.say()}\n\n{err.advice()}"
     if isinstance(err, InputError):
@@ -111,6 +128,20 @@ def user_message(err: BaseException, device: str | None = None) -> tuple[str, st
         "Something went wrong inside truckloc (%s: %s). The details are in the log file %s. "
         "Press Next truck to start over; if it happens again, call the maintenance technician.",
     ) % (type(err).__name__, what, log_path())
+
+
+def roi_misses_scan_title() -> str:
+    return QCoreApplication.translate("Errors", "The parking rectangle does not cover this scan")
+
+
+def roi_misses_scan() -> str:
+    """An empty ROI in operator terms: the truck is not where the site file's rectangle is."""
+    return QCoreApplication.translate(
+        "Errors",
+        "The parking rectangle does not cover this scan: no part of a truck stands inside it. "
+        "Either the truck is parked outside it, or the rectangle was set for another place. "
+        "A technician sets the rectangle in Technician mode → ROI; then press Locate again.",
+    )
 
 
 def where_ports_are_set() -> str:

@@ -40,9 +40,9 @@ ZH_CN_REASONS: dict[str, str] = {
     "The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's clearance was seen; nothing to sample.": "车厢看起来是空的：没有看到底板安全距离以上超过 {depth:.2f} m 的粮层；无需扦样。",
     # device errors (hardware.modbus_line, hardware.lidar.receiver)
     "{device}: cannot open {port}: no such port on this computer (ports here: {ports})": "{device}：无法打开 {port}：本机没有此端口（本机端口：{ports}）",
-    "{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)": "{device}：无法打开 {port}：{detail}；请检查电缆和端口名称（“truckloc ports”可列出端口）",
-    "{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)": "{device}：无法打开 {port}：{detail}（Linux 伪终端不接受奇偶校验，请用校验位 N）；请检查电缆和端口名称（“truckloc ports”可列出端口）",
-    "{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)": "{device}：无法打开 {port}（{detail}）；请检查电缆和端口名称（“truckloc ports”可列出端口）",
+    "{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)": "{device}：无法打开串口 {port}。请检查电缆和端口名称（“truckloc ports”可列出端口）。系统信息：{detail}",
+    "{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)": "{device}：无法打开串口 {port}：Linux 伪终端不接受奇偶校验，请用校验位 N；并检查电缆和端口名称（“truckloc ports”可列出端口）。系统信息：{detail}",
+    "{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)": "{device}：无法打开串口 {port}。请检查电缆和端口名称（“truckloc ports”可列出端口）。系统信息：{detail}",
     "{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it": "{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口",
     "{device}: no valid answer within {timeout:g} s on {port}": "{device}：在 {port} 上 {timeout:g} 秒内没有有效应答",
     "no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address": "UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址",
@@ -72,7 +72,7 @@ ZH_CN_REASONS: dict[str, str] = {
     "{device}: refused to write registers from {address} ({reply})": "{device}：拒绝写入从 {address} 开始的寄存器（{reply}）",
     "{device}: answered {got} registers, asked for {count} (a late answer to an earlier request)": "{device}：应答了 {got} 个寄存器，请求的是 {count} 个（是对先前请求的迟到应答）",
     "{device}: the answer to writing {count} registers at {address} was not its echo (function {function}, address {echo_address}, count {echo_count}): a late answer to an earlier request": "{device}：写入 {address} 处 {count} 个寄存器的应答不是其回显（功能码 {function}，地址 {echo_address}，数量 {echo_count}）：是对先前请求的迟到应答",
-    "{device}: link to {port} lost ({detail})": "{device}：与 {port} 的连接中断（{detail}）",
+    "{device}: link to {port} lost ({detail})": "{device}：与 {port} 的连接中断。请检查电缆和电源。系统信息：{detail}",
     "{device}: {detail}": "{device}：{detail}",
     # the motor drive and its encoder (hardware.motor.messages)
     "motor speed {rpm} rpm does not fit the drive's speed register (speed_scale {scale})": "电机转速 {rpm} rpm 超出驱动器转速寄存器的范围（speed_scale {scale}）",
@@ -85,6 +85,19 @@ ZH_CN_REASONS: dict[str, str] = {
     "motor encoder stalled (moved {moved:.0f} counts in {seconds:g} s)": "电机编码器停滞（{seconds:g} 秒内只移动了 {moved:.0f} 个计数）",
     "motor not at speed: {rpm:.3f} rpm measured, {expected:g} rpm set": "电机转速不对：实测 {rpm:.3f} rpm，设定 {expected:g} rpm",
     "scan stopped: {problems}": "扫描已停止：{problems}",
+    "the ROI holds no scan points higher than min_height = {min_height} m above the ground: check [roi] corners and [ground] against this scan": "停车区域（ROI）内没有高出地面 {min_height} 米以上的扫描点：请对照此次扫描检查 [roi] 角点和 [ground] 设置",
+    "{path}: scan file not found": "{path}：找不到扫描文件",
+    "{path}: {detail}": "{path}：{detail}",
+    "truncated {kind}: header says {count} points, file holds {available}": "{kind} 文件不完整：文件头写明 {count} 个点，文件中只有 {available} 个",
+    "{path} is not a PCD file (it is empty)": "{path} 不是 PCD 文件（文件为空）",
+    "{path} is not a PCD file (it starts with {first!r})": "{path} 不是 PCD 文件（文件开头为 {first!r}）",
+    "{path}, line {line}: {where}: {detail}": "{path}，第 {line} 行：{where}：{detail}",
+    "{path}: {where}: {detail}": "{path}：{where}：{detail}",
+    "unknown key; did you mean {close!r}?": "未知的键；是否应为 {close!r}？",
+    "unknown key (known: {known})": "未知的键（可用的键：{known}）",
+    "must be a number, got {kind} {value!r}": "必须是数字，实际为 {kind} {value!r}",
+    "must be greater than 0, got {value}": "必须大于 0，实际为 {value}",
+    "must be one of {choices}, got {value!r}": "必须是 {choices} 之一，实际为 {value!r}",
 }
 
 # Words a message quotes as figures (a panel's name, a device's name), said in Chinese too.

@@ -12,6 +12,7 @@ from PySide6.QtGui import QCloseEvent
 from PySide6.QtWidgets import QApplication, QMainWindow, QMessageBox
 
 from core.errors import InputError
+from core.reasons import M_ROI_EMPTY
 from hardware.protocols import DeviceState
 from truckloc_gui import prefs
 from truckloc_gui.controllers.arm import ArmController, depth_note
@@ -50,7 +51,7 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
         self.station: Any = None
         self.station_path: Path | None = None
         self._site_label = ""
-        self.site_problem = ""  # the one-line reason the last site file could not be used
+        self.site_problem: BaseException | None = None  # why the last site file is not in use
         self._last_batch: SliceBatch | None = None
         self._jobs = JobOwner()
         self.reporter = ErrorReporter(self, dialogs=dialogs)
@@ -108,7 +109,7 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
     def set_site(self, site: Any, path: Path | None = None, *, simulated: bool = False) -> None:
         self.site = site
         if site is not None:
-            self.site_problem = ""
+            self.site_problem = None
         if path is not None:
             self.site_path = Path(path)
             prefs.set_last_site(self.site_path)
@@ -161,6 +162,11 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
     @Slot(object)
     def _on_arm_state(self, state: DeviceState) -> None:
         self._show_device(self.arm_status, self.tr("Arm"), state)
+        if state != DeviceState.DISCONNECTED and self.arm_lamp_suffix():
+            self.arm_status.setText(
+                f"  {self.tr('Arm')}: {self._state_name(state)}{self.arm_lamp_suffix()}  "
+            )
+        self.arm_status.setToolTip(self.depth_advice())
         self.operator.arm_state.setText(self.arm_status.text().strip())
 
     # ---- the operator's flow ----
@@ -276,10 +282,8 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
         draw_result(self.view, result)
         self.view.view_top()
         self.operator.show_plan(_plan_points(result), 0, heights=_plan_heights(result))
-        if result.ok:
-            self.flow.message = self.tr("Review the result, then press Send to arm.")
-        else:
-            self.flow.message = self._refused_message(result)
+        self.flow.say = self.review_line if result.ok else lambda: self._refused_message(result)
+        self.flow.message = self.flow.say()
         self._on_step(self.flow.step)
 
     def _refused_message(self, result: Any) -> str:
@@ -287,8 +291,18 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
 
     @Slot(object)
     def _on_locate_failed(self, err: BaseException) -> None:
-        self.flow.go(Step.STOPPED, self.tr("Locate failed."))
+        if getattr(err, "msg_id", None) == M_ROI_EMPTY:
+            self.flow.needs_technician = True
+            self.flow.go(Step.STOPPED, say=self._roi_misses_line)
+        else:
+            self.flow.go(Step.STOPPED, self.tr("Locate failed."))
         self.reporter.report(err)
+
+    def _roi_misses_line(self) -> str:
+        return self.tr(
+            "Locate failed: the parking rectangle does not cover this scan. Call a technician: "
+            "they set it in Technician mode → ROI, then press Locate again."
+        )
 
     @Slot()
     def send_to_arm(self) -> None:
@@ -313,28 +327,27 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
             heights=_plan_heights(self.flow.result),
         )
         draw_sampling_progress(self.view, self.flow.result, outcome.done_count, outcome.state)
+        if outcome.done:
+            self.flow.go(Step.DONE, say=lambda: self._plan_finished_line(outcome))
+        else:
+            self.flow.go(Step.STOPPED, say=lambda: self._plan_finished_line(outcome))
+
+    def _plan_finished_line(self, outcome: Any) -> str:
+        """How the plan ended and what to do, with what became of its depth limits."""
         note = depth_note(outcome)
         if outcome.done:
-            self.flow.go(
-                Step.DONE,
-                self.tr("All %d points sampled. Press Next truck.") % outcome.count + note,
-            )
-        elif outcome.state == 4:
-            self.flow.go(
-                Step.STOPPED,
+            return self.tr("All %d points sampled. Press Next truck.") % outcome.count + note
+        if outcome.state == 4:
+            return (
                 self.tr("Sampling aborted after %d of %d points.")
                 % (outcome.done_count, outcome.count)
-                + note,
+                + note
             )
-        else:
-            self.flow.go(
-                Step.STOPPED,
-                self.tr(
-                    "The arm reported fault %d after %d of %d points; clear it on the arm's panel."
-                )
-                % (outcome.fault, outcome.done_count, outcome.count)
-                + note,
-            )
+        return (
+            self.tr("The arm reported fault %d after %d of %d points; clear it on the arm's panel.")
+            % (outcome.fault, outcome.done_count, outcome.count)
+            + note
+        )
 
     @Slot()
     def abort(self) -> None:
@@ -418,7 +431,8 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
             return
         self.language = new
         retranslate_tree(self, old, new)
-        self.flow.message = say_again(self.flow.message, old, new)
+        say = self.flow.say
+        self.flow.message = say() if say is not None else say_again(self.flow.message, old, new)
         bar = self.statusBar()
         if bar.currentMessage():
             bar.showMessage(say_again(bar.currentMessage(), old, new), STATUS_AGAIN_MS)
@@ -430,7 +444,8 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
         self.operator.retranslate_plan()
         if result is not None and not result.ok and self.flow.step == Step.REFUSED:
             self.flow.message = self._refused_message(result)
-            self.operator.status_line.setText(self.flow.message)
+        if self.flow.step not in (Step.LOCATING, Step.SENDING):  # those lines follow the work
+            self._on_step(self.flow.step)
         self._on_scanner_state(self.scan_ctl.state)  # the lamps are put together from parts
         self._on_arm_state(self.arm_ctl.state)
         self.view.retranslate()

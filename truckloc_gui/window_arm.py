@@ -27,6 +27,41 @@ class WindowArm:
     def _build_arm_watch(self) -> None:
         self.arm_ctl.link_lost.connect(self._on_arm_link_lost)
         self.arm_ctl.state_changed.connect(self._on_arm_back)
+        self.arm_ctl.depth_known.connect(self._on_arm_depth_known)
+
+    def depth_advice(self) -> str:
+        """What the operator must know before Send when the controller takes no depth limits
+        (asked at connect), in the UI's language; else ''."""
+        if self.arm_ctl.depth_held is not False:
+            return ""
+        if self.arm_ctl.depth_mode == "required":
+            return self.tr(
+                "The station requires depth limits, but this arm controller does not take them: "
+                "Send will be refused. A technician loads the controller program with depth "
+                'limits, or sets [arm] depth_block = "auto" in the station file.'
+            )
+        return self.tr(
+            "This arm controller is an older program without depth limits: how deep the probe "
+            "goes is left to the controller's own logic. Have a technician load the controller "
+            "program with depth limits."
+        )
+
+    def arm_lamp_suffix(self) -> str:
+        return self.tr(" (no depth limits)") if self.arm_ctl.depth_held is False else ""
+
+    @Slot(object)
+    def _on_arm_depth_known(self, held: object) -> None:
+        self._on_arm_state(self.arm_ctl.state)
+        if held is False:
+            self.statusBar().showMessage(self.depth_advice(), 30_000)
+        if self.flow.step == Step.PASSED and not self.previewing:
+            self.flow.go(Step.PASSED, say=self.review_line)
+
+    def review_line(self) -> str:
+        """The status line of a passed truck under review."""
+        line = self.tr("Review the result, then press Send to arm.")
+        advice = self.depth_advice()
+        return f"{line} {advice}" if advice else line
 
     @Slot(object)
     def _on_arm_link_lost(self, p: PlanProgress) -> None:

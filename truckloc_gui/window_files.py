@@ -110,16 +110,16 @@ class WindowFiles:
     def site_unusable(self, err: BaseException) -> None:
         """Keep why the site file could not be used for the next action's line, when no site
         is loaded (a site loaded before stays in use)."""
-        from truckloc_gui.i18n import error_text
-
-        self.site_problem = error_text(err)
+        self.site_problem = err  # said in the language of the moment it is shown
         self._on_step(self.flow.step)
 
     def no_site_message(self) -> str:
         """What the operator reads instead of Scan's prompt while no site is usable."""
+        from truckloc_gui.i18n import error_text
+
         where = self.tr("A technician loads one: Technician mode → Files → Load site file...")
         if self.site_problem:
-            return self.tr("No usable site file (%s). %s") % (self.site_problem, where)
+            return self.tr("No usable site file (%s). %s") % (error_text(self.site_problem), where)
         return self.tr("No site file is loaded. %s") % where
 
     @Slot()

@@ -157,12 +157,15 @@ class WindowFrame:
         f.load_station_button.clicked.connect(self.load_station_dialog)
         f.save_station_button.clicked.connect(lambda: self.save_station(self.station_path))
 
-    def _show_device(self, label: QLabel, name: str, state: DeviceState) -> None:
+    def _state_name(self, state: DeviceState) -> str:
         names = {
             DeviceState.DISCONNECTED: self.tr("disconnected"),
             DeviceState.CONNECTED: self.tr("connected"),
             DeviceState.BUSY: self.tr("busy"),
             DeviceState.FAULT: self.tr("fault"),
         }
-        label.setText(f"  {name}: {names[state]}  ")
+        return names[state]
+
+    def _show_device(self, label: QLabel, name: str, state: DeviceState) -> None:
+        label.setText(f"  {name}: {self._state_name(state)}  ")
         label.setStyleSheet(f"background:{STATE_COLORS[state]}; color:black; border-radius:3px;")

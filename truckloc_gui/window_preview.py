@@ -72,7 +72,13 @@ class WindowPreview:
                 self.operator.status_line.setText(self.flow.message)
 
     def preview_status(self) -> str:
-        """The status line while a preview shows instead of the truck's plan."""
+        """The status line while a preview shows instead of the truck's plan; a refused truck
+        is never sent, whatever the settings, so it is not offered."""
+        if self.flow.step == Step.REFUSED:
+            return self.tr(
+                "A preview of new sampling settings is shown on this refused truck; it cannot be "
+                "sent to the arm whatever the settings. Apply or Cancel them in technician mode."
+            )
         return self.tr(
             "A preview of new sampling settings is shown: Apply or Cancel them in technician "
             "mode to see this truck's plan and send it."

@@ -64,17 +64,17 @@
 <context>
     <name>Errors</name>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="44" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="46" />
         <source>The device</source>
         <translation>该设备</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="47" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="49" />
         <source>Arm link lost during sampling</source>
         <translation>扦样中机械臂连接中断</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="49" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="51" />
         <source>Check the machine first: it may still be running the plan (%d of %d points were sampled when the link was lost). Then check the arm's cable and power and press Connect.
 
 Details: %s: %s</source>
@@ -83,12 +83,12 @@ Details: %s: %s</source>
 详细信息：%s：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="56" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="58" />
         <source>Serial port not found</source>
         <translation>找不到串口</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="57" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="59" />
         <source>%s: the serial port %s does not exist on this computer.
 
 Ports on this computer: %s.
@@ -101,12 +101,26 @@ Ports on this computer: %s.
 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="65" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="67" />
+        <source>Arm controller does not match the station</source>
+        <translation>机械臂控制器与站点设置不符</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/errors_ui.py" line="69" />
+        <source>Nothing was sent to the arm. This is a setting that does not match, not a fault of the arm: the station file requires depth limits for every point ([arm] depth_block = "required"), and the arm controller's program has no registers for them. A technician either loads the controller program with depth limits, or sets depth_block = "auto" in the station file (the probe's depth is then left to the controller).
+
+Details: %s: %s</source>
+        <translation>未向机械臂发送任何内容。这是设置不一致，不是机械臂故障：站点文件要求为每个点发送深度极限（[arm] depth_block = "required"），而机械臂控制器的程序没有对应的寄存器。须由技术员为控制器装入带深度极限的程序，或在站点文件中设置 depth_block = "auto"（此时扦样深度由控制器决定）。
+
+详细信息：%s：%s</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/errors_ui.py" line="79" />
         <source>Device disconnected</source>
         <translation>设备已断开</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="67" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="81" />
         <source>%s: %s
 
 Check its cable and power, then press Connect and try again.</source>
@@ -115,12 +129,12 @@ Check its cable and power, then press Connect and try again.</source>
 请检查电缆和电源，然后点“连接”并重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="71" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="85" />
         <source>Device not answering</source>
         <translation>设备无应答</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="73" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="87" />
         <source>%s: %s
 
 Check that it is switched on and that the port settings in the station file are right, then try again.</source>
@@ -129,12 +143,12 @@ Check that it is switched on and that the port settings in the station file are 
 请确认设备已开机、站点文件中的端口设置正确，然后重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="79" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="93" />
         <source>Device answered wrongly</source>
         <translation>设备应答错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="81" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="95" />
         <source>%s: %s
 
 Check the port, baud rate and unit id in the station file; if it persists, call the maintenance technician.</source>
@@ -143,12 +157,12 @@ Check the port, baud rate and unit id in the station file; if it persists, call 
 请检查站点文件中的端口、波特率和从站地址；如仍出现，请联系维护技术员。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="87" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="101" />
         <source>Device fault</source>
         <translation>设备故障</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="87" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="101" />
         <source>%s: %s
 
 Clear the fault on the device, then press Connect and try again.</source>
@@ -157,12 +171,17 @@ Clear the fault on the device, then press Connect and try again.</source>
 请在设备上清除故障，然后点“连接”并重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="93" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="105" />
+        <source>Details</source>
+        <translation>详细信息</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/errors_ui.py" line="110" />
         <source>Cannot use this input</source>
         <translation>无法使用此输入</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="95" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="112" />
         <source>%s
 
 Correct the file or value and try again.</source>
@@ -171,42 +190,52 @@ Correct the file or value and try again.</source>
 请修正文件或数值后重试。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="99" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="116" />
         <source>Cannot continue</source>
         <translation>无法继续</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="101" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="118" />
         <source>Out of memory</source>
         <translation>内存不足</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="101" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="118" />
         <source>Not enough memory; open a scan with fewer points.</source>
         <translation>内存不足；请打开点数更少的扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="106" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="123" />
         <source>File or device error</source>
         <translation>文件或设备错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="109" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="126" />
         <source>Unexpected error</source>
         <translation>意外错误</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="109" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="126" />
         <source>Something went wrong inside truckloc (%s: %s). The details are in the log file %s. Press Next truck to start over; if it happens again, call the maintenance technician.</source>
         <translation>truckloc 内部出错（%s：%s）。详细信息见日志文件 %s。请点“下一辆车”重新开始；如再次出现，请联系维护技术员。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="118" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="134" />
+        <source>The parking rectangle does not cover this scan</source>
+        <translation>停车区域没有覆盖此次扫描</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/errors_ui.py" line="139" />
+        <source>The parking rectangle does not cover this scan: no part of a truck stands inside it. Either the truck is parked outside it, or the rectangle was set for another place. A technician sets the rectangle in Technician mode → ROI; then press Locate again.</source>
+        <translation>停车区域没有覆盖此次扫描：区域内没有任何车辆部分。可能是车辆停在区域之外，或区域是为别的位置设置的。须由技术员在 技术员模式 → ROI 中设置停车区域，然后再点“定位”。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/errors_ui.py" line="149" />
         <source>A technician sets it in Technician mode → Settings → Serial ports (station file), then presses Apply ports and reconnect.</source>
         <translation>由技术员在 技术员模式 → 设置 → 串口（站点文件）中设置，然后点“应用端口并重新连接”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/errors_ui.py" line="127" />
+        <location filename="../../truckloc_gui/errors_ui.py" line="158" />
         <source>none found</source>
         <translation>未找到</translation>
     </message>
@@ -418,121 +447,116 @@ Correct the file or value and try again.</source>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="46" />
+        <location filename="../../truckloc_gui/main_window.py" line="47" />
         <source>truckloc — grain truck sampling station</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="67" />
+        <location filename="../../truckloc_gui/main_window.py" line="68" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="72" />
+        <location filename="../../truckloc_gui/main_window.py" line="73" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="388" />
+        <location filename="../../truckloc_gui/main_window.py" line="401" />
         <source>Technician mode needs the history's technician accounts, and the history is not open: %s</source>
         <translation>技术员模式需要历史记录中的技术员账户，但历史记录未打开：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="398" />
+        <location filename="../../truckloc_gui/main_window.py" line="411" />
         <source>Not signed in: technician mode stays locked.</source>
         <translation>未登录：技术员模式保持锁定。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="457" />
+        <location filename="../../truckloc_gui/main_window.py" line="472" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="158" />
-        <location filename="../../truckloc_gui/main_window.py" line="241" />
+        <location filename="../../truckloc_gui/main_window.py" line="159" />
+        <location filename="../../truckloc_gui/main_window.py" line="247" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="163" />
+        <location filename="../../truckloc_gui/main_window.py" line="164" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="122" />
+        <location filename="../../truckloc_gui/main_window.py" line="123" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="121" />
+        <location filename="../../truckloc_gui/main_window.py" line="122" />
         <location filename="../../truckloc_gui/session.py" line="40" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="97" />
+        <location filename="../../truckloc_gui/main_window.py" line="98" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="117" />
+        <location filename="../../truckloc_gui/main_window.py" line="118" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="138" />
+        <location filename="../../truckloc_gui/main_window.py" line="139" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="148" />
+        <location filename="../../truckloc_gui/main_window.py" line="149" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="200" />
+        <location filename="../../truckloc_gui/main_window.py" line="206" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="211" />
+        <location filename="../../truckloc_gui/main_window.py" line="217" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="231" />
+        <location filename="../../truckloc_gui/main_window.py" line="237" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="240" />
+        <location filename="../../truckloc_gui/main_window.py" line="246" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="246" />
+        <location filename="../../truckloc_gui/main_window.py" line="252" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="257" />
+        <location filename="../../truckloc_gui/main_window.py" line="263" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="266" />
+        <location filename="../../truckloc_gui/main_window.py" line="272" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="270" />
+        <location filename="../../truckloc_gui/main_window.py" line="276" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
-    </message>
-    <message>
-        <location filename="../../truckloc_gui/main_window.py" line="280" />
-        <source>Review the result, then press Send to arm.</source>
-        <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
     <message>
         <location filename="../../truckloc_gui/refusal_advice.py" line="47" />
@@ -540,52 +564,57 @@ Correct the file or value and try again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="290" />
+        <location filename="../../truckloc_gui/main_window.py" line="298" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="297" />
+        <location filename="../../truckloc_gui/main_window.py" line="303" />
+        <source>Locate failed: the parking rectangle does not cover this scan. Call a technician: they set it in Technician mode → ROI, then press Locate again.</source>
+        <translation>定位失败：停车区域没有覆盖此次扫描。请联系技术员：由其在 技术员模式 → ROI 中设置停车区域，然后再点“定位”。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/main_window.py" line="311" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="320" />
+        <location filename="../../truckloc_gui/main_window.py" line="339" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="325" />
+        <location filename="../../truckloc_gui/main_window.py" line="342" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="333" />
+        <location filename="../../truckloc_gui/main_window.py" line="347" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="344" />
+        <location filename="../../truckloc_gui/main_window.py" line="357" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="347" />
+        <location filename="../../truckloc_gui/main_window.py" line="360" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="350" />
+        <location filename="../../truckloc_gui/main_window.py" line="363" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="363" />
+        <location filename="../../truckloc_gui/main_window.py" line="376" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="457" />
+        <location filename="../../truckloc_gui/main_window.py" line="472" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -1250,88 +1279,88 @@ Correct the file or value and try again.</source>
 <context>
     <name>SettingsTab</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="64" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="65" />
         <source>Layout</source>
         <translation>布局</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="67" />
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="71" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="68" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="72" />
         <source>automatic</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="68" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="69" />
         <source>left</source>
         <translation>左侧</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="69" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="70" />
         <source>right</source>
         <translation>右侧</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="72" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="73" />
         <source>near</source>
         <translation>近端</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="73" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="74" />
         <source>far</source>
         <translation>远端</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="74" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="75" />
         <source>Side facing the scanner:</source>
         <translation>朝向扫描仪的一侧：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="75" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="76" />
         <source>Rear panel:</source>
         <translation>后板位置：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="77" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="78" />
         <source>ROI minimum height (m):</source>
         <translation>ROI 最低高度 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="110" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="111" />
         <source>Cancel changes</source>
         <translation>取消更改</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="92" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="93" />
         <source>Method parameters</source>
         <translation>算法参数</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="96" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="97" />
         <source>Serial ports (station file)</source>
         <translation>串口（站点文件）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="100" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="101" />
         <source>Refresh the list of ports</source>
         <translation>刷新端口列表</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="101" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="102" />
         <source>Sampling arm:</source>
         <translation>扦样机械臂：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="102" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="103" />
         <source>Scanner motor:</source>
         <translation>扫描仪电机：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="104" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="105" />
         <source>Apply ports and reconnect</source>
         <translation>应用端口并重新连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="109" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="110" />
         <source>Apply settings</source>
         <translation>应用设置</translation>
     </message>
@@ -1659,28 +1688,48 @@ Correct the file or value and try again.</source>
 <context>
     <name>WindowArm</name>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="37" />
+        <location filename="../../truckloc_gui/window_arm.py" line="39" />
+        <source>The station requires depth limits, but this arm controller does not take them: Send will be refused. A technician loads the controller program with depth limits, or sets [arm] depth_block = "auto" in the station file.</source>
+        <translation>本站要求发送深度极限，但这台机械臂控制器不接收深度极限：“发送到机械臂”将被拒绝。须由技术员为控制器装入带深度极限的程序，或在站点文件中设置 [arm] depth_block = "auto"。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_arm.py" line="44" />
+        <source>This arm controller is an older program without depth limits: how deep the probe goes is left to the controller's own logic. Have a technician load the controller program with depth limits.</source>
+        <translation>这台机械臂控制器是不带深度极限的旧程序：扦样杆下探多深由控制器自身的逻辑决定。请技术员为控制器装入带深度极限的程序。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_arm.py" line="50" />
+        <source> (no depth limits)</source>
+        <translation>（无深度极限）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_arm.py" line="62" />
+        <source>Review the result, then press Send to arm.</source>
+        <translation>请核对结果，然后点“发送到机械臂”。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_arm.py" line="72" />
         <source>Arm link lost after %d of %d points, for %d s; waiting up to %d s for it. The machine may still be running: keep clear.</source>
         <translation>已扦样 %d / %d 个点后机械臂连接中断，已 %d 秒；最多等待 %d 秒。设备可能仍在运行：请远离。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="46" />
+        <location filename="../../truckloc_gui/window_arm.py" line="81" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="47" />
-        <location filename="../../truckloc_gui/window_arm.py" line="63" />
+        <location filename="../../truckloc_gui/window_arm.py" line="82" />
+        <location filename="../../truckloc_gui/window_arm.py" line="98" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="57" />
+        <location filename="../../truckloc_gui/window_arm.py" line="92" />
         <source>Plan cut after %d of %d points: the arm link was lost. Check the machine (it may still be running the plan), then press Connect.</source>
         <translation>计划在 %d / %d 个点后中断：机械臂连接丢失。请检查设备（它可能仍在执行该计划），然后点“连接”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="80" />
+        <location filename="../../truckloc_gui/window_arm.py" line="115" />
         <source>Arm connected again. %d of the plan's points were sampled: press Locate to send the plan again, or Next truck.</source>
         <translation>机械臂已重新连接。该计划已扦样 %d 个点：点“定位”可再次发送计划，或点“下一辆车”。</translation>
     </message>
@@ -1905,42 +1954,47 @@ Correct the file or value and try again.</source>
         <translation>正在最近一辆车上计算预览……</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="77" />
+        <location filename="../../truckloc_gui/window_preview.py" line="79" />
+        <source>A preview of new sampling settings is shown on this refused truck; it cannot be sent to the arm whatever the settings. Apply or Cancel them in technician mode.</source>
+        <translation>正在显示新扦样设置在这辆被拒绝车辆上的预览；无论如何设置，这辆车都不能发送到机械臂。请在技术员模式中应用或取消这些设置。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_preview.py" line="83" />
         <source>A preview of new sampling settings is shown: Apply or Cancel them in technician mode to see this truck's plan and send it.</source>
         <translation>当前显示的是新扦样设置的预览：请在技术员模式中应用或取消这些设置，才能看到并发送这辆车的扦样方案。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="92" />
+        <location filename="../../truckloc_gui/window_preview.py" line="98" />
         <source>Preview: these settings give no plan: %s</source>
         <translation>预览：这些设置得不到扦样方案：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="97" />
+        <location filename="../../truckloc_gui/window_preview.py" line="103" />
         <source>Preview: %d point(s) on the last truck. Apply keeps these settings.</source>
         <translation>预览：最近一辆车上 %d 个点。点“应用”即保留这些设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="105" />
+        <location filename="../../truckloc_gui/window_preview.py" line="111" />
         <source>No preview: %s</source>
         <translation>无预览：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="148" />
+        <location filename="../../truckloc_gui/window_preview.py" line="154" />
         <source>Sampling settings written to %s. Locate again to plan this truck with them.</source>
         <translation>扦样设置已写入 %s。请重新定位，用新设置为这辆车布点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="150" />
+        <location filename="../../truckloc_gui/window_preview.py" line="156" />
         <source>Sampling settings written to %s.</source>
         <translation>扦样设置已写入 %s。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="154" />
+        <location filename="../../truckloc_gui/window_preview.py" line="160" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_preview.py" line="128" />
+        <location filename="../../truckloc_gui/window_preview.py" line="134" />
         <source>site: %s (changed, not saved)</source>
         <translation>场地：%s（已修改，未保存）</translation>
     </message>
@@ -1953,4 +2007,4 @@ Correct the file or value and try again.</source>
         <translation>取自窗口中刚定位的车辆</translation>
     </message>
 </context>
-<context><name>MethodParameters</name><message><source>max height</source><translation>最大高度</translation></message><message><source>grid min points</source><translation>栅格最少点数</translation></message><message><source>line band</source><translation>直线带宽</translation></message><message><source>ransac iterations</source><translation>RANSAC 迭代次数</translation></message><message><source>ransac seed</source><translation>RANSAC 随机种子</translation></message><message><source>ransac tolerance</source><translation>RANSAC 容差</translation></message><message><source>ransac sample</source><translation>RANSAC 采样点数</translation></message><message><source>end tolerance</source><translation>端部容差</translation></message><message><source>end fraction</source><translation>端部比例</translation></message><message><source>end reach</source><translation>端部延伸</translation></message><message><source>end reference</source><translation>端部参考长度</translation></message><message><source>face min depth</source><translation>端面最小深度</translation></message><message><source>face window</source><translation>端面窗口</translation></message><message><source>face min points</source><translation>端面最少点数</translation></message><message><source>end stretch</source><translation>端部伸展</translation></message><message><source>cell</source><translation>栅格尺寸</translation></message><message><source>density drop</source><translation>密度下降比</translation></message><message><source>lookahead</source><translation>前视格数</translation></message><message><source>walk band</source><translation>行走带宽</translation></message><message><source>height step</source><translation>高度台阶</translation></message><message><source>top step</source><translation>顶边台阶</translation></message><message><source>top step length</source><translation>顶边台阶长度</translation></message><message><source>min gap</source><translation>最小间隙</translation></message><message><source>gap points</source><translation>间隙点数</translation></message><message><source>hole fraction</source><translation>空洞比例</translation></message><message><source>gap through</source><translation>贯通间隙</translation></message><message><source>interior margin</source><translation>内部边距</translation></message><message><source>interior step</source><translation>内部步长</translation></message><message><source>interior min points</source><translation>内部最少点数</translation></message><message><source>interior after</source><translation>内部后距</translation></message><message><source>interior before</source><translation>内部前距</translation></message><message><source>gap interior after</source><translation>间隙内部后距</translation></message><message><source>far face depth</source><translation>远端面深度</translation></message><message><source>front face window</source><translation>前端面窗口</translation></message><message><source>front face agreement</source><translation>前端面一致度</translation></message><message><source>carve top margin</source><translation>切除顶部边距</translation></message><message><source>carve clearance</source><translation>切除间隙</translation></message><message><source>carve depth</source><translation>切除深度</translation></message><message><source>carve window</source><translation>切除窗口</translation></message><message><source>carve min rays</source><translation>切除最少射线数</translation></message><message><source>max carve fraction</source><translation>最大切除比例</translation></message><message><source>min returns per deg2</source><translation>每平方度最少回波数</translation></message><message><source>max line rms</source><translation>最大直线均方根</translation></message><message><source>min line inliers</source><translation>直线最少内点数</translation></message><message><source>min inlier fraction</source><translation>最小内点比例</translation></message><message><source>min coverage</source><translation>最小覆盖率</translation></message><message><source>coverage points</source><translation>覆盖分格平均点数</translation></message><message><source>coverage max bin</source><translation>覆盖分格最大宽度</translation></message><message><source>max corner angle error</source><translation>最大角点夹角误差</translation></message><message><source>rear side clearance</source><translation>后板侧向间隙</translation></message><message><source>rear top depth</source><translation>后板顶部深度</translation></message><message><source>face top fraction</source><translation>面板顶部面密度比例</translation></message><message><source>max bulge</source><translation>最大鼓出</translation></message><message><source>thickness agreement</source><translation>厚度一致度</translation></message><message><source>min thickness</source><translation>最小厚度</translation></message><message><source>max thickness</source><translation>最大厚度</translation></message><message><source>rim stretch</source><translation>边沿伸展</translation></message><message><source>rim layer</source><translation>边沿层厚</translation></message><message><source>rim min points</source><translation>边沿最少点数</translation></message><message><source>rim passes</source><translation>边沿遍数</translation></message><message><source>rim settle</source><translation>边沿收敛量</translation></message><message><source>max continuation</source><translation>最大延续</translation></message><message><source>continuation min points</source><translation>延续最少点数</translation></message><message><source>continuation window</source><translation>延续窗口</translation></message><message><source>continuation band</source><translation>延续带宽</translation></message><message><source>continuation depth</source><translation>延续深度</translation></message><message><source>wall clearance</source><translation>墙体间隙</translation></message><message><source>wall band</source><translation>墙体带宽</translation></message><message><source>wall min points</source><translation>墙体最少点数</translation></message><message><source>wall contrast</source><translation>墙体对比度</translation></message><message><source>wall span</source><translation>墙体跨度</translation></message><message><source>wall window</source><translation>墙体窗口</translation></message><message><source>wall straightness</source><translation>墙体平直度</translation></message><message><source>wall straight fraction</source><translation>墙体平直比例</translation></message><message><source>roi tolerance</source><translation>ROI 容差</translation></message><message><source>min length</source><translation>最小长度</translation></message><message><source>max length</source><translation>最大长度</translation></message><message><source>min width</source><translation>最小宽度</translation></message><message><source>max width</source><translation>最大宽度</translation></message><message><source>ground band</source><translation>地面带宽</translation></message><message><source>ground smoothing</source><translation>地面平滑</translation></message></context><context><name>Report</name><message><source>Grain truck sampling record</source><translation>粮食车辆扦样记录</translation></message><message><source>Run %d</source><translation>第 %d 次作业</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Site version</source><translation>场地文件版本</translation></message><message><source>Scan file</source><translation>扫描文件</translation></message><message><source>pruned</source><translation>已按保留期删除</translation></message><message><source>not kept</source><translation>未保留</translation></message><message><source>not given</source><translation>未填写</translation></message><message><source>PASS: the compartment was located and its points could be sampled</source><translation>合格：已定位车厢，可以在扦样点扦样</translation></message><message><source>REFUSED: %s</source><translation>拒绝：%s</translation></message><message><source>no result</source><translation>无结果</translation></message><message><source>Length</source><translation>长度</translation></message><message><source>Width</source><translation>宽度</translation></message><message><source>Top view</source><translation>俯视图</translation></message><message><source>site x (m)</source><translation>场地 x (m)</translation></message><message><source>site y (m)</source><translation>场地 y (m)</translation></message><message><source>height above ground (m)</source><translation>离地高度 (m)</translation></message><message><source>parking rectangle</source><translation>停车区</translation></message><message><source>compartment outline</source><translation>车厢轮廓</translation></message><message><source>safe zone</source><translation>安全区</translation></message><message><source>sampling points</source><translation>扦样点</translation></message><message><source>no scan file kept for this run: outline only</source><translation>此次作业未保留扫描文件：仅显示轮廓</translation></message><message><source>Sampling points</source><translation>扦样点</translation></message><message><source>x (m)</source><translation>x (m)</translation></message><message><source>y (m)</source><translation>y (m)</translation></message><message><source>surface (m)</source><translation>粮面 (m)</translation></message><message><source>depth limit (m)</source><translation>深度极限 (m)</translation></message><message><source>Arm</source><translation>机械臂</translation></message><message><source>no sampling points: the truck was not located</source><translation>无扦样点：未能定位车辆</translation></message><message><source>Station verification</source><translation>站点校验</translation></message><message><source>verified %s by %s against %s: deviation %.1f cm (limit %.1f cm); valid until %s</source><translation>%s 由 %s 用 %s 校验：偏差 %.1f cm（限值 %.1f cm）；有效期至 %s</translation></message><message><source>OVERDUE: the last passing verification (%s) expired on %s</source><translation>已过期：最近一次合格校验（%s）已于 %s 到期</translation></message><message><source>NOT VERIFIED: no passing verification before this run</source><translation>未校验：此次作业之前没有合格的校验</translation></message><message><source>not known: the report was made without the station's history</source><translation>未知：生成报告时没有站点历史记录</translation></message><message><source>Quality checks</source><translation>质量检查</translation></message><message><source>Check</source><translation>检查项</translation></message><message><source>Figure</source><translation>数值</translation></message><message><source>Limit</source><translation>限值</translation></message><message><source>Result</source><translation>结果</translation></message><message><source>ok</source><translation>通过</translation></message><message><source>did not pass</source><translation>未通过</translation></message><message><source>Quality figures</source><translation>质量数值</translation></message><message><source>Processing time %.2f s</source><translation>处理时间 %.2f 秒</translation></message><message><source>raw recording %s (truckloc replay)</source><translation>原始记录 %s（用 truckloc replay 回放）</translation></message><message><source>Inspector</source><translation>检验员</translation></message><message><source>Signature</source><translation>签名</translation></message><message><source>Page %d of %d</source><translation>第 %d 页，共 %d 页</translation></message><message><source>(continued)</source><translation>（续）</translation></message><message><source>sent</source><translation>已发送</translation></message><message><source>refused</source><translation>已拒绝</translation></message><message><source>aborted</source><translation>已中止</translation></message><message><source>failed</source><translation>未定位</translation></message><message><source>located</source><translation>已定位（未发送）</translation></message><message><source>sampled</source><translation>已扦样</translation></message><message><source>not sampled</source><translation>未扦样</translation></message><message><source>fault %d</source><translation>故障 %d</translation></message><message><source>not sent</source><translation>未发送</translation></message><message><source>scanner returns per square degree</source><translation>扫描仪每平方度回波数</translation></message><message><source>side panel: points on its line</source><translation>侧板：直线上的点数</translation></message><message><source>side panel: share of points on its line</source><translation>侧板：直线上点的比例</translation></message><message><source>side panel: line RMS (m)</source><translation>侧板：直线均方根 (m)</translation></message><message><source>side panel: walk ends at the parking edge</source><translation>侧板：追踪止于停车区边缘</translation></message><message><source>side panel: covered share of its length</source><translation>侧板：长度覆盖比例</translation></message><message><source>side panel: bulge (m)</source><translation>侧板：鼓出 (m)</translation></message><message><source>rear panel: points on its line</source><translation>后板：直线上的点数</translation></message><message><source>rear panel: share of points on its line</source><translation>后板：直线上点的比例</translation></message><message><source>rear panel: line RMS (m)</source><translation>后板：直线均方根 (m)</translation></message><message><source>rear panel: walk ends at the parking edge</source><translation>后板：追踪止于停车区边缘</translation></message><message><source>rear panel: covered share of its length</source><translation>后板：长度覆盖比例</translation></message><message><source>rear panel: bulge (m)</source><translation>后板：鼓出 (m)</translation></message><message><source>corner off a right angle (degrees)</source><translation>角点偏离直角（度）</translation></message><message><source>length (m)</source><translation>长度 (m)</translation></message><message><source>width (m)</source><translation>宽度 (m)</translation></message><message><source>corners outside the parking rectangle (m)</source><translation>角点超出停车区 (m)</translation></message><message><source>side panel: points past its end</source><translation>侧板：端部之外的点</translation></message><message><source>rear panel: points past its end</source><translation>后板：端部之外的点</translation></message><message><source>front panel against the side's end (m)</source><translation>前板与侧板端部之差 (m)</translation></message><message><source>side panel: top edge off the top up to its end (m)</source><translation>侧板：顶边偏离顶部直到端点（m）</translation></message><message><source>wall across the inside (m from the rear)</source><translation>车厢内横墙（距后板 m）</translation></message><message><source>wall facing the scanner inside (m from the rear)</source><translation>车厢内朝向扫描仪的墙（距后板 m）</translation></message><message><source>rear panel thickness (m)</source><translation>后板厚度 (m)</translation></message><message><source>rays through a located panel</source><translation>穿过已定位车板的射线</translation></message></context><context><name>Reasons</name><message><source>Too few points on the {panel} panel ({inliers}, need {need}) to trust its line.</source><translation>{panel}板上的点太少（{inliers} 个，至少需要 {need} 个），无法可靠拟合其直线。</translation></message><message><source>The {panel} panel is not one straight face: only {percent:.0f}% of its points fit a line.</source><translation>{panel}板不是一个平直的面：只有 {percent:.0f}% 的点落在一条直线上。</translation></message><message><source>The {panel} panel is not straight enough (line RMS {rms_cm:.1f} cm, limit {limit_cm:.1f} cm).</source><translation>{panel}板不够平直（直线均方根 {rms_cm:.1f} cm，上限 {limit_cm:.1f} cm）。</translation></message><message><source>The {panel} panel runs to the edge of the parking rectangle; its far end is not seen.</source><translation>{panel}板一直延伸到停车区域边缘，看不到它的远端。</translation></message><message><source>Only {percent:.0f}% of the {panel} panel is visible; something hides it.</source><translation>{panel}板只有 {percent:.0f}% 可见，有物体遮挡。</translation></message><message><source>The {panel} panel bulges by {bulge_cm:.0f} cm; the truck is deformed.</source><translation>{panel}板鼓出 {bulge_cm:.0f} cm，车厢已变形。</translation></message><message><source>The side and rear panels meet at {angle:.1f} deg, not at a right angle; the panels were not found reliably.</source><translation>侧板与后板的夹角为 {angle:.1f} 度，不是直角；未能可靠找到车厢板。</translation></message><message><source>The measured compartment length {length:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢长度 {length:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The measured compartment width {width:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢宽度 {width:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The compartment reaches outside the parking rectangle; the truck is not parked in it.</source><translation>车厢超出了停车区域，车辆没有停在区域内。</translation></message><message><source>The {panel} panel goes on past the end found {end:.2f} m from the rear corner ({percent:.0f}% of its points continue there); its end is not certain.</source><translation>{panel}板在距后角 {end:.2f} m 处找到的端点之后仍在延续（{percent:.0f}% 的点继续延伸），其端点不确定。</translation></message><message><source>The side panel's end found by the walk ({walk:.2f} m from the rear) and the front panel's inner face ({face:.2f} m with the panel thickness) disagree by {apart_cm:.0f} cm (tolerance {tol_cm:.0f} cm); the compartment's end is not certain.</source><translation>沿侧板找到的端点（距后部 {walk:.2f} m）与前板内侧面（计入板厚为 {face:.2f} m）相差 {apart_cm:.0f} cm（容差 {tol_cm:.0f} cm），车厢端点不确定。</translation></message><message><source>The side panel's top edge changes by {step_cm:.0f} cm {at:.2f} m from the rear and stays so up to the end found {before:.2f} m on: the side may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>侧板顶边在距后部 {at:.2f} m 处变化了 {step_cm:.0f} cm，并一直保持到 {before:.2f} m 之后找到的端点：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall at panel height crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道与车厢板同高的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall facing the scanner crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道面向扫描仪的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>Rays from the scanner passed through the {wall} panel found, {at:.2f} m from its corner ({percent:.0f}% of the rays that reached it there, limit {limit:.0f}%): no panel stands there; the compartment is not where it was found.</source><translation>扫描仪的光线在距角点 {at:.2f} m 处穿过了找到的{wall}板（到达该处的光线中 {percent:.0f}% 穿过，上限 {limit:.0f}%）：那里没有车厢板，车厢不在找到的位置。</translation></message><message><source>The rear panel should be seen from inside (rear far) but the scanner stands behind it; the layout does not match this truck.</source><translation>后板应从车厢内侧看到（后部在远端），但扫描仪位于其后方；布局设置与此车不符。</translation></message><message><source>The side panel runs on {step_cm:.1f} cm behind the rear panel's line, more than its thickness ({rim_cm:.1f} cm at its top rim); the rear corners are not certain.</source><translation>侧板越过后板直线 {step_cm:.1f} cm，超过板厚（顶沿处 {rim_cm:.1f} cm），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured (one of its two estimates found no points); the rear corners are not certain.</source><translation>后板只能从内侧看到，无法测量其厚度（两种估计之一没有找到点），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).</source><translation>后板只能从内侧看到，其厚度测量结果不一致（{rough_cm:.1f} cm 与 {edge_cm:.1f} cm，容差 {tol_cm:.0f} cm）。</translation></message><message><source>The scan is too sparse to judge: {found:.1f} returns per square degree over the parking rectangle, the method is validated from {need:.0f}; check the scan's duration and the scanner's settings.</source><translation>扫描点太稀疏，无法判断：停车区域内每平方度只有 {found:.1f} 个回波，本方法在 {need:.0f} 个及以上才经过验证；请检查扫描时长和扫描仪设置。</translation></message><message><source>The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; the rear corners are not certain.</source><translation>测得的板厚 {thickness_cm:.1f} cm 超出 {lo_cm:.0f}..{hi_cm:.0f} cm 范围，后角不确定。</translation></message><message><source>The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of {margin} m.</source><translation>车厢（{length:.2f} x {width:.2f} m）太小，无法留出 {margin} m 的扦样边距。</translation></message><message><source>Someone may be on the load: a person-sized shape stands {height:.1f} m above the grain inside the compartment; nothing is sampled until it is clear.</source><translation>货物上可能有人：车厢内有一个人形物体高出粮面 {height:.1f} m；在其离开之前不进行扦样。</translation></message><message><source>The floor's height is not known: the scanned side panel's lower edge was not seen; set [sampling] floor_height in the site file.</source><translation>车厢底板高度未知：没有看到所扫描侧板的下沿；请在场地文件中设置 [sampling] floor_height。</translation></message><message><source>Sampling point {point} ({pattern}) cannot be placed {clearance:.2f} m clear of what stands above the grain anywhere in its cell; the plan is refused.</source><translation>扦样点 {point}（{pattern}）在其单元内的任何位置都无法与粮面上方的物体保持 {clearance:.2f} m 的距离；作业计划被拒绝。</translation></message><message><source>The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置都没有看到粮面；作业计划被拒绝。</translation></message><message><source>The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's clearance was seen; nothing to sample.</source><translation>车厢看起来是空的：没有看到底板安全距离以上超过 {depth:.2f} m 的粮层；无需扦样。</translation></message><message><source>There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point {point} ({pattern}) anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置，底板安全距离以上的粮层都不超过 {depth:.2f} m；作业计划被拒绝。</translation></message><message><source>No side panel was found in the parking rectangle.</source><translation>在停车区域内没有找到侧板。</translation></message><message><source>No rear panel was found in the parking rectangle.</source><translation>在停车区域内没有找到后板。</translation></message><message><source>The side and rear panel lines are parallel; the panels were not found.</source><translation>侧板与后板的直线平行，未能找到车厢板。</translation></message><message><source>{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}：{detail}（Linux 伪终端不接受奇偶校验，请用校验位 N）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开 {port}（{detail}）；请检查电缆和端口名称（“truckloc ports”可列出端口）</translation></message><message><source>{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it</source><translation>{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口</translation></message><message><source>{device}: no valid answer within {timeout:g} s on {port}</source><translation>{device}：在 {port} 上 {timeout:g} 秒内没有有效应答</translation></message><message><source>{device}: refused to read registers {first}..{last} ({reply})</source><translation>{device}：拒绝读取寄存器 {first}..{last}（{reply}）</translation></message><message><source>{device}: refused to write registers from {address} ({reply})</source><translation>{device}：拒绝写入从 {address} 开始的寄存器（{reply}）</translation></message><message><source>{device}: answered {got} registers, asked for {count} (a late answer to an earlier request)</source><translation>{device}：应答了 {got} 个寄存器，请求的是 {count} 个（是对先前请求的迟到应答）</translation></message><message><source>{device}: the answer to writing {count} registers at {address} was not its echo (function {function}, address {echo_address}, count {echo_count}): a late answer to an earlier request</source><translation>{device}：写入 {address} 处 {count} 个寄存器的应答不是其回显（功能码 {function}，地址 {echo_address}，数量 {echo_count}）：是对先前请求的迟到应答</translation></message><message><source>{device}: cannot open {port}: no such port on this computer (ports here: {ports})</source><translation>{device}：无法打开 {port}：本机没有此端口（本机端口：{ports}）</translation></message><message><source>{device}: link to {port} lost ({detail})</source><translation>{device}：与 {port} 的连接中断（{detail}）</translation></message><message><source>{device}: {detail}</source><translation>{device}：{detail}</translation></message><message><source>arm controller does not take the DEPTH block (registers 300..303 answer 'illegal data address'): depth limits are not sent; the controller's own depth logic applies</source><translation>机械臂控制器不接收 DEPTH 块（寄存器 300..303 应答“非法数据地址”）：不发送深度限值；由控制器自身的深度逻辑控制</translation></message><message><source>arm controller does not take the DEPTH block (registers 300..303 answer 'illegal data address') and [arm] depth_block is "required": nothing was sent; load the controller program with the DEPTH block (docs/contract.md) or set depth_block = "auto"</source><translation>机械臂控制器不接收 DEPTH 块（寄存器 300..303 应答“非法数据地址”），而 [arm] depth_block 为 "required"：未发送任何内容；请为控制器装入含 DEPTH 块的程序（docs/contract.md），或设置 depth_block = "auto"</translation></message><message><source>depth limits are not sent ([arm] depth_block = "off"); the controller's own depth logic applies</source><translation>不发送深度限值（[arm] depth_block = "off"）；由控制器自身的深度逻辑控制</translation></message><message><source>arm controller speaks protocol {got}, truckloc needs {need}</source><translation>机械臂控制器使用协议 {got}，truckloc 需要协议 {need}</translation></message><message><source>arm controller is not ready (state {state}, fault {fault}, done {done}, ack plan {ack}, plan {plan} ({count} points)); nothing was sent</source><translation>机械臂控制器未就绪（状态 {state}，故障 {fault}，已完成 {done}，已确认计划 {ack}，计划 {plan}（{count} 个点））；未发送任何内容</translation></message><message><source>arm controller is not ready (state {state}, fault {fault}, done {done}, ack plan {ack}, plan {plan} ({count} points)); it was not started</source><translation>机械臂控制器未就绪（状态 {state}，故障 {fault}，已完成 {done}，已确认计划 {ack}，计划 {plan}（{count} 个点））；计划未启动</translation></message><message><source>lost the arm link before the plan was started, for {lost:.1f} s ({err}); nothing was written</source><translation>计划启动前与机械臂的连接中断了 {lost:.1f} 秒（{err}）；未写入任何内容</translation></message><message><source>lost the arm link before the plan was started, for {lost:.1f} s ({err}); the plan's points may have been written in part, but it was not started</source><translation>计划启动前与机械臂的连接中断了 {lost:.1f} 秒（{err}）；计划的点可能已部分写入，但计划未启动</translation></message><message><source>arm controller does not hold the plan as written after {attempts} attempts; plan {plan} was not started</source><translation>尝试 {attempts} 次后，机械臂控制器中保存的计划仍与写入的不一致；计划 {plan} 未启动</translation></message><message><source>arm controller refused plan {plan} (state {state}, fault {fault}); it was not started</source><translation>机械臂控制器拒绝了计划 {plan}（状态 {state}，故障 {fault}）；计划未启动</translation></message><message><source>arm controller lost plan {plan} before starting it (restarted?); it was not started, send it again</source><translation>机械臂控制器在启动计划 {plan} 之前丢失了它（是否重启过？）；计划未启动，请重新发送</translation></message><message><source>arm controller did not take plan {plan}; it was not started</source><translation>机械臂控制器没有接受计划 {plan}；计划未启动</translation></message><message><source>no answer from the arm controller after the start of plan {plan} for {wait:g} s: it may have started; check the machine before sending again</source><translation>发出计划 {plan} 的启动命令后，机械臂控制器 {wait:g} 秒内没有应答：计划可能已启动；重新发送前请检查机器</translation></message><message><source>arm controller took plan {plan} but did not clear COMMAND within {wait:g} s; check the machine</source><translation>机械臂控制器已接受计划 {plan}，但 {wait:g} 秒内没有清除 COMMAND；请检查机器</translation></message><message><source>arm controller did not take plan {plan} within {wait:g} s; the start request was withdrawn (abort sent)</source><translation>机械臂控制器 {wait:g} 秒内没有接受计划 {plan}；启动请求已撤回（已发送中止）</translation></message><message><source>arm controller did not take plan {plan} within {wait:g} s; the start request could not be withdrawn: check the machine</source><translation>机械臂控制器 {wait:g} 秒内没有接受计划 {plan}；无法撤回启动请求：请检查机器</translation></message><message><source>lost the arm link during plan {plan} after {done} of {count} points ({err}); the machine may still be running it: check it before sending again</source><translation>执行计划 {plan} 时与机械臂的连接中断，已完成 {done} / {count} 个点（{err}）；机器可能仍在执行：重新发送前请检查</translation></message><message><source>arm controller no longer holds plan {plan} (acknowledged {ack}, state {state}) after {done} of {count} points: it restarted; the plan was not restarted</source><translation>机械臂控制器已不再保存计划 {plan}（已确认 {ack}，状态 {state}），此时已完成 {done} / {count} 个点：控制器已重启；计划没有重新启动</translation></message><message><source>arm controller reports {done_now} points done after {done} of {count}</source><translation>机械臂控制器报告已完成 {done_now} 个点，而此前为 {done} / {count}</translation></message><message><source>plan {plan} did not finish within {timeout:g} s ({done} of {count} points)</source><translation>计划 {plan} 未在 {timeout:g} 秒内完成（已完成 {done} / {count} 个点）</translation></message><message><source>motor speed {rpm} rpm does not fit the drive's speed register (speed_scale {scale})</source><translation>电机转速 {rpm} rpm 超出驱动器转速寄存器的范围（speed_scale {scale}）</translation></message><message><source>motor drive reports a fault; check the drive and its display</source><translation>电机驱动器报告故障；请检查驱动器及其显示屏</translation></message><message><source>motor did not reach {rpm:g} rpm within {timeout:g} s (measured {measured:.3f} rpm)</source><translation>电机未能在 {timeout:g} 秒内达到 {rpm:g} rpm（实测 {measured:.3f} rpm）</translation></message><message><source>motor encoder could not be read: {err}</source><translation>无法读取电机编码器：{err}</translation></message><message><source>motor encoder readings stopped arriving</source><translation>电机编码器读数中断</translation></message><message><source>the motor encoder gave fewer than two readings</source><translation>电机编码器的读数少于两个</translation></message><message><source>motor encoder jumped {deg:+.1f} degrees in {dt:.2f} s</source><translation>电机编码器在 {dt:.2f} 秒内跳变 {deg:+.1f} 度</translation></message><message><source>motor encoder stalled (moved {moved:.0f} counts in {seconds:g} s)</source><translation>电机编码器停滞（{seconds:g} 秒内只移动了 {moved:.0f} 个计数）</translation></message><message><source>motor not at speed: {rpm:.3f} rpm measured, {expected:g} rpm set</source><translation>电机转速不对：实测 {rpm:.3f} rpm，设定 {expected:g} rpm</translation></message><message><source>scan stopped: {problems}</source><translation>扫描已停止：{problems}</translation></message><message><source>no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address</source><translation>UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址</translation></message></context><context><name>Figures</name><message><source>side</source><translation>侧</translation></message><message><source>rear</source><translation>后</translation></message><message><source>front</source><translation>前</translation></message><message><source>arm controller</source><translation>机械臂控制器</translation></message><message><source>motor drive</source><translation>电机驱动器</translation></message><message><source>simulated arm</source><translation>模拟机械臂</translation></message><message><source>random</source><translation>随机</translation></message><message><source>stratified</source><translation>分层随机</translation></message><message><source>five-point</source><translation>五点法</translation></message><message><source>grid</source><translation>网格</translation></message><message><source>custom</source><translation>自定义</translation></message><message><source>; </source><translation>；</translation></message><message><source>ready</source><translation>就绪</translation></message><message><source>moving</source><translation>移动中</translation></message><message><source>sampling</source><translation>扦样中</translation></message><message><source>done</source><translation>完成</translation></message><message><source>aborted</source><translation>已中止</translation></message><message><source>fault</source><translation>故障</translation></message></context></TS>
+<context><name>MethodParameters</name><message><source>max height</source><translation>最大高度</translation></message><message><source>grid min points</source><translation>栅格最少点数</translation></message><message><source>line band</source><translation>直线带宽</translation></message><message><source>ransac iterations</source><translation>RANSAC 迭代次数</translation></message><message><source>ransac seed</source><translation>RANSAC 随机种子</translation></message><message><source>ransac tolerance</source><translation>RANSAC 容差</translation></message><message><source>ransac sample</source><translation>RANSAC 采样点数</translation></message><message><source>end tolerance</source><translation>端部容差</translation></message><message><source>end fraction</source><translation>端部比例</translation></message><message><source>end reach</source><translation>端部延伸</translation></message><message><source>end reference</source><translation>端部参考长度</translation></message><message><source>face min depth</source><translation>端面最小深度</translation></message><message><source>face window</source><translation>端面窗口</translation></message><message><source>face min points</source><translation>端面最少点数</translation></message><message><source>end stretch</source><translation>端部伸展</translation></message><message><source>cell</source><translation>栅格尺寸</translation></message><message><source>density drop</source><translation>密度下降比</translation></message><message><source>lookahead</source><translation>前视格数</translation></message><message><source>walk band</source><translation>行走带宽</translation></message><message><source>height step</source><translation>高度台阶</translation></message><message><source>top step</source><translation>顶边台阶</translation></message><message><source>top step length</source><translation>顶边台阶长度</translation></message><message><source>min gap</source><translation>最小间隙</translation></message><message><source>gap points</source><translation>间隙点数</translation></message><message><source>hole fraction</source><translation>空洞比例</translation></message><message><source>gap through</source><translation>贯通间隙</translation></message><message><source>interior margin</source><translation>内部边距</translation></message><message><source>interior step</source><translation>内部步长</translation></message><message><source>interior min points</source><translation>内部最少点数</translation></message><message><source>interior after</source><translation>内部后距</translation></message><message><source>interior before</source><translation>内部前距</translation></message><message><source>gap interior after</source><translation>间隙内部后距</translation></message><message><source>far face depth</source><translation>远端面深度</translation></message><message><source>front face window</source><translation>前端面窗口</translation></message><message><source>front face agreement</source><translation>前端面一致度</translation></message><message><source>carve top margin</source><translation>切除顶部边距</translation></message><message><source>carve clearance</source><translation>切除间隙</translation></message><message><source>carve depth</source><translation>切除深度</translation></message><message><source>carve window</source><translation>切除窗口</translation></message><message><source>carve min rays</source><translation>切除最少射线数</translation></message><message><source>max carve fraction</source><translation>最大切除比例</translation></message><message><source>min returns per deg2</source><translation>每平方度最少回波数</translation></message><message><source>max line rms</source><translation>最大直线均方根</translation></message><message><source>min line inliers</source><translation>直线最少内点数</translation></message><message><source>min inlier fraction</source><translation>最小内点比例</translation></message><message><source>min coverage</source><translation>最小覆盖率</translation></message><message><source>coverage points</source><translation>覆盖分格平均点数</translation></message><message><source>coverage max bin</source><translation>覆盖分格最大宽度</translation></message><message><source>max corner angle error</source><translation>最大角点夹角误差</translation></message><message><source>rear side clearance</source><translation>后板侧向间隙</translation></message><message><source>rear top depth</source><translation>后板顶部深度</translation></message><message><source>face top fraction</source><translation>面板顶部面密度比例</translation></message><message><source>max bulge</source><translation>最大鼓出</translation></message><message><source>thickness agreement</source><translation>厚度一致度</translation></message><message><source>min thickness</source><translation>最小厚度</translation></message><message><source>max thickness</source><translation>最大厚度</translation></message><message><source>rim stretch</source><translation>边沿伸展</translation></message><message><source>rim layer</source><translation>边沿层厚</translation></message><message><source>rim min points</source><translation>边沿最少点数</translation></message><message><source>rim passes</source><translation>边沿遍数</translation></message><message><source>rim settle</source><translation>边沿收敛量</translation></message><message><source>max continuation</source><translation>最大延续</translation></message><message><source>continuation min points</source><translation>延续最少点数</translation></message><message><source>continuation window</source><translation>延续窗口</translation></message><message><source>continuation band</source><translation>延续带宽</translation></message><message><source>continuation depth</source><translation>延续深度</translation></message><message><source>wall clearance</source><translation>墙体间隙</translation></message><message><source>wall band</source><translation>墙体带宽</translation></message><message><source>wall min points</source><translation>墙体最少点数</translation></message><message><source>wall contrast</source><translation>墙体对比度</translation></message><message><source>wall span</source><translation>墙体跨度</translation></message><message><source>wall window</source><translation>墙体窗口</translation></message><message><source>wall straightness</source><translation>墙体平直度</translation></message><message><source>wall straight fraction</source><translation>墙体平直比例</translation></message><message><source>roi tolerance</source><translation>ROI 容差</translation></message><message><source>min length</source><translation>最小长度</translation></message><message><source>max length</source><translation>最大长度</translation></message><message><source>min width</source><translation>最小宽度</translation></message><message><source>max width</source><translation>最大宽度</translation></message><message><source>ground band</source><translation>地面带宽</translation></message><message><source>ground smoothing</source><translation>地面平滑</translation></message></context><context><name>Report</name><message><source>Grain truck sampling record</source><translation>粮食车辆扦样记录</translation></message><message><source>Run %d</source><translation>第 %d 次作业</translation></message><message><source>Station</source><translation>站点</translation></message><message><source>Time (UTC)</source><translation>时间 (UTC)</translation></message><message><source>Operator</source><translation>操作员</translation></message><message><source>Truck id</source><translation>车牌号/票号</translation></message><message><source>Decision</source><translation>决定</translation></message><message><source>Seed</source><translation>随机种子</translation></message><message><source>Site version</source><translation>场地文件版本</translation></message><message><source>Scan file</source><translation>扫描文件</translation></message><message><source>pruned</source><translation>已按保留期删除</translation></message><message><source>not kept</source><translation>未保留</translation></message><message><source>not given</source><translation>未填写</translation></message><message><source>PASS: the compartment was located and its points could be sampled</source><translation>合格：已定位车厢，可以在扦样点扦样</translation></message><message><source>REFUSED: %s</source><translation>拒绝：%s</translation></message><message><source>no result</source><translation>无结果</translation></message><message><source>Length</source><translation>长度</translation></message><message><source>Width</source><translation>宽度</translation></message><message><source>Top view</source><translation>俯视图</translation></message><message><source>site x (m)</source><translation>场地 x (m)</translation></message><message><source>site y (m)</source><translation>场地 y (m)</translation></message><message><source>height above ground (m)</source><translation>离地高度 (m)</translation></message><message><source>parking rectangle</source><translation>停车区</translation></message><message><source>compartment outline</source><translation>车厢轮廓</translation></message><message><source>safe zone</source><translation>安全区</translation></message><message><source>sampling points</source><translation>扦样点</translation></message><message><source>no scan file kept for this run: outline only</source><translation>此次作业未保留扫描文件：仅显示轮廓</translation></message><message><source>Sampling points</source><translation>扦样点</translation></message><message><source>x (m)</source><translation>x (m)</translation></message><message><source>y (m)</source><translation>y (m)</translation></message><message><source>surface (m)</source><translation>粮面 (m)</translation></message><message><source>depth limit (m)</source><translation>深度极限 (m)</translation></message><message><source>Arm</source><translation>机械臂</translation></message><message><source>no sampling points: the truck was not located</source><translation>无扦样点：未能定位车辆</translation></message><message><source>Station verification</source><translation>站点校验</translation></message><message><source>verified %s by %s against %s: deviation %.1f cm (limit %.1f cm); valid until %s</source><translation>%s 由 %s 用 %s 校验：偏差 %.1f cm（限值 %.1f cm）；有效期至 %s</translation></message><message><source>OVERDUE: the last passing verification (%s) expired on %s</source><translation>已过期：最近一次合格校验（%s）已于 %s 到期</translation></message><message><source>NOT VERIFIED: no passing verification before this run</source><translation>未校验：此次作业之前没有合格的校验</translation></message><message><source>not known: the report was made without the station's history</source><translation>未知：生成报告时没有站点历史记录</translation></message><message><source>Quality checks</source><translation>质量检查</translation></message><message><source>Check</source><translation>检查项</translation></message><message><source>Figure</source><translation>数值</translation></message><message><source>Limit</source><translation>限值</translation></message><message><source>Result</source><translation>结果</translation></message><message><source>ok</source><translation>通过</translation></message><message><source>did not pass</source><translation>未通过</translation></message><message><source>Quality figures</source><translation>质量数值</translation></message><message><source>Processing time %.2f s</source><translation>处理时间 %.2f 秒</translation></message><message><source>raw recording %s (truckloc replay)</source><translation>原始记录 %s（用 truckloc replay 回放）</translation></message><message><source>Inspector</source><translation>检验员</translation></message><message><source>Signature</source><translation>签名</translation></message><message><source>Page %d of %d</source><translation>第 %d 页，共 %d 页</translation></message><message><source>(continued)</source><translation>（续）</translation></message><message><source>sent</source><translation>已发送</translation></message><message><source>refused</source><translation>已拒绝</translation></message><message><source>aborted</source><translation>已中止</translation></message><message><source>failed</source><translation>未定位</translation></message><message><source>located</source><translation>已定位（未发送）</translation></message><message><source>sampled</source><translation>已扦样</translation></message><message><source>not sampled</source><translation>未扦样</translation></message><message><source>fault %d</source><translation>故障 %d</translation></message><message><source>not sent</source><translation>未发送</translation></message><message><source>scanner returns per square degree</source><translation>扫描仪每平方度回波数</translation></message><message><source>side panel: points on its line</source><translation>侧板：直线上的点数</translation></message><message><source>side panel: share of points on its line</source><translation>侧板：直线上点的比例</translation></message><message><source>side panel: line RMS (m)</source><translation>侧板：直线均方根 (m)</translation></message><message><source>side panel: walk ends at the parking edge</source><translation>侧板：追踪止于停车区边缘</translation></message><message><source>side panel: covered share of its length</source><translation>侧板：长度覆盖比例</translation></message><message><source>side panel: bulge (m)</source><translation>侧板：鼓出 (m)</translation></message><message><source>rear panel: points on its line</source><translation>后板：直线上的点数</translation></message><message><source>rear panel: share of points on its line</source><translation>后板：直线上点的比例</translation></message><message><source>rear panel: line RMS (m)</source><translation>后板：直线均方根 (m)</translation></message><message><source>rear panel: walk ends at the parking edge</source><translation>后板：追踪止于停车区边缘</translation></message><message><source>rear panel: covered share of its length</source><translation>后板：长度覆盖比例</translation></message><message><source>rear panel: bulge (m)</source><translation>后板：鼓出 (m)</translation></message><message><source>corner off a right angle (degrees)</source><translation>角点偏离直角（度）</translation></message><message><source>length (m)</source><translation>长度 (m)</translation></message><message><source>width (m)</source><translation>宽度 (m)</translation></message><message><source>corners outside the parking rectangle (m)</source><translation>角点超出停车区 (m)</translation></message><message><source>side panel: points past its end</source><translation>侧板：端部之外的点</translation></message><message><source>rear panel: points past its end</source><translation>后板：端部之外的点</translation></message><message><source>front panel against the side's end (m)</source><translation>前板与侧板端部之差 (m)</translation></message><message><source>side panel: top edge off the top up to its end (m)</source><translation>侧板：顶边偏离顶部直到端点（m）</translation></message><message><source>wall across the inside (m from the rear)</source><translation>车厢内横墙（距后板 m）</translation></message><message><source>wall facing the scanner inside (m from the rear)</source><translation>车厢内朝向扫描仪的墙（距后板 m）</translation></message><message><source>rear panel thickness (m)</source><translation>后板厚度 (m)</translation></message><message><source>rays through a located panel</source><translation>穿过已定位车板的射线</translation></message></context><context><name>Reasons</name><message><source>the ROI holds no scan points higher than min_height = {min_height} m above the ground: check [roi] corners and [ground] against this scan</source><translation>停车区域（ROI）内没有高出地面 {min_height} 米以上的扫描点：请对照此次扫描检查 [roi] 角点和 [ground] 设置</translation></message><message><source>{path}: scan file not found</source><translation>{path}：找不到扫描文件</translation></message><message><source>{path}: {detail}</source><translation>{path}：{detail}</translation></message><message><source>truncated {kind}: header says {count} points, file holds {available}</source><translation>{kind} 文件不完整：文件头写明 {count} 个点，文件中只有 {available} 个</translation></message><message><source>{path} is not a PCD file (it is empty)</source><translation>{path} 不是 PCD 文件（文件为空）</translation></message><message><source>{path} is not a PCD file (it starts with {first!r})</source><translation>{path} 不是 PCD 文件（文件开头为 {first!r}）</translation></message><message><source>{path}, line {line}: {where}: {detail}</source><translation>{path}，第 {line} 行：{where}：{detail}</translation></message><message><source>{path}: {where}: {detail}</source><translation>{path}：{where}：{detail}</translation></message><message><source>unknown key; did you mean {close!r}?</source><translation>未知的键；是否应为 {close!r}？</translation></message><message><source>unknown key (known: {known})</source><translation>未知的键（可用的键：{known}）</translation></message><message><source>must be a number, got {kind} {value!r}</source><translation>必须是数字，实际为 {kind} {value!r}</translation></message><message><source>must be greater than 0, got {value}</source><translation>必须大于 0，实际为 {value}</translation></message><message><source>must be one of {choices}, got {value!r}</source><translation>必须是 {choices} 之一，实际为 {value!r}</translation></message><message><source>{device}: cannot open {port}: {detail}; check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开串口 {port}。请检查电缆和端口名称（“truckloc ports”可列出端口）。系统信息：{detail}</translation></message><message><source>{device}: cannot open {port}: {detail} (a Linux pseudo-terminal refuses even/odd parity: use parity N); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开串口 {port}：Linux 伪终端不接受奇偶校验，请用校验位 N；并检查电缆和端口名称（“truckloc ports”可列出端口）。系统信息：{detail}</translation></message><message><source>{device}: cannot open {port} ({detail}); check the cable and the port name ('truckloc ports' lists them)</source><translation>{device}：无法打开串口 {port}。请检查电缆和端口名称（“truckloc ports”可列出端口）。系统信息：{detail}</translation></message><message><source>{device}: cannot open {port}; check the cable, the port name ('truckloc ports' lists them) and that no other program holds it</source><translation>{device}：无法打开 {port}；请检查电缆、端口名称（“truckloc ports”可列出端口），并确认没有其他程序占用该端口</translation></message><message><source>{device}: no valid answer within {timeout:g} s on {port}</source><translation>{device}：在 {port} 上 {timeout:g} 秒内没有有效应答</translation></message><message><source>{device}: refused to read registers {first}..{last} ({reply})</source><translation>{device}：拒绝读取寄存器 {first}..{last}（{reply}）</translation></message><message><source>{device}: refused to write registers from {address} ({reply})</source><translation>{device}：拒绝写入从 {address} 开始的寄存器（{reply}）</translation></message><message><source>{device}: answered {got} registers, asked for {count} (a late answer to an earlier request)</source><translation>{device}：应答了 {got} 个寄存器，请求的是 {count} 个（是对先前请求的迟到应答）</translation></message><message><source>{device}: the answer to writing {count} registers at {address} was not its echo (function {function}, address {echo_address}, count {echo_count}): a late answer to an earlier request</source><translation>{device}：写入 {address} 处 {count} 个寄存器的应答不是其回显（功能码 {function}，地址 {echo_address}，数量 {echo_count}）：是对先前请求的迟到应答</translation></message><message><source>{device}: cannot open {port}: no such port on this computer (ports here: {ports})</source><translation>{device}：无法打开 {port}：本机没有此端口（本机端口：{ports}）</translation></message><message><source>{device}: link to {port} lost ({detail})</source><translation>{device}：与 {port} 的连接中断。请检查电缆和电源。系统信息：{detail}</translation></message><message><source>{device}: {detail}</source><translation>{device}：{detail}</translation></message><message><source>Too few points on the {panel} panel ({inliers}, need {need}) to trust its line.</source><translation>{panel}板上的点太少（{inliers} 个，至少需要 {need} 个），无法可靠拟合其直线。</translation></message><message><source>The {panel} panel is not one straight face: only {percent:.0f}% of its points fit a line.</source><translation>{panel}板不是一个平直的面：只有 {percent:.0f}% 的点落在一条直线上。</translation></message><message><source>The {panel} panel is not straight enough (line RMS {rms_cm:.1f} cm, limit {limit_cm:.1f} cm).</source><translation>{panel}板不够平直（直线均方根 {rms_cm:.1f} cm，上限 {limit_cm:.1f} cm）。</translation></message><message><source>The {panel} panel runs to the edge of the parking rectangle; its far end is not seen.</source><translation>{panel}板一直延伸到停车区域边缘，看不到它的远端。</translation></message><message><source>Only {percent:.0f}% of the {panel} panel is visible; something hides it.</source><translation>{panel}板只有 {percent:.0f}% 可见，有物体遮挡。</translation></message><message><source>The {panel} panel bulges by {bulge_cm:.0f} cm; the truck is deformed.</source><translation>{panel}板鼓出 {bulge_cm:.0f} cm，车厢已变形。</translation></message><message><source>The side and rear panels meet at {angle:.1f} deg, not at a right angle; the panels were not found reliably.</source><translation>侧板与后板的夹角为 {angle:.1f} 度，不是直角；未能可靠找到车厢板。</translation></message><message><source>The measured compartment length {length:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢长度 {length:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The measured compartment width {width:.2f} m is outside {lo}..{hi} m.</source><translation>测得的车厢宽度 {width:.2f} m 超出 {lo}..{hi} m 范围。</translation></message><message><source>The compartment reaches outside the parking rectangle; the truck is not parked in it.</source><translation>车厢超出了停车区域，车辆没有停在区域内。</translation></message><message><source>The {panel} panel goes on past the end found {end:.2f} m from the rear corner ({percent:.0f}% of its points continue there); its end is not certain.</source><translation>{panel}板在距后角 {end:.2f} m 处找到的端点之后仍在延续（{percent:.0f}% 的点继续延伸），其端点不确定。</translation></message><message><source>The side panel's end found by the walk ({walk:.2f} m from the rear) and the front panel's inner face ({face:.2f} m with the panel thickness) disagree by {apart_cm:.0f} cm (tolerance {tol_cm:.0f} cm); the compartment's end is not certain.</source><translation>沿侧板找到的端点（距后部 {walk:.2f} m）与前板内侧面（计入板厚为 {face:.2f} m）相差 {apart_cm:.0f} cm（容差 {tol_cm:.0f} cm），车厢端点不确定。</translation></message><message><source>The side panel's top edge changes by {step_cm:.0f} cm {at:.2f} m from the rear and stays so up to the end found {before:.2f} m on: the side may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>侧板顶边在距后部 {at:.2f} m 处变化了 {step_cm:.0f} cm，并一直保持到 {before:.2f} m 之后找到的端点：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall at panel height crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道与车厢板同高的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>A wall facing the scanner crosses the compartment {at:.2f} m from the rear, {before:.2f} m before the end found: the side panel may run on into a cab or a load close in front; the compartment's end is not certain.</source><translation>在距后部 {at:.2f} m 处（找到的端点之前 {before:.2f} m）有一道面向扫描仪的墙横穿车厢：侧板可能延伸到驾驶室或紧挨在前的货物，车厢端点不确定。</translation></message><message><source>Rays from the scanner passed through the {wall} panel found, {at:.2f} m from its corner ({percent:.0f}% of the rays that reached it there, limit {limit:.0f}%): no panel stands there; the compartment is not where it was found.</source><translation>扫描仪的光线在距角点 {at:.2f} m 处穿过了找到的{wall}板（到达该处的光线中 {percent:.0f}% 穿过，上限 {limit:.0f}%）：那里没有车厢板，车厢不在找到的位置。</translation></message><message><source>The rear panel should be seen from inside (rear far) but the scanner stands behind it; the layout does not match this truck.</source><translation>后板应从车厢内侧看到（后部在远端），但扫描仪位于其后方；布局设置与此车不符。</translation></message><message><source>The side panel runs on {step_cm:.1f} cm behind the rear panel's line, more than its thickness ({rim_cm:.1f} cm at its top rim); the rear corners are not certain.</source><translation>侧板越过后板直线 {step_cm:.1f} cm，超过板厚（顶沿处 {rim_cm:.1f} cm），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured (one of its two estimates found no points); the rear corners are not certain.</source><translation>后板只能从内侧看到，无法测量其厚度（两种估计之一没有找到点），后角不确定。</translation></message><message><source>The rear panel is seen only from inside and its thickness could not be measured consistently ({rough_cm:.1f} cm against {edge_cm:.1f} cm, tolerance {tol_cm:.0f} cm).</source><translation>后板只能从内侧看到，其厚度测量结果不一致（{rough_cm:.1f} cm 与 {edge_cm:.1f} cm，容差 {tol_cm:.0f} cm）。</translation></message><message><source>The scan is too sparse to judge: {found:.1f} returns per square degree over the parking rectangle, the method is validated from {need:.0f}; check the scan's duration and the scanner's settings.</source><translation>扫描点太稀疏，无法判断：停车区域内每平方度只有 {found:.1f} 个回波，本方法在 {need:.0f} 个及以上才经过验证；请检查扫描时长和扫描仪设置。</translation></message><message><source>The measured panel thickness {thickness_cm:.1f} cm is outside {lo_cm:.0f}..{hi_cm:.0f} cm; the rear corners are not certain.</source><translation>测得的板厚 {thickness_cm:.1f} cm 超出 {lo_cm:.0f}..{hi_cm:.0f} cm 范围，后角不确定。</translation></message><message><source>The compartment ({length:.2f} x {width:.2f} m) is too small for a sampling margin of {margin} m.</source><translation>车厢（{length:.2f} x {width:.2f} m）太小，无法留出 {margin} m 的扦样边距。</translation></message><message><source>Someone may be on the load: a person-sized shape stands {height:.1f} m above the grain inside the compartment; nothing is sampled until it is clear.</source><translation>货物上可能有人：车厢内有一个人形物体高出粮面 {height:.1f} m；在其离开之前不进行扦样。</translation></message><message><source>The floor's height is not known: the scanned side panel's lower edge was not seen; set [sampling] floor_height in the site file.</source><translation>车厢底板高度未知：没有看到所扫描侧板的下沿；请在场地文件中设置 [sampling] floor_height。</translation></message><message><source>Sampling point {point} ({pattern}) cannot be placed {clearance:.2f} m clear of what stands above the grain anywhere in its cell; the plan is refused.</source><translation>扦样点 {point}（{pattern}）在其单元内的任何位置都无法与粮面上方的物体保持 {clearance:.2f} m 的距离；作业计划被拒绝。</translation></message><message><source>The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置都没有看到粮面；作业计划被拒绝。</translation></message><message><source>The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's clearance was seen; nothing to sample.</source><translation>车厢看起来是空的：没有看到底板安全距离以上超过 {depth:.2f} m 的粮层；无需扦样。</translation></message><message><source>There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point {point} ({pattern}) anywhere in its cell; the plan is refused.</source><translation>在扦样点 {point}（{pattern}）的单元内任何位置，底板安全距离以上的粮层都不超过 {depth:.2f} m；作业计划被拒绝。</translation></message><message><source>No side panel was found in the parking rectangle.</source><translation>在停车区域内没有找到侧板。</translation></message><message><source>No rear panel was found in the parking rectangle.</source><translation>在停车区域内没有找到后板。</translation></message><message><source>The side and rear panel lines are parallel; the panels were not found.</source><translation>侧板与后板的直线平行，未能找到车厢板。</translation></message><message><source>arm controller does not take the DEPTH block (registers 300..303 answer 'illegal data address'): depth limits are not sent; the controller's own depth logic applies</source><translation>机械臂控制器不接收 DEPTH 块（寄存器 300..303 应答“非法数据地址”）：不发送深度限值；由控制器自身的深度逻辑控制</translation></message><message><source>arm controller does not take the DEPTH block (registers 300..303 answer 'illegal data address') and [arm] depth_block is "required": nothing was sent; load the controller program with the DEPTH block (docs/contract.md) or set depth_block = "auto"</source><translation>机械臂控制器不接收 DEPTH 块（寄存器 300..303 应答“非法数据地址”），而 [arm] depth_block 为 "required"：未发送任何内容；请为控制器装入含 DEPTH 块的程序（docs/contract.md），或设置 depth_block = "auto"</translation></message><message><source>depth limits are not sent ([arm] depth_block = "off"); the controller's own depth logic applies</source><translation>不发送深度限值（[arm] depth_block = "off"）；由控制器自身的深度逻辑控制</translation></message><message><source>arm controller speaks protocol {got}, truckloc needs {need}</source><translation>机械臂控制器使用协议 {got}，truckloc 需要协议 {need}</translation></message><message><source>arm controller is not ready (state {state}, fault {fault}, done {done}, ack plan {ack}, plan {plan} ({count} points)); nothing was sent</source><translation>机械臂控制器未就绪（状态 {state}，故障 {fault}，已完成 {done}，已确认计划 {ack}，计划 {plan}（{count} 个点））；未发送任何内容</translation></message><message><source>arm controller is not ready (state {state}, fault {fault}, done {done}, ack plan {ack}, plan {plan} ({count} points)); it was not started</source><translation>机械臂控制器未就绪（状态 {state}，故障 {fault}，已完成 {done}，已确认计划 {ack}，计划 {plan}（{count} 个点））；计划未启动</translation></message><message><source>lost the arm link before the plan was started, for {lost:.1f} s ({err}); nothing was written</source><translation>计划启动前与机械臂的连接中断了 {lost:.1f} 秒（{err}）；未写入任何内容</translation></message><message><source>lost the arm link before the plan was started, for {lost:.1f} s ({err}); the plan's points may have been written in part, but it was not started</source><translation>计划启动前与机械臂的连接中断了 {lost:.1f} 秒（{err}）；计划的点可能已部分写入，但计划未启动</translation></message><message><source>arm controller does not hold the plan as written after {attempts} attempts; plan {plan} was not started</source><translation>尝试 {attempts} 次后，机械臂控制器中保存的计划仍与写入的不一致；计划 {plan} 未启动</translation></message><message><source>arm controller refused plan {plan} (state {state}, fault {fault}); it was not started</source><translation>机械臂控制器拒绝了计划 {plan}（状态 {state}，故障 {fault}）；计划未启动</translation></message><message><source>arm controller lost plan {plan} before starting it (restarted?); it was not started, send it again</source><translation>机械臂控制器在启动计划 {plan} 之前丢失了它（是否重启过？）；计划未启动，请重新发送</translation></message><message><source>arm controller did not take plan {plan}; it was not started</source><translation>机械臂控制器没有接受计划 {plan}；计划未启动</translation></message><message><source>no answer from the arm controller after the start of plan {plan} for {wait:g} s: it may have started; check the machine before sending again</source><translation>发出计划 {plan} 的启动命令后，机械臂控制器 {wait:g} 秒内没有应答：计划可能已启动；重新发送前请检查机器</translation></message><message><source>arm controller took plan {plan} but did not clear COMMAND within {wait:g} s; check the machine</source><translation>机械臂控制器已接受计划 {plan}，但 {wait:g} 秒内没有清除 COMMAND；请检查机器</translation></message><message><source>arm controller did not take plan {plan} within {wait:g} s; the start request was withdrawn (abort sent)</source><translation>机械臂控制器 {wait:g} 秒内没有接受计划 {plan}；启动请求已撤回（已发送中止）</translation></message><message><source>arm controller did not take plan {plan} within {wait:g} s; the start request could not be withdrawn: check the machine</source><translation>机械臂控制器 {wait:g} 秒内没有接受计划 {plan}；无法撤回启动请求：请检查机器</translation></message><message><source>lost the arm link during plan {plan} after {done} of {count} points ({err}); the machine may still be running it: check it before sending again</source><translation>执行计划 {plan} 时与机械臂的连接中断，已完成 {done} / {count} 个点（{err}）；机器可能仍在执行：重新发送前请检查</translation></message><message><source>arm controller no longer holds plan {plan} (acknowledged {ack}, state {state}) after {done} of {count} points: it restarted; the plan was not restarted</source><translation>机械臂控制器已不再保存计划 {plan}（已确认 {ack}，状态 {state}），此时已完成 {done} / {count} 个点：控制器已重启；计划没有重新启动</translation></message><message><source>arm controller reports {done_now} points done after {done} of {count}</source><translation>机械臂控制器报告已完成 {done_now} 个点，而此前为 {done} / {count}</translation></message><message><source>plan {plan} did not finish within {timeout:g} s ({done} of {count} points)</source><translation>计划 {plan} 未在 {timeout:g} 秒内完成（已完成 {done} / {count} 个点）</translation></message><message><source>motor speed {rpm} rpm does not fit the drive's speed register (speed_scale {scale})</source><translation>电机转速 {rpm} rpm 超出驱动器转速寄存器的范围（speed_scale {scale}）</translation></message><message><source>motor drive reports a fault; check the drive and its display</source><translation>电机驱动器报告故障；请检查驱动器及其显示屏</translation></message><message><source>motor did not reach {rpm:g} rpm within {timeout:g} s (measured {measured:.3f} rpm)</source><translation>电机未能在 {timeout:g} 秒内达到 {rpm:g} rpm（实测 {measured:.3f} rpm）</translation></message><message><source>motor encoder could not be read: {err}</source><translation>无法读取电机编码器：{err}</translation></message><message><source>motor encoder readings stopped arriving</source><translation>电机编码器读数中断</translation></message><message><source>the motor encoder gave fewer than two readings</source><translation>电机编码器的读数少于两个</translation></message><message><source>motor encoder jumped {deg:+.1f} degrees in {dt:.2f} s</source><translation>电机编码器在 {dt:.2f} 秒内跳变 {deg:+.1f} 度</translation></message><message><source>motor encoder stalled (moved {moved:.0f} counts in {seconds:g} s)</source><translation>电机编码器停滞（{seconds:g} 秒内只移动了 {moved:.0f} 个计数）</translation></message><message><source>motor not at speed: {rpm:.3f} rpm measured, {expected:g} rpm set</source><translation>电机转速不对：实测 {rpm:.3f} rpm，设定 {expected:g} rpm</translation></message><message><source>scan stopped: {problems}</source><translation>扫描已停止：{problems}</translation></message><message><source>no LiDAR packet on UDP port {port} for {timeout:g} s: check the sensor's power, cable and that it sends to this computer's address</source><translation>UDP 端口 {port} 上 {timeout:g} 秒内没有收到激光雷达数据包：请检查传感器的电源、电缆，并确认它发送到本机地址</translation></message></context><context><name>Figures</name><message><source>side</source><translation>侧</translation></message><message><source>rear</source><translation>后</translation></message><message><source>front</source><translation>前</translation></message><message><source>arm controller</source><translation>机械臂控制器</translation></message><message><source>motor drive</source><translation>电机驱动器</translation></message><message><source>simulated arm</source><translation>模拟机械臂</translation></message><message><source>random</source><translation>随机</translation></message><message><source>stratified</source><translation>分层随机</translation></message><message><source>five-point</source><translation>五点法</translation></message><message><source>grid</source><translation>网格</translation></message><message><source>custom</source><translation>自定义</translation></message><message><source>; </source><translation>；</translation></message><message><source>ready</source><translation>就绪</translation></message><message><source>moving</source><translation>移动中</translation></message><message><source>sampling</source><translation>扦样中</translation></message><message><source>done</source><translation>完成</translation></message><message><source>aborted</source><translation>已中止</translation></message><message><source>fault</source><translation>故障</translation></message></context></TS>

@@ -129,3 +129,28 @@ def test_scan_stopped_by_the_encoder_said_in_chinese(window, qtbot, english_afte
         "扫描已停止：电机编码器停滞（1.5 秒内只移动了 3 个计数）；"
         "电机转速不对：实测 0.500 rpm，设定 1.5 rpm" in message
     ), message
+
+
+def test_older_controller_said_at_connect_before_any_send(window, qtbot, seeded):  # type: ignore[no-untyped-def]
+    w = _older_station_window(window, qtbot, seeded, "auto")
+    assert "Send to arm." in w.operator.status_line.text()
+    w.operator.connect_button.click()
+    qtbot.waitUntil(lambda: w.arm_ctl.depth_held is False, timeout=15_000)
+    line = w.operator.status_line.text()
+    assert "older program without depth limits" in line, line  # told before Send
+    assert "(no depth limits)" in w.arm_status.text()
+    assert "older program" in w.arm_status.toolTip()
+    assert w.arm_ctl.arm.controller.model.starts == []  # nothing was sent to learn it
+
+
+def test_required_depth_block_is_a_mismatch_not_a_device_fault(window, qtbot, seeded):  # type: ignore[no-untyped-def]
+    w = _older_station_window(window, qtbot, seeded, "required")
+    w.operator.connect_button.click()
+    qtbot.waitUntil(lambda: w.arm_ctl.depth_held is False, timeout=15_000)
+    assert "Send will be refused" in w.operator.status_line.text()
+    w.operator.send_button.click()
+    qtbot.waitUntil(lambda: w.flow.step != Step.SENDING, timeout=30_000)
+    title, message = w.reporter.history[-1]
+    assert title == "Arm controller does not match the station", title
+    assert "not a fault of the arm" in message and 'depth_block = "auto"' in message
+    assert "Clear the fault" not in message

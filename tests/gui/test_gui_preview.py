@@ -143,3 +143,20 @@ def test_pattern_names_are_said_in_the_language_the_form_opens_in(window, qtbot,
         ZH_CN_FIGURES[n] for n in ("random", "stratified", "five-point", "grid", "custom")
     ]
     form.deleteLater()
+
+
+def test_a_preview_on_a_refused_truck_does_not_offer_to_send_it(located, qtbot):  # type: ignore[no-untyped-def]
+    import copy
+
+    w, _path, _result = located
+    refusing = copy.deepcopy(w.site)
+    refusing.method.max_length = 3.0  # the compartment is out of range: refused
+    refused = locate(w.flow.cloud, refusing)
+    assert not refused.ok
+    w._on_located(refused)
+    w.technician.settings.count.setValue(8)
+    _wait_preview(qtbot, w, 8)
+    line = w.operator.status_line.text()
+    assert "refused truck" in line and "cannot be sent" in line, line
+    assert "send it" not in line
+    assert not w.operator.send_button.isEnabled()

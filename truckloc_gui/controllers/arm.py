@@ -12,7 +12,7 @@ import numpy as np
 from PySide6.QtCore import QObject, QTimer, Signal, Slot
 
 from core.errors import DeviceDisconnected, DeviceError, InputError
-from hardware.arm.depth_block import NOTES
+from hardware.arm.depth_block import NOTES, OFF
 from hardware.protocols import Arm, DeviceState, PlanOutcome, PlanProgress
 from truckloc_gui.controllers.device import DeviceController
 from truckloc_gui.controllers.jobs import Job
@@ -39,6 +39,7 @@ class ArmController(DeviceController):
     finished = Signal(object)  # PlanOutcome
     failed = Signal(object)  # exception while a plan was being sent or followed
     link_lost = Signal(object)  # PlanProgress with link_lost_s > 0: the line is waited for
+    depth_known = Signal(object)  # bool: the controller holds the DEPTH block (asked at connect)
 
     kind = "arm"
     idle_poll_ms = 2000  # status registers read this often while connected and idle
@@ -48,6 +49,7 @@ class ArmController(DeviceController):
         self.arm: Arm | None = None
         self._plan_job: Job | None = None
         self._poll_job: Job | None = None
+        self.depth_held: bool | None = None  # None until asked after a connect
         self._stop: threading.Event | None = None
         self._poll_timer = QTimer(self)
         self._poll_timer.timeout.connect(self._poll_idle)
@@ -61,8 +63,15 @@ class ArmController(DeviceController):
     def sending(self) -> bool:
         return self._plan_job is not None
 
+    @property
+    def depth_mode(self) -> str | None:
+        """The station's [arm] depth_block ("auto", "required", "off"), None for no arm."""
+        settings = getattr(self.arm, "settings", None)
+        return getattr(settings, "depth_block", None)
+
     def set_arm(self, arm: Arm | None) -> None:
         self.arm = arm
+        self.depth_held = None
         self._set_state(DeviceState.DISCONNECTED)
         if not self._poll_timer.isActive():  # stopped by shutdown when a station is reopened
             self._poll_timer.start(self.idle_poll_ms)
@@ -110,6 +119,31 @@ class ArmController(DeviceController):
         if self.arm is not None and self._plan_job is not None:
             arm = self.arm
             self._jobs.start(Job("arm-abort", lambda report: arm.abort()))
+
+    def _set_state(self, state: DeviceState) -> None:
+        if state == DeviceState.DISCONNECTED:
+            self.depth_held = None
+        super()._set_state(state)
+        if state == DeviceState.CONNECTED and self.depth_held is None:
+            self._ask_depth_block()
+
+    def _ask_depth_block(self) -> None:
+        """Whether the controller takes depth limits, asked once per connection in a worker,
+        so the operator is told before a plan goes down without them."""
+        arm = self.arm
+        ask = getattr(arm, "holds_depth_block", None)
+        if ask is None or self.depth_mode == OFF or self.sending:
+            return
+        job = Job("arm-depth-block", lambda report: ask())
+        job.done.connect(self._on_depth_known)
+        job.error.connect(lambda err: log.warning("arm DEPTH block probe: %s", err))
+        self._jobs.start(job)
+
+    @Slot(object)
+    def _on_depth_known(self, held: object) -> None:
+        if self.state in (DeviceState.CONNECTED, DeviceState.BUSY):
+            self.depth_held = bool(held)
+            self.depth_known.emit(self.depth_held)
 
     @Slot()
     def _poll_idle(self) -> None:

@@ -4,6 +4,7 @@ The step decides which single action is allowed; the checks live here, not only 
 from __future__ import annotations
 
 import enum
+from collections.abc import Callable
 from typing import Any
 
 from PySide6.QtCore import QObject, Signal
@@ -60,6 +61,8 @@ class OperatorFlow(QObject):
         self.plan_cut = False  # the arm link was lost mid-plan: check the machine, Connect
         self.cut_at: tuple[int, int] | None = None  # (done, count) of the plan cut on this result
         self.truck_id: str | None = None  # typed by the operator before Scan / Locate
+        self.say: Callable[[], str] | None = None  # says ``message`` again in a new language
+        self.needs_technician = False  # stopped on the site (the ROI misses the scan)
 
     def allowed(self, action: str) -> bool:
         if action == "locate" and self.cloud is None:
@@ -71,17 +74,23 @@ class OperatorFlow(QObject):
     def primary(self) -> str | None:
         if self.plan_cut and self.step == Step.STOPPED:
             return "connect"
+        if self.needs_technician and self.step == Step.STOPPED:
+            return None  # no operator button cures it: a technician sets the site
         return PRIMARY.get(self.step)
 
     def require(self, action: str) -> None:
         if not self.allowed(action):
             raise RuntimeError(f"'{action}' is not allowed while {self.step.value}")
 
-    def go(self, step: Step, message: str = "") -> None:
+    def go(self, step: Step, message: str = "", say: Callable[[], str] | None = None) -> None:
+        """Enter ``step`` with its status line; ``say`` (when given) makes the line, now and
+        again after a language switch (a line put together from parts)."""
         if step != Step.STOPPED:
             self.plan_cut = False
+            self.needs_technician = False
         self.step = step
-        self.message = message
+        self.say = say
+        self.message = say() if say is not None else message
         self.changed.emit(step)
 
     def set_cloud(self, cloud: Any) -> None:
