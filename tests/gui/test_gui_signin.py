@@ -116,3 +116,26 @@ def test_old_window_pin_becomes_a_technician_account_once(window, tmp_path):  # 
     w.toggle_technician()
     assert seen == [False] and not w.tech_dock.isVisible()
     assert len([e for e in list_audit(ui.db) if e.action == "pin"]) == 1
+
+
+def test_the_one_time_note_is_said_in_the_language_the_dialog_opens_in(
+    window, qtbot, tmp_path, english_after
+):  # type: ignore[no-untyped-def]
+    from guihelpers import switch_language
+
+    from truckloc_gui.i18n_zh import ZH_CN
+
+    w, ui = window, window.records
+    _site_file(w, tmp_path)
+    ui.interactive = False
+    assert ui.sign_in() is None  # asked once in English: the one-time note is kept for later
+    switch_language(w, qtbot, "zh_CN")
+    ui.interactive = True
+    notes: list[str] = []
+    _answer(w, "Tess", "2468", "2468", check=lambda d: notes.append(d.note.text()))
+    w.toggle_technician()
+    english = (
+        "Technician mode now opens with a technician account of the history; the old "
+        "window PIN (1234) no longer works. Create the first account here."
+    )
+    assert notes == [ZH_CN[english]]

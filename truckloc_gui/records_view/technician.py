@@ -3,6 +3,7 @@ trail under that name, the verification dialog opened for them (a mixin of ``Rec
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -46,11 +47,12 @@ class TechnicianRecords:
                 self.tr("Sign in as a technician first (Records tab of technician mode)."), 8000
             )
             return None
-        dialog = TechnicianSignInDialog(db, self.window, note=self.migration_note)
+        note = self.migration_note() if self.migration_note is not None else ""
+        dialog = TechnicianSignInDialog(db, self.window, note=note)
         self.sign_in_dialog = dialog
         if dialog.exec() and dialog.actor is not None:
             self.technician = dialog.actor
-            self.migration_note = ""  # said once, to the first who signs in
+            self.migration_note = None  # said once, to the first who signs in
         self.sign_in_dialog = None
         self._show_technician()
         return self.technician
@@ -177,29 +179,42 @@ class TechnicianRecords:
 MIGRATED_NAME = "technician"  # the account the window's old PIN becomes
 
 
-def migrate_window_pin(db: HistoryDatabase) -> str:
+def migrate_window_pin(db: HistoryDatabase) -> Callable[[], str] | None:
     """Once per computer: the window's old technician PIN (QSettings) becomes the history's
     first technician account, or is retired when the history has technicians already.
-    Returns what to tell whoever signs in next ("" when there was nothing to do)."""
+    Returns what to tell whoever signs in next, said in the language of that moment (None
+    when there was nothing to do)."""
     if not prefs.legacy_pin_pending():
-        return ""
+        return None
     legacy = prefs.legacy_pin_hash()
     if db.has_technician():
         prefs.retire_legacy_pin()
-        return QCoreApplication.translate(
-            "TechnicianRecords",
-            "Technician mode now opens with your own name and PIN from the history; the "
-            "window's old PIN no longer works.",
-        )
+        return _note_own_accounts
     if legacy is None:
         prefs.retire_legacy_pin()
-        return QCoreApplication.translate(
-            "TechnicianRecords",
-            "Technician mode now opens with a technician account of the history; the old "
-            "window PIN (1234) no longer works. Create the first account here.",
-        )
+        return _note_create_first
     db.adopt_technician(MIGRATED_NAME, legacy)
     prefs.retire_legacy_pin()
+    return _note_pin_adopted
+
+
+def _note_own_accounts() -> str:
+    return QCoreApplication.translate(
+        "TechnicianRecords",
+        "Technician mode now opens with your own name and PIN from the history; the "
+        "window's old PIN no longer works.",
+    )
+
+
+def _note_create_first() -> str:
+    return QCoreApplication.translate(
+        "TechnicianRecords",
+        "Technician mode now opens with a technician account of the history; the old "
+        "window PIN (1234) no longer works. Create the first account here.",
+    )
+
+
+def _note_pin_adopted() -> str:
     return (
         QCoreApplication.translate(
             "TechnicianRecords",

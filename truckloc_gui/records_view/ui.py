@@ -4,6 +4,7 @@ banner, a Records tab in technician mode, and site saves that go through the aud
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from typing import Any
 
 from PySide6.QtCore import QEvent, QObject, Qt, Slot
@@ -59,7 +60,7 @@ class RecordsUi(TechnicianRecords, PastRuns, QObject):
         self.banner: VerificationBanner | None = None
         self._failed_location: HistoryLocation | None = None
         self._result_runs: dict[int, int] = {}  # id(result) -> run id
-        self.migration_note = ""  # the one-time word on the window's old PIN
+        self.migration_note: Callable[[], str] | None = None  # the one-time word on the old PIN
         self._jobs = JobOwner()
         self._closing = False
         # a window without message boxes (tests, headless) never blocks on the sign-in dialog
