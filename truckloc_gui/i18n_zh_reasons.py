@@ -85,7 +85,7 @@ ZH_CN_REASONS: dict[str, str] = {
     "motor encoder stalled (moved {moved:.0f} counts in {seconds:g} s)": "电机编码器停滞（{seconds:g} 秒内只移动了 {moved:.0f} 个计数）",
     "motor not at speed: {rpm:.3f} rpm measured, {expected:g} rpm set": "电机转速不对：实测 {rpm:.3f} rpm，设定 {expected:g} rpm",
     "scan stopped: {problems}": "扫描已停止：{problems}",
-    "the ROI holds no scan points higher than min_height = {min_height} m above the ground: check [roi] corners and [ground] against this scan": "停车区域（ROI）内没有高出地面 {min_height} 米以上的扫描点：请对照此次扫描检查 [roi] 角点和 [ground] 设置",
+    "the ROI holds no scan points higher than min_height = {min_height} m above the ground: check [roi] corners and [ground] against this scan": "停车区域（ROI）内没有高出地面 {min_height} m 以上的扫描点：请对照此次扫描检查 [roi] 角点和 [ground] 设置",
     "{path}: scan file not found": "{path}：找不到扫描文件",
     "{path}: {detail}": "{path}：{detail}",
     "truncated {kind}: header says {count} points, file holds {available}": "{kind} 文件不完整：文件头写明 {count} 个点，文件中只有 {available} 个",

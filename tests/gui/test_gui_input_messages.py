@@ -49,7 +49,7 @@ def test_empty_roi_after_locate_says_the_rectangle_and_who_sets_it(window, qtbot
     assert line.startswith("定位失败：停车区域没有覆盖此次扫描"), line
     title, message = user_message(w.reporter.history and _roi_error(w))
     assert title == ZH_CN["The parking rectangle does not cover this scan"]
-    assert "min_height" not in message and "高出地面 0.3 米" in message, message
+    assert "min_height" not in message and "高出地面 0.3 m 以上" in message, message
     switch_language(w, qtbot, "en")
     assert "parking rectangle does not cover this scan" in w.operator.status_line.text()
 

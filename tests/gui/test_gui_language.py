@@ -5,6 +5,7 @@ a device error the same, and back to English."""
 from __future__ import annotations
 
 import copy
+import re
 
 from guihelpers import ARTIFACTS, switch_language
 
@@ -79,3 +80,29 @@ def test_device_error_said_in_chinese(window, qtbot, english_after):  # type: ig
     assert "机械臂控制器：在 /dev/ttyUSB0 上 0.5 秒内没有有效应答" in message
     switch_language(window, qtbot, "en")
     assert "arm controller: no valid answer within 0.5 s" in user_message(err)[1]
+
+
+def test_one_unit_style_in_chinese_banner_length_quality(window, qtbot, english_after):  # type: ignore[no-untyped-def]
+    from guihelpers import passing_sim
+
+    from core.locate import locate
+
+    w = window
+    _seed, sim = passing_sim()
+    w.set_site(sim.site)
+    w.show_cloud(sim.cloud)
+    w.flow.set_cloud(sim.cloud)
+    switch_language(w, qtbot, "zh_CN")
+    passed = locate(sim.cloud, sim.site)
+    refusing = copy.deepcopy(sim.site)
+    refusing.method.max_length = round(passed.length - 0.5, 1)
+    refused = locate(sim.cloud, refusing)
+    assert passed.ok and not refused.ok
+    for result in (passed, refused):
+        w.flow.go(Step.LOCATING)
+        w.locate_ctl.result.emit(result)
+        shown = [w.operator.verdict.text(), w.operator.length_label.text()]
+        shown += [w.operator.width_label.text(), w.operator.quality_label.text()]
+        assert not any("米" in t for t in shown), shown  # m, as the reasons and tables say
+        assert re.match(r"^\d+\.\d\d m", w.operator.length_label.text())
+    assert re.search(r"\d+\.\d\d m ", w.operator.verdict.text())
