@@ -3,6 +3,7 @@ later where each truck was sampled and with which calibration."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -157,6 +158,8 @@ def to_json_text(value: Any) -> str | None:
 
 
 def json_ready(value: Any) -> Any:
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):  # a count table's row
+        return json_ready(dataclasses.asdict(value))
     if isinstance(value, np.ndarray):
         return value.tolist()
     if isinstance(value, np.generic):

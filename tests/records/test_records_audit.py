@@ -130,3 +130,17 @@ def test_a_pin_hash_made_elsewhere_becomes_the_first_technician(sqlite_db) -> No
         db.adopt_technician("other", hash_pin("1111"))
     pins = [e for e in list_audit(db) if e.action == "pin"]
     assert [(e.who, e.new) for e in pins] == [("technician", "(migrated from the window's PIN)")]
+
+
+def test_a_count_table_change_is_recorded_as_plain_rows(
+    db: HistoryDatabase, technician: Actor
+) -> None:
+    from core.sampling_config import CountStep
+
+    old, new = _site(), _site()
+    new.sampling.count_by_length = [CountStep(up_to=8.0, count=3), CountStep(up_to=12.0, count=5)]
+    record_site_changes(db, technician, old, new)  # the window's Apply of a count table
+    trail = [e for e in list_audit(db) if e.action == "site-change"]
+    assert [(e.key, e.new) for e in trail] == [
+        ("sampling.count_by_length", [{"up_to": 8.0, "count": 3}, {"up_to": 12.0, "count": 5}])
+    ]
