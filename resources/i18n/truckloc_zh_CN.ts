@@ -1146,132 +1146,137 @@ Correct the file or value and try again.</source>
 <context>
     <name>SamplingForm</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="44" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="52" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="52" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="61" />
         <source>random each truck</source>
         <translation>每辆车随机</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="57" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="66" />
         <source>e.g. 8: 5; 14: 7</source>
         <translation>例如 8: 5; 14: 7</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="62" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="71" />
         <source>e.g. 0.25 0.5; 0.75 0.5</source>
         <translation>例如 0.25 0.5; 0.75 0.5</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="67" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="76" />
         <source>Margin from the walls (m):</source>
         <translation>距厢壁边距 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="68" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="77" />
         <source>Number of points:</source>
         <translation>扦样点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="69" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="78" />
         <source>Seed:</source>
         <translation>随机种子：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="70" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="79" />
         <source>Pattern:</source>
         <translation>布点方式：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="71" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="80" />
         <source>Count by length:</source>
         <translation>按长度定点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="72" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="81" />
         <source>Grid rows x columns:</source>
         <translation>网格行 x 列：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="73" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="82" />
         <source>Custom positions (fractions):</source>
         <translation>自定义位置（比例）：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="74" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="83" />
         <source>Probe radius (m):</source>
         <translation>扦样器半径 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="75" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="84" />
         <source>Clearance from obstacles (m):</source>
         <translation>与障碍物的间距 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="77" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="86" />
         <source>Clearance above the floor (m):</source>
         <translation>距车厢底板的余量 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="89" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="98" />
         <source>[[sampling.count_by_length]] rows: up_to metres and its count, in order</source>
         <translation>[[sampling.count_by_length]] 各行：长度上限 up_to（米）及其点数，按长度递增</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="93" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="102" />
         <source>Fractions 0..1 of the length (from the rear) and the width (from the scanned side)</source>
         <translation>长度（从后板起）和宽度（从扫描侧起）的比例，取 0..1</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="153" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="212" />
+        <source>%s (Not used by this pattern: it is not saved.)</source>
+        <translation>%s（此模式不使用该项：不会保存。）</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="219" />
         <source>The seed must be a whole number or empty.</source>
         <translation>随机种子必须是整数或留空。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="159" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="180" />
         <source>A grid takes at most 32 points (rows x columns).</source>
         <translation>网格最多 32 个点（行 x 列）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="165" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="190" />
         <source>The probe radius must be less than the margin.</source>
         <translation>扦样器半径必须小于边距。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="177" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="228" />
         <source>A custom pattern needs positions: length and width fractions, e.g. 0.5 0.5.</source>
         <translation>自定义布点需要位置：长度和宽度的比例，例如 0.5 0.5。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="181" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="232" />
         <source>At most 32 custom positions.</source>
         <translation>自定义位置最多 32 个。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="189" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="240" />
         <source>Position %d must be two numbers (length width), got '%s'.</source>
         <translation>位置 %d 必须是两个数（长度 宽度），现为“%s”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="195" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="246" />
         <source>Position %d: fractions must lie within 0..1, got %s %s.</source>
         <translation>位置 %d：比例必须在 0..1 之间，现为 %s %s。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="212" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="263" />
         <source>Row %d must read 'up to metres: count', got '%s'.</source>
         <translation>第 %d 行应写成“长度上限米数: 点数”，现为“%s”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="218" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="269" />
         <source>Row %d: the length must be above 0 and the count 1 to 32.</source>
         <translation>第 %d 行：长度必须大于 0，点数为 1 到 32。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="223" />
+        <location filename="../../truckloc_gui/widgets/sampling_form.py" line="274" />
         <source>Row %d: the lengths must go up (%s m follows %s m).</source>
         <translation>第 %d 行：长度必须递增（%s m 排在 %s m 之后）。</translation>
     </message>

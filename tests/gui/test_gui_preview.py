@@ -160,3 +160,35 @@ def test_a_preview_on_a_refused_truck_does_not_offer_to_send_it(located, qtbot):
     assert "refused truck" in line and "cannot be sent" in line, line
     assert "send it" not in line
     assert not w.operator.send_button.isEnabled()
+
+
+def test_every_bad_sampling_row_is_marked_at_once(located, qtbot):  # type: ignore[no-untyped-def]
+    w, path, _ = located
+    before = path.read_text()
+    s = w.technician.settings
+    rows = s.sampling.problems
+    s.pattern.setCurrentIndex(s.pattern.findData("grid"))
+    s.rows.setValue(8)
+    s.columns.setValue(8)
+    s.probe_radius.setValue(0.5)  # past the 0.2 m margin
+    s.seed.setText("abc")
+    shown = {k for k, label in rows.items() if label.isVisible()}
+    assert shown == {"grid", "probe_radius", "seed"}, shown
+    assert rows["grid"].text() == "A grid takes at most 32 points (rows x columns)."
+    s.probe_radius.setValue(0.05)
+    s.seed.setText("11")
+    s.positions.setText("0.25 0.5; abc")  # left in a row the pattern does not use
+    s.pattern.setCurrentIndex(s.pattern.findData("random"))
+    s.count_table.setText("12: 5; 8: 3")
+    shown = {k for k, label in rows.items() if label.isVisible()}
+    assert shown == {"count_by_length", "positions"}, shown
+    assert "8 m follows 12 m" in rows["count_by_length"].text()
+    assert "Position 2 must be two numbers" in rows["positions"].text()
+    assert "Not used by this pattern" in rows["positions"].text()
+    s.count_table.setText("8: 3; 12: 5")  # the rows in use are good: the idle one does not block
+    assert not rows["count_by_length"].isVisible() and rows["positions"].isVisible()
+    _wait_preview(qtbot, w, 5)
+    s.apply_button.click()
+    applied = load_site(path).sampling
+    assert applied.pattern == "random" and applied.positions is None
+    assert path.read_text() != before

@@ -35,6 +35,14 @@ class SettingError(ValueError):
         self.key = key
 
 
+class SettingRowsError(SettingError):
+    """Every bad row at once; the first one's key and message stand for them all."""
+
+    def __init__(self, problems: list[SettingError]) -> None:
+        super().__init__(problems[0].key, str(problems[0]))
+        self.problems = problems
+
+
 class SamplingForm(QGroupBox):
     """``changed`` fires on every edit a person makes (not while the form is loaded)."""
 
@@ -44,6 +52,7 @@ class SamplingForm(QGroupBox):
         super().__init__(self.tr("Sampling"), parent)
         self.form = QFormLayout(self)
         self.problems: dict[str, QLabel] = {}
+        self.idle: list[SettingError] = []  # bad rows the pattern does not use
         self._loading = False
         self.margin = _dspin(0.0, 2.0, 0.05, 2)
         self.count = QSpinBox()
@@ -123,6 +132,7 @@ class SamplingForm(QGroupBox):
             self.floor_clearance.setValue(s.floor_clearance)
         finally:
             self._loading = False
+        self.idle = []
         self.show_problem(None)
         self._show_pattern_rows()
 
@@ -135,38 +145,79 @@ class SamplingForm(QGroupBox):
         self.positions.setEnabled(pattern == "custom")
 
     def show_problem(self, problem: SettingError | None) -> None:
-        """The reason on the row it is about, every other row's cleared."""
+        """Every bad row's reason on its row (a row the pattern does not use says so too),
+        every other row's cleared."""
+        said: dict[str, str] = {}
+        for p in [*getattr(problem, "problems", [problem] if problem else []), *self.idle]:
+            said.setdefault(p.key, str(p))
         for key, label in self.problems.items():
-            on = problem is not None and problem.key == key
-            label.setText(str(problem) if on else "")
-            self.form.setRowVisible(label, on)
+            label.setText(said.get(key, ""))
+            self.form.setRowVisible(label, key in said)
 
     def edited(self, base: Any) -> Any:
-        """A copy of the SamplingConfig ``base`` with the form's values; SettingError for
-        what the site file would refuse (so a saved site always loads again)."""
+        """A copy of the SamplingConfig ``base`` with the form's values; SettingError (every
+        bad row of those in use, ``problems``) for what the site file would refuse, so a saved
+        site always loads again. A bad row the pattern does not use is kept in ``idle``."""
         self._show_pattern_rows()
         s = copy.deepcopy(base)
+        bad: list[SettingError] = []
+
+        def check(step: Any) -> Any:
+            try:
+                return step()
+            except SettingError as problem:
+                bad.append(problem)
+                return None
+
         s.margin = float(self.margin.value())
         s.count = int(self.count.value())
-        text = self.seed.text().strip()
-        if text and not text.isdigit():
-            raise SettingError("seed", self.tr("The seed must be a whole number or empty."))
-        s.seed = int(text) if text else None
+        s.seed = check(self._seed)
         s.pattern = self.pattern.currentData()
         s.rows = int(self.rows.value()) if s.pattern == "grid" else None
         s.columns = int(self.columns.value()) if s.pattern == "grid" else None
         if s.pattern == "grid" and s.rows * s.columns > MAX_POINTS:
-            raise SettingError("grid", self.tr("A grid takes at most 32 points (rows x columns)."))
-        s.positions = self._positions() if s.pattern == "custom" else None
-        s.count_by_length = self._count_table() if s.pattern in ("random", "stratified") else []
+            bad.append(
+                SettingError("grid", self.tr("A grid takes at most 32 points (rows x columns)."))
+            )
+        positions = check(self._positions) if s.pattern == "custom" else None
+        s.positions = positions
+        counted = s.pattern in ("random", "stratified")
+        s.count_by_length = (check(self._count_table) or []) if counted else []
         s.probe_radius = float(self.probe_radius.value())
         if s.probe_radius >= s.margin:
-            raise SettingError(
-                "probe_radius", self.tr("The probe radius must be less than the margin.")
+            bad.append(
+                SettingError(
+                    "probe_radius", self.tr("The probe radius must be less than the margin.")
+                )
             )
         s.obstacle_clearance = float(self.obstacle_clearance.value())
         s.floor_clearance = float(self.floor_clearance.value())
+        self.idle = self._idle_problems(s.pattern)
+        if bad:
+            raise SettingRowsError(bad)
         return s
+
+    def _idle_problems(self, pattern: str) -> list[SettingError]:
+        """Bad text left in a row this pattern does not use: marked, not saved, not blocking."""
+        idle: list[SettingError] = []
+        rows = []
+        if pattern != "custom" and self.positions.text().strip():
+            rows.append(self._positions)
+        if pattern not in ("random", "stratified") and self.count_table.text().strip():
+            rows.append(self._count_table)
+        for step in rows:
+            try:
+                step()
+            except SettingError as problem:
+                note = self.tr("%s (Not used by this pattern: it is not saved.)") % problem
+                idle.append(SettingError(problem.key, note))
+        return idle
+
+    def _seed(self) -> int | None:
+        text = self.seed.text().strip()
+        if text and not text.isdigit():
+            raise SettingError("seed", self.tr("The seed must be a whole number or empty."))
+        return int(text) if text else None
 
     def _positions(self) -> list[tuple[float, float]]:
         parts = [p for p in self.positions.text().replace(",", " ").split(";") if p.strip()]
