@@ -18,7 +18,7 @@ from truckloc_gui.i18n import translate_message
 from truckloc_gui.i18n_zh import ZH_CN, ZH_CN_REASONS
 
 # words a Chinese operator reads as they are: units, abbreviations, names of things
-KEPT_WORDS = {"ROI", "RANSAC", "mm", "m", "x", "y", "z", "RMS"}
+KEPT_WORDS = {"ROI", "RANSAC", "mm", "m", "x", "y", "z", "RMS", "cm"}  # unit symbols stay symbols
 
 
 def _located(window, qtbot):  # type: ignore[no-untyped-def]

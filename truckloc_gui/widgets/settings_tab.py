@@ -26,14 +26,10 @@ from PySide6.QtWidgets import (
 )
 
 from hardware.modbus_line import machine_ports
+from truckloc_gui.method_labels import method_label
 from truckloc_gui.widgets.sampling_form import SamplingForm, SettingError
 
 METHOD_CONTEXT = "MethodParameters"  # the catalogue's context of the method parameters' names
-
-
-def method_label(name: str) -> str:
-    """A method parameter's name as the form shows it in English (its key, spaced)."""
-    return name.replace("_", " ")
 
 
 def method_labels() -> tuple[str, ...]:
