@@ -31,6 +31,7 @@ ZH_CN: dict[str, str] = {
     "Device fault": "设备故障",
     "%s: %s\n\nClear the fault on the device, then press Connect and try again.": "%s：%s\n\n请在设备上清除故障，然后点“连接”并重试。",
     "Cannot use this input": "无法使用此输入",
+    "Corner coordinates": "角点坐标",
     "%s (Not used by this pattern: it is not saved.)": "%s（此模式不使用该项：不会保存。）",
     'The station requires depth limits, but this arm controller does not take them: Send will be refused. A technician loads the controller program with depth limits, or sets [arm] depth_block = "auto" in the station file.': '本站要求发送深度极限，但这台机械臂控制器不接收深度极限：“发送到机械臂”将被拒绝。须由技术员为控制器装入带深度极限的程序，或在站点文件中设置 [arm] depth_block = "auto"。',
     "This arm controller is an older program without depth limits: how deep the probe goes is left to the controller's own logic. Have a technician load the controller program with depth limits.": "这台机械臂控制器是不带深度极限的旧程序：扦样杆下探多深由控制器自身的逻辑决定。请技术员为控制器装入带深度极限的程序。",

@@ -240,7 +240,7 @@ Correct the file or value and try again.</source>
         <translation>未找到</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="42" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="47" />
         <source>Truck id not accepted</source>
         <translation>车牌号/票号不可用</translation>
     </message>
@@ -642,289 +642,294 @@ Correct the file or value and try again.</source>
 <context>
     <name>OperatorPanel</name>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="63" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="68" />
         <source>1 Scan</source>
         <translation>1 扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="64" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="69" />
         <source>2 Locate</source>
         <translation>2 定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="65" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="70" />
         <source>3 Review</source>
         <translation>3 核对</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="66" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="71" />
         <source>4 Sample</source>
         <translation>4 扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="67" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="72" />
         <source>5 Done</source>
         <translation>5 完成</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="77" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="82" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="80" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="85" />
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="81" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="89" />
         <source>State:</source>
         <translation>状态：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="86" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="93" />
         <source>Progress:</source>
         <translation>进度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="89" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="100" />
         <source>Motor angle:</source>
         <translation>电机角度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="90" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="98" />
         <source>Points:</source>
         <translation>点数：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="93" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="103" />
         <source>Next action</source>
         <translation>下一步操作</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="98" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="108" />
         <source>registration or ticket number</source>
         <translation>车牌号或过磅票号</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="105" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="115" />
         <source>Truck id:</source>
         <translation>车牌号/票号：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="111" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="121" />
         <source>Scan</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="112" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="122" />
         <source>Locate</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="113" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="123" />
         <source>Send to arm</source>
         <translation>发送到机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="114" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="124" />
         <source>Next truck</source>
         <translation>下一辆车</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="115" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="125" />
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="124" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="134" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="129" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="139" />
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="141" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="151" />
         <source>Length:</source>
         <translation>长度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="142" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="152" />
         <source>Width:</source>
         <translation>宽度：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="143" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="153" />
         <source>Quality:</source>
         <translation>质量：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="145" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="155" />
         <source>Corner</source>
         <translation>角点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="149" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="157" />
+        <source>Corner coordinates</source>
+        <translation>角点坐标</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="168" />
         <source>Sampling</source>
         <translation>扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="154" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="363" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="173" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="389" />
         <source>%v of %m points</source>
         <translation>%v / %m 个点</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="157" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="176" />
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="157" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="176" />
         <source>Surface (m)</source>
         <translation>粮面 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="158" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="177" />
         <source>Limit (m)</source>
         <translation>深度极限 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="166" />
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="167" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="186" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="187" />
         <source>Where the probe goes in (metres, the arm's frame when it is calibrated)</source>
         <translation>探头插入的位置（米；已标定时为机械臂坐标系）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="168" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="188" />
         <source>Height of the grain surface under the point (m)</source>
         <translation>该点下方粮面的高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="169" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="189" />
         <source>Depth limit: the lowest height the probe may reach (m)</source>
         <translation>深度极限：探头可到达的最低高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="194" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="220" />
         <source>The truck id is %d characters long; at most %d are allowed.</source>
         <translation>车牌号/票号长 %d 个字符；最多允许 %d 个。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="199" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="225" />
         <source>The truck id may not hold %s: only letters, digits, spaces and - _ . / · (correct it or clear it).</source>
         <translation>车牌号/票号不能包含 %s：只能包含字母、数字、空格和 - _ . / · （请改正或清空）。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="219" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="245" />
         <source>Type the truck's registration or the ticket number again: letters, digits, spaces and - _ . / · only, at most %d characters; or clear the field to go on without it.</source>
         <translation>请重新输入车牌号或票号：只能用字母、数字、空格和 - _ . / ·，最多 %d 个字符；或清空此栏不填继续。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="291" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="317" />
         <source>No result yet</source>
         <translation>暂无结果</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="299" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="325" />
         <source>PASS — ready to sample</source>
         <translation>通过 — 可以扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="304" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="330" />
         <source>REFUSED: %s</source>
         <translation>拒绝：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="319" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="345" />
         <source>%s m (refused)</source>
         <translation>%s m（已拒绝）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="328" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="354" />
         <source>NOT FULLY SAMPLED: the arm link was lost after %d of %d points</source>
         <translation>未完成扦样：机械臂连接在 %d / %d 个点后中断</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="366" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="392" />
         <source>plan cut after %v of %m points</source>
         <translation>计划在 %v / %m 个点后中断</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="369" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="395" />
         <source>sampled</source>
         <translation>已扦样</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="371" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="397" />
         <source>not sampled (link lost)</source>
         <translation>未扦样（连接中断）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="373" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="399" />
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="373" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="399" />
         <source>sampling</source>
         <translation>扦样中</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="375" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="401" />
         <source>waiting</source>
         <translation>等待</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="381" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="407" />
         <source>point %d: x %.3f, y %.3f, z %.3f m (the ground plane under it)</source>
         <translation>第 %d 点：x %.3f，y %.3f，z %.3f m（其下方的地平面）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="403" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="429" />
         <source>PREVIEW, not sent to the arm: %s</source>
         <translation>预览，不会发送给机械臂：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="406" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="432" />
         <source>PREVIEW of the settings being edited: not sent to the arm</source>
         <translation>正在编辑的设置的预览：不会发送给机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="419" />
+        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="445" />
         <source>preview</source>
         <translation>预览</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="471" />
+        <location filename="../../truckloc_gui/widgets/result_figures.py" line="54" />
         <source>ROI points %s</source>
         <translation>ROI 点数 %s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="475" />
+        <location filename="../../truckloc_gui/widgets/result_figures.py" line="58" />
         <source>side</source>
         <translation>侧板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="476" />
+        <location filename="../../truckloc_gui/widgets/result_figures.py" line="59" />
         <source>rear</source>
         <translation>后板</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="482" />
+        <location filename="../../truckloc_gui/widgets/result_figures.py" line="65" />
         <source>%s line RMS %.0f mm</source>
         <translation>%s 直线均方根 %.0f mm</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="488" />
+        <location filename="../../truckloc_gui/widgets/result_figures.py" line="71" />
         <source>corner angle %.1f°</source>
         <translation>角点夹角 %.1f°</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/operator_panel.py" line="494" />
+        <location filename="../../truckloc_gui/widgets/result_figures.py" line="77" />
         <source>ground tilt %.2f°</source>
         <translation>地面倾角 %.2f°</translation>
     </message>

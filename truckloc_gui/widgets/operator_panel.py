@@ -3,24 +3,22 @@ result to review (PASS or REFUSED with the reason) and the arm's progress point 
 
 from __future__ import annotations
 
-import json
 import math
 from typing import Any
 
 import numpy as np
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt
 from PySide6.QtWidgets import (
-    QAbstractItemView,
     QFormLayout,
     QGridLayout,
     QGroupBox,
+    QHBoxLayout,
     QHeaderView,
     QLabel,
     QLineEdit,
     QProgressBar,
     QPushButton,
-    QTableWidget,
-    QTableWidgetItem,
+    QToolButton,
     QVBoxLayout,
     QWidget,
 )
@@ -30,6 +28,13 @@ from records.truck_id import TRUCK_ID_MAX, disallowed_characters, normalize_truc
 from truckloc_gui.controllers.flow import Step
 from truckloc_gui.errors_ui import TypedValueError
 from truckloc_gui.i18n import refusal_text
+from truckloc_gui.widgets.result_figures import (
+    measured_outline,
+    panel_table,
+    quality_text,
+    quality_tooltip,
+    set_row,
+)
 
 STEP_ORDER = (
     (Step.READY, Step.SCANNING),
@@ -75,19 +80,24 @@ class OperatorPanel(QWidget):
         root.addLayout(strip)
 
         scan_box = QGroupBox(self.tr("Scanner"))
-        sf = QFormLayout(scan_box)
+        sf = QFormLayout(scan_box)  # three rows: the sampling table below needs the height
         self.scanner_state = QLabel("-")
         self.connect_button = QPushButton(self.tr("Connect"))
-        sf.addRow(self.tr("State:"), self.scanner_state)
-        sf.addRow(self.connect_button)
+        state_row = QHBoxLayout()
+        state_row.addWidget(self.scanner_state, 1)
+        state_row.addWidget(self.connect_button)
+        sf.addRow(self.tr("State:"), state_row)
         self.scan_progress = QProgressBar()
         self.scan_progress.setRange(0, 1000)
         self.scan_progress.setFormat("%p%")
         sf.addRow(self.tr("Progress:"), self.scan_progress)
         self.motor_angle = QLabel("-")
         self.points_label = QLabel("-")
-        sf.addRow(self.tr("Motor angle:"), self.motor_angle)
-        sf.addRow(self.tr("Points:"), self.points_label)
+        figures = QHBoxLayout()
+        figures.addWidget(self.motor_angle, 1)
+        figures.addWidget(QLabel(self.tr("Points:")))
+        figures.addWidget(self.points_label, 1)
+        sf.addRow(self.tr("Motor angle:"), figures)
         root.addWidget(scan_box)
 
         act = QGroupBox(self.tr("Next action"))
@@ -142,7 +152,16 @@ class OperatorPanel(QWidget):
         form.addRow(self.tr("Width:"), self.width_label)
         form.addRow(self.tr("Quality:"), self.quality_label)
         rf.addLayout(form)
-        self.corners_table = _table([self.tr("Corner"), "x (m)", "y (m)", "z (m)"], 4)
+        self.corners_table = panel_table([self.tr("Corner"), "x (m)", "y (m)", "z (m)"], 4)
+        self.corners_button = QToolButton()  # folded: the corners are drawn in the view
+        self.corners_button.setText(self.tr("Corner coordinates"))
+        self.corners_button.setCheckable(True)
+        self.corners_button.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextBesideIcon)
+        self.corners_button.setArrowType(Qt.ArrowType.RightArrow)
+        self.corners_button.setAutoRaise(True)
+        self.corners_button.toggled.connect(self._fold_corners)
+        self.corners_table.setVisible(False)
+        rf.addWidget(self.corners_button)
         rf.addWidget(self.corners_table)
         root.addWidget(res)
 
@@ -153,7 +172,7 @@ class OperatorPanel(QWidget):
         self.arm_progress = QProgressBar()
         self.arm_progress.setFormat(self.tr("%v of %m points"))
         af.addWidget(self.arm_progress)
-        self.points_table = _table(
+        self.points_table = panel_table(
             ["#", "x (m)", "y (m)", self.tr("Status"), self.tr("Surface (m)"),
              self.tr("Limit (m)")], 0,
         )  # fmt: skip
@@ -161,6 +180,7 @@ class OperatorPanel(QWidget):
             QHeaderView.ResizeMode.ResizeToContents
         )
         self.points_table.horizontalHeader().setStretchLastSection(True)
+        self.points_table.verticalHeader().setDefaultSectionSize(22)  # nine rows fit unscrolled
         self.points_table.setTextElideMode(Qt.TextElideMode.ElideNone)
         for col, tip in (
             (1, self.tr("Where the probe goes in (metres, the arm's frame when it is calibrated)")),
@@ -180,6 +200,12 @@ class OperatorPanel(QWidget):
         af.addWidget(self.points_table)
         root.addWidget(arm, 1)
         self.show_verdict(None)
+
+    def _fold_corners(self, shown: bool) -> None:
+        self.corners_table.setVisible(shown)
+        self.corners_button.setArrowType(
+            Qt.ArrowType.DownArrow if shown else Qt.ArrowType.RightArrow
+        )
 
     # ---- the truck id ----
     def truck_id_problem(self, text: str | None = None) -> str | None:
@@ -305,7 +331,7 @@ class OperatorPanel(QWidget):
             self.verdict.setStyleSheet(
                 "background:#b3261e; color:white; font-size:12pt; font-weight:bold; padding:6px;"
             )
-        self.quality_label.setText(_quality_text(result.quality))
+        self.quality_label.setText(quality_text(result.quality))
         self.quality_label.setToolTip(quality_tooltip(result.quality))
         self.fit_wrapped()
         self.corners_table.clearContents()
@@ -320,7 +346,7 @@ class OperatorPanel(QWidget):
             lab.setStyleSheet("" if result.ok else REFUSED_FIGURE_STYLE)
         if corners is not None:
             for i, c in enumerate(corners):
-                _set_row(self.corners_table, i, [f"c{i + 1}", *(f"{v:.3f}" for v in c)])
+                set_row(self.corners_table, i, [f"c{i + 1}", *(f"{v:.3f}" for v in c)])
 
     def show_plan_cut(self, done: int, count: int) -> None:
         """The passed banner no longer holds: this truck is not fully sampled."""
@@ -374,7 +400,7 @@ class OperatorPanel(QWidget):
             else:
                 status = self.tr("waiting")
             depth = ["", ""] if heights is None else [f"{v:.3f}" for v in heights[i]]
-            _set_row(
+            set_row(
                 self.points_table, i, [str(i + 1), *(f"{v:.3f}" for v in p[:2]), status, *depth]
             )
             self.points_table.item(i, 0).setToolTip(
@@ -413,7 +439,7 @@ class OperatorPanel(QWidget):
         self.arm_progress.setValue(0)
         for i, p in enumerate(pts):
             depth = ["", ""] if heights is None else [f"{v:.3f}" for v in heights[i]]
-            _set_row(
+            set_row(
                 self.points_table,
                 i,
                 [f"P{i + 1}", *(f"{v:.3f}" for v in p[:2]), self.tr("preview"), *depth],
@@ -426,75 +452,3 @@ class OperatorPanel(QWidget):
         self._preview = None
         self.preview_banner.hide()
         self.show_plan(*self._plan)
-
-
-def measured_outline(result: Any) -> tuple[np.ndarray | None, float | None, float | None]:
-    """The corners (4, 3) scanner frame, length and width (m) of the outline the result draws:
-    a passed result's, or the one a refused result found before a check refused it."""
-    if result.corners is not None:
-        return np.asarray(result.corners), result.length, result.width
-    c = (getattr(result, "overlay", None) or {}).get("corners")
-    if c is None or len(c) != 4:
-        return None, None, None
-    c = np.asarray(c, dtype=np.float64)[:, :2]
-    ground = np.column_stack([c, np.zeros(4)])
-    corners = np.asarray(result.levelling.to_scanner(ground))
-    return corners, float(np.linalg.norm(c[2] - c[0])), float(np.linalg.norm(c[1] - c[0]))
-
-
-def _table(headers: list[str], rows: int) -> QTableWidget:
-    t = QTableWidget(rows, len(headers))
-    t.setHorizontalHeaderLabels(headers)
-    t.verticalHeader().setVisible(False)
-    t.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
-    t.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
-    if rows:
-        t.setFixedHeight(t.horizontalHeader().sizeHint().height() + 26 * rows + 4)
-        t.verticalHeader().setDefaultSectionSize(26)
-    else:
-        t.setMinimumHeight(150)
-    return t
-
-
-def _set_row(table: QTableWidget, row: int, values: list[str]) -> None:
-    for col, v in enumerate(values):
-        item = QTableWidgetItem(v)
-        item.setTextAlignment(Qt.AlignmentFlag.AlignCenter)
-        table.setItem(row, col, item)
-
-
-def _quality_text(quality: dict[str, Any]) -> str:
-    """The few figures an operator can judge, from the method's quality report."""
-    parts = []
-    if "roi_points" in quality:
-        parts.append(
-            QCoreApplication.translate("OperatorPanel", "ROI points %s")
-            % f"{quality['roi_points']:,}"
-        )
-    for key, name in (
-        ("side", QCoreApplication.translate("OperatorPanel", "side")),
-        ("rear", QCoreApplication.translate("OperatorPanel", "rear")),
-    ):
-        q = quality.get(key)
-        if isinstance(q, dict) and "line_rms" in q:
-            frac = q.get("inlier_fraction")
-            parts.append(
-                QCoreApplication.translate("OperatorPanel", "%s line RMS %.0f mm")
-                % (name, 1000.0 * q["line_rms"])
-                + ("" if frac is None else f" ({100.0 * frac:.0f} %)")
-            )
-    if "corner_angle_deg" in quality:
-        parts.append(
-            QCoreApplication.translate("OperatorPanel", "corner angle %.1f°")
-            % quality["corner_angle_deg"]
-        )
-    ground = quality.get("ground")
-    if isinstance(ground, dict) and "tilt_deg" in ground:
-        parts.append(
-            QCoreApplication.translate("OperatorPanel", "ground tilt %.2f°") % ground["tilt_deg"]
-        )
-    return " · ".join(parts) or "-"
-
-
-def quality_tooltip(quality: dict[str, Any]) -> str:
-    return json.dumps(quality, indent=1, default=str)[:4000]
