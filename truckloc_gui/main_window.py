@@ -30,6 +30,7 @@ from truckloc_gui.refusal_advice import refused_message
 from truckloc_gui.retranslate import retranslate_tree, say_again
 from truckloc_gui.view3d import CloudView
 from truckloc_gui.widgets.operator_panel import OperatorPanel
+from truckloc_gui.widgets.result_figures import measured_outline
 from truckloc_gui.widgets.technician import TechnicianPanel
 from truckloc_gui.window_arm import WindowArm
 from truckloc_gui.window_files import WindowFiles
@@ -280,7 +281,7 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
         self.flow.set_result(result)
         self.operator.show_verdict(result)
         draw_result(self.view, result)
-        self.view.view_top()
+        self.view.view_top(measured_outline(result)[0])
         self.operator.show_plan(_plan_points(result), 0, heights=_plan_heights(result))
         self.flow.say = self.review_line if result.ok else lambda: self._refused_message(result)
         self.flow.message = self.flow.say()

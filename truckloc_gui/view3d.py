@@ -18,6 +18,7 @@ from truckloc_gui.view_picking import ViewPicking
 from truckloc_gui.view_style import (
     bar_args,
     camera_state,
+    place_every_label,
     restore_camera,
     robust_clim,
     use_cjk_font,
@@ -301,7 +302,7 @@ class CloudView(ViewPicking, QWidget):
         )
         self._overlays.add(name)
         if labels:
-            self.plotter.add_point_labels(
+            actor = self.plotter.add_point_labels(
                 pts,
                 labels,
                 font_size=14,
@@ -314,6 +315,7 @@ class CloudView(ViewPicking, QWidget):
                 reset_camera=False,
                 render=False,
             )
+            place_every_label(actor)
             self._overlays.add(f"{name}_labels")
         self.request_render()
 
@@ -336,10 +338,18 @@ class CloudView(ViewPicking, QWidget):
         return set(self._overlays)
 
     # ---- camera ----
-    def view_top(self) -> None:
+    def view_top(self, focus: np.ndarray | None = None) -> None:
+        """Straight down on the home region, or close on ``focus`` (a located outline: its
+        numbered points get the room to be told apart)."""
         self.plotter.enable_parallel_projection()
         self.plotter.view_xy(render=False)
-        self.reset_camera()
+        if focus is None or len(focus) == 0:
+            self.reset_camera()
+            return
+        pts = np.asarray(focus, dtype=np.float64).reshape(-1, 3)
+        lo, hi = pts.min(axis=0) - 1.5, pts.max(axis=0) + 1.5
+        self.plotter.reset_camera(render=False, bounds=(lo[0], hi[0], lo[1], hi[1], lo[2], lo[2]))
+        self.request_render()
 
     def view_perspective(self) -> None:
         self.plotter.disable_parallel_projection()

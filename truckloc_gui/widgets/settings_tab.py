@@ -134,7 +134,9 @@ class SettingsTab(QWidget):
                 w = QLineEdit()
             self.method_fields[f.name] = w
             w.setToolTip(f"[method] {f.name}")  # the site file's key, in every language
-            label = QCoreApplication.translate(METHOD_CONTEXT, method_label(f.name))
+            label = QLabel(QCoreApplication.translate(METHOD_CONTEXT, method_label(f.name)))
+            label.setWordWrap(True)  # a long name wraps: the value beside it stays readable
+            w.setMinimumWidth(90)
             self.method_form.addRow(label, w)
 
     @Slot()
