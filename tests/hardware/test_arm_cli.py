@@ -97,8 +97,10 @@ def test_send_against_simulate_prints_each_point(simulator, tmp_path: Path) -> N
     )
     assert run.returncode == 0, run.stderr
     lines = run.stdout.splitlines()
-    assert "point 1/2 sampled: x=10.000 y=20.000 z=-1.000 m" in lines
-    assert "point 2/2 sampled: x=11.500 y=21.250 z=-1.000 m" in lines
+    no_limit = "no depth limit sent (the result has none)"
+    assert f"point 1/2 sampled: x=10.000 y=20.000 m; {no_limit}" in lines
+    assert f"point 2/2 sampled: x=11.500 y=21.250 m; {no_limit}" in lines
+    assert not any("z=" in line for line in lines)
     assert lines[-1] == "plan 1 done: 2 of 2 points sampled"
     status = subprocess.run(
         [*CLI, "arm", "status", "--port", port, "--parity", "N", "--baud", "115200"],

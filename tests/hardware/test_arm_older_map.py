@@ -226,7 +226,10 @@ def test_arm_send_says_the_depth_limits_were_not_sent(
     assert printed.err == ""  # said once, on stdout: not an error
     lines = out.splitlines()
     assert any(line.startswith(NOTE) for line in lines), out
-    assert "point 1/2 sampled: x=1.000 y=1.000 z=0.000 m" in lines  # no depth limit went in
+    surface = DEPTHS[0][0]
+    line = f"point 1/2 sampled: x=1.000 y=1.000 m, surface {surface:.3f} m; no depth limit sent"
+    assert line in lines, out  # the surface it was planned on, and plainly: no limit went in
+    assert not any("z=0.000" in line for line in lines)
     assert lines[-1].endswith("done: 2 of 2 points sampled")
 
 

@@ -173,14 +173,18 @@ def load_plan_with_depths(path: Path) -> tuple[np.ndarray, np.ndarray | None]:
     return points, plan_depths(data, len(points), f"result {path}")
 
 
-def _point_text(points: np.ndarray, depths: np.ndarray | None, k: int) -> str:
-    """Where point ``k`` went in: x, y and, when the result has them, the grain surface and the
-    depth limit under it (arm frame); the ground-plane z only for a result without them."""
-    x, y, z = points[k]
+def _point_text(points: np.ndarray, depths: np.ndarray | None, sent: bool, k: int) -> str:
+    """Where point ``k`` went in (x, y, arm frame), the grain surface under it when the result
+    has it, and its depth limit when that was sent; else that no depth limit was sent (the
+    ground-plane z under the point tells a person nothing)."""
+    x, y, _z = points[k]
+    where = f"x={x:.3f} y={y:.3f} m"
     if depths is None:
-        return f"x={x:.3f} y={y:.3f} z={z:.3f} m"
+        return f"{where}; no depth limit sent (the result has none)"
     surface, limit = depths[k]
-    return f"x={x:.3f} y={y:.3f} m, surface {surface:.3f} m, depth limit {limit:.3f} m"
+    if not sent:
+        return f"{where}, surface {surface:.3f} m; no depth limit sent"
+    return f"{where}, surface {surface:.3f} m, depth limit {limit:.3f} m"
 
 
 def _send(args: argparse.Namespace) -> int:
@@ -194,7 +198,7 @@ def _send(args: argparse.Namespace) -> int:
     result: dict[str, Any] = {}
     printed = [0]
 
-    said: list[np.ndarray | None] = []
+    said: list[bool] = []  # whether the plan's depth limits went with it
 
     lost_said = [False]
 
@@ -213,11 +217,14 @@ def _send(args: argparse.Namespace) -> int:
             lost_said[0] = False
             print("truckloc: arm link back; following the plan", file=sys.stderr, flush=True)
         if not said:  # the plan has started: say once whether its depth limits went with it
-            said.append(depths if link.depth_status == SENT else None)
+            said.append(link.depth_status == SENT)
             if note_text(link.depth_status):
                 print(note_text(link.depth_status), flush=True)
         for k in range(printed[0], p.done_count):
-            print(f"point {k + 1}/{p.count} sampled: {_point_text(points, said[0], k)}", flush=True)
+            print(
+                f"point {k + 1}/{p.count} sampled: {_point_text(points, depths, said[0], k)}",
+                flush=True,
+            )
         printed[0] = max(printed[0], p.done_count)
 
     finished = threading.Event()
