@@ -45,5 +45,10 @@ def apply_theme(app: QApplication) -> None:
         QPalette.ColorRole.ButtonText,
     ):
         p.setColor(QPalette.ColorGroup.Disabled, role, QColor("#6f7682"))
+    # a field's hint (the truck id's "registration or ticket number") readable on the dark base:
+    # about 6:1 (4.5:1 when disabled), still apart from typed text
+    for group in (QPalette.ColorGroup.Active, QPalette.ColorGroup.Inactive):
+        p.setColor(group, QPalette.ColorRole.PlaceholderText, QColor("#9aa3ad"))
+    p.setColor(QPalette.ColorGroup.Disabled, QPalette.ColorRole.PlaceholderText, QColor("#80889a"))
     app.setPalette(p)
     app.setStyleSheet(STYLE_SHEET)

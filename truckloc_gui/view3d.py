@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pyvista as pv
@@ -18,6 +19,7 @@ from truckloc_gui.view_picking import ViewPicking
 from truckloc_gui.view_style import (
     bar_args,
     camera_state,
+    fit_ruler,
     place_every_label,
     restore_camera,
     robust_clim,
@@ -68,6 +70,8 @@ class CloudView(ViewPicking, QWidget):
         self._plane: tuple[np.ndarray, np.float32] | None = None
         self._scene_version = 0
         self.before_frame: list[Callable[[], None]] = []  # panel updates ride on the same repaint
+        self._ruler: tuple[Any, np.ndarray, np.ndarray] | None = None  # actor and its ends
+        self.plotter.renderer.AddObserver("StartEvent", self._fit_ruler)  # every frame, drags too
         self._depth_cache: tuple[tuple[int, ...], np.ndarray] | None = None
         self._cloud_xyz: np.ndarray | None = None
         self._cloud_fields: dict[str, np.ndarray] = {}
@@ -367,6 +371,7 @@ class CloudView(ViewPicking, QWidget):
     def _draw_scale(self) -> None:
         """A 5 m ruler on the ground beside the home region: a scale that holds in any view."""
         self.plotter.remove_actor("scale", render=False)
+        self._ruler = None
         b = self._home_bounds()
         if b is None:
             return
@@ -391,6 +396,7 @@ class CloudView(ViewPicking, QWidget):
         use_cjk_font(ruler.GetTitleTextProperty(), str(ruler.GetTitle()))
         self.plotter.renderer.RemoveActor(ruler)
         self.plotter.add_actor(ruler, name="scale", reset_camera=False, render=False)
+        self._ruler = (ruler, a, a + np.array([5.0, 0.0, 0.0]))
         restore_camera(self.plotter.renderer.GetActiveCamera(), kept)
 
     def _home_bounds(self) -> tuple[float, ...] | None:
@@ -430,6 +436,10 @@ class CloudView(ViewPicking, QWidget):
             for callback in self.before_frame:
                 callback()
             self.render_now()
+
+    def _fit_ruler(self, *_: object) -> None:
+        if self._ruler is not None:
+            fit_ruler(self._ruler[0], self.plotter.renderer, *self._ruler[1:])
 
     def render_now(self) -> None:
         self._dirty = False

@@ -3,6 +3,7 @@ translated labels, and the camera kept across a redraw of them."""
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -85,10 +86,32 @@ def use_cjk_font(prop: object, text: str) -> None:
             return
 
 
-def place_every_label(actor: object) -> None:
+def place_every_label(actor: Any) -> None:
     """VTK's label placer drops a label that would overlap another or push the labels past 5 %
     of the window (P3 and P5 of a nine-point plan went unlabelled): every point keeps its label."""
     mapper = actor.GetMapper() if hasattr(actor, "GetMapper") else None
     if mapper is not None and hasattr(mapper, "SetPlaceAllLabels"):
         mapper.SetPlaceAllLabels(False)
         mapper.SetMaximumLabelFraction(1.0)
+
+
+RULER_DIGITS_PX = 120  # a ruler shorter than this on screen shows only its ends' digits
+RULER_NO_DIGITS_PX = 70  # and shorter than this none: its title says "5 m"
+
+
+def fit_ruler(ruler: Any, renderer: Any, start: Any, end: Any) -> None:
+    """Before a frame: the ruler reads left to right from 0 whatever side it is seen from (a
+    scale bar, not a coordinate axis), and its digits thin out as it shrinks on screen rather
+    than pile on one another."""
+    ends = []
+    for p in (start, end):
+        renderer.SetWorldPoint(float(p[0]), float(p[1]), float(p[2]), 1.0)
+        renderer.WorldToDisplay()
+        ends.append(renderer.GetDisplayPoint()[:2])
+    (x0, y0), (x1, y1) = ends
+    first, second = (start, end) if x0 <= x1 else (end, start)
+    ruler.GetPositionCoordinate().SetValue(*map(float, first))
+    ruler.GetPosition2Coordinate().SetValue(*map(float, second))
+    length = math.hypot(x1 - x0, y1 - y0)
+    ruler.SetLabelVisibility(length >= RULER_NO_DIGITS_PX)
+    ruler.SetNumberOfLabels(6 if length >= RULER_DIGITS_PX else 2)
