@@ -75,8 +75,18 @@ def depths_to_send(
 
 
 def needs_probe(mode: str, depth_mm: np.ndarray | None) -> bool:
-    """Whether the plan must know if the controller holds the block before it is written."""
-    return mode == REQUIRED or (mode == AUTO and depth_mm is not None)
+    """Whether the plan must know if the controller holds the block before it is written: a
+    plan without depths must too, to clear the last plan's (``cleared_block``)."""
+    return mode in (REQUIRED, AUTO)
+
+
+def cleared_block(held: bool | None, status: str, count: int) -> np.ndarray | None:
+    """All zeros for a plan that goes without depths to a controller that holds the block
+    (zero is 'no limit', the contract's): its registers outlive a plan, and the last truck's
+    limits must never stand for this one's points. None when nothing is to be written."""
+    if held and status == NO_DEPTHS:
+        return np.zeros((count, 2), dtype=np.int64)
+    return None
 
 
 def note_text(status: str) -> str:

@@ -208,6 +208,8 @@ class ArmLink:
                 mode = self.settings.depth_block
                 held = self.holds_depth_block() if db.needs_probe(mode, depth_mm) else None
                 sent, self.depth_status = db.depths_to_send(mode, held, depth_mm)
+                if sent is None:
+                    sent = db.cleared_block(held, self.depth_status, mm.shape[0])
                 self._state = DeviceState.BUSY
                 written = True
                 self._write_verified(plan_id, mm, sent)

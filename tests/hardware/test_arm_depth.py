@@ -81,6 +81,18 @@ def test_a_plan_without_depths_still_runs(arm_rig: ArmRig) -> None:
     assert [s.depth_mm for s in arm_rig.controller.model.sampled] == [None, None]
 
 
+def test_a_plan_without_depths_never_runs_on_the_last_plans_limits(arm_rig: ArmRig) -> None:
+    """The DEPTH registers outlive a plan: one sent without limits (an older result) clears
+    them, or the controller would drive its probe to the previous truck's depths."""
+    pts = np.array([[1.0, 1.0, 0.0], [1.2, 2.0, 0.0]])
+    first = arm_rig.link.send_plan(pts, depths_arm=np.array([[2.2, 1.4], [2.1, 1.45]]))
+    second = arm_rig.link.send_plan(pts)
+    assert first.done and second.done
+    sampled = [s.depth_mm for s in arm_rig.controller.model.sampled if s.plan_id == second.plan_id]
+    assert sampled == [None, None]
+    assert arm_rig.link.read_depths(2).tolist() == [[0, 0], [0, 0]]
+
+
 def test_bad_depths_are_refused_before_anything_is_written(arm_rig: ArmRig) -> None:
     pts = np.array([[1.0, 1.0, 0.0]])
     with pytest.raises(InputError, match="not below"):
