@@ -139,3 +139,19 @@ def test_site_file_errors_in_chinese_and_cli_english_kept(window, qtbot, tmp_pat
     assert "未知的键" in window.operator.status_line.text()
     switch_language(window, qtbot, "en")
     assert "unknown key" in window.operator.status_line.text()
+
+
+def test_pyserial_text_comes_after_a_chinese_sentence(window, qtbot, english_after):  # type: ignore[no-untyped-def]
+    from core.errors import DeviceDisconnected
+    from hardware.modbus_line import M_PORT_FAILED
+
+    detail = "[Errno 13] could not open port /dev/ttyUSB0: [Errno 13] Permission denied"
+    err = DeviceDisconnected.of(
+        M_PORT_FAILED, device="arm controller", port="/dev/ttyUSB0", detail=detail
+    )
+    assert str(err).startswith("arm controller: cannot open /dev/ttyUSB0: [Errno 13]")  # CLI
+    switch_language(window, qtbot, "zh_CN")
+    message = user_message(err, "机械臂")[1]
+    lead, _, os_text = message.partition("系统信息：")
+    assert "无法打开串口 /dev/ttyUSB0。请检查电缆和端口名称" in lead, message
+    assert "Errno" not in lead and os_text.startswith(detail), message
