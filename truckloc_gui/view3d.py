@@ -352,6 +352,7 @@ class CloudView(ViewPicking, QWidget):
             return
         pts = np.asarray(focus, dtype=np.float64).reshape(-1, 3)
         lo, hi = pts.min(axis=0) - 1.5, pts.max(axis=0) + 1.5
+        lo[1] -= 1.2  # room below for the 5 m ruler and its title (1.5 m off the ROI's edge)
         self.plotter.reset_camera(render=False, bounds=(lo[0], hi[0], lo[1], hi[1], lo[2], lo[2]))
         self.request_render()
 

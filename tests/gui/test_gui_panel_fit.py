@@ -62,4 +62,4 @@ def test_the_top_view_after_locate_closes_in_on_the_compartment(window, qtbot): 
     half_extent = 0.5 * float(np.ptp(corners[:, :2], axis=0).max())
     scale = w.view.plotter.camera.parallel_scale
     assert scale < home_scale
-    assert half_extent < scale <= half_extent + 3.0  # the outline and 1.5 m round it
+    assert half_extent < scale <= half_extent + 4.0  # the outline, 1.5 m round it, the ruler
