@@ -102,8 +102,8 @@ def user_message(err: BaseException, device: str | None = None) -> tuple[str, st
             "Errors", "%s: %s\n\nClear the fault on the device, then press Connect and try again."
         ) % (dev, what)
     if isinstance(err, InputError) and err.msg_id == M_ROI_EMPTY:
-        details = QCoreApplication.translate("Errors", "Details")
-        return roi_misses_scan_title(), f"{roi_misses_scan()}\n\n{details}: {what}"
+        details = QCoreApplication.translate("Errors", "Details: %s") % what
+        return roi_misses_scan_title(), f"{roi_misses_scan()}\n\n{details}"
     if isinstance(err, TypedValueError):
         return QCoreApplication.translate("Errors", err.title), f"{err.say()}\n\n{err.advice()}"
     if isinstance(err, InputError):

@@ -10,6 +10,7 @@ from PySide6.QtCore import Slot
 
 from core.errors import DeviceDisconnected
 from hardware.arm import messages as arm_msg
+from hardware.arm.depth_block import M_REQUIRED as M_DEPTH_REQUIRED
 from hardware.protocols import DeviceState, PlanProgress
 from truckloc_gui.controllers.flow import Step
 from truckloc_gui.plan_rows import plan_heights, plan_points
@@ -77,6 +78,17 @@ class WindowArm:
 
     @Slot(object)
     def _on_plan_failed(self, err: BaseException) -> None:
+        if getattr(err, "msg_id", None) == M_DEPTH_REQUIRED:  # a setting, not the link
+            self.flow.go(
+                Step.STOPPED,
+                self.tr(
+                    "Nothing was sent: this arm controller takes no depth limits and the station "
+                    "requires them. A technician changes the controller program or the station "
+                    "file (see the message)."
+                ),
+            )
+            self.reporter.report(err, self.tr("Sampling arm"))
+            return
         if not cut_mid_plan(err):
             self.flow.go(Step.STOPPED, self.tr("Sampling stopped: the arm link failed."))
             self.reporter.report(err, self.tr("Sampling arm"))

@@ -41,22 +41,22 @@
 <context>
     <name>CloudView</name>
     <message>
-        <location filename="../../truckloc_gui/view3d.py" line="369" />
+        <location filename="../../truckloc_gui/view3d.py" line="385" />
         <source>5 m</source>
         <translation>5 m</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view_style.py" line="48" />
+        <location filename="../../truckloc_gui/view_style.py" line="49" />
         <source>intensity</source>
         <translation>反射强度</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view_style.py" line="51" />
+        <location filename="../../truckloc_gui/view_style.py" line="52" />
         <source>height (m)</source>
         <translation>高度 (m)</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/view_style.py" line="53" />
+        <location filename="../../truckloc_gui/view_style.py" line="54" />
         <source>z (m)</source>
         <translation>z (m)</translation>
     </message>
@@ -172,8 +172,8 @@ Clear the fault on the device, then press Connect and try again.</source>
     </message>
     <message>
         <location filename="../../truckloc_gui/errors_ui.py" line="105" />
-        <source>Details</source>
-        <translation>详细信息</translation>
+        <source>Details: %s</source>
+        <translation>详细信息：%s</translation>
     </message>
     <message>
         <location filename="../../truckloc_gui/errors_ui.py" line="110" />
@@ -447,114 +447,114 @@ Correct the file or value and try again.</source>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="47" />
+        <location filename="../../truckloc_gui/main_window.py" line="48" />
         <source>truckloc — grain truck sampling station</source>
         <translation>truckloc — 粮食车辆扦样站</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="68" />
+        <location filename="../../truckloc_gui/main_window.py" line="69" />
         <source>Operator</source>
         <translation>操作员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="73" />
+        <location filename="../../truckloc_gui/main_window.py" line="74" />
         <source>Technician</source>
         <translation>技术员</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="401" />
+        <location filename="../../truckloc_gui/main_window.py" line="402" />
         <source>Technician mode needs the history's technician accounts, and the history is not open: %s</source>
         <translation>技术员模式需要历史记录中的技术员账户，但历史记录未打开：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="411" />
+        <location filename="../../truckloc_gui/main_window.py" line="412" />
         <source>Not signed in: technician mode stays locked.</source>
         <translation>未登录：技术员模式保持锁定。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="472" />
+        <location filename="../../truckloc_gui/main_window.py" line="473" />
         <source>Quit</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="159" />
-        <location filename="../../truckloc_gui/main_window.py" line="247" />
+        <location filename="../../truckloc_gui/main_window.py" line="160" />
+        <location filename="../../truckloc_gui/main_window.py" line="248" />
         <source>Scanner</source>
         <translation>扫描仪</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="164" />
+        <location filename="../../truckloc_gui/main_window.py" line="165" />
         <source>Arm</source>
         <translation>机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="123" />
+        <location filename="../../truckloc_gui/main_window.py" line="124" />
         <source>site: %s</source>
         <translation>场地：%s</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="122" />
+        <location filename="../../truckloc_gui/main_window.py" line="123" />
         <location filename="../../truckloc_gui/session.py" line="40" />
         <source>(unsaved)</source>
         <translation>（未保存）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="98" />
+        <location filename="../../truckloc_gui/main_window.py" line="99" />
         <source>Open or scan a cloud and load a site first.</source>
         <translation>请先打开或扫描点云，并加载场地文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="118" />
+        <location filename="../../truckloc_gui/main_window.py" line="119" />
         <source>simulated</source>
         <translation>模拟</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="139" />
+        <location filename="../../truckloc_gui/main_window.py" line="140" />
         <source>Finish or abort the current step first.</source>
         <translation>请先完成或中止当前步骤。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="149" />
+        <location filename="../../truckloc_gui/main_window.py" line="150" />
         <source>Ports applied; save the station file to keep them.</source>
         <translation>端口已应用；保存站点文件以保留设置。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="206" />
+        <location filename="../../truckloc_gui/main_window.py" line="207" />
         <source>No scanner is configured; load a station file.</source>
         <translation>未配置扫描仪；请加载站点文件。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="217" />
+        <location filename="../../truckloc_gui/main_window.py" line="218" />
         <source>Scanning... keep the area clear.</source>
         <translation>正在扫描…请保持区域无人。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="237" />
+        <location filename="../../truckloc_gui/main_window.py" line="238" />
         <source>Scan complete: %s points. Press Locate.</source>
         <translation>扫描完成：%s 个点。请点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="246" />
+        <location filename="../../truckloc_gui/main_window.py" line="247" />
         <source>The scan did not complete.</source>
         <translation>扫描未完成。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="252" />
+        <location filename="../../truckloc_gui/main_window.py" line="253" />
         <source>Scan aborted.</source>
         <translation>扫描已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="263" />
+        <location filename="../../truckloc_gui/main_window.py" line="264" />
         <source>No site file is loaded; a technician must load one.</source>
         <translation>未加载场地文件；需由技术员加载。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="272" />
+        <location filename="../../truckloc_gui/main_window.py" line="273" />
         <source>Locating the compartment...</source>
         <translation>正在定位车厢…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="276" />
+        <location filename="../../truckloc_gui/main_window.py" line="277" />
         <source>Locating: %s</source>
         <translation>定位中：%s</translation>
     </message>
@@ -564,57 +564,57 @@ Correct the file or value and try again.</source>
         <translation>拒绝：%s 请司机重新停车，然后再次扫描。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="298" />
+        <location filename="../../truckloc_gui/main_window.py" line="299" />
         <source>Locate failed.</source>
         <translation>定位失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="303" />
+        <location filename="../../truckloc_gui/main_window.py" line="304" />
         <source>Locate failed: the parking rectangle does not cover this scan. Call a technician: they set it in Technician mode → ROI, then press Locate again.</source>
         <translation>定位失败：停车区域没有覆盖此次扫描。请联系技术员：由其在 技术员模式 → ROI 中设置停车区域，然后再点“定位”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="311" />
+        <location filename="../../truckloc_gui/main_window.py" line="312" />
         <source>The arm is sampling. Keep clear of the arm.</source>
         <translation>机械臂正在扦样，请远离机械臂。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="339" />
+        <location filename="../../truckloc_gui/main_window.py" line="340" />
         <source>All %d points sampled. Press Next truck.</source>
         <translation>全部 %d 个点已扦样。请点“下一辆车”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="342" />
+        <location filename="../../truckloc_gui/main_window.py" line="343" />
         <source>Sampling aborted after %d of %d points.</source>
         <translation>扦样已中止：完成 %d / %d 个点。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="347" />
+        <location filename="../../truckloc_gui/main_window.py" line="348" />
         <source>The arm reported fault %d after %d of %d points; clear it on the arm's panel.</source>
         <translation>机械臂报告故障 %d（完成 %d / %d 个点）；请在机械臂面板上清除。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="357" />
+        <location filename="../../truckloc_gui/main_window.py" line="358" />
         <source>Stopping the scan...</source>
         <translation>正在停止扫描…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="360" />
+        <location filename="../../truckloc_gui/main_window.py" line="361" />
         <source>Locate aborted.</source>
         <translation>定位已中止。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="363" />
+        <location filename="../../truckloc_gui/main_window.py" line="364" />
         <source>Aborting the plan...</source>
         <translation>正在中止扦样计划…</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="376" />
+        <location filename="../../truckloc_gui/main_window.py" line="377" />
         <source>Waiting for a truck.</source>
         <translation>等待车辆。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/main_window.py" line="472" />
+        <location filename="../../truckloc_gui/main_window.py" line="473" />
         <source>The arm is sampling. Abort the plan and quit?</source>
         <translation>机械臂正在扦样。中止计划并退出吗？</translation>
     </message>
@@ -1698,48 +1698,54 @@ Correct the file or value and try again.</source>
 <context>
     <name>WindowArm</name>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="39" />
+        <location filename="../../truckloc_gui/window_arm.py" line="40" />
         <source>The station requires depth limits, but this arm controller does not take them: Send will be refused. A technician loads the controller program with depth limits, or sets [arm] depth_block = "auto" in the station file.</source>
         <translation>本站要求发送深度极限，但这台机械臂控制器不接收深度极限：“发送到机械臂”将被拒绝。须由技术员为控制器装入带深度极限的程序，或在站点文件中设置 [arm] depth_block = "auto"。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="44" />
+        <location filename="../../truckloc_gui/window_arm.py" line="45" />
         <source>This arm controller is an older program without depth limits: how deep the probe goes is left to the controller's own logic. Have a technician load the controller program with depth limits.</source>
         <translation>这台机械臂控制器是不带深度极限的旧程序：扦样杆下探多深由控制器自身的逻辑决定。请技术员为控制器装入带深度极限的程序。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="50" />
+        <location filename="../../truckloc_gui/window_arm.py" line="51" />
         <source> (no depth limits)</source>
         <translation>（无深度极限）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="62" />
+        <location filename="../../truckloc_gui/window_arm.py" line="63" />
         <source>Review the result, then press Send to arm.</source>
         <translation>请核对结果，然后点“发送到机械臂”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="72" />
+        <location filename="../../truckloc_gui/window_arm.py" line="73" />
         <source>Arm link lost after %d of %d points, for %d s; waiting up to %d s for it. The machine may still be running: keep clear.</source>
         <translation>已扦样 %d / %d 个点后机械臂连接中断，已 %d 秒；最多等待 %d 秒。设备可能仍在运行：请远离。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="81" />
+        <location filename="../../truckloc_gui/window_arm.py" line="85" />
+        <source>Nothing was sent: this arm controller takes no depth limits and the station requires them. A technician changes the controller program or the station file (see the message).</source>
+        <translation>未发送任何内容：这台机械臂控制器不接收深度极限，而本站要求发送。须由技术员更换控制器程序或修改站点文件（见提示框）。</translation>
+    </message>
+    <message>
+        <location filename="../../truckloc_gui/window_arm.py" line="93" />
         <source>Sampling stopped: the arm link failed.</source>
         <translation>扦样停止：机械臂通信失败。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="82" />
-        <location filename="../../truckloc_gui/window_arm.py" line="98" />
+        <location filename="../../truckloc_gui/window_arm.py" line="90" />
+        <location filename="../../truckloc_gui/window_arm.py" line="94" />
+        <location filename="../../truckloc_gui/window_arm.py" line="110" />
         <source>Sampling arm</source>
         <translation>扦样机械臂</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="92" />
+        <location filename="../../truckloc_gui/window_arm.py" line="104" />
         <source>Plan cut after %d of %d points: the arm link was lost. Check the machine (it may still be running the plan), then press Connect.</source>
         <translation>计划在 %d / %d 个点后中断：机械臂连接丢失。请检查设备（它可能仍在执行该计划），然后点“连接”。</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/window_arm.py" line="115" />
+        <location filename="../../truckloc_gui/window_arm.py" line="127" />
         <source>Arm connected again. %d of the plan's points were sampled: press Locate to send the plan again, or Next truck.</source>
         <translation>机械臂已重新连接。该计划已扦样 %d 个点：点“定位”可再次发送计划，或点“下一辆车”。</translation>
     </message>

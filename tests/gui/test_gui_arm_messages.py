@@ -10,6 +10,7 @@ from guihelpers import fast_station, locate_passed, passing_sim, switch_language
 
 from core.reasons import REASONS
 from hardware.arm import depth_block as db
+from hardware.protocols import DeviceState
 from truckloc_gui.controllers.flow import Step
 from truckloc_gui.i18n_zh import ZH_CN_REASONS
 from truckloc_gui.session import open_station
@@ -154,3 +155,18 @@ def test_required_depth_block_is_a_mismatch_not_a_device_fault(window, qtbot, se
     assert title == "Arm controller does not match the station", title
     assert "not a fault of the arm" in message and 'depth_block = "auto"' in message
     assert "Clear the fault" not in message
+    assert "Nothing was sent" in w.operator.status_line.text()
+    assert "arm link failed" not in w.operator.status_line.text()
+    assert w.arm_ctl.state == DeviceState.CONNECTED  # the link is sound: not a fault lamp
+
+
+def test_plan_done_line_said_again_after_a_live_switch(window, qtbot, seeded, english_after):  # type: ignore[no-untyped-def]
+    w = _older_station_window(window, qtbot, seeded, "auto")
+    w.operator.send_button.click()
+    qtbot.waitUntil(lambda: w.flow.step != Step.SENDING, timeout=30_000)
+    assert w.flow.step == Step.DONE, w.reporter.history
+    assert "depth limits are not sent" in w.operator.status_line.text()
+    switch_language(w, qtbot, "zh_CN")  # after the plan: the line is put together again
+    line = w.operator.status_line.text()
+    assert ZH_CN_REASONS[REASONS[db.M_NOT_HELD]] in line, line
+    assert "DEPTH block" not in line and "Press Next truck" not in line

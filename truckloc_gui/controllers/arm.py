@@ -12,7 +12,7 @@ import numpy as np
 from PySide6.QtCore import QObject, QTimer, Signal, Slot
 
 from core.errors import DeviceDisconnected, DeviceError, InputError
-from hardware.arm.depth_block import NOTES, OFF
+from hardware.arm.depth_block import M_REQUIRED, NOTES, OFF
 from hardware.protocols import Arm, DeviceState, PlanOutcome, PlanProgress
 from truckloc_gui.controllers.device import DeviceController
 from truckloc_gui.controllers.jobs import Job
@@ -196,6 +196,8 @@ class ArmController(DeviceController):
         self._stop = None
         if isinstance(err, DeviceDisconnected):
             self._set_state(DeviceState.DISCONNECTED)
+        elif isinstance(err, DeviceError) and err.msg_id == M_REQUIRED:
+            self._set_state(DeviceState.CONNECTED)  # the link is sound; a setting refused it
         elif isinstance(err, DeviceError):
             self._set_state(DeviceState.FAULT)
         self.failed.emit(err)
