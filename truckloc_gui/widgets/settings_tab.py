@@ -88,6 +88,8 @@ class SettingsTab(QWidget):
 
         method_box = QGroupBox(self.tr("Method parameters"))
         self.method_form = QFormLayout(method_box)
+        # a long name puts its value on the line under it rather than squeezing either
+        self.method_form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.WrapLongRows)
         self.method_fields: dict[str, QWidget] = {}
         lay.addWidget(method_box)
         self.ports_box = QGroupBox(self.tr("Serial ports (station file)"))
@@ -134,9 +136,8 @@ class SettingsTab(QWidget):
                 w = QLineEdit()
             self.method_fields[f.name] = w
             w.setToolTip(f"[method] {f.name}")  # the site file's key, in every language
-            label = QLabel(QCoreApplication.translate(METHOD_CONTEXT, method_label(f.name)))
-            label.setWordWrap(True)  # a long name wraps: the value beside it stays readable
-            w.setMinimumWidth(90)
+            label = QCoreApplication.translate(METHOD_CONTEXT, method_label(f.name))
+            w.setMinimumWidth(110)
             self.method_form.addRow(label, w)
 
     @Slot()
