@@ -332,6 +332,78 @@ _THRESHOLDS = (
 )
 
 
+def _refit_and_walk(
+    side: PanelFit,
+    rear: PanelFit,
+    c1: np.ndarray,
+    ab: np.ndarray,
+    z: np.ndarray,
+    scanner: np.ndarray,
+    limits: tuple[float, float],
+    m: Any,
+    rng: np.random.Generator,
+) -> np.ndarray:
+    """Refit both lines on their end stretches and walk again along them; c1 at their meeting.
+
+    A first walk that stopped short (a dark span, a shadow, its line a few centimetres off)
+    leaves end stretches a few decimetres apart, and a line fitted on so short a base is
+    tenths of a degree off: centimetres at the panel's far end, where the top rim is read.
+    When a walk then runs on past the stretches the line was fitted on, the line is fitted
+    again on the panel's real ends and walked once more. A walk along that line that ends
+    before the far stretch it was fitted on contradicts its own inliers (the face is there):
+    that panel keeps the end the walk before found, along the new line.
+    """
+    ends = (side.end, rear.end)
+    c1 = _refit_walk_once(side, rear, c1, ab, z, scanner, limits, m, rng)
+    moved = [p.end - e for p, e in zip((side, rear), ends, strict=True)]
+    if max(moved) <= m.end_stretch / 2.0:
+        return c1
+    before = [(p, _walk_state(p), p.line.at(p.end, origin=c1)) for p in (side, rear)]
+    c1 = _refit_walk_once(side, rear, c1, ab, z, scanner, limits, m, rng)
+    for (panel, state, far), grew in zip(before, moved, strict=True):
+        panel.info["refit_after_walk"] = round(grew, 4)
+        if panel.end >= state["end"] - m.end_stretch / 2.0:
+            continue
+        short = panel.end
+        line = panel.line
+        for name, value in state.items():
+            setattr(panel, name, value)
+        panel.line = line
+        panel.end = float((far - c1) @ line.direction)
+        panel.info["refit_walk_short"] = round(short, 4)
+    return c1
+
+
+def _refit_walk_once(
+    side: PanelFit,
+    rear: PanelFit,
+    c1: np.ndarray,
+    ab: np.ndarray,
+    z: np.ndarray,
+    scanner: np.ndarray,
+    limits: tuple[float, float],
+    m: Any,
+    rng: np.random.Generator,
+) -> np.ndarray:
+    refit_on_ends(side, c1, m, rng)
+    refit_on_ends(rear, c1, m, rng)
+    new_c1 = intersect(side.line, rear.line)
+    c1 = c1 if new_c1 is None else new_c1
+    walk_panel(side, c1, ab, z, scanner, limits[0], m)
+    walk_panel(rear, c1, ab, z, scanner, limits[1], m)
+    return c1
+
+
+_WALK_FIELDS = ("end", "stop", "density_step", "coverage", "height", "bridged")
+
+
+def _walk_state(panel: PanelFit) -> dict[str, Any]:
+    """What a walk sets on a panel, to put back when a later walk is not taken."""
+    state: dict[str, Any] = {name: getattr(panel, name) for name in _WALK_FIELDS}
+    state["info"] = dict(panel.info)
+    return state
+
+
 def _refine(
     side: PanelFit,
     rear: PanelFit,
@@ -348,13 +420,7 @@ def _refine(
     the refined lines (a small angle error moves a far panel end a lot) and give c1, c2, c3;
     rear far, move c1 and c2 out to the outer faces; rear near, place the far end from the
     front panel's inner face when it is seen."""
-    refit_on_ends(side, c1, m, rng)
-    refit_on_ends(rear, c1, m, rng)
-    new_c1 = intersect(side.line, rear.line)
-    if new_c1 is None:
-        new_c1 = c1
-    walk_panel(side, new_c1, ab, z, scanner, limits[0], m)
-    walk_panel(rear, new_c1, ab, z, scanner, limits[1], m)
+    new_c1 = _refit_and_walk(side, rear, c1, ab, z, scanner, limits, m, rng)
     c3 = side.line.at(side.end, origin=new_c1)
     c2 = rear.line.at(rear.end, origin=new_c1)
     rim = rim_width(side, new_c1, scanner, m)
