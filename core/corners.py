@@ -29,6 +29,7 @@ __all__ = [
     "edge_position",
     "fit_panel",
     "fit_rear",
+    "other_inliers",
     "rear_extent",
     "reference_line",
     "refit_on_ends",
@@ -37,6 +38,8 @@ __all__ = [
 ]
 
 GRID = 0.05  # m, occupancy grid cell for the reference lines
+ALONG_SIDE = 45.0  # deg off square: a rear line nearer the side's direction than square to it
+REAR_REFITS = 2  # times a rear line along the side has its inliers set aside and is fitted again
 
 
 def reference_line(
@@ -283,12 +286,51 @@ def fit_rear(
         return first
     keep = upper_away(ab, z)
     again = _fit_rear_on(ab[keep], z[keep], u, v, row_range, m, rng)
-    if again is None:
-        return first
-    if first is None or _off_square(side, again) < _off_square(side, first):
+    best = first
+    if again is not None and (first is None or _off_square(side, again) < _off_square(side, first)):
         again.info["refit_away_from_side"] = True
-        return again
-    return first
+        best = again
+    return other_inliers(best, side, u, m, rng)
+
+
+def other_inliers(
+    fit: PanelFit | None, side: PanelFit, outward: np.ndarray, m: MethodConfig,
+    rng: np.random.Generator,
+) -> PanelFit | None:  # fmt: skip
+    """A rear line nearer the side panel's direction than square to it is another face in the
+    rear's band: seen edge-on or from inside, the far side panel's dense first stretch there
+    outnumbers the sparse rear panel. Its inliers are set aside and the line looked for again
+    on the band's other points (up to ``REAR_REFITS`` times); the first fit square to the side
+    (``max_corner_angle_error``) over half the narrowest compartment's width is kept. A line a
+    few degrees off square is the rim's to settle (core/rear_rim.py)."""
+    current = fit
+    for _ in range(REAR_REFITS):
+        if current is None or _off_square(side, current) <= ALONG_SIDE:
+            break
+        rest = ~current.fit.inliers
+        pts, h = rows(current.band_ab, rest), current.band_z[rest]
+        again = ransac_line(
+            pts,
+            iterations=m.ransac_iterations,
+            tolerance=m.ransac_tolerance,
+            sample=m.ransac_sample,
+            rng=rng,
+        )
+        if again is None or again.n_inliers < m.min_line_inliers:
+            break
+        line = again.model
+        span = line.along(rows(pts, again.inliers))
+        if float(np.ptp(span)) < m.min_width / 2:  # a face across the rear, not a post or a person
+            break
+        if float(line.normal @ outward) < 0:
+            line = LineModel(line.point, -line.direction)
+        info = dict(current.info)
+        info["set_aside"] = info.get("set_aside", 0) + int(current.fit.n_inliers)
+        current = PanelFit(
+            line=line, fit=again, n_band=int(pts.shape[0]), band_ab=pts, band_z=h, info=info
+        )
+    square = current is not None and _off_square(side, current) <= m.max_corner_angle_error
+    return current if square and current is not fit else fit
 
 
 def _face_top(side: PanelFit, m: MethodConfig, step: float = 0.05) -> float:
