@@ -11,6 +11,8 @@ from core.corners import PanelFit
 from core.panel_top import dense_top
 from core.site import MethodConfig
 
+WALL_JOIN_POINTS = 2  # points a cross wall shows by each side panel (its slice, the two beside)
+
 
 def far_side_offset(
     ab: np.ndarray,
@@ -159,13 +161,40 @@ def cross_wall_before_end(
     n_sub = max(int((width - 2 * margin) / sub), 1)
     cells = np.unique(bins * n_sub + np.minimum(((q[sel] - margin) / sub).astype(np.int64), n_sub))
     spans = np.bincount(cells // n_sub, minlength=n)[:n] / n_sub
+    joins = _joins_both_sides(s, q, z, top, width, first, step, n, m)
     for i in range(7, n - 7):  # bins inside the clearance at both ends; a loop over bins only
         around = np.concatenate([counts[i - 6 : i - 2], counts[i + 3 : i + 7]])
         base = max(float(np.median(around)), 1.0)
         wall = counts[i] >= m.wall_min_points and counts[i] > m.wall_contrast * base
-        if wall and spans[i] >= m.wall_span:
+        if wall and spans[i] >= m.wall_span and joins[i]:
             return float(first + (i + 0.5) * step)
     return None
+
+
+def _joins_both_sides(
+    s: np.ndarray,
+    q: np.ndarray,
+    z: np.ndarray,
+    top: float,
+    width: float,
+    first: float,
+    step: float,
+    n: int,
+    m: MethodConfig,
+) -> np.ndarray:
+    """Per 10 cm slice along the compartment: whether its panel-top band holds points next to
+    both side panels (past their rims, within ``interior_margin`` of them), in it or a slice
+    beside it. A wall across the compartment meets both sides; a heap's crest ring at the
+    panel's height stands clear of them."""
+    band = (np.abs(z - top) < m.wall_band) & (s > first) & (s < first + n * step)
+    lo = m.max_thickness + 0.02
+    near = band & (q > lo) & (q < m.interior_margin)
+    far = band & (q > width - m.interior_margin) & (q < width - lo)
+    out = np.ones(n, dtype=bool)
+    for pick in (near, far):
+        per = np.bincount(((s[pick] - first) / step).astype(np.int64), minlength=n)[:n]
+        out &= np.convolve(per, np.ones(3), "same") >= WALL_JOIN_POINTS
+    return out
 
 
 def straight_across(

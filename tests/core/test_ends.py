@@ -132,6 +132,43 @@ def test_a_front_wall_well_inside_the_outline_is_found_and_a_grain_plateau_is_no
     assert cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m) is None
 
 
+def test_a_heaps_crest_at_the_panel_top_is_no_cross_wall() -> None:
+    from core.inside import cross_wall_before_end
+
+    # above-rim, the bench's random seed 7133 at 30 %: a cone heaped 0.25 m over the panel top
+    # crosses the top's height in a ring 1.2 m across the middle of a 2.16 m compartment, and
+    # was refused as "a wall at panel height crosses the compartment 2.55 m from the rear"
+    rng = np.random.default_rng(9)
+    m = MethodConfig()
+    top, width, length = 2.0, 2.16, 5.5
+    n = 40000
+    a, b = rng.uniform(0, length, n), rng.uniform(0.07, width - 0.07, n)
+    cone = top + 0.25 - 0.41 * np.hypot(a - 3.0, b - 0.9)
+    grain = np.column_stack([a, b, np.maximum(cone, top - 0.3) + rng.normal(0, 0.01, n)])
+    k = 6000  # the side panels' top rims, 6 cm thick, at the top's height all along
+    rims = np.column_stack(
+        [
+            rng.uniform(0, length, k),
+            np.where(
+                rng.uniform(size=k) < 0.5,
+                rng.uniform(0, 0.06, k),
+                width - 0.06 * rng.uniform(size=k),
+            ),
+            rng.normal(top, 0.01, k),
+        ]
+    )
+    c1, c2, c3 = np.zeros(2), np.array([0.0, width]), np.array([length, 0.0])
+    pts = np.vstack([grain, rims])
+    assert cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m) is None
+    # a front panel's top edge across at 4.5 m, side to side, is a wall
+    front = np.column_stack(
+        [rng.uniform(4.46, 4.5, 1500), rng.uniform(0, width, 1500), rng.normal(top, 0.01, 1500)]
+    )
+    pts = np.vstack([pts, front])
+    wall = cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m)
+    assert wall == pytest.approx(4.5, abs=0.1)
+
+
 def _dark_span_scene(through: bool) -> tuple[np.ndarray, np.ndarray]:
     """A 10 m panel on y = 0 (its top at 2.5 m) whose stretch 3.0..4.2 m returns a tenth of its
     points; with ``through``, that stretch is open and the rays go on to what lies behind it."""
