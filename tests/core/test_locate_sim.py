@@ -255,19 +255,19 @@ def test_arm_transform_maps_the_sampling_points() -> None:
     assert result.seed == scan.site.sampling.seed
 
 
-def test_a_false_gap_on_a_long_rear_far_truck_is_refused() -> None:
+def test_a_false_gap_on_a_long_rear_far_truck_is_not_taken() -> None:
     # full density: a scan-line stripe 3.1 m from the rear passed the gap test and the truck
-    # came out 3 m long (9.8 m off, ok: true). The rays that crossed the claimed front panel to
-    # the compartment behind it refuse it now (the inside's height, which refused it before, is
-    # no longer evidence: grain in heaps changes height; the continuation past an end at a gap
-    # the rays passed is not asked)
+    # came out 3 m long (9.8 m off, ok: true); the rays that crossed the claimed front panel
+    # refused it after that. The first walk's line, fitted on the stretch walked before the
+    # stripe, was off: walked again along the line refitted on the panel's real ends, the walk
+    # reaches the front panel, and the outline found is the truck's
     scene = sim.make_scene("table1-1", 71, side="right", rear="far", **LEGACY)
     scan = sim.simulate_scan(scene, density=1.0, seed=71)
     result = locate(scan.cloud, scan.site)
-    assert not result.ok
-    assert result.quality["side"]["stop"] == "gap"
-    assert result.quality["refused_by"] == "rays_through_walls", result.error
-    assert result.error_id == "rays_through_wall" and result.error_args["wall"] == "front"
+    assert result.quality["side"]["length"] == pytest.approx(scene.spec.length, abs=0.05)
+    truth = result.levelling.to_site(scan.truth.corners)[:, :2]
+    err = np.linalg.norm(np.asarray(result.overlay["corners"])[:, :2] - truth, axis=1)
+    assert err.max() < 0.02, err
 
 
 def test_the_walk_and_the_front_face_disagreeing_is_a_refusal_not_a_choice() -> None:
