@@ -1335,7 +1335,7 @@ Correct the file or value and try again.</source>
         <translation>ROI 最低高度 (m)：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="107" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="109" />
         <source>Cancel changes</source>
         <translation>取消更改</translation>
     </message>
@@ -1345,32 +1345,32 @@ Correct the file or value and try again.</source>
         <translation>算法参数</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="93" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="95" />
         <source>Serial ports (station file)</source>
         <translation>串口（站点文件）</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="97" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="99" />
         <source>Refresh the list of ports</source>
         <translation>刷新端口列表</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="98" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="100" />
         <source>Sampling arm:</source>
         <translation>扦样机械臂：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="99" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="101" />
         <source>Scanner motor:</source>
         <translation>扫描仪电机：</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="101" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="103" />
         <source>Apply ports and reconnect</source>
         <translation>应用端口并重新连接</translation>
     </message>
     <message>
-        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="106" />
+        <location filename="../../truckloc_gui/widgets/settings_tab.py" line="108" />
         <source>Apply settings</source>
         <translation>应用设置</translation>
     </message>
