@@ -83,13 +83,17 @@ def walk_panel(
     ).astype(np.float64)
     rho = walk_counts / cell
     top = cell_quantile(k, zz, n_cells, 0.9)  # a high quantile: dust and bows are sparse
+    look = max(1, m.lookahead)
+    first = np.nonzero(counts > 0)[0]
+    height = float(np.median(top[first[: max(3, look)]])) if first.size else float("nan")
+    band = upper_band(zz, height, m)
+    band_share = float(np.mean((zz >= band[0]) & (zz <= band[1])))  # of the rays it catches
 
     # the paper's density walk; past it, a drop the panel comes back from and no rays passed
     # through is a dark span of the panel (few returns), not its end
     end_cell = n_cells - 1
     stop = "roi"
     drop = 1.0 - m.density_drop
-    look = max(1, m.lookahead)
     through_all: np.ndarray | None = None
     dark: list[tuple[float, float]] = []
     i = 0
@@ -101,13 +105,14 @@ def walk_panel(
         if nxt.size == 0:
             break
         if np.all(nxt <= drop * rho[i]):
-            back = np.flatnonzero(rho[i + 1 :] > drop * rho[i])
+            back = _comes_back(rho[i + 1 :], top[i + 1 :], drop * rho[i], height, m)
             if back.size:
                 j = i + 1 + int(back[0])
                 if through_all is None:
                     nf_all = int(np.ceil(limit / FINE))
-                    through_all = _through_rays(line, c1, ab, z, zz, scanner, limit, nf_all, m)
-                if _dark_span(through_all, counts[i] / cell, (i + 1) * cell, j * cell, m):
+                    through_all = _through_rays(line, c1, ab, z, band, scanner, limit, nf_all, m)
+                caught = counts[i] / cell * band_share
+                if _dark_span(through_all, caught, (i + 1) * cell, j * cell, m):
                     dark.append((round((i + 1) * cell, 2), round(j * cell, 2)))
                     i = j
                     continue
@@ -115,8 +120,6 @@ def walk_panel(
             break
         i += 1
     # past the paper: the panel's top height must stay the compartment's
-    first = np.nonzero(counts > 0)[0]
-    height = float(np.median(top[first[: max(3, look)]])) if first.size else float("nan")
     # the panel's end is read on its upper part only: wheels stand out past a compartment's end
     # right under the panel, and the chassis and steps below it
     z_cut = -np.inf
@@ -129,7 +132,17 @@ def walk_panel(
     upper_orth = z_orth >= z_cut
     for i in range(end_cell + 1):
         run = top[i : i + look]
-        if run.size == look and np.all(np.abs(run - height) > m.height_step) and counts[i] > 0:
+        seen = np.all(counts[i : i + look] > 0)  # an empty cell shows no height at all
+        if run.size == look and seen and np.all(np.abs(run - height) > m.height_step):
+            if np.all(run < height):
+                # the top dropped: an end lets the rays on over what stands lower, a dark span
+                # of the panel stops them and still returns a few points up to its top
+                if through_all is None:
+                    nf_all = int(np.ceil(limit / FINE))
+                    through_all = _through_rays(line, c1, ab, z, band, scanner, limit, nf_all, m)
+                if _dark_top(through_all, t, zz, band, i * cell, (i + look) * cell, m):
+                    dark.append((round(i * cell, 2), round((i + look) * cell, 2)))
+                    continue
             end_cell, stop = max(i - 1, 0), "height"
             break
     # past the paper: a fine density walk up to the end cell; the first stretch where the
@@ -161,9 +174,9 @@ def walk_panel(
         trailing = h1 >= span - 1e-9
         if h1 - h0 < max(min_hole, m.gap_points / max(local, 1e-6)) and not trailing:
             continue
-        expected = ref[min(i0, nf - 1)] * (i1 - i0)
+        expected = ref[min(i0, nf - 1)] * (i1 - i0) * band_share
         if not trailing and through is None:
-            through = _through_rays(line, c1, ab, z, zz, scanner, span, nf, m)
+            through = _through_rays(line, c1, ab, z, band, scanner, span, nf, m)
         passed = float(through[i0:i1].sum()) if through is not None else 0.0
         seen.append((round(h0, 2), round(h1, 2), passed, round(float(expected), 1)))
         if not trailing and passed < m.gap_through * expected:
@@ -173,11 +186,13 @@ def walk_panel(
         gap_end = h1 if not trailing else h0 + 0.3
         break
     # a height stop without a hole is only known to the cell; a hole to the fine bin
-    slack = cell if end is None and stop == "height" and not seen else FINE
-    if end is None and stop == "height" and seen:
-        # the top height changes within two cells: a hole bridged there (the cab behind it
-        # stops the rays) is where the panel ends, not the cab's last points
-        end, gap_end = seen[0][0], seen[0][1]
+    # the top height changes within two cells: a hole bridged there (the cab behind it stops
+    # the rays) is where the panel ends, not the cab's last points; a hole bridged metres
+    # before (a shadow, a stripe) is not
+    near = [h for h in seen if h[0] >= (end_cell - 1) * cell] if stop == "height" else []
+    slack = cell if end is None and stop == "height" and not near else FINE
+    if end is None and near:
+        end, gap_end = near[0][0], near[0][1]
     if end is None:
         last = np.flatnonzero(occ)
         end = (last[-1] + 1) * FINE if last.size else span
@@ -337,22 +352,24 @@ def _through_rays(
     c1: np.ndarray,
     ab: np.ndarray,
     z: np.ndarray,
-    z_on: np.ndarray,
+    band: tuple[float, float],
     scanner: np.ndarray,
     span: float,
     nf: int,
     m: MethodConfig,
     max_points: int = 400_000,
 ) -> np.ndarray:
-    """Per fine bin along the panel, how many rays crossed the panel's plane there, within the
-    panel's height, and hit something behind it: a real gap lets rays through, a shadow or a
-    scan-line stripe does not."""
+    """Per fine bin along the panel, how many rays crossed the panel's plane there, within its
+    upper part (``band``), and hit something behind it: a real gap lets rays through, a shadow
+    or a scan-line stripe does not. Rays over the panel's top or under its lower edge (between
+    the wheels, to the chassis) say nothing of the panel."""
     step = max(1, ab.shape[0] // max_points)  # a regular subsample, counts scaled back
     ab, z = ab[::step], z[::step]
     res = line.residuals(ab)
     side = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
     behind = (res * side < -2 * m.end_tolerance) & (res * side > -4.0)
-    if not np.any(behind) or z_on.size < 10:
+    zlo, zhi = band
+    if not np.any(behind) or not zhi > zlo:
         return np.zeros(nf)
     idx = np.flatnonzero(behind)
     pts = np.take(ab, idx, axis=0)
@@ -364,7 +381,6 @@ def _through_rays(
     lam = np.divide(num, den, out=np.zeros_like(den), where=ok)
     t = float((s2 - c1) @ d) + lam * (pts @ d - float(s2 @ d))
     zc = scanner[2] + lam * (np.take(z, idx) - scanner[2])
-    zlo, zhi = np.percentile(z_on, [10, 90])
     keep = ok & (lam > 0) & (lam < 1) & (zc >= zlo) & (zc <= zhi) & (t >= 0) & (t < span)
     hist = np.bincount((t[keep] / FINE).astype(np.int64), minlength=nf)[:nf]
     return hist.astype(float) * step
@@ -381,3 +397,48 @@ def _dark_span(through: np.ndarray, per_m: float, lo: float, hi: float, m: Metho
         return False
     passed = np.convolve(seg, np.ones(win), "valid")
     return bool(passed.max() < m.gap_through * per_m * win * FINE)
+
+
+def upper_band(zz: np.ndarray, height: float, m: MethodConfig) -> tuple[float, float]:
+    """The heights where rays through the panel are counted: its upper part, from
+    ``end_fraction`` of its height up to its top (the walk's top quantile, under the rim), so
+    neither a cab taller than the panel nor the wheels under it lend their rays."""
+    if zz.size < 10:
+        return (0.0, 0.0)
+    if not np.isfinite(height):
+        lo, hi = np.percentile(zz, [10, 90])
+        return float(lo), float(hi)
+    low = float(np.percentile(zz, 5))
+    return low + m.end_fraction * max(height - low, 0.0), height
+
+
+def _dark_top(
+    through: np.ndarray,
+    t: np.ndarray,
+    zz: np.ndarray,
+    band: tuple[float, float],
+    lo: float,
+    hi: float,
+    m: MethodConfig,
+) -> bool:
+    """A stretch where the panel's top seems to drop is a dark span of the panel when no rays
+    passed through its upper part there and that upper part still returns points: an end
+    leaves it open (rays through, or nothing at all on the plane)."""
+    upper = (zz >= band[0]) & (zz <= band[1] + 0.05)
+    ref_lo = max(0.0, lo - 1.0)
+    per_m = np.count_nonzero(upper & (t >= ref_lo) & (t < lo)) / max(lo - ref_lo, FINE)
+    cells = np.arange(lo, hi - 1e-9, m.cell)
+    seen = all(np.any(upper & (t >= a) & (t < a + m.cell)) for a in cells)
+    return seen and _dark_span(through, per_m, lo, hi, m)
+
+
+def _comes_back(
+    rho: np.ndarray, top: np.ndarray, level: float, height: float, m: MethodConfig
+) -> np.ndarray:
+    """The cells past a density drop where the panel comes back: its density over ``level``
+    again, or (the panel farther from the scanner returns fewer points per metre) rising
+    1 / (1 - density_drop) times over the lowest since the drop with the panel's own top height:
+    the same panel after a dark span, where a cab in line stands taller."""
+    low = np.minimum.accumulate(np.concatenate([[np.inf], rho[:-1]]))
+    panel = np.abs(top - height) <= m.height_step
+    return np.flatnonzero((rho > level) | ((rho * (1.0 - m.density_drop) > low) & panel))

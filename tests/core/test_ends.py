@@ -182,3 +182,139 @@ def test_coverage_reads_a_sparse_rim_as_seen_and_a_hidden_stretch_as_hidden() ->
     dense = rng.uniform(0.0, 2.3, 5000)
     dense = dense[(dense < 0.4) | (dense > 1.9)]
     assert coverage(dense, 2.3, m) < m.min_coverage
+
+
+def _seen_through(
+    rng: np.random.Generator, scanner: np.ndarray, x0: float, x1: float, z0: float, z1: float
+) -> np.ndarray:
+    """Returns behind the panel (inside the compartment) whose rays crossed its plane y = 0
+    between x0 and x1 and between heights z0 and z1."""
+    n = 400000
+    behind = np.column_stack(
+        [rng.uniform(x0 - 3.0, x1 + 3.0, n), rng.uniform(-2.0, -0.3, n), rng.uniform(0.3, 2.2, n)]
+    )
+    lam = scanner[1] / (scanner[1] - behind[:, 1])
+    xc = scanner[0] + lam * (behind[:, 0] - scanner[0])
+    zc = scanner[2] + lam * (behind[:, 2] - scanner[2])
+    return behind[(xc > x0) & (xc < x1) & (zc > z0) & (zc < z1)]
+
+
+def _low_parts(rng: np.random.Generator, x0: float, x1: float, n: int) -> np.ndarray:
+    """Wheels and chassis under the panel, a few centimetres behind its outer face."""
+    x = rng.uniform(x0, x1, n)
+    return np.column_stack([x, rng.normal(-0.02, 0.005, n), rng.uniform(0.3, 0.95, n)])
+
+
+def _dark_top_scene(upper: str) -> tuple[np.ndarray, np.ndarray]:
+    """A 10 m panel on y = 0 (1.0..2.4 m high) with wheels and chassis under it all along; its
+    stretch 1.0..3.4 m returns 3 % of its points (``upper`` = "dark"), or is open above the
+    wheels with nothing behind it to return ("open"), or open with the rays going on to the
+    inside of the compartment ("through")."""
+    rng = np.random.default_rng(31)
+    scanner = np.array([-2.0, 3.5, 5.5])
+    x = rng.uniform(0, 10.0, 60000)
+    span = (x > 1.0) & (x < 3.4)
+    share = 0.03 if upper == "dark" else 0.0
+    keep = ~span | (rng.random(x.size) < share)
+    panel = np.column_stack([x, rng.normal(0, 0.004, x.size), rng.uniform(1.0, 2.4, x.size)])
+    parts = [panel[keep], _low_parts(rng, 0.0, 10.0, 40000)]
+    if upper == "through":
+        parts.append(_seen_through(rng, scanner, 1.0, 3.4, 1.0, 2.4))
+    return np.vstack(parts), scanner
+
+
+def test_a_top_that_drops_over_a_dark_span_does_not_end_the_panel() -> None:
+    # the top quantile over the dark stretch is the wheels' (0.9 m): read as the top height
+    # dropping, it ended the panel 1 m from the rear
+    pts, scanner = _dark_top_scene("dark")
+    ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert ended.end == pytest.approx(10.0, abs=0.05), ended.stop
+    assert ended.info["dark_spans"]
+    # the same stretch open above the wheels, nothing on the panel's plane: the panel ends
+    opened = _walk(*_split(_dark_top_scene("open")), MethodConfig())
+    assert opened.end < 1.2
+    # open, with rays through it to the inside: it ends there too
+    through = _walk(*_split(_dark_top_scene("through")), MethodConfig())
+    assert through.end < 1.2
+
+
+def _split(scene: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    pts, scanner = scene
+    return pts[:, :2], pts[:, 2], scanner
+
+
+def _over_rim_scene(through: bool) -> tuple[np.ndarray, np.ndarray]:
+    """A 9 m panel on y = 0 (1.0..2.0 m high) whose stretch 3.0..4.6 m returns 10 % of its
+    points, a taller cab in line past it (9.3..13 m, up to 2.9 m), and the inside seen over the
+    rim: rays that cross the panel's plane above its top over the dark stretch; with
+    ``through``, the stretch is open and rays also pass under the rim."""
+    rng = np.random.default_rng(32)
+    scanner = np.array([4.0, 4.0, 5.5])
+    x = rng.uniform(0, 9.0, 50000)
+    span = (x > 3.0) & (x < 4.6)
+    keep = ~span | (rng.random(x.size) < (0.0 if through else 0.1))
+    panel = np.column_stack([x, rng.normal(0, 0.004, x.size), rng.uniform(1.0, 2.0, x.size)])
+    cx = rng.uniform(9.3, 13.0, 60000)
+    cab = np.column_stack([cx, rng.normal(0, 0.004, cx.size), rng.uniform(1.0, 2.9, cx.size)])
+    parts = [panel[keep], cab, _seen_through(rng, scanner, 3.0, 4.6, 2.0, 2.8)]
+    if through:
+        parts.append(_seen_through(rng, scanner, 3.0, 4.6, 1.0, 2.0))
+    return np.vstack(parts), scanner
+
+
+def test_rays_over_the_rim_do_not_open_a_dark_span() -> None:
+    # a cab taller than the panel in line with it raised the band the rays through were counted
+    # in above the panel's top: the inside seen over the rim read as rays through the panel
+    ended = _walk(*_split(_over_rim_scene(through=False)), MethodConfig())
+    assert ended.end == pytest.approx(9.0, abs=0.05), (ended.stop, ended.info["holes"])
+    opened = _walk(*_split(_over_rim_scene(through=True)), MethodConfig())
+    assert opened.end < 3.1
+
+
+def _fading_scene(through: bool) -> tuple[np.ndarray, np.ndarray]:
+    """A 12 m panel seen from near its rear end, so its returns per metre fall from 60 000 to
+    1 200 along it; its stretch 4.0..7.6 m returns 2 % of them (dark), or is open with rays
+    through to the inside (``through``)."""
+    rng = np.random.default_rng(33)
+    scanner = np.array([-1.0, 3.0, 5.5])
+    x = rng.exponential(3.0, 200000)  # most points near the scanner's end
+    x = x[x < 12.0]
+    span = (x > 4.0) & (x < 7.6)
+    keep = ~span | (rng.random(x.size) < (0.0 if through else 0.02))
+    panel = np.column_stack([x, rng.normal(0, 0.004, x.size), rng.uniform(1.0, 2.5, x.size)])
+    parts = [panel[keep]]
+    if through:
+        parts.append(_seen_through(rng, scanner, 4.0, 7.6, 1.0, 2.5))
+    return np.vstack(parts), scanner
+
+
+def test_a_dark_span_the_panel_comes_back_from_at_a_lower_density_is_bridged() -> None:
+    pts, scanner = _fading_scene(through=False)
+    density = np.histogram(pts[:, 0], bins=[3.4, 4.0, 7.6, 8.2])[0]
+    assert density[2] < 0.4 * density[0]  # past the dark span, under the density drop
+    ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert ended.end == pytest.approx(12.0, abs=0.05), ended.stop
+    opened = _walk(*_split(_fading_scene(through=True)), MethodConfig())
+    assert opened.end < 4.1
+
+
+def test_empty_cells_of_a_sparse_dark_start_are_no_change_of_the_top_height() -> None:
+    # the panel's first 3 m dark, seen from afar at 30 % density: cells of a handful of points,
+    # some empty; an empty cell read as a top height of nothing made, with one cell's two low
+    # points beside it, a "sustained" change of the top height: the panel ended 0.3 m from the
+    # rear (random 7123 at 30 %: refused as 1.20 m long)
+    rng = np.random.default_rng(34)
+    x = rng.uniform(3.0, 10.0, 20000)
+    dense = np.column_stack([x, rng.normal(0, 0.004, x.size), rng.uniform(0.95, 2.45, x.size)])
+    few = [
+        [(0.40, 2.40), (0.45, 2.44), (0.50, 2.45)],  # cell 0.3-0.6; 0.6-0.9 empty
+        [(1.00, 1.0), (1.10, 1.3)],  # cell 0.9-1.2: two low points
+        [(1.25, 1.2), (1.3, 1.5), (1.35, 1.8), (1.4, 2.0), (1.45, 2.1)],
+    ]
+    for a in np.arange(1.5, 2.99, 0.3):
+        few.append([(a + 0.05 * j, 0.95 + 0.3 * j) for j in range(1, 5)])
+    sparse = np.array([(px, 0.0, pz) for cell in few for px, pz in cell])
+    pts = np.vstack([sparse, dense])
+    scanner = np.array([14.0, 4.0, 4.3])
+    ended = _walk(pts[:, :2], pts[:, 2], scanner, MethodConfig())
+    assert ended.end == pytest.approx(10.0, abs=0.05), ended.stop

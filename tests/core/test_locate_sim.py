@@ -257,17 +257,16 @@ def test_arm_transform_maps_the_sampling_points() -> None:
 
 def test_a_false_gap_on_a_long_rear_far_truck_is_refused() -> None:
     # full density: a scan-line stripe 3.1 m from the rear passed the gap test and the truck
-    # came out 3 m long (9.8 m off, ok: true). The rays that crossed the claimed front panel to
-    # the compartment behind it refuse it now (the inside's height, which refused it before, is
-    # no longer evidence: grain in heaps changes height; the continuation past an end at a gap
-    # the rays passed is not asked)
+    # came out 3 m long (9.8 m off, ok: true); the rays that crossed the claimed front panel
+    # then refused it. Counted on the panel's upper part, no rays pass the stripe and it is
+    # bridged: the walk stops farther on, and the panel going on past that end refuses it
     scene = sim.make_scene("table1-1", 71, side="right", rear="far", **LEGACY)
     scan = sim.simulate_scan(scene, density=1.0, seed=71)
     result = locate(scan.cloud, scan.site)
     assert not result.ok
-    assert result.quality["side"]["stop"] == "gap"
-    assert result.quality["refused_by"] == "rays_through_walls", result.error
-    assert result.error_id == "rays_through_wall" and result.error_args["wall"] == "front"
+    assert result.quality["side"]["stop"] != "gap"
+    assert result.quality["side"]["length"] > 3.4
+    assert result.quality["refused_by"] == "side_continuation", result.error
 
 
 def test_the_walk_and_the_front_face_disagreeing_is_a_refusal_not_a_choice() -> None:
