@@ -429,6 +429,13 @@ def _refine(
                 c3 = side.line.at(side.end, origin=new_c1)
             else:  # two readings of one end that disagree: neither is taken
                 side.info["front_face_conflict"] = round(face + rim - side.end, 4)
+    if not rear_inside and rim is None and edge_on:
+        # seen edge-on with no rim read, the rear's direction is still the least certain (a few
+        # sparse points, dust beside them): c2 is placed square to the side line at its walk's end
+        along_rear = (c2 - new_c1) / max(float(np.linalg.norm(c2 - new_c1)), 1e-9)
+        inward = side.line.normal * (np.sign(float(side.line.normal @ along_rear)) or 1.0)
+        c2 = new_c1 + rear.end * inward
+        rear.info["square_to_side"] = True
     if not rear_inside and rim is not None and edge_on:
         # a rear seen edge-on or from inside holds few points and its line's direction is the
         # least certain:
