@@ -10,6 +10,15 @@ from core.arrays import rows
 from core.lines import LineModel
 from core.method_config import MethodConfig
 from core.panel import PanelFit
+from core.panel_rays import (
+    PanelRays,
+    comes_back,
+    dark_top,
+    lit_cells,
+    panel_rays,
+    upper_band,
+    upper_seen,
+)
 
 FINE = 0.02  # m, bin of the fine occupancy along a panel
 
@@ -87,14 +96,20 @@ def walk_panel(
     first = np.nonzero(counts > 0)[0]
     height = float(np.median(top[first[: max(3, look)]])) if first.size else float("nan")
     band = upper_band(zz, height, m)
-    band_share = float(np.mean((zz >= band[0]) & (zz <= band[1])))  # of the rays it catches
+    rays: PanelRays | None = None
+
+    def rays_here() -> PanelRays:
+        nonlocal rays
+        if rays is None:
+            rays = panel_rays(line, c1, ab, z, band, scanner, limit, m)
+        return rays
 
     # the paper's density walk; past it, a drop the panel comes back from and no rays passed
     # through is a dark span of the panel (few returns), not its end
     end_cell = n_cells - 1
     stop = "roi"
     drop = 1.0 - m.density_drop
-    through_all: np.ndarray | None = None
+    lit: np.ndarray | None = None
     dark: list[tuple[float, float]] = []
     i = 0
     while i < n_cells:
@@ -105,18 +120,26 @@ def walk_panel(
         if nxt.size == 0:
             break
         if np.all(nxt <= drop * rho[i]):
-            back = _comes_back(rho[i + 1 :], top[i + 1 :], drop * rho[i], height, m)
+            if lit is None:
+                lit = lit_cells(rays_here(), t, zz, band, n_cells, cell, drop, m.gap_points)
+            back = comes_back(rho[i + 1 :], top[i + 1 :], drop * rho[i], height, lit[i + 1 :], m)
+            lo = (i + 1) * cell
             if back.size:
                 j = i + 1 + int(back[0])
-                if through_all is None:
-                    nf_all = int(np.ceil(limit / FINE))
-                    through_all = _through_rays(line, c1, ab, z, band, scanner, limit, nf_all, m)
-                caught = counts[i] / cell * band_share
-                if _dark_span(through_all, caught, (i + 1) * cell, j * cell, m):
-                    dark.append((round((i + 1) * cell, 2), round(j * cell, 2)))
+                if rays_here().dark(lo, j * cell, m):
+                    dark.append((round(lo, 2), round(j * cell, 2)))
                     i = j
                     continue
-            end_cell, stop = i, "density"
+            # the panel stands on, dark, up to the first place the rays pass where its upper
+            # part still returns points in every cell before it: it ends there, not at the drop
+            hi = j * cell if back.size else limit
+            opened = rays_here().open_at(lo, hi, m)
+            end_cell = i
+            seen_to = lo + cell * int((opened - lo) / cell) if opened is not None else lo
+            if seen_to > lo and upper_seen(t, zz, band, lo, seen_to, cell):
+                dark.append((round(lo, 2), round(opened, 2)))
+                end_cell = max(i, int(opened / cell) - 1)
+            stop = "density"
             break
         i += 1
     # past the paper: the panel's top height must stay the compartment's
@@ -134,15 +157,12 @@ def walk_panel(
         run = top[i : i + look]
         seen = np.all(counts[i : i + look] > 0)  # an empty cell shows no height at all
         if run.size == look and seen and np.all(np.abs(run - height) > m.height_step):
-            if np.all(run < height):
-                # the top dropped: an end lets the rays on over what stands lower, a dark span
-                # of the panel stops them and still returns a few points up to its top
-                if through_all is None:
-                    nf_all = int(np.ceil(limit / FINE))
-                    through_all = _through_rays(line, c1, ab, z, band, scanner, limit, nf_all, m)
-                if _dark_top(through_all, t, zz, band, i * cell, (i + look) * cell, m):
-                    dark.append((round(i * cell, 2), round((i + look) * cell, 2)))
-                    continue
+            # the top dropped: an end lets the rays on over what stands lower, a dark span of
+            # the panel stops them and still returns a few points up to its top
+            lo, hi = i * cell, (i + look) * cell
+            if np.all(run < height) and dark_top(rays_here(), t, zz, band, lo, hi, m):
+                dark.append((round(i * cell, 2), round((i + look) * cell, 2)))
+                continue
             end_cell, stop = max(i - 1, 0), "height"
             break
     # past the paper: a fine density walk up to the end cell; the first stretch where the
@@ -164,7 +184,6 @@ def walk_panel(
     dense = counts[: end_cell + 1] > 0
     density = float(np.median(rho[: end_cell + 1][dense])) if dense.any() else 0.0
     min_hole = max(m.min_gap, m.gap_points / max(density, 1e-6))
-    through: np.ndarray | None = None
     end = None
     bridged = 0
     seen: list[tuple[float, float, float, float]] = []
@@ -174,10 +193,8 @@ def walk_panel(
         trailing = h1 >= span - 1e-9
         if h1 - h0 < max(min_hole, m.gap_points / max(local, 1e-6)) and not trailing:
             continue
-        expected = ref[min(i0, nf - 1)] * (i1 - i0) * band_share
-        if not trailing and through is None:
-            through = _through_rays(line, c1, ab, z, band, scanner, span, nf, m)
-        passed = float(through[i0:i1].sum()) if through is not None else 0.0
+        # weighed against the rays sent there, not the returns before it (a dark stretch)
+        passed, expected = rays_here().passed(i0, i1) if not trailing else (0.0, 0.0)
         seen.append((round(h0, 2), round(h1, 2), passed, round(float(expected), 1)))
         if not trailing and passed < m.gap_through * expected:
             bridged += 1  # no rays crossed the panel there: a shadow or a scan-line stripe
@@ -345,100 +362,3 @@ def _holes(occ: np.ndarray, step: float) -> list[tuple[float, float]]:
     ends = np.nonzero(diff == 1)[0]
     first_occ = np.argmax(occ)
     return [(s * step, e * step) for s, e in zip(starts, ends, strict=True) if s > first_occ]
-
-
-def _through_rays(
-    line: LineModel,
-    c1: np.ndarray,
-    ab: np.ndarray,
-    z: np.ndarray,
-    band: tuple[float, float],
-    scanner: np.ndarray,
-    span: float,
-    nf: int,
-    m: MethodConfig,
-    max_points: int = 400_000,
-) -> np.ndarray:
-    """Per fine bin along the panel, how many rays crossed the panel's plane there, within its
-    upper part (``band``), and hit something behind it: a real gap lets rays through, a shadow
-    or a scan-line stripe does not. Rays over the panel's top or under its lower edge (between
-    the wheels, to the chassis) say nothing of the panel."""
-    step = max(1, ab.shape[0] // max_points)  # a regular subsample, counts scaled back
-    ab, z = ab[::step], z[::step]
-    res = line.residuals(ab)
-    side = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
-    behind = (res * side < -2 * m.end_tolerance) & (res * side > -4.0)
-    zlo, zhi = band
-    if not np.any(behind) or not zhi > zlo:
-        return np.zeros(nf)
-    idx = np.flatnonzero(behind)
-    pts = np.take(ab, idx, axis=0)
-    s2 = scanner[:2]
-    n, d = line.normal, line.direction
-    num = float((line.point - s2) @ n)
-    den = pts @ n - float(s2 @ n)
-    ok = np.abs(den) > 1e-6
-    lam = np.divide(num, den, out=np.zeros_like(den), where=ok)
-    t = float((s2 - c1) @ d) + lam * (pts @ d - float(s2 @ d))
-    zc = scanner[2] + lam * (np.take(z, idx) - scanner[2])
-    keep = ok & (lam > 0) & (lam < 1) & (zc >= zlo) & (zc <= zhi) & (t >= 0) & (t < span)
-    hist = np.bincount((t[keep] / FINE).astype(np.int64), minlength=nf)[:nf]
-    return hist.astype(float) * step
-
-
-def _dark_span(through: np.ndarray, per_m: float, lo: float, hi: float, m: MethodConfig) -> bool:
-    """A stretch of panel with few returns is dark (or in a shadow), not open, when no 10 cm of
-    it let through ``gap_through`` of the rays the panel catches there: an end or a gap lets the
-    rays go on to what stands behind, a dark panel stops them and returns nothing."""
-    i0, i1 = int(lo / FINE), int(np.ceil(hi / FINE))
-    seg = through[i0:i1]
-    win = max(1, round(0.1 / FINE))
-    if seg.size < win:
-        return False
-    passed = np.convolve(seg, np.ones(win), "valid")
-    return bool(passed.max() < m.gap_through * per_m * win * FINE)
-
-
-def upper_band(zz: np.ndarray, height: float, m: MethodConfig) -> tuple[float, float]:
-    """The heights where rays through the panel are counted: its upper part, from
-    ``end_fraction`` of its height up to its top (the walk's top quantile, under the rim), so
-    neither a cab taller than the panel nor the wheels under it lend their rays."""
-    if zz.size < 10:
-        return (0.0, 0.0)
-    if not np.isfinite(height):
-        lo, hi = np.percentile(zz, [10, 90])
-        return float(lo), float(hi)
-    low = float(np.percentile(zz, 5))
-    return low + m.end_fraction * max(height - low, 0.0), height
-
-
-def _dark_top(
-    through: np.ndarray,
-    t: np.ndarray,
-    zz: np.ndarray,
-    band: tuple[float, float],
-    lo: float,
-    hi: float,
-    m: MethodConfig,
-) -> bool:
-    """A stretch where the panel's top seems to drop is a dark span of the panel when no rays
-    passed through its upper part there and that upper part still returns points: an end
-    leaves it open (rays through, or nothing at all on the plane)."""
-    upper = (zz >= band[0]) & (zz <= band[1] + 0.05)
-    ref_lo = max(0.0, lo - 1.0)
-    per_m = np.count_nonzero(upper & (t >= ref_lo) & (t < lo)) / max(lo - ref_lo, FINE)
-    cells = np.arange(lo, hi - 1e-9, m.cell)
-    seen = all(np.any(upper & (t >= a) & (t < a + m.cell)) for a in cells)
-    return seen and _dark_span(through, per_m, lo, hi, m)
-
-
-def _comes_back(
-    rho: np.ndarray, top: np.ndarray, level: float, height: float, m: MethodConfig
-) -> np.ndarray:
-    """The cells past a density drop where the panel comes back: its density over ``level``
-    again, or (the panel farther from the scanner returns fewer points per metre) rising
-    1 / (1 - density_drop) times over the lowest since the drop with the panel's own top height:
-    the same panel after a dark span, where a cab in line stands taller."""
-    low = np.minimum.accumulate(np.concatenate([[np.inf], rho[:-1]]))
-    panel = np.abs(top - height) <= m.height_step
-    return np.flatnonzero((rho > level) | ((rho * (1.0 - m.density_drop) > low) & panel))
