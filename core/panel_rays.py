@@ -73,7 +73,7 @@ def panel_rays(
     through = through_rays(line, c1, ab, z, band, scanner, span, nf, m)
     step = max(1, ab.shape[0] // 50_000)
     scene = np.column_stack([ab[::step], z[::step]])
-    per_deg2 = returns_per_square_degree(scene, scanner, max_points=scene.shape[0] + 1)
+    per_deg2 = step * returns_per_square_degree(scene, scanner, max_points=scene.shape[0] + 1)
     sent = rays_sent(line, c1, band, scanner, nf) * per_deg2 * SQ_DEG_PER_SR
     return PanelRays(through=through, sent=sent)
 
