@@ -314,3 +314,18 @@ def test_the_default_station_truck_part_load_gets_a_plan() -> None:
     surface = np.array([e["surface_z"] for e in result.sampling])
     assert np.all(surface - depth >= 0.05)
     assert np.all(depth >= scan.truth.floor_height + scan.site.sampling.floor_clearance - 1e-3)
+
+
+def test_a_dusty_dark_side_is_located_from_its_walls_or_refused() -> None:
+    # dust beside a side panel dark over most of its length, the rear seen edge-on: the side
+    # walk ended at a wheel under a dark stretch (the rays through weighed against its few
+    # returns) 5.5 m short with ok; its length right, the rear's few points with dust beside
+    # them tilted the rear line and put c2 4.7 cm off with ok
+    scene = sim.make_scene("random", 7545, side="right", rear="near", hard=("dust",))
+    scan = sim.simulate_scan(scene, density=0.3, seed=7545)
+    result = locate(scan.cloud, scan.site)
+    if result.ok:
+        err = np.linalg.norm(result.corners - scan.truth.corners, axis=1)
+        assert err.max() < 0.05, err
+    else:
+        assert result.sampling_points is None
