@@ -420,6 +420,8 @@ ZH_CN: dict[str, str] = {
     "point %d: x %.3f, y %.3f, z %.3f m (the ground plane under it)": "第 %d 点：x %.3f，y %.3f，z %.3f m（其下方的地平面）",
     "max height": "最大高度",
     "grid min points": "栅格最少点数",
+    "dust cell": "粉尘栅格边长",
+    "dust share": "粉尘判定比例",
     "line band": "直线带宽",
     "ransac iterations": "RANSAC 迭代次数",
     "ransac seed": "RANSAC 随机种子",
