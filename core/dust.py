@@ -1,12 +1,15 @@
 """Airborne dust: returns scattered through the free space between the scanner and the truck.
 
-A surface facing the scanner at range r returns about ``rho * (w / r)^2`` points (w/r in
-degrees, rho the scan's returns per square degree) inside a cube of side w that it crosses; a
-dark or wet span returns a few hundredths of that, on its plane. Dust returns one ray in a few
-hundred per metre of beam, spread along the ray: its cube holds about ``extinction * w`` of a
-surface's count (a thousandth or two). A return whose cube holds less than ``dust_share`` of a
-facing surface's count is not a face and is left out of the panel fits. The share is a ratio of
-counts at the return's own range, so the same threshold holds at every range and density.
+A panel is a dense, continuous, upright face. One facing the scanner at range r returns about
+``rho * A / r^2`` points (A / r^2 in square degrees, rho the scan's returns per square degree)
+inside a slab whose face A it fills; a dark or wet span returns a few hundredths of that, on
+its plane. Dust returns one ray in a few hundred per metre of beam, spread along the ray: in a
+slab of thickness d it gives about ``extinction * d`` of a surface's count (a thousandth). A
+return is solid when one of two upright slabs around it (thin across the lane: a side panel;
+thin along it: a rear or front panel; an askew truck's panel stays inside either) holds at
+least ``dust_share`` of a facing surface's count at its own range. A ratio of counts at the
+return's own range: one threshold at every range and density. A slab long along the face keeps
+the counts of a dark span above their noise where a cube of the same thickness would not.
 """
 
 from __future__ import annotations
@@ -17,7 +20,10 @@ import numpy as np
 
 from core.method_config import MethodConfig
 
-BLOCKS = (3, 5)  # cells per side of the cubes around a return's cell
+CELL_SCALE = (1.0, 1.0, 2.0)  # a grid cell: dust_cell along, across, twice that in height
+SLAB_LONG = 7  # cells along the face (0.35 m: dust within half of it of a crossing panel stays)
+SLAB_THIN = 3  # cells through it (0.15 m: range noise and a panel's bulge fit in)
+SLAB_HIGH = 9  # cells of height (0.9 m)
 MAX_CELLS = 40_000_000  # the count grid's size; a larger box of points coarsens the cells
 
 
@@ -27,24 +33,30 @@ class SolidReturns:
 
     solid: np.ndarray  # (N,) bool
     removed: int
-    cube: float  # m: the cube's side the counts were read in
+    slab: tuple[float, float, float]  # m: the slab's long side, thickness and height
 
-    def summary(self) -> dict[str, float | int]:
-        return {"removed": self.removed, "cube": round(self.cube, 3)}
+    def summary(self) -> dict[str, object]:
+        return {"removed": self.removed, "slab": [round(v, 3) for v in self.slab]}
 
 
-def _box_sum(counts: np.ndarray, width: int) -> np.ndarray:
-    """Sum of each cell's ``width``-cube of cells (centred; zeros outside), exact integers."""
-    out = counts
+def _window_sum(counts: np.ndarray, width: int, axis: int) -> np.ndarray:
+    """Sum over a centred window of ``width`` cells along ``axis`` (zeros outside)."""
     half = width // 2
-    for axis in range(3):
-        pad = [(0, 0)] * 3
-        pad[axis] = (half + 1, half)
-        c = np.cumsum(np.pad(out, pad), axis=axis)
-        n = out.shape[axis]
-        hi = np.take(c, np.arange(width, width + n), axis=axis)
-        lo = np.take(c, np.arange(0, n), axis=axis)
-        out = hi - lo
+    n = counts.shape[axis]
+    c = np.cumsum(counts, axis=axis, dtype=np.int32)
+
+    def part(a: int, b: int) -> tuple[slice, ...]:
+        return tuple(slice(a, b) if k == axis else slice(None) for k in range(counts.ndim))
+
+    out = np.empty_like(c)
+    last = part(n - 1, n)
+    if n > half:  # window's far end inside: c[i + half]; past the end: c[n - 1]
+        out[part(0, n - half)] = c[part(half, n)]
+        out[part(n - half, n)] = c[last]
+    else:
+        out[...] = c[last]
+    if n > half + 1:  # the part before the window's near end
+        out[part(half + 1, n)] -= c[part(0, n - half - 1)]
     return out
 
 
@@ -55,33 +67,34 @@ def solid_returns(
     returns_per_deg2: float,
     m: MethodConfig,
 ) -> SolidReturns:
-    """The returns whose ``BLOCK * dust_cell`` cube holds at least ``dust_share`` of what a
+    """The returns one of whose two upright slabs holds at least ``dust_share`` of what a
     surface facing the scanner at their range returns there (local frame: ab, z, scanner)."""
     n = ab.shape[0]
     if n == 0 or m.dust_share <= 0.0 or returns_per_deg2 <= 0.0:
-        return SolidReturns(np.ones(n, dtype=bool), 0, 0.0)
+        return SolidReturns(np.ones(n, dtype=bool), 0, (0.0, 0.0, 0.0))
     cols = (ab[:, 0], ab[:, 1], z)
     lo = [float(c.min()) for c in cols]
     extent = [float(c.max()) - c0 for c, c0 in zip(cols, lo, strict=True)]
-    cell = float(m.dust_cell)
-    volume = float(np.prod(np.asarray(extent) + cell))
-    if volume / cell**3 > MAX_CELLS:
-        cell = (volume / MAX_CELLS) ** (1.0 / 3.0)
-    shape = [int(e / cell) + 1 for e in extent]
+    cells = [m.dust_cell * s for s in CELL_SCALE]
+    volume = float(np.prod([e + c for e, c in zip(extent, cells, strict=True)]))
+    grow = max(1.0, (volume / float(np.prod(cells)) / MAX_CELLS) ** (1.0 / 3.0))
+    cells = [c * grow for c in cells]
+    shape = [int(e / c) + 1 for e, c in zip(extent, cells, strict=True)]
     flat = np.zeros(n, dtype=np.int64)
-    for c, c0, size in zip(cols, lo, shape, strict=True):
+    for col, c0, size, c in zip(cols, lo, shape, cells, strict=True):
         flat *= size
-        flat += ((c - c0) * (1.0 / cell)).astype(np.int64)
-    counts = np.bincount(flat, minlength=int(np.prod(shape))).reshape(shape)
-    counts = counts.astype(np.int32)
+        flat += ((col - c0) * (1.0 / c)).astype(np.int64)
+    counts = np.bincount(flat, minlength=int(np.prod(shape))).astype(np.int32).reshape(shape)
+    upright = _window_sum(counts, SLAB_HIGH, 2)
     r2 = np.square(cols[0] - scanner[0])
     r2 += np.square(cols[1] - scanner[1])
     r2 += np.square(z - np.float32(scanner[2]))
+    long, thin, high = SLAB_LONG * cells[0], SLAB_THIN * cells[0], SLAB_HIGH * cells[2]
+    # count >= share * rho * (face area / r^2 in square degrees): no division or root per return
+    need = m.dust_share * returns_per_deg2 * long * high * np.degrees(1.0) ** 2
+    r2 = np.maximum(r2, long * high)
     solid = np.zeros(n, dtype=bool)
-    for block in BLOCKS:
-        cube = block * cell
-        near = _box_sum(counts, block).ravel()[flat]
-        # near >= share * rho * (cube / r in degrees)^2, without a division or a root per return
-        need = m.dust_share * returns_per_deg2 * np.degrees(cube) ** 2
-        solid |= near * np.maximum(r2, cube * cube) >= need
-    return SolidReturns(solid, int(n - np.count_nonzero(solid)), BLOCKS[0] * cell)
+    for along, across in ((SLAB_LONG, SLAB_THIN), (SLAB_THIN, SLAB_LONG)):
+        near = _window_sum(_window_sum(upright, along, 0), across, 1).ravel()[flat]
+        solid |= near * r2 >= need
+    return SolidReturns(solid, int(n - np.count_nonzero(solid)), (long, thin, high))

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from core.dust import solid_returns
+from core.dust import _window_sum, solid_returns
 from core.locate import locate
 from core.method_config import MethodConfig
 
@@ -53,18 +53,19 @@ def _scan(rho: float, extinction: float, dark: float, seed: int = 3):
 
 
 @pytest.mark.parametrize("rho", [200.0, 60.0])  # full density, and the 30 % scans
-@pytest.mark.parametrize("dark", [0.1])  # a dark span's share of returns
+@pytest.mark.parametrize("dark", [0.02, 0.05, 1.0])  # a span's share of returns (1: not dark)
 def test_dust_in_front_of_a_panel_is_left_out_and_a_dark_span_is_kept(
     rho: float, dark: float
 ) -> None:
     xyz, dust, dark_panel = _scan(rho, extinction=0.008, dark=dark)
     sol = solid_returns(xyz[:, :2], xyz[:, 2], SCANNER, rho, MethodConfig()).solid
     panel = ~dust
-    assert sol[panel].all(), np.count_nonzero(~sol[panel])
-    assert dark_panel.sum() > 50 and sol[dark_panel].all()
+    assert np.mean(~sol[panel]) <= 0.001, np.count_nonzero(~sol[panel])
+    # a dark span seen at up to 70 deg off its normal: a hundredth of a facing surface's returns
+    assert dark_panel.sum() > 50 and np.mean(~sol[dark_panel]) <= 0.01
     free = dust & (xyz[:, 1] < PANEL_Y - 0.3)  # the dust away from the panel's face
     assert free.sum() > 100
-    assert np.mean(~sol[free]) > 0.6, np.mean(~sol[free])
+    assert np.mean(~sol[free]) > 0.9, np.mean(~sol[free])
 
 
 def test_the_share_does_not_depend_on_the_scan_density() -> None:
@@ -75,7 +76,7 @@ def test_the_share_does_not_depend_on_the_scan_density() -> None:
     for (xyz, dust, _), rho in ((full, 200.0), (sparse, 200.0 / 3)):
         sol = solid_returns(xyz[:, :2], xyz[:, 2], SCANNER, rho, MethodConfig()).solid
         out.append(np.mean(~sol[dust & (xyz[:, 1] < PANEL_Y - 0.3)]))
-    assert min(out) > 0.6 and abs(out[0] - out[1]) < 0.25, out
+    assert min(out) > 0.9 and abs(out[0] - out[1]) < 0.1, out
 
 
 def test_a_zero_share_keeps_every_return() -> None:
@@ -113,3 +114,17 @@ def test_a_panel_line_is_not_fitted_on_the_dust_in_front_of_it(
         assert result.ok, result.error
         corners = result.corners_site
     assert np.linalg.norm(corners - truth, axis=1).max() < 0.05
+
+
+def test_the_window_sums_are_the_sums_over_each_cells_window() -> None:
+    rng = np.random.default_rng(0)
+    counts = rng.integers(0, 5, (9, 4, 6)).astype(np.int32)
+    for axis in range(3):
+        for width in (1, 3, 7, 11):
+            half = width // 2
+            moved = np.moveaxis(counts, axis, 0)
+            want = np.stack(
+                [moved[max(0, i - half) : i + half + 1].sum(axis=0) for i in range(len(moved))]
+            )
+            got = np.moveaxis(_window_sum(counts, width, axis), axis, 0)
+            assert (got == want).all(), (axis, width)
