@@ -93,8 +93,8 @@ def solid_returns(
     # count >= share * rho * (face area / r^2 in square degrees): no division or root per return
     need = m.dust_share * returns_per_deg2 * long * high * np.degrees(1.0) ** 2
     r2 = np.maximum(r2, long * high)
-    solid = np.zeros(n, dtype=bool)
-    for along, across in ((SLAB_LONG, SLAB_THIN), (SLAB_THIN, SLAB_LONG)):
-        near = _window_sum(_window_sum(upright, along, 0), across, 1).ravel()[flat]
-        solid |= near * r2 >= need
+    side = _window_sum(_window_sum(upright, SLAB_LONG, 0), SLAB_THIN, 1)
+    rear = _window_sum(_window_sum(upright, SLAB_THIN, 0), SLAB_LONG, 1)
+    near = np.maximum(side, rear, out=side).ravel()[flat]  # the fuller of the two slabs
+    solid = near * r2 >= need
     return SolidReturns(solid, int(n - np.count_nonzero(solid)), (long, thin, high))
