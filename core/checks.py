@@ -87,10 +87,10 @@ R_ANGLE = register(
     "not found reliably.",
 )
 R_LENGTH = register(
-    "length_range", "The measured compartment length {length:.2f} m is outside {lo}..{hi} m."
+    "length_range", "The measured compartment length {length:.2f} m is outside {lo:g}..{hi:g} m."
 )
 R_WIDTH = register(
-    "width_range", "The measured compartment width {width:.2f} m is outside {lo}..{hi} m."
+    "width_range", "The measured compartment width {width:.2f} m is outside {lo:g}..{hi:g} m."
 )
 R_OUTSIDE = register(
     "outside_roi",
