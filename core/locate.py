@@ -24,7 +24,6 @@ from core.corners import (
     walk_rear_rim,
 )
 from core.density import returns_per_square_degree
-from core.dust import solid_returns
 from core.errors import InputError
 from core.freespace import rays_through_walls
 from core.ground import Levelling, calibrate_ground, levelling_for
@@ -146,12 +145,6 @@ def locate(
         return refuse(sparse)
     ransac_rng = np.random.default_rng(m.ransac_seed)
     scanner = np.append(frame.to_local(scanner_xy[None, :])[0], lev.translation[2])
-    with clock.stage("dust"):
-        dust = solid_returns(ab, z, scanner, found, m)
-    quality["dust"] = dust.summary()
-    ab_all, z_all = ab, z  # a dust return still ends its ray in free space (rays_through_walls)
-    if dust.removed:
-        ab, z = ab[dust.solid], z[dust.solid]
     with clock.stage("lines"):
         side = rear = None
         side_ref = reference_line(
@@ -232,7 +225,7 @@ def locate(
     local = np.array([c1, c2, c3, c4])
     walk_top = side.info.get("rim_height", side.height)
     carve = rays_through_walls(
-        ab_all, z_all, scanner, local, walk_top, side.info.get("z_cut", walk_top - 0.5), m
+        ab, z, scanner, local, walk_top, side.info.get("z_cut", walk_top - 0.5), m
     )
     quality["free_space"] = [vars(w) for w in carve]
     corners_site = frame.to_site(local)

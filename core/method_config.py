@@ -15,10 +15,6 @@ class MethodConfig:
     # clipping
     max_height: float = 6.0  # m above ground: points higher are not the truck
     grid_min_points: int = 2  # points a 5 cm cell needs to count for the reference lines
-    # airborne dust (core/dust.py): returns whose upright slabs hold less than dust_share
-    # of a scanner-facing surface's count at their range are left out of the panel fits
-    dust_cell: float = 0.05  # m
-    dust_share: float = 0.003  # 0 keeps every return
     # reference lines and RANSAC (paper section 2.D)
     line_band: float = 0.25  # d: half-width of the band around a reference line, m
     ransac_iterations: int = 200

@@ -15,8 +15,6 @@ from truckloc_gui.method_labels import (
 ZH_NAMES: dict[str, str] = {
     "max_height": "保留的最高点（高于地面）",
     "grid_min_points": "5 cm 栅格参与参考线所需点数",
-    "dust_cell": "粉尘过滤的栅格边长",
-    "dust_share": "判为实体回波所需的比例（相对正对扫描仪的表面；0：不过滤粉尘）",
     "line_band": "参考线两侧带的半宽",
     "ransac_iterations": "RANSAC 直线尝试次数",
     "ransac_seed": "RANSAC 随机种子",

@@ -10,11 +10,6 @@ M, DEG, FRACTION, COUNT, PER_DEG2, TIMES = "m", "deg", "fraction", "count", "per
 METHOD_LABELS: dict[str, tuple[str, str]] = {
     "max_height": ("Highest point kept above the ground", M),
     "grid_min_points": ("Points a 5 cm cell needs for the reference lines", COUNT),
-    "dust_cell": ("Cell of the dust filter's slab sums", M),
-    "dust_share": (
-        "Share of a facing surface's returns that makes a return solid (0: no dust filter)",
-        FRACTION,
-    ),
     "line_band": ("Half-width of the band around a reference line", M),
     "ransac_iterations": ("RANSAC line tries", COUNT),
     "ransac_seed": ("RANSAC random seed", COUNT),
