@@ -9,6 +9,7 @@ the length with no point (coverage); and the plan's time on top of locate. Run:
     .venv/bin/python bench/sampling.py --jobs 2         # 100 trucks, full density
     .venv/bin/python bench/sampling.py --trucks 30 --density 0.5
     .venv/bin/python bench/sampling.py --timing --trucks 8   # the plan's time on full scans
+    .venv/bin/python bench/sampling.py --only 42 81          # these trucks alone
 """
 
 from __future__ import annotations
@@ -187,11 +188,12 @@ def plan_cpu(roi: np.ndarray, corners: np.ndarray, cfg: SamplingConfig, repeats:
     return min(times)
 
 
-def run(n: int, density: float, jobs: int = 1) -> int:
+def run(n: int, density: float, jobs: int = 1, only: list[int] | None = None) -> int:
     rows = []
     t_start = time.perf_counter()
+    trucks = only if only else list(range(n))
     with case_pool(jobs) as pool:
-        for row in pool.map(run_one, range(n), [density] * n):
+        for row in pool.map(run_one, trucks, [density] * len(trucks)):
             rows.append(row)
             print(_line(row["i"], row), flush=True)
     gaps: dict[str, list[float]] = {k: [r["gaps"][k] for r in rows if k in r["gaps"]]
@@ -314,10 +316,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--density", type=float, default=1.0)
     parser.add_argument("--jobs", type=int, default=1, help="trucks run in parallel")
     parser.add_argument("--timing", action="store_true", help="time the plan alone on N scans")
+    parser.add_argument("--only", type=int, nargs="+", help="run only these truck numbers")
     args = parser.parse_args(argv)
     if args.timing:
         return timing(args.trucks, args.density)
-    return run(args.trucks, args.density, max(1, args.jobs))
+    return run(args.trucks, args.density, max(1, args.jobs), args.only)
 
 
 if __name__ == "__main__":

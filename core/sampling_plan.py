@@ -28,6 +28,7 @@ from core.sampling_surface import (
     clearance_map,
     inside_grid,
     panel_edges,
+    seen_around,
     surface_at,
     used_points,
 )
@@ -65,6 +66,12 @@ NO_SURFACE = register(
     "The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its "
     "cell; the plan is refused.",
 )
+UNSEEN = register(
+    "sampling.unseen_around",
+    "The grain around sampling point {point} ({pattern}) was not seen {clearance:.2f} m all "
+    "round anywhere in its cell (a shadow may hide something standing there); the plan is "
+    "refused.",
+)
 EMPTY = register(
     "sampling.empty",
     "The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's "
@@ -79,6 +86,7 @@ SHALLOW = register(
 MOVED_SURFACE = "surface not seen"
 MOVED_OBSTACLE = "too close to an obstacle"
 MOVED_SHALLOW = "grain too shallow"
+MOVED_UNSEEN = "its surroundings not seen"
 MOVED_BESIDE = "no grain to take in its cell: moved beside it"
 
 
@@ -156,6 +164,7 @@ def plan_sampling(
     info["panel_top"] = None if rim is None else round(rim, 4)
     keep_out = cfg.probe_radius + cfg.obstacle_clearance
     info["keep_out"] = round(keep_out, 4)
+    room = None if grid is None else seen_around(grid, keep_out)
     extent = None
     if grid is not None:
         extent = load_extent(loaded_cells(grid, depth, MIN_DEPTH, rim, MAX_ABOVE_RIM))
@@ -172,8 +181,10 @@ def plan_sampling(
         return origin_p + frac[..., 1:2] * eu + frac[..., 0:1] * ev_p
 
     cand_xy = _to_xy(layout.candidates)
-    surface, seen, clear, deep = _assess(grid, frame, cand_xy, cfg, rim, depth, keep_out)
-    good = seen & clear & deep
+    surface, seen, clear, deep, around = _assess(
+        grid, frame, cand_xy, cfg, rim, depth, keep_out, room
+    )
+    good = seen & clear & deep & around
     chosen = np.argmax(good, axis=1)
     k_idx = np.arange(count)
     points = cand_xy[k_idx, chosen]
@@ -187,8 +198,10 @@ def plan_sampling(
         lo, hi = -f0 / (f1 - f0), (1.0 - f0) / (f1 - f0)
         near = neighbour_candidates(layout.candidates[failing], layout.cells[failing], lo, hi)
         n_xy = _to_xy(near)
-        n_surf, n_seen, n_clear, n_deep = _assess(grid, frame, n_xy, cfg, rim, depth, keep_out)
-        n_good = (n_seen & n_clear & n_deep).reshape(failing.size, -1)
+        n_surf, n_seen, n_clear, n_deep, n_around = _assess(
+            grid, frame, n_xy, cfg, rim, depth, keep_out, room
+        )
+        n_good = (n_seen & n_clear & n_deep & n_around).reshape(failing.size, -1)
         pick = np.argmax(n_good, axis=1)
         found = n_good[np.arange(failing.size), pick]
         flat_xy, flat_surf = n_xy.reshape(failing.size, -1, 2), n_surf.reshape(failing.size, -1)
@@ -207,8 +220,10 @@ def plan_sampling(
             place = _beside_cell(grid, frame, (c0, c1), reach, (zone_l0, zone_l1), (w0, w1))
             if place is None:
                 continue
-            p_surf, p_seen, p_clear, p_deep = _assess(grid, frame, place, cfg, rim, depth, keep_out)
-            ok = np.flatnonzero(p_seen & p_clear & p_deep)
+            p_surf, p_seen, p_clear, p_deep, p_around = _assess(
+                grid, frame, place, cfg, rim, depth, keep_out, room
+            )
+            ok = np.flatnonzero(p_seen & p_clear & p_deep & p_around)
             if ok.size:
                 points[k], surface_k[k], placed[k] = place[ok[0]], p_surf[ok[0]], True
                 l_new = float(frame.to_lw(place[ok[0]][None])[0, 0])
@@ -220,6 +235,8 @@ def plan_sampling(
             return Reason(BLOCKED, {**figures, "clearance": keep_out})
         if not (seen[k] & clear[k]).any():
             return Reason(NO_SURFACE, figures)
+        if not (seen[k] & clear[k] & around[k]).any():
+            return Reason(UNSEEN, {**figures, "clearance": keep_out})
         return Reason(SHALLOW, {**figures, "depth": MIN_DEPTH})
     moved: list[str | None] = []
     for k, c in enumerate(chosen.tolist()):
@@ -231,6 +248,8 @@ def plan_sampling(
             moved.append(MOVED_OBSTACLE)
         elif not seen[k, 0]:
             moved.append(MOVED_SURFACE)
+        elif not around[k, 0]:
+            moved.append(MOVED_UNSEEN)
         else:
             moved.append(MOVED_SHALLOW)
     obstacles = footprints(grid) if grid is not None else []
@@ -257,13 +276,15 @@ def _assess(
     rim: float | None,
     depth: float,
     keep_out: float,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    room: np.ndarray | None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Per place (..., 2) site frame: the surface height, whether it was seen, whether it is
-    clear of obstacles and whether the grain is deep enough there."""
+    clear of obstacles, whether the grain is deep enough there and whether its surroundings
+    were seen (``room``: seen_around's map)."""
     shape = xy.shape[:-1]
-    if grid is None:
+    if grid is None or room is None:
         none = np.zeros(shape, dtype=bool)
-        return np.full(shape, np.nan), none, np.ones(shape, dtype=bool), none
+        return np.full(shape, np.nan), none, np.ones(shape, dtype=bool), none, none
     lw = frame.to_lw(xy.reshape(-1, 2)).reshape(xy.shape)
     surface, n, off_centre = surface_at(grid, lw, cfg.probe_radius)
     seen = (n >= MIN_SURFACE_POINTS) & (off_centre <= MAX_OFF_CENTRE)
@@ -274,7 +295,8 @@ def _assess(
     # a cell's diagonal from them
     clear = clearance_map(grid)[i, j] - CELL * np.sqrt(2.0) > keep_out
     deep = seen & (surface - depth >= MIN_DEPTH)
-    return surface, seen, clear, deep
+    around = room[i, j]
+    return surface, seen, clear, deep, around
 
 
 def _beside_cell(

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.grid_ops import distance_to, min_filter_weighted, nearest_valid
+from core.grid_ops import box_sum, distance_to, min_filter_weighted, nearest_valid
 
 CELL = 0.05  # m, grid cell along the length and the width
 INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
@@ -20,6 +20,8 @@ STEP0 = 0.06  # m: a bump smaller than this is surface (scan noise)
 SURFACE_BAND = 0.15  # m above the lower envelope that is still grain (noise, a rough surface)
 SURFACE_TRIM = 0.07  # m either side of the grain's mean level: its points (about 3 sigma of noise)
 OBSTACLE_HEIGHT = 0.12  # m above the grain surface: a point higher stands on it
+SPACING_WINDOW = 21  # cells (1.05 m) square over which the returns' density is read
+EMPTY_ODDS = 8.0  # returns a gap of that size would hold at the density around it (e^-8: chance)
 
 OBSTACLE_MIN_POINTS = 4  # others in the 15 cm block around a point of a solid (not dust)
 EDGE_BAND = (-0.05, 0.02)  # m off the side panel's outer face (negative: outward) for its edge
@@ -71,7 +73,7 @@ class InsideGrid:
     ``ground`` (nl, nw) the grain surface's lower envelope (every cell, filled); ``surf_sum`` and
     ``surf_n`` the grain points' heights summed and counted per cell; ``obstacle`` the cells
     something stands in; ``clearance`` metres from each cell's centre to the nearest obstacle
-    cell's centre (inf: none).
+    cell's centre (inf: none); ``returns`` the points above the floor per cell.
     """
 
     frame: CompartmentFrame
@@ -84,6 +86,7 @@ class InsideGrid:
     obstacle_lw: np.ndarray  # (P, 2) the obstacle points, l, w metres
     obstacle_h: np.ndarray  # (P,) their height above the grain surface
     obstacle_z: np.ndarray  # (P,) their height in the site frame
+    returns: np.ndarray  # (nl, nw) points per cell
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -135,7 +138,7 @@ def inside_grid(
         empty = np.zeros((nl, nw))
         return InsideGrid(frame, empty, empty, empty, np.zeros((nl, nw, 2)), empty.astype(bool),
                           np.full((nl, nw), np.inf), np.zeros((0, 2)), np.zeros(0),
-                          np.zeros(0))  # fmt: skip
+                          np.zeros(0), np.zeros((nl, nw)))  # fmt: skip
     ground = _slope_ground(np.where(seen, zmin.reshape(nl, nw), 0.0), seen)
     # the surface's own level (the envelope is the noise's low side), then only the points near
     # that level: a post's foot or a sack's edge just above the band does not lift it
@@ -167,6 +170,7 @@ def inside_grid(
         obstacle_lw=high_lw[linked].astype(np.float64),
         obstacle_h=above[solid],
         obstacle_z=z[solid],
+        returns=np.bincount(idx, minlength=n).reshape(nl, nw).astype(np.float64),
     )
 
 
@@ -252,6 +256,36 @@ def surface_at(
 def clearance_map(grid: InsideGrid) -> np.ndarray:
     """Per cell, metres from its centre to the nearest obstacle cell's centre (inf: none)."""
     return grid.clearance
+
+
+def unseen_ground(grid: InsideGrid) -> tuple[np.ndarray, np.ndarray]:
+    """Cells inside a gap in the returns too wide for the point spacing around it to leave by
+    chance (a shadow: something in front stopped the rays, or the ground dropped away out of
+    sight), and per cell that gap size (m): the widest empty disc the density there leaves
+    empty by chance, radius sqrt(EMPTY_ODDS / (pi * returns per m^2)). A sparse scan's gaps
+    between returns are narrower than its spacing, a shadow wider; past the grid are the
+    panels, seen."""
+    nl, nw = grid.shape
+    seen = np.ones((nl + 2, nw + 2), dtype=bool)
+    seen[1:-1, 1:-1] = grid.returns > 0
+    if seen[1:-1, 1:-1].all():
+        return np.zeros((nl, nw), dtype=bool), np.zeros((nl, nw))
+    empty_radius = distance_to(seen)[1:-1, 1:-1] * CELL - CELL / np.sqrt(2.0)
+    per_cell = box_sum(grid.returns, SPACING_WINDOW) / box_sum(np.ones((nl, nw)), SPACING_WINDOW)
+    with np.errstate(divide="ignore"):
+        gap = np.sqrt(EMPTY_ODDS * CELL * CELL / (np.pi * per_cell))
+    return empty_radius > gap, np.where(np.isfinite(gap), gap, 0.0)
+
+
+def seen_around(grid: InsideGrid, keep_out: float) -> np.ndarray:
+    """Per cell, whether the ground within ``keep_out`` of its centre was seen: no gap in the
+    returns wider than chance there (see unseen_ground; a shadow may hide something standing in
+    it, and a lying roll's top is a strip seen between shadows). The cell-centre convention is
+    the clearance's; a gap's own edge lies its chance radius nearer than its flagged cells."""
+    shadow, gap = unseen_ground(grid)
+    if not shadow.any():
+        return np.ones(grid.shape, dtype=bool)
+    return distance_to(shadow) * CELL - CELL * np.sqrt(2.0) - gap > keep_out
 
 
 def _clearance(obstacle: np.ndarray) -> np.ndarray:

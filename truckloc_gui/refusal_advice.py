@@ -10,6 +10,7 @@ from PySide6.QtCore import QCoreApplication
 LOAD = "load"
 ADVICE_BY_ID: dict[str, str] = {
     "sampling.no_surface": LOAD,
+    "sampling.unseen_around": LOAD,
     "sampling.shallow": LOAD,
     "sampling.blocked": "blocked",
     "sampling.empty": "empty",

@@ -17,6 +17,7 @@ from core.sampling_plan import (
     MOVED_BESIDE,
     MOVED_OBSTACLE,
     MOVED_SURFACE,
+    MOVED_UNSEEN,
     NO_FLOOR,
     NO_SURFACE,
     PERSON,
@@ -130,13 +131,16 @@ def test_unseen_surface_moves_the_point_and_a_blind_stretch_refuses() -> None:
 
 def test_a_cell_with_no_grain_seen_moves_beside_it_before_refusing() -> None:
     """Grain unseen over a cell's whole stretch in the middle of the load (a panel's shadow):
-    the point moves first within its cell, then to the nearest stretch of seen grain beside."""
+    the point moves first within its cell, then to the nearest stretch of seen grain beside;
+    a neighbour's point near the shadow moves off it within its own cell."""
     cell = (LENGTH - 0.4) / 5
     blind = (0.2 + 2 * cell - 0.15, 0.2 + 3 * cell + 0.15, 0.0, WIDTH)  # the third cell
     plan = _ok(_plan(Compartment().add_grain(hole=blind).add_side_face(), count=5))
     assert plan.moved[2] == MOVED_BESIDE
-    assert [m for k, m in enumerate(plan.moved) if k != 2] == [None] * 4
-    l_new = _lw(plan.points)[2, 0]
+    assert {m for k, m in enumerate(plan.moved) if k != 2} <= {None, MOVED_UNSEEN}
+    l_all = _lw(plan.points)[:, 0]
+    assert (np.maximum(blind[0] - l_all, l_all - blind[1]) >= 0.15).all()
+    l_new = l_all[2]
     assert not blind[0] <= l_new <= blind[1]
     assert blind[0] - cell <= l_new <= blind[1] + cell
     assert np.abs(plan.surface_z - 2.2).max() < 0.01
