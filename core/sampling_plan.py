@@ -27,6 +27,7 @@ from core.sampling_surface import (
     InsideGrid,
     clearance_map,
     inside_grid,
+    obstacle_min_points,
     panel_edges,
     seen_around,
     surface_at,
@@ -126,9 +127,11 @@ def plan_sampling(
     cfg: SamplingConfig,
     *,
     rng: np.random.Generator | None = None,
+    returns_per_deg2: float | None = None,
 ) -> SamplingPlan3D | Reason:
     """The plan for a compartment with corners c1..c4 (4, 2) site frame, from the ROI's scan
-    points (N, 3) site frame; a Reason when no safe plan exists."""
+    points (N, 3) site frame; a Reason when no safe plan exists. ``returns_per_deg2``: the
+    scan's sampling (None: a full scan's), which the obstacle test scales with."""
     c1, c2, c3 = (np.asarray(c, dtype=np.float64)[:2] for c in corners_site[:3])
     frame = CompartmentFrame.from_corners(c1, c2, c3)
     inner = shrink_parallelogram(c1, c2, c3, cfg.margin)
@@ -154,7 +157,8 @@ def plan_sampling(
         return Reason(NO_FLOOR, {})
     # what the scan shows under the floor came in below the panels' lower edge
     cut = floor - cfg.floor_above_edge + FLOOR_CUT_ABOVE_EDGE
-    grid = inside_grid(pts, pts_lw, frame, z_min=cut)
+    grid = inside_grid(pts, pts_lw, frame, z_min=cut,
+                       min_points=obstacle_min_points(returns_per_deg2))  # fmt: skip
     if grid is not None:
         height = person_sized(grid)
         if height is not None:

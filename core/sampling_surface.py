@@ -24,6 +24,9 @@ SPACING_WINDOW = 21  # cells (1.05 m) square over which the returns' density is 
 EMPTY_ODDS = 8.0  # returns a gap of that size would hold at the density around it (e^-8: chance)
 
 OBSTACLE_MIN_POINTS = 4  # others in the 15 cm block around a point of a solid (not dust)
+# the sampling OBSTACLE_MIN_POINTS was validated at: the sparsest full-density bench scan
+OBSTACLE_REF_RETURNS_PER_DEG2 = 175.0
+OBSTACLE_MIN_SPARSE = 2  # never fewer: two dust returns meet in a block by chance, three rarely
 EDGE_BAND = (-0.05, 0.02)  # m off the side panel's outer face (negative: outward) for its edge
 EDGE_BIN = 0.5  # m along the panel
 EDGE_POINTS = 8000  # a stride of the face's points is enough for its edge
@@ -112,8 +115,22 @@ def used_points(xyz: np.ndarray) -> np.ndarray:
     return xyz[::stride]
 
 
+def obstacle_min_points(returns_per_deg2: float | None) -> int:
+    """Others a solid's point needs in its 15 cm block, at the scan's sampling: a solid's
+    returns there scale with it, so a thin bow or rail in a sparse scan is not taken for dust
+    (a lower count takes more for obstacles, the safe side); dust stays sparse at any sampling."""
+    if returns_per_deg2 is None or not np.isfinite(returns_per_deg2):
+        return OBSTACLE_MIN_POINTS
+    scaled = int(np.ceil(OBSTACLE_MIN_POINTS * returns_per_deg2 / OBSTACLE_REF_RETURNS_PER_DEG2))
+    return max(OBSTACLE_MIN_SPARSE, min(OBSTACLE_MIN_POINTS, scaled))
+
+
 def inside_grid(
-    xyz: np.ndarray, lw: np.ndarray, frame: CompartmentFrame, z_min: float
+    xyz: np.ndarray,
+    lw: np.ndarray,
+    frame: CompartmentFrame,
+    z_min: float,
+    min_points: int = OBSTACLE_MIN_POINTS,
 ) -> InsideGrid | None:
     """Grid the points inside the outline shrunk by INSET and higher than ``z_min`` (below the
     floor is the chassis, seen under the panels); ``lw`` the points in ``frame``. None when no
@@ -156,7 +173,7 @@ def inside_grid(
     above = z - level.reshape(-1)[idx]
     high = np.flatnonzero(above > OBSTACLE_HEIGHT)
     high_lw = lw[k[high]]
-    linked = _linked(np.column_stack([high_lw, z[high]]))
+    linked = _linked(np.column_stack([high_lw, z[high]]), min_points)
     solid = high[linked]
     obstacle = np.bincount(idx[solid], minlength=n).reshape(nl, nw) > 0
     return InsideGrid(
@@ -174,12 +191,12 @@ def inside_grid(
     )
 
 
-def _linked(p: np.ndarray) -> np.ndarray:
-    """Which of the points (P, 3) have OBSTACLE_MIN_POINTS others in the 3 x 3 x 3 block of
+def _linked(p: np.ndarray, min_points: int = OBSTACLE_MIN_POINTS) -> np.ndarray:
+    """Which of the points (P, 3) have ``min_points`` others in the 3 x 3 x 3 block of
     CELL voxels around their own: a solid's returns lie close together along its surface,
     airborne dust's apart in the air (seen from above they pile up; in three dimensions they
     do not)."""
-    if len(p) <= OBSTACLE_MIN_POINTS:
+    if len(p) <= min_points:
         return np.zeros(len(p), dtype=bool)
     v = np.floor(p / CELL).astype(np.int64)
     v -= v.min(axis=0) - 1
@@ -193,7 +210,7 @@ def _linked(p: np.ndarray) -> np.ndarray:
                 other = uniq + (di * span[1] + dj) * span[2] + dk
                 at = np.minimum(np.searchsorted(uniq, other), len(uniq) - 1)
                 total += np.where(uniq[at] == other, counts[at], 0)
-    return total[inverse] > OBSTACLE_MIN_POINTS  # the count includes the point itself
+    return total[inverse] > min_points  # the count includes the point itself
 
 
 def _fill_nearest(values: np.ndarray, valid: np.ndarray) -> np.ndarray:

@@ -12,7 +12,12 @@ from core.obstacles import person_sized
 from core.reasons import Reason
 from core.sampling_config import SamplingConfig
 from core.sampling_plan import PERSON, SamplingPlan3D, plan_sampling
-from core.sampling_surface import CompartmentFrame, inside_grid
+from core.sampling_surface import (
+    OBSTACLE_MIN_POINTS,
+    CompartmentFrame,
+    inside_grid,
+    obstacle_min_points,
+)
 
 HEAPS = [(1.5, 1.2, 0.5), (4.5, 1.2, 0.6)]  # two spouts' cones, crest above the base level
 WALLS = 0.12  # m: a 7 cm panel and a 5 cm error of the outline put its inner face in the grid
@@ -148,3 +153,36 @@ def test_the_surface_is_read_under_the_probe_not_beside_it(inside: float) -> Non
     plan = _ok(_plan(comp, pattern="custom", positions=[((at - 0.2) / (LENGTH - 0.4), 0.5)]))
     assert plan.moved[0] is not None
     assert np.abs(plan.surface_z - comp.surface(plan.points)).max() < 0.015
+
+
+def test_the_solid_test_scales_with_the_scans_sampling() -> None:
+    assert obstacle_min_points(None) == OBSTACLE_MIN_POINTS
+    assert obstacle_min_points(210.0) == OBSTACLE_MIN_POINTS  # a full scan
+    assert obstacle_min_points(60.0) == 2  # 30 %: a third of the returns
+    assert obstacle_min_points(100.0) == 3
+    assert obstacle_min_points(5.0) == 2  # two dust returns meet by chance, three rarely
+
+
+def test_a_thin_bar_in_a_sparse_scan_is_an_obstacle_and_sparse_dust_is_not() -> None:
+    # a thin rail across the load seen with a return every 4.6 cm (a sparse scan): its 15 cm
+    # block holds 3 or 4 of its returns, not the full scan's count
+    comp = Compartment().add_grain().add_side_face().add_dust(n=450)
+    w = np.linspace(0.3, WIDTH - 0.3, 40)
+    rail = np.column_stack([C1[0] + w, np.full(40, C1[1] + 2.02), np.full(40, 2.52)])
+    comp.parts.append(rail)
+    cloud = comp.cloud()
+    frame = CompartmentFrame.from_corners(*comp.corners[:3])
+    lw = frame.to_lw(cloud[:, :2])
+
+    def rail_cells(min_points: int) -> tuple[int, int]:
+        grid = inside_grid(cloud, lw, frame, z_min=EDGE + 0.05, min_points=min_points)
+        assert grid is not None
+        at = grid.obstacle_lw[:, 0] if len(grid.obstacle_lw) else np.zeros(0)
+        on_rail = int(np.count_nonzero(np.abs(at - 2.02) < 0.1))
+        return on_rail, len(at) - on_rail
+
+    full_rail, _ = rail_cells(OBSTACLE_MIN_POINTS)
+    sparse_rail, sparse_dust = rail_cells(obstacle_min_points(60.0))
+    assert full_rail == 0  # the full scan's count takes the rail's few returns for dust
+    assert sparse_rail >= 30
+    assert sparse_dust <= 6  # a few returns that met by chance in the air
