@@ -408,6 +408,7 @@ def walk_rear_rim(
     scanner: np.ndarray,
     limit: float,
     m: MethodConfig,
+    per_deg2: float | None = None,
 ) -> None:
     """Walk the rear again on its upper part away from the side panel, when the first walk ended
     narrower than any compartment: a rear seen edge-on is a sparse rim, and the side panel's end
@@ -426,7 +427,7 @@ def walk_rear_rim(
         band_z=rear.band_z[keep],
         info=dict(rear.info),
     )
-    walk_panel(rim, c1, ab, z, scanner, limit, m)
+    walk_panel(rim, c1, ab, z, scanner, limit, m, per_deg2)
     if rim.end > rear.end:
         first = rear.end
         names = ("line", "end", "stop", "density_step", "coverage", "height", "bridged")

@@ -36,6 +36,7 @@ from core.inside import (
     straight_across,
 )
 from core.lines import intersect
+from core.panel_rays import scene_sampling
 from core.panel_top import top_profile, top_step_at
 from core.rear_rim import RIM_REACH, outer_face_from_rim, panel_strip_coverage, rim_reach
 from core.reasons import M_ROI_EMPTY, Reason, register
@@ -163,13 +164,15 @@ def locate(
         if c1 is None:
             return refuse(Reason(R_PARALLEL))
         limits = (2 * frame.half_length + 1.0, 2 * frame.half_width + 1.0)
-        walk_panel(side, c1, ab, z, scanner, limits[0], m)
-        walk_panel(rear, c1, ab, z, scanner, limits[1], m)
+        per_deg2 = scene_sampling(ab, z, scanner)
+        walk_panel(side, c1, ab, z, scanner, limits[0], m, per_deg2)
+        walk_panel(rear, c1, ab, z, scanner, limits[1], m, per_deg2)
         if rear.end < m.min_width:
-            walk_rear_rim(rear, side, c1, ab, z, scanner, limits[1], m)
+            walk_rear_rim(rear, side, c1, ab, z, scanner, limits[1], m, per_deg2)
         c1, c2, c3 = _refine(
-            side, rear, c1, ab, z, scanner, limits, m, ransac_rng, rear_inside=layout.rear == "far"
-        )
+            side, rear, c1, ab, z, scanner, limits, m, ransac_rng,
+            rear_inside=layout.rear == "far", per_deg2=per_deg2,
+        )  # fmt: skip
         for panel in (side, rear):
             ratio, past = continuation_past_end(panel, c1, ab, z, m)
             panel.info["continuation"] = round(ratio, 3)
@@ -339,6 +342,7 @@ def _refit_and_walk(
     limits: tuple[float, float],
     m: Any,
     rng: np.random.Generator,
+    per_deg2: float | None = None,
 ) -> np.ndarray:
     """Refit both lines on their end stretches and walk again along them; c1 at their meeting.
 
@@ -351,12 +355,12 @@ def _refit_and_walk(
     that panel keeps the end the walk before found, along the new line.
     """
     ends = (side.end, rear.end)
-    c1 = _refit_walk_once(side, rear, c1, ab, z, scanner, limits, m, rng)
+    c1 = _refit_walk_once(side, rear, c1, ab, z, scanner, limits, m, rng, per_deg2)
     moved = [p.end - e for p, e in zip((side, rear), ends, strict=True)]
     if max(moved) <= m.end_stretch / 2.0:
         return c1
     before = [(p, _walk_state(p), p.line.at(p.end, origin=c1)) for p in (side, rear)]
-    c1 = _refit_walk_once(side, rear, c1, ab, z, scanner, limits, m, rng)
+    c1 = _refit_walk_once(side, rear, c1, ab, z, scanner, limits, m, rng, per_deg2)
     for (panel, state, far), grew in zip(before, moved, strict=True):
         panel.info["refit_after_walk"] = round(grew, 4)
         if panel.end >= state["end"] - m.end_stretch / 2.0:
@@ -381,13 +385,14 @@ def _refit_walk_once(
     limits: tuple[float, float],
     m: Any,
     rng: np.random.Generator,
+    per_deg2: float | None = None,
 ) -> np.ndarray:
     refit_on_ends(side, c1, m, rng)
     refit_on_ends(rear, c1, m, rng)
     new_c1 = intersect(side.line, rear.line)
     c1 = c1 if new_c1 is None else new_c1
-    walk_panel(side, c1, ab, z, scanner, limits[0], m)
-    walk_panel(rear, c1, ab, z, scanner, limits[1], m)
+    walk_panel(side, c1, ab, z, scanner, limits[0], m, per_deg2)
+    walk_panel(rear, c1, ab, z, scanner, limits[1], m, per_deg2)
     return c1
 
 
@@ -412,12 +417,13 @@ def _refine(
     m: Any,
     rng: np.random.Generator,
     rear_inside: bool,
+    per_deg2: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Refit both lines on their end stretches (bulged panels), re-derive c1, walk again along
     the refined lines (a small angle error moves a far panel end a lot) and give c1, c2, c3;
     rear far, move c1 and c2 out to the outer faces; rear near, place the far end from the
     front panel's inner face when it is seen."""
-    new_c1 = _refit_and_walk(side, rear, c1, ab, z, scanner, limits, m, rng)
+    new_c1 = _refit_and_walk(side, rear, c1, ab, z, scanner, limits, m, rng, per_deg2)
     c3 = side.line.at(side.end, origin=new_c1)
     c2 = rear.line.at(rear.end, origin=new_c1)
     rim = rim_width(side, new_c1, scanner, m)

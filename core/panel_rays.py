@@ -66,16 +66,25 @@ def panel_rays(
     scanner: np.ndarray,
     span: float,
     m: MethodConfig,
+    per_deg2: float | None = None,
 ) -> PanelRays:
     """The rays through and the rays sent per FINE bin over [0, span) of the panel's upper part
-    (``band``), the sampling read on the whole scene (``ab``, ``z``) around the scanner."""
+    (``band``), at the scene's returns per square degree ``per_deg2`` (scene_sampling's, read
+    here when not given)."""
     nf = max(1, int(np.ceil(span / FINE)))
     through = through_rays(line, c1, ab, z, band, scanner, span, nf, m)
-    step = max(1, ab.shape[0] // 50_000)
-    scene = np.column_stack([ab[::step], z[::step]])
-    per_deg2 = step * returns_per_square_degree(scene, scanner, max_points=scene.shape[0] + 1)
+    if per_deg2 is None:
+        per_deg2 = scene_sampling(ab, z, scanner)
     sent = rays_sent(line, c1, band, scanner, nf) * per_deg2 * SQ_DEG_PER_SR
     return PanelRays(through=through, sent=sent)
+
+
+def scene_sampling(ab: np.ndarray, z: np.ndarray, scanner: np.ndarray) -> float:
+    """Returns per square degree of the whole scene (``ab``, ``z``) around the scanner: the
+    same for every walk of one locate, so it is read once there."""
+    step = max(1, ab.shape[0] // 50_000)
+    scene = np.column_stack([ab[::step], z[::step]])
+    return step * returns_per_square_degree(scene, scanner, max_points=scene.shape[0] + 1)
 
 
 def rays_sent(

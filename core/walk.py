@@ -50,6 +50,7 @@ def walk_panel(
     scanner: np.ndarray,
     limit: float,
     m: MethodConfig,
+    per_deg2: float | None = None,
 ) -> None:
     """Walk from c1 along the panel line until the panel ends; sets end, stop and evidence.
 
@@ -101,7 +102,7 @@ def walk_panel(
     def rays_here() -> PanelRays:
         nonlocal rays
         if rays is None:
-            rays = panel_rays(line, c1, ab, z, band, scanner, limit, m)
+            rays = panel_rays(line, c1, ab, z, band, scanner, limit, m, per_deg2)
         return rays
 
     # the paper's density walk; past it, a drop the panel comes back from and no rays passed
