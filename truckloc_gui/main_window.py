@@ -468,7 +468,9 @@ class MainWindow(WindowFrame, WindowFiles, WindowPreview, WindowArm, QMainWindow
         self.view.shutdown()
 
     def closeEvent(self, event: QCloseEvent) -> None:
-        if self.flow.step == Step.SENDING:
+        """Asks before a running plan is aborted; a window with no one to ask (headless, tests)
+        aborts it, since a modal question there would wait forever."""
+        if self.flow.step == Step.SENDING and self.reporter.dialogs:
             answer = QMessageBox.question(
                 self, self.tr("Quit"), self.tr("The arm is sampling. Abort the plan and quit?")
             )

@@ -93,3 +93,19 @@ def test_connect_failure_is_a_message_and_leaves_the_flow(window, qtbot, tmp_pat
     assert window.flow.step == Step.READY and window.operator.scan_button.isEnabled()
     qtbot.waitUntil(lambda: window.scan_ctl.state == DeviceState.CONNECTED, timeout=10_000)
     assert "Scanner: connected" in window.scanner_status.text()
+
+
+def test_closing_a_headless_window_mid_plan_aborts_without_asking(window, qtbot):  # type: ignore[no-untyped-def]
+    seed, sim = passing_sim()
+    station = fast_station(seed=seed)
+    station.sim.seconds_per_point = 0.5
+    open_station(window, station=station)
+    locate_passed(window, qtbot, sim.cloud)
+    window.operator.send_button.click()
+    qtbot.waitUntil(lambda: window.flow.done_count >= 1, timeout=10_000)
+    assert window.flow.step == Step.SENDING
+    model = window.arm_ctl.arm.controller.model
+    window.close()  # no modal question: nobody is there to answer it
+    assert not window.isVisible()
+    assert window.arm_ctl.sending is False
+    assert len(model.sampled) < len(window.flow.result.sampling_points_arm)
