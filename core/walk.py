@@ -112,7 +112,9 @@ def walk_panel(
     drop = 1.0 - m.density_drop
     lit: np.ndarray | None = None
     dark: list[tuple[float, float]] = []
-    i = 0
+    # the corner cell also holds the crossing panel's returns (its face lies across the band):
+    # its density is no panel's own, so the walk reads a drop from the next cell on
+    i = 1 if n_cells > 1 + look else 0
     while i < n_cells:
         if rho[i] <= 0:
             i += 1
