@@ -347,9 +347,11 @@ def thickness_reason(info: dict[str, Any], m: MethodConfig) -> Reason | None:
     rim = info.get("thickness_rim")
     if rim is not None:
         # the step behind a far corner holds few points and often comes out short; far longer
-        # than the rim, the rear line is not on the rear panel's inner face
+        # than the rim (beyond the bloom of the side's end edge at its range), the rear line is
+        # not on the rear panel's inner face
         step = info.get("thickness_step", 0.0)
-        if step - rim > m.thickness_agreement:
+        bloom = 0.5e-3 * m.beam_divergence * info.get("step_range", 0.0)
+        if step - rim > m.thickness_agreement + bloom:
             return Reason(R_STEP, {"step_cm": 100 * step, "rim_cm": 100 * rim})
     elif rough is None or edge is None:
         return Reason(R_UNMEASURED)

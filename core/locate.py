@@ -462,6 +462,8 @@ def _refine(
         step = rear_extent(side, new_c1, scanner, m)
         thickness = rim if rim is not None else step
         rear.info["thickness_step"] = round(step, 4)
+        corner = np.r_[new_c1, side.height if np.isfinite(side.height) else scanner[2]]
+        rear.info["step_range"] = round(float(np.linalg.norm(corner - scanner)), 2)
         rear.info["thickness_rim"] = None if rim is None else round(rim, 4)
         rear.info["seen_from_inside"] = bool(
             float((scanner[:2] - new_c1) @ side.line.direction) > 0.0

@@ -84,6 +84,8 @@ class MethodConfig:
     # quartile): a thinner fringe above the face is grain heaped over the rim, not the panel
     max_bulge: float = 0.3  # m
     thickness_agreement: float = 0.03  # m: rear far, the two panel-thickness estimates must agree
+    beam_divergence: float = 3.0  # mrad, the scanner's full beam divergence (VLP-16 datasheet):
+    # an edge's last returns spread out by half the beam's footprint at its range
     min_thickness: float = 0.02  # m: rear far, a measured panel thickness below this is refused
     max_thickness: float = 0.1  # m: and above this
     rim_stretch: float = 3.0  # m of the side panel nearest the scanner where its top rim is read

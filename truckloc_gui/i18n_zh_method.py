@@ -6,6 +6,7 @@ from truckloc_gui.method_labels import (
     DEG,
     FRACTION,
     METHOD_LABELS,
+    MRAD,
     PER_DEG2,
     TIMES,
     M,
@@ -67,6 +68,7 @@ ZH_NAMES: dict[str, str] = {
     "face_top_fraction": "标出侧面上沿的侧面密度比例",
     "max_bulge": "车板最大鼓出",
     "thickness_agreement": "两种板厚估计的最大差距",
+    "beam_divergence": "扫描仪光束全发散角",
     "min_thickness": "可接受的最薄车板",
     "max_thickness": "可接受的最厚车板",
     "rim_stretch": "读取顶沿的近扫描仪侧板长度",
@@ -103,6 +105,7 @@ ZH_UNITS: dict[str, str] = {
     COUNT: "：",
     PER_DEG2: "（每平方度回波数）：",
     TIMES: "（倍）：",
+    MRAD: "（毫弧度）：",
 }
 
 ZH_CN_METHOD: dict[str, str] = {

@@ -5,6 +5,7 @@ Sampling rows above it. A key not listed here (a new parameter) shows its key, s
 from __future__ import annotations
 
 M, DEG, FRACTION, COUNT, PER_DEG2, TIMES = "m", "deg", "fraction", "count", "per_deg2", "times"
+MRAD = "mrad"
 
 # key -> (English name, unit)
 METHOD_LABELS: dict[str, tuple[str, str]] = {
@@ -62,6 +63,7 @@ METHOD_LABELS: dict[str, tuple[str, str]] = {
     "face_top_fraction": ("Side face density that marks its upper edge", FRACTION),
     "max_bulge": ("Largest panel bulge", M),
     "thickness_agreement": ("Largest gap between the two panel-thickness estimates", M),
+    "beam_divergence": ("Scanner's full beam divergence", MRAD),
     "min_thickness": ("Thinnest panel accepted", M),
     "max_thickness": ("Thickest panel accepted", M),
     "rim_stretch": ("Side length nearest the scanner where the top rim is read", M),
@@ -98,6 +100,7 @@ UNIT_SUFFIX: dict[str, str] = {  # how each unit is said after the name, in Engl
     COUNT: ":",
     PER_DEG2: " (returns per square degree):",
     TIMES: " (times):",
+    MRAD: " (mrad):",
 }
 
 

@@ -149,3 +149,18 @@ def test_a_few_returns_past_an_end_are_no_panel_coming_back() -> None:
     pts = np.vstack([panel, dust])
     ended = _walk(pts, scanner)
     assert ended.end == pytest.approx(2.2, abs=0.05), (ended.stop, ended.info["dark_spans"])
+
+
+def test_the_crossing_panels_returns_in_the_corner_cell_do_not_end_the_walk() -> None:
+    # a near rear seen at a grazing angle: its returns thin out steadily along it, and the
+    # corner cell also holds the side panel's end (its face lies across the walk's band)
+    scanner = np.array([-1.2, 0.8, 4.3])
+    pts = _cast(scanner, 2.3, [], None, 1.0)
+    rng = np.random.default_rng(4)
+    first = int(np.count_nonzero((pts[:, 0] >= 0) & (pts[:, 0] < 0.3) & (np.abs(pts[:, 1]) < 0.1)))
+    n = 3 * first
+    crossing = np.column_stack(
+        [rng.uniform(0.0, 0.05, n), rng.uniform(-0.1, 0.0, n), rng.uniform(1.2, 2.4, n)]
+    )
+    ended = _walk(np.vstack([pts, crossing]), scanner)
+    assert ended.end == pytest.approx(2.3, abs=0.05), (ended.stop, ended.info["rho"][:6])

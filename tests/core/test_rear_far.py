@@ -101,6 +101,21 @@ def test_rear_far_thickness_judged_on_the_rim_when_it_is_seen() -> None:
     assert "outside" in str(thickness_reason(thick, m))
 
 
+def test_the_step_behind_a_far_corner_is_allowed_its_edge_bloom() -> None:
+    from core.checks import thickness_reason
+
+    m = MethodConfig()
+    rim = {"thickness": 0.051, "thickness_rim": 0.051, "seen_from_inside": True}
+    # 9 cm for a 5.1 cm rim: 19 m away the side's end edge blooms by half a 5.7 cm footprint
+    step = {**rim, "thickness_step": 0.09}
+    assert thickness_reason({**step, "step_range": 19.0}, m) is None
+    # the same step 4 m away is the rear line off the inner face
+    assert "runs on" in str(thickness_reason({**step, "step_range": 4.0}, m))
+    # and a step past the bloom at 19 m still refuses
+    far = {**rim, "thickness_step": 0.12, "step_range": 19.0}
+    assert "runs on" in str(thickness_reason(far, m))
+
+
 def test_the_front_panels_inner_face_places_a_far_end_through_range_noise() -> None:
     from core.inside import front_face_position
 
