@@ -2,8 +2,9 @@
 the rim, a rolled tarp lying on the load, a ridge bar without bows, a person on the load; and the
 scene's solids as oriented boxes, so the simulated arm can check a probe path against them.
 
-Boxes are in the truck frame (see truck_model); the grain surface they stand on is the load's
-level ``panel_top - fill_depth``.
+Boxes are in the truck frame (see truck_model); what lies or stands on the load rests on the
+drawn load's highest point under it (the floor of an empty compartment), and without a drawn load
+on the level ``panel_top - fill_depth``.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from hardware.sim.loads import Load, grain_height
 from hardware.sim.raycast import Box
 from hardware.sim.trucks import TruckSpec
 
@@ -25,21 +27,36 @@ def grain_level(spec: TruckSpec) -> float:
     return spec.panel_top - spec.fill_depth
 
 
-def obstacle_boxes(spec: TruckSpec, hard: Collection[str], rng: np.random.Generator) -> list[Box]:
+def resting_height(
+    spec: TruckSpec, load: Load | None, lo: tuple[float, float], hi: tuple[float, float]
+) -> float:
+    """The height something lying on the load over the footprint lo..hi (x, y) rests at: the
+    load's highest point under it (5 cm steps), else the flat level without a drawn load."""
+    if load is None:
+        return grain_level(spec)
+    xs = np.linspace(lo[0], hi[0], max(2, int(np.ceil((hi[0] - lo[0]) / 0.05)) + 1))
+    ys = np.linspace(lo[1], hi[1], max(2, int(np.ceil((hi[1] - lo[1]) / 0.05)) + 1))
+    x, y = np.meshgrid(xs, ys)
+    return float(grain_height(spec, load, x, y).max())
+
+
+def obstacle_boxes(
+    spec: TruckSpec, hard: Collection[str], rng: np.random.Generator, load: Load | None = None
+) -> list[Box]:
     """The boxes of the chosen obstacle cases; draws from ``rng`` only for cases asked for."""
     boxes: list[Box] = []
     if "ladder" in hard:
-        boxes += ladder_boxes(spec, rng)
+        boxes += ladder_boxes(spec, rng, load)
     if "tarp-roll" in hard:
-        boxes += tarp_roll_boxes(spec, rng)
+        boxes += tarp_roll_boxes(spec, rng, load)
     if "ridge-bar" in hard:
         boxes += ridge_bar_boxes(spec)
     if "person-on-load" in hard:
-        boxes += person_on_load_boxes(spec, rng)
+        boxes += person_on_load_boxes(spec, rng, load)
     return boxes
 
 
-def ladder_boxes(spec: TruckSpec, rng: np.random.Generator) -> list[Box]:
+def ladder_boxes(spec: TruckSpec, rng: np.random.Generator, load: Load | None = None) -> list[Box]:
     """A ladder hooked over one side panel's rim: rails down the inside to near the grain, a
     hook over the rim, rungs every 0.3 m."""
     w2, t, top = spec.width / 2.0, spec.panel_thickness, spec.panel_top
@@ -48,7 +65,7 @@ def ladder_boxes(spec: TruckSpec, rng: np.random.Generator) -> list[Box]:
     face = s * (w2 - t)  # the panel's inner face
     x_in = (face - s * 0.12, face - s * 0.04)  # 4-12 cm in from it
     xl, xh = min(x_in), max(x_in)
-    low = max(grain_level(spec) + 0.05, top - 0.6)
+    low = max(resting_height(spec, load, (xl, y0), (xh, y0 + 0.45)) + 0.05, top - 0.6)
     high = top + 0.4
     g = "obstacle"
     boxes = [
@@ -62,20 +79,22 @@ def ladder_boxes(spec: TruckSpec, rng: np.random.Generator) -> list[Box]:
     return boxes
 
 
-def tarp_roll_boxes(spec: TruckSpec, rng: np.random.Generator) -> list[Box]:
+def tarp_roll_boxes(
+    spec: TruckSpec, rng: np.random.Generator, load: Load | None = None
+) -> list[Box]:
     """A rolled tarp, 0.3 m thick, lying on the grain across the width or along the length."""
     w2, t = spec.width / 2.0, spec.panel_thickness
-    z0 = grain_level(spec)
     d = 0.3
     if rng.random() < 0.5:  # across, somewhere along the length
         y = float(rng.uniform(0.8, spec.length - 0.8 - d))
-        lo, hi = (-w2 + t + 0.2, y, z0), (w2 - t - 0.2, y + d, z0 + d)
+        (x0, y0), (x1, y1) = (-w2 + t + 0.2, y), (w2 - t - 0.2, y + d)
     else:
         x = float(rng.uniform(-w2 + t + 0.3, w2 - t - 0.3 - d))
         run = float(rng.uniform(1.5, 2.5))
         y = float(rng.uniform(0.5, max(0.6, spec.length - 0.5 - run)))
-        lo, hi = (x, y, z0), (x + d, y + run, z0 + d)
-    return [Box("tarp-roll", lo, hi, TARP, "obstacle")]
+        (x0, y0), (x1, y1) = (x, y), (x + d, y + run)
+    z0 = resting_height(spec, load, (x0, y0), (x1, y1))
+    return [Box("tarp-roll", (x0, y0, z0), (x1, y1, z0 + d), TARP, "obstacle")]
 
 
 def ridge_bar_boxes(spec: TruckSpec) -> list[Box]:
@@ -90,13 +109,16 @@ def ridge_bar_boxes(spec: TruckSpec) -> list[Box]:
     ]  # fmt: skip
 
 
-def person_on_load_boxes(spec: TruckSpec, rng: np.random.Generator) -> list[Box]:
+def person_on_load_boxes(
+    spec: TruckSpec, rng: np.random.Generator, load: Load | None = None
+) -> list[Box]:
     """A person standing on the grain (legs, torso, head), facing along or across the truck."""
     w2, t = spec.width / 2.0, spec.panel_thickness
     x = float(rng.uniform(-w2 + t + 0.4, w2 - t - 0.4))
     y = float(rng.uniform(0.8, spec.length - 0.8))
-    z = grain_level(spec)
     across = rng.random() < 0.5
+    fx, fy = (0.12, 0.2) if across else (0.2, 0.12)
+    z = resting_height(spec, load, (x - fx, y - fy), (x + fx, y + fy))
     parts = (("legs", 0.2, 0.12, 0.0, 0.85), ("torso", 0.23, 0.14, 0.85, 1.5),
              ("head", 0.1, 0.11, 1.52, 1.75))  # fmt: skip
     boxes = []

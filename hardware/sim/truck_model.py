@@ -170,7 +170,7 @@ def truck_parts(
         boxes += bows
     if "bulged-side" in hard:
         boxes += bulge_boxes(spec, rng)
-    boxes += obstacle_boxes(spec, hard, rng)
+    boxes += obstacle_boxes(spec, hard, rng, load)
     return tuple(boxes), tuple(solids)
 
 

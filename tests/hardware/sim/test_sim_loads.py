@@ -152,3 +152,18 @@ def test_a_dark_panel_returns_fewer_points() -> None:
         plain = np.count_nonzero((ys[False] > a) & (ys[False] < b))
         dark = np.count_nonzero((ys[True] > a) & (ys[True] < b))
         assert plain > 100 and dark < (d.returns + 0.1) * plain
+
+
+@pytest.mark.parametrize("kind", ["heaps", "above-rim", "empty", "part"])
+def test_a_tarp_roll_and_a_person_rest_on_the_drawn_load(kind: str) -> None:
+    # on the load's highest point under them: neither buried in a heap nor floating over it
+    for seed in range(6):
+        scene = make_scene("random", seed, load=kind, hard=("tarp-roll", "person-on-load"))
+        truck = next(o for o in scene.objects if o.name == "truck")
+        for label in ("tarp-roll", "load-person-legs"):
+            box = next(b for b in truck.boxes if b.label == label)
+            x, y = np.meshgrid(
+                np.linspace(box.lo[0], box.hi[0], 9), np.linspace(box.lo[1], box.hi[1], 9)
+            )
+            under = grain_height(scene.spec, scene.load, x, y)
+            assert box.lo[2] == pytest.approx(under.max(), abs=0.02), (kind, seed, label)
