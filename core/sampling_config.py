@@ -7,11 +7,29 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from core.errors import SiteError
+from core.reasons import M_NOT_POSITIVE, M_UNKNOWN_KEY, Reason
+from core.site_messages import (
+    M_COUNT_AT_MOST,
+    M_CUSTOM_NEEDS,
+    M_GRID_NEEDS,
+    M_GRID_TOO_MANY,
+    M_NEGATIVE,
+    M_ONLY_FOR_PATTERN,
+    M_POSITION_NUMBERS,
+    M_POSITION_RANGE,
+    M_POSITIONS_AT_MOST,
+    M_POSITIONS_LIST,
+    M_PROBE_NO_ROOM,
+    M_STEP_MISSING,
+    M_STEPS_GO_UP,
+    M_STEPS_ONLY,
+    M_STEPS_TABLES,
+)
 from core.site_reader import check_keys as _check_keys
 from core.site_reader import choice as _choice
 from core.site_reader import integer as _integer
 from core.site_reader import number as _number
+from core.site_reader import site_error
 
 PATTERNS = ("random", "stratified", "five-point", "grid", "custom")
 NEW_SITE_PATTERN = "stratified"  # written into new sites; a file without `pattern` means random
@@ -92,29 +110,25 @@ def parse_sampling(r: Any, data: dict[str, Any]) -> SamplingConfig:
         out.pattern = _choice(r, TABLE, "pattern", data["pattern"], PATTERNS)
     for key, pattern in _ONLY_FOR.items():
         if key in data and out.pattern != pattern:
-            raise r.fail(TABLE, key, f"applies only to pattern = {pattern!r}")
+            raise r.fail(TABLE, key, Reason(M_ONLY_FOR_PATTERN, {"file_pattern": pattern}))
     for key in _LENGTHS:
         if key in data:
             value = _number(r, TABLE, key, data[key])
             if value < 0 or (key != "margin" and value == 0):
-                need = "not be negative" if key == "margin" else "be greater than 0"
-                raise r.fail(TABLE, key, f"must {need}, got {value}")
+                need = M_NEGATIVE if key == "margin" else M_NOT_POSITIVE
+                raise r.fail(TABLE, key, Reason(need, {"value": value}))
             setattr(out, key, value)
     for key in _NONNEGATIVE:
         if key in data:
             value = _number(r, TABLE, key, data[key])
             if value < 0:
-                raise r.fail(TABLE, key, f"must not be negative, got {value}")
+                raise r.fail(TABLE, key, Reason(M_NEGATIVE, {"value": value}))
             setattr(out, key, value)
     if out.probe_radius >= out.margin:
         # the default radius counts too: a margin written alone may leave the probe no room
         key = "probe_radius" if "probe_radius" in data else "margin"
-        raise r.fail(
-            TABLE,
-            key,
-            f"probe_radius = {out.probe_radius} m leaves no room inside margin = {out.margin} m:"
-            " the probe would touch the panels",
-        )
+        room = {"probe_radius": out.probe_radius, "margin": out.margin}
+        raise r.fail(TABLE, key, Reason(M_PROBE_NO_ROOM, room))
     if "count" in data:
         out.count = _count(r, TABLE, "count", data["count"], _integer)
     if "seed" in data:
@@ -125,7 +139,7 @@ def parse_sampling(r: Any, data: dict[str, Any]) -> SamplingConfig:
         out.positions = _parse_positions(r, data.get("positions"))
     if "count_by_length" in data:
         if out.pattern not in ("random", "stratified"):
-            raise _StepReader(r, 0).fail_key(None, "applies only to random and stratified")
+            raise _StepReader(r, 0).fail_key(None, Reason(M_STEPS_ONLY))
         out.count_by_length = _parse_steps(r, data["count_by_length"], _integer, _number)
     return out
 
@@ -133,62 +147,59 @@ def parse_sampling(r: Any, data: dict[str, Any]) -> SamplingConfig:
 def _count(r: Any, table: str, key: str, value: Any, integer: Any) -> int:
     count = integer(r, table, key, value, minimum=1)
     if count > MAX_POINTS:
-        raise r.fail(table, key, f"must be at most {MAX_POINTS} (the arm's plan size), got {count}")
+        most = {"max_points": MAX_POINTS, "count": count}
+        raise r.fail(table, key, Reason(M_COUNT_AT_MOST, most))
     return int(count)
 
 
 def _parse_grid(r: Any, data: dict[str, Any], out: SamplingConfig, integer: Any) -> None:
     for key in ("rows", "columns"):
         if key not in data:
-            raise r.fail(TABLE, "pattern", f"pattern = 'grid' needs {key} = N")
+            raise r.fail(TABLE, "pattern", Reason(M_GRID_NEEDS, {"key": key}))
         setattr(out, key, integer(r, TABLE, key, data[key], minimum=1))
     if int(out.rows or 0) * int(out.columns or 0) > MAX_POINTS:
-        raise r.fail(
-            TABLE, "columns", f"rows x columns must be at most {MAX_POINTS} (the arm's plan size)"
-        )
+        most = Reason(M_GRID_TOO_MANY, {"max_points": MAX_POINTS})
+        raise r.fail(TABLE, "columns", most)
 
 
 def _parse_positions(r: Any, value: Any) -> list[tuple[float, float]]:
     if value is None:
-        raise r.fail(TABLE, "pattern", "pattern = 'custom' needs positions = [[l, w], ...]")
+        raise r.fail(TABLE, "pattern", Reason(M_CUSTOM_NEEDS))
     if not isinstance(value, list) or not value or not all(isinstance(p, list) for p in value):
-        raise r.fail(TABLE, "positions", "must be a list of [length, width] fractions")
+        raise r.fail(TABLE, "positions", Reason(M_POSITIONS_LIST))
     if len(value) > MAX_POINTS:
-        raise r.fail(TABLE, "positions", f"must hold at most {MAX_POINTS} positions")
+        most = Reason(M_POSITIONS_AT_MOST, {"max_points": MAX_POINTS})
+        raise r.fail(TABLE, "positions", most)
     out = []
     for p in value:
         ok = len(p) == 2 and all(
             not isinstance(c, bool) and isinstance(c, (int, float)) and math.isfinite(c) for c in p
         )
         if not ok:
-            raise r.fail(TABLE, "positions", f"each position must be two numbers, got {p!r}")
+            raise r.fail(TABLE, "positions", Reason(M_POSITION_NUMBERS, {"got": p}))
         if not all(0.0 <= c <= 1.0 for c in p):
-            raise r.fail(
-                TABLE, "positions", f"fractions must lie within 0..1 of length and width, got {p!r}"
-            )
+            raise r.fail(TABLE, "positions", Reason(M_POSITION_RANGE, {"got": p}))
         out.append((float(p[0]), float(p[1])))
     return out
 
 
 def _parse_steps(r: Any, value: Any, integer: Any, number: Any) -> list[CountStep]:
     if not isinstance(value, list) or not all(isinstance(s, dict) for s in value):
-        raise r.fail(TABLE, "count_by_length", "must be [[sampling.count_by_length]] tables")
+        raise r.fail(TABLE, "count_by_length", Reason(M_STEPS_TABLES))
     steps: list[CountStep] = []
     for n, raw in enumerate(value):
         where = _StepReader(r, n)
         for key in raw:
             if key not in ("up_to", "count"):
-                raise where.fail_key(key, "unknown key (known: up_to, count)")
+                raise where.fail_key(key, Reason(M_UNKNOWN_KEY, {"known": "up_to, count"}))
         for key in ("up_to", "count"):
             if key not in raw:
-                raise where.fail_key(None, f"is missing {key}")
+                raise where.fail_key(None, Reason(M_STEP_MISSING, {"key": key}))
         up_to = number(where, STEP_TABLE, "up_to", raw["up_to"], positive=True)
         count = _count(where, STEP_TABLE, "count", raw["count"], integer)
         if steps and up_to <= steps[-1].up_to:
-            raise where.fail_key(
-                "up_to",
-                f"rows must go up in length: {up_to:g} m follows {steps[-1].up_to:g} m",
-            )
+            up = {"up_to": up_to, "before": steps[-1].up_to}
+            raise where.fail_key("up_to", Reason(M_STEPS_GO_UP, up))
         steps.append(CountStep(up_to=up_to, count=count))
     return steps
 
@@ -199,15 +210,12 @@ class _StepReader:
     def __init__(self, r: Any, n: int) -> None:
         self.r, self.n = r, n
 
-    def fail(self, table: str | None, key: str | None, message: str) -> Any:
+    def fail(self, table: str | None, key: str | None, message: str | Reason) -> Any:
         return self.fail_key(key, message)
 
-    def fail_key(self, key: str | None, message: str) -> Any:
-        number = self._line(key)
-        at = f", line {number}" if number else ""
-        return SiteError(
-            f"{self.r.path}{at}: {STEP_TABLE}[{self.n + 1}]{'.' + key if key else ''}: {message}"
-        )
+    def fail_key(self, key: str | None, message: str | Reason) -> Any:
+        where = f"{STEP_TABLE}[{self.n + 1}]{'.' + key if key else ''}"
+        return site_error(self.r.path, self._line(key), where, message)
 
     def _line(self, key: str | None) -> int | None:
         seen, inside = -1, False

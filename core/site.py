@@ -13,7 +13,33 @@ import numpy as np
 
 from core.errors import SiteError
 from core.method_config import MethodConfig
+from core.reasons import Reason
 from core.sampling_config import SamplingConfig, parse_sampling, sampling_table
+from core.site_messages import (
+    M_LAST_ROW,
+    M_METHOD_RANGE,
+    M_MISSING_KEY,
+    M_MISSING_KEY_AT,
+    M_MISSING_TABLE,
+    M_NEGATIVE,
+    M_NORMAL_OFFSET,
+    M_NOT_A_TABLE,
+    M_NOT_NORMAL,
+    M_NOT_POINTS,
+    M_NOT_ROTATION,
+    M_NOT_TOML,
+    M_NOT_TOML_AT,
+    M_POINT_SIZE,
+    M_POINTS_AT_LEAST,
+    M_POINTS_EXACTLY,
+    M_POINTS_NOT_FINITE,
+    M_SCHEMA_NEWER,
+    M_SITE_FOLDER,
+    M_SITE_NOT_FOUND,
+    M_SITE_NOT_UTF8,
+    M_SITE_UNREADABLE,
+    M_ZERO_NORMAL,
+)
 from core.site_reader import SiteReader as _Reader
 from core.site_reader import check_keys as _check_keys
 from core.site_reader import choice as _choice
@@ -87,9 +113,9 @@ def _parsed_toml(text: str, path: str) -> dict[str, Any]:
     try:
         doc = tomlkit.parse(text)
     except ParseError as err:
-        raise SiteError(f"{path}, line {err.line}: not valid TOML ({err})") from err
+        raise SiteError.of(M_NOT_TOML_AT, path=path, line=err.line, detail=str(err)) from err
     except Exception as err:  # tomlkit raises a few other types on odd input
-        raise SiteError(f"{path}: not valid TOML ({err})") from err
+        raise SiteError.of(M_NOT_TOML, path=path, detail=str(err)) from err
     return _plain(doc)
 
 
@@ -111,36 +137,39 @@ def _points(
     min_rows: int = 1,
 ) -> np.ndarray:
     if not isinstance(value, list) or not all(isinstance(p, list) for p in value):
-        raise r.fail(table, key, f"must be a list of [{', '.join('xyz'[:dims])}] points")
+        raise r.fail(table, key, Reason(M_NOT_POINTS, {"coords": ", ".join("xyz"[:dims])}))
     for p in value:
         if len(p) != dims or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in p):
-            raise r.fail(table, key, f"each point must be {dims} numbers, got {p!r}")
+            raise r.fail(table, key, Reason(M_POINT_SIZE, {"dims": dims, "got": p}))
     arr = np.array(value, dtype=np.float64).reshape(-1, dims)
     if not np.isfinite(arr).all():
-        raise r.fail(table, key, "holds a non-finite number")
+        raise r.fail(table, key, Reason(M_POINTS_NOT_FINITE))
     if rows is not None and arr.shape[0] != rows:
-        raise r.fail(table, key, f"must hold exactly {rows} points, got {arr.shape[0]}")
+        got = {"rows": rows, "count": arr.shape[0]}
+        raise r.fail(table, key, Reason(M_POINTS_EXACTLY, got))
     if arr.shape[0] < min_rows:
-        raise r.fail(table, key, f"must hold at least {min_rows} points, got {arr.shape[0]}")
+        got = {"min_rows": min_rows, "count": arr.shape[0]}
+        raise r.fail(table, key, Reason(M_POINTS_AT_LEAST, got))
     return arr
 
 
 def _table(r: _Reader, doc: dict[str, Any], name: str, *, required: bool) -> dict[str, Any]:
     if name not in doc:
         if required:
-            raise SiteError(f"{r.path}: missing table [{name}]")
+            raise SiteError.of(M_MISSING_TABLE, path=r.path, table=name)
         return {}
     value = doc[name]
     if not isinstance(value, dict):
-        raise r.fail(None, name, "must be a table ([" + name + "])")
+        raise r.fail(None, name, Reason(M_NOT_A_TABLE, {"table": name}))
     return value
 
 
 def _required(r: _Reader, table: str, data: dict[str, Any], key: str) -> Any:
     if key not in data:
         number = r.line_of(table, None)
-        at = f", line {number}" if number else ""
-        raise SiteError(f"{r.path}{at}: [{table}] is missing the required key {key!r}")
+        if number:
+            raise SiteError.of(M_MISSING_KEY_AT, path=r.path, line=number, table=table, key=key)
+        raise SiteError.of(M_MISSING_KEY, path=r.path, table=table, key=key)
     return data[key]
 
 
@@ -151,18 +180,18 @@ def _parse_ground(r: _Reader, data: dict[str, Any]) -> GroundConfig:
     if "normal" in data:
         value = data["normal"]
         if not isinstance(value, list):
-            raise r.fail("ground", "normal", "must be [nx, ny, nz]")
+            raise r.fail("ground", "normal", Reason(M_NOT_NORMAL))
         normal = _points(r, "ground", "normal", [value], dims=3, rows=1)[0]
         length = float(np.linalg.norm(normal))
         if length < 1e-6:
-            raise r.fail("ground", "normal", "must not be zero")
+            raise r.fail("ground", "normal", Reason(M_ZERO_NORMAL))
         normal = normal / length
     offset = _number(r, "ground", "offset", data["offset"]) if "offset" in data else None
     if (normal is None) != (offset is None):
         raise r.fail(
             "ground",
             "normal" if normal is None else "offset",
-            "normal and offset must be given together",
+            Reason(M_NORMAL_OFFSET),
         )
     return GroundConfig(patch=patch, normal=normal, offset=offset)
 
@@ -174,7 +203,7 @@ def _parse_roi(r: _Reader, data: dict[str, Any]) -> RoiConfig:
     if "min_height" in data:
         min_height = _number(r, "roi", "min_height", data["min_height"])
         if min_height < 0:
-            raise r.fail("roi", "min_height", f"must not be negative, got {min_height}")
+            raise r.fail("roi", "min_height", Reason(M_NEGATIVE, {"value": min_height}))
     return RoiConfig(corners=corners, min_height=float(min_height))
 
 
@@ -196,9 +225,9 @@ def _parse_arm(r: _Reader, data: dict[str, Any]) -> ArmConfig:
     m = _points(r, "arm", "transform", data["transform"], dims=4, rows=4)
     rot = m[:3, :3]
     if not np.allclose(m[3], [0, 0, 0, 1], atol=1e-9):
-        raise r.fail("arm", "transform", "last row must be [0, 0, 0, 1]")
+        raise r.fail("arm", "transform", Reason(M_LAST_ROW))
     if not np.allclose(rot @ rot.T, np.eye(3), atol=1e-4) or np.linalg.det(rot) < 0:
-        raise r.fail("arm", "transform", "the 3x3 part must be a rotation (a rigid transform)")
+        raise r.fail("arm", "transform", Reason(M_NOT_ROTATION))
     return ArmConfig(transform=m)
 
 
@@ -229,8 +258,8 @@ def _check_method_range(r: _Reader, key: str, value: float, default: float) -> N
     if isinstance(default, int):
         low = max(1, math.ceil(low))
     if not low <= value <= high:
-        span = f"between {low:g} and {high:g} (default {default:g})"
-        raise r.fail("method", key, f"must be {span}, got {value:g}")
+        span = {"low": low, "high": high, "default": default, "value": value}
+        raise r.fail("method", key, Reason(M_METHOD_RANGE, span))
 
 
 def parse_site(text: str, path: str = "<site>") -> Site:
@@ -247,8 +276,7 @@ def parse_site(text: str, path: str = "<site>") -> Site:
             raise r.fail(
                 None,
                 "schema_version",
-                f"version {version} is newer than this truckloc ({SCHEMA_VERSION}); "
-                "update truckloc",
+                Reason(M_SCHEMA_NEWER, {"version": version, "supported": SCHEMA_VERSION}),
             )
     return Site(
         ground=_parse_ground(r, _table(r, data, "ground", required=True)),
@@ -267,15 +295,16 @@ def load_site(path: str | Path) -> Site:
     try:
         raw = path.read_bytes()
     except FileNotFoundError as err:
-        raise SiteError(f"{path}: site file not found") from err
+        raise SiteError.of(M_SITE_NOT_FOUND, path=str(path)) from err
     except IsADirectoryError as err:
-        raise SiteError(f"{path}: is a folder, not a site file") from err
+        raise SiteError.of(M_SITE_FOLDER, path=str(path)) from err
     except OSError as err:
-        raise SiteError(f"{path}: cannot read site file ({err.strerror or err})") from err
+        detail = str(err.strerror or err)
+        raise SiteError.of(M_SITE_UNREADABLE, path=str(path), detail=detail) from err
     try:
         text = raw.decode("utf-8-sig")  # Windows editors may start the file with a BOM
     except UnicodeDecodeError as err:
-        raise SiteError(f"{path}: site file is not UTF-8 text") from err
+        raise SiteError.of(M_SITE_NOT_UTF8, path=str(path)) from err
     return parse_site(text, str(path))
 
 

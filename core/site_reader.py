@@ -19,6 +19,7 @@ from core.reasons import (
     M_UNKNOWN_KEY_CLOSE,
     Reason,
 )
+from core.site_messages import M_AT_LEAST, M_NOT_FINITE, M_NOT_WHOLE
 
 HEADER = re.compile(r"^\[\[?\s*([A-Za-z_\"'][^\]]*)\]\]?\s*(#.*)?$")
 
@@ -50,15 +51,17 @@ class SiteReader:
         """The error naming the file, line and key; a registered ``Reason`` as the message
         gives it a message id, so the window can say it in the operator's language."""
         where = f"{table}.{key}" if table and key else (key or f"[{table}]")
-        number = self.line_of(table, key)
-        if not isinstance(message, Reason):
-            at = f", line {number}" if number else ""
-            return SiteError(f"{self.path}{at}: {where}: {message}")
-        if number:
-            return SiteError.of(
-                M_SITE_AT_LINE, path=self.path, line=number, where=where, detail=message
-            )
-        return SiteError.of(M_SITE_AT, path=self.path, where=where, detail=message)
+        return site_error(self.path, self.line_of(table, key), where, message)
+
+
+def site_error(path: str, line: int | None, where: str, message: str | Reason) -> SiteError:
+    """``path, line N: where: message`` as one SiteError; a ``Reason`` gives it its id."""
+    if not isinstance(message, Reason):
+        at = f", line {line}" if line else ""
+        return SiteError(f"{path}{at}: {where}: {message}")
+    if line:
+        return SiteError.of(M_SITE_AT_LINE, path=path, line=line, where=where, detail=message)
+    return SiteError.of(M_SITE_AT, path=path, where=where, detail=message)
 
 
 def number(r: SiteReader, table: str, key: str, value: Any, *, positive: bool = False) -> float:
@@ -66,7 +69,7 @@ def number(r: SiteReader, table: str, key: str, value: Any, *, positive: bool = 
         kind = type(value).__name__
         raise r.fail(table, key, Reason(M_NOT_A_NUMBER, {"kind": kind, "value": value}))
     if not math.isfinite(float(value)):
-        raise r.fail(table, key, "must be a finite number")
+        raise r.fail(table, key, Reason(M_NOT_FINITE))
     if positive and value <= 0:
         raise r.fail(table, key, Reason(M_NOT_POSITIVE, {"value": value}))
     return float(value)
@@ -74,9 +77,10 @@ def number(r: SiteReader, table: str, key: str, value: Any, *, positive: bool = 
 
 def integer(r: SiteReader, table: str, key: str, value: Any, *, minimum: int | None = None) -> int:
     if isinstance(value, bool) or not isinstance(value, int):
-        raise r.fail(table, key, f"must be a whole number, got {type(value).__name__} {value!r}")
+        kind = type(value).__name__
+        raise r.fail(table, key, Reason(M_NOT_WHOLE, {"kind": kind, "value": value}))
     if minimum is not None and value < minimum:
-        raise r.fail(table, key, f"must be at least {minimum}, got {value}")
+        raise r.fail(table, key, Reason(M_AT_LEAST, {"minimum": minimum, "value": value}))
     return int(value)
 
 

@@ -19,6 +19,15 @@ LANGUAGES = {"en": "English", "zh_CN": "简体中文"}
 CJK_FONTS = ("WenQuanYi Micro Hei", "Noto Sans CJK SC", "Source Han Sans SC", "Microsoft YaHei")
 REASON_CONTEXT = "Reasons"  # the catalogue's context of the registered messages
 FIGURE_CONTEXT = "Figures"  # words quoted as figures: panel and device names
+# figures quoted from a file as they stand there (a path, a key, a value, a header's word): a
+# value "side" or "grid" in a site file is not the panel or the pattern of that name
+VERBATIM_FIGURES = frozenset(
+    {
+        "path", "where", "key", "table", "value", "close", "known", "choices", "first", "got",
+        "side", "rear", "file_pattern", "coords", "inside", "suffix", "error_type", "text",
+        "fmt", "names", "field", "pcd_type", "data", "dtype", "keyword", "missing", "shape",
+    }
+)  # fmt: skip
 
 
 def resolve_language(preference: str) -> str:
@@ -81,7 +90,7 @@ def translate_message(msg_id: str | None, figures: dict[str, Any], english: str)
     translated = QCoreApplication.translate(REASON_CONTEXT, template)
     if translated == template:
         return english
-    said = {k: _said_figure(v) for k, v in figures.items()}
+    said = {k: v if k in VERBATIM_FIGURES else _said_figure(v) for k, v in figures.items()}
     try:
         return translated.format(**said)
     except (KeyError, IndexError, ValueError):
