@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from core.errors import ScanError
+from core.scan_messages import M_FIELD_LENGTH, M_NO_XYZ, M_POINTS_SHAPE, M_POINTS_TYPE
 
 # Field names as other tools write them -> the Cloud's names, and the Cloud's dtypes.
 FIELD_ALIASES: dict[str, str] = {
@@ -53,9 +54,9 @@ def make_cloud(
     """Build a Cloud from raw columns: cast to the pinned dtypes, drop and count non-finite."""
     xyz = np.asarray(xyz)
     if xyz.ndim != 2 or xyz.shape[1] != 3:
-        raise ScanError(f"scan points must be an (N, 3) array, got shape {xyz.shape}")
+        raise ScanError.of(M_POINTS_SHAPE, shape=xyz.shape)
     if not np.issubdtype(xyz.dtype, np.number):
-        raise ScanError(f"scan coordinates must be numbers, got {xyz.dtype}")
+        raise ScanError.of(M_POINTS_TYPE, dtype=str(xyz.dtype))
     n = xyz.shape[0]
     all_finite = True
     if xyz.dtype == np.float32 and xyz.flags.c_contiguous:
@@ -67,7 +68,7 @@ def make_cloud(
     for name, values in (fields or {}).items():
         values = np.asarray(values)
         if values.shape[:1] != (n,):
-            raise ScanError(f"field {name!r} has {values.shape[:1]} values for {n} points")
+            raise ScanError.of(M_FIELD_LENGTH, field=name, got=values.shape[:1], count=n)
         dtype = FIELD_DTYPES.get(name)
         if dtype is not None:
             with np.errstate(over="ignore", invalid="ignore"):
@@ -116,7 +117,7 @@ def split_columns(
     lower = {n.lower(): n for n in names}
     missing = [axis for axis in ("x", "y", "z") if axis not in lower]
     if missing:
-        raise ScanError(f"scan has no {', '.join(missing)} field (fields: {' '.join(names)})")
+        raise ScanError.of(M_NO_XYZ, missing=", ".join(missing), names=" ".join(names))
     if xyz is None:
         xyz = np.empty((len(columns[lower["x"]]), 3), dtype=np.float32)
         with np.errstate(over="ignore", invalid="ignore"):

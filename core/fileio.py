@@ -10,6 +10,7 @@ from typing import Any
 
 from core.errors import InputError, ScanError
 from core.reasons import M_SCAN_TRUNCATED
+from core.scan_messages import M_NOT_REGULAR
 
 
 def check_records_fit(path: Path, offset: int, count: int, itemsize: int, kind: str) -> None:
@@ -36,7 +37,7 @@ def atomic_write(path: Path, write: Any, *, mode: str = "wb") -> None:
     """
     path = Path(os.path.realpath(path))
     if path.exists() and not path.is_file():
-        raise InputError(f"{path} is not a regular file (a folder, device or pipe)")
+        raise InputError.of(M_NOT_REGULAR, path=str(path))
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
     try:
         os.fchmod(fd, _new_file_mode(path))

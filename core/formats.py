@@ -13,6 +13,30 @@ from core.errors import ScanError
 from core.fileio import check_records_fit
 from core.pcd import read_pcd
 from core.reasons import M_SCAN_IN_FILE, M_SCAN_NOT_FOUND
+from core.scan_messages import (
+    M_ARRAY_SHAPE,
+    M_ARRAY_TYPE,
+    M_LAS_TRUNCATED,
+    M_NOT_LAS,
+    M_NOT_NPY,
+    M_NOT_PLY,
+    M_NPZ_NO_XYZ,
+    M_PLY_FORMAT,
+    M_PLY_HEADER_CUT,
+    M_PLY_NEGATIVE,
+    M_PLY_NO_VERTEX,
+    M_PLY_PROPERTY,
+    M_PLY_TRUNCATED,
+    M_PLY_VALUES,
+    M_PLY_VERTEX_PROPS,
+    M_SCAN_FOLDER,
+    M_SCAN_FOLDER_HINT,
+    M_SCAN_FORMAT,
+    M_SCAN_IS_FOLDER,
+    M_SCAN_MALFORMED,
+    M_SCAN_NO_FINITE,
+    M_SCAN_UNREADABLE,
+)
 
 
 def load_cloud(path: str | Path) -> Cloud:
@@ -28,17 +52,16 @@ def load_cloud(path: str | Path) -> Cloud:
     }
     if path.is_dir():
         inside = path / "scan.pcd"
-        hint = f"; did you mean {inside}?" if inside.is_file() else ""
-        raise ScanError(f"{path} is a folder, not a scan file{hint}")
+        if inside.is_file():
+            raise ScanError.of(M_SCAN_FOLDER_HINT, path=str(path), inside=str(inside))
+        raise ScanError.of(M_SCAN_FOLDER, path=str(path))
     reader = readers.get(path.suffix.lower())
     if reader is None:
-        raise ScanError(
-            f"{path}: unknown scan format {path.suffix!r} (use .pcd .ply .las .laz .npy or .npz)"
-        )
+        raise ScanError.of(M_SCAN_FORMAT, path=str(path), suffix=path.suffix)
     if not path.exists():
         raise ScanError.of(M_SCAN_NOT_FOUND, path=str(path))
     if path.is_dir():
-        raise ScanError(f"{path}: is a folder, not a scan file")
+        raise ScanError.of(M_SCAN_IS_FOLDER, path=str(path))
     try:
         cloud = reader(path)
     except ScanError as err:
@@ -49,11 +72,15 @@ def load_cloud(path: str | Path) -> Cloud:
     except MemoryError:
         raise
     except OSError as err:
-        raise ScanError(f"{path}: cannot read scan file ({err.strerror or err})") from err
+        detail = str(err.strerror or err)
+        raise ScanError.of(M_SCAN_UNREADABLE, path=str(path), detail=detail) from err
     except Exception as err:  # a library's own error on a malformed file
-        raise ScanError(f"{path}: malformed scan file ({type(err).__name__}: {err})") from err
+        kind = type(err).__name__
+        raise ScanError.of(
+            M_SCAN_MALFORMED, path=str(path), error_type=kind, detail=str(err)
+        ) from err
     if len(cloud) == 0:
-        raise ScanError(f"{path}: scan holds no finite points")
+        raise ScanError.of(M_SCAN_NO_FINITE, path=str(path))
     return cloud
 
 
@@ -84,10 +111,10 @@ def read_ply(path: Path) -> Cloud:
         raw_head = fh.read(65536)
         end = raw_head.find(b"end_header")
         if not raw_head.startswith(b"ply") or end < 0:
-            raise ScanError("not a PLY file (no 'ply' magic or no end_header)")
+            raise ScanError.of(M_NOT_PLY)
         nl = raw_head.find(b"\n", end)
         if nl < 0:
-            raise ScanError("truncated PLY header")
+            raise ScanError.of(M_PLY_HEADER_CUT)
         data_offset = nl + 1
         lines = raw_head[:end].decode("ascii", errors="replace").splitlines()
         fmt = None
@@ -107,29 +134,27 @@ def read_ply(path: Path) -> Cloud:
                 elif len(parts) == 3 and parts[1] in _PLY_TYPES:
                     props.append((parts[2], _PLY_TYPES[parts[1]]))
                 else:
-                    raise ScanError(f"PLY property line not understood: {line.strip()!r}")
+                    raise ScanError.of(M_PLY_PROPERTY, text=line.strip())
         if fmt not in ("ascii", "binary_little_endian", "binary_big_endian"):
-            raise ScanError(f"PLY format {fmt!r} is not ascii or binary")
+            raise ScanError.of(M_PLY_FORMAT, fmt=fmt)
         if not elements or elements[0][0] != "vertex":
-            raise ScanError("PLY file does not start with a vertex element")
+            raise ScanError.of(M_PLY_NO_VERTEX)
         _, count, props, has_list = elements[0]
         if has_list or not props:
-            raise ScanError("PLY vertex element has list or no properties")
+            raise ScanError.of(M_PLY_VERTEX_PROPS)
         if count < 0:
-            raise ScanError("PLY vertex count is negative")
+            raise ScanError.of(M_PLY_NEGATIVE)
         names = [p[0] for p in props]
         if fmt == "ascii":
             fh.seek(data_offset)
             body = fh.read().decode("ascii", errors="replace").splitlines()
             if len(body) < count:
-                raise ScanError(
-                    f"truncated PLY: header says {count} vertices, file holds {len(body)}"
-                )
+                raise ScanError.of(M_PLY_TRUNCATED, count=count, available=len(body))
             table = (
                 np.array(" ".join(body[:count]).split(), dtype=np.float64) if count else np.empty(0)
             )
             if table.size != count * len(props):
-                raise ScanError("PLY vertex lines do not hold one value per property")
+                raise ScanError.of(M_PLY_VALUES)
             table = table.reshape(count, len(props))
             columns = {n: table[:, i] for i, n in enumerate(names)}
         else:
@@ -139,9 +164,7 @@ def read_ply(path: Path) -> Cloud:
             fh.seek(data_offset)
             data = np.fromfile(fh, dtype=dtype, count=count)
             if data.shape[0] < count:
-                raise ScanError(
-                    f"truncated PLY: header says {count} vertices, file holds {len(data)}"
-                )
+                raise ScanError.of(M_PLY_TRUNCATED, count=count, available=len(data))
             columns = {n: data[n] for n in names}
     xyz, fields = split_columns(names, columns)
     return make_cloud(xyz, fields, source=str(path))
@@ -155,15 +178,12 @@ def _check_las_header(path: Path) -> None:
     with open(path, "rb") as fh:
         head = fh.read(227)
     if len(head) < 227 or head[:4] != b"LASF":
-        raise ScanError("not a LAS file (no LASF header)")
+        raise ScanError.of(M_NOT_LAS)
     size = path.stat().st_size
     offset_to_points = int.from_bytes(head[96:100], "little")
     n_vlrs = int.from_bytes(head[100:104], "little")
     if offset_to_points > size or n_vlrs * 54 > size:
-        raise ScanError(
-            f"truncated LAS: header announces {n_vlrs} variable-length records and points from "
-            f"byte {offset_to_points}, the file has {size} bytes"
-        )
+        raise ScanError.of(M_LAS_TRUNCATED, vlrs=n_vlrs, offset=offset_to_points, size=size)
 
 
 def read_las(path: Path) -> Cloud:
@@ -188,9 +208,9 @@ def _columns_to_cloud(arr: np.ndarray, path: Path, extra: dict[str, np.ndarray])
             source=str(path),
         )
     if arr.ndim != 2 or arr.shape[1] < 3:
-        raise ScanError(f"array must be N x 3 or more columns, got shape {arr.shape}")
+        raise ScanError.of(M_ARRAY_SHAPE, shape=arr.shape)
     if not np.issubdtype(arr.dtype, np.number) or np.iscomplexobj(arr):
-        raise ScanError(f"array must hold real numbers, got {arr.dtype}")
+        raise ScanError.of(M_ARRAY_TYPE, dtype=str(arr.dtype))
     fields: dict[str, np.ndarray] = {}
     for col, name in zip(range(3, arr.shape[1]), ("intensity", "ring", "time"), strict=False):
         fields[name] = arr[:, col]
@@ -204,9 +224,7 @@ def read_npy(path: Path) -> Cloud:
     try:
         arr = np.load(path, allow_pickle=False)
     except ValueError as err:
-        raise ScanError(
-            "not a valid .npy array file (a NumPy array of numbers, N x 3 or more, is expected)"
-        ) from err
+        raise ScanError.of(M_NOT_NPY) from err
     return _columns_to_cloud(arr, path, {})
 
 
@@ -214,9 +232,7 @@ def read_npz(path: Path) -> Cloud:
     with np.load(path, allow_pickle=False) as npz:
         key = next((k for k in ("xyz", "points") if k in npz.files), None)
         if key is None:
-            raise ScanError(
-                f"npz has no array named 'xyz' or 'points' (has: {', '.join(npz.files)})"
-            )
+            raise ScanError.of(M_NPZ_NO_XYZ, names=", ".join(npz.files))
         arr = npz[key]
         extra = {k: npz[k] for k in ("intensity", "ring", "time") if k in npz.files}
     return _columns_to_cloud(arr, path, extra)

@@ -12,6 +12,7 @@ from core.arrays import rows
 from core.cloud import Cloud, box_indices
 from core.errors import InputError
 from core.site import Site
+from core.site_messages import M_PATCH_PICKS, M_PATCH_POINTS
 
 
 @dataclass(frozen=True)
@@ -110,7 +111,7 @@ def patch_points(cloud: Cloud, site: Site) -> np.ndarray:
     """Scan points inside the picks' XY polygon and within ground_band of the picks' plane."""
     picks = np.asarray(site.ground.patch, dtype=np.float64)
     if picks.shape[0] < 3:
-        raise InputError("the ground patch needs at least three picked points")
+        raise InputError.of(M_PATCH_PICKS)
     polygon = convex_polygon(picks[:, :2])
     lo, hi = polygon.min(axis=0), polygon.max(axis=0)
     zlo, zhi = picks[:, 2].min() - 1.0, picks[:, 2].max() + 1.0
@@ -168,10 +169,7 @@ def calibrate_ground(cloud: Cloud, site: Site) -> GroundFit:
     """Fit the ground plane to the site's patch in this scan; InputError if < 3 ground points."""
     pts = patch_points(cloud, site)
     if pts.shape[0] < 3:
-        raise InputError(
-            f"only {pts.shape[0]} scan points lie on the ground patch (need at least 3): "
-            "re-pick [ground] patch on bare ground in this scan"
-        )
+        raise InputError.of(M_PATCH_POINTS, count=pts.shape[0])
     normal, offset = fit_plane(smooth_patch(pts, site.method.ground_smoothing))
     dist = pts @ normal + offset
     rms = float(np.sqrt(np.mean(dist**2)))

@@ -15,6 +15,21 @@ from core.cloud import Cloud, cast_field, make_cloud, split_columns
 from core.errors import ScanError
 from core.fileio import atomic_write, check_records_fit
 from core.reasons import M_NOT_PCD, M_NOT_PCD_EMPTY, M_SCAN_TRUNCATED
+from core.scan_messages import (
+    M_PCD_COMPRESSED_CUT,
+    M_PCD_DATA,
+    M_PCD_DECOMPRESS,
+    M_PCD_EXTRA,
+    M_PCD_FIELD_TYPE,
+    M_PCD_HEADER_LONG,
+    M_PCD_LENGTHS,
+    M_PCD_NEGATIVE,
+    M_PCD_NO_DATA,
+    M_PCD_NO_KEY,
+    M_PCD_NO_SIZE_WORDS,
+    M_PCD_NOT_INTEGER,
+    M_PCD_SIZE_MISMATCH,
+)
 
 METADATA_TAG = "# truckloc-metadata "
 
@@ -49,7 +64,7 @@ def _parse_pcd_header(raw: bytes) -> _PcdHeader:
     while True:
         end = raw.find(b"\n", offset)
         if end < 0:
-            raise ScanError("truncated PCD header (no DATA line)")
+            raise ScanError.of(M_PCD_NO_DATA)
         line = raw[offset:end].decode("ascii", errors="replace").strip()
         offset = end + 1
         if line.startswith(METADATA_TAG.strip()):
@@ -68,12 +83,12 @@ def _parse_pcd_header(raw: bytes) -> _PcdHeader:
             break
     for key in ("FIELDS", "SIZE", "TYPE", "DATA"):
         if key not in entries:
-            raise ScanError(f"PCD header has no {key} line")
+            raise ScanError.of(M_PCD_NO_KEY, keyword=key)
     names = entries["FIELDS"]
     sizes, types = entries["SIZE"], entries["TYPE"]
     counts = entries.get("COUNT", ["1"] * len(names))
     if not (len(names) == len(sizes) == len(types) == len(counts)) or not names:
-        raise ScanError("PCD header FIELDS, SIZE, TYPE and COUNT differ in length")
+        raise ScanError.of(M_PCD_LENGTHS)
     try:
         sizes_i = [int(s) for s in sizes]
         counts_i = [int(c) for c in counts]
@@ -81,17 +96,15 @@ def _parse_pcd_header(raw: bytes) -> _PcdHeader:
         height = int(entries.get("HEIGHT", ["1"])[0])
         points = int(entries["POINTS"][0]) if "POINTS" in entries else width * height
     except (ValueError, IndexError) as err:
-        raise ScanError(
-            "PCD header has a non-integer SIZE, COUNT, WIDTH, HEIGHT or POINTS"
-        ) from err
+        raise ScanError.of(M_PCD_NOT_INTEGER) from err
     if points < 0 or any(c < 1 for c in counts_i):
-        raise ScanError("PCD header has a negative POINTS or a COUNT below 1")
+        raise ScanError.of(M_PCD_NEGATIVE)
     formats = []
     unique_names = []
     for name, size, typ, count in zip(names, sizes_i, types, counts_i, strict=True):
         code = _PCD_TYPES.get((typ.upper(), size))
         if code is None:
-            raise ScanError(f"PCD field {name!r} has unsupported TYPE {typ} SIZE {size}")
+            raise ScanError.of(M_PCD_FIELD_TYPE, field=name, pcd_type=typ, size=size)
         if name in unique_names or name == "_":
             name = f"_pad{len(unique_names)}"
         unique_names.append(name)
@@ -153,7 +166,7 @@ def read_pcd(path: Path) -> Cloud:
             fh.seek(header.data_offset)
             data = _read_pcd_ascii(fh.read(), header)
         else:
-            raise ScanError(f"PCD DATA {header.data!r} is not ascii, binary or binary_compressed")
+            raise ScanError.of(M_PCD_DATA, data=header.data)
     if header.data != "binary_compressed":
         columns = {n: data[n] for n in header.names if data.dtype[n].shape == ()}
     names = [n for n in header.names if n in columns and not n.startswith("_pad")]
@@ -175,9 +188,7 @@ def _read_pcd_head(fh: Any) -> bytes:
             break
         head += more
         if len(head) > PCD_HEADER_LIMIT:
-            raise ScanError(
-                f"PCD header runs past {PCD_HEADER_LIMIT // 2**20} MiB with no DATA line"
-            )
+            raise ScanError.of(M_PCD_HEADER_LONG, mib=PCD_HEADER_LIMIT // 2**20)
     return head
 
 
@@ -187,10 +198,8 @@ def _check_no_extra_records(path: Path, header: _PcdHeader) -> None:
     size = header.dtype.itemsize
     extra = path.stat().st_size - header.data_offset - header.points * size
     if extra >= size > 0:
-        raise ScanError(
-            f"PCD header says {header.points} points, but the file holds "
-            f"{header.points + extra // size}: the header's POINTS or WIDTH/HEIGHT is wrong"
-        )
+        holds = header.points + extra // size
+        raise ScanError.of(M_PCD_EXTRA, count=header.points, holds=holds)
 
 
 def _xyz_view(data: np.ndarray) -> np.ndarray | None:
@@ -216,19 +225,21 @@ def _read_pcd_compressed(body: bytes, header: _PcdHeader) -> dict[str, np.ndarra
     import lzf
 
     if len(body) < 8:
-        raise ScanError("truncated PCD: binary_compressed data has no size words")
+        raise ScanError.of(M_PCD_NO_SIZE_WORDS)
     compressed, uncompressed = (int(v) for v in np.frombuffer(body[:8], dtype="<u4"))
     expected = header.dtype.itemsize * header.points
     if uncompressed != expected:
-        raise ScanError(
-            f"PCD binary_compressed size {uncompressed} does not match "
-            f"{header.points} points of {header.dtype.itemsize} bytes"
+        raise ScanError.of(
+            M_PCD_SIZE_MISMATCH,
+            size=uncompressed,
+            count=header.points,
+            itemsize=header.dtype.itemsize,
         )
     if len(body) < 8 + compressed:
-        raise ScanError("truncated PCD: compressed data is shorter than its size word says")
+        raise ScanError.of(M_PCD_COMPRESSED_CUT)
     raw = lzf.decompress(body[8 : 8 + compressed], uncompressed) if expected else b""
     if raw is None or len(raw) != expected:
-        raise ScanError("PCD binary_compressed data does not decompress to the stated size")
+        raise ScanError.of(M_PCD_DECOMPRESS)
     columns: dict[str, np.ndarray] = {}
     pos = 0
     for name in header.dtype.names or ():

@@ -11,6 +11,7 @@ from core.cloud import Cloud, box_indices
 from core.errors import InputError
 from core.ground import Levelling, convex_polygon, inside_convex
 from core.site import LayoutConfig
+from core.site_messages import M_LAYOUT_CONTRADICTS, M_ROI_AREA
 
 
 @dataclass(frozen=True)
@@ -40,9 +41,7 @@ def roi_frame(corners_site: np.ndarray) -> RoiFrame:
         float(np.sum(poly[:, 0] * np.roll(poly[:, 1], -1) - np.roll(poly[:, 0], -1) * poly[:, 1]))
     )
     if poly.shape[0] < 3 or area < 1.0:
-        raise InputError(
-            f"the [roi] corners span {area:.2f} square metres: pick the parking rectangle's corners"
-        )
+        raise InputError.of(M_ROI_AREA, area=area)
     edges = np.roll(poly, -1, axis=0) - poly
     lengths = np.hypot(edges[:, 0], edges[:, 1])
     along = edges[np.argmax(lengths)] / lengths.max()
@@ -88,10 +87,7 @@ def derive_layout(frame: RoiFrame, config: LayoutConfig, scanner_xy: np.ndarray)
         rear_out = near_out if rear == "near" else -near_out
         implied = side_name(rear_out)
         if side is not None and side != implied:
-            raise InputError(
-                f"[layout] side = {side!r} contradicts rear = {rear!r}: with the scanner where it "
-                f"stands and the rear {rear}, it faces the truck's {implied} side"
-            )
+            raise InputError.of(M_LAYOUT_CONTRADICTS, side=side, rear=rear, implied=implied)
         return Layout(implied, rear, side_out, rear_out, derived=False)
     if side is not None:
         rear_out = near_out if side_name(near_out) == side else -near_out
