@@ -96,7 +96,7 @@ ZH_CN_REASONS: dict[str, str] = {
     "{path}: {where}: {detail}": "{path}：{where}：{detail}",
     "unknown key; did you mean {close!r}?": "未知的键；是否应为 {close!r}？",
     "unknown key (known: {known})": "未知的键（可用的键：{known}）",
-    "must be a number, got {kind} {value!r}": "必须是数字，实际为 {kind} {value!r}",
+    "must be a number, got {kind} {value!r}": "必须是数字，实际为{kind} {value!r}",
     "must be greater than 0, got {value}": "必须大于 0，实际为 {value}",
     "must be one of {choices}, got {value!r}": "必须是 {choices} 之一，实际为 {value!r}",
     # the site file (core.site_messages): the file, its TOML, tables and keys
