@@ -14,6 +14,10 @@ from typing import Any
 import tomlkit
 
 from core.errors import SiteError
+from core.reasons import M_NOT_A_CHOICE, Reason
+from core.site_messages import M_NEGATIVE
+from hardware import station_messages as sm
+from hardware.station_messages import near_miss
 from hardware.station_settings import (
     DEPTH_BLOCK_MODES,
     LIDAR_MODELS,
@@ -78,24 +82,23 @@ class _Reader:
         self.text = text
         self.path = path
 
-    def fail(self, table: str, key: str | None, why: str) -> SiteError:
+    def fail(self, table: str, key: str | None, why: Reason) -> SiteError:
         line = _line_of(self.text, table, key)
         where = f"[{table}]" + (f" {key}" if key else "")
-        at = f", line {line}" if line else ""
-        return SiteError(f"station file {self.path}{at}: {where}: {why}")
+        if line:
+            return SiteError.of(sm.M_AT_LINE, path=self.path, line=line, where=where, detail=why)
+        return SiteError.of(sm.M_AT, path=self.path, where=where, detail=why)
 
     def fill(self, obj: Any, table: str, data: dict[str, Any]) -> Any:
         fields = {f.name: f for f in dataclasses.fields(obj) if f.name != "path"}
         for key, value in data.items():
             if key not in fields:
                 known = ", ".join(sorted(fields))
-                raise self.fail(
-                    table, key, f"unknown key{did_you_mean(key, fields)} (known: {known})"
-                )
+                raise self.fail(table, key, near_miss(sm.M_UNKNOWN_KEY, key, fields, known=known))
             current = getattr(obj, key)
             if dataclasses.is_dataclass(current):
                 if not isinstance(value, dict):
-                    raise self.fail(table, key, "must be a table")
+                    raise self.fail(table, key, Reason(sm.M_NOT_A_TABLE))
                 self.fill(current, f"{table}.{key}", value)
                 continue
             setattr(obj, key, self.convert(table, key, current, value))
@@ -104,49 +107,49 @@ class _Reader:
     def convert(self, table: str, key: str, current: Any, value: Any) -> Any:
         if isinstance(current, bool):
             if not isinstance(value, bool):
-                raise self.fail(table, key, "must be true or false")
+                raise self.fail(table, key, Reason(sm.M_NOT_BOOL))
             return value
         if isinstance(current, int):
             if isinstance(value, bool) or not isinstance(value, int):
-                raise self.fail(table, key, f"must be a whole number, got {value!r}")
+                raise self.fail(table, key, Reason(sm.M_NOT_WHOLE, {"value": value}))
             if value < 0 or (key in POSITIVE and value <= 0):
-                raise self.fail(table, key, f"must be positive, got {value}")
+                raise self.fail(table, key, Reason(sm.M_NOT_POSITIVE, {"value": value}))
             low, high = RANGES.get(key, (value, value))
             if not low <= value <= high:
-                raise self.fail(table, key, f"must be {low}..{high}, got {value}")
+                span = {"low": low, "high": high, "value": value}
+                raise self.fail(table, key, Reason(sm.M_OUT_OF_RANGE, span))
             return value
         if isinstance(current, float):
             if isinstance(value, bool) or not isinstance(value, int | float):
-                raise self.fail(table, key, f"must be a number, got {value!r}")
+                raise self.fail(table, key, Reason(sm.M_NOT_A_NUMBER, {"value": value}))
             if not math.isfinite(value):
-                raise self.fail(table, key, "must be finite")
+                raise self.fail(table, key, Reason(sm.M_NOT_FINITE))
             if key in POSITIVE and value <= 0:
-                raise self.fail(table, key, f"must be positive, got {value}")
+                raise self.fail(table, key, Reason(sm.M_NOT_POSITIVE, {"value": value}))
             if key not in POSITIVE and not key.endswith("_deg") and value < 0:
-                raise self.fail(table, key, f"must not be negative, got {value}")
+                raise self.fail(table, key, Reason(M_NEGATIVE, {"value": value}))
             return float(value)
         if isinstance(current, str):
             if not isinstance(value, str):
-                raise self.fail(table, key, f"must be a string, got {value!r}")
+                raise self.fail(table, key, Reason(sm.M_NOT_A_STRING, {"value": value}))
             choices = CHOICES.get((table, key))
             if choices is not None and value not in choices:
-                raise self.fail(
-                    table, key, f"must be one of {', '.join(map(repr, choices))}, got {value!r}"
-                )
+                said = {"choices": ", ".join(map(repr, choices)), "value": value}
+                raise self.fail(table, key, Reason(M_NOT_A_CHOICE, said))
             return value
         if isinstance(current, list):
             if not isinstance(value, list):
-                raise self.fail(table, key, "must be a list")
+                raise self.fail(table, key, Reason(sm.M_NOT_A_LIST))
             if key == "offset":
                 if len(value) != 3 or not all(
                     isinstance(v, int | float) and not isinstance(v, bool) for v in value
                 ):
-                    raise self.fail(table, key, "must be three numbers [x, y, z] in metres")
+                    raise self.fail(table, key, Reason(sm.M_NOT_OFFSET))
                 return [float(v) for v in value]
             if not all(isinstance(v, str) for v in value):
-                raise self.fail(table, key, "must be a list of strings")
+                raise self.fail(table, key, Reason(sm.M_NOT_STRINGS))
             return list(value)
-        raise self.fail(table, key, "unsupported value")
+        raise self.fail(table, key, Reason(sm.M_UNSUPPORTED))
 
 
 def load_station(path: str | Path) -> Station:
@@ -155,44 +158,33 @@ def load_station(path: str | Path) -> Station:
     try:
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError as err:
-        raise SiteError(f"station file {p} does not exist") from err
+        raise SiteError.of(sm.M_NOT_FOUND, path=str(p)) from err
     except (OSError, UnicodeDecodeError) as err:
-        raise SiteError(f"station file {p} cannot be read: {err}") from err
+        raise SiteError.of(sm.M_UNREADABLE, path=str(p), detail=str(err)) from err
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
-        raise SiteError(f"station file {p} is not valid TOML: {err}") from err
+        raise SiteError.of(sm.M_NOT_TOML, path=str(p), detail=str(err)) from err
     reader = _Reader(text, str(p))
     station = Station(path=p)
     version = data.pop("schema_version", SCHEMA_VERSION)
     if version != SCHEMA_VERSION:
-        raise SiteError(
-            f"station file {p}: schema_version {version!r} is not supported "
-            f"(this truckloc reads {SCHEMA_VERSION})"
-        )
+        raise SiteError.of(sm.M_SCHEMA, path=str(p), version=version, supported=SCHEMA_VERSION)
     tables = {f.name for f in dataclasses.fields(Station)} - {"schema_version", "path"}
     for name, value in data.items():
         if name not in tables:
             line = _line_of(text, name, None)
-            at = f", line {line}" if line else ""
-            raise SiteError(
-                f"station file {p}{at}: unknown table or key {name!r}{did_you_mean(name, tables)} "
-                f"(known: {', '.join(sorted(tables))})"
-            )
+            known = ", ".join(sorted(tables))
+            why = near_miss(sm.M_UNKNOWN_TABLE, name, tables, name=name, known=known)
+            if line:
+                raise SiteError.of(sm.M_TOP_AT_LINE, path=str(p), line=line, detail=why)
+            raise SiteError.of(sm.M_TOP_AT, path=str(p), detail=why)
         if not isinstance(value, dict):
-            raise reader.fail(name, None, "must be a table")
+            raise reader.fail(name, None, Reason(sm.M_NOT_A_TABLE))
         reader.fill(getattr(station, name), name, value)
     if isinstance(data.get("sim"), dict):
         _check_sim(reader, station.sim, data["sim"])
     return station
-
-
-def did_you_mean(word: str, known: Any) -> str:
-    """``; did you mean 'seed'?`` for a near miss, else nothing."""
-    import difflib
-
-    close = difflib.get_close_matches(word, sorted(known), n=2, cutoff=0.6)
-    return f"; did you mean {' or '.join(map(repr, close))}?" if close else ""
 
 
 def _check_sim(reader: _Reader, sim: Any, written: dict[str, Any]) -> None:
@@ -204,17 +196,15 @@ def _check_sim(reader: _Reader, sim: Any, written: dict[str, Any]) -> None:
 
     trucks = [*TRUCK_PRESETS, "random"]
     if "truck" in written and sim.truck not in trucks:
-        raise reader.fail(
-            "sim", "truck", f"unknown truck {sim.truck!r}{did_you_mean(sim.truck, trucks)} "
-            f"(choose one of: {', '.join(trucks)})",
-        )  # fmt: skip
+        known = ", ".join(trucks)
+        why = near_miss(sm.M_UNKNOWN_TRUCK, sim.truck, trucks, name=sim.truck, known=known)
+        raise reader.fail("sim", "truck", why)
     cases = HARD_CASES + OBSTACLE_CASES
     for case in sim.hard if "hard" in written else []:
         if case not in cases:
-            raise reader.fail(
-                "sim", "hard", f"unknown hard case {case!r}{did_you_mean(case, cases)} "
-                f"(choose from: {', '.join(cases)})",
-            )  # fmt: skip
+            known = ", ".join(cases)
+            why = near_miss(sm.M_UNKNOWN_CASE, case, cases, name=case, known=known)
+            raise reader.fail("sim", "hard", why)
 
 
 def station_to_dict(station: Station) -> dict[str, Any]:
@@ -245,7 +235,7 @@ def save_station(station: Station, path: str | Path, tables: tuple[str, ...] = (
         try:
             doc = tomlkit.parse(p.read_text(encoding="utf-8"))
         except Exception as err:  # tomlkit raises its own parse errors
-            raise SiteError(f"station file {p} is not valid TOML: {err}") from err
+            raise SiteError.of(sm.M_NOT_TOML, path=str(p), detail=str(err)) from err
     values = station_to_dict(station)
     if tables:
         values = {name: values[name] for name in tables}

@@ -26,6 +26,7 @@ VERBATIM_FIGURES = frozenset(
         "path", "where", "key", "table", "value", "close", "known", "choices", "first", "got",
         "side", "rear", "file_pattern", "coords", "inside", "suffix", "error_type", "text",
         "fmt", "names", "field", "pcd_type", "data", "dtype", "keyword", "missing", "shape",
+        "name", "other",
     }
 )  # fmt: skip
 

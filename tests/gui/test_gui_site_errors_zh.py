@@ -15,6 +15,7 @@ from guihelpers import ARTIFACTS, switch_language
 from core.errors import InputError
 from core.formats import load_cloud
 from core.site import GroundConfig, RoiConfig, Site, load_site, save_site
+from hardware.station import default_station_path, load_station
 from truckloc_gui.errors_ui import user_message
 from truckloc_gui.i18n_zh import ZH_CN
 
@@ -137,9 +138,19 @@ def test_other_site_and_scan_file_errors_read_in_chinese(window, qtbot, tmp_path
         load_cloud(ply)
     assert str(caught.value) == f"{ply}: truncated PLY: header says 3 vertices, file holds 1"
     errors.append((caught.value, "", "PLY 文件不完整：文件头写明 3 个顶点，文件中只有 1 个"))
+    station = tmp_path / "station.toml"
+    station.write_text(
+        default_station_path().read_text().replace("[motor]\n", "[motor]\nbaud_ = 2\n")
+    )
+    with pytest.raises(InputError) as caught:
+        load_station(station)
+    assert "[motor] baud_: unknown key; did you mean 'baud'? (known: " in str(caught.value)
+    errors.append((caught.value, "[motor] baud_", "未知的键；是否应为 'baud'？（可用的键："))
     switch_language(window, qtbot, "zh_CN")
     for err, key, chinese in errors:
         message = user_message(err)[1]
         assert chinese in message and CJK.search(message), message
         if "TOML" not in chinese:  # a TOML error quotes its parser's own English, after 解析器信息
-            assert _english_words(message, str(err.figures.get("path")), key) == [], message
+            known = str(getattr(err.figures.get("detail"), "figures", {}).get("known", "~"))
+            left = _english_words(message, str(err.figures.get("path")), key, known)
+            assert left == [], message
