@@ -219,6 +219,14 @@ ZH_CN_REASONS: dict[str, str] = {
     "unknown hard case {name!r} (choose from: {known})": "未知的困难情形 {name!r}（可选：{known}）",
     "unknown hard case {name!r}; did you mean {close!r}? (choose from: {known})": "未知的困难情形 {name!r}；是否应为 {close!r}？（可选：{known}）",
     "unknown hard case {name!r}; did you mean {close!r} or {other!r}? (choose from: {known})": "未知的困难情形 {name!r}；是否应为 {close!r} 或 {other!r}？（可选：{known}）",
+    # a recorded pcap (hardware.lidar.pcap_messages)
+    "pcap file {path} does not exist": "录制文件（pcap）{path} 不存在；请检查站点文件 [lidar] pcap 的路径",
+    "{path} is not a readable pcap file: {detail}": "{path} 不是可读取的 pcap 文件；请换一个录制文件（读取信息：{detail}）",
+    "pcap file {path} holds no Velodyne data packets": "pcap 文件 {path} 中没有 Velodyne 数据包；请确认录制的是激光雷达的数据",
+    "cannot read {path}: {detail}": "无法读取 {path}，请检查文件权限。系统信息：{detail}",
+    "{path} is not a pcap file (too short)": "{path} 不是 pcap 文件（文件太短）",
+    "{path} is not a little-endian Ethernet pcap file": "{path} 不是小端字节序的以太网 pcap 文件",
+    "{path} ends inside a packet (cut short while written?)": "{path} 在一个数据包中间结束（是否在写入时被中断？）；请重新录制",
 }
 
 # Words a message quotes as figures (a panel's name, a device's name), said in Chinese too.

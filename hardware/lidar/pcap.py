@@ -12,22 +12,23 @@ from pathlib import Path
 import velodyne_decoder as vd
 
 from core.errors import InputError
+from hardware.lidar.pcap_messages import M_PCAP_MISSING, M_PCAP_NO_PACKETS, M_PCAP_UNREADABLE
 
 
 def read_pcap_packets(path: str | Path) -> list[tuple[float, bytes]]:
     """All Velodyne data packets (1206 bytes) of a pcap with their capture stamps."""
     p = Path(path)
     if not p.is_file():
-        raise InputError(f"pcap file {p} does not exist")
+        raise InputError.of(M_PCAP_MISSING, path=str(p))
     out: list[tuple[float, bytes]] = []
     try:
         for stamp, data in vd.util.iter_pcap(str(p)):
             if isinstance(data, bytes | bytearray) and len(data) == vd.PACKET_SIZE:
                 out.append((float(stamp), bytes(data)))
     except Exception as err:  # dpkt (inside velodyne-decoder) raises its own error types
-        raise InputError(f"{p} is not a readable pcap file: {err}") from err
+        raise InputError.of(M_PCAP_UNREADABLE, path=str(p), detail=str(err)) from err
     if not out:
-        raise InputError(f"pcap file {p} holds no Velodyne data packets")
+        raise InputError.of(M_PCAP_NO_PACKETS, path=str(p))
     return out
 
 

@@ -11,6 +11,12 @@ from pathlib import Path
 from typing import BinaryIO
 
 from core.errors import InputError
+from hardware.lidar.pcap_messages import (
+    M_PCAP_CANNOT_READ,
+    M_PCAP_CUT,
+    M_PCAP_NOT_ETHERNET,
+    M_PCAP_TOO_SHORT,
+)
 
 MAGIC_NS = 0xA1B23C4D  # libpcap with nanosecond stamps
 MAGIC_US = 0xA1B2C3D4
@@ -90,14 +96,14 @@ def iter_pcap_udp(path: str | Path) -> Iterator[tuple[float, bytes]]:
     try:
         f = open(p, "rb")  # noqa: SIM115 - closed below
     except OSError as err:
-        raise InputError(f"cannot read {p}: {err.strerror}") from err
+        raise InputError.of(M_PCAP_CANNOT_READ, path=str(p), detail=str(err.strerror)) from err
     with f:
         head = f.read(_GLOBAL.size)
         if len(head) < _GLOBAL.size:
-            raise InputError(f"{p} is not a pcap file (too short)")
+            raise InputError.of(M_PCAP_TOO_SHORT, path=str(p))
         magic, _maj, _min, _tz, _sig, _snap, link = _GLOBAL.unpack(head)
         if magic not in (MAGIC_NS, MAGIC_US) or link != LINKTYPE_ETHERNET:
-            raise InputError(f"{p} is not a little-endian Ethernet pcap file")
+            raise InputError.of(M_PCAP_NOT_ETHERNET, path=str(p))
         divisor = 1e9 if magic == MAGIC_NS else 1e6
         while True:
             rec = f.read(_RECORD.size)
@@ -106,7 +112,7 @@ def iter_pcap_udp(path: str | Path) -> Iterator[tuple[float, bytes]]:
             sec, frac, incl, _orig = _RECORD.unpack(rec)
             data = f.read(incl)
             if len(data) < incl:
-                raise InputError(f"{p} ends inside a packet (cut short while written?)")
+                raise InputError.of(M_PCAP_CUT, path=str(p))
             if len(data) < FRAMING or data[12:14] != b"\x08\x00" or data[23] != 17:
                 continue
             ihl = (data[14] & 0x0F) * 4
