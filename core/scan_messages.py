@@ -25,6 +25,10 @@ M_NOT_REGULAR = register(
     "file_not_regular", "{path} is not a regular file (a folder, device or pipe)"
 )
 
+M_SCANNER_NO_POINTS = register(
+    "scanner_no_points", "the scanner returned no points; check the LiDAR"
+)
+
 # columns and arrays (core.cloud, core.formats' NumPy readers)
 M_POINTS_SHAPE = register(
     "scan_points_shape", "scan points must be an (N, 3) array, got shape {shape}"

@@ -227,6 +227,7 @@ ZH_CN_REASONS: dict[str, str] = {
     "{path} is not a pcap file (too short)": "{path} 不是 pcap 文件（文件太短）",
     "{path} is not a little-endian Ethernet pcap file": "{path} 不是小端字节序的以太网 pcap 文件",
     "{path} ends inside a packet (cut short while written?)": "{path} 在一个数据包中间结束（是否在写入时被中断？）；请重新录制",
+    "the scanner returned no points; check the LiDAR": "扫描仪没有返回任何点；请检查激光雷达的电源、电缆和设置",
 }
 
 # Words a message quotes as figures (a panel's name, a device's name), said in Chinese too.

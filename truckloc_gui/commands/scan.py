@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from core.errors import DeviceError, InputError
+from core.scan_messages import M_SCANNER_NO_POINTS
 
 
 class SiteMismatchError(InputError):
@@ -88,7 +89,7 @@ def scan_once(scanner: Any, stop: threading.Event, progress: Progress) -> list[A
         gen.close()
         progress.done()
     if not slices:
-        raise DeviceError("the scanner returned no points; check the LiDAR")
+        raise DeviceError.of(M_SCANNER_NO_POINTS)
     return slices
 
 

@@ -16,6 +16,7 @@ import numpy as np
 from PySide6.QtCore import QObject, QTimer, Signal, Slot
 
 from core.errors import DeviceDisconnected, DeviceError, ScanError
+from core.scan_messages import M_SCANNER_NO_POINTS
 from hardware.protocols import DeviceState, Scanner
 from hardware.scanslice import ScanSlice
 from truckloc_gui.controllers.device import DeviceController
@@ -231,7 +232,7 @@ def _scan_worker(
         if stop.is_set():
             end = _End(None, None)
         elif not slices:
-            end = _End(None, ScanError("the scanner returned no points; check the LiDAR"))
+            end = _End(None, ScanError.of(M_SCANNER_NO_POINTS))
         else:
             meta = {"scanner": getattr(scanner, "name", "scanner"), "slices": len(slices)}
             end = _End(assemble(slices, meta), None, getattr(scanner, "recording", None))
