@@ -119,30 +119,62 @@ def min_filter_weighted(
     return out
 
 
-def nearest_valid(valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Row and column of the nearest valid cell to each cell (Euclidean, in cells), as
-    ``distance_transform_edt(~valid, return_indices=True)`` gives them: of equally near cells
-    the one in the lowest column, and in it the lowest row. Needs a valid cell."""
+def _column_nearest(valid: np.ndarray, dtype: type = np.int64) -> tuple[np.ndarray, np.ndarray]:
+    """Per cell, the nearest valid row in its own column (the lower one of two equally near)
+    and its squared distance; a column with no valid cell gets a distance farther than any
+    across the grid (int32 only where that plus a squared column distance fits)."""
     nl, nw = valid.shape
     rows = np.arange(nl)[:, None]
     before = np.maximum.accumulate(np.where(valid, rows, -1), axis=0)
     after = np.minimum.accumulate(np.where(valid, rows, nl)[::-1], axis=0)[::-1]
     use_before = (before >= 0) & ((after >= nl) | (rows - before <= after - rows))
-    col_row = np.where(use_before, before, after)  # nearest valid row in each column
-    di = (col_row - rows).astype(np.int64)
-    di2 = np.where(col_row < nl, di * di, np.int64(1) << 40)  # (row, j'); far: no valid cell
-    j = np.arange(nw)
-    dj2 = (j[:, None] - j[None, :]) ** 2  # (j, j')
+    col_row = np.where(use_before, before, after)
+    far = nl * nl + nw * nw  # more than any (row, column) distance squared on the grid
+    if far + nw * nw >= 2**31:
+        dtype = np.int64
+    di = (col_row - rows).astype(dtype)
+    return col_row, np.where(col_row < nl, di * di, dtype(far))
+
+
+def _nearest_at(
+    col_row: np.ndarray, di2: np.ndarray, ci: np.ndarray, cj: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Row and column of the nearest valid cell to the cells (ci, cj), from _column_nearest."""
+    nw = di2.shape[1]
+    j = np.arange(nw, dtype=di2.dtype)
+    best = np.empty(ci.size, dtype=np.int64)
+    step = max(1, _CHUNK // max(nw, 1))
+    for k0 in range(0, ci.size, step):
+        a, b = ci[k0 : k0 + step], cj[k0 : k0 + step]
+        dj = b[:, None].astype(di2.dtype) - j[None, :]
+        best[k0 : k0 + step] = np.argmin(di2[a] + dj * dj, axis=1)  # the first: lowest column
+    return col_row[ci, best], best
+
+
+def nearest_valid_at(
+    valid: np.ndarray, ci: np.ndarray, cj: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """``nearest_valid(valid)`` read at the cells (ci, cj) only, the same cells chosen, for a
+    caller that reads a few of them. Needs a valid cell."""
+    ci, cj = np.asarray(ci, dtype=np.int64), np.asarray(cj, dtype=np.int64)
+    col_row, di2 = _column_nearest(valid)
+    return _nearest_at(col_row, di2, ci.reshape(-1), cj.reshape(-1))
+
+
+def nearest_valid(valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Row and column of the nearest valid cell to each cell (Euclidean, in cells), as
+    ``distance_transform_edt(~valid, return_indices=True)`` gives them: of equally near cells
+    the one in the lowest column, and in it the lowest row. Needs a valid cell."""
+    nl, nw = valid.shape
+    col_row, di2 = _column_nearest(valid)
     fi, fj = np.nonzero(~valid)
     if 4 * fi.size < valid.size:  # mostly valid: only the cells to fill, a valid one is its own
-        ii, jj = np.broadcast_to(rows, (nl, nw)).copy(), np.broadcast_to(j, (nl, nw)).copy()
-        step = max(1, _CHUNK // max(nw, 1))
-        for k0 in range(0, fi.size, step):
-            ci, cj = fi[k0 : k0 + step], fj[k0 : k0 + step]
-            best = np.argmin(di2[ci] + dj2[cj], axis=1)  # the first of equals: lowest column
-            jj[ci, cj] = best
-            ii[ci, cj] = col_row[ci, best]
+        ii = np.broadcast_to(np.arange(nl)[:, None], (nl, nw)).copy()
+        jj = np.broadcast_to(np.arange(nw), (nl, nw)).copy()
+        ii[fi, fj], jj[fi, fj] = _nearest_at(col_row, di2, fi, fj)
         return ii, jj
+    j = np.arange(nw, dtype=di2.dtype)
+    dj2 = (j[:, None] - j[None, :]) ** 2  # (j, j')
     jj = np.empty((nl, nw), dtype=np.int64)
     step = max(1, _CHUNK // max(nw * nw, 1))
     for r0 in range(0, nl, step):
@@ -151,11 +183,39 @@ def nearest_valid(valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.take_along_axis(col_row, jj, axis=1), jj
 
 
+def distance_at(features: np.ndarray, ci: np.ndarray, cj: np.ndarray) -> np.ndarray:
+    """``distance_to(features)`` read at the cells (ci, cj) only (any shape), the same values,
+    for a caller that reads a few cells. Needs a True cell."""
+    ci, cj = np.asarray(ci, dtype=np.int64), np.asarray(cj, dtype=np.int64)
+    _, di2 = _column_nearest(features)
+    j = np.arange(di2.shape[1])
+    a, b = ci.reshape(-1), cj.reshape(-1)
+    d2 = np.empty(a.size, dtype=di2.dtype)
+    step = max(1, _CHUNK // max(j.size, 1))
+    for k0 in range(0, a.size, step):
+        dj = b[k0 : k0 + step, None] - j[None, :]
+        np.min(di2[a[k0 : k0 + step]] + dj * dj, axis=1, out=d2[k0 : k0 + step])
+    return np.sqrt(d2.astype(np.float64)).reshape(ci.shape)
+
+
 def distance_to(features: np.ndarray) -> np.ndarray:
     """Per cell, the Euclidean distance in cells to the nearest True cell of ``features``
     (``distance_transform_edt(~features)``). Needs a True cell."""
-    ii, jj = nearest_valid(features)
     nl, nw = features.shape
-    di = (ii - np.arange(nl)[:, None]).astype(np.float64)
-    dj = (jj - np.arange(nw)[None, :]).astype(np.float64)
-    return np.sqrt(di * di + dj * dj)
+    if 4 * (features.size - np.count_nonzero(features)) < features.size:
+        ii, jj = nearest_valid(features)  # only the few cells to fill
+        di = (ii - np.arange(nl)[:, None]).astype(np.float64)
+        dj = (jj - np.arange(nw)[None, :]).astype(np.float64)
+        return np.sqrt(di * di + dj * dj)
+    # the least squared distance over the columns, not which column: a min over the leading
+    # axis of (column, row, column) blocks is several times faster than an argmin
+    _, di2 = _column_nearest(features, np.int32)
+    j = np.arange(nw, dtype=di2.dtype)
+    dj2 = (j[:, None] - j[None, :]) ** 2  # (j', j)
+    d2t = np.ascontiguousarray(di2.T)  # (j', row)
+    d2 = np.empty((nl, nw), dtype=di2.dtype)
+    step = max(1, _CHUNK // max(nw * nw, 1))
+    for r0 in range(0, nl, step):
+        r = slice(r0, min(nl, r0 + step))
+        np.min(d2t[:, r, None] + dj2[:, None, :], axis=0, out=d2[r])
+    return np.sqrt(d2.astype(np.float64))

@@ -25,7 +25,7 @@ from core.sampling_surface import (
     CELL,
     CompartmentFrame,
     InsideGrid,
-    clearance_map,
+    clearance_at,
     inside_grid,
     obstacle_min_points,
     panel_edges,
@@ -297,7 +297,7 @@ def _assess(
     i, j = grid.cell_of(lw)
     # cell centres stand for both places: the obstacle and the probe may each sit up to half
     # a cell's diagonal from them
-    clear = clearance_map(grid)[i, j] - CELL * np.sqrt(2.0) > keep_out
+    clear = clearance_at(grid, i, j) - CELL * np.sqrt(2.0) > keep_out
     deep = seen & (surface - depth >= MIN_DEPTH)
     around = room[i, j]
     return surface, seen, clear, deep, around

@@ -9,7 +9,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.grid_ops import box_sum, distance_to, min_filter_weighted, nearest_valid
+from core.grid_ops import (
+    box_sum,
+    distance_at,
+    distance_to,
+    min_filter_weighted,
+    nearest_valid,
+    nearest_valid_at,
+)
 
 CELL = 0.05  # m, grid cell along the length and the width
 INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
@@ -52,17 +59,20 @@ class CompartmentFrame:
         )
 
     def to_lw(self, xy: np.ndarray) -> np.ndarray:
-        """(N, 2) site xy -> (N, 2) l, w metres, in the input's float type."""
+        """(N, 2) site xy -> (N, 2) l, w metres, in the input's float type; each column
+        contiguous (Fortran order), as the masks over millions of points read them."""
         inv = np.linalg.inv(np.column_stack([self.el, self.ew]))
         m = (inv * np.array([[self.length], [self.width]])).T.astype(xy.dtype)
         dx = xy[:, 0] - xy.dtype.type(self.c1[0])
         dy = xy[:, 1] - xy.dtype.type(self.c1[1])
-        out = np.empty((xy.shape[0], 2), dtype=xy.dtype)
-        np.multiply(dx, m[0, 0], out=out[:, 0])
-        out[:, 0] += dy * m[1, 0]
-        np.multiply(dx, m[0, 1], out=out[:, 1])
-        out[:, 1] += dy * m[1, 1]
-        return out
+        out = np.empty((2, xy.shape[0]), dtype=xy.dtype)
+        part = np.multiply(dy, m[1, 0])
+        np.multiply(dx, m[0, 0], out=out[0])
+        out[0] += part
+        np.multiply(dy, m[1, 1], out=part)
+        np.multiply(dx, m[0, 1], out=out[1])
+        out[1] += part
+        return out.T
 
     def to_xy(self, lw: np.ndarray) -> np.ndarray:
         lw = np.asarray(lw, dtype=np.float64)
@@ -75,8 +85,8 @@ class InsideGrid:
 
     ``ground`` (nl, nw) the grain surface's lower envelope (every cell, filled); ``surf_sum`` and
     ``surf_n`` the grain points' heights summed and counted per cell; ``obstacle`` the cells
-    something stands in; ``clearance`` metres from each cell's centre to the nearest obstacle
-    cell's centre (inf: none); ``returns`` the points above the floor per cell.
+    something stands in (clearance_at: how far from them); ``returns`` the points above the
+    floor per cell.
     """
 
     frame: CompartmentFrame
@@ -85,7 +95,6 @@ class InsideGrid:
     surf_n: np.ndarray
     surf_lw: np.ndarray  # (nl, nw, 2) the grain points' l and w summed per cell
     obstacle: np.ndarray
-    clearance: np.ndarray
     obstacle_lw: np.ndarray  # (P, 2) the obstacle points, l, w metres
     obstacle_h: np.ndarray  # (P,) their height above the grain surface
     obstacle_z: np.ndarray  # (P,) their height in the site frame
@@ -154,18 +163,25 @@ def inside_grid(
     if not seen.any():
         empty = np.zeros((nl, nw))
         return InsideGrid(frame, empty, empty, empty, np.zeros((nl, nw, 2)), empty.astype(bool),
-                          np.full((nl, nw), np.inf), np.zeros((0, 2)), np.zeros(0),
-                          np.zeros(0), np.zeros((nl, nw)))  # fmt: skip
-    ground = _slope_ground(np.where(seen, zmin.reshape(nl, nw), 0.0), seen)
+                          np.zeros((0, 2)), np.zeros(0), np.zeros(0),
+                          np.zeros((nl, nw)))  # fmt: skip
+    low = np.where(seen, zmin.reshape(nl, nw), 0.0)
     # the surface's own level (the envelope is the noise's low side), then only the points near
-    # that level: a post's foot or a sack's edge just above the band does not lift it
-    level = ground + 0.5 * SURFACE_BAND
-    for band in (0.5 * SURFACE_BAND, SURFACE_TRIM):
+    # that level: a post's foot or a sack's edge just above the band does not lift it. Each
+    # step but the last is read only in the cells with points, unless the next step finds no
+    # grain at all and keeps it everywhere (then it is made again in every cell)
+    level = _slope_ground(low, seen, need=seen) + 0.5 * SURFACE_BAND
+    redo = lambda: _slope_ground(low, seen) + 0.5 * SURFACE_BAND  # noqa: E731
+    for band, last in ((0.5 * SURFACE_BAND, False), (SURFACE_TRIM, True)):
         near = np.abs(z - level.reshape(-1)[idx]) <= band
         surf_sum = np.bincount(idx[near], weights=z[near], minlength=n).reshape(nl, nw)
         surf_n = np.bincount(idx[near], minlength=n).reshape(nl, nw).astype(np.float64)
-        level = np.where(surf_n > 0, surf_sum / np.maximum(surf_n, 1), level)
-        level = _fill_nearest(level, surf_n > 0)
+        valid = surf_n > 0
+        if not valid.any():
+            level = redo()
+        level = np.where(valid, surf_sum / np.maximum(surf_n, 1), level)
+        redo = lambda kept=level, valid=valid: _fill_nearest(kept, valid)  # noqa: E731
+        level = _fill_nearest(level, valid, need=None if last else seen)
     grain_lw = lw[k[near]].astype(np.float64)
     surf_lw = np.stack(
         [np.bincount(idx[near], weights=grain_lw[:, c], minlength=n) for c in (0, 1)], axis=-1
@@ -183,7 +199,6 @@ def inside_grid(
         surf_n=surf_n,
         surf_lw=surf_lw,
         obstacle=obstacle,
-        clearance=_clearance(obstacle),
         obstacle_lw=high_lw[linked].astype(np.float64),
         obstacle_h=above[solid],
         obstacle_z=z[solid],
@@ -213,14 +228,25 @@ def _linked(p: np.ndarray, min_points: int = OBSTACLE_MIN_POINTS) -> np.ndarray:
     return total[inverse] > min_points  # the count includes the point itself
 
 
-def _fill_nearest(values: np.ndarray, valid: np.ndarray) -> np.ndarray:
+def _fill_nearest(
+    values: np.ndarray, valid: np.ndarray, need: np.ndarray | None = None
+) -> np.ndarray:
+    """Each invalid cell takes its nearest valid cell's value; with ``need``, only the cells
+    needed (the others keep theirs: no one reads them)."""
     if valid.all() or not valid.any():
         return values.copy()
-    ii, jj = nearest_valid(valid)
-    return values[ii, jj]
+    if need is None:
+        ii, jj = nearest_valid(valid)
+        return values[ii, jj]
+    out = values.copy()
+    fi, fj = np.nonzero(need & ~valid)
+    if fi.size:
+        ii, jj = nearest_valid_at(valid, fi, fj)
+        out[fi, fj] = values[ii, jj]
+    return out
 
 
-def _slope_ground(low: np.ndarray, seen: np.ndarray) -> np.ndarray:
+def _slope_ground(low: np.ndarray, seen: np.ndarray, need: np.ndarray | None = None) -> np.ndarray:
     """Slope-based filter (Vosselman 2000): a cell whose lowest point is higher than a seen cell
     within SLOPE_RADIUS allows (its height + SLOPE x distance + STEP0) stands on the surface, not
     in it; tested on cells twice as coarse, so a shadowed strip does not hide the grain beside."""
@@ -236,8 +262,8 @@ def _slope_ground(low: np.ndarray, seen: np.ndarray) -> np.ndarray:
     allowed = np.repeat(np.repeat(envelope, 2, axis=0), 2, axis=1)[:nl, :nw] + STEP0 + CELL * SLOPE
     kept = seen & (low <= allowed)
     if not kept.any():
-        return _fill_nearest(low, seen)
-    return _fill_nearest(low, kept)
+        return _fill_nearest(low, seen, need)
+    return _fill_nearest(low, kept, need)
 
 
 def surface_at(
@@ -270,9 +296,12 @@ def surface_at(
     return np.where(n > 0, s / m, np.nan), n, off_centre
 
 
-def clearance_map(grid: InsideGrid) -> np.ndarray:
-    """Per cell, metres from its centre to the nearest obstacle cell's centre (inf: none)."""
-    return grid.clearance
+def clearance_at(grid: InsideGrid, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """Metres from the centres of the cells (i, j) to the nearest obstacle cell's centre (inf:
+    none); read where the places are, not made for every cell."""
+    if not grid.obstacle.any():
+        return np.full(np.shape(i), np.inf)
+    return distance_at(grid.obstacle, i, j) * CELL
 
 
 def unseen_ground(grid: InsideGrid) -> tuple[np.ndarray, np.ndarray]:
@@ -303,12 +332,6 @@ def seen_around(grid: InsideGrid, keep_out: float) -> np.ndarray:
     if not shadow.any():
         return np.ones(grid.shape, dtype=bool)
     return distance_to(shadow) * CELL - CELL * np.sqrt(2.0) - gap > keep_out
-
-
-def _clearance(obstacle: np.ndarray) -> np.ndarray:
-    if not obstacle.any():
-        return np.full(obstacle.shape, np.inf)
-    return distance_to(obstacle) * CELL
 
 
 def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> float | None:

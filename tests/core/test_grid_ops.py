@@ -91,3 +91,20 @@ def test_nearest_valid_and_distance_are_the_distance_transforms() -> None:
         np.testing.assert_array_equal(got_i, ii)
         np.testing.assert_array_equal(got_j, jj)
         np.testing.assert_array_equal(grid_ops.distance_to(valid), dist)
+
+
+def test_nearest_valid_and_distance_at_some_cells_are_the_whole_grids_there() -> None:
+    rng = np.random.default_rng(8)
+    regular = np.zeros((30, 12), dtype=bool)
+    regular[::4, ::3] = True
+    for valid in [mask for mask, _ in _grids(8)] + [regular]:
+        if not valid.any():
+            continue
+        dist, (ii, jj) = ndimage.distance_transform_edt(~valid, return_indices=True)
+        ci = rng.integers(0, valid.shape[0], 50)
+        cj = rng.integers(0, valid.shape[1], 50)
+        got_i, got_j = grid_ops.nearest_valid_at(valid, ci, cj)
+        np.testing.assert_array_equal(got_i, ii[ci, cj])
+        np.testing.assert_array_equal(got_j, jj[ci, cj])
+        shaped = grid_ops.distance_at(valid, ci.reshape(5, 10), cj.reshape(5, 10))
+        np.testing.assert_array_equal(shaped, dist[ci, cj].reshape(5, 10))

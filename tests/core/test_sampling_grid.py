@@ -1,0 +1,61 @@
+"""The inside grid's shortcuts give what the straightforward steps give: the frame's columns
+laid out for speed hold the same numbers, a fill read only where needed is the full fill there,
+and the clearance read at a few cells is the whole map's there."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from core.sampling_surface import (
+    CELL,
+    CompartmentFrame,
+    InsideGrid,
+    _fill_nearest,
+    clearance_at,
+)
+
+
+def test_to_lw_is_the_frame_formula_with_each_column_contiguous() -> None:
+    rng = np.random.default_rng(1)
+    frame = CompartmentFrame.from_corners(
+        np.array([3.1, -1.2]), np.array([3.3, 1.2]), np.array([15.6, -0.9])
+    )
+    xyz = rng.uniform(-5.0, 20.0, (1000, 3)).astype(np.float32)
+    lw = frame.to_lw(xyz[:, :2])
+    inv = np.linalg.inv(np.column_stack([frame.el, frame.ew]))
+    m = (inv * np.array([[frame.length], [frame.width]])).T.astype(np.float32)
+    dx = xyz[:, 0] - np.float32(frame.c1[0])
+    dy = xyz[:, 1] - np.float32(frame.c1[1])
+    assert lw.dtype == np.float32 and lw.shape == (1000, 2)
+    assert lw[:, 0].flags.contiguous and lw[:, 1].flags.contiguous
+    np.testing.assert_array_equal(lw[:, 0], dx * m[0, 0] + dy * m[1, 0])
+    np.testing.assert_array_equal(lw[:, 1], dx * m[0, 1] + dy * m[1, 1])
+    np.testing.assert_allclose(frame.to_xy(lw), xyz[:, :2], atol=1e-4)
+
+
+def test_a_fill_read_where_needed_is_the_full_fill_there() -> None:
+    rng = np.random.default_rng(2)
+    for fill in (0.02, 0.3, 0.9):
+        values = rng.normal(size=(60, 23))
+        valid = rng.random(values.shape) < fill
+        need = rng.random(values.shape) < 0.4
+        full = _fill_nearest(values, valid)
+        part = _fill_nearest(values, valid, need)
+        np.testing.assert_array_equal(part[need | valid], full[need | valid])
+        np.testing.assert_array_equal(part[~need], values[~need])
+
+
+def test_clearance_at_is_the_distance_map_in_metres() -> None:
+    rng = np.random.default_rng(3)
+    nl, nw = 80, 30
+    zeros = np.zeros((nl, nw))
+    for fill in (0.0, 0.005, 0.2):
+        obstacle = rng.random((nl, nw)) < fill
+        grid = InsideGrid(None, zeros, zeros, zeros, np.zeros((nl, nw, 2)), obstacle,  # type: ignore[arg-type]
+                          np.zeros((0, 2)), np.zeros(0), np.zeros(0), zeros)  # fmt: skip
+        i, j = rng.integers(0, nl, (4, 7)), rng.integers(0, nw, (4, 7))
+        want = np.full((nl, nw), np.inf)
+        if obstacle.any():
+            want = ndimage.distance_transform_edt(~obstacle) * CELL
+        np.testing.assert_array_equal(clearance_at(grid, i, j), want[i, j])
