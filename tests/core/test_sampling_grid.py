@@ -5,14 +5,18 @@ and the clearance read at a few cells is the whole map's there."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
+from sampling_clouds import Compartment
 from scipy import ndimage
 
+from core import sampling_surface
 from core.sampling_surface import (
     CELL,
     CompartmentFrame,
     InsideGrid,
     _fill_nearest,
     clearance_at,
+    inside_grid,
 )
 
 
@@ -59,3 +63,33 @@ def test_clearance_at_is_the_distance_map_in_metres() -> None:
         if obstacle.any():
             want = ndimage.distance_transform_edt(~obstacle) * CELL
         np.testing.assert_array_equal(clearance_at(grid, i, j), want[i, j])
+
+
+def _grid(cloud: np.ndarray, frame: CompartmentFrame) -> InsideGrid:
+    grid = inside_grid(cloud, frame.to_lw(cloud[:, :2]), frame, z_min=1.2)
+    assert grid is not None
+    return grid
+
+
+@pytest.mark.parametrize("band, trim", [(None, None), (None, -1.0), (-1.0, -1.0)])
+def test_the_inside_grid_is_the_one_every_fill_made_in_full_gives(
+    monkeypatch: pytest.MonkeyPatch, band: float | None, trim: float | None
+) -> None:
+    """Also when a step finds no grain (a band below zero) and keeps the last one everywhere."""
+    if band is not None:
+        monkeypatch.setattr(sampling_surface, "SURFACE_BAND", band)
+    if trim is not None:
+        monkeypatch.setattr(sampling_surface, "SURFACE_TRIM", trim)
+    comp = Compartment(heap=0.4).add_grain(hole=(2.0, 3.0, 0.5, 1.5)).add_side_face()
+    comp.add_box((1.0, 4.0, 2.3), (1.3, 4.5, 2.9))
+    cloud = comp.cloud()
+    frame = CompartmentFrame.from_corners(*comp.corners[:3])
+    fast = _grid(cloud, frame)
+    full = sampling_surface._fill_nearest
+    monkeypatch.setattr(sampling_surface, "_fill_nearest", lambda v, ok, need=None: full(v, ok))
+    slow = _grid(cloud, frame)
+    for name in ("ground", "surf_sum", "surf_n", "surf_lw", "obstacle", "obstacle_lw",
+                 "obstacle_h", "obstacle_z", "returns"):  # fmt: skip
+        np.testing.assert_array_equal(getattr(fast, name), getattr(slow, name), err_msg=name)
+    if trim is not None:
+        assert not fast.surf_n.any()  # the step that finds no grain was taken
