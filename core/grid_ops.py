@@ -173,13 +173,20 @@ def nearest_valid(valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         jj = np.broadcast_to(np.arange(nw), (nl, nw)).copy()
         ii[fi, fj], jj[fi, fj] = _nearest_at(col_row, di2, fi, fj)
         return ii, jj
-    j = np.arange(nw, dtype=di2.dtype)
-    dj2 = (j[:, None] - j[None, :]) ** 2  # (j, j')
-    jj = np.empty((nl, nw), dtype=np.int64)
+    # each squared distance shifted up with its column in the low bits: the least key is the
+    # least distance in the lowest column (argmin's choice), and a min over the leading axis
+    # of (column, row, column) blocks is several times faster than an argmin
+    bits = max(1, int(nw - 1).bit_length())
+    dtype = np.int32 if (nl * nl + 2 * nw * nw) << bits < 2**31 else np.int64
+    j = np.arange(nw, dtype=dtype)
+    key_t = (np.ascontiguousarray(di2.T, dtype=dtype) << bits) + j[:, None]  # (j', row)
+    dj2 = ((j[:, None] - j[None, :]) ** 2) << bits  # (j', j)
+    key = np.empty((nl, nw), dtype=dtype)
     step = max(1, _CHUNK // max(nw * nw, 1))
     for r0 in range(0, nl, step):
         r = slice(r0, min(nl, r0 + step))
-        jj[r] = np.argmin(di2[r][:, None, :] + dj2[None], axis=2)
+        np.min(key_t[:, r, None] + dj2[:, None, :], axis=0, out=key[r])
+    jj = (key & ((1 << bits) - 1)).astype(np.int64)
     return np.take_along_axis(col_row, jj, axis=1), jj
 
 
