@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 _CHUNK = 1 << 21  # elements of the (rows, nw, nw) distance block made at once
+_DENSE_VOXELS = 1 << 23  # block_counts counts in a dense box of voxels up to this size
 
 
 def box_sum(values: np.ndarray, size: int) -> np.ndarray:
@@ -226,3 +227,30 @@ def distance_to(features: np.ndarray) -> np.ndarray:
         r = slice(r0, min(nl, r0 + step))
         np.min(d2t[:, r, None] + dj2[:, None, :], axis=0, out=d2[r])
     return np.sqrt(d2.astype(np.float64))
+
+
+def block_counts(v: np.ndarray) -> np.ndarray:
+    """Per point of integer voxels (P, 3), the points in the 3 x 3 x 3 voxels around its own,
+    itself included: summed along each axis in turn over a dense box of the voxels (three
+    lookups a point), or by 27 searches in the sorted voxels when the box would be too big."""
+    v = v - (v.min(axis=0) - 1)  # a margin of one voxel on every side
+    span = v.max(axis=0) + 2
+    key = (v[:, 0] * span[1] + v[:, 1]) * span[2] + v[:, 2]
+    if int(span[0]) * int(span[1]) * int(span[2]) <= _DENSE_VOXELS:
+        c = np.bincount(key, minlength=int(span.prod())).astype(np.int32)
+        for step in (1, int(span[2])):  # a neighbour one voxel along the axis, then the next
+            s = c.copy()
+            s[step:] += c[:-step]
+            s[:-step] += c[step:]
+            c = s
+        step = int(span[1] * span[2])
+        return (c[key - step] + c[key] + c[key + step]).astype(np.int64)
+    uniq, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+    total = np.zeros(len(uniq), dtype=np.int64)
+    for di in (-1, 0, 1):  # the 27 voxels of the block, not scan points
+        for dj in (-1, 0, 1):
+            for dk in (-1, 0, 1):
+                other = uniq + (di * span[1] + dj) * span[2] + dk
+                at = np.minimum(np.searchsorted(uniq, other), len(uniq) - 1)
+                total += np.where(uniq[at] == other, counts[at], 0)
+    return total[inverse]

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from core.grid_ops import (
+    block_counts,
     box_sum,
     distance_at,
     distance_to,
@@ -213,19 +214,7 @@ def _linked(p: np.ndarray, min_points: int = OBSTACLE_MIN_POINTS) -> np.ndarray:
     do not)."""
     if len(p) <= min_points:
         return np.zeros(len(p), dtype=bool)
-    v = np.floor(p / CELL).astype(np.int64)
-    v -= v.min(axis=0) - 1
-    span = v.max(axis=0) + 2
-    key = (v[:, 0] * span[1] + v[:, 1]) * span[2] + v[:, 2]
-    uniq, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
-    total = np.zeros(len(uniq), dtype=np.int64)
-    for di in (-1, 0, 1):  # the 27 voxels of the block, not scan points
-        for dj in (-1, 0, 1):
-            for dk in (-1, 0, 1):
-                other = uniq + (di * span[1] + dj) * span[2] + dk
-                at = np.minimum(np.searchsorted(uniq, other), len(uniq) - 1)
-                total += np.where(uniq[at] == other, counts[at], 0)
-    return total[inverse] > min_points  # the count includes the point itself
+    return block_counts(np.floor(p / CELL).astype(np.int64)) > min_points  # itself included
 
 
 def _fill_nearest(

@@ -108,3 +108,16 @@ def test_nearest_valid_and_distance_at_some_cells_are_the_whole_grids_there() ->
         np.testing.assert_array_equal(got_j, jj[ci, cj])
         shaped = grid_ops.distance_at(valid, ci.reshape(5, 10), cj.reshape(5, 10))
         np.testing.assert_array_equal(shaped, dist[ci, cj].reshape(5, 10))
+
+
+@pytest.mark.parametrize("dense", [True, False])
+def test_block_counts_are_the_points_in_the_27_voxels_around(
+    monkeypatch: pytest.MonkeyPatch, dense: bool
+) -> None:
+    if not dense:
+        monkeypatch.setattr(grid_ops, "_DENSE_VOXELS", 0)
+    rng = np.random.default_rng(9)
+    for n, extent in ((1, 3), (50, 4), (400, 12), (300, 200)):
+        v = rng.integers(-extent, extent, (n, 3)) + rng.integers(-50, 50, 3)
+        near = (np.abs(v[:, None, :] - v[None, :, :]) <= 1).all(axis=2)
+        np.testing.assert_array_equal(grid_ops.block_counts(v), near.sum(axis=1))
