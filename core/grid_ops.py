@@ -233,18 +233,22 @@ def block_counts(v: np.ndarray) -> np.ndarray:
     """Per point of integer voxels (P, 3), the points in the 3 x 3 x 3 voxels around its own,
     itself included: summed along each axis in turn over a dense box of the voxels (three
     lookups a point), or by 27 searches in the sorted voxels when the box would be too big."""
-    v = v - (v.min(axis=0) - 1)  # a margin of one voxel on every side
-    span = v.max(axis=0) + 2
-    key = (v[:, 0] * span[1] + v[:, 1]) * span[2] + v[:, 2]
-    if int(span[0]) * int(span[1]) * int(span[2]) <= _DENSE_VOXELS:
-        c = np.bincount(key, minlength=int(span.prod())).astype(np.int32)
-        for step in (1, int(span[2])):  # a neighbour one voxel along the axis, then the next
-            s = c.copy()
+    cols = [v[:, c] - (v[:, c].min() - 1) for c in range(3)]  # a margin of one voxel round
+    span = [int(c.max()) + 2 for c in cols]  # (column by column: a reduction over a narrow
+    key = (cols[0] * span[1] + cols[1]) * span[2] + cols[2]  # array's rows is slow)
+    if span[0] * span[1] * span[2] <= _DENSE_VOXELS:
+        uniq, counts = np.unique(key, return_counts=True)
+        dtype = np.int16 if len(key) < 2**15 else np.int32  # no sum exceeds the points
+        c = np.zeros(span[0] * span[1] * span[2], dtype=dtype)
+        c[uniq] = counts
+        s = np.empty_like(c)
+        for step in (1, span[2]):  # a neighbour one voxel along the axis, then the next
+            s[:] = c
             s[step:] += c[:-step]
             s[:-step] += c[step:]
-            c = s
-        step = int(span[1] * span[2])
-        return (c[key - step] + c[key] + c[key + step]).astype(np.int64)
+            c, s = s, c
+        step = span[1] * span[2]
+        return c[key - step].astype(np.int64) + c[key] + c[key + step]
     uniq, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
     total = np.zeros(len(uniq), dtype=np.int64)
     for di in (-1, 0, 1):  # the 27 voxels of the block, not scan points
