@@ -114,9 +114,46 @@ def min_filter_weighted(
     nl, nw = values.shape
     pad = np.pad(values, ((ki, footprint.shape[0] - 1 - ki), (kj, footprint.shape[1] - 1 - kj)),
                  mode="edge")  # fmt: skip
+    if _mirrored(footprint, structure):
+        return _min_filter_mirrored(pad, footprint, structure, nl, nw)
     out = np.full(values.shape, np.inf, dtype=np.float64)
     for a, b in zip(*np.nonzero(footprint), strict=True):
         np.minimum(out, pad[a : a + nl, b : b + nw] - structure[a, b], out=out)
+    return out
+
+
+def _mirrored(footprint: np.ndarray, structure: np.ndarray) -> bool:
+    """Whether the footprint and the structure on it are the same flipped up-down or left-right
+    (a disc and a cone are), exactly."""
+    if footprint.shape[0] % 2 == 0 or footprint.shape[1] % 2 == 0:
+        return False
+    s = np.where(footprint, structure, 0.0)
+    return bool(
+        np.array_equal(footprint, footprint[::-1]) and np.array_equal(footprint, footprint[:, ::-1])
+        and np.array_equal(s, s[::-1]) and np.array_equal(s, s[:, ::-1])
+    )  # fmt: skip
+
+
+def _min_filter_mirrored(
+    pad: np.ndarray, footprint: np.ndarray, structure: np.ndarray, nl: int, nw: int
+) -> np.ndarray:
+    """min_filter_weighted for a mirrored footprint: the four offsets (+-a, +-b) share one
+    structure value, so their values' least less it is each one's less it, least (rounding
+    keeps order): a quarter of the subtractions and the mins of two columns made once."""
+    ki, kj = footprint.shape[0] // 2, footprint.shape[1] // 2
+    pairs = [pad[:, kj : kj + nw]]
+    for b in range(1, kj + 1):
+        pairs.append(np.minimum(pad[:, kj + b : kj + b + nw], pad[:, kj - b : kj - b + nw]))
+    out = np.full((nl, nw), np.inf, dtype=np.float64)
+    for a in range(ki + 1):
+        for b in range(kj + 1):
+            if not footprint[ki + a, kj + b]:
+                continue
+            col = pairs[b]
+            q = col[ki + a : ki + a + nl]
+            if a:
+                q = np.minimum(q, col[ki - a : ki - a + nl])
+            np.minimum(out, q - structure[ki + a, kj + b], out=out)
     return out
 
 

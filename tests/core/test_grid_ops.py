@@ -121,3 +121,20 @@ def test_block_counts_are_the_points_in_the_27_voxels_around(
         v = rng.integers(-extent, extent, (n, 3)) + rng.integers(-50, 50, 3)
         near = (np.abs(v[:, None, :] - v[None, :, :]) <= 1).all(axis=2)
         np.testing.assert_array_equal(grid_ops.block_counts(v), near.sum(axis=1))
+
+
+def test_min_filter_weighted_with_an_unmirrored_footprint_is_the_grey_erosion() -> None:
+    rng = np.random.default_rng(10)
+    for footprint, structure in (
+        (rng.random((5, 5)) < 0.6, rng.normal(size=(5, 5))),  # no symmetry
+        (np.ones((4, 3), dtype=bool), np.zeros((4, 3))),  # even: no centre row
+        (np.ones((3, 3), dtype=bool), np.array([[0.0, 1, 0], [1, 0, 1], [0, 1, 0.5]])),
+    ):
+        footprint[footprint.shape[0] // 2, footprint.shape[1] // 2] = True
+        for mask, rng2 in _grids(11):
+            values = np.where(mask, np.inf, rng2.normal(0.0, 1.0, mask.shape))
+            want = ndimage.grey_erosion(
+                values, footprint=footprint, structure=structure, mode="nearest"
+            )
+            got = grid_ops.min_filter_weighted(values, footprint, structure)
+            np.testing.assert_array_equal(got, want)
