@@ -68,41 +68,44 @@ def open_runs(mask: np.ndarray, run: int) -> np.ndarray:
     return out
 
 
-def patch_spans(mask: np.ndarray) -> np.ndarray:
-    """Per cell of an 8-connected patch of True cells, the patch's larger bounding-box side in
-    cells (``label`` with a 3 x 3 structure and ``find_objects``); 0 outside the patches."""
-    nl, nw = mask.shape
-    cells = np.flatnonzero(mask)
-    if cells.size == 0:
-        return np.zeros(mask.shape, dtype=np.int64)
-    big = nl * nw
-    label = np.full((nl + 2, nw + 2), big, dtype=np.int64)
-    inner = label[1:-1, 1:-1]
-    inner[mask] = cells
-    while True:  # each patch takes its smallest cell index; jumps make it take few rounds
-        low = inner.copy()
-        for di in (-1, 0, 1):
-            for dj in (-1, 0, 1):
-                np.minimum(low, label[1 + di : nl + 1 + di, 1 + dj : nw + 1 + dj], out=low)
-        low[~mask] = big
-        flat = low[mask]
-        flat = low.reshape(-1)[flat]
-        low[mask] = flat
-        if np.array_equal(low, inner):
+def layer_patch_spans(b: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """Per True cell of a stack of boolean grids, given as distinct (layer, row, column) triples,
+    the larger bounding-box side in cells of its 8-connected patch in its layer (``label`` with
+    a 3 x 3 structure and ``find_objects``, layer by layer). Over the cells alone, all layers at
+    once: a layer of a big grid holds few."""
+    b, i, j = (np.asarray(a, dtype=np.int64) for a in (b, i, j))
+    n = b.size
+    if n == 0:
+        return np.zeros(0, dtype=np.int64)
+    nl, nw = int(i.max()) + 3, int(j.max()) + 3  # a margin: no neighbour wraps round
+    key = (b * nl + i + 1) * nw + j + 1
+    order = np.argsort(key, kind="stable")
+    sorted_key = key[order]
+    us, vs = [], []
+    for di, dj in ((0, 1), (1, -1), (1, 0), (1, 1)):  # each neighbour pair once
+        other = sorted_key + di * nw + dj
+        at = np.minimum(np.searchsorted(sorted_key, other), n - 1)
+        hit = sorted_key[at] == other
+        us.append(order[hit])
+        vs.append(order[at[hit]])
+    u, v = np.concatenate(us), np.concatenate(vs)
+    label = np.arange(n)
+    while True:  # each patch takes its least cell number; jumps make it take few rounds
+        low = label.copy()
+        np.minimum.at(low, u, label[v])
+        np.minimum.at(low, v, label[u])
+        low = low[low]
+        if np.array_equal(low, label):
             break
-        inner[...] = low
-    roots = inner[mask]
-    i, j = np.divmod(cells, nw)
-    lo_i, hi_i = np.full(big, nl), np.full(big, -1)
-    lo_j, hi_j = np.full(big, nw), np.full(big, -1)
-    np.minimum.at(lo_i, roots, i)
-    np.maximum.at(hi_i, roots, i)
-    np.minimum.at(lo_j, roots, j)
-    np.maximum.at(hi_j, roots, j)
+        label = low
+    lo_i, hi_i = np.full(n, np.iinfo(np.int64).max), np.full(n, -1)
+    lo_j, hi_j = np.full(n, np.iinfo(np.int64).max), np.full(n, -1)
+    np.minimum.at(lo_i, label, i)
+    np.maximum.at(hi_i, label, i)
+    np.minimum.at(lo_j, label, j)
+    np.maximum.at(hi_j, label, j)
     span = np.maximum(hi_i - lo_i, hi_j - lo_j) + 1
-    out = np.zeros(mask.shape, dtype=np.int64)
-    out[mask] = span[roots]
-    return out
+    return span[label]
 
 
 def min_filter_weighted(

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from core.grid_ops import dilate_cross, max_filter, patch_spans
+from core.grid_ops import dilate_cross, layer_patch_spans, max_filter
 from core.sampling_surface import CELL, INSET, InsideGrid
 
 PERSON_BIN = 0.1  # m of height
@@ -70,11 +70,16 @@ def person_sized(grid: InsideGrid) -> float | None:
     occ = np.zeros((nbins, nl, nw), dtype=bool)
     occ[zb, i, j] = True
     w = max(1, round(PERSON_WINDOW / CELL))
+    cb, ci, cj = np.nonzero(occ)
+    is_wide = layer_patch_spans(cb, ci, cj) * CELL >= PERSON_EXTENT
+    wide_bins = np.unique(cb[is_wide])
+    if wide_bins.size < PERSON_FILLED:
+        return None  # fewer bins hold a wide patch than a body fills: none is filled
+    wide = np.zeros((nbins, nl, nw), dtype=bool)
+    wide[cb[is_wide], ci[is_wide], cj[is_wide]] = True
     near = np.zeros((nbins + 2 * PERSON_SPAN, nl, nw), dtype=np.int32)
-    for b in range(nbins):  # height bins, not scan points
-        wide = occ[b] & (patch_spans(occ[b]) * CELL >= PERSON_EXTENT)
-        if wide.any():
-            near[PERSON_SPAN + b] = max_filter(wide, w)
+    for b in wide_bins.tolist():  # height bins, not scan points
+        near[PERSON_SPAN + b] = max_filter(wide[b], w)
     run = np.cumsum(near, axis=0)
     filled = run[PERSON_SPAN:] - run[:-PERSON_SPAN]  # bins holding one in each 6 in a row
     where = (filled >= PERSON_FILLED).any(axis=0)

@@ -54,13 +54,14 @@ def test_open_runs_is_the_binary_opening(run: int) -> None:
             np.testing.assert_array_equal(grid_ops.open_runs(mask, run), want)
 
 
-def test_patch_spans_are_the_labelled_patches_boxes() -> None:
-    for mask, _ in _grids(5):
-        labels, n = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
-        want = np.zeros(n + 1, dtype=np.int64)
-        for k, box in enumerate(ndimage.find_objects(labels), start=1):
-            want[k] = max(box[0].stop - box[0].start, box[1].stop - box[1].start)
-        np.testing.assert_array_equal(grid_ops.patch_spans(mask), want[labels])
+def _in_a_corner(seed: int):  # type: ignore[no-untyped-def]
+    """Masks whose True cells fill a small box of a big grid."""
+    rng = np.random.default_rng(seed)
+    for r0, c0, h, w in ((0, 0, 5, 4), (100, 20, 30, 9), (249, 41, 5, 5), (7, 0, 1, 46)):
+        mask = np.zeros((254, 46), dtype=bool)
+        mask[r0 : r0 + h, c0 : c0 + w] = rng.random((h, w)) < 0.5
+        mask[r0, c0] = True
+        yield mask, rng
 
 
 def test_min_filter_weighted_is_the_grey_erosion() -> None:
@@ -138,3 +139,25 @@ def test_min_filter_weighted_with_an_unmirrored_footprint_is_the_grey_erosion() 
             )
             got = grid_ops.min_filter_weighted(values, footprint, structure)
             np.testing.assert_array_equal(got, want)
+
+
+def _patch_spans(mask: np.ndarray) -> np.ndarray:
+    labels, n = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
+    want = np.zeros(n + 1, dtype=np.int64)
+    for k, box in enumerate(ndimage.find_objects(labels), start=1):
+        want[k] = max(box[0].stop - box[0].start, box[1].stop - box[1].start)
+    return want[labels]
+
+
+def test_layer_patch_spans_are_each_layers_labelled_patches_boxes() -> None:
+    rng = np.random.default_rng(12)
+    masks = [mask for mask, _ in list(_grids(12)) + list(_in_a_corner(12))]
+    for shape in {m.shape for m in masks}:
+        layers = np.stack([m for m in masks if m.shape == shape] + [np.zeros(shape, bool)])
+        layers = layers[rng.permutation(len(layers))]
+        b, i, j = np.nonzero(layers)
+        want = np.stack([_patch_spans(m) for m in layers])[b, i, j]
+        shuffle = rng.permutation(b.size)
+        got = grid_ops.layer_patch_spans(b[shuffle], i[shuffle], j[shuffle])
+        np.testing.assert_array_equal(got, want[shuffle])
+    assert grid_ops.layer_patch_spans(*np.zeros((3, 0), dtype=np.int64)).size == 0
