@@ -12,11 +12,16 @@ from scipy import ndimage
 from core import sampling_surface
 from core.sampling_surface import (
     CELL,
+    EDGE_BAND,
+    EDGE_BIN,
+    EDGE_POINTS,
+    EDGE_QUANTILE,
     CompartmentFrame,
     InsideGrid,
     _fill_nearest,
     clearance_at,
     inside_grid,
+    panel_edges,
 )
 
 
@@ -93,3 +98,34 @@ def test_the_inside_grid_is_the_one_every_fill_made_in_full_gives(
         np.testing.assert_array_equal(getattr(fast, name), getattr(slow, name), err_msg=name)
     if trim is not None:
         assert not fast.surf_n.any()  # the step that finds no grain was taken
+
+
+def _panel_edges_by_lexsort(z: np.ndarray, lw: np.ndarray, length: float) -> tuple[float, float]:
+    on = (lw[:, 1] >= EDGE_BAND[0]) & (lw[:, 1] <= EDGE_BAND[1])
+    on &= (lw[:, 0] >= 0.1 * length) & (lw[:, 0] <= 0.9 * length)
+    face = np.flatnonzero(on)
+    face = face[:: max(1, face.size // EDGE_POINTS)]
+    b = ((lw[face, 0] - 0.1 * length) // EDGE_BIN).astype(np.int64)
+    zf = z[face].astype(np.float64)
+    order = np.lexsort((zf, b))
+    b, zf = b[order], zf[order]
+    starts = np.flatnonzero(np.r_[True, b[1:] != b[:-1]])
+    counts = np.diff(np.r_[starts, b.size])
+    full = counts >= 10
+    low = starts[full] + (EDGE_QUANTILE * counts[full]).astype(np.int64)
+    high = starts[full] + ((1.0 - EDGE_QUANTILE) * counts[full]).astype(np.int64)
+    return float(np.median(zf[low])), float(np.median(zf[high]))
+
+
+def test_panel_edges_are_the_quantiles_a_lexsort_gives() -> None:
+    rng = np.random.default_rng(4)
+    frame = CompartmentFrame.from_corners(
+        np.array([0.0, 0.0]), np.array([2.4, 0.0]), np.array([0.0, 9.0])
+    )
+    for n, step in ((3000, 0.0), (60000, 0.0), (60000, 0.01)):
+        xy = rng.uniform([-0.1, -0.5], [0.1, 9.5], (n, 2)).astype(np.float32)
+        z = rng.uniform(1.0, 2.6, n).astype(np.float32)
+        if step:
+            z = (np.round(z / step) * step).astype(np.float32)  # many equal heights
+        lw = frame.to_lw(xy)
+        assert panel_edges(z, lw, frame) == _panel_edges_by_lexsort(z, lw, frame.length)
