@@ -153,10 +153,10 @@ def inside_grid(
     keep = (a >= INSET) & (a < INSET + nl * CELL) & (w >= INSET) & (w < INSET + nw * CELL)
     keep &= xyz[:, 2] > z_min
     k = np.flatnonzero(keep)
-    i = ((lw[k, 0] - INSET) / CELL).astype(np.int64).clip(0, nl - 1)  # truncation: all >= 0
-    j = ((lw[k, 1] - INSET) / CELL).astype(np.int64).clip(0, nw - 1)
+    i = ((a[k] - INSET) / CELL).astype(np.int64).clip(0, nl - 1)  # truncation: all >= 0
+    j = ((w[k] - INSET) / CELL).astype(np.int64).clip(0, nw - 1)
     idx = i * nw + j
-    z = xyz[k, 2].astype(np.float64)
+    z = xyz[:, 2][k].astype(np.float64)
     n = nl * nw
     zmin = np.full(n, np.inf)
     np.minimum.at(zmin, idx, z)
@@ -183,9 +183,10 @@ def inside_grid(
         level = np.where(valid, surf_sum / np.maximum(surf_n, 1), level)
         redo = lambda kept=level, valid=valid: _fill_nearest(kept, valid)  # noqa: E731
         level = _fill_nearest(level, valid, need=None if last else seen)
-    grain_lw = lw[k[near]].astype(np.float64)
+    grain, grain_idx = k[near], idx[near]
     surf_lw = np.stack(
-        [np.bincount(idx[near], weights=grain_lw[:, c], minlength=n) for c in (0, 1)], axis=-1
+        [np.bincount(grain_idx, weights=c[grain].astype(np.float64), minlength=n) for c in (a, w)],
+        axis=-1,
     ).reshape(nl, nw, 2)
     above = z - level.reshape(-1)[idx]
     high = np.flatnonzero(above > OBSTACLE_HEIGHT)
