@@ -243,7 +243,9 @@ def _slope_ground(low: np.ndarray, seen: np.ndarray, need: np.ndarray | None = N
     nl, nw = low.shape
     pad = np.full((nl + nl % 2, nw + nw % 2), np.inf)
     pad[:nl, :nw] = np.where(seen, low, np.inf)
-    coarse = pad.reshape(pad.shape[0] // 2, 2, pad.shape[1] // 2, 2).min(axis=(1, 3))
+    coarse = np.minimum(  # each 2 x 2 block's least (a min over short axes is slow)
+        np.minimum(pad[0::2, 0::2], pad[0::2, 1::2]), np.minimum(pad[1::2, 0::2], pad[1::2, 1::2])
+    )
     k = round(SLOPE_RADIUS / (2 * CELL))
     off = np.arange(-k, k + 1) * (2 * CELL)
     dist = np.hypot(*np.meshgrid(off, off, indexing="ij"))
