@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 _CHUNK = 1 << 21  # elements of the (rows, nw, nw) distance block made at once
+_DENSE_VOXELS = 1 << 23  # block_counts counts in a dense box of voxels up to this size
 
 
 def box_sum(values: np.ndarray, size: int) -> np.ndarray:
@@ -67,41 +68,44 @@ def open_runs(mask: np.ndarray, run: int) -> np.ndarray:
     return out
 
 
-def patch_spans(mask: np.ndarray) -> np.ndarray:
-    """Per cell of an 8-connected patch of True cells, the patch's larger bounding-box side in
-    cells (``label`` with a 3 x 3 structure and ``find_objects``); 0 outside the patches."""
-    nl, nw = mask.shape
-    cells = np.flatnonzero(mask)
-    if cells.size == 0:
-        return np.zeros(mask.shape, dtype=np.int64)
-    big = nl * nw
-    label = np.full((nl + 2, nw + 2), big, dtype=np.int64)
-    inner = label[1:-1, 1:-1]
-    inner[mask] = cells
-    while True:  # each patch takes its smallest cell index; jumps make it take few rounds
-        low = inner.copy()
-        for di in (-1, 0, 1):
-            for dj in (-1, 0, 1):
-                np.minimum(low, label[1 + di : nl + 1 + di, 1 + dj : nw + 1 + dj], out=low)
-        low[~mask] = big
-        flat = low[mask]
-        flat = low.reshape(-1)[flat]
-        low[mask] = flat
-        if np.array_equal(low, inner):
+def layer_patch_spans(b: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """Per True cell of a stack of boolean grids, given as distinct (layer, row, column) triples,
+    the larger bounding-box side in cells of its 8-connected patch in its layer (``label`` with
+    a 3 x 3 structure and ``find_objects``, layer by layer). Over the cells alone, all layers at
+    once: a layer of a big grid holds few."""
+    b, i, j = (np.asarray(a, dtype=np.int64) for a in (b, i, j))
+    n = b.size
+    if n == 0:
+        return np.zeros(0, dtype=np.int64)
+    nl, nw = int(i.max()) + 3, int(j.max()) + 3  # a margin: no neighbour wraps round
+    key = (b * nl + i + 1) * nw + j + 1
+    order = np.argsort(key, kind="stable")
+    sorted_key = key[order]
+    us, vs = [], []
+    for di, dj in ((0, 1), (1, -1), (1, 0), (1, 1)):  # each neighbour pair once
+        other = sorted_key + di * nw + dj
+        at = np.minimum(np.searchsorted(sorted_key, other), n - 1)
+        hit = sorted_key[at] == other
+        us.append(order[hit])
+        vs.append(order[at[hit]])
+    u, v = np.concatenate(us), np.concatenate(vs)
+    label = np.arange(n)
+    while True:  # each patch takes its least cell number; jumps make it take few rounds
+        low = label.copy()
+        np.minimum.at(low, u, label[v])
+        np.minimum.at(low, v, label[u])
+        low = low[low]
+        if np.array_equal(low, label):
             break
-        inner[...] = low
-    roots = inner[mask]
-    i, j = np.divmod(cells, nw)
-    lo_i, hi_i = np.full(big, nl), np.full(big, -1)
-    lo_j, hi_j = np.full(big, nw), np.full(big, -1)
-    np.minimum.at(lo_i, roots, i)
-    np.maximum.at(hi_i, roots, i)
-    np.minimum.at(lo_j, roots, j)
-    np.maximum.at(hi_j, roots, j)
+        label = low
+    lo_i, hi_i = np.full(n, np.iinfo(np.int64).max), np.full(n, -1)
+    lo_j, hi_j = np.full(n, np.iinfo(np.int64).max), np.full(n, -1)
+    np.minimum.at(lo_i, label, i)
+    np.maximum.at(hi_i, label, i)
+    np.minimum.at(lo_j, label, j)
+    np.maximum.at(hi_j, label, j)
     span = np.maximum(hi_i - lo_i, hi_j - lo_j) + 1
-    out = np.zeros(mask.shape, dtype=np.int64)
-    out[mask] = span[roots]
-    return out
+    return span[label]
 
 
 def min_filter_weighted(
@@ -113,10 +117,96 @@ def min_filter_weighted(
     nl, nw = values.shape
     pad = np.pad(values, ((ki, footprint.shape[0] - 1 - ki), (kj, footprint.shape[1] - 1 - kj)),
                  mode="edge")  # fmt: skip
+    if _mirrored(footprint, structure):
+        return _min_filter_mirrored(pad, footprint, structure, nl, nw)
     out = np.full(values.shape, np.inf, dtype=np.float64)
     for a, b in zip(*np.nonzero(footprint), strict=True):
         np.minimum(out, pad[a : a + nl, b : b + nw] - structure[a, b], out=out)
     return out
+
+
+def _mirrored(footprint: np.ndarray, structure: np.ndarray) -> bool:
+    """Whether the footprint and the structure on it are the same flipped up-down or left-right
+    (a disc and a cone are), exactly."""
+    if footprint.shape[0] % 2 == 0 or footprint.shape[1] % 2 == 0:
+        return False
+    s = np.where(footprint, structure, 0.0)
+    return bool(
+        np.array_equal(footprint, footprint[::-1]) and np.array_equal(footprint, footprint[:, ::-1])
+        and np.array_equal(s, s[::-1]) and np.array_equal(s, s[:, ::-1])
+    )  # fmt: skip
+
+
+def _min_filter_mirrored(
+    pad: np.ndarray, footprint: np.ndarray, structure: np.ndarray, nl: int, nw: int
+) -> np.ndarray:
+    """min_filter_weighted for a mirrored footprint: the four offsets (+-a, +-b) share one
+    structure value, so their values' least less it is each one's less it, least (rounding
+    keeps order): a quarter of the subtractions and the mins of two columns made once."""
+    ki, kj = footprint.shape[0] // 2, footprint.shape[1] // 2
+    pairs = [pad[:, kj : kj + nw]]
+    for b in range(1, kj + 1):
+        pairs.append(np.minimum(pad[:, kj + b : kj + b + nw], pad[:, kj - b : kj - b + nw]))
+    out = np.full((nl, nw), np.inf, dtype=np.float64)
+    for a in range(ki + 1):
+        for b in range(kj + 1):
+            if not footprint[ki + a, kj + b]:
+                continue
+            col = pairs[b]
+            q = col[ki + a : ki + a + nl]
+            if a:
+                q = np.minimum(q, col[ki - a : ki - a + nl])
+            np.minimum(out, q - structure[ki + a, kj + b], out=out)
+    return out
+
+
+def _column_nearest(valid: np.ndarray, dtype: type = np.int64) -> tuple[np.ndarray, np.ndarray]:
+    """Per cell, the nearest valid row in its own column (the lower one of two equally near)
+    and its squared distance; a column with no valid cell gets a distance farther than any
+    across the grid (int32 only where that plus a squared column distance fits)."""
+    nl, nw = valid.shape
+    rows = np.arange(nl)[:, None]
+    before = np.maximum.accumulate(np.where(valid, rows, -1), axis=0)
+    after = np.minimum.accumulate(np.where(valid, rows, nl)[::-1], axis=0)[::-1]
+    use_before = (before >= 0) & ((after >= nl) | (rows - before <= after - rows))
+    col_row = np.where(use_before, before, after)
+    far = nl * nl + nw * nw  # more than any (row, column) distance squared on the grid
+    if far + nw * nw >= 2**31:
+        dtype = np.int64
+    di = (col_row - rows).astype(dtype)
+    return col_row, np.where(col_row < nl, di * di, dtype(far))
+
+
+def _nearest_at(
+    col_row: np.ndarray, di2: np.ndarray, ci: np.ndarray, cj: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Row and column of the nearest valid cell to the cells (ci, cj), from _column_nearest:
+    the least key (squared distance over the column, the column in the low bits) is argmin's
+    choice, the lowest of equally near columns; int32 keys where they fit (3x faster)."""
+    nl, nw = di2.shape
+    bits = max(1, int(nw - 1).bit_length())
+    far = nl * nl + nw * nw  # _column_nearest's distance for a column with no valid cell
+    dtype = np.int32 if ((far + nw * nw) << bits) + nw < 2**31 else np.int64
+    j = np.arange(nw, dtype=dtype)
+    d2 = di2.astype(dtype, copy=False)
+    best = np.empty(ci.size, dtype=np.int64)
+    step = max(1, _CHUNK // max(nw, 1))
+    for k0 in range(0, ci.size, step):
+        a, b = ci[k0 : k0 + step], cj[k0 : k0 + step].astype(dtype)
+        dj = b[:, None] - j[None, :]
+        key = ((d2[a] + dj * dj) << bits) + j
+        best[k0 : k0 + step] = key.min(axis=1) & ((1 << bits) - 1)
+    return col_row[ci, best], best
+
+
+def nearest_valid_at(
+    valid: np.ndarray, ci: np.ndarray, cj: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """``nearest_valid(valid)`` read at the cells (ci, cj) only, the same cells chosen, for a
+    caller that reads a few of them. Needs a valid cell."""
+    ci, cj = np.asarray(ci, dtype=np.int64), np.asarray(cj, dtype=np.int64)
+    col_row, di2 = _column_nearest(valid)
+    return _nearest_at(col_row, di2, ci.reshape(-1), cj.reshape(-1))
 
 
 def nearest_valid(valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -124,38 +214,94 @@ def nearest_valid(valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     ``distance_transform_edt(~valid, return_indices=True)`` gives them: of equally near cells
     the one in the lowest column, and in it the lowest row. Needs a valid cell."""
     nl, nw = valid.shape
-    rows = np.arange(nl)[:, None]
-    before = np.maximum.accumulate(np.where(valid, rows, -1), axis=0)
-    after = np.minimum.accumulate(np.where(valid, rows, nl)[::-1], axis=0)[::-1]
-    use_before = (before >= 0) & ((after >= nl) | (rows - before <= after - rows))
-    col_row = np.where(use_before, before, after)  # nearest valid row in each column
-    di = (col_row - rows).astype(np.int64)
-    di2 = np.where(col_row < nl, di * di, np.int64(1) << 40)  # (row, j'); far: no valid cell
-    j = np.arange(nw)
-    dj2 = (j[:, None] - j[None, :]) ** 2  # (j, j')
+    col_row, di2 = _column_nearest(valid)
     fi, fj = np.nonzero(~valid)
     if 4 * fi.size < valid.size:  # mostly valid: only the cells to fill, a valid one is its own
-        ii, jj = np.broadcast_to(rows, (nl, nw)).copy(), np.broadcast_to(j, (nl, nw)).copy()
-        step = max(1, _CHUNK // max(nw, 1))
-        for k0 in range(0, fi.size, step):
-            ci, cj = fi[k0 : k0 + step], fj[k0 : k0 + step]
-            best = np.argmin(di2[ci] + dj2[cj], axis=1)  # the first of equals: lowest column
-            jj[ci, cj] = best
-            ii[ci, cj] = col_row[ci, best]
+        ii = np.broadcast_to(np.arange(nl)[:, None], (nl, nw)).copy()
+        jj = np.broadcast_to(np.arange(nw), (nl, nw)).copy()
+        ii[fi, fj], jj[fi, fj] = _nearest_at(col_row, di2, fi, fj)
         return ii, jj
-    jj = np.empty((nl, nw), dtype=np.int64)
+    # each squared distance shifted up with its column in the low bits: the least key is the
+    # least distance in the lowest column (argmin's choice), and a min over the leading axis
+    # of (column, row, column) blocks is several times faster than an argmin
+    bits = max(1, int(nw - 1).bit_length())
+    dtype = np.int32 if (nl * nl + 2 * nw * nw) << bits < 2**31 else np.int64
+    j = np.arange(nw, dtype=dtype)
+    key_t = (np.ascontiguousarray(di2.T, dtype=dtype) << bits) + j[:, None]  # (j', row)
+    dj2 = ((j[:, None] - j[None, :]) ** 2) << bits  # (j', j)
+    key = np.empty((nl, nw), dtype=dtype)
     step = max(1, _CHUNK // max(nw * nw, 1))
     for r0 in range(0, nl, step):
         r = slice(r0, min(nl, r0 + step))
-        jj[r] = np.argmin(di2[r][:, None, :] + dj2[None], axis=2)
+        np.min(key_t[:, r, None] + dj2[:, None, :], axis=0, out=key[r])
+    jj = (key & ((1 << bits) - 1)).astype(np.int64)
     return np.take_along_axis(col_row, jj, axis=1), jj
+
+
+def distance_at(features: np.ndarray, ci: np.ndarray, cj: np.ndarray) -> np.ndarray:
+    """``distance_to(features)`` read at the cells (ci, cj) only (any shape), the same values,
+    for a caller that reads a few cells. Needs a True cell."""
+    ci, cj = np.asarray(ci, dtype=np.int64), np.asarray(cj, dtype=np.int64)
+    _, di2 = _column_nearest(features)
+    j = np.arange(di2.shape[1])
+    a, b = ci.reshape(-1), cj.reshape(-1)
+    d2 = np.empty(a.size, dtype=di2.dtype)
+    step = max(1, _CHUNK // max(j.size, 1))
+    for k0 in range(0, a.size, step):
+        dj = b[k0 : k0 + step, None] - j[None, :]
+        np.min(di2[a[k0 : k0 + step]] + dj * dj, axis=1, out=d2[k0 : k0 + step])
+    return np.sqrt(d2.astype(np.float64)).reshape(ci.shape)
 
 
 def distance_to(features: np.ndarray) -> np.ndarray:
     """Per cell, the Euclidean distance in cells to the nearest True cell of ``features``
     (``distance_transform_edt(~features)``). Needs a True cell."""
-    ii, jj = nearest_valid(features)
     nl, nw = features.shape
-    di = (ii - np.arange(nl)[:, None]).astype(np.float64)
-    dj = (jj - np.arange(nw)[None, :]).astype(np.float64)
-    return np.sqrt(di * di + dj * dj)
+    if 4 * (features.size - np.count_nonzero(features)) < features.size:
+        ii, jj = nearest_valid(features)  # only the few cells to fill
+        di = (ii - np.arange(nl)[:, None]).astype(np.float64)
+        dj = (jj - np.arange(nw)[None, :]).astype(np.float64)
+        return np.sqrt(di * di + dj * dj)
+    # the least squared distance over the columns, not which column: a min over the leading
+    # axis of (column, row, column) blocks is several times faster than an argmin
+    _, di2 = _column_nearest(features, np.int32)
+    j = np.arange(nw, dtype=di2.dtype)
+    dj2 = (j[:, None] - j[None, :]) ** 2  # (j', j)
+    d2t = np.ascontiguousarray(di2.T)  # (j', row)
+    d2 = np.empty((nl, nw), dtype=di2.dtype)
+    step = max(1, _CHUNK // max(nw * nw, 1))
+    for r0 in range(0, nl, step):
+        r = slice(r0, min(nl, r0 + step))
+        np.min(d2t[:, r, None] + dj2[:, None, :], axis=0, out=d2[r])
+    return np.sqrt(d2.astype(np.float64))
+
+
+def block_counts(v: np.ndarray) -> np.ndarray:
+    """Per point of integer voxels (P, 3), the points in the 3 x 3 x 3 voxels around its own,
+    itself included: summed along each axis in turn over a dense box of the voxels (three
+    lookups a point), or by 27 searches in the sorted voxels when the box would be too big."""
+    cols = [v[:, c] - (v[:, c].min() - 1) for c in range(3)]  # a margin of one voxel round
+    span = [int(c.max()) + 2 for c in cols]  # (column by column: a reduction over a narrow
+    key = (cols[0] * span[1] + cols[1]) * span[2] + cols[2]  # array's rows is slow)
+    if span[0] * span[1] * span[2] <= _DENSE_VOXELS:
+        uniq, counts = np.unique(key, return_counts=True)
+        dtype = np.int16 if len(key) < 2**15 else np.int32  # no sum exceeds the points
+        c = np.zeros(span[0] * span[1] * span[2], dtype=dtype)
+        c[uniq] = counts
+        s = np.empty_like(c)
+        for step in (1, span[2]):  # a neighbour one voxel along the axis, then the next
+            s[:] = c
+            s[step:] += c[:-step]
+            s[:-step] += c[step:]
+            c, s = s, c
+        step = span[1] * span[2]
+        return c[key - step].astype(np.int64) + c[key] + c[key + step]
+    uniq, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+    total = np.zeros(len(uniq), dtype=np.int64)
+    for di in (-1, 0, 1):  # the 27 voxels of the block, not scan points
+        for dj in (-1, 0, 1):
+            for dk in (-1, 0, 1):
+                other = uniq + (di * span[1] + dj) * span[2] + dk
+                at = np.minimum(np.searchsorted(uniq, other), len(uniq) - 1)
+                total += np.where(uniq[at] == other, counts[at], 0)
+    return total[inverse]

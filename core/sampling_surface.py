@@ -9,7 +9,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.grid_ops import box_sum, distance_to, min_filter_weighted, nearest_valid
+from core.grid_ops import (
+    block_counts,
+    box_sum,
+    distance_at,
+    distance_to,
+    min_filter_weighted,
+    nearest_valid,
+    nearest_valid_at,
+)
 
 CELL = 0.05  # m, grid cell along the length and the width
 INSET = 0.10  # m in from the outline: the panels and their rims are not the inside
@@ -52,17 +60,20 @@ class CompartmentFrame:
         )
 
     def to_lw(self, xy: np.ndarray) -> np.ndarray:
-        """(N, 2) site xy -> (N, 2) l, w metres, in the input's float type."""
+        """(N, 2) site xy -> (N, 2) l, w metres, in the input's float type; each column
+        contiguous (Fortran order), as the masks over millions of points read them."""
         inv = np.linalg.inv(np.column_stack([self.el, self.ew]))
         m = (inv * np.array([[self.length], [self.width]])).T.astype(xy.dtype)
         dx = xy[:, 0] - xy.dtype.type(self.c1[0])
         dy = xy[:, 1] - xy.dtype.type(self.c1[1])
-        out = np.empty((xy.shape[0], 2), dtype=xy.dtype)
-        np.multiply(dx, m[0, 0], out=out[:, 0])
-        out[:, 0] += dy * m[1, 0]
-        np.multiply(dx, m[0, 1], out=out[:, 1])
-        out[:, 1] += dy * m[1, 1]
-        return out
+        out = np.empty((2, xy.shape[0]), dtype=xy.dtype)
+        part = np.multiply(dy, m[1, 0])
+        np.multiply(dx, m[0, 0], out=out[0])
+        out[0] += part
+        np.multiply(dy, m[1, 1], out=part)
+        np.multiply(dx, m[0, 1], out=out[1])
+        out[1] += part
+        return out.T
 
     def to_xy(self, lw: np.ndarray) -> np.ndarray:
         lw = np.asarray(lw, dtype=np.float64)
@@ -75,8 +86,8 @@ class InsideGrid:
 
     ``ground`` (nl, nw) the grain surface's lower envelope (every cell, filled); ``surf_sum`` and
     ``surf_n`` the grain points' heights summed and counted per cell; ``obstacle`` the cells
-    something stands in; ``clearance`` metres from each cell's centre to the nearest obstacle
-    cell's centre (inf: none); ``returns`` the points above the floor per cell.
+    something stands in (clearance_at: how far from them); ``returns`` the points above the
+    floor per cell.
     """
 
     frame: CompartmentFrame
@@ -85,7 +96,6 @@ class InsideGrid:
     surf_n: np.ndarray
     surf_lw: np.ndarray  # (nl, nw, 2) the grain points' l and w summed per cell
     obstacle: np.ndarray
-    clearance: np.ndarray
     obstacle_lw: np.ndarray  # (P, 2) the obstacle points, l, w metres
     obstacle_h: np.ndarray  # (P,) their height above the grain surface
     obstacle_z: np.ndarray  # (P,) their height in the site frame
@@ -143,10 +153,10 @@ def inside_grid(
     keep = (a >= INSET) & (a < INSET + nl * CELL) & (w >= INSET) & (w < INSET + nw * CELL)
     keep &= xyz[:, 2] > z_min
     k = np.flatnonzero(keep)
-    i = ((lw[k, 0] - INSET) / CELL).astype(np.int64).clip(0, nl - 1)  # truncation: all >= 0
-    j = ((lw[k, 1] - INSET) / CELL).astype(np.int64).clip(0, nw - 1)
+    i = ((a[k] - INSET) / CELL).astype(np.int64).clip(0, nl - 1)  # truncation: all >= 0
+    j = ((w[k] - INSET) / CELL).astype(np.int64).clip(0, nw - 1)
     idx = i * nw + j
-    z = xyz[k, 2].astype(np.float64)
+    z = xyz[:, 2][k].astype(np.float64)
     n = nl * nw
     zmin = np.full(n, np.inf)
     np.minimum.at(zmin, idx, z)
@@ -154,21 +164,29 @@ def inside_grid(
     if not seen.any():
         empty = np.zeros((nl, nw))
         return InsideGrid(frame, empty, empty, empty, np.zeros((nl, nw, 2)), empty.astype(bool),
-                          np.full((nl, nw), np.inf), np.zeros((0, 2)), np.zeros(0),
-                          np.zeros(0), np.zeros((nl, nw)))  # fmt: skip
-    ground = _slope_ground(np.where(seen, zmin.reshape(nl, nw), 0.0), seen)
+                          np.zeros((0, 2)), np.zeros(0), np.zeros(0),
+                          np.zeros((nl, nw)))  # fmt: skip
+    low = np.where(seen, zmin.reshape(nl, nw), 0.0)
     # the surface's own level (the envelope is the noise's low side), then only the points near
-    # that level: a post's foot or a sack's edge just above the band does not lift it
-    level = ground + 0.5 * SURFACE_BAND
-    for band in (0.5 * SURFACE_BAND, SURFACE_TRIM):
+    # that level: a post's foot or a sack's edge just above the band does not lift it. Each
+    # step but the last is read only in the cells with points, unless the next step finds no
+    # grain at all and keeps it everywhere (then it is made again in every cell)
+    level = _slope_ground(low, seen, need=seen) + 0.5 * SURFACE_BAND
+    redo = lambda: _slope_ground(low, seen) + 0.5 * SURFACE_BAND  # noqa: E731
+    for band, last in ((0.5 * SURFACE_BAND, False), (SURFACE_TRIM, True)):
         near = np.abs(z - level.reshape(-1)[idx]) <= band
         surf_sum = np.bincount(idx[near], weights=z[near], minlength=n).reshape(nl, nw)
         surf_n = np.bincount(idx[near], minlength=n).reshape(nl, nw).astype(np.float64)
-        level = np.where(surf_n > 0, surf_sum / np.maximum(surf_n, 1), level)
-        level = _fill_nearest(level, surf_n > 0)
-    grain_lw = lw[k[near]].astype(np.float64)
+        valid = surf_n > 0
+        if not valid.any():
+            level = redo()
+        level = np.where(valid, surf_sum / np.maximum(surf_n, 1), level)
+        redo = lambda kept=level, valid=valid: _fill_nearest(kept, valid)  # noqa: E731
+        level = _fill_nearest(level, valid, need=None if last else seen)
+    grain, grain_idx = k[near], idx[near]
     surf_lw = np.stack(
-        [np.bincount(idx[near], weights=grain_lw[:, c], minlength=n) for c in (0, 1)], axis=-1
+        [np.bincount(grain_idx, weights=c[grain].astype(np.float64), minlength=n) for c in (a, w)],
+        axis=-1,
     ).reshape(nl, nw, 2)
     above = z - level.reshape(-1)[idx]
     high = np.flatnonzero(above > OBSTACLE_HEIGHT)
@@ -183,7 +201,6 @@ def inside_grid(
         surf_n=surf_n,
         surf_lw=surf_lw,
         obstacle=obstacle,
-        clearance=_clearance(obstacle),
         obstacle_lw=high_lw[linked].astype(np.float64),
         obstacle_h=above[solid],
         obstacle_z=z[solid],
@@ -198,36 +215,37 @@ def _linked(p: np.ndarray, min_points: int = OBSTACLE_MIN_POINTS) -> np.ndarray:
     do not)."""
     if len(p) <= min_points:
         return np.zeros(len(p), dtype=bool)
-    v = np.floor(p / CELL).astype(np.int64)
-    v -= v.min(axis=0) - 1
-    span = v.max(axis=0) + 2
-    key = (v[:, 0] * span[1] + v[:, 1]) * span[2] + v[:, 2]
-    uniq, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
-    total = np.zeros(len(uniq), dtype=np.int64)
-    for di in (-1, 0, 1):  # the 27 voxels of the block, not scan points
-        for dj in (-1, 0, 1):
-            for dk in (-1, 0, 1):
-                other = uniq + (di * span[1] + dj) * span[2] + dk
-                at = np.minimum(np.searchsorted(uniq, other), len(uniq) - 1)
-                total += np.where(uniq[at] == other, counts[at], 0)
-    return total[inverse] > min_points  # the count includes the point itself
+    return block_counts(np.floor(p / CELL).astype(np.int64)) > min_points  # itself included
 
 
-def _fill_nearest(values: np.ndarray, valid: np.ndarray) -> np.ndarray:
+def _fill_nearest(
+    values: np.ndarray, valid: np.ndarray, need: np.ndarray | None = None
+) -> np.ndarray:
+    """Each invalid cell takes its nearest valid cell's value; with ``need``, only the cells
+    needed (the others keep theirs: no one reads them)."""
     if valid.all() or not valid.any():
         return values.copy()
-    ii, jj = nearest_valid(valid)
-    return values[ii, jj]
+    if need is None:
+        ii, jj = nearest_valid(valid)
+        return values[ii, jj]
+    out = values.copy()
+    fi, fj = np.nonzero(need & ~valid)
+    if fi.size:
+        ii, jj = nearest_valid_at(valid, fi, fj)
+        out[fi, fj] = values[ii, jj]
+    return out
 
 
-def _slope_ground(low: np.ndarray, seen: np.ndarray) -> np.ndarray:
+def _slope_ground(low: np.ndarray, seen: np.ndarray, need: np.ndarray | None = None) -> np.ndarray:
     """Slope-based filter (Vosselman 2000): a cell whose lowest point is higher than a seen cell
     within SLOPE_RADIUS allows (its height + SLOPE x distance + STEP0) stands on the surface, not
     in it; tested on cells twice as coarse, so a shadowed strip does not hide the grain beside."""
     nl, nw = low.shape
     pad = np.full((nl + nl % 2, nw + nw % 2), np.inf)
     pad[:nl, :nw] = np.where(seen, low, np.inf)
-    coarse = pad.reshape(pad.shape[0] // 2, 2, pad.shape[1] // 2, 2).min(axis=(1, 3))
+    coarse = np.minimum(  # each 2 x 2 block's least (a min over short axes is slow)
+        np.minimum(pad[0::2, 0::2], pad[0::2, 1::2]), np.minimum(pad[1::2, 0::2], pad[1::2, 1::2])
+    )
     k = round(SLOPE_RADIUS / (2 * CELL))
     off = np.arange(-k, k + 1) * (2 * CELL)
     dist = np.hypot(*np.meshgrid(off, off, indexing="ij"))
@@ -236,8 +254,8 @@ def _slope_ground(low: np.ndarray, seen: np.ndarray) -> np.ndarray:
     allowed = np.repeat(np.repeat(envelope, 2, axis=0), 2, axis=1)[:nl, :nw] + STEP0 + CELL * SLOPE
     kept = seen & (low <= allowed)
     if not kept.any():
-        return _fill_nearest(low, seen)
-    return _fill_nearest(low, kept)
+        return _fill_nearest(low, seen, need)
+    return _fill_nearest(low, kept, need)
 
 
 def surface_at(
@@ -270,9 +288,12 @@ def surface_at(
     return np.where(n > 0, s / m, np.nan), n, off_centre
 
 
-def clearance_map(grid: InsideGrid) -> np.ndarray:
-    """Per cell, metres from its centre to the nearest obstacle cell's centre (inf: none)."""
-    return grid.clearance
+def clearance_at(grid: InsideGrid, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """Metres from the centres of the cells (i, j) to the nearest obstacle cell's centre (inf:
+    none); read where the places are, not made for every cell."""
+    if not grid.obstacle.any():
+        return np.full(np.shape(i), np.inf)
+    return distance_at(grid.obstacle, i, j) * CELL
 
 
 def unseen_ground(grid: InsideGrid) -> tuple[np.ndarray, np.ndarray]:
@@ -305,12 +326,6 @@ def seen_around(grid: InsideGrid, keep_out: float) -> np.ndarray:
     return distance_to(shadow) * CELL - CELL * np.sqrt(2.0) - gap > keep_out
 
 
-def _clearance(obstacle: np.ndarray) -> np.ndarray:
-    if not obstacle.any():
-        return np.full(obstacle.shape, np.inf)
-    return distance_to(obstacle) * CELL
-
-
 def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> float | None:
     """Height of the scanned side panel's lower edge (see panel_edges)."""
     edges = panel_edges(z, lw, frame)
@@ -334,9 +349,11 @@ def panel_edges(
         return None
     face = face[:: max(1, face.size // EDGE_POINTS)]
     b = ((lw[face, 0] - 0.1 * frame.length) // EDGE_BIN).astype(np.int64)
-    z = z[face].astype(np.float64)
-    order = np.lexsort((z, b))
-    b, z = b[order], z[order]
+    z = z[face]
+    by_z = np.argsort(z)  # then by bin, stable: lexsort's (bin, height) order, 5x faster
+    small = np.int16 if b.size == 0 or b.max() < 2**15 else np.int64
+    order = by_z[np.argsort(b[by_z].astype(small), kind="stable")]
+    b, z = b[order], z[order].astype(np.float64)
     starts = np.flatnonzero(np.r_[True, b[1:] != b[:-1]])
     counts = np.diff(np.r_[starts, b.size])
     full = counts >= 10

@@ -54,13 +54,14 @@ def test_open_runs_is_the_binary_opening(run: int) -> None:
             np.testing.assert_array_equal(grid_ops.open_runs(mask, run), want)
 
 
-def test_patch_spans_are_the_labelled_patches_boxes() -> None:
-    for mask, _ in _grids(5):
-        labels, n = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
-        want = np.zeros(n + 1, dtype=np.int64)
-        for k, box in enumerate(ndimage.find_objects(labels), start=1):
-            want[k] = max(box[0].stop - box[0].start, box[1].stop - box[1].start)
-        np.testing.assert_array_equal(grid_ops.patch_spans(mask), want[labels])
+def _in_a_corner(seed: int):  # type: ignore[no-untyped-def]
+    """Masks whose True cells fill a small box of a big grid."""
+    rng = np.random.default_rng(seed)
+    for r0, c0, h, w in ((0, 0, 5, 4), (100, 20, 30, 9), (249, 41, 5, 5), (7, 0, 1, 46)):
+        mask = np.zeros((254, 46), dtype=bool)
+        mask[r0 : r0 + h, c0 : c0 + w] = rng.random((h, w)) < 0.5
+        mask[r0, c0] = True
+        yield mask, rng
 
 
 def test_min_filter_weighted_is_the_grey_erosion() -> None:
@@ -91,3 +92,72 @@ def test_nearest_valid_and_distance_are_the_distance_transforms() -> None:
         np.testing.assert_array_equal(got_i, ii)
         np.testing.assert_array_equal(got_j, jj)
         np.testing.assert_array_equal(grid_ops.distance_to(valid), dist)
+
+
+def test_nearest_valid_and_distance_at_some_cells_are_the_whole_grids_there() -> None:
+    rng = np.random.default_rng(8)
+    regular = np.zeros((30, 12), dtype=bool)
+    regular[::4, ::3] = True
+    for valid in [mask for mask, _ in _grids(8)] + [regular]:
+        if not valid.any():
+            continue
+        dist, (ii, jj) = ndimage.distance_transform_edt(~valid, return_indices=True)
+        ci = rng.integers(0, valid.shape[0], 50)
+        cj = rng.integers(0, valid.shape[1], 50)
+        got_i, got_j = grid_ops.nearest_valid_at(valid, ci, cj)
+        np.testing.assert_array_equal(got_i, ii[ci, cj])
+        np.testing.assert_array_equal(got_j, jj[ci, cj])
+        shaped = grid_ops.distance_at(valid, ci.reshape(5, 10), cj.reshape(5, 10))
+        np.testing.assert_array_equal(shaped, dist[ci, cj].reshape(5, 10))
+
+
+@pytest.mark.parametrize("dense", [True, False])
+def test_block_counts_are_the_points_in_the_27_voxels_around(
+    monkeypatch: pytest.MonkeyPatch, dense: bool
+) -> None:
+    if not dense:
+        monkeypatch.setattr(grid_ops, "_DENSE_VOXELS", 0)
+    rng = np.random.default_rng(9)
+    for n, extent in ((1, 3), (50, 4), (400, 12), (300, 200)):
+        v = rng.integers(-extent, extent, (n, 3)) + rng.integers(-50, 50, 3)
+        near = (np.abs(v[:, None, :] - v[None, :, :]) <= 1).all(axis=2)
+        np.testing.assert_array_equal(grid_ops.block_counts(v), near.sum(axis=1))
+
+
+def test_min_filter_weighted_with_an_unmirrored_footprint_is_the_grey_erosion() -> None:
+    rng = np.random.default_rng(10)
+    for footprint, structure in (
+        (rng.random((5, 5)) < 0.6, rng.normal(size=(5, 5))),  # no symmetry
+        (np.ones((4, 3), dtype=bool), np.zeros((4, 3))),  # even: no centre row
+        (np.ones((3, 3), dtype=bool), np.array([[0.0, 1, 0], [1, 0, 1], [0, 1, 0.5]])),
+    ):
+        footprint[footprint.shape[0] // 2, footprint.shape[1] // 2] = True
+        for mask, rng2 in _grids(11):
+            values = np.where(mask, np.inf, rng2.normal(0.0, 1.0, mask.shape))
+            want = ndimage.grey_erosion(
+                values, footprint=footprint, structure=structure, mode="nearest"
+            )
+            got = grid_ops.min_filter_weighted(values, footprint, structure)
+            np.testing.assert_array_equal(got, want)
+
+
+def _patch_spans(mask: np.ndarray) -> np.ndarray:
+    labels, n = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
+    want = np.zeros(n + 1, dtype=np.int64)
+    for k, box in enumerate(ndimage.find_objects(labels), start=1):
+        want[k] = max(box[0].stop - box[0].start, box[1].stop - box[1].start)
+    return want[labels]
+
+
+def test_layer_patch_spans_are_each_layers_labelled_patches_boxes() -> None:
+    rng = np.random.default_rng(12)
+    masks = [mask for mask, _ in list(_grids(12)) + list(_in_a_corner(12))]
+    for shape in {m.shape for m in masks}:
+        layers = np.stack([m for m in masks if m.shape == shape] + [np.zeros(shape, bool)])
+        layers = layers[rng.permutation(len(layers))]
+        b, i, j = np.nonzero(layers)
+        want = np.stack([_patch_spans(m) for m in layers])[b, i, j]
+        shuffle = rng.permutation(b.size)
+        got = grid_ops.layer_patch_spans(b[shuffle], i[shuffle], j[shuffle])
+        np.testing.assert_array_equal(got, want[shuffle])
+    assert grid_ops.layer_patch_spans(*np.zeros((3, 0), dtype=np.int64)).size == 0
