@@ -133,19 +133,18 @@ def split_columns(
     return xyz, fields
 
 
-def box_indices(
-    xyz: np.ndarray, lo: np.ndarray, hi: np.ndarray, chunk: int = 262_144
-) -> np.ndarray:
+def box_indices(xyz: np.ndarray, lo: np.ndarray, hi: np.ndarray, chunk: int = 65_536) -> np.ndarray:
     """Indices of the (N, 3) points inside the axis-aligned box [lo, hi], in cache-sized chunks
-    (a full-scan boolean per comparison costs more than the comparisons)."""
+    (a full-scan boolean per comparison costs more than the comparisons). Each axis after the
+    first is tested only on the points the ones before kept, one column at a time: gathering
+    whole rows of the fifth or so of a scan that passes the first test cost more than the test."""
     centre = ((np.asarray(lo) + np.asarray(hi)) / 2).astype(np.float32)
     half = ((np.asarray(hi) - np.asarray(lo)) / 2).astype(np.float32)
     parts = []
     for start in range(0, xyz.shape[0], chunk):
         block = xyz[start : start + chunk]
         sel = np.flatnonzero(np.abs(block[:, 0] - centre[0]) <= half[0])
-        rest = block[sel]
-        m = np.abs(rest[:, 1] - centre[1]) <= half[1]
-        m &= np.abs(rest[:, 2] - centre[2]) <= half[2]
-        parts.append(sel[m] + start)
+        sel = sel[np.abs(block[sel, 1] - centre[1]) <= half[1]]
+        sel = sel[np.abs(block[sel, 2] - centre[2]) <= half[2]]
+        parts.append(sel + start)
     return np.concatenate(parts) if parts else np.empty(0, dtype=np.int64)

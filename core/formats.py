@@ -4,6 +4,7 @@ same rules."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -15,8 +16,9 @@ from core.pcd import read_pcd
 from core.reasons import M_SCAN_IN_FILE, M_SCAN_NOT_FOUND
 
 
-def load_cloud(path: str | Path) -> Cloud:
-    """Read a scan file (PCD, PLY, LAS/LAZ, .npy, .npz) by extension; ScanError if unusable."""
+def load_cloud(path: str | Path, *, fields: bool = True) -> Cloud:
+    """Read a scan file (PCD, PLY, LAS/LAZ, .npy, .npz) by extension; ScanError if unusable.
+    ``fields=False``: the points only, no intensity, ring or time (a locate reads none)."""
     path = Path(path)
     readers = {
         ".pcd": read_pcd,
@@ -40,7 +42,7 @@ def load_cloud(path: str | Path) -> Cloud:
     if path.is_dir():
         raise ScanError(f"{path}: is a folder, not a scan file")
     try:
-        cloud = reader(path)
+        cloud = read_pcd(path, fields=fields) if reader is read_pcd else reader(path)
     except ScanError as err:
         msg = str(err)
         if msg.startswith(str(path)):
@@ -54,7 +56,7 @@ def load_cloud(path: str | Path) -> Cloud:
         raise ScanError(f"{path}: malformed scan file ({type(err).__name__}: {err})") from err
     if len(cloud) == 0:
         raise ScanError(f"{path}: scan holds no finite points")
-    return cloud
+    return cloud if fields or not cloud.fields else replace(cloud, fields={})
 
 
 # ---------------------------------------------------------------- PLY

@@ -11,10 +11,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from core.cloud import make_cloud
+from core.cloud import Cloud, make_cloud
 from core.errors import ScanError
 from core.formats import load_cloud
-from core.pcd import WRITE_CHUNK, save_pcd
+from core.pcd import READ_CHUNK, WRITE_CHUNK, save_pcd
 
 
 def _cloud(n: int = 500, seed: int = 3):
@@ -57,6 +57,50 @@ def test_binary_pcd_written_in_chunks_round_trips(tmp_path: Path, n: int) -> Non
     np.testing.assert_array_equal(back.xyz, cloud.xyz)
     for name in ("intensity", "ring", "time"):
         np.testing.assert_array_equal(back.fields[name], cloud.fields[name])
+
+
+@pytest.mark.parametrize("encoding", ["binary", "ascii", "binary_compressed"])
+def test_points_only_read_matches_the_full_read(tmp_path: Path, encoding: str) -> None:
+    """``fields=False`` (what a locate reads) gives the full read's points bit for bit, its
+    dropped count and metadata, over several read chunks and a partial last one."""
+    n = 2 * READ_CHUNK + 17 if encoding != "ascii" else 500
+    cloud = _cloud(n, seed=5)
+    xyz = cloud.xyz.copy()
+    xyz[[3, n - 2], [0, 2]] = np.nan  # dropped in both reads
+    cloud = Cloud(xyz=xyz, fields=cloud.fields, metadata=cloud.metadata)  # as a file may hold
+    path = tmp_path / "scan.pcd"
+    save_pcd(path, cloud, encoding=encoding)
+    full = load_cloud(path)
+    only = load_cloud(path, fields=False)
+    assert only.fields == {} and full.fields
+    np.testing.assert_array_equal(only.xyz, full.xyz)
+    assert only.xyz.dtype == np.float32 and only.xyz.flags.c_contiguous
+    assert only.dropped_nonfinite == full.dropped_nonfinite == 2
+    assert only.metadata == full.metadata and only.source == full.source
+
+
+def test_points_only_read_of_other_formats_drops_the_fields(tmp_path: Path) -> None:
+    path = tmp_path / "scan.npz"
+    cloud = _cloud(50)
+    np.savez(path, xyz=cloud.xyz, intensity=cloud.fields["intensity"])
+    only = load_cloud(path, fields=False)
+    assert only.fields == {}
+    np.testing.assert_array_equal(only.xyz, load_cloud(path).xyz)
+
+
+def test_points_only_read_of_a_file_cut_while_read_is_a_scan_error(tmp_path: Path) -> None:
+    """The size is checked before the read; a file cut short during it still says so."""
+    from core.pcd import _parse_pcd_header, _read_binary_xyz, _read_pcd_head
+
+    path = tmp_path / "scan.pcd"
+    save_pcd(path, _cloud(READ_CHUNK + 10))
+    with open(path, "rb") as fh:
+        header = _parse_pcd_header(_read_pcd_head(fh))
+    cut = tmp_path / "cut.pcd"
+    cut.write_bytes(path.read_bytes()[: header.data_offset + 26 * (READ_CHUNK + 3) + 5])
+    with open(cut, "rb") as fh, pytest.raises(ScanError, match="file holds 16387"):
+        fh.seek(header.data_offset)
+        _read_binary_xyz(fh, header)
 
 
 def test_non_finite_points_are_dropped_and_counted(tmp_path: Path) -> None:
@@ -198,9 +242,10 @@ def _pcd_bytes() -> bytes:
     pos=st.integers(0, 2000),
     junk=st.binary(max_size=40),
     ext=st.sampled_from([".pcd", ".ply", ".npy", ".npz", ".las"]),
+    fields=st.booleans(),
 )
 def test_fuzzed_scan_files_raise_only_scan_error(
-    tmp_path: Path, cut: int, pos: int, junk: bytes, ext: str
+    tmp_path: Path, cut: int, pos: int, junk: bytes, ext: str, fields: bool
 ) -> None:
     base = (
         _pcd_bytes()
@@ -217,7 +262,7 @@ def test_fuzzed_scan_files_raise_only_scan_error(
     path = tmp_path / f"f{ext}"
     path.write_bytes(data)
     try:
-        cloud = load_cloud(path)
+        cloud = load_cloud(path, fields=fields)
     except ScanError:
         return
     assert cloud.xyz.shape[1] == 3 and np.isfinite(cloud.xyz).all()

@@ -185,7 +185,7 @@ def run(args: argparse.Namespace) -> int:
         _drop_previous_result(args.json)
     site = load_site(args.site)
     t0 = time.perf_counter()
-    cloud = load_cloud(args.scan)
+    cloud = load_cloud(args.scan, fields=args.record)  # a run recorded keeps the fields
     load_time = time.perf_counter() - t0
     result = locate(cloud, site)
     result.timings["load"] = load_time  # the file read is a stage of this command too
