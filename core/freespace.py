@@ -126,15 +126,21 @@ def _wall_bins(
         return None
     s_p = pts @ n - float(s_xy @ n)  # each return's, same sign as s_a: on the scanner's side
     depth = (s_p - s_a) * np.sign(s_a)  # > 0 behind the wall as seen from the scanner
-    lam = np.divide(s_a, s_p, out=np.full_like(s_p, 2.0), where=np.abs(s_p) > 1e-6)
-    t = float((s_xy - a) @ d) + lam * (pts @ d - float(s_xy @ d))
-    zc = s_z + lam * (zz - s_z)
-    in_wall = (t >= clearance) & (t <= length - clearance)
-    through = in_wall & (depth > m.carve_depth) & (lam > 0) & (lam < 1)
-    through &= (zc >= z_lo) & (zc <= z_hi)
-    t_p = pts @ d - float(a @ d)
-    on = (np.abs(depth) <= m.carve_depth) & (zz >= z_lo) & (zz <= z_hi)
-    on &= (t_p >= clearance) & (t_p <= length - clearance)
+    p_d = pts @ d
+    # each test on the returns the ones before kept (most lie nowhere near the wall)
+    idx = np.flatnonzero(depth > m.carve_depth)
+    s_b = s_p[idx]
+    lam = np.divide(s_a, s_b, out=np.full_like(s_b, 2.0), where=np.abs(s_b) > 1e-6)
+    crossed = (lam > 0) & (lam < 1)
+    idx, lam = idx[crossed], lam[crossed]
+    t = float((s_xy - a) @ d) + lam * (p_d[idx] - float(s_xy @ d))
+    zc = s_z + lam * (zz[idx] - s_z)
+    through = (t >= clearance) & (t <= length - clearance) & (zc >= z_lo) & (zc <= z_hi)
+    idx = np.flatnonzero(np.abs(depth) <= m.carve_depth)
+    z_on = zz[idx]
+    idx = idx[(z_on >= z_lo) & (z_on <= z_hi)]
+    t_p = p_d[idx] - float(a @ d)
+    on = (t_p >= clearance) & (t_p <= length - clearance)
     nb = int(np.ceil(length / BIN))
     h_t = np.bincount((t[through] / BIN).astype(np.int64), minlength=nb)[:nb]
     h_o = np.bincount((t_p[on] / BIN).astype(np.int64), minlength=nb)[:nb]

@@ -162,13 +162,16 @@ def cross_wall_before_end(
     cells = np.unique(bins * n_sub + np.minimum(((q[sel] - margin) / sub).astype(np.int64), n_sub))
     spans = np.bincount(cells // n_sub, minlength=n)[:n] / n_sub
     joins = _joins_both_sides(s, q, z, top, width, first, step, n, m)
-    for i in range(7, n - 7):  # bins inside the clearance at both ends; a loop over bins only
-        around = np.concatenate([counts[i - 6 : i - 2], counts[i + 3 : i + 7]])
-        base = max(float(np.median(around)), 1.0)
-        wall = counts[i] >= m.wall_min_points and counts[i] > m.wall_contrast * base
-        if wall and spans[i] >= m.wall_span and joins[i]:
-            return float(first + (i + 0.5) * step)
-    return None
+    if n - 7 <= 7:
+        return None
+    inner = np.arange(7, n - 7)  # bins inside the clearance at both ends
+    # per bin, the 4 bins 3-6 before it and the 4 bins 3-6 after it
+    ctx = np.lib.stride_tricks.sliding_window_view(counts, 13)[inner - 6]
+    base = np.maximum(np.median(np.concatenate([ctx[:, :4], ctx[:, 9:]], axis=1), axis=1), 1.0)
+    c = counts[inner]
+    wall = (c >= m.wall_min_points) & (c > m.wall_contrast * base)
+    hits = np.flatnonzero(wall & (spans[inner] >= m.wall_span) & joins[inner])
+    return float(first + (inner[hits[0]] + 0.5) * step) if hits.size else None
 
 
 def _joins_both_sides(

@@ -110,18 +110,7 @@ def ransac_line(
     cov = np.einsum("nki,nkj->nij", d, d)
     _, vecs = np.linalg.eigh(cov)
     normals = vecs[:, :, 0]  # smallest eigenvalue: the line's normal
-    # |(x - cx) nx + (y - cy) ny| per candidate and point, in place: the (iterations, points)
-    # temporaries were three times the arithmetic's cost
-    dist = score_pts[None, :, 0] - centroids[:, None, 0]
-    dist *= normals[:, None, 0]
-    dy = score_pts[None, :, 1] - centroids[:, None, 1]
-    dy *= normals[:, None, 1]
-    dist += dy
-    np.abs(dist, out=dist)
-    within = dist <= tolerance
-    counts = np.count_nonzero(within, axis=1)
-    dist *= within
-    spread = dist.sum(axis=1)
+    counts, spread = _scores(score_pts, centroids, normals, tolerance)
     best = int(np.lexsort((spread, -counts))[0])
     model = LineModel(
         point=centroids[best], direction=np.array([normals[best, 1], -normals[best, 0]])
@@ -139,3 +128,36 @@ def ransac_line(
         n_inliers=int(np.count_nonzero(inliers)),
         rms=float(np.sqrt(np.mean(res**2))),
     )
+
+
+SCORE_BLOCK = 16  # candidates scored at a time: their (block, points) arrays stay in the cache
+
+
+def _scores(
+    pts: np.ndarray, centroids: np.ndarray, normals: np.ndarray, tolerance: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Per candidate line (centroid, normal): its inliers among ``pts`` and the sum of their
+    distances. |(x - cx) nx + (y - cy) ny| in place, a block of candidates at a time: the
+    (candidates, points) temporaries cost more than the arithmetic, even in place."""
+    n_cand, n_pts = centroids.shape[0], pts.shape[0]
+    counts = np.empty(n_cand, dtype=np.intp)
+    spread = np.empty(n_cand)
+    block = max(1, min(SCORE_BLOCK, n_cand))
+    dist, dy = np.empty((block, n_pts)), np.empty((block, n_pts))
+    within = np.empty((block, n_pts), dtype=bool)
+    x, y = pts[None, :, 0], pts[None, :, 1]
+    for start in range(0, n_cand, block):
+        stop = min(start + block, n_cand)
+        b = stop - start
+        d, e, w = dist[:b], dy[:b], within[:b]
+        np.subtract(x, centroids[start:stop, None, 0], out=d)
+        d *= normals[start:stop, None, 0]
+        np.subtract(y, centroids[start:stop, None, 1], out=e)
+        e *= normals[start:stop, None, 1]
+        d += e
+        np.abs(d, out=d)
+        np.less_equal(d, tolerance, out=w)
+        counts[start:stop] = np.count_nonzero(w, axis=1)
+        d *= w
+        spread[start:stop] = d.sum(axis=1)
+    return counts, spread

@@ -127,7 +127,8 @@ def through_rays(
     ab, z = ab[::step], z[::step]
     res = line.residuals(ab)
     side = np.sign(float(line.residuals(scanner[None, :2])[0])) or 1.0
-    behind = (res * side < -2 * m.end_tolerance) & (res * side > -4.0)
+    res *= side
+    behind = (res < -2 * m.end_tolerance) & (res > -4.0)
     zlo, zhi = band
     if not np.any(behind) or not zhi > zlo:
         return np.zeros(nf)
@@ -139,9 +140,12 @@ def through_rays(
     den = pts @ n - float(s2 @ n)
     ok = np.abs(den) > 1e-6
     lam = np.divide(num, den, out=np.zeros_like(den), where=ok)
-    t = float((s2 - c1) @ d) + lam * (pts @ d - float(s2 @ d))
-    zc = scanner[2] + lam * (np.take(z, idx) - scanner[2])
-    keep = ok & (lam > 0) & (lam < 1) & (zc >= zlo) & (zc <= zhi) & (t >= 0) & (t < span)
+    # the rays that crossed the plane first (a fraction of the points behind it), then the rest
+    crossed = np.flatnonzero(ok & (lam > 0) & (lam < 1))
+    lam = lam[crossed]
+    t = float((s2 - c1) @ d) + lam * ((pts @ d)[crossed] - float(s2 @ d))
+    zc = scanner[2] + lam * (np.take(z, idx[crossed]) - scanner[2])
+    keep = (zc >= zlo) & (zc <= zhi) & (t >= 0) & (t < span)
     hist = np.bincount((t[keep] / FINE).astype(np.int64), minlength=nf)[:nf]
     return hist.astype(float) * step
 
