@@ -110,7 +110,7 @@ def locate(
         scanner_xy = lev.to_site(np.zeros((1, 3)))[0, :2]
         layout = derive_layout(frame, site.layout, scanner_xy)
         ab = frame.to_local(pts.xyz[:, :2])
-        z = pts.xyz[:, 2]
+        z = np.ascontiguousarray(pts.xyz[:, 2])  # every mask over the heights reads it
     quality["roi_points"] = int(pts.xyz.shape[0])
     scanner_site = np.append(scanner_xy, lev.translation[2])
     found = returns_per_square_degree(pts.xyz, scanner_site)

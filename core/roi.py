@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from core.arrays import rows
 from core.cloud import Cloud, box_indices
 from core.errors import InputError
 from core.ground import Levelling, convex_polygon, inside_convex
@@ -116,11 +117,11 @@ def crop_roi(
     prism = np.array([[x, y, z] for x, y in frame.polygon for z in (min_height, max_height)])
     box = levelling.to_scanner(prism)
     lo, hi = box.min(axis=0), box.max(axis=0)
-    sub = cloud.xyz[box_indices(cloud.xyz, lo, hi)]
+    sub = np.take(cloud.xyz, box_indices(cloud.xyz, lo, hi), axis=0)
     rot = levelling.rotation.astype(np.float32)
     site = sub @ rot.T + levelling.translation.astype(np.float32)
     inside = inside_convex(site[:, :2], frame.polygon)
     n_poly = int(np.count_nonzero(inside))
     z = site[:, 2]
     keep = inside & (z >= min_height) & (z <= max_height)
-    return RoiPoints(xyz=np.ascontiguousarray(site[keep]), n_in_polygon=n_poly)
+    return RoiPoints(xyz=rows(site, keep), n_in_polygon=n_poly)
