@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.arrays import rows
+from core.arrays import column_means, rows
 
 
 @dataclass(frozen=True)
@@ -31,7 +31,7 @@ class LineModel:
         pts = np.asarray(points, dtype=np.float64)
         if pts.ndim != 2 or pts.shape[1] != 2 or pts.shape[0] < 2:
             raise ValueError("a line needs at least two (x, y) points")
-        centroid = pts.mean(axis=0)
+        centroid = column_means(pts)
         d = pts - centroid
         cov = d.T @ d
         _, vecs = np.linalg.eigh(cov)

@@ -112,37 +112,34 @@ def walk_panel(
     drop = 1.0 - m.density_drop
     lit: np.ndarray | None = None
     dark: list[tuple[float, float]] = []
+    drops = _density_drops(rho, look, drop)
     i = 0
-    while i < n_cells:
-        if rho[i] <= 0:
-            i += 1
-            continue
-        nxt = rho[i + 1 : i + 1 + look]
-        if nxt.size == 0:
+    while True:
+        later = drops[drops >= i]
+        if later.size == 0:
             break
-        if np.all(nxt <= drop * rho[i]):
-            if lit is None:
-                lit = lit_cells(rays_here(), t, zz, band, n_cells, cell, drop, m.gap_points)
-            back = comes_back(rho[i + 1 :], top[i + 1 :], drop * rho[i], height, lit[i + 1 :], m)
-            lo = (i + 1) * cell
-            if back.size:
-                j = i + 1 + int(back[0])
-                if rays_here().dark(lo, j * cell, m):
-                    dark.append((round(lo, 2), round(j * cell, 2)))
-                    i = j
-                    continue
-            # the panel stands on, dark, up to the first place the rays pass where its upper
-            # part still returns points in every cell before it: it ends there, not at the drop
-            hi = j * cell if back.size else limit
-            opened = rays_here().open_at(lo, hi, m)
-            end_cell = i
-            seen_to = lo + cell * int((opened - lo) / cell) if opened is not None else lo
-            if seen_to > lo and upper_seen(t, zz, band, lo, seen_to, cell):
-                dark.append((round(lo, 2), round(opened, 2)))
-                end_cell = max(i, int(opened / cell) - 1)
-            stop = "density"
-            break
-        i += 1
+        i = int(later[0])
+        if lit is None:
+            lit = lit_cells(rays_here(), t, zz, band, n_cells, cell, drop, m.gap_points)
+        back = comes_back(rho[i + 1 :], top[i + 1 :], drop * rho[i], height, lit[i + 1 :], m)
+        lo = (i + 1) * cell
+        if back.size:
+            j = i + 1 + int(back[0])
+            if rays_here().dark(lo, j * cell, m):
+                dark.append((round(lo, 2), round(j * cell, 2)))
+                i = j
+                continue
+        # the panel stands on, dark, up to the first place the rays pass where its upper
+        # part still returns points in every cell before it: it ends there, not at the drop
+        hi = j * cell if back.size else limit
+        opened = rays_here().open_at(lo, hi, m)
+        end_cell = i
+        seen_to = lo + cell * int((opened - lo) / cell) if opened is not None else lo
+        if seen_to > lo and upper_seen(t, zz, band, lo, seen_to, cell):
+            dark.append((round(lo, 2), round(opened, 2)))
+            end_cell = max(i, int(opened / cell) - 1)
+        stop = "density"
+        break
     # past the paper: the panel's top height must stay the compartment's
     # the panel's end is read on its upper part only: wheels stand out past a compartment's end
     # right under the panel, and the chassis and steps below it
@@ -154,18 +151,16 @@ def walk_panel(
         z_cut = low + m.end_fraction * max(height - low, 0.0)
     upper = zz >= z_cut
     upper_orth = z_orth >= z_cut
-    for i in range(end_cell + 1):
+    for i in _height_steps(top, counts, height, look, m.height_step, end_cell + 1):
         run = top[i : i + look]
-        seen = np.all(counts[i : i + look] > 0)  # an empty cell shows no height at all
-        if run.size == look and seen and np.all(np.abs(run - height) > m.height_step):
-            # the top dropped: an end lets the rays on over what stands lower, a dark span of
-            # the panel stops them and still returns a few points up to its top
-            lo, hi = i * cell, (i + look) * cell
-            if np.all(run < height) and dark_top(rays_here(), t, zz, band, lo, hi, m):
-                dark.append((round(i * cell, 2), round((i + look) * cell, 2)))
-                continue
-            end_cell, stop = max(i - 1, 0), "height"
-            break
+        # the top dropped: an end lets the rays on over what stands lower, a dark span of
+        # the panel stops them and still returns a few points up to its top
+        lo, hi = i * cell, (i + look) * cell
+        if np.all(run < height) and dark_top(rays_here(), t, zz, band, lo, hi, m):
+            dark.append((round(i * cell, 2), round((i + look) * cell, 2)))
+            continue
+        end_cell, stop = max(i - 1, 0), "height"
+        break
     # past the paper: a fine density walk up to the end cell; the first stretch where the
     # density falls below hole_fraction of the panel's own, longer than a gap and not a shadow
     span = (min(end_cell + 2, n_cells)) * cell
@@ -251,6 +246,31 @@ def walk_panel(
             "dark_spans": dark,
         }
     )
+
+
+def _density_drops(rho: np.ndarray, look: int, drop: float) -> np.ndarray:
+    """The cells of the paper's test, in order: a cell with points whose next ``look`` cells
+    (those there are) all hold ``drop`` of its density or less; never the last cell."""
+    n = rho.size
+    after = np.concatenate([rho[1:], np.full(look, -np.inf)])  # -inf: no cell, no objection
+    ahead = np.lib.stride_tricks.sliding_window_view(after, look)[:n]
+    low = np.all(ahead <= drop * rho[:, None], axis=1)
+    low &= rho > 0
+    low[n - 1 :] = False
+    return np.flatnonzero(low)
+
+
+def _height_steps(
+    top: np.ndarray, counts: np.ndarray, height: float, look: int, step: float, n: int
+) -> list[int]:
+    """The cells before ``n``, in order, whose next ``look`` cells all hold points (an empty
+    cell shows no height at all) and all stand more than ``step`` off the panel's height."""
+    if top.size < look or n <= 0:  # no cell has look cells from it on
+        return []
+    win = np.lib.stride_tricks.sliding_window_view
+    seen = np.all(win(counts, look)[:n] > 0, axis=1)
+    off = np.all(np.abs(win(top, look)[:n] - height) > step, axis=1)
+    return [int(i) for i in np.flatnonzero(seen & off)]
 
 
 def coverage(t: np.ndarray, end: float, m: MethodConfig) -> float:
