@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from core.arrays import rows
+from core.arrays import median_below_zero, rows
 from core.lines import LineModel
 from core.method_config import MethodConfig
 from core.panel import PanelFit
@@ -65,7 +65,7 @@ def walk_panel(
     ab_on = np.take(panel.band_ab, on, axis=0)
     t_all = central_along(line, c1, ab_on, scanner)
     z_on = np.take(panel.band_z, on)
-    if t_all.size and float(np.median(t_all)) < 0:
+    if t_all.size and median_below_zero(t_all):
         line = LineModel(line.point, -line.direction)
         panel.line = line
         t_all = -t_all
@@ -343,7 +343,7 @@ def cell_quantile(k: np.ndarray, values: np.ndarray, n: int, q: float) -> np.nda
     if values.size == 0:
         return out
     order = np.argsort(k.astype(np.int16) if n < 32_768 else k, kind="stable")
-    grouped = values[order]
+    grouped = np.take(values, order)
     counts = np.bincount(k, minlength=n)[:n]
     ends = np.cumsum(counts)
     for c in np.flatnonzero(counts):  # a loop over cells, not points

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from core.arrays import column_means, rows
+from core.arrays import column_means, median_below_zero, rows
 from core.lines import _scores
 
 
@@ -38,3 +38,24 @@ def test_blocked_ransac_scores_are_the_whole_array_scores() -> None:
     counts, spread = _scores(pts, centroids, normals, 0.04)
     np.testing.assert_array_equal(counts, np.count_nonzero(within, axis=1))
     np.testing.assert_array_equal(spread, (dist * within).sum(axis=1))
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 5, 10, 11, 1000, 1001])
+def test_median_below_zero_is_numpys_median_sign(n: int) -> None:
+    """Odd and even counts, half and half negative, ties at zero and a middle pair that sums
+    to zero or just below it."""
+    rng = np.random.default_rng(n)
+    for shift in (-1.0, -0.01, 0.0, 0.01, 1.0):
+        t = rng.normal(shift, 1.0, n)
+        assert median_below_zero(t) == (np.median(t) < 0)
+    for k in range(n + 1):  # k negative values
+        t = np.concatenate([-rng.random(k) - 1e-3, rng.random(n - k)])
+        assert median_below_zero(t) == (np.median(t) < 0)
+    if n % 2 == 0:
+        half = n // 2
+        for a, b in ((-1.0, 1.0), (-1.0, 1.0 - 1e-16), (-0.5, 0.25), (-1e-300, 0.0)):
+            t = np.concatenate([np.full(half, a) - rng.random(half) * (a != -1e-300), [b] * half])
+            t[half - 1] = a
+            assert median_below_zero(t) == (np.median(t) < 0)
+    t = np.array([-1.0, np.nan, 2.0])[: max(1, min(n, 3))]
+    assert median_below_zero(t) == (np.median(t) < 0)
