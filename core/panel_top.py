@@ -46,9 +46,11 @@ def top_profile(side: PanelFit, c1: np.ndarray, z_cut: float) -> TopProfile:
     r = side.line.residuals(side.band_ab)
     n = max(1, int(np.ceil(side.end / EDGE_CELL)))
     keep = (np.abs(r) <= EDGE_REACH) & (t >= 0) & (t < n * EDGE_CELL) & (side.band_z >= z_cut)
-    k = (t[keep] / EDGE_CELL).astype(np.int64)
+    idx = np.flatnonzero(keep)
+    k = (np.take(t, idx) / EDGE_CELL).astype(np.int64)
     order = np.argsort(k, kind="stable")
-    k, zk, rk = k[order], side.band_z[keep][order], r[keep][order]
+    idx = np.take(idx, order)
+    k, zk, rk = np.take(k, order), np.take(side.band_z, idx), np.take(r, idx)
     counts = np.bincount(k, minlength=n)[:n]
     ends = np.cumsum(counts)
     edges = np.full(n, np.nan)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from core.arrays import rows
 from core.corners import PanelFit
 from core.site import MethodConfig
 
@@ -26,14 +27,16 @@ def rim_width(side: PanelFit, c1: np.ndarray, scanner: np.ndarray, m: MethodConf
     z = side.band_z
     t_s = float((scanner[:2] - c1) @ line.direction)
     lo = float(np.clip(t_s - m.rim_stretch / 2.0, 0.3, max(side.end - 0.3 - m.rim_stretch, 0.3)))
-    near = (t > lo) & (t < min(lo + m.rim_stretch, side.end - 0.3))
-    face = near & (np.abs(r) < 0.015)
+    # the stretch nearest the scanner only, from here on
+    near = np.flatnonzero((t > lo) & (t < min(lo + m.rim_stretch, side.end - 0.3)))
+    r, z, ab = r[near], z[near], np.take(side.band_ab, near, axis=0)
+    face = np.abs(r) < 0.015
     if np.count_nonzero(face) < m.rim_min_points:
         return None
     top = min(float(np.percentile(z[face], 99)), _dense_top(z[face]) + 0.03)
     side.info["face_top"] = top  # the panel top near the scanner, high by the range noise
     deepest = -(m.max_thickness + 0.03)
-    strip = near & (r < -0.01) & (r > deepest) & (z > top - 0.15) & (z < top + 0.05)
+    strip = (r < -0.01) & (r > deepest) & (z > top - 0.15) & (z < top + 0.05)
     if np.count_nonzero(strip) < m.rim_min_points:
         return None
     z_bins = np.arange(top - 0.15, top + 0.05 + 1e-9, 0.01)
@@ -41,8 +44,8 @@ def rim_width(side: PanelFit, c1: np.ndarray, scanner: np.ndarray, m: MethodConf
     z_rim = float(z_bins[int(np.argmax(hz))] + 0.005)
     widths: list[float] = []
     for _ in range(max(2, m.rim_passes)):  # each pass about the rim height its own points give
-        sel = near & (np.abs(z - z_rim) <= m.rim_layer) & (r > deepest - 0.03) & (r < 0.05)
-        pts, zs = side.band_ab[sel], z[sel]
+        sel = (np.abs(z - z_rim) <= m.rim_layer) & (r > deepest - 0.03) & (r < 0.05)
+        pts, zs = rows(ab, sel), z[sel]
         below = np.where(np.abs(zs - scanner[2]) > 1e-6, zs - scanner[2], -1e-6)
         on_rim = scanner[:2] + ((z_rim - scanner[2]) / below)[:, None] * (pts - scanner[:2])
         rr = line.residuals(on_rim) * toward
