@@ -110,8 +110,7 @@ def ransac_line(
     cov = np.einsum("nki,nkj->nij", d, d)
     _, vecs = np.linalg.eigh(cov)
     normals = vecs[:, :, 0]  # smallest eigenvalue: the line's normal
-    counts, spread = _scores(score_pts, centroids, normals, tolerance)
-    best = int(np.lexsort((spread, -counts))[0])
+    best = _best_candidate(score_pts, centroids, normals, tolerance)
     model = LineModel(
         point=centroids[best], direction=np.array([normals[best, 1], -normals[best, 0]])
     )
@@ -133,15 +132,33 @@ def ransac_line(
 SCORE_BLOCK = 16  # candidates scored at a time: their (block, points) arrays stay in the cache
 
 
-def _scores(
+def _best_candidate(
     pts: np.ndarray, centroids: np.ndarray, normals: np.ndarray, tolerance: float
+) -> int:
+    """The candidate line (centroid, normal) with the most inliers among ``pts``, of those the
+    one with the least sum of inlier distances, of those the first: the sums are taken only
+    for the candidates tied on the count."""
+    counts = _scores(pts, centroids, normals, tolerance, spread=False)[0]
+    tied = np.flatnonzero(counts == counts.max())
+    if tied.size == 1:
+        return int(tied[0])
+    spread = _scores(pts, centroids[tied], normals[tied], tolerance, spread=True)[1]
+    return int(tied[int(np.argmin(spread))])
+
+
+def _scores(
+    pts: np.ndarray,
+    centroids: np.ndarray,
+    normals: np.ndarray,
+    tolerance: float,
+    spread: bool = True,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Per candidate line (centroid, normal): its inliers among ``pts`` and the sum of their
-    distances. |(x - cx) nx + (y - cy) ny| in place, a block of candidates at a time: the
-    (candidates, points) temporaries cost more than the arithmetic, even in place."""
+    """Per candidate line (centroid, normal): its inliers among ``pts`` and (``spread``) the sum
+    of their distances. |(x - cx) nx + (y - cy) ny| in place, a block of candidates at a time:
+    the (candidates, points) temporaries cost more than the arithmetic, even in place."""
     n_cand, n_pts = centroids.shape[0], pts.shape[0]
     counts = np.empty(n_cand, dtype=np.intp)
-    spread = np.empty(n_cand)
+    sums = np.zeros(n_cand)
     block = max(1, min(SCORE_BLOCK, n_cand))
     dist, dy = np.empty((block, n_pts)), np.empty((block, n_pts))
     within = np.empty((block, n_pts), dtype=bool)
@@ -157,7 +174,8 @@ def _scores(
         d += e
         np.abs(d, out=d)
         np.less_equal(d, tolerance, out=w)
-        counts[start:stop] = np.count_nonzero(w, axis=1)
-        d *= w
-        spread[start:stop] = d.sum(axis=1)
-    return counts, spread
+        counts[start:stop] = w.view(np.uint8).sum(axis=1, dtype=np.uint32)  # count_nonzero
+        if spread:
+            d *= w
+            sums[start:stop] = d.sum(axis=1)
+    return counts, sums

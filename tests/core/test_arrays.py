@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from core.arrays import column_means, median_below_zero, rows
-from core.lines import _scores
+from core.lines import _best_candidate, _scores
 
 
 @pytest.mark.parametrize("n", [1, 2, 7, 1000, 170_001])
@@ -38,6 +38,11 @@ def test_blocked_ransac_scores_are_the_whole_array_scores() -> None:
     counts, spread = _scores(pts, centroids, normals, 0.04)
     np.testing.assert_array_equal(counts, np.count_nonzero(within, axis=1))
     np.testing.assert_array_equal(spread, (dist * within).sum(axis=1))
+    # the first of the most inliers and the least spread, as a lexsort of all the scores picks;
+    # each candidate three times over: exact ties, the first of them
+    for c, nrm in ((centroids, normals), (np.repeat(centroids, 3, 0), np.repeat(normals, 3, 0))):
+        count, sums = _scores(pts, c, nrm, 0.04)
+        assert _best_candidate(pts, c, nrm, 0.04) == int(np.lexsort((sums, -count))[0])
 
 
 @pytest.mark.parametrize("n", [1, 2, 3, 4, 5, 10, 11, 1000, 1001])
