@@ -4,6 +4,7 @@ same rules."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -39,8 +40,9 @@ from core.scan_messages import (
 )
 
 
-def load_cloud(path: str | Path) -> Cloud:
-    """Read a scan file (PCD, PLY, LAS/LAZ, .npy, .npz) by extension; ScanError if unusable."""
+def load_cloud(path: str | Path, *, fields: bool = True) -> Cloud:
+    """Read a scan file (PCD, PLY, LAS/LAZ, .npy, .npz) by extension; ScanError if unusable.
+    ``fields=False``: the points only, no intensity, ring or time (a locate reads none)."""
     path = Path(path)
     readers = {
         ".pcd": read_pcd,
@@ -63,7 +65,7 @@ def load_cloud(path: str | Path) -> Cloud:
     if path.is_dir():
         raise ScanError.of(M_SCAN_IS_FOLDER, path=str(path))
     try:
-        cloud = reader(path)
+        cloud = read_pcd(path, fields=fields) if reader is read_pcd else reader(path)
     except ScanError as err:
         msg = str(err)
         if msg.startswith(str(path)):
@@ -81,7 +83,7 @@ def load_cloud(path: str | Path) -> Cloud:
         ) from err
     if len(cloud) == 0:
         raise ScanError.of(M_SCAN_NO_FINITE, path=str(path))
-    return cloud
+    return cloud if fields or not cloud.fields else replace(cloud, fields={})
 
 
 # ---------------------------------------------------------------- PLY

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.arrays import rows
+from core.arrays import column_means, rows
 
 
 @dataclass(frozen=True)
@@ -31,7 +31,7 @@ class LineModel:
         pts = np.asarray(points, dtype=np.float64)
         if pts.ndim != 2 or pts.shape[1] != 2 or pts.shape[0] < 2:
             raise ValueError("a line needs at least two (x, y) points")
-        centroid = pts.mean(axis=0)
+        centroid = column_means(pts)
         d = pts - centroid
         cov = d.T @ d
         _, vecs = np.linalg.eigh(cov)
@@ -110,19 +110,7 @@ def ransac_line(
     cov = np.einsum("nki,nkj->nij", d, d)
     _, vecs = np.linalg.eigh(cov)
     normals = vecs[:, :, 0]  # smallest eigenvalue: the line's normal
-    # |(x - cx) nx + (y - cy) ny| per candidate and point, in place: the (iterations, points)
-    # temporaries were three times the arithmetic's cost
-    dist = score_pts[None, :, 0] - centroids[:, None, 0]
-    dist *= normals[:, None, 0]
-    dy = score_pts[None, :, 1] - centroids[:, None, 1]
-    dy *= normals[:, None, 1]
-    dist += dy
-    np.abs(dist, out=dist)
-    within = dist <= tolerance
-    counts = np.count_nonzero(within, axis=1)
-    dist *= within
-    spread = dist.sum(axis=1)
-    best = int(np.lexsort((spread, -counts))[0])
+    best = _best_candidate(score_pts, centroids, normals, tolerance)
     model = LineModel(
         point=centroids[best], direction=np.array([normals[best, 1], -normals[best, 0]])
     )
@@ -139,3 +127,55 @@ def ransac_line(
         n_inliers=int(np.count_nonzero(inliers)),
         rms=float(np.sqrt(np.mean(res**2))),
     )
+
+
+SCORE_BLOCK = 16  # candidates scored at a time: their (block, points) arrays stay in the cache
+
+
+def _best_candidate(
+    pts: np.ndarray, centroids: np.ndarray, normals: np.ndarray, tolerance: float
+) -> int:
+    """The candidate line (centroid, normal) with the most inliers among ``pts``, of those the
+    one with the least sum of inlier distances, of those the first: the sums are taken only
+    for the candidates tied on the count."""
+    counts = _scores(pts, centroids, normals, tolerance, spread=False)[0]
+    tied = np.flatnonzero(counts == counts.max())
+    if tied.size == 1:
+        return int(tied[0])
+    spread = _scores(pts, centroids[tied], normals[tied], tolerance, spread=True)[1]
+    return int(tied[int(np.argmin(spread))])
+
+
+def _scores(
+    pts: np.ndarray,
+    centroids: np.ndarray,
+    normals: np.ndarray,
+    tolerance: float,
+    spread: bool = True,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Per candidate line (centroid, normal): its inliers among ``pts`` and (``spread``) the sum
+    of their distances. |(x - cx) nx + (y - cy) ny| in place, a block of candidates at a time:
+    the (candidates, points) temporaries cost more than the arithmetic, even in place."""
+    n_cand, n_pts = centroids.shape[0], pts.shape[0]
+    counts = np.empty(n_cand, dtype=np.intp)
+    sums = np.zeros(n_cand)
+    block = max(1, min(SCORE_BLOCK, n_cand))
+    dist, dy = np.empty((block, n_pts)), np.empty((block, n_pts))
+    within = np.empty((block, n_pts), dtype=bool)
+    x, y = pts[None, :, 0], pts[None, :, 1]
+    for start in range(0, n_cand, block):
+        stop = min(start + block, n_cand)
+        b = stop - start
+        d, e, w = dist[:b], dy[:b], within[:b]
+        np.subtract(x, centroids[start:stop, None, 0], out=d)
+        d *= normals[start:stop, None, 0]
+        np.subtract(y, centroids[start:stop, None, 1], out=e)
+        e *= normals[start:stop, None, 1]
+        d += e
+        np.abs(d, out=d)
+        np.less_equal(d, tolerance, out=w)
+        counts[start:stop] = w.view(np.uint8).sum(axis=1, dtype=np.uint32)  # count_nonzero
+        if spread:
+            d *= w
+            sums[start:stop] = d.sum(axis=1)
+    return counts, sums
