@@ -29,6 +29,9 @@ def make_app(argv: Sequence[str] = ()) -> QApplication:
     apply_theme(app)
     if not getattr(app, "_truckloc_translators", None):
         app._truckloc_translators = install_translators(app, resolve_language(prefs.language()))  # type: ignore[attr-defined]
+    from truckloc_gui import gui_gc
+
+    gui_gc.install(app)
     return app
 
 

@@ -3,6 +3,7 @@ check that no worker thread, timer or VTK object outlives the test."""
 
 from __future__ import annotations
 
+import gc
 import threading
 from collections.abc import Iterator
 from pathlib import Path
@@ -46,6 +47,8 @@ def window(qtbot, qapp):  # type: ignore[no-untyped-def]
     assert extra == [], f"threads outlived the test: {extra}"
     w.deleteLater()
     qapp.processEvents()
+    del w
+    gc.collect()  # the window's VTK objects finalized here, never later in some worker thread
 
 
 @pytest.fixture
