@@ -1,6 +1,6 @@
 """Every test: while the window's collector holds Python's automatic garbage collection off
-(truckloc_gui.gui_gc), the test thread collects what is due after each test, so tests that run
-no event loop after the window's tests still free their cycles, and in this thread."""
+(truckloc_gui.gui_gc), the test thread collects the young generations after each test, so
+tests that run no event loop after the window's tests still free their cycles, in this thread."""
 
 from __future__ import annotations
 
@@ -14,6 +14,5 @@ import pytest
 @pytest.fixture(autouse=True)
 def _collect_in_the_test_thread() -> Iterator[None]:
     yield
-    gui_gc = sys.modules.get("truckloc_gui.gui_gc")
-    if gui_gc is not None and not gc.isenabled():
+    if "truckloc_gui.gui_gc" in sys.modules and not gc.isenabled():
         gc.collect(1)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import gc
 
-from PySide6.QtCore import QObject, QTimer, Slot
+from PySide6.QtCore import QCoreApplication, QObject, QTimer, Slot
 
 INTERVAL_MS = 500  # how often the GUI thread looks at the collector's counts
 
@@ -49,7 +49,7 @@ class GuiThreadCollector(QObject):
         return gc.collect(gen)
 
 
-def install(app: QObject) -> GuiThreadCollector:
+def install(app: QCoreApplication) -> GuiThreadCollector:
     """The application's collector, started once; stopped when the application quits."""
     existing = getattr(app, "_truckloc_collector", None)
     if isinstance(existing, GuiThreadCollector):
@@ -58,8 +58,6 @@ def install(app: QObject) -> GuiThreadCollector:
         return existing
     collector = GuiThreadCollector(app)
     app._truckloc_collector = collector  # type: ignore[attr-defined]
-    aboutToQuit = getattr(app, "aboutToQuit", None)
-    if aboutToQuit is not None:
-        aboutToQuit.connect(collector.stop)
+    app.aboutToQuit.connect(collector.stop)
     collector.start()
     return collector

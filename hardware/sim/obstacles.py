@@ -3,8 +3,7 @@ the rim, a rolled tarp lying on the load, a ridge bar without bows, a person on 
 scene's solids as oriented boxes, so the simulated arm can check a probe path against them.
 
 Boxes are in the truck frame (see truck_model); what lies or stands on the load rests on the
-drawn load's highest point under it (the floor of an empty compartment), and without a drawn load
-on the level ``panel_top - fill_depth``.
+drawn load's highest point under it (the floor of an empty compartment).
 """
 
 from __future__ import annotations
@@ -23,17 +22,11 @@ STEEL, TARP, PERSON = 0.15, 0.3, 0.3
 GRAIN_WORDS = ("grain", "heap", "load")  # box labels that are the load, not a solid
 
 
-def grain_level(spec: TruckSpec) -> float:
-    return spec.panel_top - spec.fill_depth
-
-
 def resting_height(
-    spec: TruckSpec, load: Load | None, lo: tuple[float, float], hi: tuple[float, float]
+    spec: TruckSpec, load: Load, lo: tuple[float, float], hi: tuple[float, float]
 ) -> float:
     """The height something lying on the load over the footprint lo..hi (x, y) rests at: the
-    load's highest point under it (5 cm steps), else the flat level without a drawn load."""
-    if load is None:
-        return grain_level(spec)
+    load's highest point under it (5 cm steps)."""
     xs = np.linspace(lo[0], hi[0], max(2, int(np.ceil((hi[0] - lo[0]) / 0.05)) + 1))
     ys = np.linspace(lo[1], hi[1], max(2, int(np.ceil((hi[1] - lo[1]) / 0.05)) + 1))
     x, y = np.meshgrid(xs, ys)
@@ -41,7 +34,7 @@ def resting_height(
 
 
 def obstacle_boxes(
-    spec: TruckSpec, hard: Collection[str], rng: np.random.Generator, load: Load | None = None
+    spec: TruckSpec, hard: Collection[str], rng: np.random.Generator, load: Load
 ) -> list[Box]:
     """The boxes of the chosen obstacle cases; draws from ``rng`` only for cases asked for."""
     boxes: list[Box] = []
@@ -56,7 +49,7 @@ def obstacle_boxes(
     return boxes
 
 
-def ladder_boxes(spec: TruckSpec, rng: np.random.Generator, load: Load | None = None) -> list[Box]:
+def ladder_boxes(spec: TruckSpec, rng: np.random.Generator, load: Load) -> list[Box]:
     """A ladder hooked over one side panel's rim: rails down the inside to near the grain, a
     hook over the rim, rungs every 0.3 m."""
     w2, t, top = spec.width / 2.0, spec.panel_thickness, spec.panel_top
@@ -79,9 +72,7 @@ def ladder_boxes(spec: TruckSpec, rng: np.random.Generator, load: Load | None = 
     return boxes
 
 
-def tarp_roll_boxes(
-    spec: TruckSpec, rng: np.random.Generator, load: Load | None = None
-) -> list[Box]:
+def tarp_roll_boxes(spec: TruckSpec, rng: np.random.Generator, load: Load) -> list[Box]:
     """A rolled tarp, 0.3 m thick, lying on the grain across the width or along the length."""
     w2, t = spec.width / 2.0, spec.panel_thickness
     d = 0.3
@@ -109,9 +100,7 @@ def ridge_bar_boxes(spec: TruckSpec) -> list[Box]:
     ]  # fmt: skip
 
 
-def person_on_load_boxes(
-    spec: TruckSpec, rng: np.random.Generator, load: Load | None = None
-) -> list[Box]:
+def person_on_load_boxes(spec: TruckSpec, rng: np.random.Generator, load: Load) -> list[Box]:
     """A person standing on the grain (legs, torso, head), facing along or across the truck."""
     w2, t = spec.width / 2.0, spec.panel_thickness
     x = float(rng.uniform(-w2 + t + 0.4, w2 - t - 0.4))
