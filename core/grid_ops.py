@@ -79,25 +79,7 @@ def layer_patch_spans(b: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray
         return np.zeros(0, dtype=np.int64)
     nl, nw = int(i.max()) + 3, int(j.max()) + 3  # a margin: no neighbour wraps round
     key = (b * nl + i + 1) * nw + j + 1
-    order = np.argsort(key, kind="stable")
-    sorted_key = key[order]
-    us, vs = [], []
-    for di, dj in ((0, 1), (1, -1), (1, 0), (1, 1)):  # each neighbour pair once
-        other = sorted_key + di * nw + dj
-        at = np.minimum(np.searchsorted(sorted_key, other), n - 1)
-        hit = sorted_key[at] == other
-        us.append(order[hit])
-        vs.append(order[at[hit]])
-    u, v = np.concatenate(us), np.concatenate(vs)
-    label = np.arange(n)
-    while True:  # each patch takes its least cell number; jumps make it take few rounds
-        low = label.copy()
-        np.minimum.at(low, u, label[v])
-        np.minimum.at(low, v, label[u])
-        low = low[low]
-        if np.array_equal(low, label):
-            break
-        label = low
+    label = connected_labels(key, [di * nw + dj for di, dj in _HALF_8])
     lo_i, hi_i = np.full(n, np.iinfo(np.int64).max), np.full(n, -1)
     lo_j, hi_j = np.full(n, np.iinfo(np.int64).max), np.full(n, -1)
     np.minimum.at(lo_i, label, i)
@@ -106,6 +88,80 @@ def layer_patch_spans(b: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray
     np.maximum.at(hi_j, label, j)
     span = np.maximum(hi_i - lo_i, hi_j - lo_j) + 1
     return span[label]
+
+
+_HALF_8 = ((0, 1), (1, -1), (1, 0), (1, 1))  # each 8-neighbour pair once
+
+
+def connected_labels(key: np.ndarray, offsets: list[int]) -> np.ndarray:
+    """Per distinct integer key, the least index of the keys joined to it by chains of keys
+    ``offset`` apart (a cell's or a voxel's neighbours, encoded with a margin so none wraps
+    round): connected components over the occupied cells alone."""
+    n = key.size
+    order = np.argsort(key, kind="stable")
+    sorted_key = key[order]
+    us, vs = [], []
+    for off in offsets:
+        other = sorted_key + off
+        at = np.minimum(np.searchsorted(sorted_key, other), n - 1)
+        hit = sorted_key[at] == other
+        us.append(order[hit])
+        vs.append(order[at[hit]])
+    return _joined_labels(n, np.concatenate(us), np.concatenate(vs))
+
+
+def _joined_labels(n: int, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Per node of a graph with edges (u, v), the least node of its component: each round hooks
+    every edge's larger root under its smaller and flattens the trees (a few rounds)."""
+    label = np.arange(n)
+    while True:
+        ru, rv = label[u], label[v]
+        apart = ru != rv
+        if not apart.any():
+            return label
+        u, v, ru, rv = u[apart], v[apart], ru[apart], rv[apart]
+        np.minimum.at(label, np.maximum(ru, rv), np.minimum(ru, rv))  # roots only: no cycle
+        while True:
+            up = label[label]
+            if np.array_equal(up, label):
+                break
+            label = up
+
+
+def patch_cells(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per cell of a boolean grid, its 8-connected patch of True (``label`` with a 3 x 3
+    structure): the patch's least flat cell index (-1 where False) and its cells (0 there)."""
+    nl, nw = mask.shape
+    cell = np.arange(nl * nw).reshape(nl, nw)
+    us, vs = [], []
+    for di, dj in _HALF_8:  # each neighbour pair once, by shifted views of the grid
+        a = (slice(0, nl - di), slice(max(0, -dj), nw - max(0, dj)))
+        b = (slice(di, nl), slice(max(0, dj), nw - max(0, -dj)))
+        both = mask[a] & mask[b]
+        us.append(cell[a][both])
+        vs.append(cell[b][both])
+    label = _joined_labels(nl * nw, np.concatenate(us), np.concatenate(vs))
+    size = np.bincount(label[mask.reshape(-1)], minlength=nl * nw)
+    label = label.reshape(nl, nw)
+    return np.where(mask, label, -1), np.where(mask, size[label], 0)
+
+
+def joined_to(v: np.ndarray, seed: np.ndarray) -> np.ndarray:
+    """Per point of integer voxels (P, 3), whether its voxel is joined to a voxel holding a
+    ``seed`` point by a chain of occupied voxels touching face, edge or corner."""
+    if v.shape[0] == 0 or not seed.any():
+        return np.zeros(v.shape[0], dtype=bool)
+    cols = [v[:, c] - (v[:, c].min() - 1) for c in range(3)]
+    span = [int(c.max()) + 2 for c in cols]
+    key = (cols[0] * span[1] + cols[1]) * span[2] + cols[2]
+    uniq, inverse = np.unique(key, return_inverse=True)
+    offsets = [(di * span[1] + dj) * span[2] + dk
+               for di in (-1, 0, 1) for dj in (-1, 0, 1) for dk in (-1, 0, 1)
+               if (di, dj, dk) > (0, 0, 0)]  # fmt: skip
+    label = connected_labels(uniq, offsets)
+    seeded = np.zeros(uniq.size, dtype=bool)
+    seeded[label[inverse[seed]]] = True
+    return seeded[label[inverse]]
 
 
 def min_filter_weighted(

@@ -161,3 +161,29 @@ def test_layer_patch_spans_are_each_layers_labelled_patches_boxes() -> None:
         got = grid_ops.layer_patch_spans(b[shuffle], i[shuffle], j[shuffle])
         np.testing.assert_array_equal(got, want[shuffle])
     assert grid_ops.layer_patch_spans(*np.zeros((3, 0), dtype=np.int64)).size == 0
+
+
+def test_patch_cells_are_the_labelled_patches_sizes() -> None:
+    for mask, _ in list(_grids(13)) + list(_in_a_corner(13)):
+        label, _n = ndimage.label(mask, structure=np.ones((3, 3)))
+        sizes = np.bincount(label.ravel())
+        want = np.where(mask, sizes[label], 0)
+        got_label, got_cells = grid_ops.patch_cells(mask)
+        np.testing.assert_array_equal(got_cells, want)
+        pairs = np.unique(np.column_stack([label[mask], got_label[mask]]), axis=0)
+        assert len(pairs) == len(np.unique(pairs[:, 0])) == len(np.unique(pairs[:, 1]))
+        assert (got_label[~mask] == -1).all()
+
+
+def test_joined_to_is_membership_of_a_seeded_3d_label() -> None:
+    rng = np.random.default_rng(14)
+    for n, span, fill in ((1, 3, 0.5), (40, 6, 0.1), (300, 9, 0.3), (2000, 30, 0.05)):
+        v = rng.integers(0, span, size=(n, 3)) - span // 2  # negative voxels too
+        seed = rng.random(n) < fill
+        occupied = np.zeros((span, span, span), dtype=bool)
+        occupied[tuple((v + span // 2).T)] = True
+        label, _n = ndimage.label(occupied, structure=np.ones((3, 3, 3)))
+        at = label[tuple((v + span // 2).T)]
+        want = np.isin(at, at[seed])
+        np.testing.assert_array_equal(grid_ops.joined_to(v, seed), want)
+    assert grid_ops.joined_to(np.zeros((0, 3), dtype=np.int64), np.zeros(0, bool)).size == 0
