@@ -271,7 +271,8 @@ def locate(
     if reason is not None:
         return refuse(reason)
     with clock.stage("sampling"):
-        plan = plan_sampling(pts.xyz, corners_site, site.sampling, rng=rng, returns_per_deg2=found)
+        plan = plan_sampling(pts.xyz, corners_site, site.sampling, rng=rng,
+                             returns_per_deg2=found, scanner=scanner_site)  # fmt: skip
     if isinstance(plan, Reason):
         quality["refused_by"] = "sampling"
         return refuse(plan)

@@ -23,11 +23,13 @@ from core.sampling_load import (
 from core.sampling_patterns import pattern_layout
 from core.sampling_surface import (
     CELL,
+    ISLAND_AREA,
     CompartmentFrame,
     InsideGrid,
     clearance_at,
     inside_grid,
     obstacle_min_points,
+    on_island,
     panel_edges,
     seen_around,
     surface_at,
@@ -73,6 +75,12 @@ UNSEEN = register(
     "round anywhere in its cell (a shadow may hide something standing there); the plan is "
     "refused.",
 )
+ISLAND = register(
+    "sampling.island",
+    "The grain at sampling point {point} ({pattern}) was seen only on patches smaller than "
+    "{area:.1f} square metres with unseen ground all round them anywhere in its cell: such a "
+    "patch may be the top of something lying on the load; the plan is refused.",
+)
 EMPTY = register(
     "sampling.empty",
     "The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's "
@@ -88,6 +96,7 @@ MOVED_SURFACE = "surface not seen"
 MOVED_OBSTACLE = "too close to an obstacle"
 MOVED_SHALLOW = "grain too shallow"
 MOVED_UNSEEN = "its surroundings not seen"
+MOVED_ISLAND = "on a small patch seen with unseen ground all round"
 MOVED_BESIDE = "no grain to take in its cell: moved beside it"
 
 
@@ -128,10 +137,13 @@ def plan_sampling(
     *,
     rng: np.random.Generator | None = None,
     returns_per_deg2: float | None = None,
+    scanner: np.ndarray | None = None,
 ) -> SamplingPlan3D | Reason:
     """The plan for a compartment with corners c1..c4 (4, 2) site frame, from the ROI's scan
     points (N, 3) site frame; a Reason when no safe plan exists. ``returns_per_deg2``: the
-    scan's sampling (None: a full scan's), which the obstacle test scales with."""
+    scan's sampling (None: a full scan's), which the obstacle test scales with; ``scanner`` its
+    site-frame position (None: unknown, every small seen patch ringed by unseen ground is left
+    unsampled)."""
     c1, c2, c3 = (np.asarray(c, dtype=np.float64)[:2] for c in corners_site[:3])
     frame = CompartmentFrame.from_corners(c1, c2, c3)
     inner = shrink_parallelogram(c1, c2, c3, cfg.margin)
@@ -168,7 +180,8 @@ def plan_sampling(
     info["panel_top"] = None if rim is None else round(rim, 4)
     keep_out = cfg.probe_radius + cfg.obstacle_clearance
     info["keep_out"] = round(keep_out, 4)
-    room = None if grid is None else seen_around(grid, keep_out)
+    scanner_lw = None if scanner is None else frame.to_lw(np.asarray(scanner)[None, :2])[0]
+    room = None if grid is None else (seen_around(grid, keep_out), ~on_island(grid, scanner_lw))
     extent = None
     if grid is not None:
         extent = load_extent(loaded_cells(grid, depth, MIN_DEPTH, rim, MAX_ABOVE_RIM))
@@ -185,10 +198,10 @@ def plan_sampling(
         return origin_p + frac[..., 1:2] * eu + frac[..., 0:1] * ev_p
 
     cand_xy = _to_xy(layout.candidates)
-    surface, seen, clear, deep, around = _assess(
+    surface, seen, clear, deep, around, apart = _assess(
         grid, frame, cand_xy, cfg, rim, depth, keep_out, room
     )
-    good = seen & clear & deep & around
+    good = seen & clear & deep & around & apart
     chosen = np.argmax(good, axis=1)
     k_idx = np.arange(count)
     points = cand_xy[k_idx, chosen]
@@ -202,10 +215,10 @@ def plan_sampling(
         lo, hi = -f0 / (f1 - f0), (1.0 - f0) / (f1 - f0)
         near = neighbour_candidates(layout.candidates[failing], layout.cells[failing], lo, hi)
         n_xy = _to_xy(near)
-        n_surf, n_seen, n_clear, n_deep, n_around = _assess(
+        n_surf, n_seen, n_clear, n_deep, n_around, n_apart = _assess(
             grid, frame, n_xy, cfg, rim, depth, keep_out, room
         )
-        n_good = (n_seen & n_clear & n_deep & n_around).reshape(failing.size, -1)
+        n_good = (n_seen & n_clear & n_deep & n_around & n_apart).reshape(failing.size, -1)
         pick = np.argmax(n_good, axis=1)
         found = n_good[np.arange(failing.size), pick]
         flat_xy, flat_surf = n_xy.reshape(failing.size, -1, 2), n_surf.reshape(failing.size, -1)
@@ -224,10 +237,10 @@ def plan_sampling(
             place = _beside_cell(grid, frame, (c0, c1), reach, (zone_l0, zone_l1), (w0, w1))
             if place is None:
                 continue
-            p_surf, p_seen, p_clear, p_deep, p_around = _assess(
+            p_surf, p_seen, p_clear, p_deep, p_around, p_apart = _assess(
                 grid, frame, place, cfg, rim, depth, keep_out, room
             )
-            ok = np.flatnonzero(p_seen & p_clear & p_deep & p_around)
+            ok = np.flatnonzero(p_seen & p_clear & p_deep & p_around & p_apart)
             if ok.size:
                 points[k], surface_k[k], placed[k] = place[ok[0]], p_surf[ok[0]], True
                 l_new = float(frame.to_lw(place[ok[0]][None])[0, 0])
@@ -241,6 +254,8 @@ def plan_sampling(
             return Reason(NO_SURFACE, figures)
         if not (seen[k] & clear[k] & around[k]).any():
             return Reason(UNSEEN, {**figures, "clearance": keep_out})
+        if not (seen[k] & clear[k] & around[k] & apart[k]).any():
+            return Reason(ISLAND, {**figures, "area": ISLAND_AREA})
         return Reason(SHALLOW, {**figures, "depth": MIN_DEPTH})
     moved: list[str | None] = []
     for k, c in enumerate(chosen.tolist()):
@@ -254,6 +269,8 @@ def plan_sampling(
             moved.append(MOVED_SURFACE)
         elif not around[k, 0]:
             moved.append(MOVED_UNSEEN)
+        elif not apart[k, 0]:
+            moved.append(MOVED_ISLAND)
         else:
             moved.append(MOVED_SHALLOW)
     obstacles = footprints(grid) if grid is not None else []
@@ -280,15 +297,16 @@ def _assess(
     rim: float | None,
     depth: float,
     keep_out: float,
-    room: np.ndarray | None,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    room: tuple[np.ndarray, np.ndarray] | None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Per place (..., 2) site frame: the surface height, whether it was seen, whether it is
-    clear of obstacles, whether the grain is deep enough there and whether its surroundings
-    were seen (``room``: seen_around's map)."""
+    clear of obstacles, whether the grain is deep enough there, whether its surroundings were
+    seen and whether it is off the small seen patches (``room``: seen_around's map and
+    on_island's negated)."""
     shape = xy.shape[:-1]
     if grid is None or room is None:
         none = np.zeros(shape, dtype=bool)
-        return np.full(shape, np.nan), none, np.ones(shape, dtype=bool), none, none
+        return np.full(shape, np.nan), none, np.ones(shape, dtype=bool), none, none, none
     lw = frame.to_lw(xy.reshape(-1, 2)).reshape(xy.shape)
     surface, n, off_centre = surface_at(grid, lw, cfg.probe_radius)
     seen = (n >= MIN_SURFACE_POINTS) & (off_centre <= MAX_OFF_CENTRE)
@@ -299,8 +317,8 @@ def _assess(
     # a cell's diagonal from them
     clear = clearance_at(grid, i, j) - CELL * np.sqrt(2.0) > keep_out
     deep = seen & (surface - depth >= MIN_DEPTH)
-    around = room[i, j]
-    return surface, seen, clear, deep, around
+    around, apart = room[0][i, j], room[1][i, j]
+    return surface, seen, clear, deep, around, apart
 
 
 def _beside_cell(

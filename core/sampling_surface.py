@@ -14,9 +14,11 @@ from core.grid_ops import (
     box_sum,
     distance_at,
     distance_to,
+    joined_to,
     min_filter_weighted,
     nearest_valid,
     nearest_valid_at,
+    patch_cells,
 )
 
 CELL = 0.05  # m, grid cell along the length and the width
@@ -35,6 +37,15 @@ OBSTACLE_MIN_POINTS = 4  # others in the 15 cm block around a point of a solid (
 # the sampling OBSTACLE_MIN_POINTS was validated at: the sparsest full-density bench scan
 OBSTACLE_REF_RETURNS_PER_DEG2 = 175.0
 OBSTACLE_MIN_SPARSE = 2  # never fewer: two dust returns meet in a block by chance, three rarely
+GROW_VOXEL = (0.25, 0.25, 0.05)  # m along l, w, z: in a scan sparser than a full one, a return
+# above the grain in a voxel touching a solid's is part of it (a thin bar's or bow's returns at
+# 30 % lie 0.1-0.35 m apart at one height, few of them linked); flat voxels, so airborne dust
+# (25 returns per m^3 fill 8 % of them) joins only beside a solid; a full scan links a bar itself
+ISLAND_AREA = 1.5  # m^2: a patch of seen ground ringed by unseen ground and smaller than this may
+# be the top of something lying on the load (a rolled tarp across a 2.5 m compartment, 0.4 m
+# thick, with its returns' chance margin: 0.6 x 2.5 m), not grain
+ISLAND_REACH = 3.0  # m past such a patch along the rays: a 0.4 m thing's shadow at 8 deg
+ISLAND_LANDING = 0.25  # of its cells whose rays are seen coming down beyond its shadow
 EDGE_BAND = (-0.05, 0.02)  # m off the side panel's outer face (negative: outward) for its edge
 EDGE_BIN = 0.5  # m along the panel
 EDGE_POINTS = 8000  # a stride of the face's points is enough for its edge
@@ -212,10 +223,16 @@ def _linked(p: np.ndarray, min_points: int = OBSTACLE_MIN_POINTS) -> np.ndarray:
     """Which of the points (P, 3) have ``min_points`` others in the 3 x 3 x 3 block of
     CELL voxels around their own: a solid's returns lie close together along its surface,
     airborne dust's apart in the air (seen from above they pile up; in three dimensions they
-    do not)."""
+    do not). In a scan sparser than a full one (``min_points`` under OBSTACLE_MIN_POINTS) a
+    point in a GROW_VOXEL touching a linked point's (through a chain of such voxels) is linked
+    too: a thin bar's returns lie apart along it, few of them linked."""
     if len(p) <= min_points:
         return np.zeros(len(p), dtype=bool)
-    return block_counts(np.floor(p / CELL).astype(np.int64)) > min_points  # itself included
+    counts = block_counts(np.floor(p / CELL).astype(np.int64))  # itself included
+    linked = counts > min_points
+    if min_points >= OBSTACLE_MIN_POINTS or not linked.any():
+        return linked
+    return joined_to(np.floor(p / np.array(GROW_VOXEL)).astype(np.int64), linked)
 
 
 def _fill_nearest(
@@ -296,15 +313,15 @@ def clearance_at(grid: InsideGrid, i: np.ndarray, j: np.ndarray) -> np.ndarray:
     return distance_at(grid.obstacle, i, j) * CELL
 
 
-def unseen_ground(grid: InsideGrid) -> tuple[np.ndarray, np.ndarray]:
+def unseen_ground(grid: InsideGrid, panels_seen: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Cells inside a gap in the returns too wide for the point spacing around it to leave by
     chance (a shadow: something in front stopped the rays, or the ground dropped away out of
     sight), and per cell that gap size (m): the widest empty disc the density there leaves
     empty by chance, radius sqrt(EMPTY_ODDS / (pi * returns per m^2)). A sparse scan's gaps
     between returns are narrower than its spacing, a shadow wider; past the grid are the
-    panels, seen."""
+    panels, seen (``panels_seen`` False: not seen, so a gap reaches up to them)."""
     nl, nw = grid.shape
-    seen = np.ones((nl + 2, nw + 2), dtype=bool)
+    seen = np.full((nl + 2, nw + 2), panels_seen)
     seen[1:-1, 1:-1] = grid.returns > 0
     if seen[1:-1, 1:-1].all():
         return np.zeros((nl, nw), dtype=bool), np.zeros((nl, nw))
@@ -318,12 +335,47 @@ def unseen_ground(grid: InsideGrid) -> tuple[np.ndarray, np.ndarray]:
 def seen_around(grid: InsideGrid, keep_out: float) -> np.ndarray:
     """Per cell, whether the ground within ``keep_out`` of its centre was seen: no gap in the
     returns wider than chance there (see unseen_ground; a shadow may hide something standing in
-    it, and a lying roll's top is a strip seen between shadows). The cell-centre convention is
-    the clearance's; a gap's own edge lies its chance radius nearer than its flagged cells."""
+    it). The cell-centre convention is the clearance's; a gap's own edge lies its chance radius
+    nearer than its flagged cells."""
     shadow, gap = unseen_ground(grid)
     if not shadow.any():
         return np.ones(grid.shape, dtype=bool)
     return distance_to(shadow) * CELL - CELL * np.sqrt(2.0) - gap > keep_out
+
+
+def on_island(grid: InsideGrid, scanner_lw: np.ndarray | None) -> np.ndarray:
+    """Per cell, whether it lies in a patch of seen ground smaller than ISLAND_AREA ringed by
+    unseen ground (the panels not counted as seen) whose own shadow ends on seen ground: the
+    rays past it come down again beyond it (at least ISLAND_LANDING of its cells' within
+    ISLAND_REACH), so the ground behind it lies out of sight below it, as behind the top of
+    something lying on the load; nothing else tells such a top from grain. A lit patch of a dark
+    load, whose rays past it come back from nothing, is grain. ``scanner_lw``: the scanner's
+    l, w (None: unknown, every such patch is taken)."""
+    shadow, _ = unseen_ground(grid, panels_seen=False)
+    if not shadow.any():
+        return np.zeros(grid.shape, dtype=bool)
+    label, cells = patch_cells(~shadow)
+    small = (cells > 0) & (cells * CELL * CELL < ISLAND_AREA)
+    if scanner_lw is None or not small.any():
+        return small
+    ii, jj = np.nonzero(small)
+    own = label[ii, jj]
+    start = INSET + (np.column_stack([ii, jj]) + 0.5) * CELL
+    away = start - np.asarray(scanner_lw, dtype=np.float64)[:2]
+    away /= np.maximum(np.linalg.norm(away, axis=1, keepdims=True), 1e-9)
+    steps = np.arange(1, round(ISLAND_REACH / CELL) + 1) * CELL
+    along = start[:, None, :] + steps[None, :, None] * away[:, None, :]
+    nl, nw = grid.shape
+    si = np.floor((along[..., 0] - INSET) / CELL).astype(np.int64)
+    sj = np.floor((along[..., 1] - INSET) / CELL).astype(np.int64)
+    in_grid = np.logical_and.accumulate((si >= 0) & (si < nl) & (sj >= 0) & (sj < nw), axis=1)
+    si, sj = np.clip(si, 0, nl - 1), np.clip(sj, 0, nw - 1)
+    past = np.logical_or.accumulate(shadow[si, sj], axis=1)  # crossed its shadow first
+    lands = in_grid & past & (grid.returns[si, sj] > 0) & (label[si, sj] != own[:, None])
+    landed = np.bincount(own, weights=lands.any(axis=1), minlength=nl * nw)
+    tried = np.bincount(own, minlength=nl * nw)
+    bounded = landed >= ISLAND_LANDING * np.maximum(tried, 1)
+    return small & bounded[np.maximum(label, 0)]
 
 
 def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> float | None:

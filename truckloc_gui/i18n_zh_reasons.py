@@ -37,6 +37,7 @@ ZH_CN_REASONS: dict[str, str] = {
     "Sampling point {point} ({pattern}) cannot be placed {clearance:.2f} m clear of what stands above the grain anywhere in its cell; the plan is refused.": "扦样点 {point}（{pattern}）在其单元内的任何位置都无法与粮面上方的物体保持 {clearance:.2f} m 的距离；作业计划被拒绝。",
     "The grain surface under sampling point {point} ({pattern}) was not seen anywhere in its cell; the plan is refused.": "在扦样点 {point}（{pattern}）的单元内任何位置都没有看到粮面；作业计划被拒绝。",
     "The grain around sampling point {point} ({pattern}) was not seen {clearance:.2f} m all round anywhere in its cell (a shadow may hide something standing there); the plan is refused.": "在扦样点 {point}（{pattern}）的单元内任何位置，其周围 {clearance:.2f} m 范围内的粮面都没有被完整看到（阴影中可能有物体）；作业计划被拒绝。",
+    "The grain at sampling point {point} ({pattern}) was seen only on patches smaller than {area:.1f} square metres with unseen ground all round them anywhere in its cell: such a patch may be the top of something lying on the load; the plan is refused.": "在扦样点 {point}（{pattern}）的单元内，粮面只在面积小于 {area:.1f} 平方米、四周都没有被看到的小块区域上被看到：这样的小块可能是压在粮上的物体的顶面；作业计划被拒绝。",
     "There is no grain deeper than {depth:.2f} m above the floor's clearance under sampling point {point} ({pattern}) anywhere in its cell; the plan is refused.": "在扦样点 {point}（{pattern}）的单元内任何位置，底板安全距离以上的粮层都不超过 {depth:.2f} m；作业计划被拒绝。",
     "The compartment looks empty: no grain deeper than {depth:.2f} m above the floor's clearance was seen; nothing to sample.": "车厢看起来是空的：没有看到底板安全距离以上超过 {depth:.2f} m 的粮层；无需扦样。",
     # device errors (hardware.modbus_line, hardware.lidar.receiver)

@@ -13,6 +13,7 @@ ADVICE_BY_ID: dict[str, str] = {
     "sampling.unseen_around": LOAD,
     "sampling.shallow": LOAD,
     "sampling.blocked": "blocked",
+    "sampling.island": "blocked",
     "sampling.empty": "empty",
     "sampling.person": "person",
     "sampling.no_floor": "site",

@@ -192,3 +192,22 @@ def test_every_bad_sampling_row_is_marked_at_once(located, qtbot):  # type: igno
     applied = load_site(path).sampling
     assert applied.pattern == "random" and applied.positions is None
     assert path.read_text() != before
+
+
+def test_the_preview_on_the_sites_own_settings_is_the_plan_locate_made() -> None:
+    """Same points, outline, scan sampling and scanner position as locate's plan: a setting
+    left as it is moves nothing."""
+    import numpy as np
+
+    from truckloc_gui.controllers.preview import plan_preview, roi_points
+
+    _, sim = passing_sim()
+    site = sim.site
+    site.sampling.pattern, site.sampling.count, site.sampling.seed = "stratified", 6, 23
+    result = locate(sim.cloud, site)
+    assert result.ok, result.error
+    outcome = plan_preview(site, result, roi_points(sim.cloud, site, result))
+    assert outcome.plan is not None, outcome.reason
+    located = np.array([e["site"] for e in result.sampling])
+    np.testing.assert_allclose(outcome.plan.points, located, atol=1e-6)
+    assert outcome.plan.moved == [e["moved"] for e in result.sampling]

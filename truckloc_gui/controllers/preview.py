@@ -55,7 +55,10 @@ def plan_preview(site: Any, result: Any, xyz_site: np.ndarray) -> PreviewOutcome
     if cfg.seed is None:  # a refused truck recorded none: any fixed one keeps it still
         cfg.seed = result.seed if result.seed is not None else 0
     sampling = result.quality.get("returns_per_deg2")
-    plan = plan_sampling(xyz_site, outline_of(result), cfg, returns_per_deg2=sampling)
+    scanner = result.levelling.to_site(np.zeros((1, 3)))[0]
+    plan = plan_sampling(
+        xyz_site, outline_of(result), cfg, returns_per_deg2=sampling, scanner=scanner
+    )
     if hasattr(plan, "points"):
         return PreviewOutcome(result=result, plan=plan)
     return PreviewOutcome(result=result, reason=plan)
