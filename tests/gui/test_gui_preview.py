@@ -4,6 +4,7 @@ site file before Apply (which writes [sampling], comments kept) or after Cancel.
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 
 import pytest
@@ -202,7 +203,7 @@ def test_the_preview_on_the_sites_own_settings_is_the_plan_locate_made() -> None
     from truckloc_gui.controllers.preview import plan_preview, roi_points
 
     _, sim = passing_sim()
-    site = sim.site
+    site = copy.deepcopy(sim.site)  # the cached scene's site is shared with other tests
     site.sampling.pattern, site.sampling.count, site.sampling.seed = "stratified", 6, 23
     result = locate(sim.cloud, site)
     assert result.ok, result.error
