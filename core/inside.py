@@ -12,6 +12,8 @@ from core.panel_top import dense_top
 from core.site import MethodConfig
 
 WALL_JOIN_POINTS = 2  # points a cross wall shows by each side panel (its slice, the two beside)
+JOIN_STRIP = 0.2  # m from a side panel's outer face where a wall across meets it
+JOIN_CONTRAST = 2.0  # times the points 5-15 cm off it that a wall's face shows by a side panel
 
 
 def far_side_offset(
@@ -124,10 +126,41 @@ def facing_wall_before_end(
     ctx = np.lib.stride_tricks.sliding_window_view(hist, 31)  # a window over bins, not points
     around = np.median(np.concatenate([ctx[:, :10], ctx[:, 21:]], axis=1), axis=1)
     score = hist[15:-15] / np.maximum(around, 1.0)
+    score = np.where(_face_joins_both_sides(ab, z, side, c1, inward, width, top, bins, m)[15:-15],
+                     score, 0.0)  # fmt: skip
     i = int(np.argmax(score))
     if score[i] < m.wall_contrast or hist[15 + i] < m.face_min_points:
         return None
     return float(bins[15 + i] + 0.005)
+
+
+def _face_joins_both_sides(
+    ab: np.ndarray,
+    z: np.ndarray,
+    side: PanelFit,
+    c1: np.ndarray,
+    inward: np.ndarray,
+    width: float,
+    top: float,
+    bins: np.ndarray,
+    m: MethodConfig,
+) -> np.ndarray:
+    """Per 1 cm bin along the side line: whether a face there, below the panel top, shows next
+    to both side panels too (within 20 cm of their outer faces, past their thickness: points
+    within 3 cm of the bin, JOIN_CONTRAST times denser than 5-15 cm off it). A compartment's
+    front panel or a cab's back wall meets both sides; a rolled tarp or a sack lying across the
+    load stops short of them."""
+    t = ab @ side.line.direction - float(c1 @ side.line.direction)
+    q = ab @ inward - float(c1 @ inward)
+    band = (z > top - m.far_face_depth) & (z < top - 0.03) & (t >= bins[0]) & (t < bins[-1])
+    lo, hi = m.max_thickness + 0.02, JOIN_STRIP
+    out = np.ones(bins.size - 1, dtype=bool)
+    for pick in (band & (q > lo) & (q < hi), band & (q > width - hi) & (q < width - lo)):
+        per = np.histogram(t[pick], bins=bins)[0].astype(np.float64)
+        on = np.convolve(per, np.ones(7), "same")  # within 3 cm
+        off = (np.convolve(per, np.ones(21), "same") - np.convolve(per, np.ones(9), "same")) / 2
+        out &= (on >= WALL_JOIN_POINTS) & (on >= JOIN_CONTRAST * off * 7 / 6)
+    return out
 
 
 def cross_wall_before_end(

@@ -179,6 +179,35 @@ def test_a_wall_facing_the_scanner_well_inside_the_outline_is_found_and_grain_is
     assert facing_wall_before_end(plain[:, :2], plain[:, 2], *args) is None
 
 
+def test_a_face_across_the_load_is_a_wall_only_where_it_meets_both_side_panels() -> None:
+    from core.inside import facing_wall_before_end
+
+    rng = np.random.default_rng(11)
+    m = MethodConfig()
+    width, top = 2.1, 1.95
+    # grain 0.15 m below the top all along (0..5.8 m); a face 0.15 m high across it at 3.9 m
+    n = 12000
+    grain = np.column_stack(
+        [rng.uniform(0, 5.8, n), rng.uniform(0, width, n), np.full(n, top - 0.15)]
+    )
+    f = 1500
+    face = np.column_stack(
+        [rng.normal(3.9, 0.02, f), rng.uniform(0, width, f), rng.uniform(top - 0.15, top, f)]
+    )
+    side = _panel(grain, end=5.8)
+    args = (side, np.zeros(2), np.array([0.0, 1.0]), width, top, m)
+    wall = np.vstack([grain, face])
+    assert facing_wall_before_end(wall[:, :2], wall[:, 2], *args) == pytest.approx(3.9, abs=0.03)
+    # a rolled tarp lying across the load, its face as dense, stopping 0.25 m short of both
+    # side panels' outer faces: no wall of the compartment's
+    roll = face[(face[:, 1] > 0.25) & (face[:, 1] < width - 0.25)]
+    rolled = np.vstack([grain, roll])
+    assert facing_wall_before_end(rolled[:, :2], rolled[:, 2], *args) is None
+    # nor one that reaches the near side only
+    one = np.vstack([grain, face[face[:, 1] < width - 0.25]])
+    assert facing_wall_before_end(one[:, :2], one[:, 2], *args) is None
+
+
 def test_a_rear_seen_edge_on_is_not_taken_along_the_side_panel() -> None:
     from core.corners import _fit_rear_on, _off_square, fit_rear
 
