@@ -219,13 +219,13 @@ def _joins_both_sides(
     m: MethodConfig,
 ) -> np.ndarray:
     """Per 10 cm slice along the compartment: whether its panel-top band holds points next to
-    both side panels (past their rims, within ``interior_margin`` of them), in it or a slice
+    both side panels (past their rims, within JOIN_STRIP of their outer faces), in it or a slice
     beside it. A wall across the compartment meets both sides; a heap's crest ring at the
-    panel's height stands clear of them."""
+    panel's height and a tarp roll lying across the load stand clear of them."""
     band = (np.abs(z - top) < m.wall_band) & (s > first) & (s < first + n * step)
     lo = m.max_thickness + 0.02
-    near = band & (q > lo) & (q < m.interior_margin)
-    far = band & (q > width - m.interior_margin) & (q < width - lo)
+    near = band & (q > lo) & (q < JOIN_STRIP)
+    far = band & (q > width - JOIN_STRIP) & (q < width - lo)
     out = np.ones(n, dtype=bool)
     for pick in (near, far):
         per = np.bincount(((s[pick] - first) / step).astype(np.int64), minlength=n)[:n]

@@ -167,6 +167,14 @@ def test_a_heaps_crest_at_the_panel_top_is_no_cross_wall() -> None:
     pts = np.vstack([pts, front])
     wall = cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m)
     assert wall == pytest.approx(4.5, abs=0.1)
+    # a tarp roll lying across at 2.0 m, its top at the panel's, stopping 0.2 m short of the
+    # side panels' inner faces (0.26 m from their outer faces): no wall
+    roll = np.column_stack(
+        [rng.uniform(1.85, 2.15, 3000), rng.uniform(0.26, width - 0.26, 3000),
+         rng.normal(top, 0.01, 3000)]
+    )  # fmt: skip
+    pts = np.vstack([grain, rims, roll])
+    assert cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m) is None
 
 
 def _dark_span_scene(through: bool) -> tuple[np.ndarray, np.ndarray]:
