@@ -14,6 +14,7 @@ from core.site import MethodConfig
 WALL_JOIN_POINTS = 2  # points a cross wall shows by each side panel (its slice, the two beside)
 JOIN_STRIP = 0.2  # m from a side panel's outer face where a wall across meets it
 JOIN_CONTRAST = 2.0  # times the points 5-15 cm off it that a wall's face shows by a side panel
+JOIN_EVIDENCE = 10.0  # points a face would put by the far side for their absence to tell
 
 
 def far_side_offset(
@@ -126,15 +127,15 @@ def facing_wall_before_end(
     ctx = np.lib.stride_tricks.sliding_window_view(hist, 31)  # a window over bins, not points
     around = np.median(np.concatenate([ctx[:, :10], ctx[:, 21:]], axis=1), axis=1)
     score = hist[15:-15] / np.maximum(around, 1.0)
-    score = np.where(_face_joins_both_sides(ab, z, side, c1, inward, width, top, bins, m)[15:-15],
-                     score, 0.0)  # fmt: skip
+    short = _face_stops_short(ab, z, side, c1, inward, width, top, bins, m)[15:-15]
+    score = np.where(short, 0.0, score)
     i = int(np.argmax(score))
     if score[i] < m.wall_contrast or hist[15 + i] < m.face_min_points:
         return None
     return float(bins[15 + i] + 0.005)
 
 
-def _face_joins_both_sides(
+def _face_stops_short(
     ab: np.ndarray,
     z: np.ndarray,
     side: PanelFit,
@@ -145,22 +146,25 @@ def _face_joins_both_sides(
     bins: np.ndarray,
     m: MethodConfig,
 ) -> np.ndarray:
-    """Per 1 cm bin along the side line: whether a face there, below the panel top, shows next
-    to both side panels too (within 20 cm of their outer faces, past their thickness: points
-    within 3 cm of the bin, JOIN_CONTRAST times denser than 5-15 cm off it). A compartment's
-    front panel or a cab's back wall meets both sides; a rolled tarp or a sack lying across the
-    load stops short of them."""
+    """Per 1 cm bin along the side line: whether a face there, below the panel top, is shown to
+    stop short of the far side panel: at the density it shows across the middle it would put
+    JOIN_EVIDENCE points or more in the strip next to the far side (within JOIN_STRIP of its
+    outer face, past its thickness), and that strip holds fewer than WALL_JOIN_POINTS within 3 cm
+    of the bin, or no more than JOIN_CONTRAST times what lies 5-15 cm off it. A compartment's
+    front panel or a cab's back wall meets the side panels; a rolled tarp or a sack lying across
+    the load stops short of them. Too sparse a face to tell is a wall (the check refuses)."""
     t = ab @ side.line.direction - float(c1 @ side.line.direction)
     q = ab @ inward - float(c1 @ inward)
     band = (z > top - m.far_face_depth) & (z < top - 0.03) & (t >= bins[0]) & (t < bins[-1])
-    lo, hi = m.max_thickness + 0.02, JOIN_STRIP
-    out = np.ones(bins.size - 1, dtype=bool)
-    for pick in (band & (q > lo) & (q < hi), band & (q > width - hi) & (q < width - lo)):
-        per = np.histogram(t[pick], bins=bins)[0].astype(np.float64)
-        on = np.convolve(per, np.ones(7), "same")  # within 3 cm
-        off = (np.convolve(per, np.ones(21), "same") - np.convolve(per, np.ones(9), "same")) / 2
-        out &= (on >= WALL_JOIN_POINTS) & (on >= JOIN_CONTRAST * off * 7 / 6)
-    return out
+    lo, hi, mid = m.max_thickness + 0.02, JOIN_STRIP, m.interior_margin
+    k7, k9, k21 = np.ones(7), np.ones(9), np.ones(21)
+    across = np.histogram(t[band & (q > mid) & (q < width - mid)], bins=bins)[0].astype(float)
+    expected = np.convolve(across, k7, "same") * (hi - lo) / max(width - 2 * mid, 1e-9)
+    per = np.histogram(t[band & (q > width - hi) & (q < width - lo)], bins=bins)[0].astype(float)
+    on = np.convolve(per, k7, "same")  # within 3 cm
+    off = (np.convolve(per, k21, "same") - np.convolve(per, k9, "same")) / 2
+    shows = (on >= WALL_JOIN_POINTS) & (on >= JOIN_CONTRAST * off * 7 / 6)
+    return (expected >= JOIN_EVIDENCE) & ~shows
 
 
 def cross_wall_before_end(
