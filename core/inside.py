@@ -13,7 +13,8 @@ from core.site import MethodConfig
 
 WALL_JOIN_POINTS = 2  # points a cross wall shows by each side panel (its slice, the two beside)
 JOIN_STRIP = 0.2  # m from a side panel's outer face where a wall across meets it
-JOIN_CONTRAST = 2.0  # times the points 5-15 cm off it that a wall's face shows by a side panel
+JOIN_CONTRAST = 2.0  # times the points 5-10 cm off it that a wall's face shows by a side panel
+JOIN_MIN_STRIP = 0.08  # m: the strip past a panel's thickness is never narrower
 JOIN_EVIDENCE = 10.0  # points a face would put by the far side for their absence to tell
 
 
@@ -116,8 +117,8 @@ def facing_wall_before_end(
 ) -> float | None:
     """Where a wall facing the scanner crosses the inside more than ``wall_clearance`` from both
     ends (a slice below the panel top ``wall_contrast`` times denser than 5-15 cm either side of
-    it), or None: the front panel's inner face well inside the outline means the walk ran on
-    over a cab or load close in front."""
+    it, and not shown to stop short of the far side panel), or None: the front panel's inner
+    face well inside the outline means the walk ran on over a cab or load close in front."""
     lo, hi = m.wall_clearance, side.end - m.wall_clearance
     if hi - lo < 0.5 or not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
         return None
@@ -150,13 +151,14 @@ def _face_stops_short(
     stop short of the far side panel: at the density it shows across the middle it would put
     JOIN_EVIDENCE points or more in the strip next to the far side (within JOIN_STRIP of its
     outer face, past its thickness), and that strip holds fewer than WALL_JOIN_POINTS within 3 cm
-    of the bin, or no more than JOIN_CONTRAST times what lies 5-15 cm off it. A compartment's
+    of the bin, or under JOIN_CONTRAST times what lies 5-10 cm off it. A compartment's
     front panel or a cab's back wall meets the side panels; a rolled tarp or a sack lying across
     the load stops short of them. Too sparse a face to tell is a wall (the check refuses)."""
     t = ab @ side.line.direction - float(c1 @ side.line.direction)
     q = ab @ inward - float(c1 @ inward)
     band = (z > top - m.far_face_depth) & (z < top - 0.03) & (t >= bins[0]) & (t < bins[-1])
-    lo, hi, mid = m.max_thickness + 0.02, JOIN_STRIP, m.interior_margin
+    lo, mid = m.max_thickness + 0.02, m.interior_margin
+    hi = max(JOIN_STRIP, lo + JOIN_MIN_STRIP)
     k7, k9, k21 = np.ones(7), np.ones(9), np.ones(21)
     across = np.histogram(t[band & (q > mid) & (q < width - mid)], bins=bins)[0].astype(float)
     expected = np.convolve(across, k7, "same") * (hi - lo) / max(width - 2 * mid, 1e-9)
@@ -228,8 +230,9 @@ def _joins_both_sides(
     panel's height and a tarp roll lying across the load stand clear of them."""
     band = (np.abs(z - top) < m.wall_band) & (s > first) & (s < first + n * step)
     lo = m.max_thickness + 0.02
-    near = band & (q > lo) & (q < JOIN_STRIP)
-    far = band & (q > width - JOIN_STRIP) & (q < width - lo)
+    hi = max(JOIN_STRIP, lo + JOIN_MIN_STRIP)  # a site's thick panels leave a strip past them
+    near = band & (q > lo) & (q < hi)
+    far = band & (q > width - hi) & (q < width - lo)
     out = np.ones(n, dtype=bool)
     for pick in (near, far):
         per = np.bincount(((s[pick] - first) / step).astype(np.int64), minlength=n)[:n]

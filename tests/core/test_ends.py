@@ -3,6 +3,8 @@ end that faces the scanner placed from its end face despite range noise along th
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -127,6 +129,8 @@ def test_a_front_wall_well_inside_the_outline_is_found_and_a_grain_plateau_is_no
     pts = np.vstack([grain, front, roof])
     wall = cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m)
     assert wall == pytest.approx(8.0, abs=0.1)
+    thick = replace(m, max_thickness=0.2)  # a site's thick panels: a strip past them remains
+    assert cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, thick) == wall
     # without the front panel the roof is a plateau, not a wall: nothing to report
     pts = np.vstack([grain, roof])
     assert cross_wall_before_end(pts[:, :2], pts[:, 2], c1, c2, c3, top, m) is None

@@ -179,7 +179,7 @@ def test_a_wall_facing_the_scanner_well_inside_the_outline_is_found_and_grain_is
     assert facing_wall_before_end(plain[:, :2], plain[:, 2], *args) is None
 
 
-def test_a_face_across_the_load_is_a_wall_only_where_it_meets_both_side_panels() -> None:
+def test_a_face_across_the_load_is_a_wall_unless_shown_to_stop_short_of_the_far_side() -> None:
     from core.inside import facing_wall_before_end
 
     rng = np.random.default_rng(11)
