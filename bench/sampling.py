@@ -170,23 +170,30 @@ def run_one(i: int, density: float) -> dict:
     frame = roi_frame(result.levelling.to_site(site.roi.corners)[:, :2])
     roi = crop_roi(sim.cloud, result.levelling, frame, site.roi.min_height, 6.0).xyz
     scanner = result.levelling.to_site(np.zeros((1, 3)))[0]
-    row["plan_cpu"] = plan_cpu(roi, result.corners_site, cfg, scanner)
+    per_deg2 = result.quality.get("returns_per_deg2")
+    row["plan_cpu"] = plan_cpu(roi, result.corners_site, cfg, scanner, per_deg2)
     for name, pcfg in PATTERNS.items():
-        p = plan_sampling(roi, result.corners_site, replace(pcfg, seed=seed), scanner=scanner)
+        p = plan_sampling(roi, result.corners_site, replace(pcfg, seed=seed), scanner=scanner,
+                          returns_per_deg2=per_deg2)  # fmt: skip
         if not isinstance(p, Reason):
             row["gaps"][name] = largest_gap(p.points, result.corners_site)
     return row
 
 
 def plan_cpu(
-    roi: np.ndarray, corners: np.ndarray, cfg: SamplingConfig, scanner: np.ndarray, repeats: int = 3
+    roi: np.ndarray,
+    corners: np.ndarray,
+    cfg: SamplingConfig,
+    scanner: np.ndarray,
+    per_deg2: float | None,
+    repeats: int = 3,
 ) -> float:
     """Seconds of CPU the plan takes on the ROI's points, the least of ``repeats`` (the machine
     is shared: CPU time is the plan's own cost, wall time what it met)."""
     times = []
     for _ in range(repeats):
         t0 = time.process_time()
-        plan_sampling(roi, corners, cfg, scanner=scanner)
+        plan_sampling(roi, corners, cfg, scanner=scanner, returns_per_deg2=per_deg2)
         times.append(time.process_time() - t0)
     return min(times)
 
@@ -294,7 +301,8 @@ def timing(n: int, density: float, repeats: int = 7) -> int:
         times, cpu = [], []
         for _ in range(repeats):
             t0, c0 = time.perf_counter(), time.process_time()
-            plan_sampling(roi, result.corners_site, sim.site.sampling, scanner=scanner)
+            plan_sampling(roi, result.corners_site, sim.site.sampling, scanner=scanner,
+                          returns_per_deg2=result.quality.get("returns_per_deg2"))  # fmt: skip
             times.append(time.perf_counter() - t0)
             cpu.append(time.process_time() - c0)
         best.append(min(times))

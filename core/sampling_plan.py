@@ -34,6 +34,7 @@ from core.sampling_surface import (
     seen_around,
     surface_at,
     used_points,
+    wall_lows,
 )
 
 MIN_SURFACE_POINTS = 3  # grain points under the probe for its surface to count as seen
@@ -180,8 +181,15 @@ def plan_sampling(
     info["panel_top"] = None if rim is None else round(rim, 4)
     keep_out = cfg.probe_radius + cfg.obstacle_clearance
     info["keep_out"] = round(keep_out, 4)
-    scanner_lw = None if scanner is None else frame.to_lw(np.asarray(scanner)[None, :2])[0]
-    room = None if grid is None else (seen_around(grid, keep_out), ~on_island(grid, scanner_lw))
+    room = None
+    if grid is not None:
+        at = None if scanner is None else np.asarray(scanner, dtype=np.float64)
+        if at is not None and np.isfinite(at[:3]).all():
+            at = np.append(frame.to_lw(at[None, :2])[0], at[2])
+            island = on_island(grid, at, wall_lows(pts[:, 2], pts_lw, frame))
+        else:  # unknown: every small ringed patch is left unsampled
+            island = on_island(grid, None)
+        room = (seen_around(grid, keep_out), ~island)
     extent = None
     if grid is not None:
         extent = load_extent(loaded_cells(grid, depth, MIN_DEPTH, rim, MAX_ABOVE_RIM))

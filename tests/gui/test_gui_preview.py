@@ -195,20 +195,33 @@ def test_every_bad_sampling_row_is_marked_at_once(located, qtbot):  # type: igno
     assert path.read_text() != before
 
 
-def test_the_preview_on_the_sites_own_settings_is_the_plan_locate_made() -> None:
+def test_the_preview_on_the_sites_own_settings_is_the_plan_locate_made(monkeypatch) -> None:  # type: ignore[no-untyped-def]
     """Same points, outline, scan sampling and scanner position as locate's plan: a setting
     left as it is moves nothing."""
     import numpy as np
 
+    import core.sampling_plan as plan_module
     from truckloc_gui.controllers.preview import plan_preview, roi_points
+
+    calls: list[dict] = []
+    real = plan_module.plan_sampling
+
+    def spy(*args, **kwargs):  # type: ignore[no-untyped-def]
+        calls.append(kwargs)
+        return real(*args, **kwargs)
 
     _, sim = passing_sim()
     site = copy.deepcopy(sim.site)  # the cached scene's site is shared with other tests
     site.sampling.pattern, site.sampling.count, site.sampling.seed = "stratified", 6, 23
+    monkeypatch.setattr("core.locate.plan_sampling", spy)
     result = locate(sim.cloud, site)
     assert result.ok, result.error
+    monkeypatch.setattr(plan_module, "plan_sampling", spy)
     outcome = plan_preview(site, result, roi_points(sim.cloud, site, result))
     assert outcome.plan is not None, outcome.reason
     located = np.array([e["site"] for e in result.sampling])
     np.testing.assert_allclose(outcome.plan.points, located, atol=1e-6)
     assert outcome.plan.moved == [e["moved"] for e in result.sampling]
+    by_locate, by_preview = calls
+    assert by_preview["returns_per_deg2"] == by_locate["returns_per_deg2"]
+    np.testing.assert_array_equal(by_preview["scanner"], by_locate["scanner"])

@@ -49,13 +49,14 @@ def roi_points(cloud: Any, site: Any, result: Any) -> np.ndarray:
 def plan_preview(site: Any, result: Any, xyz_site: np.ndarray) -> PreviewOutcome:
     """Core's sampling plan with ``site``'s [sampling] on the result's outline; the seed the
     result recorded when the settings leave it random, so only the settings move the points."""
+    from core.density import returns_per_square_degree
     from core.sampling_plan import plan_sampling
 
     cfg = copy.deepcopy(site.sampling)
     if cfg.seed is None:  # a refused truck recorded none: any fixed one keeps it still
         cfg.seed = result.seed if result.seed is not None else 0
-    sampling = result.quality.get("returns_per_deg2")
     scanner = result.levelling.to_site(np.zeros((1, 3)))[0]
+    sampling = returns_per_square_degree(xyz_site, scanner)  # as locate had it, not rounded
     plan = plan_sampling(
         xyz_site, outline_of(result), cfg, returns_per_deg2=sampling, scanner=scanner
     )
