@@ -34,7 +34,6 @@ from core.sampling_surface import (
     seen_around,
     surface_at,
     used_points,
-    wall_lows,
 )
 
 MIN_SURFACE_POINTS = 3  # grain points under the probe for its surface to count as seen
@@ -185,8 +184,7 @@ def plan_sampling(
     if grid is not None:
         at = None if scanner is None else np.asarray(scanner, dtype=np.float64)
         if at is not None and np.isfinite(at[:3]).all():
-            at = np.append(frame.to_lw(at[None, :2])[0], at[2])
-            island = on_island(grid, at, wall_lows(pts[:, 2], pts_lw, frame))
+            island = on_island(grid, frame.to_lw(at[None, :2])[0])
         else:  # unknown: every small ringed patch is left unsampled
             island = on_island(grid, None)
         room = (seen_around(grid, keep_out), ~island)

@@ -46,7 +46,6 @@ ISLAND_AREA = 1.5  # m^2: a patch of seen ground ringed by unseen ground and sma
 # thick, with its returns' chance margin: 0.6 x 2.5 m), not grain
 ISLAND_REACH = 3.0  # m past such a patch along the rays: a 0.4 m thing's shadow at 8 deg
 ISLAND_LANDING = 0.25  # of its cells whose rays are seen coming down beyond its shadow
-WALL_LAND_TOL = 0.05  # m: a panel's inner face seen this near the line's height or lower
 EDGE_BAND = (-0.05, 0.02)  # m off the side panel's outer face (negative: outward) for its edge
 EDGE_BIN = 0.5  # m along the panel
 EDGE_POINTS = 8000  # a stride of the face's points is enough for its edge
@@ -344,49 +343,15 @@ def seen_around(grid: InsideGrid, keep_out: float) -> np.ndarray:
     return distance_to(shadow) * CELL - CELL * np.sqrt(2.0) - gap > keep_out
 
 
-@dataclass(frozen=True)
-class WallLows:
-    """The lowest return per CELL bin in the band between the outline and the grid along the far
-    side (by l) and the two ends (by w): where the panels' inner faces were seen down to (inf:
-    nothing seen there)."""
-
-    far: np.ndarray
-    rear: np.ndarray
-    front: np.ndarray
-
-
-def wall_lows(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> WallLows:
-    """Per CELL bin along the far side and the ends, the lowest return within INSET inside the
-    outline (their inner faces, and grain against them)."""
-    a, w = lw[:, 0], lw[:, 1]
-    inside = (a >= 0.0) & (a <= frame.length) & (w >= 0.0) & (w <= frame.width)
-    bands = (
-        (inside & (w > frame.width - INSET), a, frame.length),
-        (inside & (a < INSET), w, frame.width),
-        (inside & (a > frame.length - INSET), w, frame.width),
-    )
-    lows = []
-    for pick, along, span in bands:
-        n = int(span // CELL) + 1
-        low = np.full(n, np.inf)
-        k = np.flatnonzero(pick)
-        np.minimum.at(low, np.clip((along[k] / CELL).astype(np.int64), 0, n - 1), z[k])
-        lows.append(low)
-    return WallLows(*lows)
-
-
-def on_island(
-    grid: InsideGrid, scanner: np.ndarray | None, walls: WallLows | None = None
-) -> np.ndarray:
+def on_island(grid: InsideGrid, scanner: np.ndarray | None) -> np.ndarray:
     """Per cell, whether it lies in a patch of seen ground smaller than ISLAND_AREA ringed by
     unseen ground (the panels not counted as seen) whose own shadow ends on something seen: the
     rays past it come down again beyond it (at least ISLAND_LANDING of its cells' lines from
     the scanner, carried ISLAND_REACH on, cross unseen ground and then meet returns outside the
-    patch, or reach a panel whose inner face was seen at or below the line there), so the
-    ground behind it lies out of sight below it, as behind the top of something lying on the
-    load; nothing else tells such a top from grain. A lit patch of a dark load, whose rays past
-    it come back from nothing, is grain. ``scanner``: its l, w, z (None: unknown, every such
-    patch is flagged); ``walls``: wall_lows (None: a line reaching a panel is not read)."""
+    patch), so the ground behind it lies out of sight below it, as behind the top of something
+    lying on the load; nothing else tells such a top from grain. A lit patch of a dark load,
+    whose rays past it come back from nothing, is grain. ``scanner``: its l, w (and z), None
+    when unknown: every such patch is flagged."""
     shadow, _ = unseen_ground(grid, panels_seen=False)
     if not shadow.any():
         return np.zeros(grid.shape, dtype=bool)
@@ -407,56 +372,13 @@ def on_island(
     sj = np.floor((along[..., 1] - INSET) / CELL).astype(np.int64)
     in_grid = np.logical_and.accumulate((si >= 0) & (si < nl) & (sj >= 0) & (sj < nw), axis=1)
     si, sj = np.clip(si, 0, nl - 1), np.clip(sj, 0, nw - 1)
-    mine = in_grid & (label[si, sj] == own[:, None])
     past = np.logical_or.accumulate(shadow[si, sj], axis=1)  # crossed its shadow first
-    lands = (in_grid & past & (grid.returns[si, sj] > 0) & ~mine).any(axis=1)
-    if walls is not None:
-        # the line grazes the patch's last cell on the way out: it falls from there
-        last = np.where(mine.any(axis=1), steps.size - 1 - np.argmax(mine[:, ::-1], axis=1), -1)
-        rows = np.arange(last.size)
-        ei = np.where(last >= 0, si[rows, np.maximum(last, 0)], ii)
-        ej = np.where(last >= 0, sj[rows, np.maximum(last, 0)], jj)
-        from_edge = np.where(last >= 0, steps[np.maximum(last, 0)], 0.0)
-        top = grid.ground[ei, ej]
-        drop = (scanner[2] - top) / (reach + from_edge)  # per metre past the edge
-        line = top[:, None] - drop[:, None] * np.maximum(steps[None, :] - from_edge[:, None], 0)
-        lands |= _lands_on_a_wall(grid, walls, along, in_grid, past, line)
+    lands = in_grid & past & (grid.returns[si, sj] > 0) & (label[si, sj] != own[:, None])
+    lands = lands.any(axis=1)
     landed = np.bincount(own, weights=lands, minlength=nl * nw)
     tried = np.bincount(own, minlength=nl * nw)
     bounded = landed >= ISLAND_LANDING * np.maximum(tried, 1)
     return small & bounded[np.maximum(label, 0)]
-
-
-def _lands_on_a_wall(
-    grid: InsideGrid,
-    walls: WallLows,
-    along: np.ndarray,
-    in_grid: np.ndarray,
-    past: np.ndarray,
-    line: np.ndarray,
-) -> np.ndarray:
-    """Per line, whether it leaves the grid past the patch's shadow into the far side or an end
-    and that panel's inner face was seen at or below the line's height there (within
-    WALL_LAND_TOL): the line went on down to it."""
-    nl, nw = grid.shape
-    n_steps = in_grid.shape[1]
-    k = in_grid.sum(axis=1)  # the first step out of the grid
-    out = (k > 0) & (k < n_steps)
-    k = np.minimum(k, n_steps - 1)
-    rows = np.arange(k.size)
-    at = along[rows, k]
-    crossed = past[rows, np.maximum(k - 1, 0)]
-    height = line[rows, k]
-    lands = np.zeros(k.size, dtype=bool)
-    l_top, w_top = INSET + nl * CELL, INSET + nw * CELL
-    for hit, low, coord in (
-        (at[:, 1] >= w_top, walls.far, at[:, 0]),
-        (at[:, 0] < INSET, walls.rear, at[:, 1]),
-        (at[:, 0] >= l_top, walls.front, at[:, 1]),
-    ):
-        b = np.clip((coord / CELL).astype(np.int64), 0, low.size - 1)
-        lands |= hit & (low[b] <= height + WALL_LAND_TOL)
-    return lands & out & crossed
 
 
 def panel_lower_edge(z: np.ndarray, lw: np.ndarray, frame: CompartmentFrame) -> float | None:

@@ -20,7 +20,6 @@ from core.sampling_surface import (
     inside_grid,
     on_island,
     seen_around,
-    wall_lows,
 )
 
 GRAIN = 2.2
@@ -54,7 +53,7 @@ def _lit_patch_of_a_dark_load() -> Compartment:
     g = comp.parts[0]
     a, w = g[:, 1] - C1[1], g[:, 0] - C1[0]
     comp.parts[0] = g[(a >= LIT[0]) & (a <= LIT[1]) & (w >= LIT[2]) & (w <= LIT[3])]
-    return comp.add_walls()  # light panels, seen down to the dark grain's level
+    return comp
 
 
 def _cfg(**kw) -> SamplingConfig:
@@ -150,29 +149,6 @@ def test_a_lit_patch_of_a_dark_load_is_grain_when_the_rays_past_it_come_back_fro
     assert np.abs(plan.surface_z - GRAIN).max() < 0.03
     refused = plan_sampling(comp.cloud(), comp.corners, cfg)
     assert isinstance(refused, Reason) and refused.id == ISLAND, refused
-
-
-def test_a_rolls_shadow_running_to_the_far_panel_ends_on_the_panels_face() -> None:
-    """Scanned from abreast, the rays past a roll lying along the load by the far side cross its
-    shadow to the far side panel, whose inner face shows from the shadow's line up: they came
-    down beyond the roll. No return inside the grid shows it."""
-    roll_l, roll_w = (2.0, 3.5), (1.5, 2.0)
-    comp = Compartment(grain=GRAIN).add_grain(hole=(1.5, 4.0, 0.3, WIDTH)).add_side_face()
-    comp.add_box((roll_w[0], roll_l[0], ROLL_TOP - 0.03), (roll_w[1], roll_l[1], ROLL_TOP), n=8000)
-    comp.add_walls()
-    face = comp.parts[-1]
-    a, w = face[:, 1] - C1[1], face[:, 0] - C1[0]
-    shade = (w > WIDTH - 0.1) & (a > roll_l[0] - 0.1) & (a < roll_l[1] + 0.1) & (face[:, 2] < 2.36)
-    comp.parts[-1] = face[~shade]  # the roll's shadow on the face, below its line there
-    cloud = comp.cloud()
-    grid = _grid(cloud, comp.corners)
-    c = grid.centres()
-    roll = (c[..., 0] > roll_l[0]) & (c[..., 0] < roll_l[1]) & (c[..., 1] > roll_w[0])
-    roll &= c[..., 1] < roll_w[1]
-    abreast = _in_frame(grid, np.array([C1[0] - 3.0, C1[1] + 2.75, 4.5]))
-    walls = wall_lows(cloud[:, 2], grid.frame.to_lw(cloud[:, :2]), grid.frame)
-    assert on_island(grid, abreast, walls)[roll].all()
-    assert not on_island(grid, abreast)[roll].any()  # no return in the grid past its shadow
 
 
 def _sparse_rail(comp: Compartment, rng: np.random.Generator) -> np.ndarray:
