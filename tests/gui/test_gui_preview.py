@@ -22,7 +22,7 @@ def located(window, tmp_path: Path):  # type: ignore[no-untyped-def]
     """The window with a passed truck, its site from a file with a comment, technician mode."""
     _, sim = passing_sim()
     path = tmp_path / "site.toml"
-    site = sim.site
+    site = copy.deepcopy(sim.site)  # the cached scene's site is shared with other tests
     site.sampling.pattern, site.sampling.count, site.sampling.seed = "stratified", 5, 11
     save_site(site, path)
     path.write_text(COMMENT + "\n" + path.read_text())
