@@ -51,12 +51,19 @@ def far_side_offset(
     return float(np.median(near)) if near.size >= 20 else None
 
 
+def _along_across(
+    ab: np.ndarray, side: PanelFit, c1: np.ndarray, inward: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Each point's distance from c1 along the side line and inward across it."""
+    t = ab @ side.line.direction - float(c1 @ side.line.direction)
+    q = ab @ inward - float(c1 @ inward)
+    return t, q
+
+
 def _inside_below_top(
-    ab: np.ndarray,
+    t: np.ndarray,
+    q: np.ndarray,
     z: np.ndarray,
-    side: PanelFit,
-    c1: np.ndarray,
-    inward: np.ndarray,
     width: float,
     top: float,
     lo: float,
@@ -66,8 +73,6 @@ def _inside_below_top(
     """Distances from c1 along the side line of the points inside the panels (``interior_margin``)
     between ``lo`` and ``hi``, below the panel top (``far_face_depth``): where a wall standing
     across the inside above the grain shows."""
-    t = ab @ side.line.direction - float(c1 @ side.line.direction)
-    q = ab @ inward - float(c1 @ inward)
     sel = (q > m.interior_margin) & (q < width - m.interior_margin) & (t > lo) & (t < hi)
     sel &= (z > top - m.far_face_depth) & (z < top - 0.03)
     return t[sel]
@@ -93,7 +98,7 @@ def front_face_position(
     if not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
         return None
     lo, hi = side.end - m.front_face_window, side.end + 0.3
-    t = _inside_below_top(ab, z, side, c1, inward, width, top, lo, hi, m)
+    t = _inside_below_top(*_along_across(ab, side, c1, inward), z, width, top, lo, hi, m)
     if t.size < 50:
         return None
     bins = np.arange(lo, hi + 0.005, 0.01)
@@ -122,13 +127,15 @@ def facing_wall_before_end(
     lo, hi = m.wall_clearance, side.end - m.wall_clearance
     if hi - lo < 0.5 or not np.isfinite(top) or width < 2 * m.interior_margin + 0.2:
         return None
-    t = _inside_below_top(ab, z, side, c1, inward, width, top, lo - 0.16, hi + 0.16, m)
+    t, q = _along_across(ab, side, c1, inward)
     bins = np.arange(lo - 0.155, hi + 0.16, 0.01)
-    hist = np.convolve(np.histogram(t, bins=bins)[0].astype(float), np.ones(3) / 3, "same")
+    inside = _inside_below_top(t, q, z, width, top, lo - 0.16, hi + 0.16, m)
+    across = np.histogram(inside, bins=bins)[0].astype(float)
+    hist = np.convolve(across, np.ones(3) / 3, "same")
     ctx = np.lib.stride_tricks.sliding_window_view(hist, 31)  # a window over bins, not points
     around = np.median(np.concatenate([ctx[:, :10], ctx[:, 21:]], axis=1), axis=1)
     score = hist[15:-15] / np.maximum(around, 1.0)
-    short = _face_stops_short(ab, z, side, c1, inward, width, top, bins, m)[15:-15]
+    short = _face_stops_short(t, q, z, width, top, bins, across, m)[15:-15]
     score = np.where(short, 0.0, score)
     i = int(np.argmax(score))
     if score[i] < m.wall_contrast or hist[15 + i] < m.face_min_points:
@@ -137,14 +144,13 @@ def facing_wall_before_end(
 
 
 def _face_stops_short(
-    ab: np.ndarray,
+    t: np.ndarray,
+    q: np.ndarray,
     z: np.ndarray,
-    side: PanelFit,
-    c1: np.ndarray,
-    inward: np.ndarray,
     width: float,
     top: float,
     bins: np.ndarray,
+    across: np.ndarray,
     m: MethodConfig,
 ) -> np.ndarray:
     """Per 1 cm bin along the side line: whether a face there, below the panel top, is shown to
@@ -153,14 +159,12 @@ def _face_stops_short(
     outer face, past its thickness), and that strip holds fewer than WALL_JOIN_POINTS within 3 cm
     of the bin, or under JOIN_CONTRAST times what lies 5-10 cm off it. A compartment's
     front panel or a cab's back wall meets the side panels; a rolled tarp or a sack lying across
-    the load stops short of them. Too sparse a face to tell is a wall (the check refuses)."""
-    t = ab @ side.line.direction - float(c1 @ side.line.direction)
-    q = ab @ inward - float(c1 @ inward)
+    the load stops short of them. Too sparse a face to tell is a wall (the check refuses).
+    ``across``: the face's points per bin across the middle (the wall search's own counts)."""
     band = (z > top - m.far_face_depth) & (z < top - 0.03) & (t >= bins[0]) & (t < bins[-1])
     lo, mid = m.max_thickness + 0.02, m.interior_margin
     hi = max(JOIN_STRIP, lo + JOIN_MIN_STRIP)
     k7, k9, k21 = np.ones(7), np.ones(9), np.ones(21)
-    across = np.histogram(t[band & (q > mid) & (q < width - mid)], bins=bins)[0].astype(float)
     expected = np.convolve(across, k7, "same") * (hi - lo) / max(width - 2 * mid, 1e-9)
     per = np.histogram(t[band & (q > width - hi) & (q < width - lo)], bins=bins)[0].astype(float)
     on = np.convolve(per, k7, "same")  # within 3 cm
