@@ -151,9 +151,7 @@ def joined_to(v: np.ndarray, seed: np.ndarray) -> np.ndarray:
     ``seed`` point by a chain of occupied voxels touching face, edge or corner."""
     if v.shape[0] == 0 or not seed.any():
         return np.zeros(v.shape[0], dtype=bool)
-    cols = [v[:, c] - (v[:, c].min() - 1) for c in range(3)]
-    span = [int(c.max()) + 2 for c in cols]
-    key = (cols[0] * span[1] + cols[1]) * span[2] + cols[2]
+    key, span = _voxel_keys(v)
     uniq, inverse = np.unique(key, return_inverse=True)
     offsets = [(di * span[1] + dj) * span[2] + dk
                for di in (-1, 0, 1) for dj in (-1, 0, 1) for dk in (-1, 0, 1)
@@ -332,13 +330,19 @@ def distance_to(features: np.ndarray) -> np.ndarray:
     return np.sqrt(d2.astype(np.float64))
 
 
+def _voxel_keys(v: np.ndarray) -> tuple[np.ndarray, list[int]]:
+    """Integer voxels (P, 3) as one key each, with a margin of one voxel round (a neighbour's key
+    is the key plus an offset, none wrapping), and the box's span per axis."""
+    cols = [v[:, c] - (v[:, c].min() - 1) for c in range(3)]  # column by column: a reduction
+    span = [int(c.max()) + 2 for c in cols]  # over a narrow array's rows is slow
+    return (cols[0] * span[1] + cols[1]) * span[2] + cols[2], span
+
+
 def block_counts(v: np.ndarray) -> np.ndarray:
     """Per point of integer voxels (P, 3), the points in the 3 x 3 x 3 voxels around its own,
     itself included: summed along each axis in turn over a dense box of the voxels (three
     lookups a point), or by 27 searches in the sorted voxels when the box would be too big."""
-    cols = [v[:, c] - (v[:, c].min() - 1) for c in range(3)]  # a margin of one voxel round
-    span = [int(c.max()) + 2 for c in cols]  # (column by column: a reduction over a narrow
-    key = (cols[0] * span[1] + cols[1]) * span[2] + cols[2]  # array's rows is slow)
+    key, span = _voxel_keys(v)
     if span[0] * span[1] * span[2] <= _DENSE_VOXELS:
         uniq, counts = np.unique(key, return_counts=True)
         dtype = np.int16 if len(key) < 2**15 else np.int32  # no sum exceeds the points
