@@ -7,6 +7,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from core.sampling_config import SamplingConfig
+from core.sampling_surface import OBSTACLE_MIN_POINTS, CompartmentFrame, InsideGrid, inside_grid
+
 C1 = np.array([1.0, 2.0])
 LENGTH, WIDTH = 6.0, 2.4
 FLOOR, EDGE, TOP = 1.3, 1.12, 2.6  # floor top, side panel's lower edge, panel top
@@ -114,3 +117,24 @@ class Compartment:
 
     def cloud(self) -> np.ndarray:
         return np.concatenate(self.parts).astype(np.float32)
+
+
+def plan_cfg(**kw) -> SamplingConfig:
+    """The [sampling] these compartments are planned with: stratified, seed 4, the floor at
+    FLOOR over the side panel's lower edge EDGE; ``kw`` overrides."""
+    kw.setdefault("pattern", "stratified")
+    kw.setdefault("seed", 4)
+    kw.setdefault("floor_above_edge", FLOOR - EDGE)
+    return SamplingConfig(**kw)
+
+
+def inside_of(
+    cloud: np.ndarray, corners: np.ndarray, min_points: int = OBSTACLE_MIN_POINTS
+) -> InsideGrid:
+    """The plan's inside grid of a compartment's cloud, the floor cut just above EDGE."""
+    frame = CompartmentFrame.from_corners(*corners[:3])
+    grid = inside_grid(
+        cloud, frame.to_lw(cloud[:, :2]), frame, z_min=EDGE + 0.05, min_points=min_points
+    )
+    assert grid is not None
+    return grid

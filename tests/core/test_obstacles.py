@@ -6,11 +6,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from sampling_clouds import C1, EDGE, FLOOR, LENGTH, TOP, WIDTH, Compartment
+from sampling_clouds import C1, EDGE, FLOOR, LENGTH, TOP, WIDTH, Compartment, plan_cfg
 
 from core.obstacles import person_sized
 from core.reasons import Reason
-from core.sampling_config import SamplingConfig
 from core.sampling_plan import PERSON, SamplingPlan3D, plan_sampling
 from core.sampling_surface import (
     OBSTACLE_MIN_POINTS,
@@ -23,15 +22,8 @@ HEAPS = [(1.5, 1.2, 0.5), (4.5, 1.2, 0.6)]  # two spouts' cones, crest above the
 WALLS = 0.12  # m: a 7 cm panel and a 5 cm error of the outline put its inner face in the grid
 
 
-def _cfg(**kw) -> SamplingConfig:
-    kw.setdefault("pattern", "stratified")
-    kw.setdefault("seed", 4)
-    kw.setdefault("floor_above_edge", FLOOR - EDGE)
-    return SamplingConfig(**kw)
-
-
 def _plan(comp: Compartment, **kw) -> SamplingPlan3D | Reason:
-    return plan_sampling(comp.cloud(), comp.corners, _cfg(**kw))
+    return plan_sampling(comp.cloud(), comp.corners, plan_cfg(**kw))
 
 
 def _ok(plan: SamplingPlan3D | Reason) -> SamplingPlan3D:

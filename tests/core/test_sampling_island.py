@@ -8,16 +8,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from sampling_clouds import C1, EDGE, FLOOR, LENGTH, WIDTH, Compartment
+from sampling_clouds import C1, LENGTH, WIDTH, Compartment, inside_of, plan_cfg
 
 from core.reasons import Reason
-from core.sampling_config import SamplingConfig
 from core.sampling_plan import ISLAND, SamplingPlan3D, plan_sampling
 from core.sampling_surface import (
     ISLAND_AREA,
     CompartmentFrame,
     InsideGrid,
-    inside_grid,
     on_island,
     seen_around,
 )
@@ -56,22 +54,6 @@ def _lit_patch_of_a_dark_load() -> Compartment:
     return comp
 
 
-def _cfg(**kw) -> SamplingConfig:
-    kw.setdefault("pattern", "stratified")
-    kw.setdefault("seed", 4)
-    kw.setdefault("floor_above_edge", FLOOR - EDGE)
-    return SamplingConfig(**kw)
-
-
-def _grid(cloud: np.ndarray, corners: np.ndarray, min_points: int = 4) -> InsideGrid:
-    frame = CompartmentFrame.from_corners(*corners[:3])
-    grid = inside_grid(
-        cloud, frame.to_lw(cloud[:, :2]), frame, z_min=EDGE + 0.05, min_points=min_points
-    )
-    assert grid is not None
-    return grid
-
-
 def _in_frame(grid: InsideGrid, site: np.ndarray) -> np.ndarray:
     return np.append(grid.frame.to_lw(site[None, :2])[0], site[2])
 
@@ -85,7 +67,7 @@ def _on_roll(lw: np.ndarray) -> np.ndarray:
 
 def test_the_rolls_top_is_a_small_ringed_patch_yet_wide_enough_for_the_keep_out() -> None:
     comp = _roll_on_hidden_grain()
-    grid = _grid(comp.cloud(), comp.corners)
+    grid = inside_of(comp.cloud(), comp.corners)
     roll = _on_roll(grid.centres())
     middle = roll & (np.abs(grid.centres()[..., 0] - np.mean(ROLL_L)) < 0.06)
     assert seen_around(grid, 0.15)[middle].any()  # the keep-out's own test lets it be
@@ -99,7 +81,7 @@ def test_the_rolls_top_is_a_small_ringed_patch_yet_wide_enough_for_the_keep_out(
 @pytest.mark.parametrize("pattern", ["stratified", "random", "five-point"])
 def test_no_point_goes_on_the_top_of_a_roll_lying_on_unseen_grain(pattern: str, seed: int) -> None:
     comp = _roll_on_hidden_grain()
-    cfg = _cfg(pattern=pattern, seed=seed, count=8)
+    cfg = plan_cfg(pattern=pattern, seed=seed, count=8)
     plan = plan_sampling(comp.cloud(), comp.corners, cfg, scanner=BEHIND)
     assert isinstance(plan, SamplingPlan3D), str(plan)
     frame = CompartmentFrame.from_corners(*comp.corners[:3])
@@ -114,7 +96,7 @@ def test_no_point_goes_on_the_top_of_a_roll_lying_on_unseen_grain(pattern: str, 
 def test_a_custom_point_on_the_roll_is_refused_naming_the_point_and_the_patch() -> None:
     comp = _roll_on_hidden_grain()
     at = ((3.0 - 0.2) / (LENGTH - 0.4), (1.5 - 0.2) / (WIDTH - 0.4))  # the roll's middle
-    cfg = _cfg(pattern="custom", positions=[(0.9, 0.5), at], max_move=0.2)
+    cfg = plan_cfg(pattern="custom", positions=[(0.9, 0.5), at], max_move=0.2)
     plan = plan_sampling(comp.cloud(), comp.corners, cfg, scanner=BEHIND)
     assert isinstance(plan, Reason) and plan.id == ISLAND, plan
     assert "sampling point 2 (custom)" in str(plan)
@@ -123,12 +105,12 @@ def test_a_custom_point_on_the_roll_is_refused_naming_the_point_and_the_patch() 
 
 def test_a_long_ridge_of_grain_seen_between_two_shadows_is_sampled() -> None:
     comp = _ridge_between_shadows()
-    grid = _grid(comp.cloud(), comp.corners)
+    grid = inside_of(comp.cloud(), comp.corners)
     c = grid.centres()
     ridge = (c[..., 0] > 1.0) & (c[..., 0] < 5.0) & (c[..., 1] > 1.1) & (c[..., 1] < 1.4)
     assert not on_island(grid, None)[ridge].any()
     at = [((a - 0.2) / (LENGTH - 0.4), (1.25 - 0.2) / (WIDTH - 0.4)) for a in (2.0, 3.0, 4.0)]
-    plan = plan_sampling(comp.cloud(), comp.corners, _cfg(pattern="custom", positions=at))
+    plan = plan_sampling(comp.cloud(), comp.corners, plan_cfg(pattern="custom", positions=at))
     assert isinstance(plan, SamplingPlan3D), str(plan)
     assert plan.moved == [None, None, None]
     assert np.abs(plan.surface_z - GRAIN).max() < 0.03
@@ -136,14 +118,14 @@ def test_a_long_ridge_of_grain_seen_between_two_shadows_is_sampled() -> None:
 
 def test_a_lit_patch_of_a_dark_load_is_grain_when_the_rays_past_it_come_back_from_nothing() -> None:
     comp = _lit_patch_of_a_dark_load()
-    grid = _grid(comp.cloud(), comp.corners)
+    grid = inside_of(comp.cloud(), comp.corners)
     c = grid.centres()
     lit = (c[..., 0] > LIT[0] + 0.1) & (c[..., 0] < LIT[1] - 0.1) & (c[..., 1] > LIT[2] + 0.1)
     lit &= c[..., 1] < LIT[3] - 0.1
     assert on_island(grid, None)[lit].all()  # small and ringed: with no scanner, left alone
     assert not on_island(grid, _in_frame(grid, IN_FRONT))[lit].any()
     at = [((3.65 - 0.2) / (LENGTH - 0.4), (1.2 - 0.2) / (WIDTH - 0.4))]
-    cfg = _cfg(pattern="custom", positions=at)
+    cfg = plan_cfg(pattern="custom", positions=at)
     plan = plan_sampling(comp.cloud(), comp.corners, cfg, scanner=IN_FRONT)
     assert isinstance(plan, SamplingPlan3D), str(plan)
     assert np.abs(plan.surface_z - GRAIN).max() < 0.03
@@ -170,7 +152,7 @@ def test_a_sparse_rails_lone_returns_are_one_obstacle_with_its_linked_ones() -> 
     comp = Compartment(grain=GRAIN).add_grain().add_side_face()
     rail = _sparse_rail(comp, rng)
     comp.parts.append(np.array([[C1[0] + 0.5, C1[1] + 2.5, GRAIN + 0.6]]))  # a lone dust return
-    grid = _grid(comp.cloud(), comp.corners, min_points=2)
+    grid = inside_of(comp.cloud(), comp.corners, min_points=2)
     assert grid.obstacle_lw.shape[0] == rail.shape[0]  # every rail return, not the dust
     assert np.abs(grid.obstacle_lw[:, 1] - 1.2).max() < 0.05
 
@@ -180,7 +162,7 @@ def test_no_point_goes_beside_a_sparse_rail() -> None:
     comp = Compartment(grain=GRAIN).add_grain().add_side_face()
     _sparse_rail(comp, rng)
     at = [((a - 0.2) / (LENGTH - 0.4), (1.3 - 0.2) / (WIDTH - 0.4)) for a in (2.0, 2.7, 3.4)]
-    cfg = _cfg(pattern="custom", positions=at, max_move=0.4)
+    cfg = plan_cfg(pattern="custom", positions=at, max_move=0.4)
     plan = plan_sampling(comp.cloud(), comp.corners, cfg, returns_per_deg2=50.0)
     assert isinstance(plan, SamplingPlan3D), str(plan)
     keep_out = cfg.probe_radius + cfg.obstacle_clearance

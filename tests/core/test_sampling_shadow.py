@@ -7,15 +7,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from sampling_clouds import C1, EDGE, FLOOR, LENGTH, WIDTH, Compartment
+from sampling_clouds import C1, LENGTH, WIDTH, Compartment, inside_of, plan_cfg
 
 from core.reasons import Reason
-from core.sampling_config import SamplingConfig
 from core.sampling_plan import UNSEEN, SamplingPlan3D, plan_sampling
 from core.sampling_surface import (
-    CompartmentFrame,
-    InsideGrid,
-    inside_grid,
     seen_around,
 )
 
@@ -45,20 +41,6 @@ def _sparse_far_side(shadow_w: float = 0.7) -> Compartment:
     return comp
 
 
-def _cfg(**kw) -> SamplingConfig:
-    kw.setdefault("pattern", "stratified")
-    kw.setdefault("seed", 4)
-    kw.setdefault("floor_above_edge", FLOOR - EDGE)
-    return SamplingConfig(**kw)
-
-
-def _grid(cloud: np.ndarray, corners: np.ndarray) -> InsideGrid:
-    frame = CompartmentFrame.from_corners(*corners[:3])
-    grid = inside_grid(cloud, frame.to_lw(cloud[:, :2]), frame, z_min=EDGE + 0.05)
-    assert grid is not None
-    return grid
-
-
 def _distance_to_roll(points: np.ndarray) -> np.ndarray:
     w, a = points[:, 0] - C1[0], points[:, 1] - C1[1]
     dw = np.maximum(np.maximum(ROLL_W[0] - w, w - ROLL_W[1]), 0.0)
@@ -70,7 +52,7 @@ def _distance_to_roll(points: np.ndarray) -> np.ndarray:
 @pytest.mark.parametrize("pattern", ["stratified", "random", "five-point"])
 def test_no_point_goes_on_a_roll_whose_surroundings_were_not_seen(pattern: str, seed: int) -> None:
     comp = _roll_in_shadow()
-    cfg = _cfg(pattern=pattern, seed=seed, count=8)
+    cfg = plan_cfg(pattern=pattern, seed=seed, count=8)
     plan = plan_sampling(comp.cloud(), comp.corners, cfg)
     assert isinstance(plan, SamplingPlan3D), str(plan)
     keep_out = cfg.probe_radius + cfg.obstacle_clearance
@@ -80,7 +62,7 @@ def test_no_point_goes_on_a_roll_whose_surroundings_were_not_seen(pattern: str, 
 
 def test_the_roll_strip_has_no_room_the_open_grain_has() -> None:
     comp = _roll_in_shadow()
-    grid = _grid(comp.cloud(), comp.corners)
+    grid = inside_of(comp.cloud(), comp.corners)
     room = seen_around(grid, 0.15)
     centres = grid.centres()
     on_roll = (
@@ -95,7 +77,7 @@ def test_the_roll_strip_has_no_room_the_open_grain_has() -> None:
 def test_a_custom_point_on_the_roll_is_refused_naming_the_point() -> None:
     comp = _roll_in_shadow()
     at = ((2.75 - 0.2) / (LENGTH - 0.4), (1.17 - 0.2) / (WIDTH - 0.4))  # the roll's middle
-    cfg = _cfg(pattern="custom", positions=[(0.9, 0.5), at], max_move=0.2)
+    cfg = plan_cfg(pattern="custom", positions=[(0.9, 0.5), at], max_move=0.2)
     plan = plan_sampling(comp.cloud(), comp.corners, cfg)
     assert isinstance(plan, Reason) and plan.id == UNSEEN, plan
     assert "sampling point 2 (custom)" in str(plan)
@@ -103,7 +85,7 @@ def test_a_custom_point_on_the_roll_is_refused_naming_the_point() -> None:
 
 def test_a_sparse_scans_gaps_are_not_shadows_but_the_panels_shadow_is() -> None:
     comp = _sparse_far_side()
-    grid = _grid(comp.cloud(), comp.corners)
+    grid = inside_of(comp.cloud(), comp.corners)
     room = seen_around(grid, 0.15)
     a, w = grid.centres()[..., 0], grid.centres()[..., 1]
     assert room[w > 1.2].mean() > 0.97  # the seen grain, down to a quarter return per cell
@@ -115,11 +97,11 @@ def test_a_sparse_scans_gaps_are_not_shadows_but_the_panels_shadow_is() -> None:
 def test_a_sparse_flat_loads_far_side_points_still_plan(seed: int) -> None:
     comp = _sparse_far_side()
     far = [(0.05, 0.8), (0.15, 0.7), (0.3, 0.85)]  # the rear, furthest from the scanner
-    cfg = _cfg(pattern="custom", positions=far, seed=seed)
+    cfg = plan_cfg(pattern="custom", positions=far, seed=seed)
     plan = plan_sampling(comp.cloud(), comp.corners, cfg)
     assert isinstance(plan, SamplingPlan3D), str(plan)
     assert np.abs(plan.surface_z - GRAIN).max() < 0.03
-    stratified = plan_sampling(comp.cloud(), comp.corners, _cfg(count=6, seed=seed))
+    stratified = plan_sampling(comp.cloud(), comp.corners, plan_cfg(count=6, seed=seed))
     assert isinstance(stratified, SamplingPlan3D), str(stratified)
     assert (stratified.points[:, 0] - C1[0] > 0.7 + 0.15).all()
 
@@ -129,12 +111,12 @@ def test_the_same_gap_is_a_shadow_in_a_dense_scan() -> None:
     rear), not at 20 000 (a near, full-density scan)."""
     hole = (2.9, 3.1, 1.3, 1.5)
     dense = Compartment(grain=GRAIN).add_grain(hole=hole).add_side_face()
-    grid = _grid(dense.cloud(), dense.corners)
+    grid = inside_of(dense.cloud(), dense.corners)
     centre = grid.cell_of(np.array([[3.0, 1.4]]))
     assert not seen_around(grid, 0.15)[centre][0]
     sparse = Compartment(grain=GRAIN, rng=np.random.default_rng(2)).add_grain(hole=hole)
     g = sparse.parts[0]
     sparse.parts[0] = g[sparse.rng.random(len(g)) < 0.0045]
     sparse.add_side_face()
-    grid = _grid(sparse.cloud(), sparse.corners)
+    grid = inside_of(sparse.cloud(), sparse.corners)
     assert seen_around(grid, 0.15)[grid.cell_of(np.array([[3.0, 1.4]]))][0]
